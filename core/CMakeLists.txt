@@ -1,0 +1,33 @@
+set(HAULPATH_CORE_SOURCES
+  src/geometry.cpp
+  src/fast_math.cpp
+  src/path.cpp
+  src/dubins.cpp
+  src/point_approach.cpp
+  src/turntable_entry.cpp
+  src/reverse_approach.cpp
+  src/kinematics.cpp
+  src/cost_model.cpp
+  src/scene.cpp
+  src/route.cpp
+  src/solve.cpp
+  src/project_file.cpp
+  src/report.cpp
+)
+
+# The core is built twice: optimised for the programs and benchmarks, and with
+# the sanitizers for the tests.
+function(haulpath_core_library name)
+  add_library(${name} STATIC ${HAULPATH_CORE_SOURCES})
+  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(${name} PUBLIC nlohmann_json::nlohmann_json PRIVATE haulpath_warnings ${ARGN})
+endfunction()
+
+haulpath_core_library(haulpath_core)
+add_library(haulpath::core ALIAS haulpath_core)
+
+if(HAULPATH_BUILD_TESTS)
+  haulpath_core_library(haulpath_core_sanitized haulpath_sanitizers)
+  target_link_libraries(haulpath_core_sanitized PUBLIC haulpath_sanitizers)
+  add_library(haulpath::core_sanitized ALIAS haulpath_core_sanitized)
+endif()

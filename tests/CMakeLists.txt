@@ -1,0 +1,31 @@
+include(doctest)  # doctest_discover_tests, from doctest-dev
+
+add_library(haulpath_test_main OBJECT test_main.cpp)
+target_link_libraries(haulpath_test_main PUBLIC doctest::doctest haulpath_sanitizers)
+
+set(HAULPATH_TESTS
+  test_geometry
+  test_dubins
+  test_reference
+  test_point_approach
+  test_turntable_entry
+  test_reverse_approach
+  test_kinematics
+  test_cost_model
+  test_solve
+  test_project_file
+  test_report
+  test_cli
+)
+
+foreach(test ${HAULPATH_TESTS})
+  add_executable(${test} ${test}.cpp $<TARGET_OBJECTS:haulpath_test_main>)
+  target_include_directories(${test} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${test} PRIVATE haulpath::core_sanitized doctest::doctest haulpath_warnings)
+  target_compile_definitions(${test} PRIVATE
+    HAULPATH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    HAULPATH_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
+    HAULPATH_CLI_PATH="$<TARGET_FILE:haulpath-cli>")
+  doctest_discover_tests(${test} TEST_PREFIX "${test}: ")
+endforeach()
+add_dependencies(test_cli haulpath-cli)
