@@ -1,0 +1,69 @@
+#include "haulpath/geometry.h"
+#include "haulpath/path.h"
+#include "test_support.h"
+
+using namespace haulpath;
+using namespace haulpath::test;
+
+TEST_CASE("bearings are clockwise from north, headings counter-clockwise from east") {
+    CHECK(heading_from_bearing_rad(0.0) == doctest::Approx(kHalfPi));
+    CHECK(heading_from_bearing_rad(90.0) == doctest::Approx(0.0));
+    CHECK(heading_from_bearing_rad(180.0) == doctest::Approx(1.5 * kPi));
+    CHECK(heading_from_bearing_rad(270.0) == doctest::Approx(kPi));
+    CHECK(bearing_deg_from_heading(kHalfPi) == doctest::Approx(0.0));
+    CHECK(bearing_deg_from_heading(0.0) == doctest::Approx(90.0));
+    CHECK(bearing_deg_from_heading(-kHalfPi) == doctest::Approx(180.0));
+    Rng rng(7);
+    for (int i = 0; i < 1000; ++i) {
+        const double b = rng.uniform(0.0, 360.0);
+        CHECK(bearing_deg_from_heading(heading_from_bearing_rad(b)) == doctest::Approx(b).epsilon(1e-12));
+    }
+}
+
+TEST_CASE("angles wrap into their stated intervals") {
+    for (double a : {-20.0, -kTwoPi, -kPi, -1e-18, 0.0, 1.0, kPi, kTwoPi, 7.0, 100.0}) {
+        const double w2 = wrap_two_pi(a);
+        CHECK(w2 >= 0.0);
+        CHECK(w2 < kTwoPi);
+        CHECK(std::fabs(std::remainder(w2 - a, kTwoPi)) < 1e-12);
+        const double w1 = wrap_pi(a);
+        CHECK(w1 > -kPi);
+        CHECK(w1 <= kPi);
+    }
+    CHECK(wrap_pi(kPi) == doctest::Approx(kPi));
+    // A turn a hair short of a full turn is a rounding error, not a loop.
+    CHECK(wrap_turn_rad(-1e-14) == 0.0);
+    CHECK(ccw_angle_rad({1.0, 0.0}, {1.0, -1e-16}) == 0.0);
+    CHECK(ccw_angle_rad({1.0, 0.0}, {0.0, 1.0}) == doctest::Approx(kHalfPi));
+    CHECK(ccw_angle_rad({1.0, 0.0}, {0.0, -1.0}) == doctest::Approx(1.5 * kPi));
+}
+
+TEST_CASE("segments move the truck as a driver expects") {
+    const double r = 10.0;
+    const Pose east{0.0, 0.0, 0.0};
+    // A forward left quarter turn ends up and to the left, facing north.
+    CHECK_POSE_REACHED(drive(east, Steer::Left, kHalfPi * r, r), (Pose{10.0, 10.0, kHalfPi}));
+    CHECK_POSE_REACHED(drive(east, Steer::Right, kHalfPi * r, r), (Pose{10.0, -10.0, 1.5 * kPi}));
+    // Reversing while steering left (relative to the facing direction) backs the
+    // truck onto the same left circle, turning it clockwise.
+    CHECK_POSE_REACHED(drive(east, Steer::Left, kHalfPi * r, r, Gear::Reverse), (Pose{-10.0, 10.0, 1.5 * kPi}));
+    CHECK_POSE_REACHED(drive(east, Steer::Straight, 5.0, r, Gear::Reverse), (Pose{-5.0, 0.0, 0.0}));
+}
+
+TEST_CASE("a path reports its form, length, end pose and samples") {
+    Path path;
+    path.start = {0.0, 0.0, 0.0};
+    path.turning_radius_m = 10.0;
+    path.push(Steer::Left, Gear::Forward, 5.0);
+    path.push(Steer::Straight, Gear::Forward, 0.0);  // dropped: zero length
+    path.push(Steer::Straight, Gear::Forward, 20.0);
+    path.push(Steer::Right, Gear::Reverse, 3.0);
+    CHECK(path.segments.size() == 3);
+    CHECK(path.form() == "LS|R");
+    CHECK(path.length_m() == doctest::Approx(28.0));
+    CHECK(path.length_m(Gear::Reverse) == doctest::Approx(3.0));
+    const std::vector<Pose> points = path.sample(1.0);
+    CHECK_POSE_REACHED(points.front(), path.start);
+    CHECK_POSE_REACHED(points.back(), path.end_pose());
+    for (size_t i = 1; i < points.size(); ++i) CHECK(position_error_m(points[i - 1], points[i]) <= 20.0 + 1e-9);
+}
