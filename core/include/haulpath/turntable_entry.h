@@ -1,0 +1,31 @@
+#pragma once
+// The section of a path that enters a turntable (the paper's Figure 2 rule).
+// The truck may enter from any heading within 90 degrees of "towards the
+// crusher" (the reverse of the exit heading); the turntable then turns it to the
+// exit heading before tipping.
+#include <string>
+
+#include "haulpath/dubins.h"
+
+namespace haulpath {
+
+struct TurntableEntry {
+    Path path;
+    // The paper's two cases: "direct" (LS/RS within the allowed range) or
+    // "right-angle" (Dubins path arriving perpendicular to the exit direction).
+    std::string rule_case;
+    double arrival_heading_rad = 0.0;
+    double rotation_rad = 0.0;  // turntable rotation to the exit heading, in [0, pi]
+};
+
+// True when `arrival_heading_rad` lies in the allowed 180 degrees for a dump whose
+// exit heading is `exit_heading_rad`.
+bool entry_heading_allowed(double arrival_heading_rad, double exit_heading_rad);
+
+// Angle the turntable turns the truck through, in [0, pi].
+double turntable_rotation_rad(double arrival_heading_rad, double exit_heading_rad);
+
+TurntableEntry turntable_entry_paper(const Pose& from, const Pose& dump, double turning_radius_m,
+                                     WordSet words);
+
+}  // namespace haulpath
