@@ -1,0 +1,253 @@
+// haulpath-cli: solve a project file and print the report, without a window.
+//
+// Each command is a row in kCommands: a name, its usage and help text, and a
+// function of its arguments. A new command (render, export, ...) is a new row
+// and a new run_* function; parsing, help and error handling stay shared.
+#include <cstddef>
+#include <exception>
+#include <iostream>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "haulpath/project_file.h"
+#include "haulpath/report.h"
+#include "haulpath/solve.h"
+
+namespace {
+
+constexpr int kExitOk = 0;
+constexpr int kExitInternalError = 1;
+constexpr int kExitBadInput = 2;
+
+constexpr const char* kProgram = "haulpath-cli";
+
+using Args = std::vector<std::string>;
+
+// A mistake in the command line itself; reported with a hint to --help.
+class UsageError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+struct Streams {
+    std::ostream& out;
+    std::ostream& err;
+};
+
+// ---------------------------------------------------------------- arguments
+
+struct OptionSpec {
+    std::string name;  // "--format"
+    bool takes_value = false;
+};
+
+struct ParsedArgs {
+    Args positionals;
+    std::map<std::string, std::string> options;  // flags map to ""
+    bool help = false;
+
+    std::string option_or(const std::string& name, const std::string& fallback) const {
+        const auto found = options.find(name);
+        return found == options.end() ? fallback : found->second;
+    }
+};
+
+const OptionSpec* find_option(const std::vector<OptionSpec>& specs, const std::string& name) {
+    for (const OptionSpec& spec : specs)
+        if (spec.name == name) return &spec;
+    return nullptr;
+}
+
+// GNU style: "--name value" or "--name=value"; "--" ends the options, so a file
+// named "-x" can still be given; "-h" and "--help" work in every command.
+ParsedArgs parse_args(const Args& args, const std::vector<OptionSpec>& specs) {
+    ParsedArgs parsed;
+    bool options_ended = false;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& arg = args[i];
+        if (options_ended || arg.size() < 2 || arg[0] != '-') {
+            parsed.positionals.push_back(arg);
+        } else if (arg == "--") {
+            options_ended = true;
+        } else if (arg == "--help" || arg == "-h") {
+            parsed.help = true;
+        } else {
+            const std::size_t equals = arg.find('=');
+            const std::string name = arg.substr(0, equals);
+            const OptionSpec* spec = find_option(specs, name);
+            if (!spec) throw UsageError("unknown option '" + name + "'");
+            if (!spec->takes_value) {
+                if (equals != std::string::npos) throw UsageError("option '" + name + "' takes no value");
+                parsed.options[name] = "";
+            } else if (equals != std::string::npos) {
+                parsed.options[name] = arg.substr(equals + 1);
+            } else if (i + 1 < args.size()) {
+                parsed.options[name] = args[++i];
+            } else {
+                throw UsageError("option '" + name + "' needs a value");
+            }
+        }
+    }
+    return parsed;
+}
+
+// The one positional a command takes, named as in its usage line.
+const std::string& single_positional(const ParsedArgs& parsed, const std::string& command,
+                                     const std::string& label) {
+    if (parsed.positionals.empty()) throw UsageError(command + ": missing " + label);
+    if (parsed.positionals.size() > 1)
+        throw UsageError(command + ": unexpected argument '" + parsed.positionals[1] + "'");
+    return parsed.positionals.front();
+}
+
+// ---------------------------------------------------------------- solve
+
+enum class ReportFormat { Table, Json, Csv };
+
+ReportFormat parse_format(const std::string& text) {
+    if (text == "table") return ReportFormat::Table;
+    if (text == "json") return ReportFormat::Json;
+    if (text == "csv") return ReportFormat::Csv;
+    throw UsageError("--format: expected table, json or csv, got '" + text + "'");
+}
+
+std::string render_report(ReportFormat format, const haulpath::Solution& solution) {
+    switch (format) {
+        case ReportFormat::Table: return haulpath::report_table(solution);
+        case ReportFormat::Json: return haulpath::report_json(solution);
+        case ReportFormat::Csv: return haulpath::report_csv(solution);
+    }
+    throw std::logic_error("unhandled report format");
+}
+
+// Prints this command's usage when asked; true when it did.
+bool print_command_help(const ParsedArgs& parsed, const std::string& command, Streams io);
+
+int run_solve(const Args& args, Streams io) {
+    const ParsedArgs parsed = parse_args(args, {{"--format", true}});
+    if (print_command_help(parsed, "solve", io)) return kExitOk;
+    const std::string& file = single_positional(parsed, "solve", "FILE");
+    // Check the whole command line before the (slower) load, so a typo fails fast.
+    const ReportFormat format = parse_format(parsed.option_or("--format", "table"));
+
+    const haulpath::LoadedProject project = haulpath::load_project(file);
+    for (const std::string& warning : project.warnings) io.err << "warning: " << warning << '\n';
+    io.out << render_report(format, haulpath::solve(project.scene));
+    return kExitOk;
+}
+
+// ---------------------------------------------------------------- commands
+
+int run_help(const Args& args, Streams io);
+
+struct Command {
+    const char* name;
+    const char* usage;  // arguments after the name
+    const char* help;   // indented description lines, each ending in '\n'
+    int (*run)(const Args& args, Streams io);
+};
+
+const Command kCommands[] = {
+    {"solve", "FILE [--format table|json|csv]",
+     "    Solve the project FILE: for every entry/exit pair and dump point, the\n"
+     "    path with a turntable and the path reversing in, their time, fuel, tyre\n"
+     "    wear and cost, and what the turntable saves per trip and per year.\n"
+     "    --format FORMAT  table (default, for a terminal), json or csv\n",
+     run_solve},
+    {"help", "[COMMAND]", "    Show this help, or the help of one command.\n", run_help},
+};
+
+const Command* find_command(const std::string& name) {
+    for (const Command& command : kCommands)
+        if (name == command.name) return &command;
+    return nullptr;
+}
+
+void print_command_usage(const Command& command, std::ostream& out) {
+    out << "  " << kProgram << ' ' << command.name << ' ' << command.usage << '\n' << command.help;
+}
+
+void print_usage(std::ostream& out) {
+    out << "Usage: " << kProgram << " COMMAND [ARGS]\n"
+        << "Design truck haulage paths near a crusher, with and without a turntable,\n"
+        << "and report what the turntable saves.\n\n"
+        << "Commands:\n";
+    for (const Command& command : kCommands) print_command_usage(command, out);
+    out << "\nOptions:\n"
+        << "  -h, --help  Show this help (also after a command).\n\n"
+        << "Exit status: 0 success; 1 internal error; 2 bad input (an unreadable or\n"
+        << "invalid project file, or a mistake in the command line).\n";
+}
+
+bool print_command_help(const ParsedArgs& parsed, const std::string& command, Streams io) {
+    if (!parsed.help) return false;
+    io.out << "Usage:\n";
+    print_command_usage(*find_command(command), io.out);
+    return true;
+}
+
+int run_help(const Args& args, Streams io) {
+    const ParsedArgs parsed = parse_args(args, {});
+    if (parsed.positionals.empty() || parsed.help) {
+        print_usage(io.out);
+        return kExitOk;
+    }
+    const std::string& name = single_positional(parsed, "help", "COMMAND");
+    const Command* command = find_command(name);
+    if (!command) throw UsageError("help: unknown command '" + name + "'");
+    io.out << "Usage:\n";
+    print_command_usage(*command, io.out);
+    return kExitOk;
+}
+
+int dispatch(const Args& args, Streams io) {
+    if (args.empty()) throw UsageError("missing command");
+    const std::string& name = args.front();
+    if (name == "--help" || name == "-h") return run_help({}, io);
+    const Command* command = find_command(name);
+    if (!command) {
+        if (name.size() > 1 && name[0] == '-') throw UsageError("unknown option '" + name + "'");
+        throw UsageError("unknown command '" + name + "'");
+    }
+    return command->run(Args(args.begin() + 1, args.end()), io);
+}
+
+// Every failure becomes a message and an exit status here, and nowhere else.
+int run_cli(const Args& args, Streams io) {
+    try {
+        return dispatch(args, io);
+    } catch (const UsageError& e) {
+        io.err << kProgram << ": " << e.what() << "\nTry '" << kProgram << " --help'.\n";
+        return kExitBadInput;
+    } catch (const haulpath::ProjectError& e) {
+        // what() is already the whole user-facing message: FILE: /pointer: problem.
+        io.err << kProgram << ": " << e.what() << '\n';
+        return kExitBadInput;
+    } catch (const std::exception& e) {
+        io.err << kProgram << ": internal error: " << e.what() << '\n';
+        return kExitInternalError;
+    } catch (...) {
+        io.err << kProgram << ": internal error: unknown exception\n";
+        return kExitInternalError;
+    }
+}
+
+// A report cut short (disk full, closed pipe) must not exit 0.
+int finish_output(int status, Streams io) {
+    io.out.flush();
+    if (!io.out && status == kExitOk) {
+        io.err << kProgram << ": cannot write the output\n";
+        return kExitInternalError;
+    }
+    return status;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const Streams io{std::cout, std::cerr};
+    const int status = run_cli(Args(argv + 1, argv + argc), io);
+    return finish_output(status, io);
+}

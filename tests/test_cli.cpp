@@ -1,0 +1,226 @@
+// haulpath-cli as a user runs it: the built program, its stdout, stderr and
+// exit status, on small projects in tests/data/cli/.
+#include <doctest/doctest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "haulpath/project_file.h"
+#include "haulpath/report.h"
+#include "haulpath/solve.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CliResult {
+    int exit_code = -1;
+    std::string out;
+    std::string err;
+};
+
+std::string fixture(const std::string& name) { return std::string(HAULPATH_TEST_DATA_DIR) + "/cli/" + name; }
+
+// Single quotes pass everything through the shell literally; a quote inside
+// becomes '\''.
+std::string shell_quote(const std::string& text) {
+    std::string quoted = "'";
+    for (char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return quoted + "'";
+}
+
+std::string read_file(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// Capture files unique to this process and call, removed again afterwards.
+fs::path capture_path(const char* stream) {
+    static int calls = 0;
+    const std::string name =
+        "haulpath_test_cli_" + std::to_string(getpid()) + "_" + std::to_string(++calls) + "." + stream;
+    return fs::temp_directory_path() / name;
+}
+
+CliResult run_cli(const std::vector<std::string>& args) {
+    const fs::path out_path = capture_path("out");
+    const fs::path err_path = capture_path("err");
+    std::string command = shell_quote(HAULPATH_CLI_PATH);
+    for (const std::string& arg : args) command += " " + shell_quote(arg);
+    command += " >" + shell_quote(out_path.string()) + " 2>" + shell_quote(err_path.string()) + " </dev/null";
+
+    const int status = std::system(command.c_str());
+    CliResult result;
+    if (status != -1 && WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
+    result.out = read_file(out_path);
+    result.err = read_file(err_path);
+    fs::remove(out_path);
+    fs::remove(err_path);
+    return result;
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+    std::vector<std::string> lines;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    return lines;
+}
+
+bool starts_with(const std::string& text, const std::string& prefix) { return text.rfind(prefix, 0) == 0; }
+
+const std::string kHint = "Try 'haulpath-cli --help'.\n";
+
+void check_usage_error(const CliResult& result, const std::string& message) {
+    CHECK(result.exit_code == 2);
+    CHECK(result.out.empty());
+    CHECK(result.err == "haulpath-cli: " + message + "\n" + kHint);
+}
+
+}  // namespace
+
+TEST_CASE("--help, -h and help print the usage and succeed") {
+    for (const char* flag : {"--help", "-h", "help"}) {
+        CAPTURE(flag);
+        const CliResult result = run_cli({flag});
+        CHECK(result.exit_code == 0);
+        CHECK(starts_with(result.out, "Usage: haulpath-cli COMMAND"));
+        CHECK(result.out.find("solve FILE [--format table|json|csv]") != std::string::npos);
+        CHECK(result.err.empty());
+    }
+}
+
+TEST_CASE("solve --help prints the command's usage") {
+    const CliResult result = run_cli({"solve", "--help"});
+    CHECK(result.exit_code == 0);
+    CHECK(result.out.find("haulpath-cli solve FILE [--format table|json|csv]") != std::string::npos);
+    CHECK(result.err.empty());
+}
+
+TEST_CASE("solve --format json prints the report of the solved project") {
+    const std::string path = fixture("two_pairs.json");
+    const CliResult result = run_cli({"solve", path, "--format", "json"});
+    REQUIRE(result.exit_code == 0);
+    CHECK(result.err.empty());  // a clean project has nothing to warn about
+
+    // The same bytes the library gives: the CLI adds nothing and loses nothing.
+    const haulpath::LoadedProject project = haulpath::load_project(path);
+    CHECK(result.out == haulpath::report_json(haulpath::solve(project.scene)));
+
+    const nlohmann::json doc = nlohmann::json::parse(result.out);
+    CHECK(doc["currency"].is_string());
+    for (const char* key : {"trips", "time_h", "fuel_l", "tyre_mm", "cost"}) {
+        CHECK(doc["annual"][key].is_number());
+    }
+
+    // 2 pairs x 2 dumps, pairs in order and dumps in order within each.
+    REQUIRE(doc["routes"].size() == 4);
+    const std::vector<std::pair<std::string, std::string>> expected = {
+        {"West", "Front"}, {"West", "Rear"}, {"East", "Front"}, {"East", "Rear"}};
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+        const nlohmann::json& route = doc["routes"][i];
+        CAPTURE(i);
+        CHECK(route["pair"] == expected[i].first);
+        CHECK(route["dump"] == expected[i].second);
+        CHECK(route["trip_share"].is_number());
+        CHECK_FALSE(route.contains("error"));
+        for (const char* variant : {"turntable", "reverse"}) {
+            CAPTURE(variant);
+            const nlohmann::json& v = route[variant];
+            for (const char* key : {"time_s", "fuel_l", "tyre_mm", "cost", "length_m"}) {
+                CHECK(v[key].is_number());
+            }
+            CHECK(v["form"].is_string());
+            CHECK(v["rule"].is_string());
+            REQUIRE_FALSE(v["sections"].empty());
+            CHECK(v["sections"][0]["start"]["bearing_deg"].is_number());
+            REQUIRE_FALSE(v["phases"].empty());
+            CHECK(v["phases"][0]["kind"].is_string());
+        }
+        CHECK(route["turntable"]["rotation_deg"].is_number());
+        CHECK(route["reverse"]["reverse_point"]["bearing_deg"].is_number());
+        CHECK(route["saving"]["cost"].is_number());
+    }
+}
+
+TEST_CASE("solve prints the table by default") {
+    const CliResult result = run_cli({"solve", fixture("two_pairs.json")});
+    CHECK(result.exit_code == 0);
+    CHECK(starts_with(result.out, "Per trip; saving = reverse - turntable\n"));
+    CHECK(result.out.find("\nWest -> Front\n") != std::string::npos);
+    CHECK(result.out.find("\nAnnual saving over ") != std::string::npos);
+}
+
+TEST_CASE("solve --format csv prints a header with units and three rows a route") {
+    for (const std::vector<std::string>& args :
+         {std::vector<std::string>{"solve", fixture("two_pairs.json"), "--format", "csv"},
+          std::vector<std::string>{"solve", "--format=csv", fixture("two_pairs.json")}}) {
+        const CliResult result = run_cli(args);
+        CHECK(result.exit_code == 0);
+        const std::vector<std::string> lines = lines_of(result.out);
+        REQUIRE(lines.size() == 1 + 4 * 3 + 1);
+        CHECK(lines[0] == "pair,dump,variant,form,length_m,time_s,fuel_l,tyre_mm,cost_AUD");
+        CHECK(starts_with(lines[1], "West,Front,turntable,"));
+        CHECK(starts_with(lines[13], ",,annual,"));
+    }
+}
+
+TEST_CASE("an invalid project exits 2 with the core's message") {
+    const std::string path = fixture("bad_bearing.json");
+    std::string core_message;
+    try {
+        haulpath::load_project(path);
+    } catch (const haulpath::ProjectError& e) {
+        core_message = e.what();
+    }
+    REQUIRE_FALSE(core_message.empty());
+    CHECK(core_message.find("/pairs/0/entry/bearing_deg") != std::string::npos);
+
+    const CliResult result = run_cli({"solve", path});
+    CHECK(result.exit_code == 2);
+    CHECK(result.out.empty());
+    CHECK(result.err == "haulpath-cli: " + core_message + "\n");  // no --help hint: the command line was fine
+}
+
+TEST_CASE("a missing project file exits 2 and names the file") {
+    const std::string path = fixture("no_such_project.json");
+    const CliResult result = run_cli({"solve", path});
+    CHECK(result.exit_code == 2);
+    CHECK(result.out.empty());
+    CHECK(starts_with(result.err, "haulpath-cli: "));
+    CHECK(result.err.find(path) != std::string::npos);
+    CHECK(lines_of(result.err).size() == 1);
+}
+
+TEST_CASE("a missing site image is a warning, not a failure") {
+    const CliResult result = run_cli({"solve", fixture("missing_image.json"), "--format", "csv"});
+    CHECK(result.exit_code == 0);
+    CHECK(lines_of(result.out).size() == 1 + 4 * 3 + 1);
+    const std::vector<std::string> warnings = lines_of(result.err);
+    REQUIRE_FALSE(warnings.empty());
+    for (const std::string& line : warnings) CHECK(starts_with(line, "warning: "));
+    CHECK(result.err.find("missing.png") != std::string::npos);
+}
+
+TEST_CASE("command-line mistakes exit 2 with a hint") {
+    const std::string project = fixture("two_pairs.json");
+    check_usage_error(run_cli({}), "missing command");
+    check_usage_error(run_cli({"frobnicate"}), "unknown command 'frobnicate'");
+    check_usage_error(run_cli({"--bogus"}), "unknown option '--bogus'");
+    check_usage_error(run_cli({"solve", project, "--bogus"}), "unknown option '--bogus'");
+    check_usage_error(run_cli({"solve", project, "--bogus=1"}), "unknown option '--bogus'");
+    check_usage_error(run_cli({"solve"}), "solve: missing FILE");
+    check_usage_error(run_cli({"solve", "--format", "json"}), "solve: missing FILE");
+    check_usage_error(run_cli({"solve", project, project}), "solve: unexpected argument '" + project + "'");
+    check_usage_error(run_cli({"solve", project, "--format", "xml"}),
+                      "--format: expected table, json or csv, got 'xml'");
+    check_usage_error(run_cli({"solve", project, "--format"}), "option '--format' needs a value");
+    check_usage_error(run_cli({"help", "frobnicate"}), "help: unknown command 'frobnicate'");
+}
