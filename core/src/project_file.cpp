@@ -1,0 +1,1011 @@
+#include "haulpath/project_file.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <set>
+#include <system_error>
+#include <utility>
+
+#include <nlohmann/json.hpp>
+
+namespace haulpath {
+
+namespace {
+
+// ordered_json keeps keys in the order they were written, so a saved file reads
+// top-down like the format description and unknown objects come back unchanged.
+using Json = nlohmann::ordered_json;
+
+// ---------------------------------------------------------------------------
+// Message parts
+
+// JSON pointer tokens escape "~" and "/" (RFC 6901).
+std::string pointer_token(const std::string& key) {
+    std::string token;
+    for (char c : key) {
+        if (c == '~') {
+            token += "~0";
+        } else if (c == '/') {
+            token += "~1";
+        } else {
+            token += c;
+        }
+    }
+    return token;
+}
+
+std::string child_pointer(const std::string& parent, const std::string& key) {
+    return parent + "/" + pointer_token(key);
+}
+
+std::string child_pointer(const std::string& parent, std::size_t index) {
+    return parent + "/" + std::to_string(index);
+}
+
+// The root's pointer is "", which would vanish from a message.
+std::string shown_pointer(const std::string& pointer) { return pointer.empty() ? "/" : pointer; }
+
+bool is_utf8_continuation(char c) { return (static_cast<unsigned char>(c) & 0xC0) == 0x80; }
+
+// A value as JSON text, cut short so a wrong 5000-element array cannot flood
+// the message.
+std::string shown_value(const Json& value) {
+    constexpr std::size_t kMaxChars = 60;
+    const std::string text = value.dump();
+    if (text.size() <= kMaxChars) return text;
+    std::size_t cut = kMaxChars - 3;
+    while (cut > 0 && is_utf8_continuation(text[cut])) --cut;  // keep the message valid UTF-8
+    return text.substr(0, cut) + "...";
+}
+
+std::string json_quoted(const std::string& text) { return Json(text).dump(); }
+
+// nlohmann starts every message with "[json.exception.NAME.ID] ".
+std::string without_exception_id(const std::string& what) {
+    const std::size_t end = what.find("] ");
+    return what.rfind("[json.exception.", 0) == 0 && end != std::string::npos ? what.substr(end + 2) : what;
+}
+
+std::string system_message(int error_number) { return std::generic_category().message(error_number); }
+
+// ---------------------------------------------------------------------------
+// JSON syntax errors
+
+// "line L, column C" of the byte at `offset`, both 1-based; columns count UTF-8
+// characters, as editors do.
+std::string describe_position(const std::string& text, std::size_t offset) {
+    offset = std::min(offset, text.size());
+    std::size_t line = 1;
+    std::size_t column = 1;
+    for (std::size_t i = 0; i < offset; ++i) {
+        if (text[i] == '\n') {
+            ++line;
+            column = 1;
+        } else if (!is_utf8_continuation(text[i])) {
+            ++column;
+        }
+    }
+    return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+// nlohmann's message, e.g. "[json.exception.parse_error.101] parse error at line
+// 1, column 9: syntax error while parsing object key - unexpected '}'; expected
+// string literal", shortened to "unexpected '}'; expected string literal": we
+// report the position ourselves, and its echo of the last token read can be long
+// and span lines.
+std::string short_parse_reason(const std::string& what) {
+    std::string reason = without_exception_id(what);
+    const auto erase_through = [&reason](const std::string& marker) {
+        const std::size_t at = reason.find(marker);
+        if (at != std::string::npos) reason.erase(0, at + marker.size());
+    };
+    erase_through(": ");
+    if (reason.rfind("syntax error while parsing ", 0) == 0) erase_through(" - ");
+
+    const std::size_t last_read = reason.find("; last read: '");
+    if (last_read != std::string::npos) {
+        const std::size_t expected = reason.rfind("'; expected ");
+        const std::string tail =
+            expected != std::string::npos && expected > last_read ? reason.substr(expected + 1) : "";
+        reason = reason.substr(0, last_read) + tail;
+    }
+    return reason.empty() ? "not valid JSON" : reason;
+}
+
+// nlohmann rejects a number beyond the range of a double (1e400) while parsing,
+// without saying where it was. This walks the text again, tracking the JSON
+// pointer of the value being read, and is left there when the parser stops.
+class NumberOverflowLocator : public nlohmann::json_sax<Json> {
+public:
+    std::string pointer() const {
+        std::string pointer;
+        for (const Frame& frame : frames_) {
+            pointer =
+                frame.in_array ? child_pointer(pointer, frame.index) : child_pointer(pointer, frame.key);
+        }
+        return pointer;
+    }
+
+    bool null() override { return value_done(); }
+    bool boolean(bool) override { return value_done(); }
+    bool number_integer(number_integer_t) override { return value_done(); }
+    bool number_unsigned(number_unsigned_t) override { return value_done(); }
+    bool number_float(number_float_t, const string_t&) override { return value_done(); }
+    bool string(string_t&) override { return value_done(); }
+    bool binary(binary_t&) override { return value_done(); }
+    bool start_object(std::size_t) override {
+        frames_.push_back({false, 0, {}});
+        return true;
+    }
+    bool key(string_t& key) override {
+        frames_.back().key = key;
+        return true;
+    }
+    bool end_object() override {
+        frames_.pop_back();
+        return value_done();
+    }
+    bool start_array(std::size_t) override {
+        frames_.push_back({true, 0, {}});
+        return true;
+    }
+    bool end_array() override {
+        frames_.pop_back();
+        return value_done();
+    }
+    bool parse_error(std::size_t, const std::string&, const Json::exception&) override { return false; }
+
+private:
+    struct Frame {
+        bool in_array;
+        std::size_t index;  // of the next element, in an array
+        std::string key;    // of the current member, in an object
+    };
+
+    bool value_done() {
+        if (!frames_.empty() && frames_.back().in_array) ++frames_.back().index;
+        return true;
+    }
+
+    std::vector<Frame> frames_;
+};
+
+Json parse_json(const std::string& text, const std::string& file_label) {
+    try {
+        return Json::parse(text);
+    } catch (const Json::parse_error& error) {
+        // `byte` counts the characters read, so the offending one is just before.
+        const std::size_t offset = error.byte == 0 ? 0 : error.byte - 1;
+        throw ProjectError(file_label + ": " + describe_position(text, offset) + ": " +
+                           short_parse_reason(error.what()));
+    } catch (const Json::out_of_range&) {
+        // The parser's only out_of_range error: a number too large for a double.
+        NumberOverflowLocator locator;
+        Json::sax_parse(text, &locator);
+        throw ProjectError(file_label + ": " + shown_pointer(locator.pointer()) +
+                           ": expected a finite number");
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Reading values
+
+// What a load has found so far: the messages carry the file label, and unknown
+// fields go straight into the scene being built.
+class LoadContext {
+public:
+    LoadContext(std::string file_label, LoadedProject& project)
+        : file_label_(std::move(file_label)), project_(project) {}
+
+    [[noreturn]] void fail(const std::string& pointer, const std::string& problem) const {
+        throw ProjectError(message(pointer, problem));
+    }
+
+    void warn(const std::string& pointer, const std::string& problem) {
+        project_.warnings.push_back(message(pointer, problem));
+    }
+
+    void keep_unknown(const std::string& pointer, const Json& value) {
+        project_.scene.unknown_fields[pointer] = value.dump();
+        warn(pointer, "unknown field, kept as is");
+    }
+
+private:
+    std::string message(const std::string& pointer, const std::string& problem) const {
+        return file_label_ + ": " + shown_pointer(pointer) + ": " + problem;
+    }
+
+    std::string file_label_;
+    LoadedProject& project_;
+};
+
+enum class Range { Any, Positive, NonNegative };
+
+double read_number(const LoadContext& context, const Json& value, const std::string& pointer, Range range) {
+    if (!value.is_number()) context.fail(pointer, "expected a number, got " + shown_value(value));
+    const double number = value.get<double>();
+    if (range == Range::Positive && !(number > 0.0)) {
+        context.fail(pointer, "must be greater than 0, got " + shown_value(value));
+    }
+    if (range == Range::NonNegative && number < 0.0) {
+        context.fail(pointer, "must be at least 0, got " + shown_value(value));
+    }
+    return number;
+}
+
+std::string read_string(const LoadContext& context, const Json& value, const std::string& pointer) {
+    if (!value.is_string()) context.fail(pointer, "expected a string, got " + shown_value(value));
+    return value.get<std::string>();
+}
+
+// One JSON object being read. It hands out fields by name and remembers which
+// were asked for, so that the rest can be kept as unknown fields.
+class ObjectReader {
+public:
+    ObjectReader(LoadContext& context, const Json& value, std::string pointer)
+        : context_(context), object_(value), pointer_(std::move(pointer)) {
+        if (!object_.is_object()) {
+            context_.fail(pointer_, "expected an object, got " + shown_value(object_));
+        }
+    }
+
+    LoadContext& context() const { return context_; }
+    const std::string& pointer() const { return pointer_; }
+    std::string pointer_to(const std::string& key) const { return child_pointer(pointer_, key); }
+
+    // The field, or nullptr when the object lacks it.
+    const Json* optional(const std::string& key) {
+        asked_.insert(key);
+        const auto found = object_.find(key);
+        return found == object_.end() ? nullptr : &*found;
+    }
+
+    const Json& required(const std::string& key) {
+        if (const Json* value = optional(key)) return *value;
+        context_.fail(pointer_, "missing required field " + json_quoted(key));
+    }
+
+    // Leaves `number` (the default) as it is when the field is absent.
+    void optional_number(const std::string& key, Range range, double& number) {
+        if (const Json* value = optional(key)) number = read_number(context_, *value, pointer_to(key), range);
+    }
+
+    double required_number(const std::string& key) {
+        return read_number(context_, required(key), pointer_to(key), Range::Any);
+    }
+
+    void optional_string(const std::string& key, std::string& text) {
+        if (const Json* value = optional(key)) text = read_string(context_, *value, pointer_to(key));
+    }
+
+    std::string required_string(const std::string& key) {
+        return read_string(context_, required(key), pointer_to(key));
+    }
+
+    // Call once every known field has been read.
+    void keep_unknown_fields() {
+        for (const auto& item : object_.items()) {
+            if (asked_.count(item.key()) == 0) context_.keep_unknown(pointer_to(item.key()), item.value());
+        }
+    }
+
+private:
+    LoadContext& context_;
+    const Json& object_;
+    std::string pointer_;
+    std::set<std::string> asked_;
+};
+
+// Every object is read through here, so none can forget its unknown fields.
+template <class Read>
+void read_object(LoadContext& context, const Json& value, const std::string& pointer, Read&& read) {
+    ObjectReader object(context, value, pointer);
+    read(object);
+    object.keep_unknown_fields();
+}
+
+template <class Read>
+void read_optional_object(ObjectReader& parent, const std::string& key, Read&& read) {
+    if (const Json* value = parent.optional(key)) {
+        read_object(parent.context(), *value, parent.pointer_to(key), read);
+    }
+}
+
+// Reads each element of an array of objects.
+template <class Read>
+void read_object_array(LoadContext& context, const Json& value, const std::string& pointer, Read&& read) {
+    if (!value.is_array()) context.fail(pointer, "expected an array, got " + shown_value(value));
+    for (std::size_t i = 0; i < value.size(); ++i) {
+        read_object(context, value[i], child_pointer(pointer, i), read);
+    }
+}
+
+// ---------------------------------------------------------------------------
+// The parameter sections: one table per struct drives both reading and writing,
+// so the two cannot drift apart.
+
+template <class Params>
+struct NumberField {
+    const char* key;
+    double Params::*member;
+    Range range;
+};
+
+constexpr NumberField<TruckParams> kTruckFields[] = {
+    {"max_forward_speed_kmh", &TruckParams::max_forward_speed_kmh, Range::Positive},
+    {"max_reverse_speed_kmh", &TruckParams::max_reverse_speed_kmh, Range::Positive},
+    {"acceleration_mps2", &TruckParams::acceleration_mps2, Range::Positive},
+    {"deceleration_mps2", &TruckParams::deceleration_mps2, Range::Positive},
+    {"tipping_duration_s", &TruckParams::tipping_duration_s, Range::NonNegative},
+    {"turning_radius_m", &TruckParams::turning_radius_m, Range::Positive},
+    {"fuel_forward_lph", &TruckParams::fuel_forward_lph, Range::NonNegative},
+    {"fuel_reverse_lph", &TruckParams::fuel_reverse_lph, Range::NonNegative},
+    {"fuel_accelerating_forward_empty_lph", &TruckParams::fuel_accelerating_forward_empty_lph,
+     Range::NonNegative},
+    {"fuel_accelerating_reverse_loaded_lph", &TruckParams::fuel_accelerating_reverse_loaded_lph,
+     Range::NonNegative},
+    {"fuel_decelerating_idling_lph", &TruckParams::fuel_decelerating_idling_lph, Range::NonNegative},
+    {"fuel_tipping_lph", &TruckParams::fuel_tipping_lph, Range::NonNegative},
+    {"tyre_wear_loaded_mmph", &TruckParams::tyre_wear_loaded_mmph, Range::NonNegative},
+    {"tyre_wear_empty_mmph", &TruckParams::tyre_wear_empty_mmph, Range::NonNegative},
+};
+
+constexpr NumberField<TurntableParams> kTurntableFields[] = {
+    {"max_angular_speed_degps", &TurntableParams::max_angular_speed_degps, Range::Positive},
+    {"angular_acceleration_degps2", &TurntableParams::angular_acceleration_degps2, Range::Positive},
+    {"diameter_m", &TurntableParams::diameter_m, Range::Positive},
+};
+
+constexpr NumberField<OperationsParams> kOperationsFields[] = {
+    {"trips_per_shift", &OperationsParams::trips_per_shift, Range::NonNegative},
+    {"shifts_per_day", &OperationsParams::shifts_per_day, Range::NonNegative},
+    {"days_per_year", &OperationsParams::days_per_year, Range::NonNegative},
+};
+
+// `currency`, a string, is read and written beside these.
+constexpr NumberField<CostRates> kCostFields[] = {
+    {"per_truck_hour", &CostRates::per_truck_hour, Range::NonNegative},
+    {"per_litre_fuel", &CostRates::per_litre_fuel, Range::NonNegative},
+    {"per_mm_tyre", &CostRates::per_mm_tyre, Range::NonNegative},
+};
+
+struct WaypointList {
+    const char* key;
+    std::vector<Pose> RouteWaypoints::*member;
+};
+
+constexpr WaypointList kWaypointLists[] = {
+    {"inbound_turntable", &RouteWaypoints::inbound_turntable},
+    {"inbound_reverse", &RouteWaypoints::inbound_reverse},
+    {"outbound", &RouteWaypoints::outbound},
+};
+
+const char* word_set_name(WordSet words) { return words == WordSet::Paper ? "paper" : "all"; }
+
+template <class Params, std::size_t N>
+void read_numbers(ObjectReader& object, const NumberField<Params> (&fields)[N], Params& params) {
+    for (const NumberField<Params>& field : fields) {
+        object.optional_number(field.key, field.range, params.*field.member);
+    }
+}
+
+// A section of numbers only, such as "truck".
+template <class Params, std::size_t N>
+void read_number_section(ObjectReader& root, const std::string& key, const NumberField<Params> (&fields)[N],
+                         Params& params) {
+    read_optional_object(root, key, [&](ObjectReader& object) { read_numbers(object, fields, params); });
+}
+
+// ---------------------------------------------------------------------------
+// Reading the project
+
+void check_format_version(ObjectReader& root) {
+    const std::string key = "haulpath_project";
+    const Json& value = root.required(key);
+    const std::string pointer = root.pointer_to(key);
+    const LoadContext& context = root.context();
+    if (!value.is_number_integer()) {
+        context.fail(pointer, "expected a whole number, got " + shown_value(value));
+    }
+    // nlohmann stores every non-negative integer as unsigned.
+    if (!value.is_number_unsigned() || value.get<std::uint64_t>() < 1) {
+        context.fail(pointer, "must be at least 1, got " + shown_value(value));
+    }
+    if (value.get<std::uint64_t>() > static_cast<std::uint64_t>(kProjectFormatVersion)) {
+        context.fail(pointer, "format version " + value.dump() +
+                                  " is newer than this version of Haulpath reads (" +
+                                  std::to_string(kProjectFormatVersion) + ")");
+    }
+}
+
+void read_pixel(ObjectReader& calibration, const std::string& key, double& x_px, double& y_px) {
+    read_optional_object(calibration, key, [&](ObjectReader& point) {
+        point.optional_number("x_px", Range::Any, x_px);
+        point.optional_number("y_px", Range::Any, y_px);
+    });
+}
+
+void read_calibration(ObjectReader& object, Calibration& calibration) {
+    read_pixel(object, "point_a", calibration.ax_px, calibration.ay_px);
+    read_pixel(object, "point_b", calibration.bx_px, calibration.by_px);
+    object.optional_number("distance_m", Range::Positive, calibration.distance_m);
+    read_pixel(object, "origin", calibration.origin_x_px, calibration.origin_y_px);
+    // Coincident points would make the scale a division by zero.
+    if (calibration.ax_px == calibration.bx_px && calibration.ay_px == calibration.by_px) {
+        object.context().fail(object.pointer_to("point_b"), "must differ from point_a");
+    }
+}
+
+// A missing image is only a warning: the paths do not need it.
+void warn_if_image_missing(ObjectReader& site, const std::string& base_dir, const std::string& image) {
+    if (image.empty()) return;
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(std::filesystem::path(base_dir) / image, error)) {
+        site.context().warn(site.pointer_to("image"), "image file " + json_quoted(image) + " not found");
+    }
+}
+
+void read_site(ObjectReader& root, const std::string& base_dir, Site& site) {
+    read_optional_object(root, "site", [&](ObjectReader& object) {
+        object.optional_string("image", site.image);
+        warn_if_image_missing(object, base_dir, site.image);
+        read_optional_object(object, "calibration", [&](ObjectReader& calibration) {
+            read_calibration(calibration, site.calibration);
+        });
+    });
+}
+
+void read_costs(ObjectReader& root, CostRates& costs) {
+    read_optional_object(root, "costs", [&](ObjectReader& object) {
+        object.optional_string("currency", costs.currency);
+        read_numbers(object, kCostFields, costs);
+    });
+}
+
+void read_solver(ObjectReader& root, SolverSettings& solver) {
+    read_optional_object(root, "solver", [&](ObjectReader& object) {
+        const Json* value = object.optional("dubins_words");
+        if (value == nullptr) return;
+        for (WordSet words : {WordSet::All, WordSet::Paper}) {
+            if (*value == word_set_name(words)) {
+                solver.dubins_words = words;
+                return;
+            }
+        }
+        object.context().fail(object.pointer_to("dubins_words"),
+                              "expected \"all\" or \"paper\", got " + shown_value(*value));
+    });
+}
+
+// The pose fields of `object`, which may hold other fields too (a dump's name).
+Pose read_pose_fields(ObjectReader& object) {
+    Pose pose;
+    pose.x_m = object.required_number("x_m");
+    pose.y_m = object.required_number("y_m");
+    pose.heading_rad = heading_from_bearing_rad(object.required_number("bearing_deg"));
+    return pose;
+}
+
+Pose read_pose(LoadContext& context, const Json& value, const std::string& pointer) {
+    Pose pose;
+    read_object(context, value, pointer, [&](ObjectReader& object) { pose = read_pose_fields(object); });
+    return pose;
+}
+
+Pose read_required_pose(ObjectReader& parent, const std::string& key) {
+    return read_pose(parent.context(), parent.required(key), parent.pointer_to(key));
+}
+
+std::string read_unique_name(ObjectReader& object, std::set<std::string>& names, const std::string& kind) {
+    std::string name = object.required_string("name");
+    if (!names.insert(name).second) {
+        object.context().fail(object.pointer_to("name"), "duplicate " + kind + " name " + json_quoted(name));
+    }
+    return name;
+}
+
+std::vector<EntryExitPair> read_pairs(ObjectReader& root) {
+    std::vector<EntryExitPair> pairs;
+    std::set<std::string> names;
+    const auto read_pair = [&](ObjectReader& object) {
+        EntryExitPair pair;
+        pair.name = read_unique_name(object, names, "pair");
+        pair.entry = read_required_pose(object, "entry");
+        pair.exit = read_required_pose(object, "exit");
+        pairs.push_back(std::move(pair));
+    };
+    read_object_array(root.context(), root.required("pairs"), root.pointer_to("pairs"), read_pair);
+    return pairs;
+}
+
+std::vector<DumpPoint> read_dumps(ObjectReader& root) {
+    std::vector<DumpPoint> dumps;
+    std::set<std::string> names;
+    const auto read_dump = [&](ObjectReader& object) {
+        DumpPoint dump;
+        dump.name = read_unique_name(object, names, "dump");
+        dump.pose = read_pose_fields(object);
+        dumps.push_back(std::move(dump));
+    };
+    read_object_array(root.context(), root.required("dumps"), root.pointer_to("dumps"), read_dump);
+    return dumps;
+}
+
+void read_waypoints(ObjectReader& object, RouteWaypoints& waypoints) {
+    for (const WaypointList& list : kWaypointLists) {
+        const Json* value = object.optional(list.key);
+        if (value == nullptr) continue;
+        std::vector<Pose>& poses = waypoints.*list.member;
+        read_object_array(object.context(), *value, object.pointer_to(list.key),
+                          [&](ObjectReader& pose) { poses.push_back(read_pose_fields(pose)); });
+    }
+}
+
+// Absent and null both mean "let the solver place it".
+std::optional<Pose> read_reverse_point(ObjectReader& route) {
+    const std::string key = "reverse_point";
+    const Json* value = route.optional(key);
+    if (value == nullptr || value->is_null()) return std::nullopt;
+    if (!value->is_object()) {
+        route.context().fail(route.pointer_to(key), "expected an object or null, got " + shown_value(*value));
+    }
+    return read_pose(route.context(), *value, route.pointer_to(key));
+}
+
+// A route's pair or dump name, which must name one the project has.
+template <class Item>
+std::string read_reference(ObjectReader& route, const std::string& key, const std::vector<Item>& items) {
+    std::string name = route.required_string(key);
+    const bool found =
+        std::any_of(items.begin(), items.end(), [&](const Item& item) { return item.name == name; });
+    if (!found) route.context().fail(route.pointer_to(key), "no " + key + " named " + json_quoted(name));
+    return name;
+}
+
+void read_routes(ObjectReader& root, Scene& scene) {
+    const Json* value = root.optional("routes");
+    if (value == nullptr) return;
+    std::set<std::pair<std::string, std::string>> seen;
+    read_object_array(root.context(), *value, root.pointer_to("routes"), [&](ObjectReader& object) {
+        RouteSettings route;
+        route.pair = read_reference(object, "pair", scene.pairs);
+        route.dump = read_reference(object, "dump", scene.dumps);
+        if (!seen.insert({route.pair, route.dump}).second) {
+            object.context().fail(object.pointer(), "duplicate route for pair " + json_quoted(route.pair) +
+                                                        " and dump " + json_quoted(route.dump));
+        }
+        object.optional_number("trip_share", Range::NonNegative, route.trip_share);
+        read_optional_object(object, "waypoints",
+                             [&](ObjectReader& waypoints) { read_waypoints(waypoints, route.waypoints); });
+        route.reverse_point = read_reverse_point(object);
+        scene.routes.push_back(std::move(route));
+    });
+}
+
+void read_scene(ObjectReader& root, const std::string& base_dir, Scene& scene) {
+    // First, so that a newer file fails on its version, not on what changed.
+    check_format_version(root);
+    read_site(root, base_dir, scene.site);
+    read_number_section(root, "truck", kTruckFields, scene.truck);
+    read_number_section(root, "turntable", kTurntableFields, scene.turntable);
+    read_number_section(root, "operations", kOperationsFields, scene.operations);
+    read_costs(root, scene.costs);
+    read_solver(root, scene.solver);
+    scene.pairs = read_pairs(root);
+    scene.dumps = read_dumps(root);
+    read_routes(root, scene);  // after the pairs and dumps it refers to
+}
+
+struct FileCloser {
+    void operator()(std::FILE* file) const { std::fclose(file); }
+};
+
+std::string read_file(const std::string& path) {
+    const std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path.c_str(), "rb"));
+    if (!file) throw ProjectError(path + ": cannot open file: " + system_message(errno));
+    std::string text;
+    char buffer[1 << 16];
+    std::size_t count = 0;
+    while ((count = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) text.append(buffer, count);
+    if (std::ferror(file.get())) throw ProjectError(path + ": cannot read file: " + system_message(errno));
+    return text;
+}
+
+// ---------------------------------------------------------------------------
+// Writing the project
+
+// Whole numbers are written without ".0", so saved and hand-written files look
+// alike; both read back as the same double. -0.0 stays a double to keep its sign.
+Json number_json(double value) {
+    constexpr double kLargestExactInteger = 9007199254740992.0;  // 2^53
+    const bool negative_zero = value == 0.0 && std::signbit(value);
+    if (std::trunc(value) == value && std::fabs(value) <= kLargestExactInteger && !negative_zero) {
+        return static_cast<std::int64_t>(value);
+    }
+    return value;
+}
+
+// ---------------------------------------------------------------------------
+// Bearings that read back exactly
+//
+// A loaded heading is heading_from_bearing_rad(b) for the bearing b in the file,
+// and a save must write a bearing that gives that same double again. The
+// nearest bearing, bearing_deg_from_heading(h), can miss it by an ulp; worse,
+// near bearing 0 a heading's ulp spans a thousand ulps of the bearing, so no
+// small step search finds the ones that hit. Instead: on a window of bearings
+// where the conversion removes a fixed number of turns it decreases steadily,
+// so bisection finds every bearing that gives the heading exactly, and we write
+// the plainest of them (45, not 45.00000000000001).
+
+// Doubles as integers in the same order, so that a bisection takes <= 64 steps.
+std::int64_t ordered_bits(double value) {
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &value, sizeof bits);
+    constexpr std::uint64_t kSign = std::uint64_t{1} << 63;
+    return (bits & kSign) != 0 ? -static_cast<std::int64_t>(bits & ~kSign) : static_cast<std::int64_t>(bits);
+}
+
+double from_ordered_bits(std::int64_t ordered) {
+    constexpr std::uint64_t kSign = std::uint64_t{1} << 63;
+    const std::uint64_t bits =
+        ordered >= 0 ? static_cast<std::uint64_t>(ordered) : static_cast<std::uint64_t>(-ordered) | kSign;
+    double value = 0.0;
+    std::memcpy(&value, &bits, sizeof value);
+    return value;
+}
+
+// The first double of [lo, hi] (as ordered bits) where `holds` is true, or hi + 1
+// when there is none; `holds` must be false, then true, along the range.
+template <class Predicate>
+std::int64_t first_where(std::int64_t lo, std::int64_t hi, Predicate holds) {
+    std::int64_t end = hi + 1;
+    while (lo < end) {
+        const std::int64_t mid = lo + (end - lo) / 2;
+        if (holds(from_ordered_bits(mid))) {
+            end = mid;
+        } else {
+            lo = mid + 1;
+        }
+    }
+    return lo;
+}
+
+// The double of [lo, hi] with (about) the fewest decimals: the midpoint rounded
+// to 0, 1, 2, ... decimal places until it falls inside; else the midpoint itself.
+double plainest_between(double lo, double hi) {
+    constexpr int kMaxDecimals = 20;
+    const double mid = lo + (hi - lo) / 2.0;
+    for (int decimals = 0; decimals <= kMaxDecimals; ++decimals) {
+        char text[64];
+        const auto written = std::to_chars(text, text + sizeof text, mid, std::chars_format::fixed, decimals);
+        double candidate = mid;
+        if (written.ec == std::errc()) std::from_chars(text, written.ptr, candidate);
+        if (candidate >= lo && candidate <= hi) return candidate;
+    }
+    return mid;
+}
+
+struct BearingWindow {
+    double lo_deg;
+    double hi_deg;
+};
+
+// The plainest bearing in `window` that gives exactly `target_rad`, if any.
+// heading_from_bearing_rad must decrease steadily over the window.
+std::optional<double> exact_bearing_in(const BearingWindow& window, double target_rad) {
+    const auto heading = [](double bearing_deg) { return heading_from_bearing_rad(bearing_deg); };
+    if (!(heading(window.lo_deg) >= target_rad && target_rad >= heading(window.hi_deg))) return std::nullopt;
+    const std::int64_t lo = ordered_bits(window.lo_deg);
+    const std::int64_t hi = ordered_bits(window.hi_deg);
+    const std::int64_t first = first_where(lo, hi, [&](double b) { return heading(b) <= target_rad; });
+    const std::int64_t after = first_where(lo, hi, [&](double b) { return heading(b) < target_rad; });
+    if (first >= after) return std::nullopt;  // the heading falls between two bearings
+    return plainest_between(from_ordered_bits(first), from_ordered_bits(after - 1));
+}
+
+// Turns of bearings tried, [0, 360) first; other turns matter only for headings
+// read from bearings such as -30 or 400, whose rounding differs.
+constexpr int kBearingTurns[] = {0, -1, 1, -2, 2};
+
+// Bearing turn `turn` as the two windows on which the conversion removes a fixed
+// number of turns. Bearings b = 90 (mod 360) have headings at 0 or 2*pi, where
+// wrapping may round either way; the margin keeps clear of them, except at
+// bearing 90 itself, which is exact.
+std::array<BearingWindow, 2> bearing_windows(int turn) {
+    constexpr double kMarginDeg = 1e-11;
+    const double start_deg = 360.0 * turn;
+    const double east_deg = start_deg + 90.0;
+    return {{{start_deg, turn == 0 ? east_deg : east_deg - kMarginDeg},
+             {east_deg + kMarginDeg, start_deg + 360.0}}};
+}
+
+// Near `bearing_deg`, a bearing that gives exactly `target_rad`: covers the margins.
+std::optional<double> exact_bearing_near(double bearing_deg, double target_rad) {
+    constexpr int kMaxUlpSteps = 16;
+    double below_deg = bearing_deg;
+    double above_deg = bearing_deg;
+    for (int step = 0; step <= kMaxUlpSteps; ++step) {
+        if (heading_from_bearing_rad(below_deg) == target_rad) return below_deg;
+        if (heading_from_bearing_rad(above_deg) == target_rad) return above_deg;
+        below_deg = std::nextafter(below_deg, -std::numeric_limits<double>::infinity());
+        above_deg = std::nextafter(above_deg, std::numeric_limits<double>::infinity());
+    }
+    return std::nullopt;
+}
+
+// The bearing to write for `heading_rad` (wrapped into [0, 2*pi) as a load would).
+double bearing_for_file(double heading_rad) {
+    const double target_rad = wrap_two_pi(heading_rad);
+    for (int turn : kBearingTurns) {
+        for (const BearingWindow& window : bearing_windows(turn)) {
+            const std::optional<double> bearing_deg = exact_bearing_in(window, target_rad);
+            if (bearing_deg && heading_from_bearing_rad(*bearing_deg) == target_rad) return *bearing_deg;
+        }
+    }
+    const double nearest_deg = bearing_deg_from_heading(target_rad);
+    for (int turn : kBearingTurns) {
+        const std::optional<double> bearing_deg = exact_bearing_near(nearest_deg + 360.0 * turn, target_rad);
+        if (bearing_deg) return *bearing_deg;
+    }
+    // Not every double is some bearing's heading; this one reads back within an ulp or two.
+    return nearest_deg;
+}
+
+void put_pose_fields(Json& object, const Pose& pose) {
+    object["x_m"] = number_json(pose.x_m);
+    object["y_m"] = number_json(pose.y_m);
+    object["bearing_deg"] = number_json(bearing_for_file(pose.heading_rad));
+}
+
+Json pose_json(const Pose& pose) {
+    Json object = Json::object();
+    put_pose_fields(object, pose);
+    return object;
+}
+
+Json pose_list_json(const std::vector<Pose>& poses) {
+    Json list = Json::array();
+    for (const Pose& pose : poses) list.push_back(pose_json(pose));
+    return list;
+}
+
+template <class Params, std::size_t N>
+void put_numbers(Json& object, const NumberField<Params> (&fields)[N], const Params& params) {
+    for (const NumberField<Params>& field : fields) object[field.key] = number_json(params.*field.member);
+}
+
+template <class Params, std::size_t N>
+Json numbers_json(const NumberField<Params> (&fields)[N], const Params& params) {
+    Json object = Json::object();
+    put_numbers(object, fields, params);
+    return object;
+}
+
+Json pixel_json(double x_px, double y_px) {
+    Json point = Json::object();
+    point["x_px"] = number_json(x_px);
+    point["y_px"] = number_json(y_px);
+    return point;
+}
+
+Json site_json(const Site& site) {
+    const Calibration& c = site.calibration;
+    Json calibration = Json::object();
+    calibration["point_a"] = pixel_json(c.ax_px, c.ay_px);
+    calibration["point_b"] = pixel_json(c.bx_px, c.by_px);
+    calibration["distance_m"] = number_json(c.distance_m);
+    calibration["origin"] = pixel_json(c.origin_x_px, c.origin_y_px);
+    Json object = Json::object();
+    object["image"] = site.image;
+    object["calibration"] = std::move(calibration);
+    return object;
+}
+
+Json costs_json(const CostRates& costs) {
+    Json object = Json::object();
+    object["currency"] = costs.currency;
+    put_numbers(object, kCostFields, costs);
+    return object;
+}
+
+Json pair_json(const EntryExitPair& pair) {
+    Json object = Json::object();
+    object["name"] = pair.name;
+    object["entry"] = pose_json(pair.entry);
+    object["exit"] = pose_json(pair.exit);
+    return object;
+}
+
+Json dump_json(const DumpPoint& dump) {
+    Json object = Json::object();
+    object["name"] = dump.name;
+    put_pose_fields(object, dump.pose);
+    return object;
+}
+
+Json route_json(const RouteSettings& route) {
+    Json waypoints = Json::object();
+    for (const WaypointList& list : kWaypointLists) {
+        waypoints[list.key] = pose_list_json(route.waypoints.*list.member);
+    }
+    Json object = Json::object();
+    object["pair"] = route.pair;
+    object["dump"] = route.dump;
+    object["trip_share"] = number_json(route.trip_share);
+    object["waypoints"] = std::move(waypoints);
+    // null, not absent, so that the file shows the field exists.
+    object["reverse_point"] = route.reverse_point ? pose_json(*route.reverse_point) : Json(nullptr);
+    return object;
+}
+
+template <class Item, class ToJson>
+Json list_json(const std::vector<Item>& items, ToJson to_json) {
+    Json list = Json::array();
+    for (const Item& item : items) list.push_back(to_json(item));
+    return list;
+}
+
+// Puts each unknown field back where it was read, when its object is still in
+// the output; a field this version writes itself wins over one of the same name.
+void restore_unknown_fields(Json& root, const std::map<std::string, std::string>& unknown_fields) {
+    for (const auto& [pointer_text, value_text] : unknown_fields) {
+        Json::json_pointer pointer;
+        Json value;
+        try {
+            pointer = Json::json_pointer(pointer_text);
+            value = Json::parse(value_text);
+        } catch (const Json::exception&) {
+            continue;  // a malformed entry: only a program, never a file, can store one
+        }
+        if (pointer.empty() || !root.contains(pointer.parent_pointer())) continue;
+        Json& parent = root[pointer.parent_pointer()];
+        if (!parent.is_object() || parent.contains(pointer.back())) continue;
+        parent[pointer.back()] = std::move(value);
+    }
+}
+
+[[noreturn]] void fail_save(const std::string& path, int error_number) {
+    throw ProjectError(path + ": cannot save: " + system_message(error_number));
+}
+
+// mkstemp creates the file private (0600). Give the saved project the mode the
+// file already had, or, for a new file, what the umask grants.
+mode_t saved_file_mode(const std::string& path) {
+    struct stat existing {};
+    if (::stat(path.c_str(), &existing) == 0) return existing.st_mode & 07777;
+    const mode_t mask = ::umask(0);  // the only way to read the umask: set and restore at once
+    ::umask(mask);
+    return 0666 & ~mask;
+}
+
+// Owns the temporary file of a save until it has been renamed over the target,
+// and removes it on every failure.
+class TempFile {
+public:
+    explicit TempFile(std::string target) : target_(std::move(target)), path_(target_ + ".tmp-XXXXXX") {
+        fd_ = ::mkstemp(path_.data());
+        if (fd_ < 0) fail_save(target_, errno);
+    }
+
+    TempFile(const TempFile&) = delete;
+    TempFile& operator=(const TempFile&) = delete;
+
+    ~TempFile() {
+        if (fd_ >= 0) ::close(fd_);
+        if (!renamed_) ::unlink(path_.c_str());
+    }
+
+    void write_all(const std::string& text) {
+        std::size_t written = 0;
+        while (written < text.size()) {
+            const ssize_t count = ::write(fd_, text.data() + written, text.size() - written);
+            if (count < 0 && errno == EINTR) continue;
+            if (count < 0) fail_save(target_, errno);
+            written += static_cast<std::size_t>(count);
+        }
+    }
+
+    // Best effort: a file system without modes still gets the data.
+    void set_mode(mode_t mode) { (void)::fchmod(fd_, mode); }
+
+    // write() has no user-space buffer to flush; fsync puts the bytes on disk
+    // before the rename makes them the project.
+    void sync_and_close() {
+        if (::fsync(fd_) != 0) fail_save(target_, errno);
+        const int fd = fd_;
+        fd_ = -1;
+        if (::close(fd) != 0) fail_save(target_, errno);
+    }
+
+    void rename_over_target() {
+        if (::rename(path_.c_str(), target_.c_str()) != 0) fail_save(target_, errno);
+        renamed_ = true;
+    }
+
+private:
+    std::string target_;
+    std::string path_;
+    int fd_ = -1;
+    bool renamed_ = false;
+};
+
+// Makes the rename itself durable. Best effort: the data is already on disk.
+void sync_directory_of(const std::string& path) {
+    std::string directory = std::filesystem::path(path).parent_path().string();
+    if (directory.empty()) directory = ".";
+    const int fd = ::open(directory.c_str(), O_RDONLY | O_DIRECTORY);
+    if (fd < 0) return;
+    (void)::fsync(fd);
+    ::close(fd);
+}
+
+}  // namespace
+
+LoadedProject parse_project(const std::string& json_text, const std::string& file_label,
+                            const std::string& base_dir) {
+    const Json root = parse_json(json_text, file_label);
+    LoadedProject project;
+    LoadContext context(file_label, project);
+    read_object(context, root, "",
+                [&](ObjectReader& object) { read_scene(object, base_dir, project.scene); });
+    return project;
+}
+
+LoadedProject load_project(const std::string& path) {
+    // The image path is relative to the project file, not the working directory.
+    return parse_project(read_file(path), path, std::filesystem::path(path).parent_path().string());
+}
+
+std::string serialize_project(const Scene& scene) {
+    Json root = Json::object();
+    root["haulpath_project"] = kProjectFormatVersion;
+    root["site"] = site_json(scene.site);
+    root["truck"] = numbers_json(kTruckFields, scene.truck);
+    root["turntable"] = numbers_json(kTurntableFields, scene.turntable);
+    root["operations"] = numbers_json(kOperationsFields, scene.operations);
+    root["costs"] = costs_json(scene.costs);
+    root["solver"] = Json::object();
+    root["solver"]["dubins_words"] = word_set_name(scene.solver.dubins_words);
+    root["pairs"] = list_json(scene.pairs, pair_json);
+    root["dumps"] = list_json(scene.dumps, dump_json);
+    root["routes"] = list_json(scene.routes, route_json);
+    restore_unknown_fields(root, scene.unknown_fields);
+    try {
+        return root.dump(2) + "\n";
+    } catch (const Json::type_error& error) {
+        // A name or other text that is not valid UTF-8 (JSON must be).
+        throw ProjectError(std::string("the project has text that is not valid UTF-8: ") +
+                           without_exception_id(error.what()));
+    }
+}
+
+void save_project(const Scene& scene, const std::string& path) {
+    std::string text;
+    try {
+        text = serialize_project(scene);
+    } catch (const ProjectError& error) {
+        throw ProjectError(path + ": cannot save: " + error.what());
+    }
+    TempFile temp(path);
+    temp.write_all(text);
+    temp.set_mode(saved_file_mode(path));
+    temp.sync_and_close();
+    temp.rename_over_target();
+    sync_directory_of(path);
+}
+
+}  // namespace haulpath

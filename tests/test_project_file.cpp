@@ -1,0 +1,882 @@
+#include <doctest/doctest.h>
+
+#include <stdlib.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "haulpath/project_file.h"
+
+namespace fs = std::filesystem;
+using namespace haulpath;
+
+namespace {
+
+const std::string kLabel = "site.json";
+const std::string kProjectData = std::string(HAULPATH_TEST_DATA_DIR) + "/project";
+
+// ---------------------------------------------------------------------------
+// Building project text
+
+const std::string kPose = R"({"x_m": 1, "y_m": 2, "bearing_deg": 30})";
+
+std::string pair_json(const std::string& name) {
+    return R"({"name": ")" + name + R"(", "entry": )" + kPose + R"(, "exit": )" + kPose + "}";
+}
+
+std::string dump_json(const std::string& name) {
+    return R"({"name": ")" + name + R"(", "x_m": 0, "y_m": -30, "bearing_deg": 180})";
+}
+
+// A valid project: `pairs` and `dumps` are JSON arrays, `extra` more top-level members.
+std::string project(const std::string& extra = "", const std::string& pairs = "[]",
+                    const std::string& dumps = "[]") {
+    std::string text = R"({"haulpath_project": 1, "pairs": )" + pairs + R"(, "dumps": )" + dumps;
+    if (!extra.empty()) text += ", " + extra;
+    return text + "}";
+}
+
+// A project with one pair "West", one dump "Front" and `routes` (a JSON array).
+std::string project_with_routes(const std::string& routes) {
+    return project(R"("routes": )" + routes, "[" + pair_json("West") + "]", "[" + dump_json("Front") + "]");
+}
+
+LoadedProject parse(const std::string& text, const std::string& base_dir = "") {
+    return parse_project(text, kLabel, base_dir);
+}
+
+// The message parsing `text` throws, or "" if it loads.
+std::string error_of(const std::string& text) {
+    try {
+        parse(text);
+    } catch (const ProjectError& error) {
+        return error.what();
+    }
+    return "";
+}
+
+std::string load_error_of(const std::string& path) {
+    try {
+        load_project(path);
+    } catch (const ProjectError& error) {
+        return error.what();
+    }
+    return "";
+}
+
+std::string save_error_of(const Scene& scene, const std::string& path) {
+    try {
+        save_project(scene, path);
+    } catch (const ProjectError& error) {
+        return error.what();
+    }
+    return "";
+}
+
+std::string read_text(const fs::path& path) {
+    std::ifstream file(path, std::ios::binary);
+    std::ostringstream text;
+    text << file.rdbuf();
+    return text.str();
+}
+
+const nlohmann::json& at(const nlohmann::json& json, const std::string& pointer) {
+    return json.at(nlohmann::json::json_pointer(pointer));
+}
+
+// ---------------------------------------------------------------------------
+// Comparing scenes bit for bit
+
+bool same_bits(double a, double b) {
+    std::uint64_t a_bits = 0;
+    std::uint64_t b_bits = 0;
+    std::memcpy(&a_bits, &a, sizeof a);
+    std::memcpy(&b_bits, &b, sizeof b);
+    return a_bits == b_bits;
+}
+
+void check_same(double a, double b, const std::string& what) {
+    CHECK_MESSAGE(same_bits(a, b), what << ": " << a << " vs " << b);
+}
+
+void check_same_pose(const Pose& a, const Pose& b, const std::string& what) {
+    check_same(a.x_m, b.x_m, what + ".x_m");
+    check_same(a.y_m, b.y_m, what + ".y_m");
+    check_same(a.heading_rad, b.heading_rad, what + ".heading_rad");
+}
+
+void check_same_poses(const std::vector<Pose>& a, const std::vector<Pose>& b, const std::string& what) {
+    REQUIRE_MESSAGE(a.size() == b.size(), what);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        check_same_pose(a[i], b[i], what + "[" + std::to_string(i) + "]");
+    }
+}
+
+void check_same_truck(const TruckParams& a, const TruckParams& b) {
+    check_same(a.max_forward_speed_kmh, b.max_forward_speed_kmh, "max_forward_speed_kmh");
+    check_same(a.max_reverse_speed_kmh, b.max_reverse_speed_kmh, "max_reverse_speed_kmh");
+    check_same(a.acceleration_mps2, b.acceleration_mps2, "acceleration_mps2");
+    check_same(a.deceleration_mps2, b.deceleration_mps2, "deceleration_mps2");
+    check_same(a.tipping_duration_s, b.tipping_duration_s, "tipping_duration_s");
+    check_same(a.turning_radius_m, b.turning_radius_m, "turning_radius_m");
+    check_same(a.fuel_forward_lph, b.fuel_forward_lph, "fuel_forward_lph");
+    check_same(a.fuel_reverse_lph, b.fuel_reverse_lph, "fuel_reverse_lph");
+    check_same(a.fuel_accelerating_forward_empty_lph, b.fuel_accelerating_forward_empty_lph,
+               "fuel_accelerating_forward_empty_lph");
+    check_same(a.fuel_accelerating_reverse_loaded_lph, b.fuel_accelerating_reverse_loaded_lph,
+               "fuel_accelerating_reverse_loaded_lph");
+    check_same(a.fuel_decelerating_idling_lph, b.fuel_decelerating_idling_lph,
+               "fuel_decelerating_idling_lph");
+    check_same(a.fuel_tipping_lph, b.fuel_tipping_lph, "fuel_tipping_lph");
+    check_same(a.tyre_wear_loaded_mmph, b.tyre_wear_loaded_mmph, "tyre_wear_loaded_mmph");
+    check_same(a.tyre_wear_empty_mmph, b.tyre_wear_empty_mmph, "tyre_wear_empty_mmph");
+}
+
+void check_same_site(const Site& a, const Site& b) {
+    CHECK(a.image == b.image);
+    check_same(a.calibration.ax_px, b.calibration.ax_px, "ax_px");
+    check_same(a.calibration.ay_px, b.calibration.ay_px, "ay_px");
+    check_same(a.calibration.bx_px, b.calibration.bx_px, "bx_px");
+    check_same(a.calibration.by_px, b.calibration.by_px, "by_px");
+    check_same(a.calibration.distance_m, b.calibration.distance_m, "distance_m");
+    check_same(a.calibration.origin_x_px, b.calibration.origin_x_px, "origin_x_px");
+    check_same(a.calibration.origin_y_px, b.calibration.origin_y_px, "origin_y_px");
+}
+
+void check_same_routes(const std::vector<RouteSettings>& a, const std::vector<RouteSettings>& b) {
+    REQUIRE(a.size() == b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        const std::string what = "routes[" + std::to_string(i) + "]";
+        CHECK(a[i].pair == b[i].pair);
+        CHECK(a[i].dump == b[i].dump);
+        check_same(a[i].trip_share, b[i].trip_share, what + ".trip_share");
+        check_same_poses(a[i].waypoints.inbound_turntable, b[i].waypoints.inbound_turntable,
+                         what + ".inbound_turntable");
+        check_same_poses(a[i].waypoints.inbound_reverse, b[i].waypoints.inbound_reverse,
+                         what + ".inbound_reverse");
+        check_same_poses(a[i].waypoints.outbound, b[i].waypoints.outbound, what + ".outbound");
+        REQUIRE(a[i].reverse_point.has_value() == b[i].reverse_point.has_value());
+        if (a[i].reverse_point) {
+            check_same_pose(*a[i].reverse_point, *b[i].reverse_point, what + ".reverse_point");
+        }
+    }
+}
+
+void check_same_scene(const Scene& a, const Scene& b) {
+    check_same_site(a.site, b.site);
+    check_same_truck(a.truck, b.truck);
+    check_same(a.turntable.max_angular_speed_degps, b.turntable.max_angular_speed_degps,
+               "max_angular_speed_degps");
+    check_same(a.turntable.angular_acceleration_degps2, b.turntable.angular_acceleration_degps2,
+               "angular_acceleration_degps2");
+    check_same(a.turntable.diameter_m, b.turntable.diameter_m, "diameter_m");
+    check_same(a.operations.trips_per_shift, b.operations.trips_per_shift, "trips_per_shift");
+    check_same(a.operations.shifts_per_day, b.operations.shifts_per_day, "shifts_per_day");
+    check_same(a.operations.days_per_year, b.operations.days_per_year, "days_per_year");
+    CHECK(a.costs.currency == b.costs.currency);
+    check_same(a.costs.per_truck_hour, b.costs.per_truck_hour, "per_truck_hour");
+    check_same(a.costs.per_litre_fuel, b.costs.per_litre_fuel, "per_litre_fuel");
+    check_same(a.costs.per_mm_tyre, b.costs.per_mm_tyre, "per_mm_tyre");
+    CHECK(a.solver.dubins_words == b.solver.dubins_words);
+    REQUIRE(a.pairs.size() == b.pairs.size());
+    for (std::size_t i = 0; i < a.pairs.size(); ++i) {
+        CHECK(a.pairs[i].name == b.pairs[i].name);
+        check_same_pose(a.pairs[i].entry, b.pairs[i].entry, "pairs[" + std::to_string(i) + "].entry");
+        check_same_pose(a.pairs[i].exit, b.pairs[i].exit, "pairs[" + std::to_string(i) + "].exit");
+    }
+    REQUIRE(a.dumps.size() == b.dumps.size());
+    for (std::size_t i = 0; i < a.dumps.size(); ++i) {
+        CHECK(a.dumps[i].name == b.dumps[i].name);
+        check_same_pose(a.dumps[i].pose, b.dumps[i].pose, "dumps[" + std::to_string(i) + "]");
+    }
+    check_same_routes(a.routes, b.routes);
+    CHECK(a.unknown_fields == b.unknown_fields);
+}
+
+// serialize -> parse, as a save and a load would do.
+Scene round_trip(const Scene& scene) { return parse(serialize_project(scene)).scene; }
+
+// ---------------------------------------------------------------------------
+// Files
+
+// A fresh directory, removed with everything in it.
+class TempDir {
+public:
+    TempDir() {
+        std::string pattern = (fs::temp_directory_path() / "haulpath-test-XXXXXX").string();
+        REQUIRE(::mkdtemp(pattern.data()) != nullptr);
+        path_ = pattern;
+    }
+    TempDir(const TempDir&) = delete;
+    TempDir& operator=(const TempDir&) = delete;
+    ~TempDir() {
+        std::error_code error;
+        fs::remove_all(path_, error);
+    }
+    const fs::path& path() const { return path_; }
+
+private:
+    fs::path path_;
+};
+
+std::vector<std::string> entries(const fs::path& directory) {
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(directory)) {
+        names.push_back(entry.path().filename().string());
+    }
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+mode_t mode_of(const fs::path& path) {
+    struct stat status {};
+    REQUIRE(::stat(path.c_str(), &status) == 0);
+    return status.st_mode & 0777;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------
+// Scene
+
+TEST_CASE("route settings are found by pair and dump names") {
+    Scene scene;
+    CHECK(scene.route_settings("West", "Front") == nullptr);
+
+    RouteSettings& created = scene.route_settings_for_edit("West", "Front");
+    CHECK(created.pair == "West");
+    CHECK(created.dump == "Front");
+    CHECK(created.trip_share == 1.0);
+    created.trip_share = 3.0;
+    REQUIRE(scene.routes.size() == 1);
+
+    scene.route_settings_for_edit("West", "Rear");
+    REQUIRE(scene.routes.size() == 2);
+    CHECK(&scene.route_settings_for_edit("West", "Front") == &scene.routes[0]);
+    CHECK(scene.routes.size() == 2);
+
+    const Scene& view = scene;
+    REQUIRE(view.route_settings("West", "Front") != nullptr);
+    CHECK(view.route_settings("West", "Front")->trip_share == 3.0);
+    CHECK(view.route_settings("West", "Rear") == &scene.routes[1]);
+    CHECK(view.route_settings("Front", "West") == nullptr);
+}
+
+TEST_CASE("calibration scale is ground distance over pixel distance") {
+    Calibration calibration;
+    CHECK(calibration.metres_per_pixel() == 1.0);
+    calibration.ax_px = 10.0;
+    calibration.ay_px = 20.0;
+    calibration.bx_px = 40.0;
+    calibration.by_px = 60.0;  // 50 px from a
+    calibration.distance_m = 125.0;
+    CHECK(calibration.metres_per_pixel() == doctest::Approx(2.5));
+}
+
+// ---------------------------------------------------------------------------
+// Reading
+
+TEST_CASE("a minimal project takes every default") {
+    const LoadedProject loaded = parse(project());
+    CHECK(loaded.warnings.empty());
+    check_same_scene(loaded.scene, Scene{});
+}
+
+TEST_CASE("every field of a complete project is read") {
+    const LoadedProject loaded = load_project(kProjectData + "/complete.json");
+    const Scene& scene = loaded.scene;
+    CHECK(scene.site.image == "aerial.png");
+    CHECK(scene.site.calibration.ax_px == 12.5);
+    CHECK(scene.site.calibration.by_px == 790.75);
+    CHECK(scene.site.calibration.distance_m == 412.3);
+    CHECK(scene.site.calibration.origin_y_px == 400.5);
+    CHECK(scene.truck.max_forward_speed_kmh == 12.5);
+    CHECK(scene.truck.turning_radius_m == 30.1);
+    CHECK(scene.truck.tyre_wear_empty_mmph == 0.012);
+    CHECK(scene.turntable.diameter_m == 16.5);
+    CHECK(scene.operations.days_per_year == 350.0);
+    CHECK(scene.costs.currency == "USD");
+    CHECK(scene.costs.per_mm_tyre == 4100.0);
+    CHECK(scene.solver.dubins_words == WordSet::Paper);
+
+    REQUIRE(scene.pairs.size() == 2);
+    CHECK(scene.pairs[0].name == "West");
+    CHECK(scene.pairs[0].entry.x_m == -220.125);
+    CHECK(scene.pairs[0].entry.y_m == -150.5);
+    CHECK(scene.pairs[0].entry.heading_rad == heading_from_bearing_rad(60.0));
+    CHECK(scene.pairs[1].name == "North ramp");
+    CHECK(scene.pairs[1].exit.heading_rad == heading_from_bearing_rad(720.1));
+
+    REQUIRE(scene.dumps.size() == 2);
+    CHECK(scene.dumps[0].name == "Front");
+    CHECK(scene.dumps[0].pose.y_m == -30.0);
+    // Bearing 180 (south) is heading -pi/2, wrapped to 3*pi/2.
+    CHECK(scene.dumps[0].pose.heading_rad == doctest::Approx(1.5 * kPi));
+
+    REQUIRE(scene.routes.size() == 2);
+    const RouteSettings& route = scene.routes[0];
+    CHECK(route.pair == "West");
+    CHECK(route.dump == "Front");
+    CHECK(route.trip_share == 2.5);
+    CHECK(route.waypoints.inbound_turntable.size() == 1);
+    REQUIRE(route.waypoints.inbound_reverse.size() == 2);
+    CHECK(route.waypoints.inbound_reverse[1].x_m == -60.0);
+    CHECK(route.waypoints.outbound.empty());
+    REQUIRE(route.reverse_point.has_value());
+    CHECK(route.reverse_point->heading_rad == heading_from_bearing_rad(3.0));
+    CHECK(scene.routes[1].trip_share == 0.0);
+    CHECK_FALSE(scene.routes[1].reverse_point.has_value());
+    CHECK(scene.routes[1].waypoints.inbound_reverse.empty());
+}
+
+TEST_CASE("bearings become headings counter-clockwise from east") {
+    const std::string dumps = R"([{"name": "N", "x_m": 0, "y_m": 0, "bearing_deg": 0},
+                                  {"name": "E", "x_m": 0, "y_m": 0, "bearing_deg": 90},
+                                  {"name": "W", "x_m": 0, "y_m": 0, "bearing_deg": 270}])";
+    const Scene scene = parse(project("", "[]", dumps)).scene;
+    CHECK(scene.dumps[0].pose.heading_rad == doctest::Approx(kHalfPi));
+    CHECK(scene.dumps[1].pose.heading_rad == doctest::Approx(0.0));
+    CHECK(scene.dumps[2].pose.heading_rad == doctest::Approx(kPi));
+}
+
+TEST_CASE("the demo project loads") {
+    const std::string path = std::string(HAULPATH_ASSETS_DIR) + "/demo/demo.json";
+    const LoadedProject demo = load_project(path);
+    CHECK(demo.warnings.empty());
+    REQUIRE(demo.scene.pairs.size() == 2);
+    REQUIRE(demo.scene.dumps.size() == 2);
+    CHECK(demo.scene.pairs[0].name == "West");
+    CHECK(demo.scene.pairs[1].name == "East");
+    CHECK(demo.scene.dumps[0].name == "Front");
+    CHECK(demo.scene.dumps[1].name == "Rear");
+    CHECK(demo.scene.truck.turning_radius_m == 28.4);
+    // It is written as Haulpath writes it, so it shows every field.
+    CHECK(serialize_project(demo.scene) == read_text(path));
+}
+
+// ---------------------------------------------------------------------------
+// Errors: every message in full
+
+TEST_CASE("a value of the wrong type names its pointer and shows the value") {
+    const std::string dumps =
+        "[" + dump_json("Front") + R"(, {"name": "Rear", "x_m": 0, "y_m": 40, "bearing_deg": "north"}])";
+    CHECK(error_of(project("", "[]", dumps)) ==
+          R"(site.json: /dumps/1/bearing_deg: expected a number, got "north")");
+    CHECK(error_of(project(R"("truck": {"turning_radius_m": true})")) ==
+          "site.json: /truck/turning_radius_m: expected a number, got true");
+    CHECK(error_of(project(R"("costs": {"currency": 36})")) ==
+          "site.json: /costs/currency: expected a string, got 36");
+    CHECK(error_of(project(R"("truck": [1, 2])")) == "site.json: /truck: expected an object, got [1,2]");
+    CHECK(error_of(project("", R"({"West": 1})")) ==
+          R"(site.json: /pairs: expected an array, got {"West":1})");
+    CHECK(error_of(project("", "[7]")) == "site.json: /pairs/0: expected an object, got 7");
+    CHECK(error_of(project(R"("site": {"image": null})")) ==
+          "site.json: /site/image: expected a string, got null");
+}
+
+TEST_CASE("a long offending value is cut short") {
+    std::string list = "[";
+    for (int i = 0; i < 100; ++i) list += std::to_string(i) + ",";
+    list += "100]";
+    CHECK(error_of(project(R"("truck": {"turning_radius_m": )" + list + "}")) ==
+          "site.json: /truck/turning_radius_m: expected a number, got "
+          "[0,1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16,17,18,19,20,21,...");
+}
+
+TEST_CASE("malformed JSON reports line and column") {
+    CHECK(error_of("{\n  \"haulpath_project\": 1,\n  \"x\":]\n}") ==
+          "site.json: line 3, column 7: unexpected ']'; expected '[', '{', or a literal");
+    CHECK(error_of("{\n  \"pairs\": [1, 2") ==
+          "site.json: line 2, column 17: unexpected end of input; expected ']'");
+    CHECK(error_of("{\"pairs\": nul}") == "site.json: line 1, column 14: invalid literal");
+    CHECK(error_of("{} x") == "site.json: line 1, column 4: invalid literal; expected end of input");
+    CHECK(error_of("") ==
+          "site.json: line 1, column 1: unexpected end of input; expected '[', '{', or a literal");
+    CHECK(error_of("{\"a\": \"two\nlines\"}") ==
+          "site.json: line 1, column 11: invalid string: control character U+000A (LF) must be escaped to "
+          "\\u000A or \\n");
+    // Columns count characters, not bytes: "é" is two bytes.
+    CHECK(error_of("{\"caf\xC3\xA9\": x}") == "site.json: line 1, column 10: invalid literal");
+}
+
+TEST_CASE("a missing required field is named at its parent") {
+    const std::string pair = R"([{"name": "West", "entry": )" + kPose + "}]";
+    CHECK(error_of(project("", pair)) == R"(site.json: /pairs/0: missing required field "exit")");
+    CHECK(error_of(project("", R"([{"entry": {}, "exit": {}}])")) ==
+          R"(site.json: /pairs/0: missing required field "name")");
+    CHECK(error_of(project("", R"([{"name": "W", "entry": {"x_m": 1, "y_m": 2}, "exit": {}}])")) ==
+          R"(site.json: /pairs/0/entry: missing required field "bearing_deg")");
+    CHECK(error_of(project("", "[]", R"([{"name": "Front", "y_m": 0, "bearing_deg": 0}])")) ==
+          R"(site.json: /dumps/0: missing required field "x_m")");
+    CHECK(error_of(R"({"haulpath_project": 1, "dumps": []})") ==
+          R"(site.json: /: missing required field "pairs")");
+    CHECK(error_of(R"({"haulpath_project": 1, "pairs": []})") ==
+          R"(site.json: /: missing required field "dumps")");
+    CHECK(error_of(R"({"pairs": [], "dumps": []})") ==
+          R"(site.json: /: missing required field "haulpath_project")");
+    CHECK(error_of(project_with_routes(R"([{"pair": "West"}])")) ==
+          R"(site.json: /routes/0: missing required field "dump")");
+    CHECK(error_of(
+              project_with_routes(R"([{"pair": "West", "dump": "Front", "reverse_point": {"x_m": 0}}])")) ==
+          R"(site.json: /routes/0/reverse_point: missing required field "y_m")");
+}
+
+TEST_CASE("numbers beyond the range of a double are rejected where they are") {
+    CHECK(error_of(project(R"("truck": {"turning_radius_m": 1e400})")) ==
+          "site.json: /truck/turning_radius_m: expected a finite number");
+    const std::string dumps = "[" + dump_json("Front") + R"(, {"name": "B", "x_m": -1e999, "y_m": 0}])";
+    CHECK(error_of(project("", "[]", dumps)) == "site.json: /dumps/1/x_m: expected a finite number");
+    CHECK(error_of(project(R"("extra": [[1, {"a": 2}], [3, 1e400]])")) ==
+          "site.json: /extra/1/1: expected a finite number");
+    CHECK(error_of(R"({"a/b~c": 2e308})") == "site.json: /a~1b~0c: expected a finite number");
+    CHECK(error_of("1e400") == "site.json: /: expected a finite number");
+}
+
+TEST_CASE("quantities that must be positive") {
+    CHECK(error_of(project(R"("truck": {"turning_radius_m": -3})")) ==
+          "site.json: /truck/turning_radius_m: must be greater than 0, got -3");
+    const std::vector<std::string> pointers = {
+        "truck/max_forward_speed_kmh",
+        "truck/max_reverse_speed_kmh",
+        "truck/acceleration_mps2",
+        "truck/deceleration_mps2",
+        "truck/turning_radius_m",
+        "turntable/max_angular_speed_degps",
+        "turntable/angular_acceleration_degps2",
+        "turntable/diameter_m",
+    };
+    for (const std::string& pointer : pointers) {
+        const std::string section = pointer.substr(0, pointer.find('/'));
+        const std::string key = pointer.substr(pointer.find('/') + 1);
+        CAPTURE(pointer);
+        CHECK(error_of(project("\"" + section + "\": {\"" + key + "\": 0}")) ==
+              "site.json: /" + pointer + ": must be greater than 0, got 0");
+        CHECK(error_of(project("\"" + section + "\": {\"" + key + "\": 1e-300}")).empty());
+    }
+    CHECK(error_of(project(R"("site": {"calibration": {"distance_m": -0.5}})")) ==
+          "site.json: /site/calibration/distance_m: must be greater than 0, got -0.5");
+}
+
+TEST_CASE("quantities that must not be negative") {
+    const std::vector<std::string> pointers = {
+        "truck/tipping_duration_s",
+        "truck/fuel_forward_lph",
+        "truck/fuel_reverse_lph",
+        "truck/fuel_accelerating_forward_empty_lph",
+        "truck/fuel_accelerating_reverse_loaded_lph",
+        "truck/fuel_decelerating_idling_lph",
+        "truck/fuel_tipping_lph",
+        "truck/tyre_wear_loaded_mmph",
+        "truck/tyre_wear_empty_mmph",
+        "operations/trips_per_shift",
+        "operations/shifts_per_day",
+        "operations/days_per_year",
+        "costs/per_truck_hour",
+        "costs/per_litre_fuel",
+        "costs/per_mm_tyre",
+    };
+    for (const std::string& pointer : pointers) {
+        const std::string section = pointer.substr(0, pointer.find('/'));
+        const std::string key = pointer.substr(pointer.find('/') + 1);
+        CAPTURE(pointer);
+        CHECK(error_of(project("\"" + section + "\": {\"" + key + "\": -1}")) ==
+              "site.json: /" + pointer + ": must be at least 0, got -1");
+        CHECK(error_of(project("\"" + section + "\": {\"" + key + "\": 0}")).empty());
+    }
+    CHECK(error_of(project_with_routes(R"([{"pair": "West", "dump": "Front", "trip_share": -0.25}])")) ==
+          "site.json: /routes/0/trip_share: must be at least 0, got -0.25");
+}
+
+TEST_CASE("calibration points must differ") {
+    CHECK(error_of(project(R"("site": {"calibration": {"point_a": {"x_px": 5, "y_px": 7},
+                                                      "point_b": {"x_px": 5, "y_px": 7}}})")) ==
+          "site.json: /site/calibration/point_b: must differ from point_a");
+    // Against the default point_b, (100, 0).
+    CHECK(error_of(project(R"("site": {"calibration": {"point_a": {"x_px": 100}}})")) ==
+          "site.json: /site/calibration/point_b: must differ from point_a");
+}
+
+TEST_CASE("the Dubins word set is all or paper") {
+    CHECK(error_of(project(R"("solver": {"dubins_words": "six"})")) ==
+          R"(site.json: /solver/dubins_words: expected "all" or "paper", got "six")");
+    CHECK(error_of(project(R"("solver": {"dubins_words": 4})")) ==
+          R"(site.json: /solver/dubins_words: expected "all" or "paper", got 4)");
+    CHECK(parse(project(R"("solver": {"dubins_words": "all"})")).scene.solver.dubins_words == WordSet::All);
+    CHECK(parse(project(R"("solver": {"dubins_words": "paper"})")).scene.solver.dubins_words ==
+          WordSet::Paper);
+}
+
+TEST_CASE("names must be unique") {
+    const std::string dumps = "[" + dump_json("Front") + "," + dump_json("Front") + "]";
+    CHECK(error_of(project("", "[]", dumps)) == R"(site.json: /dumps/1/name: duplicate dump name "Front")");
+    const std::string pairs =
+        "[" + pair_json("East") + "," + pair_json("West") + "," + pair_json("West") + "]";
+    CHECK(error_of(project("", pairs)) == R"(site.json: /pairs/2/name: duplicate pair name "West")");
+    // A pair and a dump may share a name.
+    CHECK(error_of(project("", "[" + pair_json("A") + "]", "[" + dump_json("A") + "]")).empty());
+}
+
+TEST_CASE("a route names a known pair and dump, once") {
+    CHECK(error_of(project_with_routes(R"([{"pair": "West", "dump": "Rear"}])")) ==
+          R"(site.json: /routes/0/dump: no dump named "Rear")");
+    CHECK(error_of(project_with_routes(R"([{"pair": "North", "dump": "Front"}])")) ==
+          R"(site.json: /routes/0/pair: no pair named "North")");
+    CHECK(error_of(project_with_routes(
+              R"([{"pair": "West", "dump": "Front"}, {"pair": "West", "dump": "Front"}])")) ==
+          R"(site.json: /routes/1: duplicate route for pair "West" and dump "Front")");
+    CHECK(error_of(project_with_routes(R"([{"pair": "West", "dump": "Front", "reverse_point": 5}])")) ==
+          "site.json: /routes/0/reverse_point: expected an object or null, got 5");
+    CHECK(error_of(project_with_routes(
+              R"([{"pair": "West", "dump": "Front", "waypoints": {"outbound": [1]}}])")) ==
+          "site.json: /routes/0/waypoints/outbound/0: expected an object, got 1");
+}
+
+TEST_CASE("the format version") {
+    CHECK(error_of(R"({"haulpath_project": 2, "pairs": [], "dumps": []})") ==
+          "site.json: /haulpath_project: format version 2 is newer than this version of Haulpath reads (1)");
+    // The version is checked first: a newer file may differ anywhere else.
+    CHECK(error_of(R"({"haulpath_project": 3, "pairs": {}})") ==
+          "site.json: /haulpath_project: format version 3 is newer than this version of Haulpath reads (1)");
+    CHECK(error_of(R"({"haulpath_project": 0, "pairs": [], "dumps": []})") ==
+          "site.json: /haulpath_project: must be at least 1, got 0");
+    CHECK(error_of(R"({"haulpath_project": -1, "pairs": [], "dumps": []})") ==
+          "site.json: /haulpath_project: must be at least 1, got -1");
+    CHECK(error_of(R"({"haulpath_project": 1.5, "pairs": [], "dumps": []})") ==
+          "site.json: /haulpath_project: expected a whole number, got 1.5");
+    CHECK(error_of(R"({"haulpath_project": "1", "pairs": [], "dumps": []})") ==
+          R"(site.json: /haulpath_project: expected a whole number, got "1")");
+}
+
+TEST_CASE("the top level must be an object") {
+    CHECK(error_of("[1, 2]") == "site.json: /: expected an object, got [1,2]");
+    CHECK(error_of("\"project\"") == R"(site.json: /: expected an object, got "project")");
+}
+
+TEST_CASE("files that cannot be read") {
+    const std::string missing = kProjectData + "/no-such-project.json";
+    CHECK(load_error_of(missing) == missing + ": cannot open file: No such file or directory");
+    CHECK(load_error_of(kProjectData) == kProjectData + ": cannot read file: Is a directory");
+}
+
+TEST_CASE("load_project names the file as given in its messages") {
+    TempDir dir;
+    const fs::path path = dir.path() / "broken.json";
+    std::ofstream(path)
+        << R"({"haulpath_project": 1, "pairs": [], "dumps": [], "truck": {"acceleration_mps2": 0}})";
+    CHECK(load_error_of(path.string()) ==
+          path.string() + ": /truck/acceleration_mps2: must be greater than 0, got 0");
+}
+
+// ---------------------------------------------------------------------------
+// Warnings
+
+TEST_CASE("a missing site image is a warning, resolved beside the project file") {
+    const std::string with_image = project(R"("site": {"image": "x.png"})");
+    const LoadedProject missing = parse(with_image, kProjectData);
+    CHECK(missing.scene.site.image == "x.png");
+    REQUIRE(missing.warnings.size() == 1);
+    CHECK(missing.warnings[0] == R"(site.json: /site/image: image file "x.png" not found)");
+
+    CHECK(parse(project(R"("site": {"image": "aerial.png"})"), kProjectData).warnings.empty());
+    // Relative to base_dir, not the working directory.
+    CHECK(parse(project(R"("site": {"image": "aerial.png"})"), "/nonexistent").warnings.size() == 1);
+    CHECK(parse(project(R"("site": {"image": ""})")).warnings.empty());
+
+    // load_project takes base_dir from the project's path.
+    TempDir dir;
+    const fs::path path = dir.path() / "site.json";
+    std::ofstream(path) << project(R"("site": {"image": "photo.jpg"})");
+    const LoadedProject before = load_project(path.string());
+    REQUIRE(before.warnings.size() == 1);
+    CHECK(before.warnings[0] == path.string() + R"(: /site/image: image file "photo.jpg" not found)");
+    std::ofstream(dir.path() / "photo.jpg") << "jpeg";
+    CHECK(load_project(path.string()).warnings.empty());
+}
+
+TEST_CASE("unknown fields at every level are kept, with a warning each") {
+    const LoadedProject loaded = load_project(kProjectData + "/complete.json");
+    const std::map<std::string, std::string> expected = {
+        {"/site/calibration/point_a/note", R"("fence corner")"},
+        {"/site/calibration/surveyed_by", R"("JK")"},
+        {"/site/north_arrow", "true"},
+        {"/truck/colour", R"("yellow")"},
+        {"/turntable/maker", R"({"name":"ATC","model":[1,2]})"},
+        {"/operations/crew", "4"},
+        {"/costs/tax", "null"},
+        {"/solver/tolerance", "1e-09"},
+        {"/pairs/0/entry/label", R"("in")"},
+        {"/pairs/0/lanes", "2"},
+        {"/dumps/0/bay", R"("A")"},
+        {"/routes/0/waypoints/inbound_turntable/0/why", R"("avoid stockpile")"},
+        {"/routes/0/waypoints/detour", "[]"},
+        {"/routes/0/reverse_point/pinned_by", R"("JK")"},
+        {"/routes/0/comment", R"("main haul")"},
+        {"/crusher", R"({"name":"Primary","capacity_tph":3500})"},
+    };
+    CHECK(loaded.scene.unknown_fields == expected);
+
+    std::vector<std::string> expected_warnings;
+    for (const auto& field : expected) {
+        expected_warnings.push_back(kProjectData + "/complete.json: " + field.first +
+                                    ": unknown field, kept as is");
+    }
+    std::vector<std::string> warnings = loaded.warnings;
+    std::sort(warnings.begin(), warnings.end());
+    CHECK(warnings == expected_warnings);
+
+    CHECK(parse(project(R"("truck": {"colour": "red"})")).warnings ==
+          std::vector<std::string>{"site.json: /truck/colour: unknown field, kept as is"});
+}
+
+TEST_CASE("unknown fields are written back where they were") {
+    const Scene scene = load_project(kProjectData + "/complete.json").scene;
+    const nlohmann::json saved = nlohmann::json::parse(serialize_project(scene));
+    for (const auto& field : scene.unknown_fields) {
+        CAPTURE(field.first);
+        const nlohmann::json::json_pointer pointer(field.first);
+        REQUIRE(saved.contains(pointer));
+        CHECK(saved.at(pointer) == nlohmann::json::parse(field.second));
+    }
+    // Known fields are still there beside them.
+    CHECK(at(saved, "/turntable/diameter_m") == 16.5);
+    CHECK(at(saved, "/routes/0/reverse_point/bearing_deg") == 3);
+}
+
+TEST_CASE("an unknown field whose object is gone is not written") {
+    Scene scene = parse(project(R"("truck": {"colour": "red"})", "[" + pair_json("West") + "]")).scene;
+    scene.unknown_fields["/pairs/3/lanes"] = "2";                    // no such pair
+    scene.unknown_fields["/routes/0/reverse_point/note"] = "\"x\"";  // no such route
+    scene.unknown_fields["/truck/turning_radius_m"] = "99";          // a known field wins
+    scene.unknown_fields["/pairs/0/name/x"] = "1";                   // the parent is not an object
+    const nlohmann::json saved = nlohmann::json::parse(serialize_project(scene));
+    CHECK(at(saved, "/truck/colour") == "red");
+    CHECK(at(saved, "/truck/turning_radius_m") == 28.4);
+    CHECK(at(saved, "/pairs").size() == 1);
+    CHECK(at(saved, "/routes").empty());
+    CHECK(at(saved, "/pairs/0/name") == "West");
+}
+
+// ---------------------------------------------------------------------------
+// Writing
+
+TEST_CASE("load, save and load again gives the same scene, bit for bit") {
+    const LoadedProject first = load_project(kProjectData + "/complete.json");
+    const std::string text = serialize_project(first.scene);
+    const LoadedProject second = parse_project(text, kLabel, kProjectData);
+    check_same_scene(first.scene, second.scene);
+    // And the text is stable from then on.
+    CHECK(serialize_project(second.scene) == text);
+}
+
+TEST_CASE("every section and parameter is written, indented by two spaces") {
+    const std::string text = serialize_project(Scene{});
+    CHECK(text.rfind("{\n  \"haulpath_project\": 1,\n  \"site\": {\n    \"image\": \"\",", 0) == 0);
+    CHECK(text.back() == '\n');
+    const nlohmann::json saved = nlohmann::json::parse(text);
+    const std::vector<std::string> pointers = {
+        "/site/image",
+        "/site/calibration/point_a/x_px",
+        "/site/calibration/point_a/y_px",
+        "/site/calibration/point_b/x_px",
+        "/site/calibration/point_b/y_px",
+        "/site/calibration/distance_m",
+        "/site/calibration/origin/x_px",
+        "/site/calibration/origin/y_px",
+        "/truck/max_forward_speed_kmh",
+        "/truck/max_reverse_speed_kmh",
+        "/truck/acceleration_mps2",
+        "/truck/deceleration_mps2",
+        "/truck/tipping_duration_s",
+        "/truck/turning_radius_m",
+        "/truck/fuel_forward_lph",
+        "/truck/fuel_reverse_lph",
+        "/truck/fuel_accelerating_forward_empty_lph",
+        "/truck/fuel_accelerating_reverse_loaded_lph",
+        "/truck/fuel_decelerating_idling_lph",
+        "/truck/fuel_tipping_lph",
+        "/truck/tyre_wear_loaded_mmph",
+        "/truck/tyre_wear_empty_mmph",
+        "/turntable/max_angular_speed_degps",
+        "/turntable/angular_acceleration_degps2",
+        "/turntable/diameter_m",
+        "/operations/trips_per_shift",
+        "/operations/shifts_per_day",
+        "/operations/days_per_year",
+        "/costs/currency",
+        "/costs/per_truck_hour",
+        "/costs/per_litre_fuel",
+        "/costs/per_mm_tyre",
+        "/solver/dubins_words",
+        "/pairs",
+        "/dumps",
+        "/routes",
+    };
+    for (const std::string& pointer : pointers) {
+        CAPTURE(pointer);
+        CHECK(saved.contains(nlohmann::json::json_pointer(pointer)));
+    }
+    CHECK(at(saved, "/truck/fuel_decelerating_idling_lph") == 53.7);
+    CHECK(at(saved, "/operations/trips_per_shift") == 109);
+    CHECK(at(saved, "/solver/dubins_words") == "all");
+}
+
+TEST_CASE("a route is written with all its fields") {
+    Scene scene;
+    scene.pairs.push_back({"West", {}, {}});
+    scene.dumps.push_back({"Front", {}});
+    RouteSettings& route = scene.route_settings_for_edit("West", "Front");
+    route.waypoints.outbound.push_back({5.0, 6.0, heading_from_bearing_rad(45.0)});
+    const nlohmann::json saved = nlohmann::json::parse(serialize_project(scene));
+    const nlohmann::json expected = nlohmann::json::parse(R"({
+        "pair": "West", "dump": "Front", "trip_share": 1,
+        "waypoints": {"inbound_turntable": [], "inbound_reverse": [],
+                      "outbound": [{"x_m": 5, "y_m": 6, "bearing_deg": 45}]},
+        "reverse_point": null})");
+    CHECK(at(saved, "/routes/0") == expected);
+    check_same_scene(round_trip(scene), scene);
+}
+
+TEST_CASE("bearings are written plainly when that is exact") {
+    Scene scene;
+    for (double bearing_deg : {0.0, 45.0, 60.0, 90.0, 180.0, 240.3, 270.0, 359.5}) {
+        scene.dumps.push_back(
+            {"d" + std::to_string(scene.dumps.size()), {0.0, 0.0, heading_from_bearing_rad(bearing_deg)}});
+    }
+    const nlohmann::json saved = nlohmann::json::parse(serialize_project(scene));
+    const std::vector<double> expected = {0.0, 45.0, 60.0, 90.0, 180.0, 240.3, 270.0, 359.5};
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+        CAPTURE(i);
+        CHECK(at(saved, "/dumps").at(i).at("bearing_deg").get<double>() == expected[i]);
+    }
+    CHECK(serialize_project(scene).find("\"bearing_deg\": 45\n") != std::string::npos);
+}
+
+TEST_CASE("any bearing read from a file is written back to the same heading") {
+    std::mt19937_64 random(20240611);
+    std::uniform_real_distribution<double> any_bearing(-720.0, 720.0);
+    std::uniform_int_distribution<int> whole_bearing(0, 359);
+    std::uniform_real_distribution<double> near_zero(-1e-6, 1e-6);
+    Scene scene;
+    for (int i = 0; i < 3000; ++i) {
+        double bearing_deg = any_bearing(random);
+        if (i % 3 == 1) bearing_deg = whole_bearing(random) + near_zero(random);
+        if (i % 3 == 2) bearing_deg = whole_bearing(random) * 0.25;
+        scene.dumps.push_back({"d" + std::to_string(i), {0.0, 0.0, heading_from_bearing_rad(bearing_deg)}});
+    }
+    const Scene reread = round_trip(scene);
+    REQUIRE(reread.dumps.size() == scene.dumps.size());
+    for (std::size_t i = 0; i < scene.dumps.size(); ++i) {
+        CAPTURE(i);
+        check_same(reread.dumps[i].pose.heading_rad, scene.dumps[i].pose.heading_rad, "heading_rad");
+    }
+}
+
+TEST_CASE("any heading survives a save within a few ulps, and exactly from then on") {
+    std::mt19937_64 random(7);
+    std::uniform_real_distribution<double> any_heading(0.0, kTwoPi);
+    Scene scene;
+    for (int i = 0; i < 3000; ++i) {
+        scene.dumps.push_back({"d" + std::to_string(i), {0.0, 0.0, any_heading(random)}});
+    }
+    const Scene once = round_trip(scene);
+    const Scene twice = round_trip(once);
+    for (std::size_t i = 0; i < scene.dumps.size(); ++i) {
+        CAPTURE(i);
+        CHECK(std::fabs(once.dumps[i].pose.heading_rad - scene.dumps[i].pose.heading_rad) <= 4e-15);
+        check_same(twice.dumps[i].pose.heading_rad, once.dumps[i].pose.heading_rad, "heading_rad");
+    }
+}
+
+TEST_CASE("awkward numbers survive a round trip") {
+    Scene scene;
+    scene.truck.turning_radius_m = 0.1 + 0.2;
+    scene.truck.tyre_wear_loaded_mmph = 1e-300;
+    scene.costs.per_mm_tyre = 1e300;
+    scene.costs.per_truck_hour = 1152921504606846976.0;  // 2^60: whole, but beyond 2^53
+    scene.operations.days_per_year = 123456789.0;
+    scene.site.calibration.ax_px = -0.0;
+    scene.site.calibration.origin_x_px = -12345.678901234567;
+    scene.pairs.push_back({"Ünïcødé \"pair\"", {-1e-9, 3.0, 2.0}, {1e9, -4.5, 6.0}});
+    scene.dumps.push_back({"tab\there", {0.0, 0.0, heading_from_bearing_rad(-1e-12)}});
+    check_same_scene(round_trip(scene), scene);
+}
+
+TEST_CASE("text that is not UTF-8 cannot be saved") {
+    Scene scene;
+    scene.costs.currency = "\xFF";
+    try {
+        serialize_project(scene);
+        FAIL("serialize_project accepted invalid UTF-8");
+    } catch (const ProjectError& error) {
+        CHECK(std::string(error.what()) ==
+              "the project has text that is not valid UTF-8: invalid UTF-8 byte at index 0: 0xFF");
+    }
+    TempDir dir;
+    const std::string path = (dir.path() / "site.json").string();
+    CHECK(save_error_of(scene, path) == path +
+                                            ": cannot save: the project has text that is not valid UTF-8: "
+                                            "invalid UTF-8 byte at index 0: 0xFF");
+    CHECK(entries(dir.path()).empty());
+}
+
+// ---------------------------------------------------------------------------
+// Saving
+
+TEST_CASE("save writes the project and leaves no temporary file") {
+    TempDir dir;
+    const fs::path path = dir.path() / "site.json";
+    const Scene scene = load_project(kProjectData + "/complete.json").scene;
+    save_project(scene, path.string());
+    CHECK(entries(dir.path()) == std::vector<std::string>{"site.json"});
+    CHECK(read_text(path) == serialize_project(scene));
+    check_same_scene(load_project(path.string()).scene, scene);
+
+    // Saving again replaces the file.
+    Scene changed = scene;
+    changed.truck.turning_radius_m = 31.0;
+    save_project(changed, path.string());
+    CHECK(entries(dir.path()) == std::vector<std::string>{"site.json"});
+    CHECK(load_project(path.string()).scene.truck.turning_radius_m == 31.0);
+}
+
+TEST_CASE("save keeps the file's permissions, or follows the umask for a new file") {
+    TempDir dir;
+    const fs::path path = dir.path() / "site.json";
+    const mode_t old_mask = ::umask(027);
+    save_project(Scene{}, path.string());
+    ::umask(old_mask);
+    CHECK(mode_of(path) == 0640);
+
+    REQUIRE(::chmod(path.c_str(), 0604) == 0);
+    save_project(Scene{}, path.string());
+    CHECK(mode_of(path) == 0604);
+}
+
+TEST_CASE("a failed save throws and leaves nothing behind") {
+    TempDir dir;
+    const fs::path missing_dir = dir.path() / "missing";
+    const std::string path = (missing_dir / "site.json").string();
+    CHECK(save_error_of(Scene{}, path) == path + ": cannot save: No such file or directory");
+    CHECK_FALSE(fs::exists(missing_dir));
+    CHECK(entries(dir.path()).empty());
+
+    // The rename fails when a directory is in the way; the temporary file goes.
+    const fs::path in_the_way = dir.path() / "site.json";
+    fs::create_directory(in_the_way);
+    CHECK(save_error_of(Scene{}, in_the_way.string()) ==
+          in_the_way.string() + ": cannot save: Is a directory");
+    CHECK(entries(dir.path()) == std::vector<std::string>{"site.json"});
+    CHECK(fs::is_directory(in_the_way));
+}
