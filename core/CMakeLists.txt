@@ -21,6 +21,8 @@ function(haulpath_core_library name)
   add_library(${name} STATIC ${HAULPATH_CORE_SOURCES})
   target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
   target_link_libraries(${name} PUBLIC nlohmann_json::nlohmann_json PRIVATE haulpath_warnings ${ARGN})
+  # errno is never read, so sqrt can stay a single instruction.
+  target_compile_options(${name} PRIVATE -fno-math-errno)
 endfunction()
 
 haulpath_core_library(haulpath_core)

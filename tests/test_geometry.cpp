@@ -67,3 +67,25 @@ TEST_CASE("a path reports its form, length, end pose and samples") {
     CHECK_POSE_REACHED(points.back(), path.end_pose());
     for (size_t i = 1; i < points.size(); ++i) CHECK(position_error_m(points[i - 1], points[i]) <= 20.0 + 1e-9);
 }
+
+TEST_CASE("the fast trigonometry is as exact as libm to 1e-15") {
+    Rng rng(8);
+    double worst = 0.0;
+    for (int i = 0; i < 200000; ++i) {
+        const double x = i % 4 ? rng.uniform(-20.0, 20.0) : rng.uniform(-1e5, 1e5);
+        const SinCos sc = fast_sincos(x);
+        worst = std::fmax(worst, std::fabs(sc.sin - std::sin(x)));
+        worst = std::fmax(worst, std::fabs(sc.cos - std::cos(x)));
+        const double y = rng.uniform(-1.0, 1.0) * (i % 3 ? 1.0 : 1e-9), z = rng.uniform(-1.0, 1.0);
+        worst = std::fmax(worst, std::fabs(fast_atan2(y, z) - std::atan2(y, z)));
+        worst = std::fmax(worst, std::fabs(fast_acos(z) - std::acos(z)));
+        CHECK(std::fabs(rough_atan2(y, z) - std::atan2(y, z)) < kRoughAtanErrRad);
+        CHECK(std::fabs(rough_acos(z) - std::acos(z)) < kRoughAcosErrRad);
+    }
+    CHECK(worst < 1e-15);
+    CHECK(fast_atan2(0.0, 0.0) == 0.0);
+    CHECK(fast_atan2(0.0, -1.0) == doctest::Approx(kPi));
+    CHECK(fast_acos(1.0) == 0.0);
+    CHECK(fast_acos(-1.0) == doctest::Approx(kPi));
+    CHECK(rough_acos(-1.0) == doctest::Approx(kPi).epsilon(1e-4));
+}

@@ -69,6 +69,9 @@ inline double ccw_angle_rad(Vec2 from, Vec2 to) {
     return wrap_turn_rad(fast_atan2(cross(from, to), dot(from, to)));
 }
 
-inline Vec2 direction(double heading_rad) { return {std::cos(heading_rad), std::sin(heading_rad)}; }
+inline Vec2 direction(double heading_rad) {
+    const SinCos sc = fast_sincos(heading_rad);
+    return {sc.cos, sc.sin};
+}
 
 }  // namespace haulpath
