@@ -17,6 +17,7 @@ include(HaulpathDependencies)
 
 add_subdirectory(core)
 add_subdirectory(app)
+add_subdirectory(tools)
 
 if(HAULPATH_BUILD_TESTS)
   enable_testing()

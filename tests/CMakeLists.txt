@@ -16,6 +16,7 @@ set(HAULPATH_TESTS
   test_project_file
   test_report
   test_cli
+  test_demo
 )
 
 foreach(test ${HAULPATH_TESTS})

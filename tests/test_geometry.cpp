@@ -65,7 +65,8 @@ TEST_CASE("a path reports its form, length, end pose and samples") {
     const std::vector<Pose> points = path.sample(1.0);
     CHECK_POSE_REACHED(points.front(), path.start);
     CHECK_POSE_REACHED(points.back(), path.end_pose());
-    for (size_t i = 1; i < points.size(); ++i) CHECK(position_error_m(points[i - 1], points[i]) <= 20.0 + 1e-9);
+    for (size_t i = 1; i < points.size(); ++i) CHECK(position_error_m(points[i - 1], points[i]) <= 1.0 + 1e-9);
+    CHECK(points.size() == 5 + 20 + 3 + 1);
 }
 
 TEST_CASE("the fast trigonometry is as exact as libm to 1e-15") {

@@ -68,10 +68,7 @@ std::vector<Pose> Path::sample(double step_m) const {
     Pose pose = start;
     for (const Segment& seg : segments) {
         if (seg.length_m <= kLengthEpsM) continue;
-        // Straights need only their ends; arcs are split into equal pieces.
-        const int pieces = seg.steer == Steer::Straight
-                               ? 1
-                               : std::max(1, static_cast<int>(std::ceil(seg.length_m / step_m)));
+        const int pieces = std::max(1, static_cast<int>(std::ceil(seg.length_m / step_m)));
         for (int i = 1; i <= pieces; ++i) {
             Segment part = seg;
             part.length_m = seg.length_m * i / pieces;

@@ -1,0 +1,11 @@
+# make_demo_site draws assets/demo/site.png. The PNG is committed; regenerate it
+# deliberately with `cmake --build build --target demo-site`.
+find_library(HAULPATH_STB_LIBRARY stb)
+set(HAULPATH_DEMO_FONT /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf)
+if(HAULPATH_STB_LIBRARY AND EXISTS ${HAULPATH_DEMO_FONT})
+  add_executable(make_demo_site demo_site/make_demo_site.cpp)
+  target_link_libraries(make_demo_site PRIVATE haulpath_warnings ${HAULPATH_STB_LIBRARY})
+  add_custom_target(demo-site
+    COMMAND make_demo_site ${PROJECT_SOURCE_DIR}/assets/demo/site.png ${HAULPATH_DEMO_FONT}
+    COMMENT "Drawing assets/demo/site.png")
+endif()
