@@ -13,6 +13,8 @@ set(HAULPATH_CORE_SOURCES
   src/solve.cpp
   src/project_file.cpp
   src/report.cpp
+  src/atomic_file.cpp
+  src/dxf_export.cpp
 )
 
 # The core is built twice: optimised for the programs and benchmarks, and with

@@ -17,6 +17,7 @@ set(HAULPATH_TESTS
   test_report
   test_cli
   test_demo
+  test_dxf
 )
 
 foreach(test ${HAULPATH_TESTS})
