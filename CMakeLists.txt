@@ -10,10 +10,12 @@ endif()
 
 option(HAULPATH_BUILD_TESTS "Build the tests (sanitized)" ON)
 option(HAULPATH_BUILD_BENCH "Build the benchmarks" ON)
+option(HAULPATH_BUILD_APP "Build the interactive app (needs the GUI packages)" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/third_party)
 include(HaulpathWarnings)
 include(HaulpathDependencies)
+include(HaulpathGui)
 
 add_subdirectory(core)
 add_subdirectory(app)

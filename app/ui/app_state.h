@@ -1,0 +1,33 @@
+#pragma once
+// Everything the app holds between frames. Every shell owns one AppState and
+// calls drawApp(state) between ImGui::NewFrame and ImGui::Render.
+#include <string>
+#include <vector>
+
+#include "haulpath/scene.h"
+#include "haulpath/solution.h"
+#include "document.h"
+#include "settings.h"
+#include "site_image.h"
+#include "texture.h"
+#include "ui_state.h"
+#include "undo.h"
+
+namespace haulpath::ui {
+
+struct AppState {
+    Scene scene;
+    Solution solution;
+    UiState ui;
+    UndoStack undo;
+    Document doc;
+    SiteImage site_image;
+    Settings settings;
+    TextureUploader textures;       // from the shell; empty in tests
+    std::string config_dir;         // settings and recovery copies; "" keeps nothing
+    std::string demo_project_path;  // offered in the File menu
+    std::vector<std::string> dropped_paths;  // files dropped on the window, handled next frame
+    bool quit_confirmed = false;    // the user quit (and answered any prompt): the shell may exit
+};
+
+}  // namespace haulpath::ui

@@ -1,0 +1,193 @@
+#include "app_ui.h"
+
+#include <imgui.h>
+#include <imgui_internal.h>
+
+#include <algorithm>
+
+#include "haulpath/solve.h"
+#include "canvas.h"
+#include "files.h"
+#include "inspector.h"
+#include "keys.h"
+#include "parameters_panel.h"
+#include "recovery.h"
+#include "results_table.h"
+#include "scene_edits.h"
+#include "speed_profile.h"
+#include "toolbar.h"
+
+namespace haulpath::ui {
+
+namespace {
+
+constexpr ImGuiWindowFlags kPanelFlags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                         ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
+                                         ImGuiWindowFlags_NoBringToFrontOnFocus;
+
+void placeNextWindow(float x, float y, float w, float h) {
+    ImGui::SetNextWindowPos(ImVec2(x, y), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(w, h), ImGuiCond_Always);
+}
+
+void drawEditMenu(AppState& state) {
+    if (!ImGui::BeginMenu("Edit")) return;
+    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, state.undo.canUndo())) state.undo.undo(state.scene);
+    if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, state.undo.canRedo())) state.undo.redo(state.scene);
+    ImGui::Separator();
+    if (ImGui::MenuItem("Add pair")) addPair(state.scene, state.ui.view.centre());
+    if (ImGui::MenuItem("Add dump")) addDump(state.scene, state.ui.view.centre());
+    if (ImGui::MenuItem("Delete selected", "Del", false, state.ui.selection.kind != ItemKind::None)) {
+        deleteSelected(state.scene, state.ui.selection);
+        state.ui.selection = Selection{};
+    }
+    ImGui::EndMenu();
+}
+
+void drawViewMenu(AppState& state) {
+    if (!ImGui::BeginMenu("View")) return;
+    UiState& ui = state.ui;
+    if (ImGui::MenuItem("Both variants", nullptr, ui.variant == VariantShown::Both)) ui.variant = VariantShown::Both;
+    if (ImGui::MenuItem("With turntable", nullptr, ui.variant == VariantShown::Turntable)) ui.variant = VariantShown::Turntable;
+    if (ImGui::MenuItem("Reversing in", nullptr, ui.variant == VariantShown::Reverse)) ui.variant = VariantShown::Reverse;
+    ImGui::Separator();
+    ImGui::MenuItem("Grid over the image", nullptr, &ui.show_grid);
+    ImGui::MenuItem("Direction arrows", nullptr, &ui.show_arrows);
+    if (ImGui::MenuItem("Fit site", "Home")) fitSite(state);
+    ImGui::EndMenu();
+}
+
+void handleEditShortcuts(AppState& state) {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (io.WantTextInput || ImGui::IsAnyItemActive()) return;
+    if (io.KeyCtrl && ImGui::IsKeyPressed(keys::kZ)) {
+        if (io.KeyShift) {
+            state.undo.redo(state.scene);
+        } else {
+            state.undo.undo(state.scene);
+        }
+    }
+    if (io.KeyCtrl && ImGui::IsKeyPressed(keys::kY)) state.undo.redo(state.scene);
+    if (ImGui::IsKeyPressed(keys::kDelete, false) && state.ui.selection.kind != ItemKind::None) {
+        deleteSelected(state.scene, state.ui.selection);
+        state.ui.selection = Selection{};
+    }
+    if (ImGui::IsKeyPressed(keys::kHome, false)) fitSite(state);
+}
+
+void drawWarnings(AppState& state) {
+    if (state.doc.warnings.empty() && state.site_image.notice.empty()) return;
+    if (ImGui::CollapsingHeader("Messages", ImGuiTreeNodeFlags_DefaultOpen)) {
+        for (const auto& warning : state.doc.warnings) ImGui::TextWrapped("warning: %s", warning.c_str());
+        if (!state.site_image.notice.empty()) ImGui::TextWrapped("%s", state.site_image.notice.c_str());
+        if (ImGui::SmallButton("Dismiss")) {
+            state.doc.warnings.clear();
+            state.site_image.notice.clear();
+        }
+    }
+}
+
+}  // namespace
+
+Layout computeLayout(ImVec2 display_px, float menu_h) {
+    Layout layout;
+    layout.menu_h = menu_h;
+    layout.side_w = std::clamp(display_px.x * 0.25f, 330.0f, 440.0f);
+    layout.bottom_h = std::clamp(display_px.y * 0.28f, 200.0f, 320.0f);
+    layout.results_w = std::floor(display_px.x * 0.58f);
+    return layout;
+}
+
+void initApp(AppState& state, const std::string& project_path, const std::string& config_dir) {
+    state.config_dir = config_dir;
+    state.settings = loadSettings(config_dir);
+    state.ui.show_grid = state.settings.show_grid;
+    state.ui.show_arrows = state.settings.show_arrows;
+    state.ui.variant = static_cast<VariantShown>(state.settings.variant_shown);
+    const std::string path = project_path.empty() ? state.demo_project_path : project_path;
+    if (path.empty() || !openProject(state, path)) newProject(state);
+    state.ui.recovery_offered = recoveryAvailable(state);
+}
+
+void shutdownApp(AppState& state, int window_width_px, int window_height_px) {
+    state.settings.window_width_px = window_width_px;
+    state.settings.window_height_px = window_height_px;
+    state.settings.show_grid = state.ui.show_grid;
+    state.settings.show_arrows = state.ui.show_arrows;
+    state.settings.variant_shown = static_cast<int>(state.ui.variant);
+    saveSettings(state.settings, state.config_dir);
+    if (!state.doc.dirty) clearRecovery(state);
+    releaseSiteImage(state.site_image, state.textures);
+}
+
+void drawApp(AppState& state) {
+    handleDroppedFiles(state);
+    syncSiteImage(state.site_image, resolveImagePath(state.scene.site.image, projectDirectory(state)), state.textures);
+    handleEditShortcuts(state);
+    handleFileShortcuts(state);
+    state.solution = solve(state.scene);
+
+    float menu_h = 0.0f;
+    if (ImGui::BeginMainMenuBar()) {
+        drawFileMenu(state);
+        drawEditMenu(state);
+        drawViewMenu(state);
+        menu_h = ImGui::GetWindowSize().y;
+        ImGui::EndMainMenuBar();
+    }
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    const Layout layout = computeLayout(display, menu_h);
+    const float canvas_w = display.x - layout.side_w;
+    const float top_h = display.y - menu_h - layout.bottom_h;
+
+    placeNextWindow(0.0f, menu_h, canvas_w, top_h);
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0.0f, 0.0f));
+    if (ImGui::Begin("Site", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar |
+                                          ImGuiWindowFlags_NoScrollWithMouse)) {
+        ImGui::SetCursorPos(ImVec2(8.0f, 6.0f));
+        ImGui::BeginGroup();
+        drawToolbar(state);
+        ImGui::EndGroup();
+        ImGui::SetCursorPos(ImVec2(0.0f, ImGui::GetCursorPosY() + 4.0f));
+        drawCanvas(state);
+    }
+    ImGui::End();
+    ImGui::PopStyleVar();
+
+    placeNextWindow(canvas_w, menu_h, layout.side_w, top_h);
+    if (ImGui::Begin("Details", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar)) {
+        drawWarnings(state);
+        if (ImGui::BeginTabBar("side")) {
+            if (ImGui::BeginTabItem("Inspector")) {
+                drawInspector(state);
+                ImGui::EndTabItem();
+            }
+            if (ImGui::BeginTabItem("Parameters")) {
+                drawParametersPanel(state);
+                ImGui::EndTabItem();
+            }
+            ImGui::EndTabBar();
+        }
+    }
+    ImGui::End();
+
+    placeNextWindow(0.0f, menu_h + top_h, layout.results_w, layout.bottom_h);
+    if (ImGui::Begin("Results per trip  (saving = reversing - turntable)", nullptr, kPanelFlags)) {
+        drawResultsTable(state);
+    }
+    ImGui::End();
+
+    placeNextWindow(layout.results_w, menu_h + top_h, display.x - layout.results_w, layout.bottom_h);
+    if (ImGui::Begin("Speed against time", nullptr, kPanelFlags | ImGuiWindowFlags_NoScrollbar)) drawSpeedProfile(state);
+    ImGui::End();
+
+    drawFileDialogs(state);
+    drawRecoveryOffer(state);
+
+    state.solution = solve(state.scene);
+    const std::string& text = state.undo.endFrame(state.scene, ImGui::GetActiveID());
+    state.doc.dirty = text != state.doc.saved_text;
+    updateRecovery(state, ImGui::GetTime());
+}
+
+}  // namespace haulpath::ui

@@ -1,0 +1,28 @@
+#pragma once
+// The frame function every shell calls between ImGui::NewFrame and
+// ImGui::Render, and the start-up and shut-down steps around it.
+#include <string>
+
+#include "app_state.h"
+
+namespace haulpath::ui {
+
+// Loads settings from `config_dir` ("" keeps none), opens `project_path` (the
+// demo when empty) and offers a recovery copy if the last session left one.
+void initApp(AppState& state, const std::string& project_path, const std::string& config_dir);
+
+void drawApp(AppState& state);
+
+// Saves the view options and window size into the settings file.
+void shutdownApp(AppState& state, int window_width_px, int window_height_px);
+
+// Height of the results strip and width of the side panel at this display size.
+struct Layout {
+    float menu_h = 0.0f;
+    float side_w = 0.0f;
+    float bottom_h = 0.0f;
+    float results_w = 0.0f;
+};
+Layout computeLayout(ImVec2 display_px, float menu_h);
+
+}  // namespace haulpath::ui

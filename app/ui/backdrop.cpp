@@ -1,0 +1,145 @@
+#include "backdrop.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "colours.h"
+
+namespace haulpath::ui {
+
+namespace {
+
+constexpr float kMarginPx = 16.0f;
+constexpr double kGridMajorMinPx = 90.0;
+constexpr double kScaleBarMaxPx = 160.0;
+
+std::string lengthLabel(double length_m) {
+    char text[32];
+    if (length_m >= 1000.0) {
+        std::snprintf(text, sizeof text, "%g km", length_m / 1000.0);
+    } else {
+        std::snprintf(text, sizeof text, "%g m", length_m);
+    }
+    return text;
+}
+
+}  // namespace
+
+double niceLengthM(double limit_m) {
+    const double decade_m = std::pow(10.0, std::floor(std::log10(limit_m)));
+    for (double factor : {5.0, 2.0, 1.0}) {
+        if (factor * decade_m <= limit_m) return factor * decade_m;
+    }
+    return decade_m;
+}
+
+void drawLabel(ImDrawList* draw, ImVec2 at_px, ImU32 colour, const char* text) {
+    for (const ImVec2 d : {ImVec2(-1, 0), ImVec2(1, 0), ImVec2(0, -1), ImVec2(0, 1)}) {
+        draw->AddText(ImVec2(at_px.x + d.x, at_px.y + d.y), colours::kHalo, text);
+    }
+    draw->AddText(at_px, colour, text);
+}
+
+void drawSiteImage(ImDrawList* draw, const View& view, const SiteImage& image, const Calibration& calibration) {
+    if (!image.texture) return;
+    const ImVec2 top_left = view.worldToScreen(worldFromImagePixel(calibration, 0.0, 0.0));
+    const ImVec2 bottom_right = view.worldToScreen(worldFromImagePixel(calibration, image.width_px, image.height_px));
+    draw->AddImage(image.texture, top_left, bottom_right);
+}
+
+void drawGrid(ImDrawList* draw, const View& view) {
+    const ImVec2 lo = view.origin();
+    const ImVec2 hi(lo.x + view.size().x, lo.y + view.size().y);
+    const double major_m = niceLengthM(view.metresFromPixels(kGridMajorMinPx) * 2.2);
+    const double minor_m = major_m / 5.0;
+    const Vec2 world_lo = view.screenToWorld(ImVec2(lo.x, hi.y));
+    const Vec2 world_hi = view.screenToWorld(ImVec2(hi.x, lo.y));
+    const bool draw_minor = view.pixelsFromMetres(minor_m) >= 12.0;
+    const double step_m = draw_minor ? minor_m : major_m;
+
+    for (double x_m = std::floor(world_lo.x_m / step_m) * step_m; x_m <= world_hi.x_m; x_m += step_m) {
+        const bool major = std::fabs(std::remainder(x_m, major_m)) < 1e-6 * major_m;
+        const float x_px = view.worldToScreen({x_m, 0.0}).x;
+        draw->AddLine(ImVec2(x_px, lo.y), ImVec2(x_px, hi.y), major ? colours::kGridMajor : colours::kGridMinor);
+        if (major) {
+            const std::string label = lengthLabel(std::round(x_m / minor_m) * minor_m);
+            draw->AddText(ImVec2(x_px + 4.0f, hi.y - 20.0f), colours::kGridLabel, label.c_str());
+        }
+    }
+    for (double y_m = std::floor(world_lo.y_m / step_m) * step_m; y_m <= world_hi.y_m; y_m += step_m) {
+        const bool major = std::fabs(std::remainder(y_m, major_m)) < 1e-6 * major_m;
+        const float y_px = view.worldToScreen({0.0, y_m}).y;
+        draw->AddLine(ImVec2(lo.x, y_px), ImVec2(hi.x, y_px), major ? colours::kGridMajor : colours::kGridMinor);
+        if (major) {
+            const std::string label = lengthLabel(std::round(y_m / minor_m) * minor_m);
+            draw->AddText(ImVec2(lo.x + 6.0f, y_px - 18.0f), colours::kGridLabel, label.c_str());
+        }
+    }
+}
+
+void drawScaleBar(ImDrawList* draw, const View& view) {
+    const double length_m = niceLengthM(view.metresFromPixels(kScaleBarMaxPx));
+    const float length_px = static_cast<float>(view.pixelsFromMetres(length_m));
+    const ImVec2 base(view.origin().x + kMarginPx + 50.0f, view.origin().y + view.size().y - kMarginPx - 30.0f);
+    const float height_px = 7.0f;
+    draw->AddRectFilled(ImVec2(base.x - 6, base.y - 24), ImVec2(base.x + length_px + 40, base.y + height_px + 6),
+                        colours::kPanelShade, 4.0f);
+    constexpr int kParts = 4;
+    for (int i = 0; i < kParts; ++i) {
+        const float x0 = base.x + length_px * i / kParts, x1 = base.x + length_px * (i + 1) / kParts;
+        draw->AddRectFilled(ImVec2(x0, base.y), ImVec2(x1, base.y + height_px),
+                            i % 2 == 0 ? IM_COL32(240, 240, 240, 255) : IM_COL32(30, 30, 30, 255));
+    }
+    draw->AddRect(ImVec2(base.x, base.y), ImVec2(base.x + length_px, base.y + height_px), IM_COL32(240, 240, 240, 255));
+    draw->AddText(ImVec2(base.x - 2.0f, base.y - 20.0f), colours::kText, "0");
+    const std::string label = lengthLabel(length_m);
+    draw->AddText(ImVec2(base.x + length_px - 8.0f, base.y - 20.0f), colours::kText, label.c_str());
+}
+
+void drawNorthArrow(ImDrawList* draw, const View& view) {
+    const ImVec2 centre(view.origin().x + view.size().x - kMarginPx - 26.0f, view.origin().y + kMarginPx + 40.0f);
+    draw->AddCircleFilled(centre, 26.0f, colours::kPanelShade, 32);
+    const ImVec2 tip(centre.x, centre.y - 18.0f), tail(centre.x, centre.y + 14.0f);
+    draw->AddTriangleFilled(tip, ImVec2(centre.x - 8.0f, tail.y), ImVec2(centre.x, centre.y + 6.0f),
+                            IM_COL32(240, 240, 240, 255));
+    draw->AddTriangleFilled(tip, ImVec2(centre.x, centre.y + 6.0f), ImVec2(centre.x + 8.0f, tail.y),
+                            IM_COL32(150, 155, 165, 255));
+    const ImVec2 text_size = ImGui::CalcTextSize("N");
+    draw->AddText(ImVec2(centre.x - 0.5f * text_size.x, centre.y - 26.0f - text_size.y), colours::kText, "N");
+}
+
+void drawLegend(ImDrawList* draw, const View& view, const Solution& solution, const std::vector<int>& colour_of_route) {
+    const float line_h = ImGui::GetTextLineHeight() + 4.0f;
+    const ImVec2 at(view.origin().x + kMarginPx, view.origin().y + kMarginPx);
+    const int rows = static_cast<int>(solution.routes.size()) + 3;
+    float width_px = 210.0f;
+    for (const auto& route : solution.routes) {
+        width_px = std::max(width_px, 48.0f + ImGui::CalcTextSize((route.pair + "  \xe2\x86\x92  " + route.dump).c_str()).x + 16.0f);
+    }
+    draw->AddRectFilled(ImVec2(at.x - 8, at.y - 6), ImVec2(at.x + width_px, at.y + rows * line_h + 4),
+                        colours::kPanelShade, 5.0f);
+    float y = at.y;
+    for (std::size_t i = 0; i < solution.routes.size(); ++i) {
+        const auto& route = solution.routes[i];
+        const ImU32 colour = colours::route(colour_of_route[i]);
+        draw->AddLine(ImVec2(at.x, y + 0.5f * line_h), ImVec2(at.x + 32, y + 0.5f * line_h), colour, 3.0f);
+        draw->AddText(ImVec2(at.x + 42, y), colours::kText, (route.pair + "  \xe2\x86\x92  " + route.dump).c_str());
+        y += line_h;
+    }
+    const auto sample_line = [&](const char* label, float on_px, float off_px) {
+        const float mid = y + 0.5f * line_h;
+        for (float x = 0; x < 32.0f; x += on_px + off_px) {
+            draw->AddLine(ImVec2(at.x + x, mid), ImVec2(at.x + std::min(x + on_px, 32.0f), mid), colours::kTextDim,
+                          2.5f);
+        }
+        draw->AddText(ImVec2(at.x + 42, y), colours::kTextDim, label);
+        y += line_h;
+    };
+    sample_line("with turntable", 32.0f, 0.0f);
+    sample_line("reversing in", 11.0f, 7.0f);
+    sample_line("in reverse gear", 3.0f, 4.0f);
+}
+
+}  // namespace haulpath::ui

@@ -1,0 +1,25 @@
+#pragma once
+// What the canvas draws under and over the paths: the site image or a metric
+// grid, the scale bar, the north arrow and the legend.
+#include <imgui.h>
+
+#include "haulpath/scene.h"
+#include "haulpath/solution.h"
+#include "site_image.h"
+#include "view.h"
+
+namespace haulpath::ui {
+
+// The largest "nice" length (1, 2 or 5 times a power of ten) at most `limit_m`.
+double niceLengthM(double limit_m);
+
+void drawSiteImage(ImDrawList* draw, const View& view, const SiteImage& image, const Calibration& calibration);
+void drawGrid(ImDrawList* draw, const View& view);
+void drawScaleBar(ImDrawList* draw, const View& view);
+void drawNorthArrow(ImDrawList* draw, const View& view);
+void drawLegend(ImDrawList* draw, const View& view, const Solution& solution, const std::vector<int>& colour_of_route);
+
+// Text with a dark halo, readable on any image.
+void drawLabel(ImDrawList* draw, ImVec2 at_px, ImU32 colour, const char* text);
+
+}  // namespace haulpath::ui

@@ -1,0 +1,344 @@
+#include "canvas.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "backdrop.h"
+#include "colours.h"
+#include "haulpath/solve.h"
+#include "handles.h"
+#include "keys.h"
+#include "path_drawing.h"
+#include "scene_edits.h"
+
+namespace haulpath::ui {
+
+namespace {
+
+constexpr double kWheelZoomFactor = 1.15;
+constexpr double kFitMarginPx = 40.0;
+constexpr double kFitSampleStepM = 5.0;
+
+bool showsTurntable(VariantShown v) { return v != VariantShown::Reverse; }
+bool showsReverse(VariantShown v) { return v != VariantShown::Turntable; }
+
+bool isSelected(const Selection& s, ItemKind kind, int index) { return s.kind == kind && s.index == index; }
+
+void selectItem(UiState& ui, ItemKind kind, int index) {
+    ui.selection = Selection{};
+    ui.selection.kind = kind;
+    ui.selection.index = index;
+}
+
+void labelAt(ImDrawList* draw, const View& view, const Pose& pose, const std::string& text) {
+    const ImVec2 p = view.worldToScreen(pose.position());
+    drawLabel(draw, ImVec2(p.x + 12.0f, p.y + 8.0f), colours::kText, text.c_str());
+}
+
+void drawPointHandles(AppState& state, ImDrawList* draw) {
+    Scene& scene = state.scene;
+    UiState& ui = state.ui;
+    for (std::size_t i = 0; i < scene.pairs.size(); ++i) {
+        const int index = static_cast<int>(i);
+        ImGui::PushID(index);
+        HandleStyle entry_style;
+        entry_style.fill = colours::kEntry;
+        entry_style.selected = isSelected(ui.selection, ItemKind::Entry, index);
+        if (directedPointHandle("entry", scene.pairs[i].entry, ui.view, entry_style, ui.drag).activated) {
+            selectItem(ui, ItemKind::Entry, index);
+        }
+        HandleStyle exit_style;
+        exit_style.fill = colours::kExit;
+        exit_style.selected = isSelected(ui.selection, ItemKind::Exit, index);
+        if (directedPointHandle("exit", scene.pairs[i].exit, ui.view, exit_style, ui.drag).activated) {
+            selectItem(ui, ItemKind::Exit, index);
+        }
+        ImGui::PopID();
+        labelAt(draw, ui.view, scene.pairs[i].entry, scene.pairs[i].name + " in");
+        labelAt(draw, ui.view, scene.pairs[i].exit, scene.pairs[i].name + " out");
+    }
+    for (std::size_t i = 0; i < scene.dumps.size(); ++i) {
+        const int index = static_cast<int>(i);
+        ImGui::PushID(1000000 + index);
+        HandleStyle style;
+        style.fill = colours::kDump;
+        style.shape = HandleShape::Square;
+        style.selected = isSelected(ui.selection, ItemKind::Dump, index);
+        if (directedPointHandle("dump", scene.dumps[i].pose, ui.view, style, ui.drag).activated) {
+            selectItem(ui, ItemKind::Dump, index);
+        }
+        ImGui::PopID();
+        labelAt(draw, ui.view, scene.dumps[i].pose, scene.dumps[i].name);
+    }
+}
+
+void drawRouteHandles(AppState& state, const std::vector<int>& colour_of_route) {
+    Scene& scene = state.scene;
+    UiState& ui = state.ui;
+    for (std::size_t r = 0; r < state.solution.routes.size(); ++r) {
+        const RouteResult& result = state.solution.routes[r];
+        if (!result.error.empty()) continue;
+        const RouteKey key{result.pair, result.dump};
+        const ImU32 colour = colours::route(colour_of_route[r]);
+        ImGui::PushID(2000000 + static_cast<int>(r));
+
+        if (const RouteSettings* settings = scene.route_settings(key.pair, key.dump)) {
+            for (WaypointList list : {WaypointList::InboundTurntable, WaypointList::InboundReverse, WaypointList::Outbound}) {
+                if (list == WaypointList::InboundTurntable && !showsTurntable(ui.variant)) continue;
+                if (list == WaypointList::InboundReverse && !showsReverse(ui.variant)) continue;
+                const auto& waypoints = waypointList(*settings, list);
+                for (std::size_t w = 0; w < waypoints.size(); ++w) {
+                    ImGui::PushID(static_cast<int>(list) * 10000 + static_cast<int>(w));
+                    Pose pose = waypoints[w];
+                    HandleStyle style;
+                    style.fill = colour;
+                    style.radius_px = 5.5f;
+                    style.arm_px = 28.0f;
+                    style.selected = ui.selection.kind == ItemKind::Waypoint && ui.selection.route == key &&
+                                     ui.selection.list == list && ui.selection.waypoint == static_cast<int>(w);
+                    const HandleEvents events = directedPointHandle("waypoint", pose, ui.view, style, ui.drag);
+                    if (events.activated) {
+                        ui.selection = Selection{};
+                        ui.selection.kind = ItemKind::Waypoint;
+                        ui.selection.route = key;
+                        ui.selection.list = list;
+                        ui.selection.waypoint = static_cast<int>(w);
+                        ui.selected_route = key;
+                    }
+                    if (events.changed) waypointList(scene.route_settings_for_edit(key.pair, key.dump), list)[w] = pose;
+                    ImGui::PopID();
+                }
+            }
+        }
+
+        if (showsReverse(ui.variant)) {
+            Pose pose = result.reverse.reverse_point;
+            HandleStyle style;
+            style.fill = colour;
+            style.shape = HandleShape::Diamond;
+            style.radius_px = 6.0f;
+            style.arm_px = 30.0f;
+            style.hollow = !result.reverse.reverse_point_pinned;
+            style.selected = ui.selection.kind == ItemKind::ReversePoint && ui.selection.route == key;
+            const HandleEvents events = directedPointHandle("reverse_point", pose, ui.view, style, ui.drag);
+            if (events.activated) {
+                ui.selection = Selection{};
+                ui.selection.kind = ItemKind::ReversePoint;
+                ui.selection.route = key;
+                ui.selected_route = key;
+            }
+            // Dragging the optimal point pins it where the user puts it.
+            if (events.changed) scene.route_settings_for_edit(key.pair, key.dump).reverse_point = pose;
+        }
+        ImGui::PopID();
+    }
+}
+
+void insertWaypointAt(AppState& state, const PathHit& hit) {
+    const RouteResult& result = state.solution.routes[hit.route];
+    const VariantResult& variant = hit.reverse_variant ? result.reverse : result.turntable;
+    const Section& section = variant.sections[hit.section];
+    WaypointList list;
+    if (!waypointListOfSection(section.name, hit.reverse_variant, list)) {
+        state.ui.status = "Waypoints go on the forward sections; the reverse leg runs straight into the dump.";
+        return;
+    }
+    const RouteKey key{result.pair, result.dump};
+    // The new waypoint goes after every existing one that the path reaches first.
+    int position = 0;
+    if (const RouteSettings* settings = state.scene.route_settings(key.pair, key.dump)) {
+        const double step_m = sampleStepM(state.ui.view);
+        for (const Pose& waypoint : waypointList(*settings, list)) {
+            if (distanceAlongM(section.path, waypoint.position(), step_m) < hit.along_m) ++position;
+        }
+    }
+    const int index = insertWaypoint(state.scene, key, list, position, hit.pose);
+    state.ui.selection = Selection{};
+    state.ui.selection.kind = ItemKind::Waypoint;
+    state.ui.selection.route = key;
+    state.ui.selection.list = list;
+    state.ui.selection.waypoint = index;
+    state.ui.selected_route = key;
+    state.ui.status = "Waypoint added to " + key.pair + " \xe2\x86\x92 " + key.dump + " (" + section.name + ")";
+}
+
+void showPathTooltip(const AppState& state, const PathHit& hit) {
+    const RouteResult& result = state.solution.routes[hit.route];
+    const VariantResult& variant = hit.reverse_variant ? result.reverse : result.turntable;
+    const Section& section = variant.sections[hit.section];
+    ImGui::BeginTooltip();
+    ImGui::Text("%s \xe2\x86\x92 %s, %s", result.pair.c_str(), result.dump.c_str(),
+                hit.reverse_variant ? "reversing in" : "with turntable");
+    ImGui::Text("%s section: %s, %.1f m%s", section.name.c_str(), section.form.c_str(), section.path.length_m(),
+                section.gear == Gear::Reverse ? " in reverse" : "");
+    ImGui::Text("Whole trip: %s, %.1f m, %.1f s", variant.form.c_str(), variant.length_m, variant.time_s);
+    ImGui::TextDisabled("Click: select route   Double-click: add a waypoint");
+    ImGui::EndTooltip();
+}
+
+void handleCanvasInput(AppState& state, const PathHit& hit, bool background_hovered, bool background_active) {
+    ImGuiIO& io = ImGui::GetIO();
+    UiState& ui = state.ui;
+    const bool space_held = ImGui::IsKeyDown(keys::kSpace) && !io.WantTextInput;
+    if (background_active) {
+        const bool panning = ImGui::IsMouseDown(ImGuiMouseButton_Right) || ImGui::IsMouseDown(ImGuiMouseButton_Middle) ||
+                             (space_held && ImGui::IsMouseDown(ImGuiMouseButton_Left));
+        if (panning && (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f)) ui.view.panByPixels(io.MouseDelta);
+    }
+    if (ImGui::IsWindowHovered() && io.MouseWheel != 0.0f) {
+        ui.view.zoomAt(io.MousePos, std::pow(kWheelZoomFactor, io.MouseWheel));
+    }
+    if (background_hovered && !space_held) {
+        if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) && hit.found) {
+            insertWaypointAt(state, hit);
+        } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+            if (hit.found) {
+                const RouteResult& result = state.solution.routes[hit.route];
+                ui.selected_route = {result.pair, result.dump};
+            }
+            ui.selection = Selection{};
+        }
+    }
+    if (background_hovered && hit.found && !ImGui::IsMouseDown(ImGuiMouseButton_Left)) showPathTooltip(state, hit);
+}
+
+void expand(Vec2& lo, Vec2& hi, Vec2 p) {
+    lo = {std::min(lo.x_m, p.x_m), std::min(lo.y_m, p.y_m)};
+    hi = {std::max(hi.x_m, p.x_m), std::max(hi.y_m, p.y_m)};
+}
+
+}  // namespace
+
+int findRoute(const Solution& solution, const RouteKey& key) {
+    for (std::size_t i = 0; i < solution.routes.size(); ++i) {
+        if (solution.routes[i].pair == key.pair && solution.routes[i].dump == key.dump) return static_cast<int>(i);
+    }
+    return -1;
+}
+
+std::vector<int> routeColourIndices(const Scene& scene, const Solution& solution) {
+    std::vector<int> indices;
+    indices.reserve(solution.routes.size());
+    const int dump_count = std::max<int>(1, static_cast<int>(scene.dumps.size()));
+    for (const auto& route : solution.routes) {
+        int pair_index = 0, dump_index = 0;
+        for (std::size_t i = 0; i < scene.pairs.size(); ++i) {
+            if (scene.pairs[i].name == route.pair) pair_index = static_cast<int>(i);
+        }
+        for (std::size_t i = 0; i < scene.dumps.size(); ++i) {
+            if (scene.dumps[i].name == route.dump) dump_index = static_cast<int>(i);
+        }
+        indices.push_back(pair_index * dump_count + dump_index);
+    }
+    return indices;
+}
+
+void fitSite(AppState& state) {
+    Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
+    if (state.site_image.width_px > 0) {
+        const Calibration& c = state.scene.site.calibration;
+        expand(lo, hi, worldFromImagePixel(c, 0.0, 0.0));
+        expand(lo, hi, worldFromImagePixel(c, state.site_image.width_px, state.site_image.height_px));
+    } else {
+        for (const auto& pair : state.scene.pairs) {
+            expand(lo, hi, pair.entry.position());
+            expand(lo, hi, pair.exit.position());
+        }
+        for (const auto& dump : state.scene.dumps) expand(lo, hi, dump.pose.position());
+        for (const auto& route : state.solution.routes) {
+            for (const VariantResult* variant : {&route.turntable, &route.reverse}) {
+                for (const auto& section : variant->sections) {
+                    for (const Pose& p : section.path.sample(kFitSampleStepM)) expand(lo, hi, p.position());
+                }
+            }
+        }
+        if (lo.x_m > hi.x_m) {
+            lo = {-100.0, -100.0};
+            hi = {100.0, 100.0};
+        }
+    }
+    state.ui.view.fit(lo, hi, kFitMarginPx);
+}
+
+void drawCanvas(AppState& state) {
+    UiState& ui = state.ui;
+    const ImVec2 origin = ImGui::GetCursorScreenPos();
+    const ImVec2 size = ImGui::GetContentRegionAvail();
+    ui.view.setViewport(origin, size);
+    if (!ui.view_fitted) {
+        fitSite(state);
+        ui.view_fitted = true;
+    }
+    const ImVec2 end(origin.x + size.x, origin.y + size.y);
+    ImDrawList* draw = ImGui::GetWindowDrawList();
+    draw->PushClipRect(origin, end, true);
+    // Handles take their input first, so the paths drawn under them (channel 0)
+    // come from this frame's scene: nothing lags behind the cursor.
+    enum Channel { kUnder, kHandles, kOver, kChannelCount };
+    draw->ChannelsSplit(kChannelCount);
+    draw->ChannelsSetCurrent(kHandles);
+    drawRouteHandles(state, routeColourIndices(state.scene, state.solution));
+    drawPointHandles(state, draw);
+    state.solution = solve(state.scene);
+
+    draw->ChannelsSetCurrent(kUnder);
+    draw->AddRectFilled(origin, end, colours::kCanvasBackground);
+    const bool image_shown = state.site_image.texture != nullptr;
+    if (image_shown) drawSiteImage(draw, ui.view, state.site_image, state.scene.site.calibration);
+    if (!image_shown || ui.show_grid) drawGrid(draw, ui.view);
+    if (showsTurntable(ui.variant)) {
+        for (const auto& dump : state.scene.dumps) drawTurntable(draw, ui.view, dump, state.scene.turntable);
+    }
+
+    const std::vector<int> colour_of_route = routeColourIndices(state.scene, state.solution);
+    const int selected_route = findRoute(state.solution, ui.selected_route);
+    PathHit hit;
+    const ImVec2 cursor = ImGui::GetIO().MousePos;
+    // The selected route last, so it lies on top.
+    for (int pass = 0; pass < 2; ++pass) {
+        for (std::size_t r = 0; r < state.solution.routes.size(); ++r) {
+            const bool selected = static_cast<int>(r) == selected_route;
+            if (selected != (pass == 1)) continue;
+            RouteDrawStyle style;
+            style.colour = colours::route(colour_of_route[r]);
+            style.selected = selected;
+            style.dimmed = selected_route >= 0 && !selected;
+            style.arrows = ui.show_arrows;
+            drawRoute(draw, ui.view, state.solution.routes[r], static_cast<int>(r), ui.variant, style, cursor, hit);
+        }
+    }
+
+    ImGui::SetCursorScreenPos(origin);
+    ImGui::InvisibleButton("canvas", size,
+                           ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
+                               ImGuiButtonFlags_MouseButtonMiddle);
+    const bool background_hovered = ImGui::IsItemHovered();
+    const bool background_active = ImGui::IsItemActive();
+
+    draw->ChannelsSetCurrent(kOver);
+    drawLegend(draw, ui.view, state.solution, colour_of_route);
+    drawScaleBar(draw, ui.view);
+    drawNorthArrow(draw, ui.view);
+    if (state.site_image.missing) {
+        const std::string text = "Site image not found: " + state.site_image.path + "  (Site \xe2\x86\x92 Locate image)";
+        const ImVec2 text_size = ImGui::CalcTextSize(text.c_str());
+        const ImVec2 at(origin.x + 0.5f * (size.x - text_size.x), origin.y + 16.0f);
+        draw->AddRectFilled(ImVec2(at.x - 10, at.y - 6), ImVec2(at.x + text_size.x + 10, at.y + text_size.y + 6),
+                            IM_COL32(120, 40, 36, 230), 4.0f);
+        draw->AddText(at, colours::kText, text.c_str());
+    }
+    if (!ui.status.empty()) {
+        const ImVec2 text_size = ImGui::CalcTextSize(ui.status.c_str());
+        const ImVec2 at(end.x - text_size.x - 18.0f, end.y - text_size.y - 36.0f);
+        draw->AddRectFilled(ImVec2(at.x - 8, at.y - 4), ImVec2(at.x + text_size.x + 8, at.y + text_size.y + 4),
+                            colours::kPanelShade, 4.0f);
+        draw->AddText(at, colours::kTextDim, ui.status.c_str());
+    }
+    draw->ChannelsMerge();
+    draw->PopClipRect();
+
+    handleCanvasInput(state, hit, background_hovered, background_active);
+}
+
+}  // namespace haulpath::ui

@@ -1,0 +1,164 @@
+#include "inspector.h"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include "canvas.h"
+#include "colours.h"
+#include "scene_edits.h"
+
+namespace haulpath::ui {
+
+namespace {
+
+const char* kindName(ItemKind kind) {
+    switch (kind) {
+        case ItemKind::Entry: return "Entry";
+        case ItemKind::Exit: return "Exit";
+        case ItemKind::Dump: return "Dump point";
+        case ItemKind::Waypoint: return "Waypoint";
+        case ItemKind::ReversePoint: return "Reverse point";
+        case ItemKind::None: break;
+    }
+    return "";
+}
+
+const char* listName(WaypointList list) {
+    switch (list) {
+        case WaypointList::InboundTurntable: return "inbound, with turntable";
+        case WaypointList::InboundReverse: return "inbound, reversing";
+        case WaypointList::Outbound: break;
+    }
+    return "outbound";
+}
+
+// x, y and bearing of a pose; the bearing is shown as the UI speaks it.
+void poseFields(Pose& pose) {
+    ImGui::InputDouble("x (east), m", &pose.x_m, 1.0, 10.0, "%.2f");
+    ImGui::InputDouble("y (north), m", &pose.y_m, 1.0, 10.0, "%.2f");
+    double bearing_deg = bearing_deg_from_heading(pose.heading_rad);
+    if (ImGui::InputDouble("bearing, \xc2\xb0", &bearing_deg, 1.0, 15.0, "%.2f")) {
+        pose.heading_rad = heading_from_bearing_rad(bearing_deg);
+    }
+}
+
+void nameField(AppState& state) {
+    Selection& sel = state.ui.selection;
+    const bool is_pair = sel.kind == ItemKind::Entry || sel.kind == ItemKind::Exit;
+    const std::string& current = is_pair ? state.scene.pairs[sel.index].name : state.scene.dumps[sel.index].name;
+    ImGui::InputText(is_pair ? "pair name" : "dump name", &state.ui.name_buffer);
+    if (!ImGui::IsItemActive()) {
+        if (ImGui::IsItemDeactivatedAfterEdit() && state.ui.name_buffer != current) {
+            const bool renamed = is_pair ? renamePair(state.scene, sel.index, state.ui.name_buffer)
+                                         : renameDump(state.scene, sel.index, state.ui.name_buffer);
+            if (!renamed) state.ui.status = "Names must be unique and not empty: \"" + state.ui.name_buffer + "\" kept as \"" + current + "\"";
+            if (renamed && state.ui.selected_route.pair == current && is_pair) state.ui.selected_route.pair = state.ui.name_buffer;
+            if (renamed && state.ui.selected_route.dump == current && !is_pair) state.ui.selected_route.dump = state.ui.name_buffer;
+        }
+        state.ui.name_buffer = is_pair ? state.scene.pairs[sel.index].name : state.scene.dumps[sel.index].name;
+    }
+}
+
+void selectedItem(AppState& state) {
+    Selection& sel = state.ui.selection;
+    if (sel.kind == ItemKind::None) {
+        ImGui::TextDisabled("Nothing selected.");
+        ImGui::TextWrapped("Drag a point's knob to move it, its arrow to turn it (Shift: 15\xc2\xb0 steps). "
+                           "Double-click a path to add a waypoint. Right- or middle-drag pans, the wheel zooms, Home fits the site.");
+        return;
+    }
+    ImGui::TextColored(ImVec4(0.55f, 0.75f, 1.0f, 1.0f), "%s", kindName(sel.kind));
+    if (sel.kind == ItemKind::Waypoint || sel.kind == ItemKind::ReversePoint) {
+        ImGui::SameLine();
+        ImGui::TextDisabled("%s \xe2\x86\x92 %s", sel.route.pair.c_str(), sel.route.dump.c_str());
+    }
+    if (sel.kind == ItemKind::Waypoint) ImGui::TextDisabled("section: %s", listName(sel.list));
+    if (sel.kind == ItemKind::Entry || sel.kind == ItemKind::Exit || sel.kind == ItemKind::Dump) nameField(state);
+
+    if (sel.kind == ItemKind::ReversePoint) {
+        Pose* pinned = selectedPose(state.scene, sel);
+        if (pinned) {
+            ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.4f, 1.0f), "Pinned where you set it");
+            poseFields(*pinned);
+            if (ImGui::Button("Reset to optimal")) {
+                state.scene.route_settings_for_edit(sel.route.pair, sel.route.dump).reverse_point.reset();
+            }
+        } else {
+            ImGui::TextDisabled("At its optimal place (the paper's rule)");
+            const int r = findRoute(state.solution, sel.route);
+            if (r >= 0) {
+                const Pose& p = state.solution.routes[r].reverse.reverse_point;
+                ImGui::Text("x %.2f m, y %.2f m, bearing %.2f\xc2\xb0", p.x_m, p.y_m, bearing_deg_from_heading(p.heading_rad));
+                if (ImGui::Button("Pin here")) {
+                    state.scene.route_settings_for_edit(sel.route.pair, sel.route.dump).reverse_point = p;
+                }
+            }
+        }
+        return;
+    }
+    if (Pose* pose = selectedPose(state.scene, sel)) poseFields(*pose);
+    if (ImGui::Button(sel.kind == ItemKind::Waypoint ? "Delete waypoint" : sel.kind == ItemKind::Dump ? "Delete dump" : "Delete pair")) {
+        deleteSelected(state.scene, sel);
+        sel = Selection{};
+    }
+}
+
+void variantSummary(const char* title, const VariantResult& v, bool reverse) {
+    if (!ImGui::TreeNodeEx(title, ImGuiTreeNodeFlags_DefaultOpen)) return;
+    ImGui::Text("%s", v.form.c_str());
+    ImGui::TextDisabled("rule: %s", v.rule.c_str());
+    if (ImGui::BeginTable("sections", 3, ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_RowBg)) {
+        for (const auto& section : v.sections) {
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted(section.name.c_str());
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted(section.form.empty() ? "-" : section.form.c_str());
+            ImGui::TableNextColumn();
+            ImGui::Text("%.1f m", section.path.length_m());
+        }
+        ImGui::EndTable();
+    }
+    ImGui::Text("%.1f m   %.1f s   %.2f L", v.length_m, v.time_s, v.fuel_l);
+    if (!reverse) ImGui::Text("turntable turns %.1f\xc2\xb0 in %.1f s", deg_from_rad(v.rotation_rad), v.rotation_s);
+    if (reverse) ImGui::TextDisabled("reverse point %s", v.reverse_point_pinned ? "pinned" : "optimal");
+    ImGui::TreePop();
+}
+
+}  // namespace
+
+void drawInspector(AppState& state) {
+    validateSelection(state.scene, state.ui.selection);
+    selectedItem(state);
+
+    ImGui::Spacing();
+    ImGui::Separator();
+    const int r = findRoute(state.solution, state.ui.selected_route);
+    if (r < 0) {
+        ImGui::TextDisabled("No route selected: click a path or a row of the results.");
+        return;
+    }
+    const RouteResult& route = state.solution.routes[r];
+    ImGui::Text("Route %s \xe2\x86\x92 %s", route.pair.c_str(), route.dump.c_str());
+    if (!route.error.empty()) {
+        ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", route.error.c_str());
+        return;
+    }
+    variantSummary("With turntable", route.turntable, false);
+    variantSummary("Reversing in", route.reverse, true);
+    if (ImGui::Button("Select reverse point")) {
+        state.ui.selection = Selection{};
+        state.ui.selection.kind = ItemKind::ReversePoint;
+        state.ui.selection.route = state.ui.selected_route;
+    }
+    RouteSettings* settings = nullptr;
+    for (auto& s : state.scene.routes) {
+        if (s.pair == route.pair && s.dump == route.dump) settings = &s;
+    }
+    double share = settings ? settings->trip_share : 1.0;
+    if (ImGui::InputDouble("trip share", &share, 0.0, 0.0, "%.3f") && share >= 0.0) {
+        state.scene.route_settings_for_edit(route.pair, route.dump).trip_share = share;
+    }
+}
+
+}  // namespace haulpath::ui

@@ -1,0 +1,46 @@
+#pragma once
+// Drawing the solved paths of a route on the canvas, and finding the path
+// section under the cursor (for the tooltip, selection and waypoint insertion).
+#include <imgui.h>
+
+#include "haulpath/scene.h"
+#include "haulpath/solution.h"
+#include "ui_state.h"
+#include "view.h"
+
+namespace haulpath::ui {
+
+// The nearest drawn path point to the cursor.
+struct PathHit {
+    bool found = false;
+    int route = -1;               // index into Solution::routes
+    bool reverse_variant = false;
+    int section = -1;             // index into VariantResult::sections
+    double distance_px = 0.0;
+    double along_m = 0.0;         // distance from the section's start
+    Pose pose;                    // the path's pose there
+};
+
+// A cursor within this of a path picks it.
+constexpr double kPathPickRadiusPx = 7.0;
+
+struct RouteDrawStyle {
+    ImU32 colour = 0;
+    bool selected = false;
+    bool dimmed = false;  // another route is selected
+    bool arrows = true;
+};
+
+void drawRoute(ImDrawList* draw, const View& view, const RouteResult& route, int route_index,
+               VariantShown shown, const RouteDrawStyle& style, ImVec2 cursor_px, PathHit& hit);
+
+// The turntable at a dump, to scale, with its exit direction.
+void drawTurntable(ImDrawList* draw, const View& view, const DumpPoint& dump, const TurntableParams& turntable);
+
+// Distance along `path` of the sample nearest `point`.
+double distanceAlongM(const Path& path, Vec2 point, double step_m);
+
+// The path's sampling step for the current zoom: about two pixels.
+double sampleStepM(const View& view);
+
+}  // namespace haulpath::ui

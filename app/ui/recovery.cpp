@@ -1,0 +1,100 @@
+#include "recovery.h"
+
+#include <imgui.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "haulpath/project_file.h"
+#include "haulpath/solve.h"
+#include "files.h"
+
+namespace haulpath::ui {
+
+namespace {
+
+constexpr const char* kPopupName = "Recover unsaved work?###recovery";
+
+std::string copyPath(const AppState& state) { return state.config_dir + "/recovery.json"; }
+std::string sourcePath(const AppState& state) { return state.config_dir + "/recovery-source.txt"; }
+
+}  // namespace
+
+void updateRecovery(AppState& state, double now_s) {
+    if (state.config_dir.empty()) return;
+    if (!state.doc.dirty) {
+        state.doc.last_recovery_s = now_s;
+        return;
+    }
+    if (now_s - state.doc.last_recovery_s < kRecoveryIntervalS) return;
+    state.doc.last_recovery_s = now_s;
+    try {
+        save_project(state.scene, copyPath(state));
+        std::ofstream(sourcePath(state), std::ios::trunc) << state.doc.path << "\n";
+    } catch (const std::exception& error) {
+        state.ui.status = std::string("Recovery copy not written: ") + error.what();
+    }
+}
+
+void clearRecovery(const AppState& state) {
+    if (state.config_dir.empty()) return;
+    std::error_code ignored;
+    std::filesystem::remove(copyPath(state), ignored);
+    std::filesystem::remove(sourcePath(state), ignored);
+}
+
+bool recoveryAvailable(const AppState& state) {
+    if (state.config_dir.empty()) return false;
+    std::error_code ignored;
+    return std::filesystem::exists(copyPath(state), ignored);
+}
+
+bool recoverProject(AppState& state) {
+    std::string source;
+    std::getline(std::ifstream(sourcePath(state)), source);
+    // The image path in the copy is relative to the original project's folder.
+    const std::string base_dir = source.empty() ? "" : std::filesystem::path(source).parent_path().string();
+    try {
+        std::ifstream in(copyPath(state));
+        const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        LoadedProject loaded = parse_project(text, "recovered project", base_dir);
+        state.scene = std::move(loaded.scene);
+    } catch (const std::exception& error) {
+        state.doc.error = error.what();
+        return false;
+    }
+    state.solution = solve(state.scene);
+    state.doc.path = source;
+    state.undo.reset(state.scene);
+    state.doc.saved_text.clear();  // unsaved until the user saves it
+    state.doc.dirty = true;
+    state.ui.view_fitted = false;
+    state.ui.selection = Selection{};
+    state.ui.status = "Recovered unsaved work" + (source.empty() ? std::string() : " of " + source);
+    return true;
+}
+
+void drawRecoveryOffer(AppState& state) {
+    if (!state.ui.recovery_offered) return;
+    if (!ImGui::IsPopupOpen(kPopupName)) ImGui::OpenPopup(kPopupName);
+    const ImVec2 centre(0.5f * ImGui::GetIO().DisplaySize.x, 0.5f * ImGui::GetIO().DisplaySize.y);
+    ImGui::SetNextWindowPos(centre, ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+    if (!ImGui::BeginPopupModal(kPopupName, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+    ImGui::TextUnformatted("Haulpath did not close cleanly last time.");
+    ImGui::TextUnformatted("A copy of the unsaved project was kept. Open it?");
+    if (ImGui::Button("Recover", ImVec2(120, 0))) {
+        recoverProject(state);
+        clearRecovery(state);
+        state.ui.recovery_offered = false;
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Discard", ImVec2(120, 0))) {
+        clearRecovery(state);
+        state.ui.recovery_offered = false;
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+}
+
+}  // namespace haulpath::ui

@@ -1,0 +1,132 @@
+#include "results_table.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <numeric>
+#include <vector>
+
+#include "canvas.h"
+#include "colours.h"
+
+namespace haulpath::ui {
+
+namespace {
+
+enum Column {
+    kRoute, kTimeTurntable, kTimeReverse, kTimeSaving, kFuelTurntable, kFuelReverse, kFuelSaving,
+    kTyreSaving, kCostSaving, kColumnCount
+};
+
+double sortValue(const RouteResult& r, int column) {
+    switch (column) {
+        case kTimeTurntable: return r.turntable.time_s;
+        case kTimeReverse: return r.reverse.time_s;
+        case kTimeSaving: return r.saving.time_s;
+        case kFuelTurntable: return r.turntable.fuel_l;
+        case kFuelReverse: return r.reverse.fuel_l;
+        case kFuelSaving: return r.saving.fuel_l;
+        case kTyreSaving: return r.saving.tyre_mm;
+        case kCostSaving: return r.saving.cost;
+        default: return 0.0;
+    }
+}
+
+std::vector<int> sortedOrder(const Solution& solution, const ImGuiTableSortSpecs* specs) {
+    std::vector<int> order(solution.routes.size());
+    std::iota(order.begin(), order.end(), 0);
+    if (!specs || specs->SpecsCount == 0) return order;
+    const ImGuiTableColumnSortSpecs& spec = specs->Specs[0];
+    const bool ascending = spec.SortDirection == ImGuiSortDirection_Ascending;
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+        const RouteResult& ra = solution.routes[a];
+        const RouteResult& rb = solution.routes[b];
+        if (spec.ColumnIndex == kRoute) {
+            const std::string ka = ra.pair + "\x1f" + ra.dump, kb = rb.pair + "\x1f" + rb.dump;
+            return ascending ? ka < kb : kb < ka;
+        }
+        const double va = sortValue(ra, spec.ColumnIndex), vb = sortValue(rb, spec.ColumnIndex);
+        return ascending ? va < vb : vb < va;
+    });
+    return order;
+}
+
+void savingText(double value, const char* format) {
+    const ImVec4 colour = value > 0.0 ? ImVec4(0.5f, 0.9f, 0.6f, 1.0f) : value < 0.0 ? ImVec4(1.0f, 0.5f, 0.45f, 1.0f)
+                                                                                      : ImVec4(0.8f, 0.8f, 0.8f, 1.0f);
+    ImGui::TextColored(colour, format, value);
+}
+
+}  // namespace
+
+void drawResultsTable(AppState& state) {
+    const Solution& solution = state.solution;
+    const std::vector<int> colour_of_route = routeColourIndices(state.scene, solution);
+    const AnnualSaving& annual = solution.annual;
+    const char* currency = solution.currency.c_str();
+
+    ImGui::Text("Annual saving with a turntable over %.0f trips:", annual.trips);
+    ImGui::SameLine();
+    ImGui::TextColored(ImVec4(0.55f, 0.9f, 0.65f, 1.0f), "%.1f h    %.0f L fuel    %.2f mm tyre    %.0f %s",
+                       annual.time_h, annual.fuel_l, annual.tyre_mm, annual.cost, currency);
+
+    const ImGuiTableFlags flags = ImGuiTableFlags_Sortable | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
+                                  ImGuiTableFlags_BordersOuterH | ImGuiTableFlags_ScrollY |
+                                  ImGuiTableFlags_SizingFixedFit;
+    if (!ImGui::BeginTable("results", kColumnCount, flags, ImGui::GetContentRegionAvail())) return;
+    ImGui::TableSetupScrollFreeze(0, 1);
+    ImGui::TableSetupColumn("Route", ImGuiTableColumnFlags_DefaultSort | ImGuiTableColumnFlags_WidthFixed, 200.0f);
+    ImGui::TableSetupColumn("Turntable s");
+    ImGui::TableSetupColumn("Reversing s");
+    ImGui::TableSetupColumn("Saved s");
+    ImGui::TableSetupColumn("Turntable L");
+    ImGui::TableSetupColumn("Reversing L");
+    ImGui::TableSetupColumn("Saved L");
+    ImGui::TableSetupColumn("Saved tyre mm");
+    const std::string cost_header = std::string("Saved ") + currency;
+    ImGui::TableSetupColumn(cost_header.c_str());
+    ImGui::TableHeadersRow();
+
+    for (int r : sortedOrder(solution, ImGui::TableGetSortSpecs())) {
+        const RouteResult& route = solution.routes[r];
+        const RouteKey key{route.pair, route.dump};
+        const bool selected = state.ui.selected_route == key;
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::PushID(r);
+        const ImVec2 swatch = ImGui::GetCursorScreenPos();
+        const float h = ImGui::GetTextLineHeight();
+        ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(swatch.x, swatch.y + 3), ImVec2(swatch.x + 14, swatch.y + h - 3),
+                                                  colours::route(colour_of_route[r]), 2.0f);
+        ImGui::SetCursorScreenPos(ImVec2(swatch.x + 20, swatch.y));
+        const std::string label = route.pair + "  \xe2\x86\x92  " + route.dump;
+        if (ImGui::Selectable(label.c_str(), selected, ImGuiSelectableFlags_SpanAllColumns)) {
+            state.ui.selected_route = key;
+        }
+        ImGui::PopID();
+        if (!route.error.empty()) {
+            ImGui::TableNextColumn();
+            ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "error: %s", route.error.c_str());
+            continue;
+        }
+        ImGui::TableNextColumn();
+        ImGui::Text("%.1f", route.turntable.time_s);
+        ImGui::TableNextColumn();
+        ImGui::Text("%.1f", route.reverse.time_s);
+        ImGui::TableNextColumn();
+        savingText(route.saving.time_s, "%.1f");
+        ImGui::TableNextColumn();
+        ImGui::Text("%.2f", route.turntable.fuel_l);
+        ImGui::TableNextColumn();
+        ImGui::Text("%.2f", route.reverse.fuel_l);
+        ImGui::TableNextColumn();
+        savingText(route.saving.fuel_l, "%.2f");
+        ImGui::TableNextColumn();
+        savingText(route.saving.tyre_mm, "%.6f");
+        ImGui::TableNextColumn();
+        savingText(route.saving.cost, "%.2f");
+    }
+    ImGui::EndTable();
+}
+
+}  // namespace haulpath::ui

@@ -1,0 +1,61 @@
+#include "selection.h"
+
+namespace haulpath::ui {
+
+const std::vector<Pose>& waypointList(const RouteSettings& route, WaypointList list) {
+    switch (list) {
+        case WaypointList::InboundTurntable: return route.waypoints.inbound_turntable;
+        case WaypointList::InboundReverse: return route.waypoints.inbound_reverse;
+        case WaypointList::Outbound: break;
+    }
+    return route.waypoints.outbound;
+}
+
+std::vector<Pose>& waypointList(RouteSettings& route, WaypointList list) {
+    return const_cast<std::vector<Pose>&>(waypointList(static_cast<const RouteSettings&>(route), list));
+}
+
+const Pose* selectedPose(const Scene& scene, const Selection& selection) {
+    const auto in_range = [](int index, std::size_t size) {
+        return index >= 0 && static_cast<std::size_t>(index) < size;
+    };
+    switch (selection.kind) {
+        case ItemKind::Entry:
+            return in_range(selection.index, scene.pairs.size()) ? &scene.pairs[selection.index].entry : nullptr;
+        case ItemKind::Exit:
+            return in_range(selection.index, scene.pairs.size()) ? &scene.pairs[selection.index].exit : nullptr;
+        case ItemKind::Dump:
+            return in_range(selection.index, scene.dumps.size()) ? &scene.dumps[selection.index].pose : nullptr;
+        case ItemKind::Waypoint: {
+            const RouteSettings* route = scene.route_settings(selection.route.pair, selection.route.dump);
+            if (!route) return nullptr;
+            const auto& list = waypointList(*route, selection.list);
+            return in_range(selection.waypoint, list.size()) ? &list[selection.waypoint] : nullptr;
+        }
+        case ItemKind::ReversePoint: {
+            const RouteSettings* route = scene.route_settings(selection.route.pair, selection.route.dump);
+            return route && route->reverse_point ? &*route->reverse_point : nullptr;
+        }
+        case ItemKind::None: break;
+    }
+    return nullptr;
+}
+
+Pose* selectedPose(Scene& scene, const Selection& selection) {
+    return const_cast<Pose*>(selectedPose(static_cast<const Scene&>(scene), selection));
+}
+
+void validateSelection(const Scene& scene, Selection& selection) {
+    if (selection.kind == ItemKind::None) return;
+    if (selection.kind == ItemKind::ReversePoint) {
+        // An unpinned reverse point stays selectable: the inspector offers to pin it.
+        bool pair_found = false, dump_found = false;
+        for (const auto& pair : scene.pairs) pair_found = pair_found || pair.name == selection.route.pair;
+        for (const auto& dump : scene.dumps) dump_found = dump_found || dump.name == selection.route.dump;
+        if (!pair_found || !dump_found) selection = Selection{};
+        return;
+    }
+    if (!selectedPose(scene, selection)) selection = Selection{};
+}
+
+}  // namespace haulpath::ui

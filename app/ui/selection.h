@@ -1,0 +1,39 @@
+#pragma once
+// What the user has picked: one editable item, and one route.
+#include <string>
+
+#include "haulpath/scene.h"
+
+namespace haulpath::ui {
+
+// A route is named by its pair and dump, so it survives reordering and undo.
+struct RouteKey {
+    std::string pair;
+    std::string dump;
+
+    bool empty() const { return pair.empty() && dump.empty(); }
+    bool operator==(const RouteKey& other) const { return pair == other.pair && dump == other.dump; }
+};
+
+enum class ItemKind { None, Entry, Exit, Dump, Waypoint, ReversePoint };
+enum class WaypointList { InboundTurntable, InboundReverse, Outbound };
+
+struct Selection {
+    ItemKind kind = ItemKind::None;
+    int index = -1;        // pair (Entry, Exit) or dump (Dump) index
+    RouteKey route;        // Waypoint and ReversePoint
+    WaypointList list = WaypointList::Outbound;
+    int waypoint = -1;     // index in `list`
+};
+
+std::vector<Pose>& waypointList(RouteSettings& route, WaypointList list);
+const std::vector<Pose>& waypointList(const RouteSettings& route, WaypointList list);
+
+// The pose a selection refers to, or nullptr when it no longer exists (an
+// unpinned reverse point has no pose in the scene).
+const Pose* selectedPose(const Scene& scene, const Selection& selection);
+Pose* selectedPose(Scene& scene, const Selection& selection);
+// Clears a selection whose item is gone (after a delete or an undo).
+void validateSelection(const Scene& scene, Selection& selection);
+
+}  // namespace haulpath::ui

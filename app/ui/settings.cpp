@@ -1,0 +1,85 @@
+#include "settings.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+namespace haulpath::ui {
+
+namespace {
+
+constexpr const char* kFileName = "settings.txt";
+
+bool parseBool(const std::string& text) { return text == "1" || text == "true"; }
+
+}  // namespace
+
+std::string configDirectory() {
+    std::string base;
+    if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg) {
+        base = xdg;
+    } else if (const char* home = std::getenv("HOME"); home && *home) {
+        base = std::string(home) + "/.config";
+    } else {
+        return "";
+    }
+    const std::string dir = base + "/haulpath";
+    std::error_code ignored;
+    std::filesystem::create_directories(dir, ignored);
+    return dir;
+}
+
+Settings loadSettings(const std::string& config_dir) {
+    Settings settings;
+    if (config_dir.empty()) return settings;
+    std::ifstream in(config_dir + "/" + kFileName);
+    std::string line;
+    while (std::getline(in, line)) {
+        const auto eq = line.find('=');
+        if (eq == std::string::npos) continue;
+        const std::string key = line.substr(0, eq), value = line.substr(eq + 1);
+        try {
+            if (key == "window_width_px") settings.window_width_px = std::max(400, std::stoi(value));
+            if (key == "window_height_px") settings.window_height_px = std::max(300, std::stoi(value));
+            if (key == "variant_shown") settings.variant_shown = std::clamp(std::stoi(value), 0, 2);
+        } catch (const std::exception&) {
+            // A damaged line keeps its default: settings must never stop the app.
+        }
+        if (key == "show_grid") settings.show_grid = parseBool(value);
+        if (key == "show_arrows") settings.show_arrows = parseBool(value);
+        if (key == "recent" && !value.empty() && settings.recent_files.size() < kMaxRecentFiles) {
+            settings.recent_files.push_back(value);
+        }
+    }
+    return settings;
+}
+
+bool saveSettings(const Settings& settings, const std::string& config_dir) {
+    if (config_dir.empty()) return false;
+    const std::string path = config_dir + "/" + kFileName;
+    const std::string temp = path + ".tmp";
+    {
+        std::ofstream out(temp, std::ios::trunc);
+        if (!out) return false;
+        out << "window_width_px=" << settings.window_width_px << "\n"
+            << "window_height_px=" << settings.window_height_px << "\n"
+            << "variant_shown=" << settings.variant_shown << "\n"
+            << "show_grid=" << (settings.show_grid ? 1 : 0) << "\n"
+            << "show_arrows=" << (settings.show_arrows ? 1 : 0) << "\n";
+        for (const auto& file : settings.recent_files) out << "recent=" << file << "\n";
+        if (!out.flush()) return false;
+    }
+    std::error_code error;
+    std::filesystem::rename(temp, path, error);
+    return !error;
+}
+
+void addRecentFile(Settings& settings, const std::string& path) {
+    auto& files = settings.recent_files;
+    files.erase(std::remove(files.begin(), files.end(), path), files.end());
+    files.insert(files.begin(), path);
+    if (files.size() > kMaxRecentFiles) files.resize(kMaxRecentFiles);
+}
+
+}  // namespace haulpath::ui

@@ -1,0 +1,29 @@
+#pragma once
+// What the app remembers between runs, as a plain struct, in
+// $XDG_CONFIG_HOME/haulpath/settings.txt (or ~/.config/haulpath/).
+#include <string>
+#include <vector>
+
+namespace haulpath::ui {
+
+struct Settings {
+    int window_width_px = 1600;
+    int window_height_px = 1000;
+    std::vector<std::string> recent_files;  // most recent first
+    bool show_grid = true;
+    bool show_arrows = true;
+    int variant_shown = 2;                  // VariantShown as a number
+};
+
+constexpr std::size_t kMaxRecentFiles = 8;
+
+// The folder, created if missing; "" when neither variable is set.
+std::string configDirectory();
+
+Settings loadSettings(const std::string& config_dir);
+// Returns false when the file cannot be written (settings are a convenience).
+bool saveSettings(const Settings& settings, const std::string& config_dir);
+
+void addRecentFile(Settings& settings, const std::string& path);
+
+}  // namespace haulpath::ui

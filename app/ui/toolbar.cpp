@@ -1,0 +1,54 @@
+#include "toolbar.h"
+
+#include <imgui.h>
+
+#include "canvas.h"
+#include "scene_edits.h"
+
+namespace haulpath::ui {
+
+void drawToolbar(AppState& state) {
+    UiState& ui = state.ui;
+    if (ImGui::Button("+ Pair")) {
+        const int index = addPair(state.scene, ui.view.centre());
+        ui.selection = Selection{};
+        ui.selection.kind = ItemKind::Entry;
+        ui.selection.index = index;
+    }
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Add an entry/exit pair at the centre of the view");
+    ImGui::SameLine();
+    if (ImGui::Button("+ Dump")) {
+        const int index = addDump(state.scene, ui.view.centre());
+        ui.selection = Selection{};
+        ui.selection.kind = ItemKind::Dump;
+        ui.selection.index = index;
+    }
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Add a dump point at the centre of the view");
+    ImGui::SameLine();
+    const bool can_delete = ui.selection.kind != ItemKind::None;
+    if (!can_delete) ImGui::BeginDisabled();
+    if (ImGui::Button("Delete")) {
+        deleteSelected(state.scene, ui.selection);
+        ui.selection = Selection{};
+    }
+    if (!can_delete) ImGui::EndDisabled();
+    ImGui::SameLine();
+    if (ImGui::Button("Fit site")) fitSite(state);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Home");
+    ImGui::SameLine(0.0f, 24.0f);
+    ImGui::TextDisabled("Show:");
+    int variant = static_cast<int>(ui.variant);
+    ImGui::SameLine();
+    ImGui::RadioButton("Both", &variant, static_cast<int>(VariantShown::Both));
+    ImGui::SameLine();
+    ImGui::RadioButton("Turntable", &variant, static_cast<int>(VariantShown::Turntable));
+    ImGui::SameLine();
+    ImGui::RadioButton("Reversing", &variant, static_cast<int>(VariantShown::Reverse));
+    ui.variant = static_cast<VariantShown>(variant);
+    ImGui::SameLine(0.0f, 24.0f);
+    ImGui::Checkbox("Grid", &ui.show_grid);
+    ImGui::SameLine();
+    ImGui::Checkbox("Arrows", &ui.show_arrows);
+}
+
+}  // namespace haulpath::ui

@@ -1,0 +1,38 @@
+#pragma once
+// Window state that is not part of the project: the view, what is selected,
+// which variants are shown, gestures in progress. No UI state lives in statics.
+#include <string>
+
+#include "file_browser.h"
+#include "handles.h"
+#include "selection.h"
+#include "view.h"
+
+namespace haulpath::ui {
+
+enum class VariantShown { Turntable, Reverse, Both };
+
+// A typed value outside its range: shown under the field, not applied.
+struct FieldError {
+    std::string field;
+    std::string message;
+};
+
+struct UiState {
+    View view;
+    bool view_fitted = false;  // false: fit the site on the next frame
+    VariantShown variant = VariantShown::Both;
+    RouteKey selected_route;
+    Selection selection;
+    HandleDrag drag;
+    FieldError field_error;
+    // The name field edits a copy, applied when the user leaves the field.
+    std::string name_buffer;
+    bool show_grid = true;
+    bool show_arrows = true;
+    FileBrowser browser;
+    std::string status;        // one line at the foot of the canvas
+    bool recovery_offered = false;  // a recovery copy awaits the user's answer
+};
+
+}  // namespace haulpath::ui
