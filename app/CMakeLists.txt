@@ -29,6 +29,7 @@ set(HAULPATH_UI_SOURCES
   ui/speed_profile.cpp
   ui/theme.cpp
   ui/toolbar.cpp
+  ui/ui_state.cpp
   ui/undo.cpp
   ui/view.cpp
 )

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "haulpath/atomic_file.h"
+#include "haulpath/dxf_export.h"
 #include "haulpath/project_file.h"
 #include "haulpath/report.h"
 #include "haulpath/solve.h"
@@ -138,6 +140,31 @@ int run_solve(const Args& args, Streams io) {
     return kExitOk;
 }
 
+// ---------------------------------------------------------------- export
+
+int run_export(const Args& args, Streams io) {
+    const ParsedArgs parsed = parse_args(args, {{"--csv", true}, {"--dxf", true}, {"--json", true}});
+    if (print_command_help(parsed, "export", io)) return kExitOk;
+    const std::string& file = single_positional(parsed, "export", "FILE");
+    if (parsed.options.empty()) throw UsageError("export: give at least one of --csv, --dxf, --json");
+    for (const auto& [option, path] : parsed.options)
+        if (path.empty()) throw UsageError("option '" + option + "' needs a file name");
+
+    const haulpath::LoadedProject project = haulpath::load_project(file);
+    for (const std::string& warning : project.warnings) io.err << "warning: " << warning << '\n';
+    const haulpath::Solution solution = haulpath::solve(project.scene);
+    // Each output is written whole or not at all.
+    for (const auto& [option, path] : parsed.options) {
+        std::string text;
+        if (option == "--csv") text = haulpath::report_csv(solution);
+        if (option == "--json") text = haulpath::report_json(solution);
+        if (option == "--dxf") text = haulpath::export_dxf(project.scene, solution);
+        haulpath::write_file_atomically(path, text, "write");
+        io.err << "wrote " << path << '\n';
+    }
+    return kExitOk;
+}
+
 // ---------------------------------------------------------------- commands
 
 int run_help(const Args& args, Streams io);
@@ -156,6 +183,11 @@ const Command kCommands[] = {
      "    wear and cost, and what the turntable saves per trip and per year.\n"
      "    --format FORMAT  table (default, for a terminal), json or csv\n",
      run_solve},
+    {"export", "FILE [--csv OUT.csv] [--dxf OUT.dxf] [--json OUT.json]",
+     "    Solve the project FILE and write the results table as CSV (for Excel\n"
+     "    and LibreOffice), the full report as JSON, and/or the layout as DXF for\n"
+     "    CAD (a layer per route and variant, arcs as arcs, in metres).\n",
+     run_export},
     {"help", "[COMMAND]", "    Show this help, or the help of one command.\n", run_help},
 };
 
@@ -178,7 +210,8 @@ void print_usage(std::ostream& out) {
     out << "\nOptions:\n"
         << "  -h, --help  Show this help (also after a command).\n\n"
         << "Exit status: 0 success; 1 internal error; 2 bad input (an unreadable or\n"
-        << "invalid project file, or a mistake in the command line).\n";
+        << "invalid project file, an output that cannot be written, or a mistake in\n"
+        << "the command line).\n";
 }
 
 bool print_command_help(const ParsedArgs& parsed, const std::string& command, Streams io) {
@@ -223,6 +256,9 @@ int run_cli(const Args& args, Streams io) {
         return kExitBadInput;
     } catch (const haulpath::ProjectError& e) {
         // what() is already the whole user-facing message: FILE: /pointer: problem.
+        io.err << kProgram << ": " << e.what() << '\n';
+        return kExitBadInput;
+    } catch (const haulpath::FileWriteError& e) {
         io.err << kProgram << ": " << e.what() << '\n';
         return kExitBadInput;
     } catch (const std::exception& e) {

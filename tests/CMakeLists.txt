@@ -9,7 +9,9 @@ set(HAULPATH_TESTS
   test_reference
   test_point_approach
   test_turntable_entry
+  test_turntable_exact
   test_reverse_approach
+  test_reverse_rules
   test_kinematics
   test_cost_model
   test_solve
@@ -18,6 +20,7 @@ set(HAULPATH_TESTS
   test_cli
   test_demo
   test_dxf
+  test_cli_export
 )
 
 foreach(test ${HAULPATH_TESTS})
@@ -31,3 +34,14 @@ foreach(test ${HAULPATH_TESTS})
   doctest_discover_tests(${test} TEST_PREFIX "${test}: ")
 endforeach()
 add_dependencies(test_cli haulpath-cli)
+add_dependencies(test_cli_export haulpath-cli)
+
+# UI tests: the shared UI with no display (no GL), sanitized like the core.
+if(HAULPATH_BUILD_APP)
+  foreach(test test_ui_view test_ui_editing)
+    add_executable(${test} ${test}.cpp $<TARGET_OBJECTS:haulpath_test_main>)
+    target_include_directories(${test} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(${test} PRIVATE haulpath_ui_sanitized doctest::doctest haulpath_warnings)
+    doctest_discover_tests(${test} TEST_PREFIX "${test}: ")
+  endforeach()
+endif()

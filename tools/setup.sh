@@ -1,7 +1,8 @@
 # Shared by ./run and ./test: install missing Debian packages, configure, build.
 # Sourced, not executed.
 
-haulpath_packages=(cmake g++ make nlohmann-json3-dev doctest-dev libbenchmark-dev)
+haulpath_packages=(cmake g++ make nlohmann-json3-dev doctest-dev libbenchmark-dev
+  libimgui-dev libglfw3-dev libgl-dev libstb-dev fonts-dejavu-core)
 
 haulpath_install() {
   local missing=()

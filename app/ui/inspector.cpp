@@ -33,13 +33,16 @@ const char* listName(WaypointList list) {
 }
 
 // x, y and bearing of a pose; the bearing is shown as the UI speaks it.
-void poseFields(Pose& pose) {
+void poseFields(UiState& ui, Pose& pose) {
     ImGui::InputDouble("x (east), m", &pose.x_m, 1.0, 10.0, "%.2f");
+    recordWidget(ui, "inspector.x");
     ImGui::InputDouble("y (north), m", &pose.y_m, 1.0, 10.0, "%.2f");
+    recordWidget(ui, "inspector.y");
     double bearing_deg = bearing_deg_from_heading(pose.heading_rad);
     if (ImGui::InputDouble("bearing, \xc2\xb0", &bearing_deg, 1.0, 15.0, "%.2f")) {
         pose.heading_rad = heading_from_bearing_rad(bearing_deg);
     }
+    recordWidget(ui, "inspector.bearing");
 }
 
 void nameField(AppState& state) {
@@ -79,10 +82,11 @@ void selectedItem(AppState& state) {
         Pose* pinned = selectedPose(state.scene, sel);
         if (pinned) {
             ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.4f, 1.0f), "Pinned where you set it");
-            poseFields(*pinned);
+            poseFields(state.ui, *pinned);
             if (ImGui::Button("Reset to optimal")) {
                 state.scene.route_settings_for_edit(sel.route.pair, sel.route.dump).reverse_point.reset();
             }
+            recordWidget(state.ui, "inspector.reset_reverse_point");
         } else {
             ImGui::TextDisabled("At its optimal place (the paper's rule)");
             const int r = findRoute(state.solution, sel.route);
@@ -96,7 +100,7 @@ void selectedItem(AppState& state) {
         }
         return;
     }
-    if (Pose* pose = selectedPose(state.scene, sel)) poseFields(*pose);
+    if (Pose* pose = selectedPose(state.scene, sel)) poseFields(state.ui, *pose);
     if (ImGui::Button(sel.kind == ItemKind::Waypoint ? "Delete waypoint" : sel.kind == ItemKind::Dump ? "Delete dump" : "Delete pair")) {
         deleteSelected(state.scene, sel);
         sel = Selection{};

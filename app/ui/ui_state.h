@@ -1,7 +1,10 @@
 #pragma once
 // Window state that is not part of the project: the view, what is selected,
 // which variants are shown, gestures in progress. No UI state lives in statics.
+#include <map>
 #include <string>
+
+#include <imgui.h>
 
 #include "file_browser.h"
 #include "handles.h"
@@ -11,6 +14,14 @@
 namespace haulpath::ui {
 
 enum class VariantShown { Turntable, Reverse, Both };
+
+struct WidgetRect {
+    ImVec2 min;
+    ImVec2 max;
+};
+
+// Records the last submitted widget's rectangle under `name` when enabled.
+void recordWidget(struct UiState& ui, const std::string& name);
 
 // A typed value outside its range: shown under the field, not applied.
 struct FieldError {
@@ -33,6 +44,10 @@ struct UiState {
     FileBrowser browser;
     std::string status;        // one line at the foot of the canvas
     bool recovery_offered = false;  // a recovery copy awaits the user's answer
+    // Screen rectangles of named widgets, recorded only when asked: scripted
+    // input (tests, the off-screen shell) finds the fields it types into.
+    bool record_widgets = false;
+    std::map<std::string, WidgetRect> widget_rects;
 };
 
 }  // namespace haulpath::ui

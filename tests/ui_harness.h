@@ -1,0 +1,134 @@
+#pragma once
+// Drives the shared UI with no display: an ImGui context with its font atlas
+// built in memory (no GL), a fixed display size, and scripted mouse and keys.
+#include <imgui.h>
+
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "haulpath/project_file.h"
+#include "app_ui.h"
+#include "files.h"
+#include "keys.h"
+#include "theme.h"
+
+namespace haulpath::test {
+
+class UiHarness {
+public:
+    // Opens `project_path` with settings and recovery copies in a fresh folder.
+    explicit UiHarness(const std::string& project_path) {
+        temp_dir_ = std::filesystem::temp_directory_path() /
+                    ("haulpath_ui_test_" + std::to_string(std::rand()) + std::to_string(reinterpret_cast<std::uintptr_t>(this)));
+        std::filesystem::create_directories(temp_dir_);
+        ImGui::CreateContext();
+        ui::applyTheme();
+        unsigned char* pixels = nullptr;
+        int width = 0, height = 0;
+        ImGui::GetIO().Fonts->GetTexDataAsRGBA32(&pixels, &width, &height);
+        ImGuiIO& io = ImGui::GetIO();
+        io.DisplaySize = ImVec2(1600.0f, 1000.0f);
+        io.DeltaTime = 1.0f / 60.0f;
+        ui::keys::mapImGuiKeys();
+        state.ui.record_widgets = true;
+        ui::initApp(state, project_path, temp_dir_.string());
+        frame();
+        frame();
+    }
+    ~UiHarness() {
+        ImGui::DestroyContext();
+        std::error_code ignored;
+        std::filesystem::remove_all(temp_dir_, ignored);
+    }
+    UiHarness(const UiHarness&) = delete;
+    UiHarness& operator=(const UiHarness&) = delete;
+
+    void frame() {
+        ImGui::NewFrame();
+        ui::drawApp(state);
+        ImGui::Render();
+        // Key presses last one frame, as a real key tap would at 60 frames a second.
+        ImGuiIO& io = ImGui::GetIO();
+        for (int key : pressed_keys_) io.KeysDown[key] = false;
+        pressed_keys_.clear();
+    }
+    void moveTo(ImVec2 p) {
+        ImGui::GetIO().MousePos = p;
+        frame();
+    }
+    void press() {
+        ImGui::GetIO().MouseDown[0] = true;
+        frame();
+    }
+    void release() {
+        ImGui::GetIO().MouseDown[0] = false;
+        frame();
+    }
+    // Press at `from`, move in `steps` to `to`, release.
+    void drag(ImVec2 from, ImVec2 to, int steps = 8) {
+        moveTo(from);
+        press();
+        for (int i = 1; i <= steps; ++i) {
+            const float t = static_cast<float>(i) / steps;
+            moveTo(ImVec2(from.x + t * (to.x - from.x), from.y + t * (to.y - from.y)));
+        }
+        release();
+    }
+    void click(ImVec2 p) {
+        moveTo(p);
+        press();
+        release();
+    }
+    void setShift(bool down) {
+        ImGui::GetIO().KeyShift = down;
+        ImGui::GetIO().KeysDown[ui::keys::kLeftShift] = down;
+    }
+    void setCtrl(bool down) {
+        ImGui::GetIO().KeyCtrl = down;
+        ImGui::GetIO().KeysDown[ui::keys::kLeftControl] = down;
+    }
+    void tapKey(int key) {
+        ImGui::GetIO().KeysDown[key] = true;
+        pressed_keys_.push_back(key);
+        frame();
+        frame();
+    }
+    void type(const std::string& text) {
+        for (char c : text) {
+            ImGui::GetIO().AddInputCharacter(static_cast<unsigned>(c));
+            frame();
+        }
+    }
+    ImVec2 widgetCentre(const std::string& name) const {
+        const auto& r = state.ui.widget_rects.at(name);
+        return ImVec2(0.5f * (r.min.x + r.max.x), 0.5f * (r.min.y + r.max.y));
+    }
+    std::string tempPath(const std::string& name) const { return (temp_dir_ / name).string(); }
+
+    ui::AppState state;
+
+private:
+    std::filesystem::path temp_dir_;
+    std::vector<int> pressed_keys_;
+};
+
+// A small site: one pair in the south-west, one dump at the origin exiting south.
+inline std::string writeSmallProject(const std::string& path) {
+    Scene scene;
+    EntryExitPair pair;
+    pair.name = "West";
+    pair.entry = {-200.0, -120.0, heading_from_bearing_rad(60.0)};
+    pair.exit = {-210.0, -100.0, heading_from_bearing_rad(240.0)};
+    scene.pairs.push_back(pair);
+    DumpPoint dump;
+    dump.name = "Front";
+    dump.pose = {0.0, 0.0, heading_from_bearing_rad(180.0)};
+    scene.dumps.push_back(dump);
+    save_project(scene, path);
+    return path;
+}
+
+}  // namespace haulpath::test
