@@ -18,6 +18,7 @@
 
 #include "app_ui.h"
 #include "assets.h"
+#include "colours.h"
 #include "files.h"
 #include "gl_textures.h"
 #include "keys.h"
@@ -74,7 +75,8 @@ void renderFrame(GLFWwindow* window) {
     int width_px = 0, height_px = 0;
     glfwGetFramebufferSize(window, &width_px, &height_px);
     glViewport(0, 0, width_px, height_px);
-    glClearColor(0.1f, 0.11f, 0.13f, 1.0f);
+    const float* clear = ui::colours::kClearRgba;
+    glClearColor(clear[0], clear[1], clear[2], clear[3]);
     glClear(GL_COLOR_BUFFER_BIT);
     ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());
     glfwSwapBuffers(window);
@@ -174,6 +176,7 @@ int main(int argc, char** argv) {
     }
 
     std::vector<double> frame_ms;
+    std::vector<double> ui_ms;  // drawApp alone, to tell our work from the renderer's
     ImVec2 press_at;
     std::string title;
     int idle_frames = 0;
@@ -197,7 +200,10 @@ int main(int argc, char** argv) {
         ImGui_ImplGlfw_NewFrame();
         if (bench_frames > 0) scriptBenchInput(app, frame, bench_frames, press_at);
         ImGui::NewFrame();
+        const auto ui_start = std::chrono::steady_clock::now();
         ui::drawApp(app);
+        ImGui::EndFrame();
+        ui_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - ui_start).count());
         renderFrame(window);
 
         const std::string new_title = ui::windowTitle(app);
@@ -210,9 +216,12 @@ int main(int argc, char** argv) {
 
     if (bench_frames > 0) {
         // The first frames build the font texture and settle the tables.
-        const std::vector<double> measured(frame_ms.begin() + std::min<std::size_t>(2, frame_ms.size() - 1), frame_ms.end());
-        std::printf("frames %zu  median %.2f ms  p95 %.2f ms  max %.2f ms\n", measured.size(),
-                    percentile(measured, 0.5), percentile(measured, 0.95), percentile(measured, 1.0));
+        const std::size_t skip = std::min<std::size_t>(2, frame_ms.size() - 1);
+        const std::vector<double> measured(frame_ms.begin() + skip, frame_ms.end());
+        const std::vector<double> ui_measured(ui_ms.begin() + skip, ui_ms.end());
+        std::printf("frames %zu  median %.2f ms  p95 %.2f ms  max %.2f ms  (UI alone: median %.2f ms, p95 %.2f ms)\n",
+                    measured.size(), percentile(measured, 0.5), percentile(measured, 0.95), percentile(measured, 1.0),
+                    percentile(ui_measured, 0.5), percentile(ui_measured, 0.95));
         if (!app.scene.dumps.empty()) {
             std::printf("dump '%s' dragged to x %.1f m, y %.1f m\n", app.scene.dumps[0].name.c_str(),
                         app.scene.dumps[0].pose.x_m, app.scene.dumps[0].pose.y_m);

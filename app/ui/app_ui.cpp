@@ -142,8 +142,9 @@ void drawApp(AppState& state) {
 
     placeNextWindow(0.0f, menu_h, canvas_w, top_h);
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0.0f, 0.0f));
+    // No background: the shell's clear colour is the canvas's (colours::kClearRgba).
     if (ImGui::Begin("Site", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar |
-                                          ImGuiWindowFlags_NoScrollWithMouse)) {
+                                          ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoBackground)) {
         ImGui::SetCursorPos(ImVec2(8.0f, 6.0f));
         ImGui::BeginGroup();
         drawToolbar(state);

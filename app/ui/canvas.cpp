@@ -283,7 +283,6 @@ void drawCanvas(AppState& state) {
     state.solution = solve(state.scene);
 
     draw->ChannelsSetCurrent(kUnder);
-    draw->AddRectFilled(origin, end, colours::kCanvasBackground);
     const bool image_shown = state.site_image.texture != nullptr;
     if (image_shown) drawSiteImage(draw, ui.view, state.site_image, state.scene.site.calibration);
     if (!image_shown || ui.show_grid) drawGrid(draw, ui.view);

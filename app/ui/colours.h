@@ -11,6 +11,10 @@ constexpr ImU32 kEntry = IM_COL32(79, 195, 247, 255);
 constexpr ImU32 kExit = IM_COL32(255, 138, 101, 255);
 constexpr ImU32 kDump = IM_COL32(245, 245, 245, 255);
 constexpr ImU32 kCanvasBackground = IM_COL32(28, 31, 38, 255);
+// Shells clear the frame to the canvas background and the canvas does not
+// paint it again: on a software renderer (Mesa llvmpipe) every full-screen
+// layer costs several milliseconds.
+constexpr float kClearRgba[4] = {28.0f / 255.0f, 31.0f / 255.0f, 38.0f / 255.0f, 1.0f};
 constexpr ImU32 kGridMinor = IM_COL32(255, 255, 255, 14);
 constexpr ImU32 kGridMajor = IM_COL32(255, 255, 255, 34);
 constexpr ImU32 kGridLabel = IM_COL32(170, 176, 190, 200);
