@@ -151,7 +151,7 @@ void drawTurntable(ImDrawList* draw, const View& view, const DumpPoint& dump, co
     const ImVec2 centre = view.worldToScreen(dump.pose.position());
     const float radius_px = static_cast<float>(view.pixelsFromMetres(0.5 * turntable.diameter_m));
     draw->AddCircleFilled(centre, radius_px, colours::kTurntableFill, 48);
-    draw->AddCircle(centre, radius_px, colours::kTurntableEdge, 48, 1.5f);
+    draw->AddCircle(centre, radius_px, colours::kTurntableEdge, 48, 2.0f);
     // The deck's rails, along the exit direction, so the turn is readable.
     const ImVec2 dir = view.screenDirection(dump.pose.heading_rad);
     const ImVec2 side(-dir.y, dir.x);

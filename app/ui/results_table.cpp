@@ -72,19 +72,22 @@ void drawResultsTable(AppState& state) {
 
     const ImGuiTableFlags flags = ImGuiTableFlags_Sortable | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
                                   ImGuiTableFlags_BordersOuterH | ImGuiTableFlags_ScrollY |
-                                  ImGuiTableFlags_SizingFixedFit;
+                                  ImGuiTableFlags_SizingStretchProp;
     if (!ImGui::BeginTable("results", kColumnCount, flags, ImGui::GetContentRegionAvail())) return;
-    ImGui::TableSetupScrollFreeze(0, 1);
-    ImGui::TableSetupColumn("Route", ImGuiTableColumnFlags_DefaultSort | ImGuiTableColumnFlags_WidthFixed, 200.0f);
-    ImGui::TableSetupColumn("Turntable s");
-    ImGui::TableSetupColumn("Reversing s");
-    ImGui::TableSetupColumn("Saved s");
-    ImGui::TableSetupColumn("Turntable L");
-    ImGui::TableSetupColumn("Reversing L");
-    ImGui::TableSetupColumn("Saved L");
-    ImGui::TableSetupColumn("Saved tyre mm");
-    const std::string cost_header = std::string("Saved ") + currency;
-    ImGui::TableSetupColumn(cost_header.c_str());
+    ImGui::TableSetupScrollFreeze(0, 2);
+    ImGui::TableSetupColumn("Route", ImGuiTableColumnFlags_DefaultSort, 1.7f);
+    for (const char* name : {"turntable", "reversing", "saved", "turntable", "reversing", "saved", "saved"}) {
+        ImGui::TableSetupColumn(name);
+    }
+    ImGui::TableSetupColumn("saved ", 0, 1.3f);
+    // A group row over the sortable header row names the quantity and unit.
+    ImGui::TableNextRow(ImGuiTableRowFlags_Headers);
+    const std::string cost_group = std::string("Cost, ") + currency;
+    const char* groups[kColumnCount] = {"", "Time (s)", "", "", "Fuel (L)", "", "", "Tyre (mm)", cost_group.c_str()};
+    for (int column = 0; column < kColumnCount; ++column) {
+        ImGui::TableSetColumnIndex(column);
+        ImGui::TextDisabled("%s", groups[column]);
+    }
     ImGui::TableHeadersRow();
 
     for (int r : sortedOrder(solution, ImGui::TableGetSortSpecs())) {

@@ -61,6 +61,7 @@ void applyTheme() {
     c[ImGuiCol_TableHeaderBg] = ImVec4(0.15f, 0.165f, 0.20f, 1.0f);
     c[ImGuiCol_TableRowBgAlt] = ImVec4(1.0f, 1.0f, 1.0f, 0.025f);
     c[ImGuiCol_Separator] = c[ImGuiCol_Border];
+    c[ImGuiCol_ModalWindowDimBg] = ImVec4(0.0f, 0.0f, 0.0f, 0.55f);
 }
 
 }  // namespace haulpath::ui
