@@ -1,0 +1,105 @@
+// Files, settings and recovery through the shared UI, with no display.
+#include <doctest/doctest.h>
+
+#include <fstream>
+
+#include "recovery.h"
+#include "settings.h"
+#include "ui_harness.h"
+
+namespace {
+
+using haulpath::test::UiHarness;
+using haulpath::test::writeSmallProject;
+namespace ui = haulpath::ui;
+
+struct TempProject {
+    std::string path = (std::filesystem::temp_directory_path() / "haulpath_ui_files_site.json").string();
+    TempProject() { writeSmallProject(path); }
+    ~TempProject() { std::filesystem::remove(path); }
+};
+
+}  // namespace
+
+TEST_CASE("an invalid project shows its error and keeps the current scene") {
+    TempProject project;
+    UiHarness h(project.path);
+    const std::string bad = h.tempPath("bad.json");
+    std::ofstream(bad) << R"({"haulpath_project": 1, "pairs": [], "dumps": [{"name": "A", "x_m": 0, "y_m": 0, "bearing_deg": "north"}]})";
+    CHECK_FALSE(ui::openProject(h.state, bad));
+    CHECK(h.state.doc.error.find("/dumps/0/bearing_deg") != std::string::npos);
+    CHECK(h.state.doc.path == project.path);
+    REQUIRE(h.state.scene.dumps.size() == 1);
+    CHECK(h.state.scene.dumps[0].name == "Front");
+    h.frame();
+    CHECK(ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel));
+}
+
+TEST_CASE("edits mark the title unsaved; New asks first; Discard starts a new project") {
+    TempProject project;
+    UiHarness h(project.path);
+    CHECK(ui::windowTitle(h.state).find("unsaved") == std::string::npos);
+    h.state.scene.dumps[0].pose.x_m += 5.0;
+    h.frame();
+    CHECK(h.state.doc.dirty);
+    CHECK(ui::windowTitle(h.state).find("unsaved") != std::string::npos);
+
+    ui::requestAction(h.state, ui::PendingAction::New);
+    CHECK(h.state.doc.prompt_open);
+    CHECK(h.state.scene.dumps.size() == 1);  // nothing discarded yet
+    h.frame();
+    CHECK(ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel));
+
+    // The same answer a click on Discard gives.
+    h.state.doc.dirty = false;
+    ui::requestAction(h.state, ui::PendingAction::New);
+    CHECK(h.state.scene.dumps.empty());
+    CHECK(h.state.doc.path.empty());
+}
+
+TEST_CASE("settings round-trip through the config folder") {
+    const std::string dir = (std::filesystem::temp_directory_path() / "haulpath_ui_settings_test").string();
+    std::filesystem::create_directories(dir);
+    ui::Settings settings;
+    settings.window_width_px = 1234;
+    settings.window_height_px = 777;
+    settings.show_grid = false;
+    settings.variant_shown = 1;
+    ui::addRecentFile(settings, "/a/one.json");
+    ui::addRecentFile(settings, "/b/two.json");
+    ui::addRecentFile(settings, "/a/one.json");
+    REQUIRE(ui::saveSettings(settings, dir));
+    const ui::Settings loaded = ui::loadSettings(dir);
+    CHECK(loaded.window_width_px == 1234);
+    CHECK(loaded.window_height_px == 777);
+    CHECK_FALSE(loaded.show_grid);
+    CHECK(loaded.variant_shown == 1);
+    REQUIRE(loaded.recent_files.size() == 2);
+    CHECK(loaded.recent_files[0] == "/a/one.json");
+    CHECK(loaded.recent_files[1] == "/b/two.json");
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("unsaved work is copied every 30 s and offered back after a crash") {
+    TempProject project;
+    UiHarness h(project.path);
+    h.state.scene.dumps[0].pose.x_m = 42.0;
+    h.frame();
+    REQUIRE(h.state.doc.dirty);
+    const double start_s = h.state.doc.last_recovery_s;
+    ui::updateRecovery(h.state, start_s + 10.0);
+    CHECK_FALSE(ui::recoveryAvailable(h.state));
+    ui::updateRecovery(h.state, start_s + ui::kRecoveryIntervalS + 1.0);
+    REQUIRE(ui::recoveryAvailable(h.state));
+
+    // A later session finds the copy.
+    h.state.scene.dumps[0].pose.x_m = 0.0;
+    REQUIRE(ui::recoverProject(h.state));
+    CHECK(h.state.scene.dumps[0].pose.x_m == 42.0);
+    CHECK(h.state.doc.path == project.path);
+    CHECK(h.state.doc.dirty);
+
+    // Saving clears it.
+    REQUIRE(ui::saveProjectTo(h.state, h.tempPath("saved.json")));
+    CHECK_FALSE(ui::recoveryAvailable(h.state));
+}
