@@ -5,7 +5,11 @@ set(HAULPATH_CORE_SOURCES
   src/dubins.cpp
   src/point_approach.cpp
   src/turntable_entry.cpp
+  src/turntable_entry_exact.cpp
   src/reverse_approach.cpp
+  src/approach_objective.cpp
+  src/reverse_point_search.cpp
+  src/reverse_rule.cpp
   src/kinematics.cpp
   src/cost_model.cpp
   src/scene.cpp

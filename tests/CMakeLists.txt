@@ -9,7 +9,9 @@ set(HAULPATH_TESTS
   test_reference
   test_point_approach
   test_turntable_entry
+  test_turntable_exact
   test_reverse_approach
+  test_reverse_rules
   test_kinematics
   test_cost_model
   test_solve

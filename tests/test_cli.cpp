@@ -166,7 +166,7 @@ TEST_CASE("solve --format csv prints a header with units and three rows a route"
         CHECK(result.exit_code == 0);
         const std::vector<std::string> lines = lines_of(result.out);
         REQUIRE(lines.size() == 1 + 4 * 3 + 1);
-        CHECK(lines[0] == "pair,dump,variant,form,length_m,time_s,fuel_l,tyre_mm,cost_AUD");
+        CHECK(lines[0] == "pair,dump,variant,form,rule,length_m,time_s,fuel_l,tyre_mm,cost_AUD");
         CHECK(starts_with(lines[1], "West,Front,turntable,"));
         CHECK(starts_with(lines[13], ",,annual,"));
     }

@@ -190,6 +190,16 @@ void check_same_scene(const Scene& a, const Scene& b) {
     check_same(a.costs.per_litre_fuel, b.costs.per_litre_fuel, "per_litre_fuel");
     check_same(a.costs.per_mm_tyre, b.costs.per_mm_tyre, "per_mm_tyre");
     CHECK(a.solver.dubins_words == b.solver.dubins_words);
+    CHECK(a.solver.turntable_entry == b.solver.turntable_entry);
+    CHECK(a.solver.reverse_point == b.solver.reverse_point);
+    REQUIRE(a.solver.min_reverse_straight_m.has_value() == b.solver.min_reverse_straight_m.has_value());
+    if (a.solver.min_reverse_straight_m) {
+        check_same(*a.solver.min_reverse_straight_m, *b.solver.min_reverse_straight_m, "min_reverse_straight_m");
+    }
+    REQUIRE(a.solver.max_reverse_length_m.has_value() == b.solver.max_reverse_length_m.has_value());
+    if (a.solver.max_reverse_length_m) {
+        check_same(*a.solver.max_reverse_length_m, *b.solver.max_reverse_length_m, "max_reverse_length_m");
+    }
     REQUIRE(a.pairs.size() == b.pairs.size());
     for (std::size_t i = 0; i < a.pairs.size(); ++i) {
         CHECK(a.pairs[i].name == b.pairs[i].name);
@@ -310,6 +320,10 @@ TEST_CASE("every field of a complete project is read") {
     CHECK(scene.costs.currency == "USD");
     CHECK(scene.costs.per_mm_tyre == 4100.0);
     CHECK(scene.solver.dubins_words == WordSet::Paper);
+    CHECK(scene.solver.turntable_entry == TurntableEntryRule::Paper);
+    CHECK(scene.solver.reverse_point == ReversePointRule::Cheapest);
+    CHECK(scene.solver.min_reverse_straight_m == 12.5);
+    CHECK(scene.solver.max_reverse_length_m == 80.0);
 
     REQUIRE(scene.pairs.size() == 2);
     CHECK(scene.pairs[0].name == "West");
@@ -518,6 +532,65 @@ TEST_CASE("the Dubins word set is all or paper") {
           WordSet::Paper);
 }
 
+TEST_CASE("the solver's rules take their words, the limits a number or null") {
+    CHECK(error_of(project(R"("solver": {"turntable_entry": "shortest"})")) ==
+          R"(site.json: /solver/turntable_entry: expected "exact" or "paper", got "shortest")");
+    CHECK(error_of(project(R"("solver": {"reverse_point": "quickest"})")) ==
+          R"(site.json: /solver/reverse_point: expected "paper", "fastest" or "cheapest", got "quickest")");
+    CHECK(error_of(project(R"("solver": {"reverse_point": null})")) ==
+          R"(site.json: /solver/reverse_point: expected "paper", "fastest" or "cheapest", got null)");
+    CHECK(error_of(project(R"("solver": {"min_reverse_straight_m": -1})")) ==
+          "site.json: /solver/min_reverse_straight_m: must be at least 0, got -1");
+    CHECK(error_of(project(R"("solver": {"min_reverse_straight_m": "15"})")) ==
+          R"(site.json: /solver/min_reverse_straight_m: expected a number or null, got "15")");
+    CHECK(error_of(project(R"("solver": {"max_reverse_length_m": 0})")) ==
+          "site.json: /solver/max_reverse_length_m: must be greater than 0, got 0");
+    CHECK(error_of(project(R"("solver": {"max_reverse_length_m": [40]})")) ==
+          "site.json: /solver/max_reverse_length_m: expected a number or null, got [40]");
+
+    const SolverSettings defaults = parse(project()).scene.solver;
+    CHECK(defaults.turntable_entry == TurntableEntryRule::Exact);
+    CHECK(defaults.reverse_point == ReversePointRule::Fastest);
+    CHECK_FALSE(defaults.min_reverse_straight_m.has_value());
+    CHECK_FALSE(defaults.max_reverse_length_m.has_value());
+    CHECK(defaults.effective_min_reverse_straight_m() == kDefaultMinReverseStraightM);
+
+    const SolverSettings set = parse(project(R"("solver": {"turntable_entry": "paper", "reverse_point": "paper",
+        "min_reverse_straight_m": 0, "max_reverse_length_m": 60.5})")).scene.solver;
+    CHECK(set.turntable_entry == TurntableEntryRule::Paper);
+    CHECK(set.reverse_point == ReversePointRule::Paper);
+    CHECK(set.min_reverse_straight_m == 0.0);
+    CHECK(set.max_reverse_length_m == 60.5);
+
+    // null is "not set": the rule's own minimum, and no maximum.
+    const SolverSettings unset = parse(project(R"("solver": {"reverse_point": "paper",
+        "min_reverse_straight_m": null, "max_reverse_length_m": null})")).scene.solver;
+    CHECK_FALSE(unset.min_reverse_straight_m.has_value());
+    CHECK_FALSE(unset.max_reverse_length_m.has_value());
+    CHECK(unset.effective_min_reverse_straight_m() == 0.0);
+    CHECK(parse(project(R"("solver": {"reverse_point": "cheapest"})")).scene.solver.effective_min_reverse_straight_m() ==
+          kDefaultMinReverseStraightM);
+}
+
+TEST_CASE("the solver's settings are written, unset limits as null, and read back exactly") {
+    const nlohmann::json defaults = nlohmann::json::parse(serialize_project(Scene{}));
+    CHECK(at(defaults, "/solver") == nlohmann::json::parse(R"({"dubins_words": "all", "turntable_entry": "exact",
+        "reverse_point": "fastest", "min_reverse_straight_m": null, "max_reverse_length_m": null})"));
+    Scene scene;
+    scene.solver.turntable_entry = TurntableEntryRule::Paper;
+    scene.solver.reverse_point = ReversePointRule::Cheapest;
+    scene.solver.min_reverse_straight_m = 0.1;
+    scene.solver.max_reverse_length_m = 1.0 / 3.0;
+    const nlohmann::json saved = nlohmann::json::parse(serialize_project(scene));
+    CHECK(at(saved, "/solver/turntable_entry") == "paper");
+    CHECK(at(saved, "/solver/reverse_point") == "cheapest");
+    CHECK(at(saved, "/solver/min_reverse_straight_m") == 0.1);
+    check_same_scene(round_trip(scene), scene);
+    scene.solver.reverse_point = ReversePointRule::Paper;
+    scene.solver.min_reverse_straight_m.reset();
+    check_same_scene(round_trip(scene), scene);
+}
+
 TEST_CASE("names must be unique") {
     const std::string dumps = "[" + dump_json("Front") + "," + dump_json("Front") + "]";
     CHECK(error_of(project("", "[]", dumps)) == R"(site.json: /dumps/1/name: duplicate dump name "Front")");
@@ -719,6 +792,10 @@ TEST_CASE("every section and parameter is written, indented by two spaces") {
         "/costs/per_litre_fuel",
         "/costs/per_mm_tyre",
         "/solver/dubins_words",
+        "/solver/turntable_entry",
+        "/solver/reverse_point",
+        "/solver/min_reverse_straight_m",
+        "/solver/max_reverse_length_m",
         "/pairs",
         "/dumps",
         "/routes",

@@ -124,6 +124,7 @@ TEST_CASE("the table aligns its columns and rounds to the stated precision") {
         "  turntable  LS / LSR        123.4    98.7    2.34   0.000123     12.35",
         "  reverse    RS / LSR|R      150.2   140.0    3.10   0.000160     16.00",
         "  saving                              41.4    0.76   0.000037      3.65",
+        "  rules: turntable paper: direct; reverse one cusp",
         "",
         "North, \"old\" -> Rear",
         "  error: waypoint 2 unreachable, too close",
@@ -242,16 +243,16 @@ TEST_CASE("JSON carries every field, with poses as bearings") {
 
 TEST_CASE("CSV quotes per RFC 4180 and keeps full precision") {
     const std::string expected =
-        "pair,dump,variant,form,length_m,time_s,fuel_l,tyre_mm,cost_AUD\n"
-        "West,Front,turntable,LS / LSR,123.44,98.66,2.3449,0.00012345,12.3456\n"
-        "West,Front,reverse,RS / LSR|R,150.21,140.04,3.1,0.00016,16\n"
-        "West,Front,saving,,,41.38,0.7551,0.00003655,3.6544\n"
-        "\"North, \"\"old\"\"\",Rear,error,\"waypoint 2 unreachable, too close\",,,,,\n"
-        "West,Rear,turntable,LSL+LS / RS,80,60,1.5,0.0001,10\n"
-        "West,Rear,reverse,LS / RS|L,75.06,57.5,1.4,0.00009,9.996\n"
-        "West,Rear,saving,,,-2.5,-0.1,-0.00001,-0.004\n"
+        "pair,dump,variant,form,rule,length_m,time_s,fuel_l,tyre_mm,cost_AUD\n"
+        "West,Front,turntable,LS / LSR,paper: direct,123.44,98.66,2.3449,0.00012345,12.3456\n"
+        "West,Front,reverse,RS / LSR|R,one cusp,150.21,140.04,3.1,0.00016,16\n"
+        "West,Front,saving,,,,41.38,0.7551,0.00003655,3.6544\n"
+        "\"North, \"\"old\"\"\",Rear,error,\"waypoint 2 unreachable, too close\",,,,,,\n"
+        "West,Rear,turntable,LSL+LS / RS,,80,60,1.5,0.0001,10\n"
+        "West,Rear,reverse,LS / RS|L,,75.06,57.5,1.4,0.00009,9.996\n"
+        "West,Rear,saving,,,,-2.5,-0.1,-0.00001,-0.004\n"
         // 1234.5625 h is 4444425 s.
-        ",,annual,,,4444425,12345.6,1.234,98765.4\n";
+        ",,annual,,,,4444425,12345.6,1.234,98765.4\n";
     CHECK(report_csv(sample_solution()) == expected);
 }
 
@@ -262,9 +263,9 @@ TEST_CASE("CSV header without a currency, and a name with a line break") {
     solution.routes = {route};
     const std::vector<std::string> lines = lines_of(report_csv(solution));
     REQUIRE(lines.size() >= 3);
-    CHECK(lines[0] == "pair,dump,variant,form,length_m,time_s,fuel_l,tyre_mm,cost");
+    CHECK(lines[0] == "pair,dump,variant,form,rule,length_m,time_s,fuel_l,tyre_mm,cost");
     CHECK(lines[1] == "West,\"Rear");
-    CHECK(lines[2] == "lower bench\",turntable,LSL+LS / RS,80,60,1.5,0.0001,10");
+    CHECK(lines[2] == "lower bench\",turntable,LSL+LS / RS,,80,60,1.5,0.0001,10");
 }
 
 TEST_CASE("negative zero never shows as a minus sign") {
@@ -274,5 +275,5 @@ TEST_CASE("negative zero never shows as a minus sign") {
     solution.annual.time_h = -0.03125;  // exact in binary: -112.5 s
     const std::string table = report_table(solution);
     CHECK(table.find("-0") == std::string::npos);
-    CHECK(report_csv(solution).find(",,annual,,,-112.5,0,0,0\n") != std::string::npos);
+    CHECK(report_csv(solution).find(",,annual,,,,-112.5,0,0,0\n") != std::string::npos);
 }

@@ -93,7 +93,7 @@ TEST_CASE("a straight run onto a front turntable, worked by hand") {
     REQUIRE(sol.routes.size() == 1);
     const VariantResult& t = sol.routes[0].turntable;
     CHECK(t.form == "S / S");
-    CHECK(t.rule == "paper: direct");
+    CHECK(t.rule == "exact: direct");
     CHECK(t.length_m == doctest::Approx(400.0));
     CHECK(t.rotation_s == doctest::Approx(35.0));  // a half turn at 6 deg/s, 1.2 deg/s^2
     // In: 197.857 m at 10 km/h then 1.543 s braking. Out: 5.556 s to full speed
@@ -146,7 +146,7 @@ TEST_CASE("a pinned reverse point is used as given") {
     CHECK(r.reverse.reverse_point_pinned);
     CHECK_POSE_REACHED(r.reverse.reverse_point, pinned);
     check_route_geometry(scene, r);
-    CHECK(sol.routes[0].reverse.rule.rfind("paper: ", 0) == 0);
+    CHECK(sol.routes[0].reverse.rule.rfind("fastest: ", 0) == 0);
 }
 
 TEST_CASE("the paper's word set keeps CCC words out of every section") {

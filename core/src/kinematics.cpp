@@ -17,33 +17,16 @@ const char* phase_name(PhaseKind kind) {
 
 namespace {
 
-struct Builder {
-    std::vector<Phase>& phases;
-    Gear gear;
-    bool loaded;
-
-    void add(PhaseKind kind, double distance_m, double v0_mps, double v1_mps) {
-        if (distance_m <= 0.0) return;
-        Phase phase;
-        phase.kind = kind;
-        phase.gear = gear;
-        phase.loaded = loaded;
-        phase.distance_m = distance_m;
-        phase.start_speed_mps = v0_mps;
-        phase.end_speed_mps = v1_mps;
-        // Constant acceleration: time is distance over mean speed.
-        phase.duration_s = 2.0 * distance_m / (v0_mps + v1_mps);
-        phases.push_back(phase);
-    }
-};
+void add_piece(DriveProfile& profile, PhaseKind kind, double distance_m, double v0_mps, double v1_mps) {
+    if (distance_m <= 0.0) return;
+    profile.pieces[static_cast<std::size_t>(profile.count++)] = {kind, distance_m, v0_mps, v1_mps};
+}
 
 }  // namespace
 
-std::vector<Phase> drive_phases(double length_m, Boundary start, Boundary end,
-                                const LinearLimits& limits, Gear gear, bool loaded) {
-    std::vector<Phase> phases;
-    if (length_m <= kLengthEpsM) return phases;
-    Builder b{phases, gear, loaded};
+DriveProfile drive_profile(double length_m, Boundary start, Boundary end, const LinearLimits& limits) {
+    DriveProfile profile;
+    if (length_m <= kLengthEpsM) return profile;
     const double v = limits.max_speed_mps;
     const double acc = limits.acceleration_mps2;
     const double dec = limits.deceleration_mps2;
@@ -51,22 +34,41 @@ std::vector<Phase> drive_phases(double length_m, Boundary start, Boundary end,
     const double dec_m = end == Boundary::Rest ? v * v / (2.0 * dec) : 0.0;
 
     if (acc_m + dec_m <= length_m) {
-        b.add(PhaseKind::Accelerate, acc_m, 0.0, v);
-        b.add(PhaseKind::Cruise, length_m - acc_m - dec_m, v, v);
-        b.add(PhaseKind::Decelerate, dec_m, v, 0.0);
+        add_piece(profile, PhaseKind::Accelerate, acc_m, 0.0, v);
+        add_piece(profile, PhaseKind::Cruise, length_m - acc_m - dec_m, v, v);
+        add_piece(profile, PhaseKind::Decelerate, dec_m, v, 0.0);
     } else if (start == Boundary::Rest && end == Boundary::Rest) {
         // Triangular: the peak speed at which accelerating then braking fills the length.
         const double peak = std::sqrt(2.0 * length_m * acc * dec / (acc + dec));
         const double up_m = peak * peak / (2.0 * acc);
-        b.add(PhaseKind::Accelerate, up_m, 0.0, peak);
-        b.add(PhaseKind::Decelerate, length_m - up_m, peak, 0.0);
+        add_piece(profile, PhaseKind::Accelerate, up_m, 0.0, peak);
+        add_piece(profile, PhaseKind::Decelerate, length_m - up_m, peak, 0.0);
     } else if (start == Boundary::Rest) {
         // Leaves the section still accelerating.
-        b.add(PhaseKind::Accelerate, length_m, 0.0, std::sqrt(2.0 * acc * length_m));
+        add_piece(profile, PhaseKind::Accelerate, length_m, 0.0, std::sqrt(2.0 * acc * length_m));
     } else {
         // Too short to brake from full speed: the truck arrives at the section
         // slower, at the speed from which it can just stop within it.
-        b.add(PhaseKind::Decelerate, length_m, std::sqrt(2.0 * dec * length_m), 0.0);
+        add_piece(profile, PhaseKind::Decelerate, length_m, std::sqrt(2.0 * dec * length_m), 0.0);
+    }
+    return profile;
+}
+
+std::vector<Phase> drive_phases(double length_m, Boundary start, Boundary end,
+                                const LinearLimits& limits, Gear gear, bool loaded) {
+    const DriveProfile profile = drive_profile(length_m, start, end, limits);
+    std::vector<Phase> phases;
+    for (int i = 0; i < profile.count; ++i) {
+        const ProfilePiece& piece = profile.pieces[static_cast<std::size_t>(i)];
+        Phase phase;
+        phase.kind = piece.kind;
+        phase.gear = gear;
+        phase.loaded = loaded;
+        phase.distance_m = piece.distance_m;
+        phase.start_speed_mps = piece.start_speed_mps;
+        phase.end_speed_mps = piece.end_speed_mps;
+        phase.duration_s = piece.duration_s();
+        phases.push_back(phase);
     }
     return phases;
 }

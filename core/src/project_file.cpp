@@ -396,7 +396,29 @@ constexpr WaypointList kWaypointLists[] = {
     {"outbound", &RouteWaypoints::outbound},
 };
 
-const char* word_set_name(WordSet words) { return words == WordSet::Paper ? "paper" : "all"; }
+// The words a solver setting is written as; one table reads and writes each.
+template <class Value>
+struct Choice {
+    const char* name;
+    Value value;
+};
+
+constexpr Choice<WordSet> kWordSets[] = {{"all", WordSet::All}, {"paper", WordSet::Paper}};
+
+constexpr Choice<TurntableEntryRule> kTurntableEntryRules[] = {{"exact", TurntableEntryRule::Exact},
+                                                               {"paper", TurntableEntryRule::Paper}};
+
+constexpr Choice<ReversePointRule> kReversePointRules[] = {{"paper", ReversePointRule::Paper},
+                                                           {"fastest", ReversePointRule::Fastest},
+                                                           {"cheapest", ReversePointRule::Cheapest}};
+
+template <class Value, std::size_t N>
+const char* choice_name(const Choice<Value> (&choices)[N], Value value) {
+    for (const Choice<Value>& choice : choices) {
+        if (choice.value == value) return choice.name;
+    }
+    return choices[0].name;
+}
 
 template <class Params, std::size_t N>
 void read_numbers(ObjectReader& object, const NumberField<Params> (&fields)[N], Params& params) {
@@ -478,18 +500,44 @@ void read_costs(ObjectReader& root, CostRates& costs) {
     });
 }
 
+// A key whose value is one of a few words. `expected` lists them for the message.
+template <class Value, std::size_t N>
+void read_choice(ObjectReader& object, const std::string& key, const Choice<Value> (&choices)[N],
+                 const char* expected, Value& value) {
+    const Json* json = object.optional(key);
+    if (json == nullptr) return;
+    for (const Choice<Value>& choice : choices) {
+        if (*json == choice.name) {
+            value = choice.value;
+            return;
+        }
+    }
+    object.context().fail(object.pointer_to(key), std::string("expected ") + expected + ", got " + shown_value(*json));
+}
+
+// A number, or null for "not set" (the rule's default, or no limit).
+void read_optional_limit(ObjectReader& object, const std::string& key, Range range, std::optional<double>& limit) {
+    const Json* value = object.optional(key);
+    if (value == nullptr) return;
+    if (value->is_null()) {
+        limit.reset();
+        return;
+    }
+    if (!value->is_number()) {
+        object.context().fail(object.pointer_to(key), "expected a number or null, got " + shown_value(*value));
+    }
+    limit = read_number(object.context(), *value, object.pointer_to(key), range);
+}
+
 void read_solver(ObjectReader& root, SolverSettings& solver) {
     read_optional_object(root, "solver", [&](ObjectReader& object) {
-        const Json* value = object.optional("dubins_words");
-        if (value == nullptr) return;
-        for (WordSet words : {WordSet::All, WordSet::Paper}) {
-            if (*value == word_set_name(words)) {
-                solver.dubins_words = words;
-                return;
-            }
-        }
-        object.context().fail(object.pointer_to("dubins_words"),
-                              "expected \"all\" or \"paper\", got " + shown_value(*value));
+        read_choice(object, "dubins_words", kWordSets, "\"all\" or \"paper\"", solver.dubins_words);
+        read_choice(object, "turntable_entry", kTurntableEntryRules, "\"exact\" or \"paper\"",
+                    solver.turntable_entry);
+        read_choice(object, "reverse_point", kReversePointRules, "\"paper\", \"fastest\" or \"cheapest\"",
+                    solver.reverse_point);
+        read_optional_limit(object, "min_reverse_straight_m", Range::NonNegative, solver.min_reverse_straight_m);
+        read_optional_limit(object, "max_reverse_length_m", Range::Positive, solver.max_reverse_length_m);
     });
 }
 
@@ -824,6 +872,21 @@ Json costs_json(const CostRates& costs) {
     return object;
 }
 
+// null, not absent, for a limit left unset, so that the file shows it exists.
+Json optional_number_json(const std::optional<double>& value) {
+    return value ? number_json(*value) : Json(nullptr);
+}
+
+Json solver_json(const SolverSettings& solver) {
+    Json object = Json::object();
+    object["dubins_words"] = choice_name(kWordSets, solver.dubins_words);
+    object["turntable_entry"] = choice_name(kTurntableEntryRules, solver.turntable_entry);
+    object["reverse_point"] = choice_name(kReversePointRules, solver.reverse_point);
+    object["min_reverse_straight_m"] = optional_number_json(solver.min_reverse_straight_m);
+    object["max_reverse_length_m"] = optional_number_json(solver.max_reverse_length_m);
+    return object;
+}
+
 Json pair_json(const EntryExitPair& pair) {
     Json object = Json::object();
     object["name"] = pair.name;
@@ -905,8 +968,7 @@ std::string serialize_project(const Scene& scene) {
     root["turntable"] = numbers_json(kTurntableFields, scene.turntable);
     root["operations"] = numbers_json(kOperationsFields, scene.operations);
     root["costs"] = costs_json(scene.costs);
-    root["solver"] = Json::object();
-    root["solver"]["dubins_words"] = word_set_name(scene.solver.dubins_words);
+    root["solver"] = solver_json(scene.solver);
     root["pairs"] = list_json(scene.pairs, pair_json);
     root["dumps"] = list_json(scene.dumps, dump_json);
     root["routes"] = list_json(scene.routes, route_json);

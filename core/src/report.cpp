@@ -170,6 +170,14 @@ std::vector<std::string> saving_row(const Saving& saving) {
             fixed(saving.cost, kMoneyDecimals)};
 }
 
+// Which rules produced the two paths, under the rows they explain; free text,
+// so a long rule does not widen the columns.
+std::string rules_line(const RouteResult& route) {
+    if (route.turntable.rule.empty() && route.reverse.rule.empty()) return "";
+    const auto shown = [](const std::string& rule) { return rule.empty() ? std::string("-") : rule; };
+    return "  rules: turntable " + shown(route.turntable.rule) + "; reverse " + shown(route.reverse.rule);
+}
+
 std::string routes_table(const Solution& solution) {
     TextTable table({{"route", Align::Left},
                      {"form", Align::Left},
@@ -189,6 +197,7 @@ std::string routes_table(const Solution& solution) {
         table.add_row(variant_row("turntable", route.turntable));
         table.add_row(variant_row("reverse", route.reverse));
         table.add_row(saving_row(route.saving));
+        if (const std::string rules = rules_line(route); !rules.empty()) table.add_line(rules);
     }
     return table.render();
 }
@@ -320,18 +329,18 @@ std::string csv_line(const std::vector<std::string>& fields) {
 }
 
 std::string csv_variant(const RouteResult& route, const char* name, const VariantResult& variant) {
-    return csv_line({route.pair, route.dump, name, variant.form, shortest(variant.length_m),
+    return csv_line({route.pair, route.dump, name, variant.form, variant.rule, shortest(variant.length_m),
                      shortest(variant.time_s), shortest(variant.fuel_l), shortest(variant.tyre_mm),
                      shortest(variant.cost)});
 }
 
 std::string csv_route(const RouteResult& route) {
     if (!route.error.empty()) {
-        return csv_line({route.pair, route.dump, "error", route.error, "", "", "", "", ""});
+        return csv_line({route.pair, route.dump, "error", route.error, "", "", "", "", "", ""});
     }
     const Saving& saving = route.saving;
     return csv_variant(route, "turntable", route.turntable) + csv_variant(route, "reverse", route.reverse) +
-           csv_line({route.pair, route.dump, "saving", "", "", shortest(saving.time_s), shortest(saving.fuel_l),
+           csv_line({route.pair, route.dump, "saving", "", "", "", shortest(saving.time_s), shortest(saving.fuel_l),
                      shortest(saving.tyre_mm), shortest(saving.cost)});
 }
 
@@ -339,7 +348,7 @@ std::string csv_route(const RouteResult& route) {
 // so the annual time is given in seconds like every other row.
 std::string csv_annual(const AnnualSaving& annual) {
     constexpr double kSecondsPerHour = 3600.0;
-    return csv_line({"", "", "annual", "", "", shortest(annual.time_h * kSecondsPerHour),
+    return csv_line({"", "", "annual", "", "", "", shortest(annual.time_h * kSecondsPerHour),
                      shortest(annual.fuel_l), shortest(annual.tyre_mm), shortest(annual.cost)});
 }
 
@@ -365,7 +374,7 @@ std::string report_json(const Solution& solution) {
 }
 
 std::string report_csv(const Solution& solution) {
-    std::string out = csv_line({"pair", "dump", "variant", "form", "length_m", "time_s", "fuel_l", "tyre_mm",
+    std::string out = csv_line({"pair", "dump", "variant", "form", "rule", "length_m", "time_s", "fuel_l", "tyre_mm",
                                 cost_label(solution.currency, '_')});
     for (const RouteResult& route : solution.routes) out += csv_route(route);
     return out + csv_annual(solution.annual);

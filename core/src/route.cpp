@@ -1,8 +1,10 @@
 #include "haulpath/route.h"
 
 #include <cmath>
+#include <utility>
 
 #include "haulpath/reverse_approach.h"
+#include "haulpath/reverse_rule.h"
 #include "haulpath/turntable_entry.h"
 
 namespace haulpath {
@@ -88,9 +90,10 @@ VariantResult turntable_variant(const Scene& scene, const EntryExitPair& pair, c
     const WordSet words = scene.solver.dubins_words;
     VariantResult v;
     Section inbound = legs_through("inbound", pair.entry, waypoints.inbound_turntable, r, words);
-    const TurntableEntry entry = turntable_entry_paper(inbound.path.end_pose(), dump.pose, r, words);
+    const TurntableEntryRule rule = scene.solver.turntable_entry;
+    const TurntableEntry entry = turntable_entry(inbound.path.end_pose(), dump.pose, r, words, rule);
     add_leg(inbound, entry.path);
-    v.rule = "paper: " + entry.rule_case;
+    v.rule = (rule == TurntableEntryRule::Paper ? "paper: " : "exact: ") + entry.rule_case;
     v.rotation_rad = entry.rotation_rad;
     v.rotation_s = rotation_time_s(entry.rotation_rad, rad_from_deg(scene.turntable.max_angular_speed_degps),
                                    rad_from_deg(scene.turntable.angular_acceleration_degps2));
@@ -104,8 +107,10 @@ VariantResult turntable_variant(const Scene& scene, const EntryExitPair& pair, c
     return v;
 }
 
+// Empty, with `error` set, when no reverse point satisfies the solver's limits.
 VariantResult reverse_variant(const Scene& scene, const EntryExitPair& pair, const DumpPoint& dump,
-                              const RouteSettings* settings, const Section& outbound, const Limits& limits) {
+                              const RouteSettings* settings, const Section& outbound, const Limits& limits,
+                              std::string& error) {
     const double r = scene.truck.turning_radius_m;
     const WordSet words = scene.solver.dubins_words;
     const std::vector<Pose>& waypoints = settings ? settings->waypoints.inbound_reverse : kNoWaypoints;
@@ -118,8 +123,13 @@ VariantResult reverse_variant(const Scene& scene, const EntryExitPair& pair, con
         v.rule = "pinned";
         v.reverse_point_pinned = true;
     } else {
-        approach = reverse_approach_paper(from, dump.pose, r, words);
-        v.rule = "paper: " + approach.forward.form() + "|" + approach.reverse.form();
+        ReverseChoice choice = choose_reverse_point(from, dump.pose, scene, inbound.path.length_m());
+        if (!choice.error.empty()) {
+            error = choice.error;
+            return {};
+        }
+        approach = std::move(choice.approach);
+        v.rule = choice.rule;
     }
     add_leg(inbound, approach.forward);
     v.reverse_point = approach.reverse_point;
@@ -162,7 +172,11 @@ RouteResult solve_route(const Scene& scene, const EntryExitPair& pair, const Dum
     const Section outbound = waypoint_section("outbound", dump.pose, waypoints.outbound, pair.exit,
                                               scene.truck.turning_radius_m, scene.solver.dubins_words);
     result.turntable = turntable_variant(scene, pair, dump, waypoints, outbound, limits);
-    result.reverse = reverse_variant(scene, pair, dump, settings, outbound, limits);
+    result.reverse = reverse_variant(scene, pair, dump, settings, outbound, limits, result.error);
+    if (!result.error.empty()) {
+        result.turntable = {};
+        return result;
+    }
     if (!finite_variant(result.turntable) || !finite_variant(result.reverse)) {
         result.error = "the geometry of this route has no finite solution";
         result.turntable = {};

@@ -57,4 +57,10 @@ TurntableEntry turntable_entry_paper(const Pose& from, const Pose& dump, double 
     return best;
 }
 
+TurntableEntry turntable_entry(const Pose& from, const Pose& dump, double turning_radius_m, WordSet words,
+                               TurntableEntryRule rule) {
+    return rule == TurntableEntryRule::Paper ? turntable_entry_paper(from, dump, turning_radius_m, words)
+                                             : turntable_entry_exact(from, dump, turning_radius_m, words);
+}
+
 }  // namespace haulpath

@@ -6,13 +6,16 @@
 #include <string>
 
 #include "haulpath/dubins.h"
+#include "haulpath/scene.h"
 
 namespace haulpath {
 
 struct TurntableEntry {
     Path path;
-    // The paper's two cases: "direct" (LS/RS within the allowed range) or
-    // "right-angle" (Dubins path arriving perpendicular to the exit direction).
+    // Which case produced the path. The paper's rule: "direct" (LS/RS within
+    // the allowed range) or "right-angle" (a Dubins path arriving perpendicular
+    // to the exit direction). The exact rule: "direct" (LS/RS), "arc-arc"
+    // (LR/RL) or "boundary" (a Dubins path arriving at an edge of the range).
     std::string rule_case;
     double arrival_heading_rad = 0.0;
     double rotation_rad = 0.0;  // turntable rotation to the exit heading, in [0, pi]
@@ -27,5 +30,17 @@ double turntable_rotation_rad(double arrival_heading_rad, double exit_heading_ra
 
 TurntableEntry turntable_entry_paper(const Pose& from, const Pose& dump, double turning_radius_m,
                                      WordSet words);
+
+// The shortest path under `words` over every arrival heading in the allowed
+// 180 degrees. A shortest path over a closed range of final headings either has
+// its heading free, and a free final heading makes the last arc vanish (its
+// costate is zero at the end, by the maximum principle), leaving LS, RS, LR or
+// RL to the point; or it arrives at one of the two edges of the range.
+TurntableEntry turntable_entry_exact(const Pose& from, const Pose& dump, double turning_radius_m,
+                                     WordSet words);
+
+// The entry under `rule`.
+TurntableEntry turntable_entry(const Pose& from, const Pose& dump, double turning_radius_m, WordSet words,
+                               TurntableEntryRule rule);
 
 }  // namespace haulpath

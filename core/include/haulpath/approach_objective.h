@@ -1,0 +1,41 @@
+#pragma once
+// What a reverse point costs: the parts of a reversing trip that depend on
+// where the truck stops and reverses, in seconds (`fastest`) or money
+// (`cheapest`). The inbound section runs from full speed at the entry to rest
+// at the reverse point; the reverse runs from rest to rest; both are loaded.
+// Evaluated from the same speed profiles and Table 1 rates the route's report
+// uses, without allocating.
+#include <array>
+
+#include "haulpath/kinematics.h"
+#include "haulpath/scene.h"
+
+namespace haulpath {
+
+enum class ApproachMeasure { Time, Money };
+
+class ApproachObjective {
+public:
+    // `fixed_inbound_m`: the inbound length before the approach (waypoint legs).
+    ApproachObjective(const TruckParams& truck, const CostRates& rates, ApproachMeasure measure,
+                      double fixed_inbound_m);
+
+    // The inbound section with `forward_m` of approach after its fixed part.
+    double inbound(double forward_m) const;
+    // Reversing `reverse_m` into the dump.
+    double reverse(double reverse_m) const;
+    double operator()(double forward_m, double reverse_m) const { return inbound(forward_m) + reverse(reverse_m); }
+
+private:
+    // Per second of each phase kind (accelerate, cruise, decelerate) in a gear.
+    using Rates = std::array<double, 3>;
+    static double cost_of(const DriveProfile& profile, const Rates& per_s);
+
+    LinearLimits forward_limits_;
+    LinearLimits reverse_limits_;
+    Rates forward_per_s_{};
+    Rates reverse_per_s_{};
+    double fixed_inbound_m_ = 0.0;
+};
+
+}  // namespace haulpath

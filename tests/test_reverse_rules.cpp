@@ -1,0 +1,258 @@
+// The reverse point rules `fastest` and `cheapest` against a dense search over
+// the reverse point's free parameters (the reverse arc's hand and turn, the
+// straight's length), timed and costed by the route's own speed profiles and
+// Table 1 rates; and the paper's rule, the limits and their messages.
+#include <algorithm>
+#include <vector>
+
+#include "haulpath/cost_model.h"
+#include "haulpath/reverse_point_search.h"
+#include "haulpath/reverse_rule.h"
+#include "haulpath/route.h"
+#include "test_support.h"
+
+using namespace haulpath;
+using namespace haulpath::test;
+
+namespace {
+
+constexpr double kR = 28.4;
+
+// The part of a reversing trip that depends on the reverse point, from the
+// route's phases: the inbound drive (after `fixed_m` of waypoint legs) and the
+// reverse, in seconds or money.
+double approach_value(const Scene& scene, double fixed_m, double forward_m, double reverse_m, bool money_wanted) {
+    const TruckParams& t = scene.truck;
+    const LinearLimits forward{mps_from_kmh(t.max_forward_speed_kmh), t.acceleration_mps2, t.deceleration_mps2};
+    const LinearLimits reverse{mps_from_kmh(t.max_reverse_speed_kmh), t.acceleration_mps2, t.deceleration_mps2};
+    std::vector<Phase> phases =
+        drive_phases(fixed_m + forward_m, Boundary::FullSpeed, Boundary::Rest, forward, Gear::Forward, true);
+    const std::vector<Phase> back = drive_phases(reverse_m, Boundary::Rest, Boundary::Rest, reverse, Gear::Reverse, true);
+    phases.insert(phases.end(), back.begin(), back.end());
+    apply_rates(phases, t);
+    const TripCost trip = total(phases, scene.costs);
+    return money_wanted ? trip.cost : trip.time_s;
+}
+
+struct DenseResult {
+    double value = INFINITY;
+    double reverse_m = 0.0;
+};
+
+// Every reverse arc of either hand in 0.5 degree steps over the full turn, and
+// every straight from the minimum in 0.5 m steps up to 40 m longer, within the
+// maximum length. The cusp is found by driving out of the dump with `advance`.
+// A cell is skipped only when its reverse alone costs more than the best found,
+// which cannot change the minimum.
+DenseResult dense_search(const Scene& scene, const Pose& from, const Pose& dump, double fixed_m, bool money_wanted) {
+    const double min_m = scene.solver.effective_min_reverse_straight_m();
+    const double max_m = scene.solver.max_reverse_length_m.value_or(INFINITY);
+    DenseResult best;
+    for (int j = 0; j <= 80; ++j) {
+        const double s = min_m + 0.5 * j;
+        if (s > max_m) break;
+        for (int i = 0; i < 720; ++i) {
+            const double arc_m = kR * rad_from_deg(0.5 * i);
+            if (arc_m + s > max_m) break;
+            if (approach_value(scene, fixed_m, 0.0, arc_m + s, money_wanted) >= best.value) break;
+            for (Steer side : {Steer::Left, Steer::Right}) {
+                const Pose lined_up = drive(dump, Steer::Straight, s, kR);
+                const Pose cusp = drive(lined_up, side, arc_m, kR);
+                const double forward_m = dubins_shortest_length_m(from, cusp, kR, scene.solver.dubins_words);
+                const double value = approach_value(scene, fixed_m, forward_m, arc_m + s, money_wanted);
+                if (value < best.value) best = {value, arc_m + s};
+            }
+        }
+    }
+    return best;
+}
+
+// The rule's approach, timed and costed the same way.
+double rule_value(const Scene& scene, const ReverseChoice& choice, double fixed_m, bool money_wanted) {
+    return approach_value(scene, fixed_m, choice.approach.forward.length_m(), choice.approach.reverse.length_m(),
+                          money_wanted);
+}
+
+Scene scene_with(ReversePointRule rule) {
+    Scene scene;
+    scene.solver.reverse_point = rule;
+    return scene;
+}
+
+// A start anywhere, or (every other case) within 60 m of the dump each way.
+Pose start_near(Rng& rng, const Pose& dump, int i) {
+    if (i % 2) return rng.pose(150.0);
+    return {dump.x_m + rng.uniform(-60, 60), dump.y_m + rng.uniform(-60, 60), rng.uniform(0, kTwoPi)};
+}
+
+// The rule against the dense search and against the paper's rule with the same
+// straight, on seeded cases that vary the straight, the word set and the
+// waypoint legs before the approach.
+void check_against_dense(ReversePointRule rule, bool money_wanted, unsigned seed, int cases, double max_span_m) {
+    Rng rng(seed);
+    for (int i = 0; i < cases; ++i) {
+        Scene scene = scene_with(rule);
+        if (i % 3 == 1) scene.solver.min_reverse_straight_m = 0.0;
+        if (i % 4 == 2) scene.solver.dubins_words = WordSet::Paper;
+        if (max_span_m > 0.0) {
+            scene.solver.max_reverse_length_m = scene.solver.effective_min_reverse_straight_m() + rng.uniform(0.0, max_span_m);
+        }
+        const Pose dump = rng.pose(100.0);
+        const Pose from = start_near(rng, dump, i);
+        const double fixed_m = i % 5 == 0 ? 120.0 : 0.0;
+        CAPTURE(i);
+        const ReverseChoice choice = choose_reverse_point(from, dump, scene, fixed_m);
+        REQUIRE(choice.error.empty());
+        CHECK_POSE_REACHED(choice.approach.forward.end_pose(), choice.approach.reverse_point);
+        CHECK_POSE_REACHED(choice.approach.reverse.end_pose(), dump);
+        CHECK(choice.approach.reverse.length_m() <= scene.solver.max_reverse_length_m.value_or(INFINITY) + 1e-9);
+        const double value = rule_value(scene, choice, fixed_m, money_wanted);
+        const DenseResult dense = dense_search(scene, from, dump, fixed_m, money_wanted);
+        // The search refines continuously, the dense one samples: it may land a
+        // hair closer to a corner of the objective, never more.
+        CHECK(value <= dense.value + 1e-3);
+        if (!scene.solver.max_reverse_length_m) {
+            Scene paper = scene;
+            paper.solver.reverse_point = ReversePointRule::Paper;
+            paper.solver.min_reverse_straight_m = scene.solver.effective_min_reverse_straight_m();
+            const ReverseChoice by_paper = choose_reverse_point(from, dump, paper, fixed_m);
+            CHECK(value <= rule_value(paper, by_paper, fixed_m, money_wanted) + 1e-9);
+        }
+    }
+}
+
+}  // namespace
+
+TEST_CASE("fastest: never slower than a dense search over the reverse point, nor than the paper's rule") {
+    check_against_dense(ReversePointRule::Fastest, false, 81, 40, 0.0);
+}
+
+TEST_CASE("cheapest: never dearer than a dense search over the reverse point, nor than the paper's rule") {
+    check_against_dense(ReversePointRule::Cheapest, true, 82, 20, 0.0);
+}
+
+TEST_CASE("fastest within a maximum reverse length: never slower than the dense search within it") {
+    check_against_dense(ReversePointRule::Fastest, false, 83, 20, 40.0);
+}
+
+TEST_CASE("every rule reverses the minimum straight into the dump, after at most one arc") {
+    Rng rng(84);
+    for (int i = 0; i < 300; ++i) {
+        const ReversePointRule rule = static_cast<ReversePointRule>(i % 3);
+        Scene scene = scene_with(rule);
+        if (i % 2) scene.solver.min_reverse_straight_m = rng.uniform(0.0, 40.0);
+        const double straight_m = scene.solver.effective_min_reverse_straight_m();
+        const Pose dump = rng.pose(100.0);
+        const Pose from = start_near(rng, dump, i);
+        CAPTURE(i);
+        const ReverseChoice choice = choose_reverse_point(from, dump, scene, 0.0);
+        REQUIRE(choice.error.empty());
+        const Path& reverse = choice.approach.reverse;
+        CHECK_POSE_REACHED(reverse.end_pose(), dump);
+        REQUIRE(reverse.segments.size() <= 2);
+        for (const Segment& seg : reverse.segments) CHECK(seg.gear == Gear::Reverse);
+        if (straight_m > kLengthEpsM) {
+            REQUIRE_FALSE(reverse.segments.empty());
+            CHECK(reverse.segments.back().steer == Steer::Straight);
+            CHECK(reverse.segments.back().length_m >= straight_m - 1e-9);
+        }
+        if (reverse.segments.size() == 2) CHECK(reverse.segments.front().steer != Steer::Straight);
+    }
+    CHECK(scene_with(ReversePointRule::Paper).solver.effective_min_reverse_straight_m() == 0.0);
+    CHECK(scene_with(ReversePointRule::Fastest).solver.effective_min_reverse_straight_m() == 15.0);
+}
+
+TEST_CASE("the rule is named with the reverse it chose") {
+    // Straight at a dump 150 m north whose exit faces north: the truck turns
+    // round ahead of it and backs straight in, the 15 m it must.
+    const Pose dump{0.0, 150.0, heading_from_bearing_rad(0.0)};
+    const Pose from{0.0, 0.0, heading_from_bearing_rad(0.0)};
+    Scene scene = scene_with(ReversePointRule::Fastest);
+    CHECK(choose_reverse_point(from, dump, scene, 0.0).rule == "fastest: S 15.0 m");
+    scene.solver.reverse_point = ReversePointRule::Cheapest;
+    CHECK(choose_reverse_point(from, dump, scene, 0.0).rule == "cheapest: S 15.0 m");
+    scene.solver.reverse_point = ReversePointRule::Paper;
+    const ReverseChoice paper = choose_reverse_point(from, dump, scene, 0.0);
+    CHECK(paper.rule == "paper: " + paper.approach.forward.form() + "|" + paper.approach.reverse.form());
+    // Elsewhere a reverse arc before the straight can save a turn round.
+    scene.solver.reverse_point = ReversePointRule::Fastest;
+    Rng rng(85);
+    int with_arc = 0;
+    for (int i = 0; i < 200; ++i) {
+        const Pose d = rng.pose(100.0);
+        const std::string rule = choose_reverse_point(start_near(rng, d, i), d, scene, 0.0).rule;
+        const bool arc = rule.rfind("fastest: L ", 0) == 0 || rule.rfind("fastest: R ", 0) == 0;
+        if (arc) {
+            ++with_arc;
+            CHECK(rule.find(" deg + S ") != std::string::npos);
+        } else {
+            CHECK(rule == "fastest: S 15.0 m");
+        }
+    }
+    CHECK(with_arc > 5);
+}
+
+TEST_CASE("no reverse point within the maximum length: a clear message, and the route shows it") {
+    Scene scene = scene_with(ReversePointRule::Fastest);
+    scene.solver.max_reverse_length_m = 10.0;
+    const Pose dump{0.0, 0.0, heading_from_bearing_rad(180.0)};
+    const Pose from{-150.0, -200.0, heading_from_bearing_rad(30.0)};
+    CHECK(choose_reverse_point(from, dump, scene, 0.0).error ==
+          "no reverse point satisfies max_reverse_length_m = 10 m: the straight into the dump alone is "
+          "min_reverse_straight_m = 15 m");
+    // Without the straight, a reverse of up to 10 m is always possible.
+    scene.solver.min_reverse_straight_m = 0.0;
+    const ReverseChoice short_reverse = choose_reverse_point(from, dump, scene, 0.0);
+    CHECK(short_reverse.error.empty());
+    CHECK(short_reverse.approach.reverse.length_m() <= 10.0 + 1e-9);
+
+    // The paper's forms are fixed: here each reverses far more than 10 m.
+    scene.solver.reverse_point = ReversePointRule::Paper;
+    const std::string paper_error = choose_reverse_point(from, dump, scene, 0.0).error;
+    CHECK(paper_error.rfind("no reverse point satisfies max_reverse_length_m = 10 m: the paper's rule reverses at least ", 0) == 0);
+    scene.solver.max_reverse_length_m.reset();
+    const double paper_m = choose_reverse_point(from, dump, scene, 0.0).approach.reverse.length_m();
+    scene.solver.max_reverse_length_m = paper_m + 1.0;
+    CHECK(choose_reverse_point(from, dump, scene, 0.0).error.empty());
+
+    // The route keeps its name and carries the message; the annual figures skip it.
+    scene.solver.reverse_point = ReversePointRule::Fastest;
+    scene.solver.min_reverse_straight_m.reset();
+    scene.solver.max_reverse_length_m = 10.0;
+    const EntryExitPair pair{"South", from, {-150.0, -210.0, heading_from_bearing_rad(210.0)}};
+    const DumpPoint front{"Front", dump};
+    const RouteResult route = solve_route(scene, pair, front, nullptr);
+    CHECK(route.pair == "South");
+    CHECK(route.error.rfind("no reverse point satisfies max_reverse_length_m = 10 m", 0) == 0);
+    CHECK(route.turntable.sections.empty());
+    CHECK(route.reverse.sections.empty());
+
+    // A pinned reverse point overrides every rule and limit.
+    RouteSettings pinned;
+    pinned.reverse_point = Pose{0.0, -40.0, heading_from_bearing_rad(180.0)};
+    const RouteResult kept = solve_route(scene, pair, front, &pinned);
+    CHECK(kept.error.empty());
+    CHECK(kept.reverse.rule == "pinned");
+}
+
+TEST_CASE("fastest over a whole route: never slower than the paper's reverse point") {
+    Rng rng(86);
+    for (int i = 0; i < 100; ++i) {
+        const EntryExitPair pair{"P", rng.pose(200.0), rng.pose(200.0)};
+        const DumpPoint dump{"D", rng.pose(60.0)};
+        RouteSettings settings;
+        if (i % 2) settings.waypoints.inbound_reverse = {rng.pose(150.0)};
+        Scene fastest = scene_with(ReversePointRule::Fastest);
+        fastest.solver.min_reverse_straight_m = 0.0;
+        Scene paper = scene_with(ReversePointRule::Paper);
+        CAPTURE(i);
+        const RouteResult a = solve_route(fastest, pair, dump, &settings);
+        const RouteResult b = solve_route(paper, pair, dump, &settings);
+        REQUIRE(a.error.empty());
+        CHECK(a.reverse.time_s <= b.reverse.time_s + 1e-9);
+        CHECK(a.reverse.rule.rfind("fastest: ", 0) == 0);
+        CHECK(b.reverse.rule.rfind("paper: ", 0) == 0);
+        // Both variants share everything but the approach.
+        CHECK(a.turntable.time_s == b.turntable.time_s);
+    }
+}
