@@ -11,6 +11,7 @@ endif()
 set(HAULPATH_UI_SOURCES
   ui/app_ui.cpp
   ui/backdrop.cpp
+  ui/calibration_tools.cpp
   ui/canvas.cpp
   ui/colours.cpp
   ui/file_browser.cpp

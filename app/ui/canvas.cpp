@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "backdrop.h"
+#include "calibration_tools.h"
 #include "colours.h"
 #include "haulpath/solve.h"
 #include "handles.h"
@@ -189,6 +190,10 @@ void handleCanvasInput(AppState& state, const PathHit& hit, bool background_hove
     if (ImGui::IsWindowHovered() && io.MouseWheel != 0.0f) {
         ui.view.zoomAt(io.MousePos, std::pow(kWheelZoomFactor, io.MouseWheel));
     }
+    if (background_hovered && !space_held && ImGui::IsMouseClicked(ImGuiMouseButton_Left) &&
+        setScaleClick(state, ui.view.screenToWorld(io.MousePos))) {
+        return;
+    }
     if (background_hovered && !space_held) {
         if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) && hit.found) {
             insertWaypointAt(state, hit);
@@ -318,6 +323,7 @@ void drawCanvas(AppState& state) {
     draw->ChannelsSetCurrent(kOver);
     drawLegend(draw, ui.view, state.solution, colour_of_route);
     drawScaleBar(draw, ui.view);
+    drawSetScale(state, draw);
     drawNorthArrow(draw, ui.view);
     if (state.site_image.missing) {
         const std::string text = "Site image not found: " + state.site_image.path + "  (Site \xe2\x86\x92 Locate image)";

@@ -6,6 +6,7 @@
 
 #include "haulpath/project_file.h"
 #include "haulpath/solve.h"
+#include "calibration_tools.h"
 #include "keys.h"
 #include "recovery.h"
 
@@ -192,8 +193,7 @@ void handleDroppedFiles(AppState& state) {
     dropped.swap(state.dropped_paths);
     for (const auto& path : dropped) {
         if (isImage(path)) {
-            state.scene.site.image = imagePathForProject(state, path);
-            state.ui.view_fitted = false;
+            setSiteImage(state, imagePathForProject(state, path), path);
         } else {
             requestAction(state, PendingAction::Open, path);
             return;
@@ -255,10 +255,7 @@ void drawFileDialogs(AppState& state) {
         switch (purpose) {
             case BrowsePurpose::OpenProject: openProject(state, chosen); break;
             case BrowsePurpose::SaveProject: saveProjectTo(state, chosen); break;
-            case BrowsePurpose::LocateImage:
-                state.scene.site.image = imagePathForProject(state, chosen);
-                state.ui.view_fitted = false;
-                break;
+            case BrowsePurpose::LocateImage: setSiteImage(state, imagePathForProject(state, chosen), chosen); break;
         }
     }
 }

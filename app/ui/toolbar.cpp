@@ -2,6 +2,7 @@
 
 #include <imgui.h>
 
+#include "calibration_tools.h"
 #include "canvas.h"
 #include "scene_edits.h"
 
@@ -35,6 +36,9 @@ void drawToolbar(AppState& state) {
     ImGui::SameLine();
     if (ImGui::Button("Fit site")) fitSite(state);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Home");
+    ImGui::SameLine();
+    if (ImGui::Button("Set scale")) beginSetScale(state);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Click two points on the image, then type the distance between them");
     ImGui::SameLine(0.0f, 24.0f);
     ImGui::TextDisabled("Show:");
     int variant = static_cast<int>(ui.variant);

@@ -15,6 +15,15 @@ namespace haulpath::ui {
 
 enum class VariantShown { Turntable, Reverse, Both };
 
+// The "set scale" tool: two clicks on the image, then the distance.
+struct ScaleTool {
+    enum class Stage { Off, FirstPoint, SecondPoint, Distance };
+    Stage stage = Stage::Off;
+    Vec2 a_m, b_m;          // the clicks, in world metres under the old calibration
+    double distance_m = 0.0;
+    bool open_popup = false;
+};
+
 struct WidgetRect {
     ImVec2 min;
     ImVec2 max;
@@ -42,6 +51,7 @@ struct UiState {
     bool show_grid = true;
     bool show_arrows = true;
     FileBrowser browser;
+    ScaleTool scale_tool;
     std::string status;        // one line at the foot of the canvas
     bool recovery_offered = false;  // a recovery copy awaits the user's answer
     // Screen rectangles of named widgets, recorded only when asked: scripted
