@@ -18,7 +18,8 @@ namespace haulpath::ui {
 namespace {
 
 constexpr double kWheelZoomFactor = 1.15;
-constexpr double kFitMarginPx = 40.0;
+// Room for the legend, scale bar and north arrow around the site.
+constexpr double kFitMarginPx = 60.0;
 constexpr double kFitSampleStepM = 5.0;
 
 bool showsTurntable(VariantShown v) { return v != VariantShown::Reverse; }
@@ -326,7 +327,7 @@ void drawCanvas(AppState& state) {
     drawSetScale(state, draw);
     drawNorthArrow(draw, ui.view);
     if (state.site_image.missing) {
-        const std::string text = "Site image not found: " + state.site_image.path + "  (Site \xe2\x86\x92 Locate image)";
+        const std::string text = "Site image not found: " + state.site_image.path + "  (File \xe2\x86\x92 Locate site image)";
         const ImVec2 text_size = ImGui::CalcTextSize(text.c_str());
         const ImVec2 at(origin.x + 0.5f * (size.x - text_size.x), origin.y + 16.0f);
         draw->AddRectFilled(ImVec2(at.x - 10, at.y - 6), ImVec2(at.x + text_size.x + 10, at.y + text_size.y + 6),

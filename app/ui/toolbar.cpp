@@ -37,8 +37,15 @@ void drawToolbar(AppState& state) {
     if (ImGui::Button("Fit site")) fitSite(state);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Home");
     ImGui::SameLine();
+    // Scale is the image's: without one there is nothing to calibrate.
+    const bool has_image = state.site_image.texture != nullptr || state.site_image.width_px > 0;
+    if (!has_image) ImGui::BeginDisabled();
     if (ImGui::Button("Set scale")) beginSetScale(state);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Click two points on the image, then type the distance between them");
+    if (!has_image) ImGui::EndDisabled();
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+        ImGui::SetTooltip(has_image ? "Click two points on the image, then type the distance between them"
+                                    : "Needs a site image (File \xe2\x86\x92 Locate site image)");
+    }
     ImGui::SameLine(0.0f, 24.0f);
     ImGui::TextDisabled("Show:");
     int variant = static_cast<int>(ui.variant);
