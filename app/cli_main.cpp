@@ -5,6 +5,9 @@
 // and a new run_* function; parsing, help and error handling stay shared.
 #include <cstddef>
 #include <exception>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <iostream>
 #include <map>
 #include <stdexcept>
@@ -13,6 +16,7 @@
 
 #include "haulpath/atomic_file.h"
 #include "haulpath/dxf_export.h"
+#include "haulpath/html_report.h"
 #include "haulpath/project_file.h"
 #include "haulpath/report.h"
 #include "haulpath/solve.h"
@@ -165,6 +169,36 @@ int run_export(const Args& args, Streams io) {
     return kExitOk;
 }
 
+// ---------------------------------------------------------------- report
+
+// The site image's bytes, or "" (with a warning already given by the loader)
+// when the project has none or it cannot be read.
+std::string site_image_bytes(const std::string& project_file, const haulpath::Scene& scene) {
+    if (scene.site.image.empty()) return "";
+    const std::filesystem::path image =
+        std::filesystem::path(project_file).parent_path() / std::filesystem::path(scene.site.image);
+    std::ifstream in(image, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+int run_report(const Args& args, Streams io) {
+    const ParsedArgs parsed = parse_args(args, {{"-o", true}, {"--output", true}});
+    if (print_command_help(parsed, "report", io)) return kExitOk;
+    const std::string& file = single_positional(parsed, "report", "FILE");
+    const std::string out = parsed.option_or("-o", parsed.option_or("--output", ""));
+    if (out.empty()) throw UsageError("report: missing -o OUT.html");
+
+    const haulpath::LoadedProject project = haulpath::load_project(file);
+    for (const std::string& warning : project.warnings) io.err << "warning: " << warning << '\n';
+    const haulpath::Solution solution = haulpath::solve(project.scene);
+    haulpath::HtmlReportInput input;
+    input.title = std::filesystem::path(file).stem().string();
+    input.site_image_bytes = site_image_bytes(file, project.scene);
+    haulpath::write_file_atomically(out, haulpath::report_html(project.scene, solution, input), "write");
+    io.err << "wrote " << out << '\n';
+    return kExitOk;
+}
+
 // ---------------------------------------------------------------- commands
 
 int run_help(const Args& args, Streams io);
@@ -188,6 +222,12 @@ const Command kCommands[] = {
      "    and LibreOffice), the full report as JSON, and/or the layout as DXF for\n"
      "    CAD (a layer per route and variant, arcs as arcs, in metres).\n",
      run_export},
+    {"report", "FILE -o OUT.html",
+     "    Write the client report: one self-contained HTML page with the site and\n"
+     "    paths for both variants, the results, the savings per trip and per year,\n"
+     "    each route's speed profile, the parameters and the assumptions. It\n"
+     "    prints to A4 from any browser.\n",
+     run_report},
     {"help", "[COMMAND]", "    Show this help, or the help of one command.\n", run_help},
 };
 

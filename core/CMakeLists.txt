@@ -19,6 +19,10 @@ set(HAULPATH_CORE_SOURCES
   src/report.cpp
   src/atomic_file.cpp
   src/dxf_export.cpp
+  src/html_report.cpp
+  src/report_map.cpp
+  src/report_speed_chart.cpp
+  src/image_size.cpp
 )
 
 # The core is built twice: optimised for the programs and benchmarks, and with

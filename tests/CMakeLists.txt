@@ -21,6 +21,7 @@ set(HAULPATH_TESTS
   test_demo
   test_dxf
   test_cli_export
+  test_html_report
 )
 
 foreach(test ${HAULPATH_TESTS})
@@ -45,3 +46,7 @@ if(HAULPATH_BUILD_APP)
     doctest_discover_tests(${test} TEST_PREFIX "${test}: ")
   endforeach()
 endif()
+
+# The report test decodes Chromium's screenshot with stb_image.
+find_library(HAULPATH_STB_LIBRARY stb REQUIRED)
+target_link_libraries(test_html_report PRIVATE ${HAULPATH_STB_LIBRARY})

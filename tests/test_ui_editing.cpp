@@ -10,24 +10,11 @@ namespace {
 
 using haulpath::bearing_deg_from_heading;
 using haulpath::Pose;
+using haulpath::test::bearingKnobOf;
+using haulpath::test::screenOf;
+using haulpath::test::SmallSite;
 using haulpath::test::UiHarness;
-using haulpath::test::writeSmallProject;
 namespace ui = haulpath::ui;
-
-struct SmallSite {
-    std::string path = std::filesystem::temp_directory_path() / "haulpath_ui_small_site.json";
-    SmallSite() { writeSmallProject(path); }
-    ~SmallSite() { std::filesystem::remove(path); }
-};
-
-ImVec2 screenOf(const UiHarness& h, const Pose& pose) { return h.state.ui.view.worldToScreen(pose.position()); }
-
-ImVec2 bearingKnobOf(const UiHarness& h, const Pose& pose) {
-    const ImVec2 centre = screenOf(h, pose);
-    const ImVec2 dir = h.state.ui.view.screenDirection(pose.heading_rad);
-    const float arm_px = ui::HandleStyle{}.arm_px;
-    return ImVec2(centre.x + arm_px * dir.x, centre.y + arm_px * dir.y);
-}
 
 }  // namespace
 

@@ -2,6 +2,7 @@
 // Drives the shared UI with no display: an ImGui context with its font atlas
 // built in memory (no GL), a fixed display size, and scripted mouse and keys.
 #include <imgui.h>
+#include <unistd.h>
 
 #include <cstdint>
 #include <cstdlib>
@@ -12,6 +13,7 @@
 #include "haulpath/project_file.h"
 #include "app_ui.h"
 #include "files.h"
+#include "handles.h"
 #include "keys.h"
 #include "theme.h"
 
@@ -115,6 +117,15 @@ private:
     std::vector<int> pressed_keys_;
 };
 
+// Where a pose's position knob and bearing knob are on the screen.
+inline ImVec2 screenOf(const UiHarness& h, const Pose& pose) { return h.state.ui.view.worldToScreen(pose.position()); }
+
+inline ImVec2 bearingKnobOf(const UiHarness& h, const Pose& pose, float arm_px = ui::HandleStyle{}.arm_px) {
+    const ImVec2 centre = screenOf(h, pose);
+    const ImVec2 dir = h.state.ui.view.screenDirection(pose.heading_rad);
+    return ImVec2(centre.x + arm_px * dir.x, centre.y + arm_px * dir.y);
+}
+
 // A small site: one pair in the south-west, one dump at the origin exiting south.
 inline std::string writeSmallProject(const std::string& path) {
     Scene scene;
@@ -130,5 +141,16 @@ inline std::string writeSmallProject(const std::string& path) {
     save_project(scene, path);
     return path;
 }
+
+// The small site in a temporary file of its own (one per process, as ctest
+// runs test cases side by side), removed afterwards.
+struct SmallSite {
+    std::string path = (std::filesystem::temp_directory_path() /
+                        ("haulpath_ui_small_site_" + std::to_string(getpid()) + ".json")).string();
+    SmallSite() { writeSmallProject(path); }
+    ~SmallSite() { std::filesystem::remove(path); }
+    SmallSite(const SmallSite&) = delete;
+    SmallSite& operator=(const SmallSite&) = delete;
+};
 
 }  // namespace haulpath::test
