@@ -54,3 +54,4 @@ target_link_libraries(haulpath_shell_common PRIVATE haulpath_warnings)
 # gl_textures.cpp is compiled into each shell against the GL that shell links.
 add_executable(haulpath shell_glfw/main.cpp shell_common/gl_textures.cpp)
 target_link_libraries(haulpath PRIVATE haulpath_ui haulpath_shell_common haulpath_gui_glfw haulpath_warnings)
+add_subdirectory(shell_osmesa)

@@ -3,7 +3,11 @@
 // Each command is a row in kCommands: a name, its usage and help text, and a
 // function of its arguments. A new command (render, export, ...) is a new row
 // and a new run_* function; parsing, help and error handling stay shared.
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstddef>
+#include <cstring>
 #include <exception>
 #include <filesystem>
 #include <fstream>
@@ -199,6 +203,76 @@ int run_report(const Args& args, Streams io) {
     return kExitOk;
 }
 
+// ---------------------------------------------------------------- render
+
+struct FrameSize {
+    int width_px = 1600;
+    int height_px = 1000;
+};
+
+// Sides the off-screen shell accepts (app/shell_osmesa/osmesa_context.h).
+constexpr int kMinSidePx = 64;
+constexpr int kMaxSidePx = 8192;
+
+FrameSize parse_size(const std::string& text) {
+    const std::string expected = "--size: expected WIDTHxHEIGHT in pixels, each " + std::to_string(kMinSidePx) +
+                                 " to " + std::to_string(kMaxSidePx) + ", got '" + text + "'";
+    const std::size_t x = text.find('x');
+    const auto side = [&](const std::string& digits) {
+        if (digits.empty() || digits.size() > 5 || digits.find_first_not_of("0123456789") != std::string::npos)
+            throw UsageError(expected);
+        const int value = std::stoi(digits);
+        if (value < kMinSidePx || value > kMaxSidePx) throw UsageError(expected);
+        return value;
+    };
+    if (x == std::string::npos) throw UsageError(expected);
+    return {side(text.substr(0, x)), side(text.substr(x + 1))};
+}
+
+std::string parse_choice(const ParsedArgs& parsed, const std::string& option, const std::vector<std::string>& choices) {
+    const std::string value = parsed.option_or(option, choices.front());
+    for (const std::string& choice : choices)
+        if (value == choice) return value;
+    std::string list;
+    for (std::size_t i = 0; i < choices.size(); ++i)
+        list += (i == 0 ? "" : i + 1 == choices.size() ? " or " : ", ") + choices[i];
+    throw UsageError(option + ": expected " + list + ", got '" + value + "'");
+}
+
+// haulpath-render, built beside this program from app/shell_osmesa/.
+std::string renderer_path() {
+    char self[4096];
+    const ssize_t length = readlink("/proc/self/exe", self, sizeof self - 1);
+    if (length <= 0) throw std::runtime_error("cannot find this program's own path");
+    std::string dir(self, static_cast<std::size_t>(length));
+    return dir.substr(0, dir.rfind('/') + 1) + "haulpath-render";
+}
+
+int run_render(const Args& args, Streams io) {
+    const ParsedArgs parsed = parse_args(
+        args, {{"-o", true}, {"--output", true}, {"--size", true}, {"--variant", true}, {"--view", true}, {"--select", true}});
+    if (print_command_help(parsed, "render", io)) return kExitOk;
+    const std::string& file = single_positional(parsed, "render", "PROJECT");
+    const std::string output = parsed.option_or("-o", parsed.option_or("--output", ""));
+    if (output.empty()) throw UsageError("render: give the image file with -o OUT.png");
+    const FrameSize size = parse_size(parsed.option_or("--size", "1600x1000"));
+    const std::string variant = parse_choice(parsed, "--variant", {"both", "turntable", "reverse"});
+    const std::string view = parse_choice(parsed, "--view", {"app", "canvas"});
+    const std::string select = parsed.option_or("--select", "");
+
+    const std::string renderer = renderer_path();
+    if (access(renderer.c_str(), X_OK) != 0)
+        throw std::runtime_error(renderer + " is missing: build haulpath with the app (HAULPATH_BUILD_APP=ON)");
+    const std::string width = std::to_string(size.width_px), height = std::to_string(size.height_px);
+    // argv[0] is our name, so the renderer's messages read as ours.
+    const char* argv[] = {kProgram,      file.c_str(),    output.c_str(), width.c_str(), height.c_str(),
+                          variant.c_str(), view.c_str(),  select.c_str(), nullptr};
+    io.out.flush();
+    io.err.flush();
+    execv(renderer.c_str(), const_cast<char* const*>(argv));
+    throw std::runtime_error("cannot run " + renderer + ": " + std::strerror(errno));
+}
+
 // ---------------------------------------------------------------- commands
 
 int run_help(const Args& args, Streams io);
@@ -228,6 +302,14 @@ const Command kCommands[] = {
      "    each route's speed profile, the parameters and the assumptions. It\n"
      "    prints to A4 from any browser.\n",
      run_report},
+    {"render", "PROJECT -o OUT.png [--size 1600x1000] [--variant both|turntable|reverse] [--view app|canvas] [--select PAIR->DUMP]",
+     "    Draw the project PROJECT off-screen (no display needed) and write a PNG.\n"
+     "    --view app       the whole window as the app shows it (default)\n"
+     "    --view canvas    the site and paths alone, with legend and scale bar\n"
+     "    --size WxH       pixels, each side 64 to 8192 (default 1600x1000)\n"
+     "    --variant V      the paths with a turntable, reversing in, or both\n"
+     "    --select R       highlight the route R, as PAIR->DUMP (e.g. West->Front)\n",
+     run_render},
     {"help", "[COMMAND]", "    Show this help, or the help of one command.\n", run_help},
 };
 

@@ -50,3 +50,27 @@ endif()
 # The report test decodes Chromium's screenshot with stb_image.
 find_library(HAULPATH_STB_LIBRARY stb REQUIRED)
 target_link_libraries(test_html_report PRIVATE ${HAULPATH_STB_LIBRARY})
+
+# Rendered-image tests: the shared UI drawn through the off-screen shell
+# (app/shell_osmesa), sanitized like the rest. libOSMesa leaks a little at
+# exit; the suppressions file names that library and nothing else.
+if(TARGET haulpath_offscreen_sanitized)
+  foreach(test test_render_golden test_render_semantic test_render_interaction test_render_cli)
+    add_executable(${test} ${test}.cpp $<TARGET_OBJECTS:haulpath_test_main>)
+    target_include_directories(${test} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(${test} PRIVATE haulpath_offscreen_sanitized doctest::doctest haulpath_warnings)
+    target_compile_definitions(${test} PRIVATE
+      HAULPATH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+      HAULPATH_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
+      HAULPATH_CLI_PATH="$<TARGET_FILE:haulpath-cli>"
+      HAULPATH_RENDER_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/render_output")
+    doctest_discover_tests(${test} TEST_PREFIX "${test}: "
+      PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_osmesa.supp")
+  endforeach()
+  add_dependencies(test_render_cli haulpath-cli)
+  # Never run by ctest: rewrites tests/data/golden/*.png from this build.
+  add_custom_target(update-goldens
+    COMMAND ${CMAKE_COMMAND} -E env HAULPATH_UPDATE_GOLDENS=1 $<TARGET_FILE:test_render_golden> --test-case=*golden*
+    DEPENDS test_render_golden
+    COMMENT "Rewriting tests/data/golden/*.png; look at each before committing")
+endif()

@@ -1,0 +1,34 @@
+# The off-screen shell: the shared UI drawn by ImGui's OpenGL2 backend into an
+# OSMesa buffer. haulpath-render (run by `haulpath-cli render`) and the
+# rendered-image tests use it. Nothing here links libGL.
+if(NOT TARGET haulpath_gui_osmesa)
+  message(FATAL_ERROR "The off-screen shell needs libOSMesa (Debian: libosmesa6-dev)")
+endif()
+
+set(HAULPATH_OFFSCREEN_SOURCES
+  canvas_view.cpp
+  image.cpp
+  offscreen_app.cpp
+  offscreen_renderer.cpp
+  osmesa_context.cpp
+  # Compiled here against OSMesa's GL, as the window shell compiles it against libGL.
+  ${CMAKE_CURRENT_SOURCE_DIR}/../shell_common/gl_textures.cpp
+)
+
+# Built twice, like the UI: optimised for haulpath-render, sanitized for the tests.
+function(haulpath_offscreen_library name ui)
+  add_library(${name} STATIC ${HAULPATH_OFFSCREEN_SOURCES})
+  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/../shell_common)
+  target_link_libraries(${name} PUBLIC ${ui} haulpath_gui_osmesa PRIVATE haulpath_warnings ${ARGN})
+endfunction()
+
+haulpath_offscreen_library(haulpath_offscreen haulpath_ui)
+if(HAULPATH_BUILD_TESTS)
+  haulpath_offscreen_library(haulpath_offscreen_sanitized haulpath_ui_sanitized haulpath_sanitizers)
+endif()
+
+add_executable(haulpath-render render_main.cpp)
+target_link_libraries(haulpath-render PRIVATE haulpath_offscreen haulpath_warnings)
+# Beside haulpath-cli, which finds it there.
+set_target_properties(haulpath-render PROPERTIES RUNTIME_OUTPUT_DIRECTORY $<TARGET_FILE_DIR:haulpath-cli>)
+add_dependencies(haulpath-cli haulpath-render)

@@ -1,0 +1,183 @@
+// What the rendered image must show whatever the goldens say: each route in
+// its colour along its solved path, the turntable at its scaled diameter, and
+// a moved layout moved in the image by the right number of pixels.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "canvas.h"
+#include "colours.h"
+#include "offscreen_app.h"
+#include "render_support.h"
+
+namespace {
+
+namespace shell = haulpath::shell;
+namespace ui = haulpath::ui;
+using haulpath::Pose;
+using haulpath::test::Rgba8Image;
+
+std::string demoPath() { return std::string(HAULPATH_ASSETS_DIR) + "/demo/demo.json"; }
+
+std::vector<ImU32> routeColours(const ui::AppState& state) {
+    std::vector<ImU32> colours;
+    for (int index : ui::routeColourIndices(state.scene, state.solution)) colours.push_back(ui::colours::route(index));
+    return colours;
+}
+
+// The rim is a 2 px stroke centred on the radius: its outermost pixel lies
+// within a pixel and a half of it.
+constexpr double kRimTolerancePx = 1.5;
+
+// The outermost pixel of the turntable's rim from `centre` along `angle_rad`,
+// looked for between half and one and a half times the expected radius; -1
+// where a path or a label covers it.
+double rimDistancePx(const Rgba8Image& image, ImVec2 centre, double angle_rad, double expected_px) {
+    double outermost = -1.0;
+    for (int step = static_cast<int>(0.5 * expected_px); step <= static_cast<int>(1.5 * expected_px) + 2; ++step) {
+        const ImVec2 p(centre.x + static_cast<float>(step * std::cos(angle_rad)),
+                       centre.y + static_cast<float>(step * std::sin(angle_rad)));
+        if (haulpath::test::colourNear(image, p, ui::colours::kTurntableEdge, 0, 60)) outermost = step;
+    }
+    return outermost;
+}
+
+// The rim's radius: the median over 24 directions of those where it shows.
+double rimRadiusPx(const Rgba8Image& image, ImVec2 centre, double expected_px, int& directions_seen) {
+    std::vector<double> found;
+    for (int i = 0; i < 24; ++i) {
+        const double r = rimDistancePx(image, centre, i * 2.0 * 3.14159265358979 / 24.0, expected_px);
+        if (r > 0.0) found.push_back(r);
+    }
+    directions_seen = static_cast<int>(found.size());
+    if (found.empty()) return -1.0;
+    std::sort(found.begin(), found.end());
+    return found[found.size() / 2];
+}
+
+// Pixels near `colour`, as points, inside the frame minus the legend corner.
+std::vector<ImVec2> colourMask(const Rgba8Image& image, ImU32 colour, float skip_corner_px) {
+    std::vector<ImVec2> mask;
+    for (int y = 0; y < image.height_px; ++y) {
+        for (int x = 0; x < image.width_px; ++x) {
+            if (x < skip_corner_px && y < skip_corner_px) continue;
+            if (haulpath::test::colourDistance(image.pixel(x, y), colour) <= 30) mask.push_back(ImVec2(float(x), float(y)));
+        }
+    }
+    return mask;
+}
+
+// The whole-pixel shift that lays the most of `before` onto `after`.
+ImVec2 bestShift(const std::vector<ImVec2>& before, const std::vector<ImVec2>& after, const Rgba8Image& frame,
+                 int search_px, double& overlap) {
+    std::vector<char> lit(static_cast<std::size_t>(frame.width_px) * frame.height_px, 0);
+    for (const ImVec2 p : after) lit[static_cast<std::size_t>(p.y) * frame.width_px + static_cast<std::size_t>(p.x)] = 1;
+    int best = -1;
+    ImVec2 best_shift;
+    for (int dy = -search_px; dy <= search_px; ++dy) {
+        for (int dx = -search_px; dx <= search_px; ++dx) {
+            int hits = 0;
+            for (const ImVec2 p : before) {
+                const int x = int(p.x) + dx, y = int(p.y) + dy;
+                if (x >= 0 && y >= 0 && x < frame.width_px && y < frame.height_px &&
+                    lit[static_cast<std::size_t>(y) * frame.width_px + x]) {
+                    ++hits;
+                }
+            }
+            if (hits > best) {
+                best = hits;
+                best_shift = ImVec2(float(dx), float(dy));
+            }
+        }
+    }
+    overlap = before.empty() ? 0.0 : double(best) / before.size();
+    return best_shift;
+}
+
+}  // namespace
+
+TEST_CASE("each route's sampled path points are drawn in that route's colour") {
+    for (ui::VariantShown shown : {ui::VariantShown::Turntable, ui::VariantShown::Reverse, ui::VariantShown::Both}) {
+        CAPTURE(static_cast<int>(shown));
+        shell::OffscreenApp app(1200, 800);
+        app.open(demoPath());
+        app.state.ui.variant = shown;
+        app.state.ui.selected_route = {};  // no route dimmed
+        const Rgba8Image image = app.render(shell::FrameKind::Canvas);
+        const ui::View& view = app.state.ui.view;
+        std::vector<ImVec2> marks = haulpath::test::markPositions(view, app.state.scene, app.state.solution);
+        const auto legend = haulpath::test::canvasOverlayMarks(view, app.state.solution.routes.size());
+        marks.insert(marks.end(), legend.begin(), legend.end());
+        const ImVec2 end(view.origin().x + view.size().x, view.origin().y + view.size().y);
+        const auto checks = haulpath::test::checkRouteColours(image, view, app.state.solution, routeColours(app.state),
+                                                              shown, marks, view.origin(), end);
+        REQUIRE(checks.size() == 4);
+        for (std::size_t r = 0; r < checks.size(); ++r) {
+            CAPTURE(r);
+            CHECK(checks[r].probed >= 40);
+            CHECK(checks[r].fraction() >= 0.95);
+        }
+    }
+}
+
+TEST_CASE("the turntable is drawn at its diameter on the view's scale") {
+    for (double diameter_m : {15.0, 40.0}) {
+        CAPTURE(diameter_m);
+        shell::OffscreenApp app(1200, 800);
+        app.open(demoPath());
+        app.state.scene.turntable.diameter_m = diameter_m;
+        app.state.ui.variant = ui::VariantShown::Turntable;
+        const Rgba8Image image = app.render(shell::FrameKind::Canvas);
+        const ui::View& view = app.state.ui.view;
+        const double expected_px = view.pixelsFromMetres(0.5 * diameter_m);
+        REQUIRE(expected_px > 14.0);
+        for (const auto& dump : app.state.scene.dumps) {
+            CAPTURE(dump.name);
+            const ImVec2 centre = view.worldToScreen(dump.pose.position());
+            int seen = 0;
+            const double radius_px = rimRadiusPx(image, centre, expected_px, seen);
+            CHECK(seen >= 12);
+            CHECK(std::fabs(radius_px - expected_px) <= kRimTolerancePx);
+        }
+    }
+}
+
+TEST_CASE("moving the layout by 10 m east and 6 m north moves the drawn path 25 px right and 15 px up") {
+    const std::string path = (std::filesystem::temp_directory_path() / "haulpath_render_moved_site.json").string();
+    haulpath::test::writeSmallProject(path);
+    shell::OffscreenApp app(800, 500);
+    app.open(path);
+    app.state.ui.variant = ui::VariantShown::Both;
+    // A fixed scale, so metres become whole pixels.
+    app.render(shell::FrameKind::Canvas, 1);
+    app.state.ui.view.setPixelsPerMetre(2.5);
+    app.state.ui.view.setCentre({-90.0, -40.0});
+    const Rgba8Image before = app.render(shell::FrameKind::Canvas);
+    const ImU32 red = ui::colours::route(0);
+
+    for (Pose* pose : {&app.state.scene.dumps[0].pose, &app.state.scene.pairs[0].entry, &app.state.scene.pairs[0].exit}) {
+        pose->x_m += 10.0;
+        pose->y_m += 6.0;
+    }
+    const Rgba8Image after = app.render(shell::FrameKind::Canvas);
+    const auto before_mask = colourMask(before, red, 260.0f);
+    const auto after_mask = colourMask(after, red, 260.0f);
+    REQUIRE(before_mask.size() > 500);
+    double overlap = 0.0;
+    const ImVec2 shift = bestShift(before_mask, after_mask, before, 40, overlap);
+    CHECK(shift.x == 25.0f);
+    CHECK(shift.y == -15.0f);
+    CHECK(overlap > 0.9);
+
+    // The dump alone: its turntable moves with it.
+    app.state.scene.dumps[0].pose.x_m += 8.0;
+    const Rgba8Image moved = app.render(shell::FrameKind::Canvas);
+    const ui::View& view = app.state.ui.view;
+    const double radius_px = view.pixelsFromMetres(0.5 * app.state.scene.turntable.diameter_m);
+    const ImVec2 centre = view.worldToScreen(app.state.scene.dumps[0].pose.position());
+    int seen = 0;
+    CHECK(std::fabs(rimRadiusPx(moved, centre, radius_px, seen) - radius_px) <= kRimTolerancePx);
+    CHECK(seen >= 12);
+    std::filesystem::remove(path);
+}
