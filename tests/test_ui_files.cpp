@@ -103,3 +103,27 @@ TEST_CASE("unsaved work is copied every 30 s and offered back after a crash") {
     REQUIRE(ui::saveProjectTo(h.state, h.tempPath("saved.json")));
     CHECK_FALSE(ui::recoveryAvailable(h.state));
 }
+
+TEST_CASE("Save in the prompt of an untitled project asks for a file, then carries out the action") {
+    TempProject project;
+    UiHarness h(project.path);
+    ui::newProject(h.state);
+    h.frame();
+    h.state.scene.dumps.push_back({"D", {1.0, 2.0, 0.0}});
+    h.frame();
+    REQUIRE(h.state.doc.dirty);
+    h.state.doc.after_save = ui::PendingAction::Quit;
+    h.state.ui.browser.open = true;
+    h.state.ui.browser.just_opened = true;
+    h.state.ui.browser.purpose = ui::BrowsePurpose::SaveProject;
+    h.state.ui.browser.directory = std::filesystem::path(h.tempPath("x")).parent_path().string();
+    h.state.ui.browser.file_name = "untitled_saved";
+    h.frame();
+    // Enter in the name field chooses the file.
+    h.frame();  // a popup settles its place over its first frames
+    h.click(h.widgetCentre("browser.name"));
+    h.tapKey(ui::keys::kEnter);
+    CHECK(h.state.doc.path == h.tempPath("untitled_saved.json"));
+    CHECK_FALSE(h.state.doc.dirty);
+    CHECK(h.state.quit_confirmed);
+}

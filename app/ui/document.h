@@ -17,6 +17,10 @@ struct Document {
     PendingAction pending = PendingAction::None;
     std::string pending_path;    // for PendingAction::Open
     bool prompt_open = false;    // the unsaved-changes dialog is showing
+    // "Save" in the prompt of an untitled project asks for a file first; the
+    // action waits here until that save succeeds.
+    PendingAction after_save = PendingAction::None;
+    std::string after_save_path;
     double last_recovery_s = 0.0;  // ImGui time of the last recovery copy
 };
 

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <vector>
 
+#include "ui_state.h"
+
 namespace haulpath::ui {
 
 namespace {
@@ -67,7 +69,7 @@ void openFileBrowser(FileBrowser& browser, BrowsePurpose purpose, const std::str
     browser.error.clear();
 }
 
-bool drawFileBrowser(FileBrowser& browser, std::string& chosen_path) {
+bool drawFileBrowser(FileBrowser& browser, UiState& ui, std::string& chosen_path) {
     if (!browser.open) return false;
     if (browser.just_opened) {
         ImGui::OpenPopup(kPopupName);
@@ -103,6 +105,7 @@ bool drawFileBrowser(FileBrowser& browser, std::string& chosen_path) {
     ImGui::EndChild();
     ImGui::SetNextItemWidth(-220.0f);
     if (ImGui::InputText("##name", &browser.file_name, ImGuiInputTextFlags_EnterReturnsTrue)) chosen = true;
+    recordWidget(ui, "browser.name");
     ImGui::SameLine();
     if (ImGui::Button(browser.purpose == BrowsePurpose::SaveProject ? "Save" : "Open", ImVec2(100, 0))) chosen = true;
     ImGui::SameLine();

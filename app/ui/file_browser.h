@@ -20,6 +20,8 @@ void openFileBrowser(FileBrowser& browser, BrowsePurpose purpose, const std::str
                      const std::string& file_name = "");
 
 // Draws the modal while it is open; returns true, once, with the chosen path.
-bool drawFileBrowser(FileBrowser& browser, std::string& chosen_path);
+struct UiState;
+// `ui` receives the name field's rectangle for scripted input.
+bool drawFileBrowser(FileBrowser& browser, UiState& ui, std::string& chosen_path);
 
 }  // namespace haulpath::ui

@@ -220,7 +220,11 @@ void drawFileDialogs(AppState& state) {
         if (ImGui::Button("Save", ImVec2(110, 0))) {
             close();
             if (!doc.path.empty() && saveProjectTo(state, doc.path)) runAction(state, action, path);
-            if (doc.path.empty()) openFileBrowser(state.ui.browser, BrowsePurpose::SaveProject, "", "site.json");
+            if (doc.path.empty()) {
+                doc.after_save = action;
+                doc.after_save_path = path;
+                openFileBrowser(state.ui.browser, BrowsePurpose::SaveProject, "", "site.json");
+            }
         }
         ImGui::SameLine();
         if (ImGui::Button("Discard", ImVec2(110, 0))) {
@@ -251,12 +255,20 @@ void drawFileDialogs(AppState& state) {
 
     std::string chosen;
     const BrowsePurpose purpose = state.ui.browser.purpose;
-    if (drawFileBrowser(state.ui.browser, chosen)) {
+    const bool browsing = state.ui.browser.open;
+    if (drawFileBrowser(state.ui.browser, state.ui, chosen)) {
         switch (purpose) {
             case BrowsePurpose::OpenProject: openProject(state, chosen); break;
-            case BrowsePurpose::SaveProject: saveProjectTo(state, chosen); break;
+            case BrowsePurpose::SaveProject:
+                if (saveProjectTo(state, chosen) && doc.after_save != PendingAction::None) {
+                    runAction(state, doc.after_save, doc.after_save_path);
+                }
+                doc.after_save = PendingAction::None;
+                break;
             case BrowsePurpose::LocateImage: setSiteImage(state, imagePathForProject(state, chosen), chosen); break;
         }
+    } else if (browsing && !state.ui.browser.open) {
+        doc.after_save = PendingAction::None;  // cancelled: the action goes with the save
     }
 }
 
