@@ -14,6 +14,7 @@ set(HAULPATH_UI_SOURCES
   ui/calibration_tools.cpp
   ui/canvas.cpp
   ui/colours.cpp
+  ui/exports.cpp
   ui/file_browser.cpp
   ui/files.cpp
   ui/handles.cpp

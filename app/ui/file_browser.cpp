@@ -17,11 +17,23 @@ namespace fs = std::filesystem;
 
 constexpr const char* kPopupName = "Choose a file###file_browser";
 
+// The extension a file of this purpose has, added to a typed name without one.
+const char* extension(BrowsePurpose purpose) {
+    switch (purpose) {
+        case BrowsePurpose::ExportCsv: return ".csv";
+        case BrowsePurpose::ExportDxf: return ".dxf";
+        case BrowsePurpose::ExportReport: return ".html";
+        default: return ".json";
+    }
+}
+
+bool writes(BrowsePurpose purpose) { return purpose != BrowsePurpose::OpenProject && purpose != BrowsePurpose::LocateImage; }
+
 bool matches(BrowsePurpose purpose, const fs::path& path) {
     std::string ext = path.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     if (purpose == BrowsePurpose::LocateImage) return ext == ".png" || ext == ".jpg" || ext == ".jpeg";
-    return ext == ".json";
+    return ext == extension(purpose);
 }
 
 const char* title(BrowsePurpose purpose) {
@@ -29,6 +41,10 @@ const char* title(BrowsePurpose purpose) {
         case BrowsePurpose::OpenProject: return "Open project";
         case BrowsePurpose::SaveProject: return "Save project as";
         case BrowsePurpose::LocateImage: return "Locate the site image";
+        case BrowsePurpose::ExportCsv: return "Export the results as CSV";
+        case BrowsePurpose::ExportJson: return "Export the results as JSON";
+        case BrowsePurpose::ExportDxf: return "Export the layout as DXF";
+        case BrowsePurpose::ExportReport: return "Write the client report";
     }
     return "";
 }
@@ -107,7 +123,7 @@ bool drawFileBrowser(FileBrowser& browser, UiState& ui, std::string& chosen_path
     if (ImGui::InputText("##name", &browser.file_name, ImGuiInputTextFlags_EnterReturnsTrue)) chosen = true;
     recordWidget(ui, "browser.name");
     ImGui::SameLine();
-    if (ImGui::Button(browser.purpose == BrowsePurpose::SaveProject ? "Save" : "Open", ImVec2(100, 0))) chosen = true;
+    if (ImGui::Button(writes(browser.purpose) ? "Save" : "Open", ImVec2(100, 0))) chosen = true;
     ImGui::SameLine();
     if (ImGui::Button("Cancel", ImVec2(100, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
         browser.open = false;
@@ -121,7 +137,7 @@ bool drawFileBrowser(FileBrowser& browser, UiState& ui, std::string& chosen_path
         } else {
             fs::path path = fs::path(browser.file_name).is_absolute() ? fs::path(browser.file_name)
                                                                       : fs::path(browser.directory) / browser.file_name;
-            if (browser.purpose == BrowsePurpose::SaveProject && path.extension().empty()) path += ".json";
+            if (writes(browser.purpose) && path.extension().empty()) path += extension(browser.purpose);
             chosen_path = path.lexically_normal().string();
             browser.open = false;
             ImGui::CloseCurrentPopup();

@@ -5,7 +5,7 @@
 
 namespace haulpath::ui {
 
-enum class BrowsePurpose { OpenProject, SaveProject, LocateImage };
+enum class BrowsePurpose { OpenProject, SaveProject, LocateImage, ExportCsv, ExportJson, ExportDxf, ExportReport };
 
 struct FileBrowser {
     bool open = false;

@@ -7,6 +7,7 @@
 #include "haulpath/project_file.h"
 #include "haulpath/solve.h"
 #include "calibration_tools.h"
+#include "exports.h"
 #include "keys.h"
 #include "recovery.h"
 
@@ -163,6 +164,7 @@ void drawFileMenu(AppState& state) {
         openFileBrowser(state.ui.browser, BrowsePurpose::SaveProject, projectDirectory(state),
                         state.doc.path.empty() ? "site.json" : fs::path(state.doc.path).filename().string());
     }
+    drawExportMenu(state);
     ImGui::Separator();
     if (ImGui::MenuItem("Locate site image...")) {
         openFileBrowser(state.ui.browser, BrowsePurpose::LocateImage, projectDirectory(state));
@@ -266,6 +268,9 @@ void drawFileDialogs(AppState& state) {
                 doc.after_save = PendingAction::None;
                 break;
             case BrowsePurpose::LocateImage: setSiteImage(state, imagePathForProject(state, chosen), chosen); break;
+            default:
+                if (isExport(purpose)) exportTo(state, purpose, chosen);
+                break;
         }
     } else if (browsing && !state.ui.browser.open) {
         doc.after_save = PendingAction::None;  // cancelled: the action goes with the save

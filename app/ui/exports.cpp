@@ -1,0 +1,83 @@
+#include "exports.h"
+
+#include <imgui.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "files.h"
+#include "haulpath/atomic_file.h"
+#include "haulpath/dxf_export.h"
+#include "haulpath/html_report.h"
+#include "haulpath/report.h"
+
+namespace haulpath::ui {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ExportKind {
+    BrowsePurpose purpose;
+    const char* label;
+    const char* extension;
+};
+
+constexpr ExportKind kExports[] = {
+    {BrowsePurpose::ExportCsv, "Results as CSV (Excel, LibreOffice)...", ".csv"},
+    {BrowsePurpose::ExportJson, "Results as JSON...", ".json"},
+    {BrowsePurpose::ExportDxf, "Layout as DXF (CAD)...", ".dxf"},
+    {BrowsePurpose::ExportReport, "Client report (HTML, prints to A4)...", ".html"},
+};
+
+std::string projectStem(const AppState& state) {
+    return state.doc.path.empty() ? "site" : fs::path(state.doc.path).stem().string();
+}
+
+std::string siteImageBytes(const AppState& state) {
+    if (state.scene.site.image.empty()) return "";
+    std::ifstream in(fs::path(projectDirectory(state)) / state.scene.site.image, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+std::string exportText(const AppState& state, BrowsePurpose purpose) {
+    switch (purpose) {
+        case BrowsePurpose::ExportCsv: return report_csv(state.solution);
+        case BrowsePurpose::ExportJson: return report_json(state.solution);
+        case BrowsePurpose::ExportDxf: return export_dxf(state.scene, state.solution);
+        case BrowsePurpose::ExportReport:
+            return report_html(state.scene, state.solution, {projectStem(state), siteImageBytes(state)});
+        default: return "";
+    }
+}
+
+}  // namespace
+
+bool isExport(BrowsePurpose purpose) {
+    for (const ExportKind& kind : kExports)
+        if (kind.purpose == purpose) return true;
+    return false;
+}
+
+void drawExportMenu(AppState& state) {
+    if (!ImGui::BeginMenu("Export")) return;
+    for (const ExportKind& kind : kExports) {
+        if (ImGui::MenuItem(kind.label))
+            openFileBrowser(state.ui.browser, kind.purpose, projectDirectory(state), projectStem(state) + kind.extension);
+    }
+    ImGui::EndMenu();
+}
+
+bool exportTo(AppState& state, BrowsePurpose purpose, const std::string& path) {
+    try {
+        write_file_atomically(path, exportText(state, purpose), "write");
+    } catch (const FileWriteError& error) {
+        state.doc.error = error.what();
+        return false;
+    }
+    state.ui.status = "Exported " + path;
+    return true;
+}
+
+}  // namespace haulpath::ui

@@ -1,0 +1,62 @@
+// File > Export: the app writes the same files as haulpath-cli export/report.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "exports.h"
+#include "haulpath/dxf_export.h"
+#include "haulpath/report.h"
+#include "ui_harness.h"
+
+using namespace haulpath;
+using namespace haulpath::test;
+
+namespace {
+
+const std::string kDemo = std::string(HAULPATH_ASSETS_DIR) + "/demo/demo.json";
+
+std::string slurp(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+}  // namespace
+
+TEST_CASE("each export writes what the command line writes, of the scene on screen") {
+    UiHarness h(kDemo);
+    // An edit first: the export is of the scene as it now is.
+    h.state.scene.dumps[0].pose.x_m += 5.0;
+    h.frame();
+    REQUIRE(ui::exportTo(h.state, ui::BrowsePurpose::ExportCsv, h.tempPath("r.csv")));
+    CHECK(slurp(h.tempPath("r.csv")) == report_csv(h.state.solution));
+    REQUIRE(ui::exportTo(h.state, ui::BrowsePurpose::ExportJson, h.tempPath("r.json")));
+    CHECK(slurp(h.tempPath("r.json")) == report_json(h.state.solution));
+    REQUIRE(ui::exportTo(h.state, ui::BrowsePurpose::ExportDxf, h.tempPath("r.dxf")));
+    CHECK(slurp(h.tempPath("r.dxf")) == export_dxf(h.state.scene, h.state.solution));
+    REQUIRE(ui::exportTo(h.state, ui::BrowsePurpose::ExportReport, h.tempPath("r.html")));
+    const std::string html = slurp(h.tempPath("r.html"));
+    CHECK(html.find("data:image/png;base64,") != std::string::npos);  // the site image, found beside the project
+    CHECK(h.state.ui.status == "Exported " + h.tempPath("r.html"));
+}
+
+TEST_CASE("an export that cannot be written shows why and leaves nothing") {
+    UiHarness h(kDemo);
+    const std::string bad = h.tempPath("no/such/folder/r.dxf");
+    CHECK_FALSE(ui::exportTo(h.state, ui::BrowsePurpose::ExportDxf, bad));
+    CHECK(h.state.doc.error == bad + ": cannot write: No such file or directory");
+    CHECK_FALSE(std::filesystem::exists(bad));
+}
+
+TEST_CASE("the file browser's choice for an export writes it, adding the extension") {
+    UiHarness h(kDemo);
+    ui::openFileBrowser(h.state.ui.browser, ui::BrowsePurpose::ExportCsv,
+                        std::filesystem::path(h.tempPath("x")).parent_path().string(), "results");
+    h.frame();
+    h.frame();  // a popup settles its place over its first frames
+    h.click(h.widgetCentre("browser.name"));
+    h.tapKey(ui::keys::kEnter);
+    h.frame();
+    CHECK(slurp(h.tempPath("results.csv")) == report_csv(h.state.solution));
+}
