@@ -21,14 +21,14 @@ namespace fs = std::filesystem;
 struct ExportKind {
     BrowsePurpose purpose;
     const char* label;
-    const char* extension;
+    const char* suffix;  // after the project's name, so no export lands on the project file
 };
 
 constexpr ExportKind kExports[] = {
-    {BrowsePurpose::ExportCsv, "Results as CSV (Excel, LibreOffice)...", ".csv"},
-    {BrowsePurpose::ExportJson, "Results as JSON...", ".json"},
-    {BrowsePurpose::ExportDxf, "Layout as DXF (CAD)...", ".dxf"},
-    {BrowsePurpose::ExportReport, "Client report (HTML, prints to A4)...", ".html"},
+    {BrowsePurpose::ExportCsv, "Results as CSV (Excel, LibreOffice)...", "-results.csv"},
+    {BrowsePurpose::ExportJson, "Results as JSON...", "-results.json"},
+    {BrowsePurpose::ExportDxf, "Layout as DXF (CAD)...", "-layout.dxf"},
+    {BrowsePurpose::ExportReport, "Client report (HTML, prints to A4)...", "-report.html"},
 };
 
 std::string projectStem(const AppState& state) {
@@ -64,7 +64,7 @@ void drawExportMenu(AppState& state) {
     if (!ImGui::BeginMenu("Export")) return;
     for (const ExportKind& kind : kExports) {
         if (ImGui::MenuItem(kind.label))
-            openFileBrowser(state.ui.browser, kind.purpose, projectDirectory(state), projectStem(state) + kind.extension);
+            openFileBrowser(state.ui.browser, kind.purpose, projectDirectory(state), projectStem(state) + kind.suffix);
     }
     ImGui::EndMenu();
 }
