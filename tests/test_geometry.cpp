@@ -90,3 +90,24 @@ TEST_CASE("the fast trigonometry is as exact as libm to 1e-15") {
     CHECK(fast_acos(-1.0) == doctest::Approx(kPi));
     CHECK(rough_acos(-1.0) == doctest::Approx(kPi).epsilon(1e-4));
 }
+
+TEST_CASE("the two-lane trigonometry gives the scalar results in each lane") {
+    Rng rng(9);
+    for (int i = 0; i < 100000; ++i) {
+        const double x0 = rng.uniform(-20.0, 20.0), x1 = i % 7 ? rng.uniform(-20.0, 20.0) : rng.uniform(-2e5, 2e5);
+        const SinCosLanes sc = fast_sincos(Lanes{x0, x1});
+        const SinCos a = fast_sincos(x0), b = fast_sincos(x1);
+        CHECK(sc.sin[0] == a.sin);
+        CHECK(sc.cos[0] == a.cos);
+        CHECK(sc.sin[1] == b.sin);
+        CHECK(sc.cos[1] == b.cos);
+        // Every octant, exact sixteenths (ties in the table choice) and zeros.
+        const double y = i % 5 ? rng.uniform(-1.0, 1.0) : (i % 33 - 16) / 16.0;
+        const double z = i % 11 ? rng.uniform(-1.0, 1.0) : (i % 3 == 0 ? 0.0 : (i % 3 == 1 ? -0.0 : 1.0));
+        const Lanes t = fast_atan2(Lanes{y, z}, Lanes{z, y});
+        CHECK(t[0] == fast_atan2(y, z));
+        CHECK(t[1] == fast_atan2(z, y));
+    }
+    CHECK(fast_atan2(Lanes{0.0, -0.0}, Lanes{0.0, 0.0})[0] == 0.0);
+    CHECK(fast_atan2(Lanes{0.0, 0.0}, Lanes{-1.0, -0.0})[0] == doctest::Approx(kPi));
+}

@@ -1,6 +1,7 @@
 #include "haulpath/dubins.h"
 
 #include <cmath>
+#include <cstdint>
 
 namespace haulpath {
 namespace {
@@ -14,6 +15,10 @@ struct Triple {
     double t, p, q;
     double total() const { return t + p + q; }
 };
+
+// ---- dubins_word: one word at a time, in scalar code ----
+// (dubins_shortest below solves all words at once from the same formulas; the
+// tests check it against these.)
 
 // Everything the words share, computed once per query in units of the turning
 // radius, with the start at the origin. Working with circle centres in the world
@@ -56,8 +61,8 @@ Triple rsr(const Frame& f, Vec2 v, double p) {
 // Inner tangent: with u the straight's direction and n its left normal, the
 // centres satisfy v = p*u -/+ 2*n, which solves for u (times |v|^2, which the
 // angle does not need) without an atan2.
-Vec2 lsr_direction(Vec2 v, double p);
-Vec2 rsl_direction(Vec2 v, double p);
+Vec2 lsr_direction(Vec2 v, double p) { return {p * v.x_m - 2.0 * v.y_m, 2.0 * v.x_m + p * v.y_m}; }
+Vec2 rsl_direction(Vec2 v, double p) { return {p * v.x_m + 2.0 * v.y_m, -2.0 * v.x_m + p * v.y_m}; }
 
 Triple lsr(const Frame& f, Vec2 v, double p) {
     const Vec2 u = lsr_direction(v, p);
@@ -145,68 +150,62 @@ std::optional<Triple> solve_word(const Frame& f, DubinsWord word) {
     return std::nullopt;
 }
 
-struct Candidate {
-    DubinsWord word;
-    double bound;  // a lower bound on the word's length, in turning radii
+// ---- dubins_shortest: all six words, two at a time ----
+//
+// Mirroring the plane (y -> -y) turns left arcs into right ones: RSR from A to
+// B is LSL from A' to B' (the mirror images) with the same segment lengths, RSL
+// is LSR mirrored and RLR is LRL mirrored. So one SSE2 register's lane 0 solves
+// LSL, LSR and LRL for the query while lane 1 solves the same words for its
+// mirror image: three words' arithmetic gives all six. Every word is solved
+// exactly (one atan2 each, plus an acos for CCC) and without branches: which
+// word wins and which way an angle wraps are coin flips on random queries, and
+// a mispredicted branch costs about as much as a division. (The previous design
+// bounded each word cheaply and solved words in bound order, 1.14 atan2s a
+// query; the bounds and their branches cost more than the atan2s they saved:
+// 131 ns a query against 83.)
+
+// A vector in both lanes.
+struct LaneVec {
+    Lanes x, y;
+};
+inline LaneVec operator+(LaneVec a, LaneVec b) { return {a.x + b.x, a.y + b.y}; }
+inline LaneVec operator-(LaneVec a, LaneVec b) { return {a.x - b.x, a.y - b.y}; }
+inline Lanes dot(LaneVec a, LaneVec b) { return a.x * b.x + a.y * b.y; }
+inline Lanes cross(LaneVec a, LaneVec b) { return a.x * b.y - a.y * b.x; }
+inline LaneVec perp(LaneVec a) { return {-a.y, a.x}; }
+
+// wrap_turn_rad per lane: into [0, 2*pi) for angles within (-2*pi, 4*pi),
+// near-full turns snapped to zero.
+inline Lanes wrap_turn(Lanes a) {
+    a += lane_only_if(a < 0.0, splat(kTwoPi));
+    a -= lane_only_if(a >= kTwoPi, splat(kTwoPi));
+    return lane_only_if(a < kTwoPi - kFullTurnSnapRad, a);
+}
+
+// The same for angles within (-2*pi, 2*pi), one step shorter: only a negative
+// angle needs a turn added, and if that rounds up to a full turn the snap
+// takes it to zero, as wrap_turn would.
+inline Lanes wrap_turn_within_turn(Lanes a) {
+    a += lane_only_if(a < 0.0, splat(kTwoPi));
+    return lane_only_if(a < kTwoPi - kFullTurnSnapRad, a);
+}
+
+// ccw_angle_rad per lane (atan2 lies within a half turn).
+inline Lanes ccw_turn(LaneVec from, LaneVec to) {
+    return wrap_turn_within_turn(fast_atan2(cross(from, to), dot(from, to)));
+}
+
+// One word's segments (in turning radii) in both lanes.
+struct LaneTriple {
+    Lanes t, p, q;
 };
 
-constexpr double kRoughEps = kRoughAtanErrRad;
+// Which word each lane of each group solves, in the order of the candidates.
+constexpr DubinsWord kCandidateWords[6] = {DubinsWord::LSL, DubinsWord::RSR, DubinsWord::LSR,
+                                           DubinsWord::RSL, DubinsWord::LRL, DubinsWord::RLR};
 
-// Into [0, 2*pi) for angles within (-2*pi, 4*pi).
-inline double wrap_once(double a) { return a < 0.0 ? a + kTwoPi : (a >= kTwoPi ? a - kTwoPi : a); }
-
-inline double rough_ccw(Vec2 a, Vec2 b) { return wrap_once(rough_atan2(cross(a, b), dot(a, b))); }
-
-// True when `angle` (within (-2*pi, 4*pi)) is within the rough error of a whole
-// number of turns.
-inline bool near_wrap(double angle_rad) {
-    const double w = wrap_once(angle_rad);
-    return w < kRoughEps || w > kTwoPi - kRoughEps;
-}
-
-// True when the counter-clockwise angle from `from` to `a` exceeds that to `b`,
-// decided from signs alone; `tie` when the two are within rounding of each other
-// or of `from`.
-bool ccw_beyond(Vec2 from, Vec2 a, Vec2 b, bool& tie) {
-    const double ca = cross(from, a), cb = cross(from, b), ab = cross(a, b);
-    const double scale = dot(a, a) * dot(b, b) * 1e-18;
-    tie = ab * ab <= scale && dot(a, b) > 0.0;
-    const bool a_back = ca < 0.0, b_back = cb < 0.0;
-    if ((ca * ca <= dot(a, a) * 1e-18 && dot(from, a) > 0.0) || (cb * cb <= dot(b, b) * 1e-18 && dot(from, b) > 0.0))
-        tie = true;
-    if (a_back != b_back) return a_back;
-    return ab < 0.0;
-}
-
-// LSL (and RSR mirrored): the end arcs turn `turn` in all, or a full turn more
-// when the first arc `passes` the goal heading; at a tie, the smaller.
-double same_hand_bound(double p, double turn, bool passes, bool tie) {
-    if (p < kSameCircleEps) return turn;
-    if (tie || turn < 1e-9 || turn > kTwoPi - 1e-9) return p + turn;
-    return p + turn + (passes ? kTwoPi : 0.0);
-}
-
-// LSR and RSL: t + q with q = wrap(t + offset); otherwise at least the
-// smaller way round to the goal heading.
-double mixed_bound(double p, double least_turn, double t_rough, double offset) {
-    const double basic = p + least_turn;
-    if (near_wrap(t_rough) || near_wrap(t_rough + offset)) return basic;
-    const double t_low = t_rough - kRoughEps;
-    const double q_low = wrap_once(t_rough + offset) - kRoughEps;
-    const double bound = p + t_low + q_low;
-    return bound > basic ? bound : basic;
-}
-
-// LRL (RLR with the turn mirrored): the middle arc, plus the least the end arcs
-// can turn, t + q = wrap(turn + p) (mod a full turn).
-double ccc_bound(double d2, double turn) {
-    const double p_low = kTwoPi - rough_acos(1.0 - d2 / 8.0) - kRoughAcosErrRad;
-    if (near_wrap(turn + p_low)) return p_low;
-    return p_low + wrap_once(turn + p_low) - kRoughAcosErrRad;
-}
-
-Vec2 lsr_direction(Vec2 v, double p) { return {p * v.x_m - 2.0 * v.y_m, 2.0 * v.x_m + p * v.y_m}; }
-Vec2 rsl_direction(Vec2 v, double p) { return {p * v.x_m + 2.0 * v.y_m, -2.0 * v.x_m + p * v.y_m}; }
+// Stands in for the length of a word that does not exist (finite, see below).
+constexpr double kAbsent = 1e300;
 
 DubinsSolution scaled(DubinsWord word, const Triple& t, double r) {
     return {word, t.t * r, t.p * r, t.q * r};
@@ -236,78 +235,84 @@ std::optional<DubinsSolution> dubins_word(const Pose& from, const Pose& to, doub
 
 DubinsSolution dubins_shortest(const Pose& from, const Pose& to, double turning_radius_m,
                                WordSet words) {
-    const Frame f(from, to, turning_radius_m);
+    // The frame of the L-first words (see Frame) in lane 0, and of the same
+    // words for the mirror image (y, and so headings, negated) in lane 1.
+    const Lanes mirror{1.0, -1.0};
+    const double inv_r = 1.0 / turning_radius_m;
+    const SinCosLanes sc = fast_sincos(Lanes{from.heading_rad, to.heading_rad});
+    const LaneVec h0{splat(sc.cos[0]), splat(sc.sin[0]) * mirror};
+    const LaneVec h1{splat(sc.cos[1]), splat(sc.sin[1]) * mirror};
+    const double turn = to.heading_rad - from.heading_rad;
+    // Headings are normally in [0, 2*pi): skip the general wrap then.
+    const double dth0 = turn > -kTwoPi && turn < 2.0 * kTwoPi ? wrap_turn(splat(turn))[0] : wrap_two_pi(turn);
+    const Lanes dth = wrap_turn_within_turn(splat(dth0) * mirror);  // heading change, in [0, 2*pi)
+    const LaneVec d{splat((to.x_m - from.x_m) * inv_r), splat((to.y_m - from.y_m) * inv_r) * mirror};
+    // Circle centres, relative to the start: start left perp(h0), goal left
+    // d + perp(h1), goal right d - perp(h1).
+    const LaneVec v_ll = (d + perp(h1)) - perp(h0);
+    const LaneVec v_lr = (d - perp(h1)) - perp(h0);
+    const Lanes absent = splat(kAbsent);
 
-    // Each word first gets a cheap lower bound on its length; words are then
-    // solved exactly (one atan2 each) in order of their bounds until no bound
-    // beats the best length found, which is usually after the first. The
-    // lengths of LSL and RSR depend on the first turn only through whether it
-    // passes the goal heading, which sign tests decide, so their bounds are
-    // exact away from ties. LSR and RSL are bounded through a rough atan2, the
-    // CCC words through a rough acos of their middle arc.
-    const Vec2 v_ll = f.goal_left - f.start_left;
-    const Vec2 v_rr = f.goal_right - f.start_right;
-    const Vec2 v_lr = f.goal_right - f.start_left;
-    const Vec2 v_rl = f.goal_left - f.start_right;
-    const double d2_ll = dot(v_ll, v_ll), d2_rr = dot(v_rr, v_rr);
-    const double d2_lr = dot(v_lr, v_lr), d2_rl = dot(v_rl, v_rl);
-    const double p_ll = std::sqrt(d2_ll), p_rr = std::sqrt(d2_rr);
-    const double p_lr = inner_tangent(d2_lr), p_rl = inner_tangent(d2_rl);
-    const double dth = f.dth, dth_back = wrap_turn_rad(-f.dth);
-    const double mixed_turn = dth < kPi ? dth : kTwoPi - dth;
+    LaneTriple path[3];
+    Lanes total[3];
 
-    Candidate cand[6];
-    int n = 0;
+    // LSL (RSR): outer tangent along v, p = |v|; the end arcs turn t + q = dth.
+    // Coincident circles: one arc.
+    const Lanes d2_ll = dot(v_ll, v_ll), p_ll = lane_sqrt(d2_ll);
     {
-        bool tie = false;
-        const bool passes = ccw_beyond(f.h0, v_ll, f.h1, tie);
-        cand[n++] = {DubinsWord::LSL, same_hand_bound(p_ll, dth, passes, tie)};
+        const Lanes t = ccw_turn(h0, v_ll);
+        const LaneMask one_arc = p_ll < kSameCircleEps;
+        path[0] = {lane_select(one_arc, dth, t), lane_select(one_arc, splat(0.0), p_ll),
+                   lane_select(one_arc, splat(0.0), wrap_turn_within_turn(dth - t))};
+        total[0] = path[0].t + path[0].p + path[0].q;
     }
+    // LSR (RSL): inner tangent of length p; with u the straight's direction and
+    // n its left normal the centres satisfy v = p*u - 2*n, which solves for u
+    // (times |v|^2, which the angle does not need) without an atan2; t - q = dth.
+    // It exists unless the circles overlap by more than rounding.
     {
-        // Clockwise angles are counter-clockwise ones in the mirror (y -> -y).
-        const Vec2 m0{f.h0.x_m, -f.h0.y_m}, mv{v_rr.x_m, -v_rr.y_m}, m1{f.h1.x_m, -f.h1.y_m};
-        bool tie = false;
-        const bool passes = ccw_beyond(m0, mv, m1, tie);
-        cand[n++] = {DubinsWord::RSR, same_hand_bound(p_rr, dth_back, passes, tie)};
+        const Lanes p2 = dot(v_lr, v_lr) - 4.0;
+        const Lanes p = lane_sqrt(lane_max(p2, splat(0.0)));
+        const LaneVec u{p * v_lr.x - 2.0 * v_lr.y, 2.0 * v_lr.x + p * v_lr.y};
+        const Lanes t = ccw_turn(h0, u);
+        path[1] = {t, p, wrap_turn_within_turn(t - dth)};
+        total[1] = lane_select(p2 > -1e-12, path[1].t + path[1].p + path[1].q, absent);
     }
-    if (p_lr >= 0.0) {
-        const Vec2 u = lsr_direction(v_lr, p_lr);
-        cand[n++] = {DubinsWord::LSR, mixed_bound(p_lr, mixed_turn, rough_ccw(f.h0, u), -dth)};
-    }
-    if (p_rl >= 0.0) {
-        const Vec2 u = rsl_direction(v_rl, p_rl);
-        cand[n++] = {DubinsWord::RSL, mixed_bound(p_rl, mixed_turn, rough_ccw(u, f.h0), dth)};
-    }
-    if (words == WordSet::All) {
-        if (d2_ll <= 16.0) cand[n++] = {DubinsWord::LRL, ccc_bound(d2_ll, dth)};
-        if (d2_rr <= 16.0) cand[n++] = {DubinsWord::RLR, ccc_bound(d2_rr, dth_back)};
+    // LRL (RLR), for centres at most 4 radii apart: the middle arc is the branch
+    // turning more than half a turn, the only one that can be shortest (Dubins
+    // 1957): p = 2*pi - acos(1 - d^2/8). The middle circle's centre sits at
+    // start_left + v/2 + h*perp(v/|v|), h = sqrt(4 - d^2/4), and the first arc
+    // ends heading along perp(centre - start_left), or after scaling by |v|
+    // along |v|/2 perp(v) - h v; t - p + q = dth.
+    // Skipped when both lanes' circles are too far apart: common, and the branch
+    // costs less than the arithmetic it saves even when mispredicted.
+    const LaneMask ccc_exists = d2_ll <= 16.0;
+    if (words == WordSet::All && (ccc_exists[0] | ccc_exists[1])) {
+        const Lanes c = lane_min(lane_max(1.0 - d2_ll / 8.0, splat(-1.0)), splat(1.0));
+        const Lanes p = kTwoPi - fast_atan2(lane_sqrt((1.0 - c) * (1.0 + c)), c);
+        const Lanes h = lane_sqrt(lane_max(4.0 - d2_ll / 4.0, splat(0.0)));
+        const LaneVec first_end{0.5 * p_ll * -v_ll.y - h * v_ll.x, 0.5 * p_ll * v_ll.x - h * v_ll.y};
+        const Lanes t = ccw_turn(h0, first_end);
+        path[2] = {t, p, wrap_turn(dth - t + p)};
+        total[2] = lane_select(ccc_exists, path[2].t + path[2].p + path[2].q, absent);
+    } else {
+        path[2] = {absent, absent, absent};
+        total[2] = absent;
     }
 
-    Triple best{0.0, 0.0, 0.0};
-    DubinsWord best_word = DubinsWord::LSL;
-    double best_total = INFINITY;
-    for (;;) {
-        int next = -1;
-        for (int i = 0; i < n; ++i)
-            if (cand[i].bound < best_total && (next < 0 || cand[i].bound < cand[next].bound)) next = i;
-        if (next < 0) break;
-        Triple t{};
-        switch (cand[next].word) {
-            case DubinsWord::LSL: t = lsl(f, v_ll, p_ll); break;
-            case DubinsWord::RSR: t = rsr(f, v_rr, p_rr); break;
-            case DubinsWord::LSR: t = lsr(f, v_lr, p_lr); break;
-            case DubinsWord::RSL: t = rsl(f, v_rl, p_rl); break;
-            case DubinsWord::LRL: t = lrl(f, v_ll, d2_ll, ccc_middle(d2_ll)); break;
-            case DubinsWord::RLR: t = rlr(f, v_rr, d2_rr, ccc_middle(d2_rr)); break;
-        }
-        cand[next].bound = INFINITY;  // solved
-        if (t.total() < best_total) {
-            best_total = t.total();
-            best = t;
-            best_word = cand[next].word;
-        }
-    }
-    return scaled(best_word, best, turning_radius_m);
+    // The shortest of the six, chosen without branches: non-negative doubles
+    // order like their bit patterns, so each length gets its candidate's index
+    // in its lowest three bits (changing it by at most 7 ulps, for the choice
+    // only; a nonexistent word's length is finite, so this never makes a NaN)
+    // and one min over all finds the shortest and which it is.
+    Lanes keyed[3];
+    for (int g = 0; g < 3; ++g)
+        keyed[g] = from_bits((bits(total[g]) & ~std::uint64_t{7}) |
+                             LaneBits{std::uint64_t(2 * g), std::uint64_t(2 * g + 1)});
+    const Lanes m = lane_min(lane_min(keyed[0], keyed[1]), keyed[2]);
+    const int i = static_cast<int>(bits(lane_min(m, Lanes{m[1], m[0]}))[0] & 7);
+    const LaneTriple& best = path[i / 2];
+    return scaled(kCandidateWords[i], Triple{best.t[i % 2], best.p[i % 2], best.q[i % 2]}, turning_radius_m);
 }
 
 double dubins_shortest_length_m(const Pose& from, const Pose& to, double turning_radius_m,
