@@ -80,15 +80,12 @@ TEST_CASE("the fast trigonometry is as exact as libm to 1e-15") {
         const double y = rng.uniform(-1.0, 1.0) * (i % 3 ? 1.0 : 1e-9), z = rng.uniform(-1.0, 1.0);
         worst = std::fmax(worst, std::fabs(fast_atan2(y, z) - std::atan2(y, z)));
         worst = std::fmax(worst, std::fabs(fast_acos(z) - std::acos(z)));
-        CHECK(std::fabs(rough_atan2(y, z) - std::atan2(y, z)) < kRoughAtanErrRad);
-        CHECK(std::fabs(rough_acos(z) - std::acos(z)) < kRoughAcosErrRad);
     }
     CHECK(worst < 1e-15);
     CHECK(fast_atan2(0.0, 0.0) == 0.0);
     CHECK(fast_atan2(0.0, -1.0) == doctest::Approx(kPi));
     CHECK(fast_acos(1.0) == 0.0);
     CHECK(fast_acos(-1.0) == doctest::Approx(kPi));
-    CHECK(rough_acos(-1.0) == doctest::Approx(kPi).epsilon(1e-4));
 }
 
 TEST_CASE("the two-lane trigonometry gives the scalar results in each lane") {

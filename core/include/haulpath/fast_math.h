@@ -126,29 +126,6 @@ inline SinCos fast_sincos(double x) {
     return {sc[q & 1] * (1 - (q & 2)), sc[(q & 1) ^ 1] * (1 - ((q + 1) & 2))};
 }
 
-// Rough atan2 for bounds: one division, absolute error below kRoughAtanErrRad.
-constexpr double kRoughAtanErrRad = 2e-3;
-inline double rough_atan2(double y, double x) {
-    using namespace fast_math_detail;
-    const Octant o = fold(y, x);
-    const double z = o.num / o.den;
-    // Rajan, Wang, Inkol and Joyal (2006): a quadratic correction to pi/4 z,
-    // good to 1.5e-3 rad on [0, 1].
-    const double a = z * (0.25 * kPiD - (z - 1.0) * (0.2447 + 0.0663 * z));
-    return unfold(a, o.steep, y, x);
-}
-
-// Rough acos for bounds: absolute error below kRoughAcosErrRad (Abramowitz and
-// Stegun 4.4.45, error 7e-5 rad, mirrored for negative arguments as
-// pi/2 -+ (pi/2 - r), which rounds to within 1e-15 of r).
-constexpr double kRoughAcosErrRad = 1e-4;
-inline double rough_acos(double c) {
-    constexpr double kHalfPiD = 0.5 * fast_math_detail::kPiD;
-    const double a = std::min(std::fabs(c), 1.0);
-    const double r = std::sqrt(1.0 - a) * (1.5707288 + a * (-0.2121144 + a * (0.0742610 - 0.0187293 * a)));
-    return kHalfPiD - std::copysign(kHalfPiD - r, c);
-}
-
 // ---- Two lanes at once ----
 // The Dubins solver computes every word for a query and for its mirror image in
 // the two lanes of one SSE2 register (a GCC/Clang vector type; without SSE2 the
