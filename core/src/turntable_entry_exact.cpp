@@ -3,13 +3,12 @@
 // a Path (no allocation); only the winner becomes one.
 #include <cmath>
 
+#include "haulpath/point_approach.h"
 #include "haulpath/turntable_entry.h"
 
 namespace haulpath {
 namespace {
 
-// A target this close (squared, in turning radii) inside a circle counts as on it.
-constexpr double kOnCircleEps = 1e-12;
 // Cosine slack for "within 90 degrees of towards the crusher": tighter than
 // entry_heading_allowed's 1e-9 rad, so every accepted heading passes it.
 constexpr double kInRangeCos = 1e-10;
@@ -29,71 +28,37 @@ struct Candidate {
     double boundary_heading_rad = 0.0;
 };
 
-double sign_of(Steer side) { return side == Steer::Left ? 1.0 : -1.0; }
 Steer other_hand(Steer side) { return side == Steer::Left ? Steer::Right : Steer::Left; }
-
-// Turn of an arc of hand `side` from radial (or heading) `from` to `to`: left
-// arcs run counter-clockwise about their centre, right arcs clockwise.
-double arc_turn_rad(Steer side, Vec2 from, Vec2 to) {
-    return side == Steer::Left ? ccw_angle_rad(from, to) : ccw_angle_rad(to, from);
-}
 
 void keep_if_shorter(Candidate& best, const Candidate& c) {
     if (c.length_m < best.length_m) best = c;
 }
 
-// LS or RS to the dump (the tangent from the target to the start's circle), when
-// it arrives within the allowed range.
+// LS or RS to the dump, when it arrives within the allowed range.
 void try_direct(const Pose& from, Vec2 target, Vec2 towards, double r, Steer side, Candidate& best) {
-    const double k = sign_of(side);
-    const Vec2 h = direction(from.heading_rad);
-    const Vec2 w = (1.0 / r) * (target - (from.position() + (k * r) * perp(h)));
-    const double d2 = dot(w, w);
-    double p2 = d2 - 1.0;
-    if (p2 < 0.0) {
-        if (p2 < -kOnCircleEps) return;
-        p2 = 0.0;
-    }
-    const double p = std::sqrt(p2);
-    // The straight's direction u: w = p*u - k*perp(u), solved for u (unit length).
-    const Vec2 u{(p * w.x_m - k * w.y_m) / d2, (k * w.x_m + p * w.y_m) / d2};
-    if (dot(u, towards) < -kInRangeCos) return;
+    const std::optional<PointApproach> a = arc_line_solution(from, target, r, side);
+    if (!a || dot(a->arrival, towards) < -kInRangeCos) return;
     Candidate c;
     c.kind = Kind::Direct;
     c.first = side;
-    c.first_m = arc_turn_rad(side, h, u) * r;
-    c.second_m = p * r;
+    c.first_m = a->first_m;
+    c.second_m = a->second_m;
     c.length_m = c.first_m + c.second_m;
     keep_if_shorter(best, c);
 }
 
-// LR or RL to the dump: the second circle touches the start's `first` circle
-// (centres 2r apart) and passes through the target (its centre r from it). Both
-// such circles are tried: the shorter may arrive out of range when the longer
-// does not.
+// LR or RL to the dump. Both solutions are tried: the shorter may arrive out of
+// range when the longer does not.
 void try_arc_arc(const Pose& from, Vec2 target, Vec2 towards, double r, Steer first, Candidate& best) {
-    const double k = sign_of(first);
-    const Steer second = other_hand(first);
-    const Vec2 c1 = from.position() + (k * r) * perp(direction(from.heading_rad));
-    const Vec2 w = target - c1;
-    const double d = norm(w);
-    if (d < r * (1.0 - 1e-12) || d > 3.0 * r) return;
-    const Vec2 along = (1.0 / d) * w;
-    // Distance along c1->target to the chord through both candidate centres.
-    const double a = (3.0 * r * r + d * d) / (2.0 * d);
-    const double h_off = std::sqrt(std::fmax(0.0, 4.0 * r * r - a * a));
-    for (double side : {1.0, -1.0}) {
-        const Vec2 c2 = c1 + a * along + (side * h_off) * perp(along);
-        const Vec2 touch = 0.5 * (c1 + c2);
-        const Vec2 arrival_radial = target - c2;
-        // The second arc's tangent at the target: counter-clockwise for a left arc.
-        const Vec2 tangent = second == Steer::Left ? perp(arrival_radial) : -1.0 * perp(arrival_radial);
-        if (dot(tangent, towards) < -kInRangeCos * norm(tangent)) continue;
+    PointApproach found[2];
+    const int n = arc_arc_solutions(from, target, r, first, found);
+    for (int i = 0; i < n; ++i) {
+        if (dot(found[i].arrival, towards) < -kInRangeCos) continue;
         Candidate c;
         c.kind = Kind::ArcArc;
         c.first = first;
-        c.first_m = arc_turn_rad(first, from.position() - c1, touch - c1) * r;
-        c.second_m = arc_turn_rad(second, touch - c2, arrival_radial) * r;
+        c.first_m = found[i].first_m;
+        c.second_m = found[i].second_m;
         c.length_m = c.first_m + c.second_m;
         keep_if_shorter(best, c);
     }
