@@ -47,12 +47,9 @@ void checkFrameShowsSolution(const UiHarness& h, const Rgba8Image& image) {
 // A point's knob is drawn where the point is.
 void checkKnobAt(const Rgba8Image& image, ImVec2 at, ImU32 colour) { CHECK(colourNear(image, at, colour, 2, 30)); }
 
-void typeInto(UiHarness& h, const std::string& field, const std::string& text) {
-    h.click(h.widgetCentre(field));
-    ImGui::GetIO().KeyCtrl = true;
-    h.tapKey(ui::keys::kA);
-    ImGui::GetIO().KeyCtrl = false;
-    h.type(text);
+// Types a value and confirms it with Enter, as a user keys in a coordinate.
+void enterInto(UiHarness& h, const std::string& field, const std::string& text) {
+    h.typeInto(field, text);
     h.tapKey(ui::keys::kEnter);
 }
 
@@ -162,11 +159,7 @@ TEST_CASE("setting the scale with two clicks redraws the site image at its new s
     h.click(b);
     REQUIRE(h.state.ui.scale_tool.stage == ui::ScaleTool::Stage::Distance);
     h.frame();
-    h.click(h.widgetCentre("set_scale.distance"));
-    ImGui::GetIO().KeyCtrl = true;
-    h.tapKey(ui::keys::kA);
-    ImGui::GetIO().KeyCtrl = false;
-    h.type("50");
+    h.typeInto("set_scale.distance", "50");
     h.click(h.widgetCentre("set_scale.apply"));
     const haulpath::Calibration& after = h.state.scene.site.calibration;
     CHECK(after.metres_per_pixel() == doctest::Approx(50.0 / clicked_px));
@@ -197,8 +190,8 @@ TEST_CASE("a coordinate typed in the inspector, then undo and redo, each rendere
     h.click(screenOf(h, before));
     REQUIRE(h.state.ui.selection.kind == ui::ItemKind::Dump);
     h.frame();
-    typeInto(h, "inspector.x", "-30");
-    typeInto(h, "inspector.y", "25");
+    enterInto(h, "inspector.x", "-30");
+    enterInto(h, "inspector.y", "25");
     const Pose typed = h.state.scene.dumps[0].pose;
     CHECK(typed.x_m == doctest::Approx(-30.0));
     CHECK(typed.y_m == doctest::Approx(25.0));

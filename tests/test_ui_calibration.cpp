@@ -58,11 +58,7 @@ TEST_CASE("set scale: two clicks and a typed distance calibrate the image") {
     h.click(b);
     CHECK(h.state.ui.scale_tool.stage == ui::ScaleTool::Stage::Distance);
     h.frame();
-    h.click(h.widgetCentre("set_scale.distance"));
-    ImGui::GetIO().KeyCtrl = true;
-    h.tapKey(ui::keys::kA);
-    ImGui::GetIO().KeyCtrl = false;
-    h.type("50");
+    h.typeInto("set_scale.distance", "50");
     h.click(h.widgetCentre("set_scale.apply"));
     CHECK(h.state.ui.scale_tool.stage == ui::ScaleTool::Stage::Off);
     const haulpath::Calibration& after = h.state.scene.site.calibration;

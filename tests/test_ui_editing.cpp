@@ -104,19 +104,11 @@ TEST_CASE("a value typed in the inspector changes the scene, as one undo step") 
     h.frame();
     const std::size_t steps_before = h.state.undo.undoCount();
 
-    h.click(h.widgetCentre("inspector.x"));
-    ImGui::GetIO().KeyCtrl = true;
-    h.tapKey(ui::keys::kA);
-    ImGui::GetIO().KeyCtrl = false;
-    h.type("12.5");
+    h.typeInto("inspector.x", "12.5");
     h.tapKey(ui::keys::kEnter);
     CHECK(h.state.scene.dumps[0].pose.x_m == doctest::Approx(12.5));
 
-    h.click(h.widgetCentre("inspector.bearing"));
-    ImGui::GetIO().KeyCtrl = true;
-    h.tapKey(ui::keys::kA);
-    ImGui::GetIO().KeyCtrl = false;
-    h.type("90");
+    h.typeInto("inspector.bearing", "90");
     h.tapKey(ui::keys::kEnter);
     CHECK(bearing_deg_from_heading(h.state.scene.dumps[0].pose.heading_rad) == doctest::Approx(90.0));
     CHECK(h.state.undo.undoCount() == steps_before + 2);

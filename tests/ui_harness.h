@@ -104,6 +104,14 @@ public:
             frame();
         }
     }
+    // Clicks a recorded text field, selects what it holds and types over it.
+    void typeInto(const std::string& field, const std::string& text) {
+        click(widgetCentre(field));
+        ImGui::GetIO().KeyCtrl = true;
+        tapKey(ui::keys::kA);
+        ImGui::GetIO().KeyCtrl = false;
+        type(text);
+    }
     ImVec2 widgetCentre(const std::string& name) const {
         const auto& r = state.ui.widget_rects.at(name);
         return ImVec2(0.5f * (r.min.x + r.max.x), 0.5f * (r.min.y + r.max.y));

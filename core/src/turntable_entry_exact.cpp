@@ -97,11 +97,8 @@ TurntableEntry turntable_entry_exact(const Pose& from, const Pose& dump, double 
         entry.arrival_heading_rad = best.boundary_heading_rad;
         entry.rule_case = "boundary";
     } else {
-        entry.path.start = from;
-        entry.path.turning_radius_m = r;
-        entry.path.push(best.first, Gear::Forward, best.first_m);
         const Steer second = best.kind == Kind::Direct ? Steer::Straight : other_hand(best.first);
-        entry.path.push(second, Gear::Forward, best.second_m);
+        entry.path = point_approach_path(from, r, best.first, second, {best.first_m, best.second_m, {}});
         entry.arrival_heading_rad = entry.path.end_pose().heading_rad;
         entry.rule_case = best.kind == Kind::Direct ? "direct" : "arc-arc";
     }
