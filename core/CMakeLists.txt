@@ -8,6 +8,7 @@ set(HAULPATH_CORE_SOURCES
   src/turntable_entry_exact.cpp
   src/reverse_approach.cpp
   src/approach_objective.cpp
+  src/arc_arc_edge.cpp
   src/reverse_point_search.cpp
   src/reverse_rule.cpp
   src/kinematics.cpp

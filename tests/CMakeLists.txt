@@ -12,6 +12,7 @@ set(HAULPATH_TESTS
   test_turntable_exact
   test_reverse_approach
   test_reverse_rules
+  test_arc_arc_edge
   test_kinematics
   test_cost_model
   test_solve

@@ -135,6 +135,67 @@ TEST_CASE("fastest within a maximum reverse length: never slower than the dense 
     check_against_dense(ReversePointRule::Fastest, false, 83, 20, 40.0);
 }
 
+// Layouts where the best reverse point sits in a basin too thin for a grid:
+// where the forward path's straight shrinks to nothing (L S R or R S L becoming
+// L R or R L), a usable stretch of it between two samples of the arc, or the
+// far corner of the maximum length. Each was once missed, by up to 29 s.
+TEST_CASE("fastest and cheapest find the thin basins a grid of reverse points misses") {
+    struct Case {
+        Pose from, dump;
+        ReversePointRule rule;
+        double min_straight_m;
+        double max_length_m;  // INFINITY: none
+        WordSet words;
+        double fixed_m;
+    };
+    const Case cases[] = {
+        {{-51.691033418892317, -100.67164182412881, 4.9987053850544543},
+         {-63.858855016946578, -73.307985858903592, 4.9060742048920929}, ReversePointRule::Fastest, 15.0, INFINITY,
+         WordSet::Paper, 0.0},
+        {{-11.809903320815629, 28.301384310824339, 0.0038034460969287032},
+         {9.8753322157163268, 61.76528225316406, 4.9918853720352621}, ReversePointRule::Cheapest, 0.0, INFINITY,
+         WordSet::Paper, 0.0},
+        {{11.192726847733724, 58.390770153365658, 3.5242403481113884},
+         {-39.260858895559394, 84.585618956051064, 3.7345998798686217}, ReversePointRule::Fastest, 15.0,
+         19.927098242912464, WordSet::Paper, 0.0},
+        {{-27.37542038436986, 37.957466624591504, 5.7053627518340901},
+         {-47.637530620217191, 75.199242089649033, 3.2154294085619242}, ReversePointRule::Cheapest, 0.0,
+         0.66982720274218743, WordSet::Paper, 120.0},
+        {{-27.090056665633362, -33.739589138928132, 5.6236585702958894},
+         {-60.33108201269085, -27.685361750603491, 6.1963758331771235}, ReversePointRule::Fastest, 15.0, INFINITY,
+         WordSet::All, 0.0},
+        {{79.366812649131475, 68.492267224462509, 1.2900645232812757},
+         {37.163965465054474, 56.726719647413745, 0.18236991579562439}, ReversePointRule::Fastest, 15.0, INFINITY,
+         WordSet::All, 0.0},
+        {{50.099371718166211, -61.216741663026397, 3.9176112480361054},
+         {19.568780906480015, -61.085777213683428, 5.6771509326641576}, ReversePointRule::Fastest, 0.0,
+         31.27017774804202, WordSet::Paper, 0.0},
+        {{-92.637694091101594, 37.662975058009657, 5.9331538014661085},
+         {-37.707713438007616, 38.116266380026673, 2.2010517033372259}, ReversePointRule::Fastest, 15.0,
+         31.304538378565635, WordSet::All, 0.0},
+        {{93.879239445710184, 54.113950718192015, 3.1163443785863323},
+         {97.612725644798559, -2.5903720770398451, 3.7534198425497314}, ReversePointRule::Fastest, 15.0,
+         30.786825080857483, WordSet::Paper, 0.0},
+        {{-38.981657315487396, 24.931276548432919, 2.3588025073448393},
+         {6.7396434649156021, 40.447773367322412, 6.1398275286233694}, ReversePointRule::Cheapest, 15.0,
+         16.064873336255154, WordSet::All, 0.0},
+    };
+    for (const Case& c : cases) {
+        Scene scene = scene_with(c.rule);
+        scene.solver.min_reverse_straight_m = c.min_straight_m;
+        if (std::isfinite(c.max_length_m)) scene.solver.max_reverse_length_m = c.max_length_m;
+        scene.solver.dubins_words = c.words;
+        const bool money_wanted = c.rule == ReversePointRule::Cheapest;
+        CAPTURE(c.from.x_m);
+        const ReverseChoice choice = choose_reverse_point(c.from, c.dump, scene, c.fixed_m);
+        REQUIRE(choice.error.empty());
+        CHECK_POSE_REACHED(choice.approach.forward.end_pose(), choice.approach.reverse_point);
+        CHECK_POSE_REACHED(choice.approach.reverse.end_pose(), c.dump);
+        const double value = rule_value(scene, choice, c.fixed_m, money_wanted);
+        CHECK(value <= dense_search(scene, c.from, c.dump, c.fixed_m, money_wanted).value + 1e-3);
+    }
+}
+
 TEST_CASE("every rule reverses the minimum straight into the dump, after at most one arc") {
     Rng rng(84);
     for (int i = 0; i < 300; ++i) {
