@@ -9,6 +9,7 @@ set(HAULPATH_CORE_SOURCES
   src/reverse_approach.cpp
   src/approach_objective.cpp
   src/arc_arc_edge.cpp
+  src/arc_arc_edge_walk.cpp
   src/reverse_point_search.cpp
   src/reverse_rule.cpp
   src/kinematics.cpp

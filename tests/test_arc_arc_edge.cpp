@@ -36,7 +36,7 @@ TEST_CASE("on the arc-arc edge the forward path's straight is gone and its lengt
         const std::optional<DubinsSolution> two_arcs = dubins_word(from, cusp, kR, word);
         REQUIRE(two_arcs);
         CHECK(two_arcs->middle_m < 0.01);
-        const double forward_m = edge.forward_m(turn.cos, turn.sin, straight_m);
+        const double forward_m = edge.forward_m(edge.forward(turn.cos, turn.sin, straight_m));
         CHECK(std::abs(two_arcs->length_m() - forward_m) < 1e-6);
         CHECK(dubins_shortest_length_m(from, cusp, kR, WordSet::All) <= forward_m + 1e-6);
         // The two arcs, driven from the start, end on the cusp.

@@ -137,8 +137,9 @@ TEST_CASE("fastest within a maximum reverse length: never slower than the dense 
 
 // Layouts where the best reverse point sits in a basin too thin for a grid:
 // where the forward path's straight shrinks to nothing (L S R or R S L becoming
-// L R or R L), a usable stretch of it between two samples of the arc, or the
-// far corner of the maximum length. Each was once missed, by up to 29 s.
+// L R or R L), a usable stretch of it between two samples of the arc, a jump
+// and the stretch's end between the same two samples, or the far corner of the
+// maximum length. Each was once missed, by up to 29 s.
 TEST_CASE("fastest and cheapest find the thin basins a grid of reverse points misses") {
     struct Case {
         Pose from, dump;
@@ -176,6 +177,9 @@ TEST_CASE("fastest and cheapest find the thin basins a grid of reverse points mi
         {{93.879239445710184, 54.113950718192015, 3.1163443785863323},
          {97.612725644798559, -2.5903720770398451, 3.7534198425497314}, ReversePointRule::Fastest, 15.0,
          30.786825080857483, WordSet::Paper, 0.0},
+        {{9.0479592983629544, 47.28499501422862, 0.083651554278737369},
+         {-2.8327260350709054, 81.1480085154449, 4.9631706539181586}, ReversePointRule::Fastest, 15.0, INFINITY,
+         WordSet::All, 0.0},
         {{-38.981657315487396, 24.931276548432919, 2.3588025073448393},
          {6.7396434649156021, 40.447773367322412, 6.1398275286233694}, ReversePointRule::Cheapest, 15.0,
          16.064873336255154, WordSet::All, 0.0},

@@ -38,15 +38,14 @@ double ArcArcEdge::straight_m(double cos_a, double sin_a, int branch) const {
     return -offset_along_m_ - 2.0 * r_ * sin_a + branch * std::sqrt(room);
 }
 
-double ArcArcEdge::forward_m(double cos_a, double sin_a, double straight_m) const {
+ArcArcEdge::TwoArcs ArcArcEdge::forward(double cos_a, double sin_a, double straight_m) const {
     const Vec2 apart = last_centre(cos_a, sin_a, straight_m) - first_centre_;
     // Where the circles touch the truck heads along k * perp(apart): the first
     // arc (hand k) turns onto that, the last (hand -k) onto the cusp's heading.
     const Vec2 touch_dir = k_ * perp(apart);
     const Vec2 cusp_dir = cos_a * exit_ + (k_ * sin_a) * normal_;
-    const double first_rad = k_ > 0 ? ccw_angle_rad(start_dir_, touch_dir) : ccw_angle_rad(touch_dir, start_dir_);
-    const double last_rad = k_ > 0 ? ccw_angle_rad(cusp_dir, touch_dir) : ccw_angle_rad(touch_dir, cusp_dir);
-    return r_ * (first_rad + last_rad);
+    if (k_ > 0) return {ccw_angle_rad(start_dir_, touch_dir), ccw_angle_rad(cusp_dir, touch_dir)};
+    return {ccw_angle_rad(touch_dir, start_dir_), ccw_angle_rad(touch_dir, cusp_dir)};
 }
 
 }  // namespace haulpath

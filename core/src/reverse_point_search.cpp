@@ -1,21 +1,25 @@
 // Search over the reverse point's free parameters: the reverse arc's hand and
 // turn, and the straight's length. The objective is not smooth (the shortest
 // Dubins path to the cusp changes word, and can jump, as the cusp moves), so a
-// coarse scan finds the basins and Nelder-Mead steps refine the best few.
+// coarse scan finds the broad basins and Nelder-Mead steps refine the best few,
+// while a walk along the arc-arc edges (arc_arc_edge_walk.h) finds the thin
+// basins there, where the minimum most often is.
 #include "haulpath/reverse_point_search.h"
 
 #include <algorithm>
 #include <array>
 
-#include "haulpath/arc_arc_edge.h"
+#include "haulpath/arc_arc_edge_walk.h"
 
 namespace haulpath {
 namespace {
 
-// The coarse scan: the arc in 5 degree steps, the straight in eighths of a radius.
-constexpr double kArcStepRad = 5.0 * kPi / 180.0;
-constexpr int kScanArcSteps = 72;  // a full turn
-constexpr double kStraightStepRadii = 0.125;
+// The coarse scan: the arc in 10 degree steps, the straight in quarters of a
+// radius. The thin basins are the edge walk's; these steps suffice for the
+// rest (a sweep of 16,000 layouts against a 0.5 degree by 0.5 m search).
+constexpr double kArcStepRad = 10.0 * kPi / 180.0;
+constexpr int kScanArcSteps = 36;  // a full turn
+constexpr double kStraightStepRadii = 0.25;
 // A straight this much longer than the minimum (a full turning circle) is never
 // what a driver does; with Table 1's speeds the pruning below stops far sooner.
 constexpr double kMaxExtraStraightRadii = kTwoPi;
@@ -25,13 +29,9 @@ constexpr double kRoughTolM = 0.05;
 constexpr double kSimplexTolM = 1e-3;
 constexpr int kMaxSimplexSteps = 60;
 constexpr double kRestartStepFraction = 0.25;
-// The arc-arc edges are sampled at every degree of the reverse arc, and each
-// sampled minimum is followed to this turn.
-constexpr int kEdgeSteps = 360;
-constexpr double kEdgeStepRad = kTwoPi / kEdgeSteps;
-constexpr double kEdgeTolRad = 1e-8;
-// How far above the two-arc path's value the true one may come (rounding).
-constexpr double kEdgeMatchTol = 1e-9;
+// The reverse budget is found to this, within this bound.
+constexpr double kBudgetTolM = 1e-3;
+constexpr double kMaxBudgetM = 1e5;
 // Basins refined: the best scan cells that are not neighbours of each other.
 constexpr std::size_t kRefined = 3;
 constexpr std::size_t kKeptCells = 8;
@@ -83,16 +83,16 @@ public:
         }
     }
 
-    // Each hand's arc-arc edge, both branches: a sampled minimum is followed by
-    // golden-section steps between its neighbours, and where a neighbour lies
-    // off the edge's usable stretch (the straight too short or too long, the
-    // reverse too long, the circles unable to touch), by bisection to the
-    // stretch's end, where the minimum often is.
+    // The arc-arc edges, where the best reverse point so often lies in a basin
+    // too thin for the scan.
     void walk_edges() {
-        for (Steer side : {Steer::Left, Steer::Right}) {
-            const ArcArcEdge edge(from_, dump_, r_, side);
-            for (int branch : {1, -1}) walk_edge(edge, side, branch);
-        }
+        EdgeWalkBounds bounds;
+        bounds.min_straight_m = limits_.min_straight_m;
+        bounds.max_straight_m = straight_hi_m_;
+        bounds.max_length_m = limits_.max_length_m;
+        bounds.budget_m = reverse_budget_m();
+        walk_arc_arc_edges(from_, dump_, r_, objective_, bounds,
+                           [this](const ReverseShape& shape) { return evaluate(shape); });
     }
 
     // The domain's far corners, where the longest arc the maximum length allows
@@ -145,153 +145,6 @@ public:
     const ReverseShape& best() const { return best_shape_; }
 
 private:
-    // A point of an edge at reverse turn `arc_rad`: the objective from the
-    // two-arc forward path, INFINITY where the edge is unusable and where the
-    // reverse alone already costs more than the best (no minimum lies there);
-    // and the margins of what makes it usable, each at least zero where it is.
-    struct EdgeSample {
-        double arc_rad = 0.0;
-        double straight_m = NAN;
-        double value = INFINITY;
-        bool usable = false;
-        // The circles' room to touch, and the straight's and reverse's limits.
-        std::array<double, 4> margins{};
-    };
-    EdgeSample edge_sample(const ArcArcEdge& edge, int branch, double arc_rad, SinCos turn) const {
-        EdgeSample out;
-        out.arc_rad = arc_rad;
-        out.straight_m = edge.straight_m(turn.cos, turn.sin, branch);
-        const double reverse_m = arc_rad * r_ + out.straight_m;
-        out.margins = {edge.room_m2(turn.cos), out.straight_m - limits_.min_straight_m, straight_hi_m_ - out.straight_m,
-                       limits_.max_length_m - reverse_m};
-        out.usable = std::all_of(out.margins.begin(), out.margins.end(), [](double m) { return m >= 0.0; });
-        if (!out.usable) return out;
-        const double reverse_cost = objective_.reverse(reverse_m);
-        if (reverse_cost + inbound_floor_ >= best_value_) return out;
-        out.value = reverse_cost + objective_.inbound(edge.forward_m(turn.cos, turn.sin, out.straight_m));
-        return out;
-    }
-    EdgeSample edge_sample(const ArcArcEdge& edge, int branch, double arc_rad) const {
-        return edge_sample(edge, branch, arc_rad, fast_sincos(arc_rad));
-    }
-
-    void walk_edge(const ArcArcEdge& edge, Steer side, int branch) {
-        const double arc_hi = arc_hi_rad(limits_.min_straight_m);
-        const int steps = std::min(kEdgeSteps, static_cast<int>(arc_hi / kEdgeStepRad));
-        std::array<EdgeSample, kEdgeSteps + 2> samples;
-        int count = 0;
-        for (int i = 0; i <= steps; ++i) {
-            samples[static_cast<std::size_t>(count++)] =
-                edge_sample(edge, branch, i * kEdgeStepRad, edge_turns()[static_cast<std::size_t>(i)]);
-        }
-        if (arc_hi > samples[static_cast<std::size_t>(count - 1)].arc_rad)
-            samples[static_cast<std::size_t>(count++)] = edge_sample(edge, branch, arc_hi);
-        for (int i = 0; i < count; ++i) {
-            const EdgeSample& here = samples[static_cast<std::size_t>(i)];
-            const EdgeSample* before = i > 0 ? &samples[static_cast<std::size_t>(i - 1)] : nullptr;
-            const EdgeSample* after = i + 1 < count ? &samples[static_cast<std::size_t>(i + 1)] : nullptr;
-            if (after && !here.usable && !after->usable) find_hidden_stretch(edge, side, branch, here, *after);
-            if (!std::isfinite(here.value)) continue;
-            if ((before && before->value < here.value) || (after && after->value <= here.value)) continue;
-            follow(edge, side, branch, here, before ? *before : here, after ? *after : here);
-        }
-    }
-
-    // A sampled minimum, followed between its neighbours: by golden-section
-    // steps, and where a neighbour is unusable, by bisection to the usable
-    // stretch's end, where the minimum often is.
-    void follow(const ArcArcEdge& edge, Steer side, int branch, const EdgeSample& here, const EdgeSample& before,
-                const EdgeSample& after) {
-        const EdgeSample lo = before.usable ? before : stretch_end(edge, branch, here, before);
-        const EdgeSample hi = after.usable ? after : stretch_end(edge, branch, here, after);
-        for (const EdgeSample* end : {&lo, &hi}) {
-            if (std::isfinite(end->value)) evaluate_edge(edge, side, branch, *end, here);
-        }
-        evaluate_edge(edge, side, branch, golden(edge, branch, lo.arc_rad, hi.arc_rad, here), here);
-    }
-
-    // Two unusable samples can hold a usable stretch between them, too short
-    // for the samples to see: one limit holds on one side, another on the
-    // other (the straight long enough only where the reverse is too long).
-    // Where a margin changes sign, its crossing is found by bisection; if the
-    // crossing is usable, the stretch around it is followed.
-    void find_hidden_stretch(const ArcArcEdge& edge, Steer side, int branch, const EdgeSample& a,
-                             const EdgeSample& b) {
-        for (std::size_t m = 0; m < a.margins.size(); ++m) {
-            if (!((a.margins[m] < 0.0 && b.margins[m] >= 0.0) || (a.margins[m] >= 0.0 && b.margins[m] < 0.0)))
-                continue;
-            EdgeSample held = a.margins[m] >= 0.0 ? a : b;
-            EdgeSample broken = a.margins[m] >= 0.0 ? b : a;
-            while (std::abs(held.arc_rad - broken.arc_rad) > kEdgeTolRad) {
-                const EdgeSample mid = edge_sample(edge, branch, 0.5 * (held.arc_rad + broken.arc_rad));
-                (mid.margins[m] >= 0.0 ? held : broken) = mid;
-            }
-            if (held.usable && std::isfinite(held.value)) follow(edge, side, branch, held, a, b);
-        }
-    }
-
-    // The last usable point between a usable sample and an unusable one.
-    EdgeSample stretch_end(const ArcArcEdge& edge, int branch, EdgeSample usable, EdgeSample unusable) const {
-        while (std::abs(unusable.arc_rad - usable.arc_rad) > kEdgeTolRad) {
-            const EdgeSample mid = edge_sample(edge, branch, 0.5 * (usable.arc_rad + unusable.arc_rad));
-            (mid.usable ? usable : unusable) = mid;
-        }
-        return usable;
-    }
-
-    // Golden-section search on [lo, hi], returning the best point seen (never
-    // worse than `start`): the edge's objective may jump where the first arc
-    // passes a full turn, and the search then closes on the jump from below.
-    EdgeSample golden(const ArcArcEdge& edge, int branch, double lo, double hi, const EdgeSample& start) const {
-        constexpr double kInvPhi = 0.6180339887498949;
-        EdgeSample best = start;
-        double a = lo, b = hi;
-        double x1 = b - kInvPhi * (b - a), x2 = a + kInvPhi * (b - a);
-        EdgeSample f1 = edge_sample(edge, branch, x1), f2 = edge_sample(edge, branch, x2);
-        while (b - a > kEdgeTolRad) {
-            if (f1.value < f2.value) {
-                b = x2;
-                x2 = x1;
-                f2 = f1;
-                x1 = b - kInvPhi * (b - a);
-                f1 = edge_sample(edge, branch, x1);
-            } else {
-                a = x1;
-                x1 = x2;
-                f1 = f2;
-                x2 = a + kInvPhi * (b - a);
-                f2 = edge_sample(edge, branch, x2);
-            }
-            for (const EdgeSample* f : {&f1, &f2})
-                if (f->value < best.value) best = *f;
-        }
-        return best;
-    }
-
-    // The true shortest forward path at an edge point decides. It is never
-    // longer than the two-arc one, except a hair from a jump (the first arc
-    // passing a full turn), where rounding can land it on the far side: the
-    // point then steps back towards `inner`, the sample it was followed from.
-    void evaluate_edge(const ArcArcEdge& edge, Steer side, int branch, const EdgeSample& at, const EdgeSample& inner) {
-        if (!at.usable) return;
-        EdgeSample point = at;
-        for (double back_rad = kEdgeTolRad;; back_rad *= 10.0) {
-            const double value = evaluate({side, point.arc_rad, point.straight_m});
-            if (value <= point.value + kEdgeMatchTol || back_rad > std::abs(inner.arc_rad - at.arc_rad)) return;
-            point = edge_sample(edge, branch, at.arc_rad + std::copysign(back_rad, inner.arc_rad - at.arc_rad));
-            if (!point.usable) return;
-        }
-    }
-
-    static const std::array<SinCos, kEdgeSteps + 1>& edge_turns() {
-        static const std::array<SinCos, kEdgeSteps + 1> table = [] {
-            std::array<SinCos, kEdgeSteps + 1> t{};
-            for (int i = 0; i <= kEdgeSteps; ++i) t[static_cast<std::size_t>(i)] = fast_sincos(i * kEdgeStepRad);
-            return t;
-        }();
-        return table;
-    }
-
     // reverse_shape_cusp for a scan cell, with the arc's sine and cosine from
     // a table: the scan visits many more cells than it evaluates.
     Pose scan_cusp(const ReverseShape& shape, int arc_step) const {
@@ -311,6 +164,22 @@ private:
             return t;
         }();
         return table;
+    }
+
+    // The longest reverse that could still beat the best: its cost alone, with
+    // the inbound's fixed part, stays below it. The cost rises with the length,
+    // so bisection finds it.
+    double reverse_budget_m() const {
+        if (!std::isfinite(best_value_)) return INFINITY;
+        const auto within = [&](double m) { return objective_.reverse(m) + inbound_floor_ < best_value_; };
+        double lo = 0.0, hi = std::fmax(limits_.min_straight_m, r_);
+        while (within(hi)) {
+            lo = hi;
+            hi *= 2.0;
+            if (hi > kMaxBudgetM) return INFINITY;
+        }
+        while (hi - lo > kBudgetTolM) (within(0.5 * (lo + hi)) ? lo : hi) = 0.5 * (lo + hi);
+        return hi;
     }
 
     double arc_hi_rad(double straight_m) const {

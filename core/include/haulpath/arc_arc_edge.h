@@ -27,8 +27,15 @@ public:
     // where it is zero.
     double room_m2(double cos_a) const;
 
-    // The two-arc forward path's length to the cusp of that reverse shape.
-    double forward_m(double cos_a, double sin_a, double straight_m) const;
+    // The two-arc forward path to the cusp of that reverse shape: its arcs'
+    // turns, each in [0, 2*pi). Where one passes a full turn the edge's
+    // objective jumps.
+    struct TwoArcs {
+        double first_rad = 0.0;
+        double last_rad = 0.0;
+    };
+    TwoArcs forward(double cos_a, double sin_a, double straight_m) const;
+    double forward_m(const TwoArcs& arcs) const { return r_ * (arcs.first_rad + arcs.last_rad); }
 
 private:
     // The last arc's circle, for the reverse shape (side, a, straight).
