@@ -13,6 +13,7 @@ set(HAULPATH_TESTS
   test_reverse_approach
   test_reverse_rules
   test_arc_arc_edge
+  test_approach_objective
   test_kinematics
   test_cost_model
   test_solve

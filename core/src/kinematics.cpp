@@ -1,5 +1,6 @@
 #include "haulpath/kinematics.h"
 
+#include <array>
 #include <cmath>
 
 namespace haulpath {
@@ -17,12 +18,27 @@ const char* phase_name(PhaseKind kind) {
 
 namespace {
 
+// One constant-acceleration piece of a profile, before it becomes a Phase.
+struct ProfilePiece {
+    PhaseKind kind = PhaseKind::Cruise;
+    double distance_m = 0.0;
+    double start_speed_mps = 0.0;
+    double end_speed_mps = 0.0;
+
+    // Constant acceleration: time is distance over mean speed.
+    double duration_s() const { return 2.0 * distance_m / (start_speed_mps + end_speed_mps); }
+};
+
+// Pieces of zero length are left out.
+struct DriveProfile {
+    std::array<ProfilePiece, 3> pieces{};
+    int count = 0;
+};
+
 void add_piece(DriveProfile& profile, PhaseKind kind, double distance_m, double v0_mps, double v1_mps) {
     if (distance_m <= 0.0) return;
     profile.pieces[static_cast<std::size_t>(profile.count++)] = {kind, distance_m, v0_mps, v1_mps};
 }
-
-}  // namespace
 
 DriveProfile drive_profile(double length_m, Boundary start, Boundary end, const LinearLimits& limits) {
     DriveProfile profile;
@@ -53,6 +69,8 @@ DriveProfile drive_profile(double length_m, Boundary start, Boundary end, const 
     }
     return profile;
 }
+
+}  // namespace
 
 std::vector<Phase> drive_phases(double length_m, Boundary start, Boundary end,
                                 const LinearLimits& limits, Gear gear, bool loaded) {

@@ -33,7 +33,7 @@ constexpr double kRestartStepFraction = 0.25;
 constexpr double kBudgetTolM = 1e-3;
 constexpr double kMaxBudgetM = 1e5;
 // Basins refined: the best scan cells that are not neighbours of each other.
-constexpr std::size_t kRefined = 3;
+constexpr std::size_t kRefined = 1;
 constexpr std::size_t kKeptCells = 8;
 
 struct Cell {

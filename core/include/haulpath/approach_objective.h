@@ -3,11 +3,10 @@
 // where the truck stops and reverses, in seconds (`fastest`) or money
 // (`cheapest`). The inbound section runs from full speed at the entry to rest
 // at the reverse point; the reverse runs from rest to rest; both are loaded.
-// Evaluated from the same speed profiles and Table 1 rates the route's report
-// uses, without allocating.
+// Evaluated from the same speed profiles (drive_phases) and Table 1 rates the
+// route's report uses, in closed form.
 #include <array>
 
-#include "haulpath/kinematics.h"
 #include "haulpath/scene.h"
 
 namespace haulpath {
@@ -29,12 +28,20 @@ public:
 private:
     // Per second of each phase kind (accelerate, cruise, decelerate) in a gear.
     using Rates = std::array<double, 3>;
-    static double cost_of(const DriveProfile& profile, const Rates& per_s);
 
-    LinearLimits forward_limits_;
-    LinearLimits reverse_limits_;
-    Rates forward_per_s_{};
-    Rates reverse_per_s_{};
+    // The speed profiles in closed form (the search evaluates thousands of
+    // lengths): a trapezoid's cost is linear in its length, a triangle's (or
+    // a lone braking piece's) goes as the square root of it.
+    struct Profile {
+        double ramps_m = 0.0;         // accelerating and braking at full speed
+        double ramps_cost = 0.0;      // their cost
+        double cruise_per_m = 0.0;    // cost per metre at full speed
+        double short_per_sqrt_m = 0.0;  // cost / sqrt(length) below ramps_m
+    };
+    static double cost_of(const Profile& profile, double length_m);
+
+    Profile inbound_;
+    Profile reverse_;
     double fixed_inbound_m_ = 0.0;
 };
 

@@ -1,7 +1,6 @@
 #pragma once
 // Speed profiles: a section's length becomes timed phases (accelerate, cruise,
 // decelerate), and a turntable rotation becomes an angular profile.
-#include <array>
 #include <vector>
 
 #include "haulpath/path.h"
@@ -32,27 +31,6 @@ struct LinearLimits {
     double acceleration_mps2 = 0.0;
     double deceleration_mps2 = 0.0;
 };
-
-// One constant-acceleration piece of a profile, before it becomes a Phase.
-struct ProfilePiece {
-    PhaseKind kind = PhaseKind::Cruise;
-    double distance_m = 0.0;
-    double start_speed_mps = 0.0;
-    double end_speed_mps = 0.0;
-
-    // Constant acceleration: time is distance over mean speed.
-    double duration_s() const { return 2.0 * distance_m / (start_speed_mps + end_speed_mps); }
-};
-
-// The pieces of the profile drive_phases builds, without allocating: the
-// reverse point search evaluates thousands of candidate lengths with it.
-// Pieces of zero length are left out.
-struct DriveProfile {
-    std::array<ProfilePiece, 3> pieces{};
-    int count = 0;
-};
-
-DriveProfile drive_profile(double length_m, Boundary start, Boundary end, const LinearLimits& limits);
 
 // Trapezoidal profile over `length_m`. When the section is too short for the
 // requested boundary speeds the profile becomes triangular (rest to rest) or
