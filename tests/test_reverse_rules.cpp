@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "haulpath/approach_objective.h"
 #include "haulpath/cost_model.h"
 #include "haulpath/reverse_point_search.h"
 #include "haulpath/reverse_rule.h"
@@ -41,25 +42,29 @@ struct DenseResult {
 
 // Every reverse arc of either hand in 0.5 degree steps over the full turn, and
 // every straight from the minimum in 0.5 m steps up to 40 m longer, within the
-// maximum length. The cusp is found by driving out of the dump with `advance`.
-// A cell is skipped only when its reverse alone costs more than the best found,
-// which cannot change the minimum.
+// maximum length. The cusp is found by driving out of the dump (`drive`),
+// and each cell is valued by the approach objective (which
+// test_approach_objective holds to the route's phases). A cell is skipped only
+// when its reverse alone costs more than the best found, which cannot change
+// the minimum.
 DenseResult dense_search(const Scene& scene, const Pose& from, const Pose& dump, double fixed_m, bool money_wanted) {
     const double min_m = scene.solver.effective_min_reverse_straight_m();
     const double max_m = scene.solver.max_reverse_length_m.value_or(INFINITY);
+    const ApproachObjective objective(scene.truck, scene.costs, money_wanted ? ApproachMeasure::Money : ApproachMeasure::Time,
+                                      fixed_m);
     DenseResult best;
     for (int j = 0; j <= 80; ++j) {
         const double s = min_m + 0.5 * j;
         if (s > max_m) break;
+        const Pose lined_up = drive(dump, Steer::Straight, s, kR);
         for (int i = 0; i < 720; ++i) {
             const double arc_m = kR * rad_from_deg(0.5 * i);
             if (arc_m + s > max_m) break;
-            if (approach_value(scene, fixed_m, 0.0, arc_m + s, money_wanted) >= best.value) break;
+            if (objective(0.0, arc_m + s) >= best.value) break;
             for (Steer side : {Steer::Left, Steer::Right}) {
-                const Pose lined_up = drive(dump, Steer::Straight, s, kR);
                 const Pose cusp = drive(lined_up, side, arc_m, kR);
                 const double forward_m = dubins_shortest_length_m(from, cusp, kR, scene.solver.dubins_words);
-                const double value = approach_value(scene, fixed_m, forward_m, arc_m + s, money_wanted);
+                const double value = objective(forward_m, arc_m + s);
                 if (value < best.value) best = {value, arc_m + s};
             }
         }
@@ -124,15 +129,15 @@ void check_against_dense(ReversePointRule rule, bool money_wanted, unsigned seed
 }  // namespace
 
 TEST_CASE("fastest: never slower than a dense search over the reverse point, nor than the paper's rule") {
-    check_against_dense(ReversePointRule::Fastest, false, 81, 40, 0.0);
+    check_against_dense(ReversePointRule::Fastest, false, 81, 600, 0.0);
 }
 
 TEST_CASE("cheapest: never dearer than a dense search over the reverse point, nor than the paper's rule") {
-    check_against_dense(ReversePointRule::Cheapest, true, 82, 20, 0.0);
+    check_against_dense(ReversePointRule::Cheapest, true, 82, 300, 0.0);
 }
 
 TEST_CASE("fastest within a maximum reverse length: never slower than the dense search within it") {
-    check_against_dense(ReversePointRule::Fastest, false, 83, 20, 40.0);
+    check_against_dense(ReversePointRule::Fastest, false, 83, 300, 40.0);
 }
 
 // Layouts where the best reverse point sits in a basin too thin for a grid:
