@@ -21,6 +21,8 @@ set(HAULPATH_UI_SOURCES
   ui/inspector.cpp
   ui/keys.cpp
   ui/parameters_panel.cpp
+  ui/number_field.cpp
+  ui/solver_panel.cpp
   ui/path_drawing.cpp
   ui/recovery.cpp
   ui/results_table.cpp

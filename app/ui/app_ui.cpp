@@ -163,7 +163,9 @@ void drawApp(AppState& state) {
                 drawInspector(state);
                 ImGui::EndTabItem();
             }
-            if (ImGui::BeginTabItem("Parameters")) {
+            const bool parameters = ImGui::BeginTabItem("Parameters");
+            recordWidget(state.ui, "tab.parameters");
+            if (parameters) {
                 drawParametersPanel(state);
                 ImGui::EndTabItem();
             }

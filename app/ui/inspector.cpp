@@ -88,9 +88,9 @@ void selectedItem(AppState& state) {
             }
             recordWidget(state.ui, "inspector.reset_reverse_point");
         } else {
-            ImGui::TextDisabled("At its optimal place (the paper's rule)");
             const int r = findRoute(state.solution, sel.route);
             if (r >= 0) {
+                ImGui::TextDisabled("Where the rule puts it: %s", state.solution.routes[r].reverse.rule.c_str());
                 const Pose& p = state.solution.routes[r].reverse.reverse_point;
                 ImGui::Text("x %.2f m, y %.2f m, bearing %.2f\xc2\xb0", p.x_m, p.y_m, bearing_deg_from_heading(p.heading_rad));
                 if (ImGui::Button("Pin here")) {

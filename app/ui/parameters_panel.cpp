@@ -3,44 +3,14 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
-#include <cmath>
-#include <cstdio>
 #include <string>
+
+#include "number_field.h"
+#include "solver_panel.h"
 
 namespace haulpath::ui {
 
 namespace {
-
-enum class Bound { Positive, NonNegative };
-
-struct Field {
-    const char* label;
-    const char* unit;
-    double* value;
-    Bound bound;
-    const char* format;
-};
-
-void numberField(UiState& ui, const Field& field) {
-    double typed = *field.value;
-    const std::string label = std::string(field.label) + " (" + field.unit + ")";
-    ImGui::SetNextItemWidth(120.0f);
-    const bool edited = ImGui::InputDouble(label.c_str(), &typed, 0.0, 0.0, field.format);
-    if (edited) {
-        const bool ok = std::isfinite(typed) && (field.bound == Bound::Positive ? typed > 0.0 : typed >= 0.0);
-        if (ok) {
-            *field.value = typed;
-            if (ui.field_error.field == label) ui.field_error = FieldError{};
-        } else {
-            ui.field_error.field = label;
-            ui.field_error.message = field.bound == Bound::Positive ? "must be greater than 0" : "must be at least 0";
-        }
-    }
-    if (ImGui::IsItemDeactivated() && ui.field_error.field == label) ui.field_error = FieldError{};
-    if (ui.field_error.field == label) {
-        ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "  %s: not applied", ui.field_error.message.c_str());
-    }
-}
 
 template <class Params>
 bool resetButton(const char* id, Params& params) {
@@ -57,6 +27,8 @@ void drawParametersPanel(AppState& state) {
     Scene& scene = state.scene;
     UiState& ui = state.ui;
     TruckParams& t = scene.truck;
+    // The rules first: comparing them is what a meeting does most.
+    drawSolverSettings(state);
     if (ImGui::CollapsingHeader("Truck", ImGuiTreeNodeFlags_DefaultOpen)) {
         resetButton("truck", t);
         const Field fields[] = {
@@ -112,13 +84,6 @@ void drawParametersPanel(AppState& state) {
         for (const Field& f : fields) numberField(ui, f);
         ImGui::SetNextItemWidth(120.0f);
         ImGui::InputText("currency", &costs.currency);
-    }
-    if (ImGui::CollapsingHeader("Solver", ImGuiTreeNodeFlags_DefaultOpen)) {
-        int words = scene.solver.dubins_words == WordSet::All ? 0 : 1;
-        ImGui::SetNextItemWidth(220.0f);
-        if (ImGui::Combo("Dubins words", &words, "all six (LSL ... RLR)\0paper's four (CSC)\0")) {
-            scene.solver.dubins_words = words == 0 ? WordSet::All : WordSet::Paper;
-        }
     }
 }
 

@@ -75,9 +75,10 @@ void drawResultsTable(AppState& state) {
                                   ImGuiTableFlags_SizingStretchProp;
     if (!ImGui::BeginTable("results", kColumnCount, flags, ImGui::GetContentRegionAvail())) return;
     ImGui::TableSetupScrollFreeze(0, 2);
+    // Weights given, not measured: a route's error message must not widen its column.
     ImGui::TableSetupColumn("Route", ImGuiTableColumnFlags_DefaultSort, 1.7f);
     for (const char* name : {"turntable", "reversing", "saved", "turntable", "reversing", "saved", "saved"}) {
-        ImGui::TableSetupColumn(name);
+        ImGui::TableSetupColumn(name, 0, 1.0f);
     }
     ImGui::TableSetupColumn("saved ", 0, 1.3f);
     // A group row over the sortable header row names the quantity and unit.
@@ -106,10 +107,18 @@ void drawResultsTable(AppState& state) {
         if (ImGui::Selectable(label.c_str(), selected, ImGuiSelectableFlags_SpanAllColumns)) {
             state.ui.selected_route = key;
         }
+        if (!route.error.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", route.error.c_str());
         ImGui::PopID();
         if (!route.error.empty()) {
+            // The message takes the place of the figures, across their columns.
             ImGui::TableNextColumn();
-            ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "error: %s", route.error.c_str());
+            const ImVec2 at = ImGui::GetCursorScreenPos();
+            const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+            ImGui::PushClipRect(at, ImVec2(right, at.y + h), false);
+            const std::string text = "error: " + route.error;
+            ImGui::GetWindowDrawList()->AddText(at, ImGui::GetColorU32(ImVec4(1.0f, 0.45f, 0.4f, 1.0f)), text.c_str());
+            ImGui::PopClipRect();
+            ImGui::Dummy(ImVec2(0.0f, h));
             continue;
         }
         ImGui::TableNextColumn();
