@@ -17,8 +17,6 @@ using namespace haulpath::test;
 
 namespace {
 
-constexpr double kR = 28.4;
-
 // The part of a reversing trip that depends on the reverse point, from the
 // route's phases: the inbound drive (after `fixed_m` of waypoint legs) and the
 // reverse, in seconds or money.
@@ -52,18 +50,19 @@ DenseResult dense_search(const Scene& scene, const Pose& from, const Pose& dump,
     const double max_m = scene.solver.max_reverse_length_m.value_or(INFINITY);
     const ApproachObjective objective(scene.truck, scene.costs, money_wanted ? ApproachMeasure::Money : ApproachMeasure::Time,
                                       fixed_m);
+    const double r = scene.truck.turning_radius_m;
     DenseResult best;
     for (int j = 0; j <= 80; ++j) {
         const double s = min_m + 0.5 * j;
         if (s > max_m) break;
-        const Pose lined_up = drive(dump, Steer::Straight, s, kR);
+        const Pose lined_up = drive(dump, Steer::Straight, s, r);
         for (int i = 0; i < 720; ++i) {
-            const double arc_m = kR * rad_from_deg(0.5 * i);
+            const double arc_m = r * rad_from_deg(0.5 * i);
             if (arc_m + s > max_m) break;
             if (objective(0.0, arc_m + s) >= best.value) break;
             for (Steer side : {Steer::Left, Steer::Right}) {
-                const Pose cusp = drive(lined_up, side, arc_m, kR);
-                const double forward_m = dubins_shortest_length_m(from, cusp, kR, scene.solver.dubins_words);
+                const Pose cusp = drive(lined_up, side, arc_m, r);
+                const double forward_m = dubins_shortest_length_m(from, cusp, r, scene.solver.dubins_words);
                 const double value = objective(forward_m, arc_m + s);
                 if (value < best.value) best = {value, arc_m + s};
             }
@@ -202,6 +201,62 @@ TEST_CASE("fastest and cheapest find the thin basins a grid of reverse points mi
         CHECK_POSE_REACHED(choice.approach.reverse.end_pose(), c.dump);
         const double value = rule_value(scene, choice, c.fixed_m, money_wanted);
         CHECK(value <= dense_search(scene, c.from, c.dump, c.fixed_m, money_wanted).value + 1e-3);
+    }
+}
+
+// Other trucks: where reversing is nearly as quick as driving forward, a short
+// reverse arc before the straight can pay where Table 1's truck would back
+// straight in; tight and wide turning circles change every edge.
+TEST_CASE("fastest and cheapest hold against the dense search for other trucks") {
+    Rng rng(87);
+    for (int i = 0; i < 300; ++i) {
+        Scene scene = scene_with(i % 2 ? ReversePointRule::Cheapest : ReversePointRule::Fastest);
+        TruckParams& t = scene.truck;
+        t.turning_radius_m = rng.uniform(8.0, 40.0);
+        t.max_forward_speed_kmh = rng.uniform(5.0, 40.0);
+        t.max_reverse_speed_kmh = rng.uniform(1.0, t.max_forward_speed_kmh);
+        t.acceleration_mps2 = rng.uniform(0.1, 2.0);
+        t.deceleration_mps2 = rng.uniform(0.2, 3.0);
+        if (i % 3 == 1) scene.solver.min_reverse_straight_m = 0.0;
+        const Pose dump = rng.pose(100.0);
+        const Pose from = start_near(rng, dump, i);
+        CAPTURE(i);
+        const bool money_wanted = i % 2 == 1;
+        const ReverseChoice choice = choose_reverse_point(from, dump, scene, 0.0);
+        REQUIRE(choice.error.empty());
+        CHECK_POSE_REACHED(choice.approach.reverse.end_pose(), dump);
+        CHECK(rule_value(scene, choice, 0.0, money_wanted) <=
+              dense_search(scene, from, dump, 0.0, money_wanted).value + 1e-3);
+    }
+    // Two that were once missed by a short arc: the best is 2.7 and 3.9
+    // degrees of reverse arc before the straight, not the straight alone.
+    struct Case {
+        Pose from, dump;
+        ReversePointRule rule;
+        double r_m, forward_kmh, reverse_kmh, acceleration_mps2, deceleration_mps2;
+    };
+    const Case cases[] = {
+        {{29.283947004758538, -39.329914894717739, 4.9656176880505241},
+         {69.406535211024902, 10.968960847095332, 3.2671741971108084}, ReversePointRule::Fastest, 19.060131194876405,
+         19.461128247882222, 11.863665803449431, 0.34935416334939473, 2.6375457092169543},
+        {{118.66045743819649, -128.73839904648031, 1.2499986646661445},
+         {41.942030017150131, -17.310765389423622, 4.2534568563824164}, ReversePointRule::Cheapest, 37.068428059986609,
+         10.693674653567935, 5.0584980464999276, 0.21704920283644136, 1.4485299928474962},
+    };
+    for (const Case& c : cases) {
+        Scene scene = scene_with(c.rule);
+        scene.truck.turning_radius_m = c.r_m;
+        scene.truck.max_forward_speed_kmh = c.forward_kmh;
+        scene.truck.max_reverse_speed_kmh = c.reverse_kmh;
+        scene.truck.acceleration_mps2 = c.acceleration_mps2;
+        scene.truck.deceleration_mps2 = c.deceleration_mps2;
+        const bool money_wanted = c.rule == ReversePointRule::Cheapest;
+        const ReverseChoice choice = choose_reverse_point(c.from, c.dump, scene, 0.0);
+        REQUIRE(choice.error.empty());
+        REQUIRE(choice.approach.reverse.segments.size() == 2);
+        CHECK(choice.approach.reverse.segments.front().length_m > c.r_m * rad_from_deg(1.0));
+        CHECK(rule_value(scene, choice, 0.0, money_wanted) <=
+              dense_search(scene, c.from, c.dump, 0.0, money_wanted).value + 1e-3);
     }
 }
 

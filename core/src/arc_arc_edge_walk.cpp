@@ -4,6 +4,7 @@
 #include <array>
 
 #include "haulpath/arc_arc_edge.h"
+#include "haulpath/golden_section.h"
 
 namespace haulpath {
 namespace {
@@ -158,35 +159,8 @@ private:
         candidate(hi, here);
         for (const Sample* end : {&lo, &hi})
             if (jumps(here, *end)) jump(here, *end);
-        candidate(golden(lo.arc_rad, hi.arc_rad, here), here);
-    }
-
-    // Golden-section search on [lo, hi], returning the best point seen (never
-    // worse than `start`). Where the objective jumps it closes on the jump
-    // from below.
-    Sample golden(double lo, double hi, const Sample& start) const {
-        constexpr double kInvPhi = 0.6180339887498949;
-        Sample best = start;
-        double x1 = hi - kInvPhi * (hi - lo), x2 = lo + kInvPhi * (hi - lo);
-        Sample f1 = sample(x1), f2 = sample(x2);
-        while (hi - lo > kTolRad) {
-            if (f1.value < f2.value) {
-                hi = x2;
-                x2 = x1;
-                f2 = f1;
-                x1 = hi - kInvPhi * (hi - lo);
-                f1 = sample(x1);
-            } else {
-                lo = x1;
-                x1 = x2;
-                f1 = f2;
-                x2 = lo + kInvPhi * (hi - lo);
-                f2 = sample(x2);
-            }
-            for (const Sample* f : {&f1, &f2})
-                if (f->value < best.value) best = *f;
-        }
-        return best;
+        const auto at = [this](double arc_rad) { return sample(arc_rad); };
+        candidate(golden_section(at, lo.arc_rad, hi.arc_rad, kTolRad, here), here);
     }
 
     // The true shortest forward path decides. It is never longer than the

@@ -10,6 +10,7 @@
 #include <array>
 
 #include "haulpath/arc_arc_edge_walk.h"
+#include "haulpath/golden_section.h"
 
 namespace haulpath {
 namespace {
@@ -29,6 +30,11 @@ constexpr double kRoughTolM = 0.05;
 constexpr double kSimplexTolM = 1e-3;
 constexpr int kMaxSimplexSteps = 60;
 constexpr double kRestartStepFraction = 0.25;
+// Below the scan's first arc step at the shortest straight: degree steps, then
+// golden-section steps to this.
+constexpr int kNearCornerSteps = 10;
+constexpr double kNearCornerStepRad = kArcStepRad / kNearCornerSteps;
+constexpr double kNearCornerTolRad = 1e-6;
 // The reverse budget is found to this, within this bound.
 constexpr double kBudgetTolM = 1e-3;
 constexpr double kMaxBudgetM = 1e5;
@@ -101,6 +107,32 @@ public:
         const double arc_rad = arc_hi_rad(limits_.min_straight_m);
         if (!std::isfinite(limits_.max_length_m) || arc_rad >= kTwoPi) return;
         for (Steer side : {Steer::Left, Steer::Right}) evaluate({side, arc_rad, limits_.min_straight_m});
+    }
+
+    // Short reverse arcs before the shortest straight, the most common best
+    // reverse, in finer steps than the scan's first: where the forward path
+    // shortens faster than the arc costs (a reverse speed near the forward
+    // one), a dip lies there that the corner's own test, a hair away, misses.
+    // A sample better than the best is followed by golden-section steps.
+    void near_corner() {
+        const double s = limits_.min_straight_m;
+        const double arc_hi = std::fmin(arc_hi_rad(s), kArcStepRad);
+        struct Probe {
+            double arc_rad = 0.0;
+            double value = INFINITY;
+        };
+        const Probe corner{0.0, evaluate({Steer::Left, 0.0, s})};
+        for (Steer side : {Steer::Left, Steer::Right}) {
+            Probe best = corner;
+            for (int i = 1; i < kNearCornerSteps && i * kNearCornerStepRad <= arc_hi; ++i) {
+                const Probe probe{i * kNearCornerStepRad, evaluate({side, i * kNearCornerStepRad, s})};
+                if (probe.value < best.value) best = probe;
+            }
+            if (best.arc_rad == 0.0) continue;
+            const auto at = [&](double arc_rad) { return Probe{arc_rad, evaluate({side, arc_rad, s})}; };
+            golden_section(at, best.arc_rad - kNearCornerStepRad,
+                           std::fmin(best.arc_rad + kNearCornerStepRad, arc_hi), kNearCornerTolRad, best);
+        }
     }
 
     // A shape from elsewhere (the paper's reverse point), refined like a scan cell.
@@ -350,6 +382,7 @@ std::optional<ReverseShape> search_reverse_shape(const Pose& from, const Pose& d
     if (seed) search.add_seed(*seed);
     search.scan();
     search.try_corners();
+    search.near_corner();
     search.walk_edges();
     search.refine();
     if (!search.found()) return std::nullopt;
