@@ -16,8 +16,9 @@ namespace haulpath {
 namespace {
 
 // The coarse scan: the arc in 10 degree steps, the straight in quarters of a
-// radius. The thin basins are the edge walk's; these steps suffice for the
-// rest (a sweep of 16,000 layouts against a 0.5 degree by 0.5 m search).
+// radius. The thin basins are the edge walk's, short arcs at the shortest
+// straight near_corner's; these steps suffice for the rest (of 24,000 random
+// layouts none did worse than a 0.5 degree by 0.5 m search).
 constexpr double kArcStepRad = 10.0 * kPi / 180.0;
 constexpr int kScanArcSteps = 36;  // a full turn
 constexpr double kStraightStepRadii = 0.25;
