@@ -9,3 +9,8 @@ if(HAULPATH_STB_LIBRARY AND EXISTS ${HAULPATH_DEMO_FONT})
     COMMAND make_demo_site ${PROJECT_SOURCE_DIR}/assets/demo/site.png ${HAULPATH_DEMO_FONT}
     COMMENT "Drawing assets/demo/site.png")
 endif()
+
+# reverse_sweep checks the reverse point search against a dense search on
+# thousands of random layouts (see its header); not part of the tests.
+add_executable(reverse_sweep reverse_sweep/reverse_sweep.cpp)
+target_link_libraries(reverse_sweep PRIVATE haulpath::core haulpath_warnings)
