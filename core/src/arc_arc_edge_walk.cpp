@@ -111,6 +111,7 @@ private:
 
     // Bisection to a jump; the side where the wrapping arc is short is the low one.
     void jump(Sample a, Sample b) {
+        const Sample a_side = a, b_side = b;
         const bool first = wrapped(a.arcs.first_rad, b.arcs.first_rad);
         while (std::abs(b.arc_rad - a.arc_rad) > kTolRad) {
             const Sample mid = sample(0.5 * (a.arc_rad + b.arc_rad));
@@ -118,8 +119,8 @@ private:
             (jumps(a, mid) ? b : a) = mid;
         }
         const auto turn = [&](const Sample& s) { return first ? s.arcs.first_rad : s.arcs.last_rad; };
-        const Sample& low = turn(a) < turn(b) ? a : b;
-        candidate(low, low);
+        const bool low_is_a = turn(a) < turn(b);
+        candidate(low_is_a ? a : b, low_is_a ? a_side : b_side);
     }
 
     // The last usable point between a usable sample and an unusable one.
