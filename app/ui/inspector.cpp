@@ -89,7 +89,11 @@ void selectedItem(AppState& state) {
             recordWidget(state.ui, "inspector.reset_reverse_point");
         } else {
             const int r = findRoute(state.solution, sel.route);
-            if (r >= 0) {
+            if (r >= 0 && !state.solution.routes[r].error.empty()) {
+                ImGui::PushTextWrapPos(0.0f);
+                ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", state.solution.routes[r].error.c_str());
+                ImGui::PopTextWrapPos();
+            } else if (r >= 0) {
                 ImGui::TextDisabled("Where the rule puts it: %s", state.solution.routes[r].reverse.rule.c_str());
                 const Pose& p = state.solution.routes[r].reverse.reverse_point;
                 ImGui::Text("x %.2f m, y %.2f m, bearing %.2f\xc2\xb0", p.x_m, p.y_m, bearing_deg_from_heading(p.heading_rad));
