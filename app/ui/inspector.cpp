@@ -11,6 +11,13 @@ namespace haulpath::ui {
 
 namespace {
 
+// A route's error, wrapped to the panel: the messages name the field and the limit.
+void routeError(const std::string& message) {
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", message.c_str());
+    ImGui::PopTextWrapPos();
+}
+
 const char* kindName(ItemKind kind) {
     switch (kind) {
         case ItemKind::Entry: return "Entry";
@@ -90,9 +97,7 @@ void selectedItem(AppState& state) {
         } else {
             const int r = findRoute(state.solution, sel.route);
             if (r >= 0 && !state.solution.routes[r].error.empty()) {
-                ImGui::PushTextWrapPos(0.0f);
-                ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", state.solution.routes[r].error.c_str());
-                ImGui::PopTextWrapPos();
+                routeError(state.solution.routes[r].error);
             } else if (r >= 0) {
                 ImGui::TextDisabled("Where the rule puts it: %s", state.solution.routes[r].reverse.rule.c_str());
                 const Pose& p = state.solution.routes[r].reverse.reverse_point;
@@ -149,7 +154,7 @@ void drawInspector(AppState& state) {
     const RouteResult& route = state.solution.routes[r];
     ImGui::Text("Route %s \xe2\x86\x92 %s", route.pair.c_str(), route.dump.c_str());
     if (!route.error.empty()) {
-        ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", route.error.c_str());
+        routeError(route.error);
         return;
     }
     variantSummary("With turntable", route.turntable, false);
