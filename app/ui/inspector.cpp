@@ -3,6 +3,8 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include <string>
+
 #include "canvas.h"
 #include "colours.h"
 #include "scene_edits.h"
