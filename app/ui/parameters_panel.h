@@ -1,7 +1,8 @@
 #pragma once
-// Every Table 1 parameter, the operations and the money rates, each with its
-// unit, range-checked as typed (an out-of-range value is shown, not applied),
-// with "reset to defaults" per group.
+// The solver's rules first (solver_panel.h), then every Table 1 parameter, the
+// operations and the money rates, each with its unit, range-checked as typed
+// (an out-of-range value is shown, not applied), with "reset to defaults" per
+// group.
 #include "app_state.h"
 
 namespace haulpath::ui {

@@ -30,14 +30,14 @@ ApproachObjective::ApproachObjective(const TruckParams& truck, const CostRates& 
                                      double fixed_inbound_m)
     : fixed_inbound_m_(fixed_inbound_m) {
     const auto rates_in = [&](Gear gear) {
-        return std::array<double, 3>{per_second(PhaseKind::Accelerate, gear, truck, rates, measure),
-                                     per_second(PhaseKind::Cruise, gear, truck, rates, measure),
-                                     per_second(PhaseKind::Decelerate, gear, truck, rates, measure)};
+        return Rates{per_second(PhaseKind::Accelerate, gear, truck, rates, measure),
+                     per_second(PhaseKind::Cruise, gear, truck, rates, measure),
+                     per_second(PhaseKind::Decelerate, gear, truck, rates, measure)};
     };
     const double acc = truck.acceleration_mps2;
     const double dec = truck.deceleration_mps2;
 
-    // Inbound: from full speed to rest (drive_profile's FullSpeed -> Rest).
+    // Inbound: from full speed to rest (drive_phases' FullSpeed -> Rest).
     // Long enough, it cruises then brakes over v^2 / 2d in v / d seconds;
     // shorter, it arrives slower and brakes all the way: sqrt(2 L / d) seconds.
     {
