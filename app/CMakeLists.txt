@@ -26,7 +26,7 @@ set(HAULPATH_UI_SOURCES
   ui/path_drawing.cpp
   ui/recovery.cpp
   ui/results_table.cpp
-  ui/scene_edits.cpp
+  ui/selection_edits.cpp
   ui/selection.cpp
   ui/settings.cpp
   ui/site_image.cpp
@@ -34,7 +34,7 @@ set(HAULPATH_UI_SOURCES
   ui/theme.cpp
   ui/toolbar.cpp
   ui/ui_state.cpp
-  ui/undo.cpp
+  ui/document.cpp
   ui/view.cpp
 )
 

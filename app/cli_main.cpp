@@ -18,12 +18,14 @@
 #include <string>
 #include <vector>
 
-#include "haulpath/atomic_file.h"
-#include "haulpath/dxf_export.h"
-#include "haulpath/html_report.h"
-#include "haulpath/project_file.h"
-#include "haulpath/report.h"
-#include "haulpath/solve.h"
+#include "haulpath/io/atomic_file.h"
+#include "haulpath/report/dxf_export.h"
+#include "haulpath/report/html_report.h"
+#include "haulpath/io/project_file.h"
+#include "haulpath/report/results_csv.h"
+#include "haulpath/report/results_json.h"
+#include "haulpath/report/results_table.h"
+#include "haulpath/scene/solve.h"
 
 namespace {
 

@@ -6,8 +6,9 @@
 #include <random>
 #include <vector>
 
-#include "haulpath/reverse_rule.h"
-#include "haulpath/turntable_entry.h"
+#include "haulpath/approach/reverse_rule.h"
+#include "haulpath/approach/turntable_entry.h"
+#include "haulpath/scene/scene.h"
 
 using namespace haulpath;
 
@@ -46,7 +47,7 @@ void reverse_rule(benchmark::State& state, ReversePointRule rule) {
     size_t i = 0;
     for (auto _ : state) {
         const Query& x = q[i++ & 4095];
-        benchmark::DoNotOptimize(choose_reverse_point(x.from, x.dump, scene, 0.0).approach.reverse_point.x_m);
+        benchmark::DoNotOptimize(choose_reverse_point(x.from, x.dump, scene.truck, scene.costs, scene.solver, 0.0).approach.reverse_point.x_m);
     }
 }
 

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "haulpath/dubins.h"
-#include "haulpath/reverse_approach.h"
-#include "haulpath/turntable_entry.h"
+#include "haulpath/curves/dubins.h"
+#include "haulpath/curves/one_cusp.h"
+#include "haulpath/approach/turntable_entry.h"
 
 #ifdef HAULPATH_HAVE_OMPL
 #include <ompl/base/ScopedState.h>

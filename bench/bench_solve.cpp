@@ -4,8 +4,8 @@
 #include <random>
 #include <string>
 
-#include "haulpath/project_file.h"
-#include "haulpath/solve.h"
+#include "haulpath/io/project_file.h"
+#include "haulpath/scene/solve.h"
 
 using namespace haulpath;
 

@@ -24,6 +24,7 @@ set(HAULPATH_TESTS
   test_dxf
   test_cli_export
   test_html_report
+  test_layers
 )
 
 foreach(test ${HAULPATH_TESTS})
@@ -33,7 +34,8 @@ foreach(test ${HAULPATH_TESTS})
   target_compile_definitions(${test} PRIVATE
     HAULPATH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     HAULPATH_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
-    HAULPATH_CLI_PATH="$<TARGET_FILE:haulpath-cli>")
+    HAULPATH_CLI_PATH="$<TARGET_FILE:haulpath-cli>"
+    HAULPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   doctest_discover_tests(${test} TEST_PREFIX "${test}: ")
 endforeach()
 add_dependencies(test_cli haulpath-cli)

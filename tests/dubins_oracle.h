@@ -4,7 +4,7 @@
 // `advance`. Independent of the closed-form solver it checks.
 #include <optional>
 
-#include "haulpath/dubins.h"
+#include "haulpath/curves/dubins.h"
 #include "test_support.h"
 
 namespace haulpath::test {

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "haulpath/solution.h"
+#include "haulpath/scene/solution.h"
 #include "image.h"
 #include "offscreen_renderer.h"
 #include "ui_harness.h"

@@ -3,20 +3,21 @@
 // every regime (nothing, a lone braking piece, a triangle, a trapezoid).
 #include <vector>
 
-#include "haulpath/approach_objective.h"
-#include "haulpath/cost_model.h"
-#include "haulpath/kinematics.h"
+#include "haulpath/approach/reverse_objective.h"
+#include "haulpath/trip/cost_model.h"
+#include "haulpath/trip/speed_profile.h"
+#include "haulpath/scene/scene.h"
 #include "test_support.h"
 
 using namespace haulpath;
 
 namespace {
 
-double phases_value(const std::vector<Phase>& built, const Scene& scene, ApproachMeasure measure) {
+double phases_value(const std::vector<Phase>& built, const Scene& scene, ReverseMeasure measure) {
     std::vector<Phase> phases = built;
     apply_rates(phases, scene.truck);
     const TripCost trip = total(phases, scene.costs);
-    return measure == ApproachMeasure::Time ? trip.time_s : trip.cost;
+    return measure == ReverseMeasure::Time ? trip.time_s : trip.cost;
 }
 
 }  // namespace
@@ -26,9 +27,9 @@ TEST_CASE("the approach objective is the time and money of the route's inbound a
     const TruckParams& t = scene.truck;
     const LinearLimits forward{mps_from_kmh(t.max_forward_speed_kmh), t.acceleration_mps2, t.deceleration_mps2};
     const LinearLimits reverse{mps_from_kmh(t.max_reverse_speed_kmh), t.acceleration_mps2, t.deceleration_mps2};
-    for (ApproachMeasure measure : {ApproachMeasure::Time, ApproachMeasure::Money}) {
+    for (ReverseMeasure measure : {ReverseMeasure::Time, ReverseMeasure::Money}) {
         for (double fixed_m : {0.0, 2.0, 120.0}) {
-            const ApproachObjective objective(scene.truck, scene.costs, measure, fixed_m);
+            const ReverseObjective objective(scene.truck, scene.costs, measure, fixed_m);
             for (double length_m : {0.0, 1e-12, 0.01, 0.5, 1.0, 2.0, 3.0, 3.9, 4.0, 5.0, 7.5, 10.0, 15.0, 40.0, 250.0}) {
                 CAPTURE(length_m);
                 CAPTURE(fixed_m);
@@ -54,7 +55,7 @@ TEST_CASE("the approach objective by hand: 15 m reversed takes 22.49 s") {
     const double v = 2.5 / 3.6;
     const double ramps_m = v * v / (2.0 * t.acceleration_mps2) + v * v / (2.0 * t.deceleration_mps2);
     const double expected_s = v / t.acceleration_mps2 + v / t.deceleration_mps2 + (15.0 - ramps_m) / v;
-    const ApproachObjective objective(scene.truck, scene.costs, ApproachMeasure::Time, 0.0);
+    const ReverseObjective objective(scene.truck, scene.costs, ReverseMeasure::Time, 0.0);
     CHECK(objective.reverse(15.0) == doctest::Approx(expected_s).epsilon(1e-12));
     CHECK(objective.reverse(15.0) == doctest::Approx(22.487).epsilon(1e-4));
 }

@@ -3,9 +3,9 @@
 // hand (L S R reversing left, R S L reversing right) exists with a straight of
 // next to nothing, its length is the edge's two-arc length, and no shortest
 // path is longer.
-#include "haulpath/arc_arc_edge.h"
-#include "haulpath/dubins.h"
-#include "haulpath/reverse_point_search.h"
+#include "haulpath/approach/reverse_search_edge.h"
+#include "haulpath/curves/dubins.h"
+#include "haulpath/approach/reverse_search.h"
 #include "test_support.h"
 
 using namespace haulpath;

@@ -14,9 +14,11 @@
 #include <vector>
 
 #include "cli_runner.h"
-#include "haulpath/project_file.h"
-#include "haulpath/report.h"
-#include "haulpath/solve.h"
+#include "haulpath/io/project_file.h"
+#include "haulpath/report/results_csv.h"
+#include "haulpath/report/results_json.h"
+#include "haulpath/report/results_table.h"
+#include "haulpath/scene/solve.h"
 
 using namespace haulpath::test;
 

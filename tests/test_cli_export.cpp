@@ -4,10 +4,12 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.h"
-#include "haulpath/dxf_export.h"
-#include "haulpath/project_file.h"
-#include "haulpath/report.h"
-#include "haulpath/solve.h"
+#include "haulpath/report/dxf_export.h"
+#include "haulpath/io/project_file.h"
+#include "haulpath/report/results_csv.h"
+#include "haulpath/report/results_json.h"
+#include "haulpath/report/results_table.h"
+#include "haulpath/scene/solve.h"
 
 using namespace haulpath::test;
 

@@ -1,6 +1,6 @@
-#include "haulpath/cost_model.h"
+#include "haulpath/trip/cost_model.h"
 
-#include "haulpath/solve.h"
+#include "haulpath/scene/solve.h"
 #include "test_support.h"
 
 using namespace haulpath;

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <string>
 
-#include "haulpath/project_file.h"
-#include "haulpath/solve.h"
+#include "haulpath/io/project_file.h"
+#include "haulpath/scene/solve.h"
 #include "test_support.h"
 
 using namespace haulpath;
@@ -58,7 +58,7 @@ TEST_CASE("the demo's paths keep clear of the crusher") {
             for (const Section& section : v->sections) {
                 CAPTURE(r.pair);
                 CAPTURE(r.dump);
-                CAPTURE(section.name);
+                CAPTURE(section_name(section.kind));
                 const Pose start = section.path.start, end = section.path.end_pose();
                 for (const Pose& q : section.path.sample(0.5)) {
                     // The last metres into the dump are alongside the hopper by design.

@@ -1,4 +1,4 @@
-#include "haulpath/dubins.h"
+#include "haulpath/curves/dubins.h"
 
 #include "dubins_oracle.h"
 #include "test_support.h"

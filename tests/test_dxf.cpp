@@ -1,4 +1,4 @@
-#include "haulpath/dxf_export.h"
+#include "haulpath/report/dxf_export.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "haulpath/project_file.h"
-#include "haulpath/solve.h"
+#include "haulpath/io/project_file.h"
+#include "haulpath/scene/solve.h"
 #include "test_support.h"
 
 using namespace haulpath;

@@ -1,5 +1,5 @@
-#include "haulpath/geometry.h"
-#include "haulpath/path.h"
+#include "haulpath/geom/geometry.h"
+#include "haulpath/geom/path.h"
 #include "test_support.h"
 
 using namespace haulpath;

@@ -10,11 +10,11 @@
 
 #include <stb/stb_image.h>
 
-#include "haulpath/html_report.h"
-#include "haulpath/image_size.h"
-#include "haulpath/project_file.h"
-#include "haulpath/route_palette.h"
-#include "haulpath/solve.h"
+#include "haulpath/report/html_report.h"
+#include "haulpath/io/image_size.h"
+#include "haulpath/io/project_file.h"
+#include "haulpath/report/route_palette.h"
+#include "haulpath/scene/solve.h"
 
 using namespace haulpath;
 namespace fs = std::filesystem;

@@ -1,4 +1,4 @@
-#include "haulpath/kinematics.h"
+#include "haulpath/trip/speed_profile.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "haulpath/point_approach.h"
+#include "haulpath/curves/point_approach.h"
 
 #include "test_support.h"
 

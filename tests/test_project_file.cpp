@@ -17,7 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "haulpath/project_file.h"
+#include "haulpath/io/project_file.h"
 
 namespace fs = std::filesystem;
 using namespace haulpath;

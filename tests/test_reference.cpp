@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "haulpath/dubins.h"
-#include "haulpath/reverse_approach.h"
+#include "haulpath/curves/dubins.h"
+#include "haulpath/curves/one_cusp.h"
 #include "test_support.h"
 
 using namespace haulpath;

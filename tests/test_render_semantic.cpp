@@ -20,9 +20,9 @@ using haulpath::test::Rgba8Image;
 
 std::string demoPath() { return std::string(HAULPATH_ASSETS_DIR) + "/demo/demo.json"; }
 
-std::vector<ImU32> routeColours(const ui::AppState& state) {
+std::vector<ImU32> routeColours(ui::AppState& state) {
     std::vector<ImU32> colours;
-    for (int index : ui::routeColourIndices(state.scene, state.solution)) colours.push_back(ui::colours::route(index));
+    for (int index : ui::routeColourIndices(state.doc.scene(), state.doc.solution())) colours.push_back(ui::colours::route(index));
     return colours;
 }
 
@@ -106,11 +106,11 @@ TEST_CASE("each route's sampled path points are drawn in that route's colour") {
         app.state.ui.selected_route = {};  // no route dimmed
         const Rgba8Image image = app.render(shell::FrameKind::Canvas);
         const ui::View& view = app.state.ui.view;
-        std::vector<ImVec2> marks = haulpath::test::markPositions(view, app.state.scene, app.state.solution);
-        const auto legend = haulpath::test::canvasOverlayMarks(view, app.state.solution.routes.size());
+        std::vector<ImVec2> marks = haulpath::test::markPositions(view, app.state.doc.scene(), app.state.doc.solution());
+        const auto legend = haulpath::test::canvasOverlayMarks(view, app.state.doc.solution().routes.size());
         marks.insert(marks.end(), legend.begin(), legend.end());
         const ImVec2 end(view.origin().x + view.size().x, view.origin().y + view.size().y);
-        const auto checks = haulpath::test::checkRouteColours(image, view, app.state.solution, routeColours(app.state),
+        const auto checks = haulpath::test::checkRouteColours(image, view, app.state.doc.solution(), routeColours(app.state),
                                                               shown, marks, view.origin(), end);
         REQUIRE(checks.size() == 4);
         for (std::size_t r = 0; r < checks.size(); ++r) {
@@ -126,13 +126,13 @@ TEST_CASE("the turntable is drawn at its diameter on the view's scale") {
         CAPTURE(diameter_m);
         shell::OffscreenApp app(1200, 800);
         app.open(demoPath());
-        app.state.scene.turntable.diameter_m = diameter_m;
+        app.state.doc.edit(ui::kAllParts, [&](haulpath::Scene& s) { s.turntable.diameter_m = diameter_m; });
         app.state.ui.variant = ui::VariantShown::Turntable;
         const Rgba8Image image = app.render(shell::FrameKind::Canvas);
         const ui::View& view = app.state.ui.view;
         const double expected_px = view.pixelsFromMetres(0.5 * diameter_m);
         REQUIRE(expected_px > 14.0);
-        for (const auto& dump : app.state.scene.dumps) {
+        for (const auto& dump : app.state.doc.scene().dumps) {
             CAPTURE(dump.name);
             const ImVec2 centre = view.worldToScreen(dump.pose.position());
             int seen = 0;
@@ -156,10 +156,12 @@ TEST_CASE("moving the layout by 10 m east and 6 m north moves the drawn path 25 
     const Rgba8Image before = app.render(shell::FrameKind::Canvas);
     const ImU32 red = ui::colours::route(0);
 
-    for (Pose* pose : {&app.state.scene.dumps[0].pose, &app.state.scene.pairs[0].entry, &app.state.scene.pairs[0].exit}) {
-        pose->x_m += 10.0;
-        pose->y_m += 6.0;
-    }
+    app.state.doc.edit(ui::kAllParts, [](haulpath::Scene& s) {
+        for (Pose* pose : {&s.dumps[0].pose, &s.pairs[0].entry, &s.pairs[0].exit}) {
+            pose->x_m += 10.0;
+            pose->y_m += 6.0;
+        }
+    });
     const Rgba8Image after = app.render(shell::FrameKind::Canvas);
     const auto before_mask = colourMask(before, red, 260.0f);
     const auto after_mask = colourMask(after, red, 260.0f);
@@ -171,11 +173,11 @@ TEST_CASE("moving the layout by 10 m east and 6 m north moves the drawn path 25 
     CHECK(overlap > 0.9);
 
     // The dump alone: its turntable moves with it.
-    app.state.scene.dumps[0].pose.x_m += 8.0;
+    app.state.doc.edit(ui::kAllParts, [&](haulpath::Scene& s) { s.dumps[0].pose.x_m += 8.0; });
     const Rgba8Image moved = app.render(shell::FrameKind::Canvas);
     const ui::View& view = app.state.ui.view;
-    const double radius_px = view.pixelsFromMetres(0.5 * app.state.scene.turntable.diameter_m);
-    const ImVec2 centre = view.worldToScreen(app.state.scene.dumps[0].pose.position());
+    const double radius_px = view.pixelsFromMetres(0.5 * app.state.doc.scene().turntable.diameter_m);
+    const ImVec2 centre = view.worldToScreen(app.state.doc.scene().dumps[0].pose.position());
     int seen = 0;
     CHECK(std::fabs(rimRadiusPx(moved, centre, radius_px, seen) - radius_px) <= kRimTolerancePx);
     CHECK(seen >= 12);

@@ -7,8 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "haulpath/kinematics.h"
-#include "haulpath/report.h"
+#include "haulpath/trip/speed_profile.h"
+#include "haulpath/report/results_csv.h"
+#include "haulpath/report/results_json.h"
+#include "haulpath/report/results_table.h"
 
 using namespace haulpath;
 
@@ -27,9 +29,9 @@ VariantResult variant(const std::string& form, double length_m, double time_s, d
 }
 
 // A section driving `length_m` straight from (x, 0) facing east (bearing 90).
-Section straight_section(const std::string& name, double x_m, double length_m, Gear gear) {
+Section straight_section(SectionKind kind, double x_m, double length_m, Gear gear) {
     Section section;
-    section.name = name;
+    section.kind = kind;
     section.form = "S";
     section.gear = gear;
     section.path.start = {x_m, 0.0, 0.0};
@@ -60,7 +62,7 @@ RouteResult west_front() {
     route.turntable.rule = "paper: direct";
     route.turntable.rotation_s = 45.5;
     route.turntable.rotation_rad = kPi;
-    route.turntable.sections.push_back(straight_section("inbound", 0.0, 10.0, Gear::Forward));
+    route.turntable.sections.push_back(straight_section(SectionKind::Inbound, 0.0, 10.0, Gear::Forward));
     route.turntable.phases.push_back(phase(PhaseKind::Accelerate, Gear::Forward, 4.0, 4.0));
     route.turntable.phases.push_back(phase(PhaseKind::Rotate, Gear::Forward, 45.5, 0.0));
 
@@ -68,8 +70,8 @@ RouteResult west_front() {
     route.reverse.rule = "one cusp";
     route.reverse.reverse_point = {5.0, -7.5, kHalfPi};  // facing north
     route.reverse.reverse_point_pinned = true;
-    route.reverse.sections.push_back(straight_section("inbound", 0.0, 10.0, Gear::Forward));
-    route.reverse.sections.push_back(straight_section("reverse", 10.0, 4.0, Gear::Reverse));
+    route.reverse.sections.push_back(straight_section(SectionKind::Inbound, 0.0, 10.0, Gear::Forward));
+    route.reverse.sections.push_back(straight_section(SectionKind::Reverse, 10.0, 4.0, Gear::Reverse));
     route.reverse.phases.push_back(phase(PhaseKind::Decelerate, Gear::Reverse, 3.0, 2.5));
 
     route.saving = {41.38, 0.7551, 0.00003655, 3.6544};

@@ -1,4 +1,4 @@
-#include "haulpath/reverse_approach.h"
+#include "haulpath/curves/one_cusp.h"
 
 #include <optional>
 

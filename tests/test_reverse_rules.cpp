@@ -5,17 +5,22 @@
 #include <algorithm>
 #include <vector>
 
-#include "haulpath/approach_objective.h"
-#include "haulpath/cost_model.h"
-#include "haulpath/reverse_point_search.h"
-#include "haulpath/reverse_rule.h"
-#include "haulpath/route.h"
+#include "haulpath/approach/reverse_objective.h"
+#include "haulpath/trip/cost_model.h"
+#include "haulpath/approach/reverse_search.h"
+#include "haulpath/approach/reverse_rule.h"
+#include "haulpath/scene/route.h"
+#include "haulpath/scene/scene.h"
 #include "test_support.h"
 
 using namespace haulpath;
 using namespace haulpath::test;
 
 namespace {
+
+ReverseChoice choose(const Pose& from, const Pose& dump, const Scene& scene, double fixed_m) {
+    return choose_reverse_point(from, dump, scene.truck, scene.costs, scene.solver, fixed_m);
+}
 
 // The part of a reversing trip that depends on the reverse point, from the
 // route's phases: the inbound drive (after `fixed_m` of waypoint legs) and the
@@ -48,7 +53,7 @@ struct DenseResult {
 DenseResult dense_search(const Scene& scene, const Pose& from, const Pose& dump, double fixed_m, bool money_wanted) {
     const double min_m = scene.solver.effective_min_reverse_straight_m();
     const double max_m = scene.solver.max_reverse_length_m.value_or(INFINITY);
-    const ApproachObjective objective(scene.truck, scene.costs, money_wanted ? ApproachMeasure::Money : ApproachMeasure::Time,
+    const ReverseObjective objective(scene.truck, scene.costs, money_wanted ? ReverseMeasure::Money : ReverseMeasure::Time,
                                       fixed_m);
     const double r = scene.truck.turning_radius_m;
     DenseResult best;
@@ -105,7 +110,7 @@ void check_against_dense(ReversePointRule rule, bool money_wanted, unsigned seed
         const Pose from = start_near(rng, dump, i);
         const double fixed_m = i % 5 == 0 ? 120.0 : 0.0;
         CAPTURE(i);
-        const ReverseChoice choice = choose_reverse_point(from, dump, scene, fixed_m);
+        const ReverseChoice choice = choose(from, dump, scene, fixed_m);
         REQUIRE(choice.error.empty());
         CHECK_POSE_REACHED(choice.approach.forward.end_pose(), choice.approach.reverse_point);
         CHECK_POSE_REACHED(choice.approach.reverse.end_pose(), dump);
@@ -119,7 +124,7 @@ void check_against_dense(ReversePointRule rule, bool money_wanted, unsigned seed
             Scene paper = scene;
             paper.solver.reverse_point = ReversePointRule::Paper;
             paper.solver.min_reverse_straight_m = scene.solver.effective_min_reverse_straight_m();
-            const ReverseChoice by_paper = choose_reverse_point(from, dump, paper, fixed_m);
+            const ReverseChoice by_paper = choose(from, dump, paper, fixed_m);
             CHECK(value <= rule_value(paper, by_paper, fixed_m, money_wanted) + 1e-9);
         }
     }
@@ -195,7 +200,7 @@ TEST_CASE("fastest and cheapest find the thin basins a grid of reverse points mi
         scene.solver.dubins_words = c.words;
         const bool money_wanted = c.rule == ReversePointRule::Cheapest;
         CAPTURE(c.from.x_m);
-        const ReverseChoice choice = choose_reverse_point(c.from, c.dump, scene, c.fixed_m);
+        const ReverseChoice choice = choose(c.from, c.dump, scene, c.fixed_m);
         REQUIRE(choice.error.empty());
         CHECK_POSE_REACHED(choice.approach.forward.end_pose(), choice.approach.reverse_point);
         CHECK_POSE_REACHED(choice.approach.reverse.end_pose(), c.dump);
@@ -222,7 +227,7 @@ TEST_CASE("fastest and cheapest hold against the dense search for other trucks")
         const Pose from = start_near(rng, dump, i);
         CAPTURE(i);
         const bool money_wanted = i % 2 == 1;
-        const ReverseChoice choice = choose_reverse_point(from, dump, scene, 0.0);
+        const ReverseChoice choice = choose(from, dump, scene, 0.0);
         REQUIRE(choice.error.empty());
         CHECK_POSE_REACHED(choice.approach.reverse.end_pose(), dump);
         CHECK(rule_value(scene, choice, 0.0, money_wanted) <=
@@ -251,7 +256,7 @@ TEST_CASE("fastest and cheapest hold against the dense search for other trucks")
         scene.truck.acceleration_mps2 = c.acceleration_mps2;
         scene.truck.deceleration_mps2 = c.deceleration_mps2;
         const bool money_wanted = c.rule == ReversePointRule::Cheapest;
-        const ReverseChoice choice = choose_reverse_point(c.from, c.dump, scene, 0.0);
+        const ReverseChoice choice = choose(c.from, c.dump, scene, 0.0);
         REQUIRE(choice.error.empty());
         REQUIRE(choice.approach.reverse.segments.size() == 2);
         CHECK(choice.approach.reverse.segments.front().length_m > c.r_m * rad_from_deg(1.0));
@@ -270,7 +275,7 @@ TEST_CASE("every rule reverses the minimum straight into the dump, after at most
         const Pose dump = rng.pose(100.0);
         const Pose from = start_near(rng, dump, i);
         CAPTURE(i);
-        const ReverseChoice choice = choose_reverse_point(from, dump, scene, 0.0);
+        const ReverseChoice choice = choose(from, dump, scene, 0.0);
         REQUIRE(choice.error.empty());
         const Path& reverse = choice.approach.reverse;
         CHECK_POSE_REACHED(reverse.end_pose(), dump);
@@ -293,11 +298,11 @@ TEST_CASE("the rule is named with the reverse it chose") {
     const Pose dump{0.0, 150.0, heading_from_bearing_rad(0.0)};
     const Pose from{0.0, 0.0, heading_from_bearing_rad(0.0)};
     Scene scene = scene_with(ReversePointRule::Fastest);
-    CHECK(choose_reverse_point(from, dump, scene, 0.0).rule == "fastest: S 15.0 m");
+    CHECK(choose(from, dump, scene, 0.0).rule == "fastest: S 15.0 m");
     scene.solver.reverse_point = ReversePointRule::Cheapest;
-    CHECK(choose_reverse_point(from, dump, scene, 0.0).rule == "cheapest: S 15.0 m");
+    CHECK(choose(from, dump, scene, 0.0).rule == "cheapest: S 15.0 m");
     scene.solver.reverse_point = ReversePointRule::Paper;
-    const ReverseChoice paper = choose_reverse_point(from, dump, scene, 0.0);
+    const ReverseChoice paper = choose(from, dump, scene, 0.0);
     CHECK(paper.rule == "paper: " + paper.approach.forward.form() + "|" + paper.approach.reverse.form());
     // Elsewhere a reverse arc before the straight can save a turn round.
     scene.solver.reverse_point = ReversePointRule::Fastest;
@@ -305,7 +310,7 @@ TEST_CASE("the rule is named with the reverse it chose") {
     int with_arc = 0;
     for (int i = 0; i < 200; ++i) {
         const Pose d = rng.pose(100.0);
-        const std::string rule = choose_reverse_point(start_near(rng, d, i), d, scene, 0.0).rule;
+        const std::string rule = choose(start_near(rng, d, i), d, scene, 0.0).rule;
         const bool arc = rule.rfind("fastest: L ", 0) == 0 || rule.rfind("fastest: R ", 0) == 0;
         if (arc) {
             ++with_arc;
@@ -322,23 +327,23 @@ TEST_CASE("no reverse point within the maximum length: a clear message, and the 
     scene.solver.max_reverse_length_m = 10.0;
     const Pose dump{0.0, 0.0, heading_from_bearing_rad(180.0)};
     const Pose from{-150.0, -200.0, heading_from_bearing_rad(30.0)};
-    CHECK(choose_reverse_point(from, dump, scene, 0.0).error ==
+    CHECK(choose(from, dump, scene, 0.0).error ==
           "no reverse point satisfies max_reverse_length_m = 10 m: the straight into the dump alone is "
           "min_reverse_straight_m = 15 m");
     // Without the straight, a reverse of up to 10 m is always possible.
     scene.solver.min_reverse_straight_m = 0.0;
-    const ReverseChoice short_reverse = choose_reverse_point(from, dump, scene, 0.0);
+    const ReverseChoice short_reverse = choose(from, dump, scene, 0.0);
     CHECK(short_reverse.error.empty());
     CHECK(short_reverse.approach.reverse.length_m() <= 10.0 + 1e-9);
 
     // The paper's forms are fixed: here each reverses far more than 10 m.
     scene.solver.reverse_point = ReversePointRule::Paper;
-    const std::string paper_error = choose_reverse_point(from, dump, scene, 0.0).error;
+    const std::string paper_error = choose(from, dump, scene, 0.0).error;
     CHECK(paper_error.rfind("no reverse point satisfies max_reverse_length_m = 10 m: the paper's rule reverses at least ", 0) == 0);
     scene.solver.max_reverse_length_m.reset();
-    const double paper_m = choose_reverse_point(from, dump, scene, 0.0).approach.reverse.length_m();
+    const double paper_m = choose(from, dump, scene, 0.0).approach.reverse.length_m();
     scene.solver.max_reverse_length_m = paper_m + 1.0;
-    CHECK(choose_reverse_point(from, dump, scene, 0.0).error.empty());
+    CHECK(choose(from, dump, scene, 0.0).error.empty());
 
     // The route keeps its name and carries the message; the annual figures skip it.
     scene.solver.reverse_point = ReversePointRule::Fastest;

@@ -1,4 +1,4 @@
-#include "haulpath/solve.h"
+#include "haulpath/scene/solve.h"
 
 #include <algorithm>
 #include <cmath>
@@ -37,14 +37,14 @@ void check_route_geometry(const Scene& scene, const RouteResult& r) {
     CHECK_POSE_REACHED(in.path.start, pair.entry);
     CHECK(position_error_m(in.path.end_pose(), dump.pose) < kPoseTolM);
     const Section& out = r.turntable.sections[1];
-    CHECK(out.name == "outbound");
+    CHECK(out.kind == SectionKind::Outbound);
     CHECK_POSE_REACHED(out.path.start, dump.pose);
     CHECK_POSE_REACHED(out.path.end_pose(), pair.exit);
     // Reversing: entry -> reverse point, reverse into the dump facing the exit.
     REQUIRE(r.reverse.sections.size() == 3);
     CHECK_POSE_REACHED(r.reverse.sections[0].path.start, pair.entry);
     CHECK_POSE_REACHED(r.reverse.sections[0].path.end_pose(), r.reverse.reverse_point);
-    CHECK(r.reverse.sections[1].name == "reverse");
+    CHECK(r.reverse.sections[1].kind == SectionKind::Reverse);
     CHECK(r.reverse.sections[1].gear == Gear::Reverse);
     CHECK_POSE_REACHED(r.reverse.sections[1].path.start, r.reverse.reverse_point);
     CHECK_POSE_REACHED(r.reverse.sections[1].path.end_pose(), dump.pose);

@@ -7,7 +7,7 @@
 #include <random>
 #include <vector>
 
-#include "haulpath/path.h"
+#include "haulpath/geom/path.h"
 
 namespace haulpath::test {
 

@@ -1,6 +1,6 @@
-#include "haulpath/turntable_entry.h"
+#include "haulpath/approach/turntable_entry.h"
 
-#include "haulpath/point_approach.h"
+#include "haulpath/curves/point_approach.h"
 #include "test_support.h"
 
 using namespace haulpath;

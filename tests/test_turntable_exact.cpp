@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "haulpath/turntable_entry.h"
+#include "haulpath/approach/turntable_entry.h"
 #include "test_support.h"
 
 using namespace haulpath;

@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "calibration_tools.h"
+#include "haulpath/io/world_file.h"
 #include "ui_harness.h"
 
 namespace {
@@ -26,22 +27,23 @@ TEST_CASE("a world file beside the image sets scale and placement") {
     const std::string image = (dir / "site.png").string();
     // 0.25 m pixels; the top-left pixel's centre at (1000.125, 2000.875).
     std::ofstream((dir / "site.pgw").string()) << "0.25\n0\n0\n-0.25\n1000.125\n2000.875\n";
-    std::string error;
-    const auto calibration = ui::readWorldFile(image, error);
+    const haulpath::WorldFileResult world = haulpath::read_world_file(image);
+    const auto& calibration = world.calibration;
     REQUIRE(calibration.has_value());
-    CHECK(error.empty());
+    CHECK(world.error.empty());
     CHECK(calibration->metres_per_pixel() == doctest::Approx(0.25));
     // The top-left corner of the image, and the centre of pixel (10, 20).
-    const haulpath::Vec2 corner = ui::worldFromImagePixel(*calibration, 0.0, 0.0);
+    const haulpath::Vec2 corner = haulpath::world_from_image_pixel(*calibration, 0.0, 0.0);
     CHECK(corner.x_m == doctest::Approx(1000.0));
     CHECK(corner.y_m == doctest::Approx(2001.0));
-    const haulpath::Vec2 centre = ui::worldFromImagePixel(*calibration, 10.5, 20.5);
+    const haulpath::Vec2 centre = haulpath::world_from_image_pixel(*calibration, 10.5, 20.5);
     CHECK(centre.x_m == doctest::Approx(1000.125 + 10 * 0.25));
     CHECK(centre.y_m == doctest::Approx(2000.875 - 20 * 0.25));
 
     std::ofstream((dir / "site.pgw").string(), std::ios::trunc) << "0.25\n0.01\n0.01\n-0.25\n1000\n2000\n";
-    CHECK_FALSE(ui::readWorldFile(image, error).has_value());
-    CHECK(error.find("rotated") != std::string::npos);
+    const haulpath::WorldFileResult rotated = haulpath::read_world_file(image);
+    CHECK_FALSE(rotated.calibration.has_value());
+    CHECK(rotated.error.find("rotated") != std::string::npos);
     std::filesystem::remove_all(dir);
 }
 
@@ -52,8 +54,8 @@ TEST_CASE("set scale: two clicks and a typed distance calibrate the image") {
     const ImVec2 a(400.0f, 400.0f), b(600.0f, 400.0f);
     const haulpath::Vec2 a_m = h.state.ui.view.screenToWorld(a);
     const haulpath::Vec2 b_m = h.state.ui.view.screenToWorld(b);
-    const haulpath::Calibration before = h.state.scene.site.calibration;
-    const double clicked_px = norm(ui::imagePixelFromWorld(before, b_m) - ui::imagePixelFromWorld(before, a_m));
+    const haulpath::Calibration before = h.state.doc.scene().site.calibration;
+    const double clicked_px = haulpath::norm(haulpath::image_pixel_from_world(before, b_m) - haulpath::image_pixel_from_world(before, a_m));
     h.click(a);
     h.click(b);
     CHECK(h.state.ui.scale_tool.stage == ui::ScaleTool::Stage::Distance);
@@ -61,9 +63,9 @@ TEST_CASE("set scale: two clicks and a typed distance calibrate the image") {
     h.typeInto("set_scale.distance", "50");
     h.click(h.widgetCentre("set_scale.apply"));
     CHECK(h.state.ui.scale_tool.stage == ui::ScaleTool::Stage::Off);
-    const haulpath::Calibration& after = h.state.scene.site.calibration;
+    const haulpath::Calibration& after = h.state.doc.scene().site.calibration;
     CHECK(after.distance_m == doctest::Approx(50.0));
     CHECK(after.metres_per_pixel() == doctest::Approx(50.0 / clicked_px));
     // Nothing else moved: no dump was dragged by the clicks.
-    CHECK(h.state.scene.dumps[0].pose.x_m == 0.0);
+    CHECK(h.state.doc.scene().dumps[0].pose.x_m == 0.0);
 }

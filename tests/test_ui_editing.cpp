@@ -21,26 +21,26 @@ namespace ui = haulpath::ui;
 TEST_CASE("dragging a dump's knob moves it by the cursor's distance in world metres") {
     SmallSite site;
     UiHarness h(site.path);
-    const Pose before = h.state.scene.dumps[0].pose;
+    const Pose before = h.state.doc.scene().dumps[0].pose;
     const double px_per_m = h.state.ui.view.pixelsPerMetre();
     const ImVec2 from = screenOf(h, before);
     // Grab off-centre: the point must not jump to the cursor.
     const ImVec2 grab(from.x + 3.0f, from.y - 2.0f);
     h.drag(grab, ImVec2(grab.x + 80.0f, grab.y - 40.0f));
-    const Pose after = h.state.scene.dumps[0].pose;
+    const Pose after = h.state.doc.scene().dumps[0].pose;
     CHECK(after.x_m - before.x_m == doctest::Approx(80.0 / px_per_m).epsilon(1e-9));
     CHECK(after.y_m - before.y_m == doctest::Approx(40.0 / px_per_m).epsilon(1e-9));
     CHECK(after.heading_rad == before.heading_rad);
     CHECK(h.state.ui.selection.kind == ui::ItemKind::Dump);
     // The solution follows on the same frame.
-    CHECK(h.state.solution.routes.at(0).turntable.sections.at(0).path.end_pose().x_m ==
+    CHECK(h.state.doc.solution().routes.at(0).turntable.sections.at(0).path.end_pose().x_m ==
           doctest::Approx(after.x_m).epsilon(1e-6));
 }
 
 TEST_CASE("dragging the bearing knob turns the point; Shift snaps to 15 degrees") {
     SmallSite site;
     UiHarness h(site.path);
-    const Pose before = h.state.scene.dumps[0].pose;
+    const Pose before = h.state.doc.scene().dumps[0].pose;
     const ImVec2 centre = screenOf(h, before);
     // Towards bearing 37 degrees (clockwise from north, screen y down), on a
     // whole pixel as ImGui floors the cursor position.
@@ -51,114 +51,114 @@ TEST_CASE("dragging the bearing knob turns the point; Shift snaps to 15 degrees"
         std::atan2(target.x - centre.x, -(target.y - centre.y)) * 180.0 / 3.14159265358979323846;
 
     h.drag(bearingKnobOf(h, before), target);
-    const double free_deg = bearing_deg_from_heading(h.state.scene.dumps[0].pose.heading_rad);
+    const double free_deg = bearing_deg_from_heading(h.state.doc.scene().dumps[0].pose.heading_rad);
     CHECK(free_deg == doctest::Approx(expected_deg).epsilon(1e-4));
     CHECK(free_deg == doctest::Approx(37.0).epsilon(0.02));
 
     h.setShift(true);
-    h.drag(bearingKnobOf(h, h.state.scene.dumps[0].pose), target);
+    h.drag(bearingKnobOf(h, h.state.doc.scene().dumps[0].pose), target);
     h.setShift(false);
-    CHECK(bearing_deg_from_heading(h.state.scene.dumps[0].pose.heading_rad) == doctest::Approx(30.0).epsilon(1e-9));
+    CHECK(bearing_deg_from_heading(h.state.doc.scene().dumps[0].pose.heading_rad) == doctest::Approx(30.0).epsilon(1e-9));
     // Position untouched by turning.
-    CHECK(h.state.scene.dumps[0].pose.x_m == before.x_m);
-    CHECK(h.state.scene.dumps[0].pose.y_m == before.y_m);
+    CHECK(h.state.doc.scene().dumps[0].pose.x_m == before.x_m);
+    CHECK(h.state.doc.scene().dumps[0].pose.y_m == before.y_m);
 }
 
 TEST_CASE("a whole drag is one undo step; undo restores, redo reapplies") {
     SmallSite site;
     UiHarness h(site.path);
-    const Pose before = h.state.scene.pairs[0].entry;
-    const std::size_t steps_before = h.state.undo.undoCount();
+    const Pose before = h.state.doc.scene().pairs[0].entry;
+    const std::size_t steps_before = h.state.doc.undoCount();
     const ImVec2 from = screenOf(h, before);
     h.drag(from, ImVec2(from.x + 50.0f, from.y + 20.0f), 12);
-    const Pose moved = h.state.scene.pairs[0].entry;
+    const Pose moved = h.state.doc.scene().pairs[0].entry;
     REQUIRE(moved.x_m != before.x_m);
-    CHECK(h.state.undo.undoCount() == steps_before + 1);
-    CHECK(h.state.doc.dirty);
+    CHECK(h.state.doc.undoCount() == steps_before + 1);
+    CHECK(h.state.doc.dirty());
 
     h.moveTo(ImVec2(5.0f, 500.0f));
     h.setCtrl(true);
     h.tapKey(ui::keys::kZ);
-    CHECK(h.state.scene.pairs[0].entry.x_m == before.x_m);
-    CHECK(h.state.scene.pairs[0].entry.y_m == before.y_m);
-    CHECK_FALSE(h.state.doc.dirty);
+    CHECK(h.state.doc.scene().pairs[0].entry.x_m == before.x_m);
+    CHECK(h.state.doc.scene().pairs[0].entry.y_m == before.y_m);
+    CHECK_FALSE(h.state.doc.dirty());
 
     h.setShift(true);
     h.tapKey(ui::keys::kZ);
     h.setShift(false);
-    CHECK(h.state.scene.pairs[0].entry.x_m == moved.x_m);
+    CHECK(h.state.doc.scene().pairs[0].entry.x_m == moved.x_m);
 
     h.tapKey(ui::keys::kZ);
-    CHECK(h.state.scene.pairs[0].entry.x_m == before.x_m);
+    CHECK(h.state.doc.scene().pairs[0].entry.x_m == before.x_m);
     h.tapKey(ui::keys::kY);
     h.setCtrl(false);
-    CHECK(h.state.scene.pairs[0].entry.x_m == moved.x_m);
-    CHECK(h.state.scene.pairs[0].entry.y_m == moved.y_m);
+    CHECK(h.state.doc.scene().pairs[0].entry.x_m == moved.x_m);
+    CHECK(h.state.doc.scene().pairs[0].entry.y_m == moved.y_m);
 }
 
 TEST_CASE("a value typed in the inspector changes the scene, as one undo step") {
     SmallSite site;
     UiHarness h(site.path);
-    h.click(screenOf(h, h.state.scene.dumps[0].pose));
+    h.click(screenOf(h, h.state.doc.scene().dumps[0].pose));
     REQUIRE(h.state.ui.selection.kind == ui::ItemKind::Dump);
     h.frame();
-    const std::size_t steps_before = h.state.undo.undoCount();
+    const std::size_t steps_before = h.state.doc.undoCount();
 
     h.typeInto("inspector.x", "12.5");
     h.tapKey(ui::keys::kEnter);
-    CHECK(h.state.scene.dumps[0].pose.x_m == doctest::Approx(12.5));
+    CHECK(h.state.doc.scene().dumps[0].pose.x_m == doctest::Approx(12.5));
 
     h.typeInto("inspector.bearing", "90");
     h.tapKey(ui::keys::kEnter);
-    CHECK(bearing_deg_from_heading(h.state.scene.dumps[0].pose.heading_rad) == doctest::Approx(90.0));
-    CHECK(h.state.undo.undoCount() == steps_before + 2);
+    CHECK(bearing_deg_from_heading(h.state.doc.scene().dumps[0].pose.heading_rad) == doctest::Approx(90.0));
+    CHECK(h.state.doc.undoCount() == steps_before + 2);
 
     h.moveTo(ImVec2(5.0f, 500.0f));
     h.setCtrl(true);
     h.tapKey(ui::keys::kZ);
     h.setCtrl(false);
-    CHECK(bearing_deg_from_heading(h.state.scene.dumps[0].pose.heading_rad) == doctest::Approx(180.0));
-    CHECK(h.state.scene.dumps[0].pose.x_m == doctest::Approx(12.5));
+    CHECK(bearing_deg_from_heading(h.state.doc.scene().dumps[0].pose.heading_rad) == doctest::Approx(180.0));
+    CHECK(h.state.doc.scene().dumps[0].pose.x_m == doctest::Approx(12.5));
 }
 
 TEST_CASE("a dragged reverse point is pinned, survives save and load, and resets to optimal") {
     SmallSite site;
     UiHarness h(site.path);
-    const auto& route = h.state.solution.routes.at(0);
+    const auto& route = h.state.doc.solution().routes.at(0);
     REQUIRE_FALSE(route.reverse.reverse_point_pinned);
     const Pose optimal = route.reverse.reverse_point;
     const ImVec2 from = screenOf(h, optimal);
     h.drag(from, ImVec2(from.x - 30.0f, from.y + 25.0f));
 
-    const auto* settings = h.state.scene.route_settings("West", "Front");
+    const auto* settings = h.state.doc.scene().route_settings("West", "Front");
     REQUIRE(settings);
     REQUIRE(settings->reverse_point.has_value());
     const Pose pinned = *settings->reverse_point;
     const double px_per_m = h.state.ui.view.pixelsPerMetre();
     CHECK(pinned.x_m - optimal.x_m == doctest::Approx(-30.0 / px_per_m).epsilon(1e-9));
     CHECK(pinned.y_m - optimal.y_m == doctest::Approx(-25.0 / px_per_m).epsilon(1e-9));
-    CHECK(h.state.solution.routes.at(0).reverse.reverse_point_pinned);
+    CHECK(h.state.doc.solution().routes.at(0).reverse.reverse_point_pinned);
 
     const std::string saved = h.tempPath("pinned.json");
     REQUIRE(ui::saveProjectTo(h.state, saved));
-    CHECK_FALSE(h.state.doc.dirty);
+    CHECK_FALSE(h.state.doc.dirty());
     REQUIRE(ui::openProject(h.state, saved));
     h.frame();
-    const auto* loaded = h.state.scene.route_settings("West", "Front");
+    const auto* loaded = h.state.doc.scene().route_settings("West", "Front");
     REQUIRE(loaded);
     REQUIRE(loaded->reverse_point.has_value());
     CHECK(loaded->reverse_point->x_m == pinned.x_m);
     CHECK(loaded->reverse_point->y_m == pinned.y_m);
     CHECK(loaded->reverse_point->heading_rad == doctest::Approx(pinned.heading_rad).epsilon(1e-12));
-    CHECK(h.state.solution.routes.at(0).reverse.reverse_point_pinned);
+    CHECK(h.state.doc.solution().routes.at(0).reverse.reverse_point_pinned);
 
     // Select it and press "Reset to optimal".
     h.click(screenOf(h, *loaded->reverse_point));
     REQUIRE(h.state.ui.selection.kind == ui::ItemKind::ReversePoint);
     h.frame();
     h.click(h.widgetCentre("inspector.reset_reverse_point"));
-    CHECK_FALSE(h.state.scene.route_settings("West", "Front")->reverse_point.has_value());
-    CHECK_FALSE(h.state.solution.routes.at(0).reverse.reverse_point_pinned);
+    CHECK_FALSE(h.state.doc.scene().route_settings("West", "Front")->reverse_point.has_value());
+    CHECK_FALSE(h.state.doc.solution().routes.at(0).reverse.reverse_point_pinned);
 }
 
 TEST_CASE("double-clicking a path section inserts a waypoint that the path then runs through") {
@@ -166,15 +166,15 @@ TEST_CASE("double-clicking a path section inserts a waypoint that the path then 
     UiHarness h(site.path);
     h.state.ui.variant = ui::VariantShown::Turntable;
     h.frame();
-    const haulpath::Section inbound = h.state.solution.routes.at(0).turntable.sections.at(0);
-    REQUIRE(inbound.name == "inbound");
+    const haulpath::Section inbound = h.state.doc.solution().routes.at(0).turntable.sections.at(0);
+    REQUIRE(inbound.kind == haulpath::SectionKind::Inbound);
     const auto samples = inbound.path.sample(1.0);
     const Pose on_path = samples[samples.size() / 2];
     const ImVec2 at = screenOf(h, on_path);
     h.click(at);
     h.click(at);
 
-    const auto* settings = h.state.scene.route_settings("West", "Front");
+    const auto* settings = h.state.doc.scene().route_settings("West", "Front");
     REQUIRE(settings);
     REQUIRE(settings->waypoints.inbound_turntable.size() == 1);
     const Pose waypoint = settings->waypoints.inbound_turntable[0];
@@ -183,8 +183,8 @@ TEST_CASE("double-clicking a path section inserts a waypoint that the path then 
     CHECK(h.state.ui.selection.kind == ui::ItemKind::Waypoint);
     // The waypoint sits on the old path with its heading, so the path is unchanged in shape
     // and its form gains a '+'.
-    const auto& new_inbound = h.state.solution.routes.at(0).turntable.sections.at(0);
+    const auto& new_inbound = h.state.doc.solution().routes.at(0).turntable.sections.at(0);
     CHECK(new_inbound.form.find('+') != std::string::npos);
     CHECK(new_inbound.path.length_m() == doctest::Approx(inbound.path.length_m()).epsilon(0.02));
-    CHECK(h.state.scene.route_settings("West", "Front")->waypoints.inbound_reverse.empty());
+    CHECK(h.state.doc.scene().route_settings("West", "Front")->waypoints.inbound_reverse.empty());
 }

@@ -6,8 +6,10 @@
 #include <iterator>
 
 #include "exports.h"
-#include "haulpath/dxf_export.h"
-#include "haulpath/report.h"
+#include "haulpath/report/dxf_export.h"
+#include "haulpath/report/results_csv.h"
+#include "haulpath/report/results_json.h"
+#include "haulpath/report/results_table.h"
 #include "ui_harness.h"
 
 using namespace haulpath;
@@ -27,14 +29,14 @@ std::string slurp(const std::string& path) {
 TEST_CASE("each export writes what the command line writes, of the scene on screen") {
     UiHarness h(kDemo);
     // An edit first: the export is of the scene as it now is.
-    h.state.scene.dumps[0].pose.x_m += 5.0;
+    h.state.doc.edit(ui::kAllParts, [](Scene& s) { s.dumps[0].pose.x_m += 5.0; });
     h.frame();
     REQUIRE(ui::exportTo(h.state, ui::BrowsePurpose::ExportCsv, h.tempPath("r.csv")));
-    CHECK(slurp(h.tempPath("r.csv")) == report_csv(h.state.solution));
+    CHECK(slurp(h.tempPath("r.csv")) == report_csv(h.state.doc.solution()));
     REQUIRE(ui::exportTo(h.state, ui::BrowsePurpose::ExportJson, h.tempPath("r.json")));
-    CHECK(slurp(h.tempPath("r.json")) == report_json(h.state.solution));
+    CHECK(slurp(h.tempPath("r.json")) == report_json(h.state.doc.solution()));
     REQUIRE(ui::exportTo(h.state, ui::BrowsePurpose::ExportDxf, h.tempPath("r.dxf")));
-    CHECK(slurp(h.tempPath("r.dxf")) == export_dxf(h.state.scene, h.state.solution));
+    CHECK(slurp(h.tempPath("r.dxf")) == export_dxf(h.state.doc.scene(), h.state.doc.solution()));
     REQUIRE(ui::exportTo(h.state, ui::BrowsePurpose::ExportReport, h.tempPath("r.html")));
     const std::string html = slurp(h.tempPath("r.html"));
     CHECK(html.find("data:image/png;base64,") != std::string::npos);  // the site image, found beside the project
@@ -45,7 +47,7 @@ TEST_CASE("an export that cannot be written shows why and leaves nothing") {
     UiHarness h(kDemo);
     const std::string bad = h.tempPath("no/such/folder/r.dxf");
     CHECK_FALSE(ui::exportTo(h.state, ui::BrowsePurpose::ExportDxf, bad));
-    CHECK(h.state.doc.error == bad + ": cannot write: No such file or directory");
+    CHECK(h.state.files.error == bad + ": cannot write: No such file or directory");
     CHECK_FALSE(std::filesystem::exists(bad));
 }
 
@@ -58,5 +60,5 @@ TEST_CASE("the file browser's choice for an export writes it, adding the extensi
     h.click(h.widgetCentre("browser.name"));
     h.tapKey(ui::keys::kEnter);
     h.frame();
-    CHECK(slurp(h.tempPath("results.csv")) == report_csv(h.state.solution));
+    CHECK(slurp(h.tempPath("results.csv")) == report_csv(h.state.doc.solution()));
 }

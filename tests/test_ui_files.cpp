@@ -27,10 +27,10 @@ TEST_CASE("an invalid project shows its error and keeps the current scene") {
     const std::string bad = h.tempPath("bad.json");
     std::ofstream(bad) << R"({"haulpath_project": 1, "pairs": [], "dumps": [{"name": "A", "x_m": 0, "y_m": 0, "bearing_deg": "north"}]})";
     CHECK_FALSE(ui::openProject(h.state, bad));
-    CHECK(h.state.doc.error.find("/dumps/0/bearing_deg") != std::string::npos);
+    CHECK(h.state.files.error.find("/dumps/0/bearing_deg") != std::string::npos);
     CHECK(h.state.doc.path == project.path);
-    REQUIRE(h.state.scene.dumps.size() == 1);
-    CHECK(h.state.scene.dumps[0].name == "Front");
+    REQUIRE(h.state.doc.scene().dumps.size() == 1);
+    CHECK(h.state.doc.scene().dumps[0].name == "Front");
     h.frame();
     CHECK(ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel));
 }
@@ -39,21 +39,21 @@ TEST_CASE("edits mark the title unsaved; New asks first; Discard starts a new pr
     TempProject project;
     UiHarness h(project.path);
     CHECK(ui::windowTitle(h.state).find("unsaved") == std::string::npos);
-    h.state.scene.dumps[0].pose.x_m += 5.0;
+    h.state.doc.edit(ui::kAllParts, [](haulpath::Scene& s) { s.dumps[0].pose.x_m += 5.0; });
     h.frame();
-    CHECK(h.state.doc.dirty);
+    CHECK(h.state.doc.dirty());
     CHECK(ui::windowTitle(h.state).find("unsaved") != std::string::npos);
 
     ui::requestAction(h.state, ui::PendingAction::New);
-    CHECK(h.state.doc.prompt_open);
-    CHECK(h.state.scene.dumps.size() == 1);  // nothing discarded yet
+    CHECK(h.state.files.prompt_open);
+    CHECK(h.state.doc.scene().dumps.size() == 1);  // nothing discarded yet
     h.frame();
     CHECK(ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel));
 
     // The same answer a click on Discard gives.
-    h.state.doc.dirty = false;
-    ui::requestAction(h.state, ui::PendingAction::New);
-    CHECK(h.state.scene.dumps.empty());
+    h.state.files.prompt_open = false;
+    ui::newProject(h.state);
+    CHECK(h.state.doc.scene().dumps.empty());
     CHECK(h.state.doc.path.empty());
 }
 
@@ -83,21 +83,21 @@ TEST_CASE("settings round-trip through the config folder") {
 TEST_CASE("unsaved work is copied every 30 s and offered back after a crash") {
     TempProject project;
     UiHarness h(project.path);
-    h.state.scene.dumps[0].pose.x_m = 42.0;
+    h.state.doc.edit(ui::kAllParts, [](haulpath::Scene& s) { s.dumps[0].pose.x_m = 42.0; });
     h.frame();
-    REQUIRE(h.state.doc.dirty);
-    const double start_s = h.state.doc.last_recovery_s;
+    REQUIRE(h.state.doc.dirty());
+    const double start_s = h.state.files.last_recovery_s;
     ui::updateRecovery(h.state, start_s + 10.0);
     CHECK_FALSE(ui::recoveryAvailable(h.state));
     ui::updateRecovery(h.state, start_s + ui::kRecoveryIntervalS + 1.0);
     REQUIRE(ui::recoveryAvailable(h.state));
 
     // A later session finds the copy.
-    h.state.scene.dumps[0].pose.x_m = 0.0;
+    h.state.doc.edit(ui::kAllParts, [](haulpath::Scene& s) { s.dumps[0].pose.x_m = 0.0; });
     REQUIRE(ui::recoverProject(h.state));
-    CHECK(h.state.scene.dumps[0].pose.x_m == 42.0);
+    CHECK(h.state.doc.scene().dumps[0].pose.x_m == 42.0);
     CHECK(h.state.doc.path == project.path);
-    CHECK(h.state.doc.dirty);
+    CHECK(h.state.doc.dirty());
 
     // Saving clears it.
     REQUIRE(ui::saveProjectTo(h.state, h.tempPath("saved.json")));
@@ -109,10 +109,10 @@ TEST_CASE("Save in the prompt of an untitled project asks for a file, then carri
     UiHarness h(project.path);
     ui::newProject(h.state);
     h.frame();
-    h.state.scene.dumps.push_back({"D", {1.0, 2.0, 0.0}});
+    h.state.doc.edit(ui::kAllParts, [](haulpath::Scene& s) { s.dumps.push_back({"D", {1.0, 2.0, 0.0}}); });
     h.frame();
-    REQUIRE(h.state.doc.dirty);
-    h.state.doc.after_save = ui::PendingAction::Quit;
+    REQUIRE(h.state.doc.dirty());
+    h.state.files.after_save = ui::PendingAction::Quit;
     h.state.ui.browser.open = true;
     h.state.ui.browser.just_opened = true;
     h.state.ui.browser.purpose = ui::BrowsePurpose::SaveProject;
@@ -124,6 +124,6 @@ TEST_CASE("Save in the prompt of an untitled project asks for a file, then carri
     h.click(h.widgetCentre("browser.name"));
     h.tapKey(ui::keys::kEnter);
     CHECK(h.state.doc.path == h.tempPath("untitled_saved.json"));
-    CHECK_FALSE(h.state.doc.dirty);
+    CHECK_FALSE(h.state.doc.dirty());
     CHECK(h.state.quit_confirmed);
 }

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "haulpath/project_file.h"
+#include "haulpath/io/project_file.h"
 #include "app_ui.h"
 #include "files.h"
 #include "handles.h"

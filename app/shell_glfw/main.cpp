@@ -86,9 +86,9 @@ void renderFrame(GLFWwindow* window) {
 // round a circle, release at the end.
 void scriptBenchInput(const ui::AppState& app, int frame, int frames, ImVec2& press_at) {
     ImGuiIO& io = ImGui::GetIO();
-    if (app.scene.dumps.empty()) return;
+    if (app.doc.scene().dumps.empty()) return;
     if (frame < 2) {
-        press_at = app.ui.view.worldToScreen(app.scene.dumps[0].pose.position());
+        press_at = app.ui.view.worldToScreen(app.doc.scene().dumps[0].pose.position());
         io.MousePos = press_at;
         io.MouseDown[0] = false;
         return;
@@ -170,8 +170,8 @@ int main(int argc, char** argv) {
     app.textures = haulpath::shell::glTextureUploader();
     app.demo_project_path = haulpath::shell::demoProjectPath();
     ui::initApp(app, project_path, config_dir);
-    if (!app.doc.error.empty() && bench_frames > 0) {
-        std::fprintf(stderr, "haulpath: %s\n", app.doc.error.c_str());
+    if (!app.files.error.empty() && bench_frames > 0) {
+        std::fprintf(stderr, "haulpath: %s\n", app.files.error.c_str());
         return 2;
     }
 
@@ -222,9 +222,9 @@ int main(int argc, char** argv) {
         std::printf("frames %zu  median %.2f ms  p95 %.2f ms  max %.2f ms  (UI alone: median %.2f ms, p95 %.2f ms)\n",
                     measured.size(), percentile(measured, 0.5), percentile(measured, 0.95), percentile(measured, 1.0),
                     percentile(ui_measured, 0.5), percentile(ui_measured, 0.95));
-        if (!app.scene.dumps.empty()) {
-            std::printf("dump '%s' dragged to x %.1f m, y %.1f m\n", app.scene.dumps[0].name.c_str(),
-                        app.scene.dumps[0].pose.x_m, app.scene.dumps[0].pose.y_m);
+        if (!app.doc.scene().dumps.empty()) {
+            std::printf("dump '%s' dragged to x %.1f m, y %.1f m\n", app.doc.scene().dumps[0].name.c_str(),
+                        app.doc.scene().dumps[0].pose.x_m, app.doc.scene().dumps[0].pose.y_m);
         }
     } else {
         int w = 0, h = 0;

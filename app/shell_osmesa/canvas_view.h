@@ -1,7 +1,6 @@
 #pragma once
-// The canvas view for reports and slides: the site and the solved paths alone,
-// framed on the site, with the points, the legend, the scale bar and the north
-// arrow, drawn by the same functions as the app's canvas.
+// The canvas view for reports and slides: the app's canvas (ui::drawCanvas)
+// alone, filling the image, with its input switched off.
 #include "app_state.h"
 
 namespace haulpath::shell {

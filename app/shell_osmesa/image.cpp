@@ -3,7 +3,7 @@
 #include <stb_image.h>
 #include <stb_image_write.h>
 
-#include "haulpath/atomic_file.h"
+#include "haulpath/io/atomic_file.h"
 
 namespace haulpath::shell {
 

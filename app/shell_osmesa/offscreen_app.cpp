@@ -4,7 +4,7 @@
 
 #include "app_ui.h"
 #include "canvas_view.h"
-#include "haulpath/project_file.h"
+#include "haulpath/io/project_file.h"
 #include "keys.h"
 #include "theme.h"
 

@@ -12,8 +12,8 @@
 #include <exception>
 #include <string>
 
-#include "haulpath/atomic_file.h"
-#include "haulpath/project_file.h"
+#include "haulpath/io/atomic_file.h"
+#include "haulpath/io/project_file.h"
 #include "offscreen_app.h"
 
 namespace {
@@ -73,7 +73,7 @@ int render(char** argv) {
     shell::OffscreenApp app(width_px, height_px);
     for (const std::string& warning : app.open(project_path)) std::fprintf(stderr, "warning: %s\n", warning.c_str());
     app.state.ui.variant = parseVariant(argv[5]);
-    if (argv[7][0] != '\0') app.state.ui.selected_route = parseSelect(argv[7], app.state.scene);
+    if (argv[7][0] != '\0') app.state.ui.selected_route = parseSelect(argv[7], app.state.doc.scene());
     const shell::Rgba8Image image = app.render(view == "canvas" ? shell::FrameKind::Canvas : shell::FrameKind::App);
     if (!app.state.site_image.error.empty()) {
         std::fprintf(stderr, "warning: site image %s: %s\n", app.state.site_image.path.c_str(),

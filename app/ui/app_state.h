@@ -4,23 +4,19 @@
 #include <string>
 #include <vector>
 
-#include "haulpath/scene.h"
-#include "haulpath/solution.h"
 #include "document.h"
+#include "file_state.h"
 #include "settings.h"
 #include "site_image.h"
 #include "texture.h"
 #include "ui_state.h"
-#include "undo.h"
 
 namespace haulpath::ui {
 
 struct AppState {
-    Scene scene;
-    Solution solution;
+    Document doc;                   // the scene, its solution and its history
     UiState ui;
-    UndoStack undo;
-    Document doc;
+    FileState files;
     SiteImage site_image;
     Settings settings;
     TextureUploader textures;       // from the shell; empty in tests

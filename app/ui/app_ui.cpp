@@ -5,7 +5,7 @@
 
 #include <algorithm>
 
-#include "haulpath/solve.h"
+#include "haulpath/io/image_path.h"
 #include "canvas.h"
 #include "files.h"
 #include "inspector.h"
@@ -13,7 +13,7 @@
 #include "parameters_panel.h"
 #include "recovery.h"
 #include "results_table.h"
-#include "scene_edits.h"
+#include "selection_edits.h"
 #include "speed_profile.h"
 #include "toolbar.h"
 
@@ -32,13 +32,13 @@ void placeNextWindow(float x, float y, float w, float h) {
 
 void drawEditMenu(AppState& state) {
     if (!ImGui::BeginMenu("Edit")) return;
-    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, state.undo.canUndo())) state.undo.undo(state.scene);
-    if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, state.undo.canRedo())) state.undo.redo(state.scene);
+    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, state.doc.canUndo())) state.doc.undo();
+    if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, state.doc.canRedo())) state.doc.redo();
     ImGui::Separator();
-    if (ImGui::MenuItem("Add pair")) addPair(state.scene, state.ui.view.centre());
-    if (ImGui::MenuItem("Add dump")) addDump(state.scene, state.ui.view.centre());
+    if (ImGui::MenuItem("Add pair")) state.ui.selection = addPair(state.doc, state.ui.view.centre());
+    if (ImGui::MenuItem("Add dump")) state.ui.selection = addDump(state.doc, state.ui.view.centre());
     if (ImGui::MenuItem("Delete selected", "Del", false, state.ui.selection.kind != ItemKind::None)) {
-        deleteSelected(state.scene, state.ui.selection);
+        deleteSelected(state.doc, state.ui.selection);
         state.ui.selection = Selection{};
     }
     ImGui::EndMenu();
@@ -62,26 +62,26 @@ void handleEditShortcuts(AppState& state) {
     if (io.WantTextInput || ImGui::IsAnyItemActive()) return;
     if (io.KeyCtrl && ImGui::IsKeyPressed(keys::kZ)) {
         if (io.KeyShift) {
-            state.undo.redo(state.scene);
+            state.doc.redo();
         } else {
-            state.undo.undo(state.scene);
+            state.doc.undo();
         }
     }
-    if (io.KeyCtrl && ImGui::IsKeyPressed(keys::kY)) state.undo.redo(state.scene);
+    if (io.KeyCtrl && ImGui::IsKeyPressed(keys::kY)) state.doc.redo();
     if (ImGui::IsKeyPressed(keys::kDelete, false) && state.ui.selection.kind != ItemKind::None) {
-        deleteSelected(state.scene, state.ui.selection);
+        deleteSelected(state.doc, state.ui.selection);
         state.ui.selection = Selection{};
     }
     if (ImGui::IsKeyPressed(keys::kHome, false)) fitSite(state);
 }
 
 void drawWarnings(AppState& state) {
-    if (state.doc.warnings.empty() && state.site_image.notice.empty()) return;
+    if (state.files.warnings.empty() && state.site_image.notice.empty()) return;
     if (ImGui::CollapsingHeader("Messages", ImGuiTreeNodeFlags_DefaultOpen)) {
-        for (const auto& warning : state.doc.warnings) ImGui::TextWrapped("warning: %s", warning.c_str());
+        for (const auto& warning : state.files.warnings) ImGui::TextWrapped("warning: %s", warning.c_str());
         if (!state.site_image.notice.empty()) ImGui::TextWrapped("%s", state.site_image.notice.c_str());
         if (ImGui::SmallButton("Dismiss")) {
-            state.doc.warnings.clear();
+            state.files.warnings.clear();
             state.site_image.notice.clear();
         }
     }
@@ -116,16 +116,16 @@ void shutdownApp(AppState& state, int window_width_px, int window_height_px) {
     state.settings.show_arrows = state.ui.show_arrows;
     state.settings.variant_shown = static_cast<int>(state.ui.variant);
     saveSettings(state.settings, state.config_dir);
-    if (!state.doc.dirty) clearRecovery(state);
+    if (!state.doc.dirty()) clearRecovery(state);
     releaseSiteImage(state.site_image, state.textures);
 }
 
 void drawApp(AppState& state) {
     handleDroppedFiles(state);
-    syncSiteImage(state.site_image, resolveImagePath(state.scene.site.image, projectDirectory(state)), state.textures);
+    syncSiteImage(state.site_image, resolve_image_path(state.doc.scene().site.image, project_directory(state.doc.path)),
+                  state.textures);
     handleEditShortcuts(state);
     handleFileShortcuts(state);
-    state.solution = solve(state.scene);
 
     float menu_h = 0.0f;
     if (ImGui::BeginMainMenuBar()) {
@@ -187,9 +187,7 @@ void drawApp(AppState& state) {
     drawFileDialogs(state);
     drawRecoveryOffer(state);
 
-    state.solution = solve(state.scene);
-    const std::string& text = state.undo.endFrame(state.scene, ImGui::GetActiveID());
-    state.doc.dirty = text != state.doc.saved_text;
+    state.doc.endFrame(ImGui::GetActiveID());
     updateRecovery(state, ImGui::GetTime());
 }
 

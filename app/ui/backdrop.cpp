@@ -44,8 +44,8 @@ void drawLabel(ImDrawList* draw, ImVec2 at_px, ImU32 colour, const char* text) {
 
 void drawSiteImage(ImDrawList* draw, const View& view, const SiteImage& image, const Calibration& calibration) {
     if (!image.texture) return;
-    const ImVec2 top_left = view.worldToScreen(worldFromImagePixel(calibration, 0.0, 0.0));
-    const ImVec2 bottom_right = view.worldToScreen(worldFromImagePixel(calibration, image.width_px, image.height_px));
+    const ImVec2 top_left = view.worldToScreen(world_from_image_pixel(calibration, 0.0, 0.0));
+    const ImVec2 bottom_right = view.worldToScreen(world_from_image_pixel(calibration, image.width_px, image.height_px));
     draw->AddImage(image.texture, top_left, bottom_right);
 }
 

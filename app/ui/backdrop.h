@@ -3,8 +3,8 @@
 // grid, the scale bar, the north arrow and the legend.
 #include <imgui.h>
 
-#include "haulpath/scene.h"
-#include "haulpath/solution.h"
+#include "haulpath/scene/scene.h"
+#include "haulpath/scene/solution.h"
 #include "site_image.h"
 #include "view.h"
 

@@ -3,10 +3,9 @@
 #include <imgui.h>
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 
 #include "colours.h"
+#include "haulpath/io/world_file.h"
 
 namespace haulpath::ui {
 
@@ -16,50 +15,16 @@ constexpr const char* kDistancePopup = "Set scale###set_scale";
 
 }  // namespace
 
-std::optional<Calibration> readWorldFile(const std::string& image_path, std::string& error) {
-    namespace fs = std::filesystem;
-    const fs::path image(image_path);
-    std::string ext = image.extension().string();
-    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    // ".png" pairs with ".pgw", ".jpg" with ".jgw": first and last letter, then 'w'.
-    std::vector<fs::path> candidates;
-    if (ext.size() == 4) candidates.push_back(fs::path(image).replace_extension(std::string(".") + ext[1] + ext[3] + "w"));
-    if (ext == ".jpeg") candidates.push_back(fs::path(image).replace_extension(".jgw"));
-    candidates.push_back(fs::path(image).replace_extension(".wld"));
-    for (const fs::path& candidate : candidates) {
-        std::ifstream in(candidate);
-        if (!in) continue;
-        double a = 0, d = 0, b = 0, e = 0, c = 0, f = 0;
-        if (!(in >> a >> d >> b >> e >> c >> f) || a <= 0.0 || !std::isfinite(a)) {
-            error = candidate.string() + ": not a world file (six numbers, a positive pixel size first)";
-            return std::nullopt;
-        }
-        if (d != 0.0 || b != 0.0 || std::fabs(e + a) > 1e-9 * a) {
-            error = candidate.string() + ": rotated or non-square pixels are not supported; set the scale by hand";
-            return std::nullopt;
-        }
-        // C and F place the centre of the top-left pixel; calibration pixels count from its corner.
-        Calibration calibration;
-        calibration.ax_px = 0.0;
-        calibration.ay_px = 0.0;
-        calibration.bx_px = 100.0;
-        calibration.by_px = 0.0;
-        calibration.distance_m = 100.0 * a;
-        calibration.origin_x_px = 0.5 - c / a;
-        calibration.origin_y_px = 0.5 + f / a;
-        return calibration;
-    }
-    return std::nullopt;
-}
-
 void setSiteImage(AppState& state, const std::string& stored_path, const std::string& resolved_path) {
-    state.scene.site.image = stored_path;
-    std::string error;
-    if (auto calibration = readWorldFile(resolved_path, error)) {
-        state.scene.site.calibration = *calibration;
+    const WorldFileResult world = read_world_file(resolved_path);
+    state.doc.edit(kSitePart, [&](Scene& s) {
+        s.site.image = stored_path;
+        if (world.calibration) s.site.calibration = *world.calibration;
+    });
+    if (world.calibration) {
         state.ui.status = "Scale and placement from the image's world file";
-    } else if (!error.empty()) {
-        state.ui.status = error;
+    } else if (!world.error.empty()) {
+        state.ui.status = world.error;
     }
     state.ui.view_fitted = false;
 }
@@ -120,17 +85,18 @@ void drawSetScale(AppState& state, ImDrawList* draw) {
     const bool cancel = ImGui::Button("Cancel", ImVec2(110, 0));
     if ((apply && valid) || cancel) {
         if (apply) {
-            Calibration& c = state.scene.site.calibration;
+            Calibration c = state.doc.scene().site.calibration;
             // The two clicks as image pixels under the old calibration; the
             // origin pixel stays where it was.
-            const Vec2 a_px = imagePixelFromWorld(c, tool.a_m);
-            const Vec2 b_px = imagePixelFromWorld(c, tool.b_m);
+            const Vec2 a_px = image_pixel_from_world(c, tool.a_m);
+            const Vec2 b_px = image_pixel_from_world(c, tool.b_m);
             if (a_px.x_m != b_px.x_m || a_px.y_m != b_px.y_m) {
                 c.ax_px = a_px.x_m;
                 c.ay_px = a_px.y_m;
                 c.bx_px = b_px.x_m;
                 c.by_px = b_px.y_m;
                 c.distance_m = tool.distance_m;
+                state.doc.edit(kSitePart, [&](Scene& s) { s.site.calibration = c; });
                 state.ui.status = "Scale set: " + std::to_string(c.metres_per_pixel()) + " m per image pixel";
             }
         } else {

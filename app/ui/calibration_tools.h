@@ -1,17 +1,12 @@
 #pragma once
 // Setting the image's scale: the "set scale" tool (click two points on the
-// image, type the distance between them) and ESRI world files (.pgw, .jgw,
-// .wld beside the image), which GIS exports provide.
-#include <optional>
+// image, type the distance between them), and the image's world file when
+// one comes with it (read by core's read_world_file).
 #include <string>
 
 #include "app_state.h"
 
 namespace haulpath::ui {
-
-// The world file beside `image_path`, if any, as a calibration. Rotated world
-// files (non-zero rotation terms) are rejected with `error` set.
-std::optional<Calibration> readWorldFile(const std::string& image_path, std::string& error);
 
 // Sets the image and, when a world file comes with it, its calibration.
 void setSiteImage(AppState& state, const std::string& stored_path, const std::string& resolved_path);

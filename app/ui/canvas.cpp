@@ -7,11 +7,11 @@
 #include "backdrop.h"
 #include "calibration_tools.h"
 #include "colours.h"
-#include "haulpath/solve.h"
+#include "haulpath/scene/scene_edits.h"
 #include "handles.h"
 #include "keys.h"
 #include "path_drawing.h"
-#include "scene_edits.h"
+#include "selection_edits.h"
 
 namespace haulpath::ui {
 
@@ -38,27 +38,44 @@ void labelAt(ImDrawList* draw, const View& view, const Pose& pose, const std::st
     drawLabel(draw, ImVec2(p.x + 12.0f, p.y + 8.0f), colours::kText, text.c_str());
 }
 
-void drawPointHandles(AppState& state, ImDrawList* draw) {
-    Scene& scene = state.scene;
+// A directed point's handle on a copy of its pose; a move or turn (when the
+// canvas takes input) goes to the document through `apply`.
+template <class Apply>
+HandleEvents pointHandle(AppState& state, const char* id, const Pose& pose, const HandleStyle& style,
+                         bool interactive, Apply&& apply) {
+    Pose edited = pose;
+    const HandleEvents events = directedPointHandle(id, edited, state.ui.view, style, state.ui.drag);
+    if (interactive && events.changed) apply(edited);
+    return events;
+}
+
+void drawPointHandles(AppState& state, ImDrawList* draw, bool interactive) {
+    const Scene& scene = state.doc.scene();
     UiState& ui = state.ui;
     for (std::size_t i = 0; i < scene.pairs.size(); ++i) {
         const int index = static_cast<int>(i);
+        const EntryExitPair pair = scene.pairs[i];
         ImGui::PushID(index);
         HandleStyle entry_style;
         entry_style.fill = colours::kEntry;
         entry_style.selected = isSelected(ui.selection, ItemKind::Entry, index);
-        if (directedPointHandle("entry", scene.pairs[i].entry, ui.view, entry_style, ui.drag).activated) {
+        if (pointHandle(state, "entry", pair.entry, entry_style, interactive, [&](const Pose& p) {
+                state.doc.edit(kPairsPart, [&](Scene& s) { s.pairs[i].entry = p; });
+            }).activated) {
             selectItem(ui, ItemKind::Entry, index);
         }
         HandleStyle exit_style;
         exit_style.fill = colours::kExit;
         exit_style.selected = isSelected(ui.selection, ItemKind::Exit, index);
-        if (directedPointHandle("exit", scene.pairs[i].exit, ui.view, exit_style, ui.drag).activated) {
+        if (pointHandle(state, "exit", pair.exit, exit_style, interactive, [&](const Pose& p) {
+                state.doc.edit(kPairsPart, [&](Scene& s) { s.pairs[i].exit = p; });
+            }).activated) {
             selectItem(ui, ItemKind::Exit, index);
         }
         ImGui::PopID();
-        labelAt(draw, ui.view, scene.pairs[i].entry, scene.pairs[i].name + " in");
-        labelAt(draw, ui.view, scene.pairs[i].exit, scene.pairs[i].name + " out");
+        const EntryExitPair& now = state.doc.scene().pairs[i];
+        labelAt(draw, ui.view, now.entry, now.name + " in");
+        labelAt(draw, ui.view, now.exit, now.name + " out");
     }
     for (std::size_t i = 0; i < scene.dumps.size(); ++i) {
         const int index = static_cast<int>(i);
@@ -67,39 +84,60 @@ void drawPointHandles(AppState& state, ImDrawList* draw) {
         style.fill = colours::kDump;
         style.shape = HandleShape::Square;
         style.selected = isSelected(ui.selection, ItemKind::Dump, index);
-        if (directedPointHandle("dump", scene.dumps[i].pose, ui.view, style, ui.drag).activated) {
+        if (pointHandle(state, "dump", scene.dumps[i].pose, style, interactive, [&](const Pose& p) {
+                state.doc.edit(kDumpsPart, [&](Scene& s) { s.dumps[i].pose = p; });
+            }).activated) {
             selectItem(ui, ItemKind::Dump, index);
         }
         ImGui::PopID();
-        labelAt(draw, ui.view, scene.dumps[i].pose, scene.dumps[i].name);
+        const DumpPoint& now = state.doc.scene().dumps[i];
+        labelAt(draw, ui.view, now.pose, now.name);
     }
 }
 
-void drawRouteHandles(AppState& state, const std::vector<int>& colour_of_route) {
-    Scene& scene = state.scene;
+void drawRouteHandles(AppState& state, bool interactive) {
     UiState& ui = state.ui;
-    for (std::size_t r = 0; r < state.solution.routes.size(); ++r) {
-        const RouteResult& result = state.solution.routes[r];
+    // The routes as solved before this frame's edits: a handle dragged here
+    // moves its pose, and the paths are drawn from the new solution after.
+    const Solution& solution = state.doc.solution();
+    const std::vector<int> colour_of_route = routeColourIndices(state.doc.scene(), solution);
+    struct Knob {
+        RouteKey key;
+        ImU32 colour;
+        Pose reverse_point;
+        bool pinned;
+    };
+    std::vector<Knob> knobs;
+    for (std::size_t r = 0; r < solution.routes.size(); ++r) {
+        const RouteResult& result = solution.routes[r];
         if (!result.error.empty()) continue;
-        const RouteKey key{result.pair, result.dump};
-        const ImU32 colour = colours::route(colour_of_route[r]);
-        ImGui::PushID(2000000 + static_cast<int>(r));
-
-        if (const RouteSettings* settings = scene.route_settings(key.pair, key.dump)) {
+        knobs.push_back({RouteKey{result.pair, result.dump}, colours::route(colour_of_route[r]),
+                         result.reverse.reverse_point, result.reverse.reverse_point_pinned});
+    }
+    for (std::size_t k = 0; k < knobs.size(); ++k) {
+        const Knob& knob = knobs[k];
+        const RouteKey& key = knob.key;
+        ImGui::PushID(2000000 + static_cast<int>(k));
+        if (const RouteSettings* settings = state.doc.scene().route_settings(key.pair, key.dump)) {
+            const RouteWaypoints waypoints = settings->waypoints;
             for (WaypointList list : {WaypointList::InboundTurntable, WaypointList::InboundReverse, WaypointList::Outbound}) {
                 if (list == WaypointList::InboundTurntable && !showsTurntable(ui.variant)) continue;
                 if (list == WaypointList::InboundReverse && !showsReverse(ui.variant)) continue;
-                const auto& waypoints = waypointList(*settings, list);
-                for (std::size_t w = 0; w < waypoints.size(); ++w) {
+                const std::vector<Pose>& poses = waypoint_list(waypoints, list);
+                for (std::size_t w = 0; w < poses.size(); ++w) {
                     ImGui::PushID(static_cast<int>(list) * 10000 + static_cast<int>(w));
-                    Pose pose = waypoints[w];
                     HandleStyle style;
-                    style.fill = colour;
+                    style.fill = knob.colour;
                     style.radius_px = 5.5f;
                     style.arm_px = 28.0f;
                     style.selected = ui.selection.kind == ItemKind::Waypoint && ui.selection.route == key &&
                                      ui.selection.list == list && ui.selection.waypoint == static_cast<int>(w);
-                    const HandleEvents events = directedPointHandle("waypoint", pose, ui.view, style, ui.drag);
+                    const HandleEvents events =
+                        pointHandle(state, "waypoint", poses[w], style, interactive, [&](const Pose& p) {
+                            state.doc.edit(kRoutesPart, [&](Scene& s) {
+                                waypoint_list(s.route_settings_for_edit(key.pair, key.dump).waypoints, list)[w] = p;
+                            });
+                        });
                     if (events.activated) {
                         ui.selection = Selection{};
                         ui.selection.kind = ItemKind::Waypoint;
@@ -108,71 +146,72 @@ void drawRouteHandles(AppState& state, const std::vector<int>& colour_of_route) 
                         ui.selection.waypoint = static_cast<int>(w);
                         ui.selected_route = key;
                     }
-                    if (events.changed) waypointList(scene.route_settings_for_edit(key.pair, key.dump), list)[w] = pose;
                     ImGui::PopID();
                 }
             }
         }
 
         if (showsReverse(ui.variant)) {
-            Pose pose = result.reverse.reverse_point;
             HandleStyle style;
-            style.fill = colour;
+            style.fill = knob.colour;
             style.shape = HandleShape::Diamond;
             style.radius_px = 6.0f;
             style.arm_px = 30.0f;
-            style.hollow = !result.reverse.reverse_point_pinned;
+            style.hollow = !knob.pinned;
             style.selected = ui.selection.kind == ItemKind::ReversePoint && ui.selection.route == key;
-            const HandleEvents events = directedPointHandle("reverse_point", pose, ui.view, style, ui.drag);
+            // Dragging the rule's point pins it where the user puts it.
+            const HandleEvents events = pointHandle(state, "reverse_point", knob.reverse_point, style, interactive,
+                                                    [&](const Pose& p) { setReversePoint(state.doc, key, p); });
             if (events.activated) {
                 ui.selection = Selection{};
                 ui.selection.kind = ItemKind::ReversePoint;
                 ui.selection.route = key;
                 ui.selected_route = key;
             }
-            // Dragging the optimal point pins it where the user puts it.
-            if (events.changed) scene.route_settings_for_edit(key.pair, key.dump).reverse_point = pose;
         }
         ImGui::PopID();
     }
 }
 
 void insertWaypointAt(AppState& state, const PathHit& hit) {
-    const RouteResult& result = state.solution.routes[hit.route];
+    const RouteResult& result = state.doc.solution().routes[hit.route];
     const VariantResult& variant = hit.reverse_variant ? result.reverse : result.turntable;
-    const Section& section = variant.sections[hit.section];
-    WaypointList list;
-    if (!waypointListOfSection(section.name, hit.reverse_variant, list)) {
+    const Section section = variant.sections[hit.section];
+    const std::optional<WaypointList> found = waypoint_list_of_section(section.kind, hit.reverse_variant);
+    if (!found) {
         state.ui.status = "Waypoints go on the forward sections; the reverse leg runs straight into the dump.";
         return;
     }
+    const WaypointList list = *found;
     const RouteKey key{result.pair, result.dump};
     // The new waypoint goes after every existing one that the path reaches first.
     int position = 0;
-    if (const RouteSettings* settings = state.scene.route_settings(key.pair, key.dump)) {
+    if (const RouteSettings* settings = state.doc.scene().route_settings(key.pair, key.dump)) {
         const double step_m = sampleStepM(state.ui.view);
-        for (const Pose& waypoint : waypointList(*settings, list)) {
+        for (const Pose& waypoint : waypoint_list(settings->waypoints, list)) {
             if (distanceAlongM(section.path, waypoint.position(), step_m) < hit.along_m) ++position;
         }
     }
-    const int index = insertWaypoint(state.scene, key, list, position, hit.pose);
+    int index = 0;
+    state.doc.edit(kRoutesPart, [&](Scene& s) { index = insert_waypoint(s, key.pair, key.dump, list, position, hit.pose); });
     state.ui.selection = Selection{};
     state.ui.selection.kind = ItemKind::Waypoint;
     state.ui.selection.route = key;
     state.ui.selection.list = list;
     state.ui.selection.waypoint = index;
     state.ui.selected_route = key;
-    state.ui.status = "Waypoint added to " + key.pair + " \xe2\x86\x92 " + key.dump + " (" + section.name + ")";
+    state.ui.status =
+        "Waypoint added to " + key.pair + " \xe2\x86\x92 " + key.dump + " (" + section_name(section.kind) + ")";
 }
 
-void showPathTooltip(const AppState& state, const PathHit& hit) {
-    const RouteResult& result = state.solution.routes[hit.route];
+void showPathTooltip(AppState& state, const PathHit& hit) {
+    const RouteResult& result = state.doc.solution().routes[hit.route];
     const VariantResult& variant = hit.reverse_variant ? result.reverse : result.turntable;
     const Section& section = variant.sections[hit.section];
     ImGui::BeginTooltip();
     ImGui::Text("%s \xe2\x86\x92 %s, %s", result.pair.c_str(), result.dump.c_str(),
                 hit.reverse_variant ? "reversing in" : "with turntable");
-    ImGui::Text("%s section: %s, %.1f m%s", section.name.c_str(), section.form.c_str(), section.path.length_m(),
+    ImGui::Text("%s section: %s, %.1f m%s", section_name(section.kind), section.form.c_str(), section.path.length_m(),
                 section.gear == Gear::Reverse ? " in reverse" : "");
     ImGui::Text("Whole trip: %s, %.1f m, %.1f s", variant.form.c_str(), variant.length_m, variant.time_s);
     ImGui::TextDisabled("Click: select route   Double-click: add a waypoint");
@@ -200,7 +239,7 @@ void handleCanvasInput(AppState& state, const PathHit& hit, bool background_hove
             insertWaypointAt(state, hit);
         } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
             if (hit.found) {
-                const RouteResult& result = state.solution.routes[hit.route];
+                const RouteResult& result = state.doc.solution().routes[hit.route];
                 ui.selected_route = {result.pair, result.dump};
             }
             ui.selection = Selection{};
@@ -242,17 +281,18 @@ std::vector<int> routeColourIndices(const Scene& scene, const Solution& solution
 
 void fitSite(AppState& state) {
     Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
+    const Scene& scene = state.doc.scene();
     if (state.site_image.width_px > 0) {
-        const Calibration& c = state.scene.site.calibration;
-        expand(lo, hi, worldFromImagePixel(c, 0.0, 0.0));
-        expand(lo, hi, worldFromImagePixel(c, state.site_image.width_px, state.site_image.height_px));
+        const Calibration& c = scene.site.calibration;
+        expand(lo, hi, world_from_image_pixel(c, 0.0, 0.0));
+        expand(lo, hi, world_from_image_pixel(c, state.site_image.width_px, state.site_image.height_px));
     } else {
-        for (const auto& pair : state.scene.pairs) {
+        for (const auto& pair : scene.pairs) {
             expand(lo, hi, pair.entry.position());
             expand(lo, hi, pair.exit.position());
         }
-        for (const auto& dump : state.scene.dumps) expand(lo, hi, dump.pose.position());
-        for (const auto& route : state.solution.routes) {
+        for (const auto& dump : scene.dumps) expand(lo, hi, dump.pose.position());
+        for (const auto& route : state.doc.solution().routes) {
             for (const VariantResult* variant : {&route.turntable, &route.reverse}) {
                 for (const auto& section : variant->sections) {
                     for (const Pose& p : section.path.sample(kFitSampleStepM)) expand(lo, hi, p.position());
@@ -267,7 +307,7 @@ void fitSite(AppState& state) {
     state.ui.view.fit(lo, hi, kFitMarginPx);
 }
 
-void drawCanvas(AppState& state) {
+void drawCanvas(AppState& state, const CanvasOptions& options) {
     UiState& ui = state.ui;
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     const ImVec2 size = ImGui::GetContentRegionAvail();
@@ -284,25 +324,27 @@ void drawCanvas(AppState& state) {
     enum Channel { kUnder, kHandles, kOver, kChannelCount };
     draw->ChannelsSplit(kChannelCount);
     draw->ChannelsSetCurrent(kHandles);
-    drawRouteHandles(state, routeColourIndices(state.scene, state.solution));
-    drawPointHandles(state, draw);
-    state.solution = solve(state.scene);
+    drawRouteHandles(state, options.interactive);
+    drawPointHandles(state, draw, options.interactive);
 
+    const Scene& scene = state.doc.scene();
+    const Solution& solution = state.doc.solution();
     draw->ChannelsSetCurrent(kUnder);
     const bool image_shown = state.site_image.texture != nullptr;
-    if (image_shown) drawSiteImage(draw, ui.view, state.site_image, state.scene.site.calibration);
+    if (image_shown) drawSiteImage(draw, ui.view, state.site_image, scene.site.calibration);
     if (!image_shown || ui.show_grid) drawGrid(draw, ui.view);
     if (showsTurntable(ui.variant)) {
-        for (const auto& dump : state.scene.dumps) drawTurntable(draw, ui.view, dump, state.scene.turntable);
+        for (const auto& dump : scene.dumps) drawTurntable(draw, ui.view, dump, scene.turntable);
     }
 
-    const std::vector<int> colour_of_route = routeColourIndices(state.scene, state.solution);
-    const int selected_route = findRoute(state.solution, ui.selected_route);
+    const std::vector<int> colour_of_route = routeColourIndices(scene, solution);
+    const int selected_route = findRoute(solution, ui.selected_route);
     PathHit hit;
-    const ImVec2 cursor = ImGui::GetIO().MousePos;
+    // Off-screen the cursor is nowhere, so no path is picked.
+    const ImVec2 cursor = options.interactive ? ImGui::GetIO().MousePos : ImVec2(-1e9f, -1e9f);
     // The selected route last, so it lies on top.
     for (int pass = 0; pass < 2; ++pass) {
-        for (std::size_t r = 0; r < state.solution.routes.size(); ++r) {
+        for (std::size_t r = 0; r < solution.routes.size(); ++r) {
             const bool selected = static_cast<int>(r) == selected_route;
             if (selected != (pass == 1)) continue;
             RouteDrawStyle style;
@@ -310,21 +352,24 @@ void drawCanvas(AppState& state) {
             style.selected = selected;
             style.dimmed = selected_route >= 0 && !selected;
             style.arrows = ui.show_arrows;
-            drawRoute(draw, ui.view, state.solution.routes[r], static_cast<int>(r), ui.variant, style, cursor, hit);
+            drawRoute(draw, ui.view, solution.routes[r], static_cast<int>(r), ui.variant, style, cursor, hit);
         }
     }
 
-    ImGui::SetCursorScreenPos(origin);
-    ImGui::InvisibleButton("canvas", size,
-                           ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
-                               ImGuiButtonFlags_MouseButtonMiddle);
-    const bool background_hovered = ImGui::IsItemHovered();
-    const bool background_active = ImGui::IsItemActive();
+    bool background_hovered = false, background_active = false;
+    if (options.interactive) {
+        ImGui::SetCursorScreenPos(origin);
+        ImGui::InvisibleButton("canvas", size,
+                               ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
+                                   ImGuiButtonFlags_MouseButtonMiddle);
+        background_hovered = ImGui::IsItemHovered();
+        background_active = ImGui::IsItemActive();
+    }
 
     draw->ChannelsSetCurrent(kOver);
-    drawLegend(draw, ui.view, state.solution, colour_of_route);
+    drawLegend(draw, ui.view, solution, colour_of_route);
     drawScaleBar(draw, ui.view);
-    drawSetScale(state, draw);
+    if (options.interactive) drawSetScale(state, draw);
     drawNorthArrow(draw, ui.view);
     if (state.site_image.missing) {
         const std::string text = "Site image not found: " + state.site_image.path + "  (File \xe2\x86\x92 Locate site image)";
@@ -334,7 +379,7 @@ void drawCanvas(AppState& state) {
                             IM_COL32(120, 40, 36, 230), 4.0f);
         draw->AddText(at, colours::kText, text.c_str());
     }
-    if (!ui.status.empty()) {
+    if (options.interactive && !ui.status.empty()) {
         const ImVec2 text_size = ImGui::CalcTextSize(ui.status.c_str());
         const ImVec2 at(end.x - text_size.x - 18.0f, end.y - text_size.y - 36.0f);
         draw->AddRectFilled(ImVec2(at.x - 8, at.y - 4), ImVec2(at.x + text_size.x + 8, at.y + text_size.y + 4),
@@ -344,7 +389,7 @@ void drawCanvas(AppState& state) {
     draw->ChannelsMerge();
     draw->PopClipRect();
 
-    handleCanvasInput(state, hit, background_hovered, background_active);
+    if (options.interactive) handleCanvasInput(state, hit, background_hovered, background_active);
 }
 
 }  // namespace haulpath::ui

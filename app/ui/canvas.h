@@ -1,13 +1,22 @@
 #pragma once
 // The site canvas: backdrop, solved paths, handles for every directed point,
 // and the pointer gestures (pan, zoom at the cursor, pick a path, insert a
-// waypoint by double-clicking a path section).
+// waypoint by double-clicking a path section). The window and the off-screen
+// canvas view both draw it; the view switches its input off.
+#include <vector>
+
 #include "app_state.h"
 
 namespace haulpath::ui {
 
+struct CanvasOptions {
+    // Off: the same picture, with nothing to hover, drag or click (rendered
+    // images for reports and slides).
+    bool interactive = true;
+};
+
 // Draws into the rest of the current window.
-void drawCanvas(AppState& state);
+void drawCanvas(AppState& state, const CanvasOptions& options = {});
 
 // Frames the site image, or every point and path when there is none.
 void fitSite(AppState& state);

@@ -1,6 +1,6 @@
 #include "colours.h"
 
-#include "haulpath/route_palette.h"
+#include "haulpath/report/route_palette.h"
 
 namespace haulpath::ui::colours {
 

@@ -1,27 +1,132 @@
 #pragma once
-// The project file behind the scene: its path, whether the scene differs from
-// it, and the file actions waiting on an "unsaved changes" answer.
+// The project a window edits: its scene, the scene's solution and the undo
+// history. Every edit goes through edit(), which names the parts of the scene
+// it may change, so a step of the history holds those parts alone, before and
+// after. The solution is brought up to date when it is read after an edit, and
+// then only the routes whose inputs changed are solved again (SolveCache).
+#include <cstddef>
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "haulpath/scene/scene.h"
+#include "haulpath/scene/solution.h"
+#include "haulpath/scene/solve_cache.h"
+
 namespace haulpath::ui {
 
-enum class PendingAction { None, New, Open, Quit };
-
-struct Document {
-    std::string path;            // empty: untitled
-    std::string saved_text;      // project-file text of the scene as last loaded or saved
-    bool dirty = false;
-    std::string error;           // shown in a dialog until dismissed
-    std::vector<std::string> warnings;
-    PendingAction pending = PendingAction::None;
-    std::string pending_path;    // for PendingAction::Open
-    bool prompt_open = false;    // the unsaved-changes dialog is showing
-    // "Save" in the prompt of an untitled project asks for a file first; the
-    // action waits here until that save succeeds.
-    PendingAction after_save = PendingAction::None;
-    std::string after_save_path;
-    double last_recovery_s = 0.0;  // ImGui time of the last recovery copy
+// The parts of a scene, as bits of a PartMask.
+enum ScenePart : unsigned {
+    kSitePart = 1u << 0,
+    kTruckPart = 1u << 1,
+    kTurntablePart = 1u << 2,
+    kOperationsPart = 1u << 3,
+    kCostsPart = 1u << 4,
+    kSolverPart = 1u << 5,
+    kPairsPart = 1u << 6,
+    kDumpsPart = 1u << 7,
+    kRoutesPart = 1u << 8,
 };
+using PartMask = unsigned;
+constexpr PartMask kAllParts = (1u << 9) - 1;
+
+class Document {
+public:
+    Document();
+
+    const Scene& scene() const { return scene_; }
+    // The solution of scene(), solved now if an edit came since the last read.
+    const Solution& solution();
+
+    // Applies `change` to the scene. `parts` must name every part it may touch:
+    // only those are kept for undo.
+    template <class Change>
+    void edit(PartMask parts, Change&& change) {
+        capture(parts);
+        change(scene_);
+        stale_ = true;
+    }
+
+    // Applies `change` to the scene and to every state in the history that holds
+    // those parts, without a step of its own: for a change of representation
+    // (an image path rewritten for a new folder), not of what the user made.
+    template <class Change>
+    void rewrite(PartMask parts, Change&& change) {
+        change(scene_);
+        for (std::vector<Step>* steps : {&undo_, &redo_}) {
+            for (Step& step : *steps) {
+                if ((step.parts & parts) == 0) continue;
+                change(step.before);
+                change(step.after);
+            }
+        }
+        if (open_ && (open_->parts & parts)) change(open_->before);
+        stale_ = true;
+    }
+
+    // A scene from a file, a new project or a recovery copy: a fresh history.
+    void reset(Scene scene);
+
+    // Call at the end of every frame with ImGui's active item (0 when nothing is
+    // held). Edits made while one item stays active (a drag) form one step; any
+    // other frame's edits form a step of their own.
+    void endFrame(unsigned active_item);
+
+    bool canUndo() const;
+    bool canRedo() const { return !redo_.empty(); }
+    void undo();
+    void redo();
+    std::size_t undoCount() const { return undo_.size() + (open_ ? 1 : 0); }
+
+    // Whether the scene differs from what the project file holds.
+    bool dirty() const;
+    // The scene as it is now is what `path` holds.
+    void markSaved();
+    // The scene is nobody's saved state (recovered work).
+    void markUnsaved();
+
+    // Routes solved since the document was made (for tests and benchmarks).
+    std::size_t routesSolved() const { return routes_solved_; }
+
+    std::string path;  // the project file; empty: untitled
+
+private:
+    struct Step {
+        PartMask parts = 0;
+        Scene before;  // only `parts` are meaningful
+        Scene after;
+        std::uint64_t before_id = 0;
+        std::uint64_t after_id = 0;
+    };
+
+    void capture(PartMask parts);
+    void closeStep();
+    void restore(const Scene& from, PartMask parts);
+
+    Scene scene_;
+    SolveCache cache_;
+    const Solution* solution_ = nullptr;
+    bool stale_ = true;
+    std::size_t routes_solved_ = 0;
+
+    std::vector<Step> undo_;
+    std::vector<Step> redo_;
+    std::optional<Step> open_;
+    std::optional<unsigned> open_item_;  // the item active when the open step began
+
+    // Every state of the scene the history can reach has an id; the saved one is
+    // remembered, so undoing back to it makes the project clean again.
+    std::uint64_t state_id_ = 0;
+    std::uint64_t next_id_ = 0;
+    std::uint64_t saved_id_ = 0;
+};
+
+// Bounds the history a long session keeps.
+constexpr std::size_t kMaxUndoSteps = 1000;
+
+// Copies the masked parts of `from` into `to`, and compares them.
+void copyParts(const Scene& from, Scene& to, PartMask parts);
+bool sameParts(const Scene& a, const Scene& b, PartMask parts);
 
 }  // namespace haulpath::ui

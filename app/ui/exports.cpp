@@ -7,10 +7,13 @@
 #include <iterator>
 
 #include "files.h"
-#include "haulpath/atomic_file.h"
-#include "haulpath/dxf_export.h"
-#include "haulpath/html_report.h"
-#include "haulpath/report.h"
+#include "haulpath/io/atomic_file.h"
+#include "haulpath/io/image_path.h"
+#include "haulpath/report/dxf_export.h"
+#include "haulpath/report/html_report.h"
+#include "haulpath/report/results_csv.h"
+#include "haulpath/report/results_json.h"
+#include "haulpath/report/results_table.h"
 
 namespace haulpath::ui {
 
@@ -36,18 +39,21 @@ std::string projectStem(const AppState& state) {
 }
 
 std::string siteImageBytes(const AppState& state) {
-    if (state.scene.site.image.empty()) return "";
-    std::ifstream in(fs::path(projectDirectory(state)) / state.scene.site.image, std::ios::binary);
+    const std::string path = resolve_image_path(state.doc.scene().site.image, projectDirectory(state));
+    if (path.empty()) return "";
+    std::ifstream in(path, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
-std::string exportText(const AppState& state, BrowsePurpose purpose) {
+std::string exportText(AppState& state, BrowsePurpose purpose) {
+    const Scene& scene = state.doc.scene();
+    const Solution& solution = state.doc.solution();
     switch (purpose) {
-        case BrowsePurpose::ExportCsv: return report_csv(state.solution);
-        case BrowsePurpose::ExportJson: return report_json(state.solution);
-        case BrowsePurpose::ExportDxf: return export_dxf(state.scene, state.solution);
+        case BrowsePurpose::ExportCsv: return report_csv(solution);
+        case BrowsePurpose::ExportJson: return report_json(solution);
+        case BrowsePurpose::ExportDxf: return export_dxf(scene, solution);
         case BrowsePurpose::ExportReport:
-            return report_html(state.scene, state.solution, {projectStem(state), siteImageBytes(state)});
+            return report_html(scene, solution, {projectStem(state), siteImageBytes(state)});
         default: return "";
     }
 }
@@ -73,7 +79,7 @@ bool exportTo(AppState& state, BrowsePurpose purpose, const std::string& path) {
     try {
         write_file_atomically(path, exportText(state, purpose), "write");
     } catch (const FileWriteError& error) {
-        state.doc.error = error.what();
+        state.files.error = error.what();
         return false;
     }
     state.ui.status = "Exported " + path;

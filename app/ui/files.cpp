@@ -4,8 +4,8 @@
 
 #include <filesystem>
 
-#include "haulpath/project_file.h"
-#include "haulpath/solve.h"
+#include "haulpath/io/project_file.h"
+#include "haulpath/io/image_path.h"
 #include "calibration_tools.h"
 #include "exports.h"
 #include "keys.h"
@@ -21,16 +21,12 @@ constexpr const char* kPromptName = "Unsaved changes###unsaved";
 constexpr const char* kErrorName = "Haulpath###file_error";
 
 void adoptScene(AppState& state, Scene scene, const std::string& path) {
-    state.scene = std::move(scene);
-    state.solution = solve(state.scene);
+    state.doc.reset(std::move(scene));
     state.doc.path = path;
-    state.undo.reset(state.scene);
-    state.doc.saved_text = state.undo.currentText();
-    state.doc.dirty = false;
     state.ui.selection = Selection{};
-    state.ui.selected_route = state.solution.routes.empty()
-                                  ? RouteKey{}
-                                  : RouteKey{state.solution.routes[0].pair, state.solution.routes[0].dump};
+    const Solution& solution = state.doc.solution();
+    state.ui.selected_route =
+        solution.routes.empty() ? RouteKey{} : RouteKey{solution.routes[0].pair, solution.routes[0].dump};
     state.ui.view_fitted = false;
     releaseSiteImage(state.site_image, state.textures);
 }
@@ -59,56 +55,51 @@ bool isImage(const fs::path& path) {
     return ext == ".png" || ext == ".jpg" || ext == ".jpeg";
 }
 
-// The image path as the project stores it: relative to the project when it can be.
-std::string imagePathForProject(const AppState& state, const std::string& image_path) {
-    const std::string dir = projectDirectory(state);
-    if (dir.empty()) return fs::absolute(image_path).lexically_normal().string();
-    return fs::absolute(image_path).lexically_normal().lexically_relative(fs::absolute(dir).lexically_normal()).string();
-}
-
 }  // namespace
 
-std::string projectDirectory(const AppState& state) {
-    if (state.doc.path.empty()) return "";
-    const std::string dir = fs::path(state.doc.path).parent_path().string();
-    return dir.empty() ? "." : dir;
-}
+std::string projectDirectory(const AppState& state) { return project_directory(state.doc.path); }
 
 bool openProject(AppState& state, const std::string& path) {
     try {
         LoadedProject loaded = load_project(path);
         adoptScene(state, std::move(loaded.scene), path);
-        state.doc.warnings = std::move(loaded.warnings);
+        state.files.warnings = std::move(loaded.warnings);
         addRecentFile(state.settings, path);
         saveSettings(state.settings, state.config_dir);
         state.ui.status = "Opened " + path;
         return true;
     } catch (const ProjectError& error) {
-        state.doc.error = error.what();
+        state.files.error = error.what();
     } catch (const std::exception& error) {
-        state.doc.error = path + ": " + error.what();
+        state.files.error = path + ": " + error.what();
     }
     return false;
 }
 
 bool saveProjectTo(AppState& state, const std::string& path) {
+    // A relative image path follows the project to its new folder: the scene is
+    // saved with the path as the new folder sees it, and takes it only once saved.
+    Scene saved = state.doc.scene();
+    const std::string old_dir = projectDirectory(state);
+    const std::string new_dir = project_directory(path);
+    if (!saved.site.image.empty() && new_dir != old_dir) {
+        saved.site.image = image_path_for_project(resolve_image_path(saved.site.image, old_dir), new_dir);
+    }
     try {
-        save_project(state.scene, path);
+        save_project(saved, path);
     } catch (const std::exception& error) {
-        state.doc.error = error.what();
+        state.files.error = error.what();
         return false;
     }
-    const std::string old_dir = projectDirectory(state);
-    state.doc.path = path;
-    // A relative image path follows the project to its new folder.
-    if (!state.scene.site.image.empty() && projectDirectory(state) != old_dir) {
-        const std::string image = resolveImagePath(state.scene.site.image, old_dir);
-        state.scene.site.image = imagePathForProject(state, image);
-        save_project(state.scene, path);
+    if (saved.site.image != state.doc.scene().site.image) {
+        // Every state in the history stored the path as the old folder saw it.
+        state.doc.rewrite(kSitePart, [&](Scene& s) {
+            if (!s.site.image.empty())
+                s.site.image = image_path_for_project(resolve_image_path(s.site.image, old_dir), new_dir);
+        });
     }
-    state.undo.reset(state.scene);
-    state.doc.saved_text = state.undo.currentText();
-    state.doc.dirty = false;
+    state.doc.path = path;
+    state.doc.markSaved();
     addRecentFile(state.settings, path);
     saveSettings(state.settings, state.config_dir);
     clearRecovery(state);
@@ -126,23 +117,24 @@ void saveOrAsk(AppState& state) {
 
 void newProject(AppState& state) {
     adoptScene(state, Scene{}, "");
-    state.doc.warnings.clear();
+    state.files.warnings.clear();
     state.ui.status = "New project: add pairs and dumps from the toolbar";
 }
 
 void requestAction(AppState& state, PendingAction action, const std::string& path) {
-    if (!state.doc.dirty) {
+    if (!state.doc.dirty()) {
         runAction(state, action, path);
         return;
     }
-    state.doc.pending = action;
-    state.doc.pending_path = path;
-    state.doc.prompt_open = true;
+    state.files.pending = action;
+    state.files.pending_path = path;
+    state.files.prompt_open = true;
 }
 
 std::string windowTitle(const AppState& state) {
     const std::string name = state.doc.path.empty() ? "Untitled" : fs::path(state.doc.path).filename().string();
-    return (state.doc.dirty ? "\xe2\x80\xa2 " : "") + name + (state.doc.dirty ? " (unsaved)" : "") + " \xe2\x80\x94 Haulpath";
+    const bool dirty = state.doc.dirty();
+    return (dirty ? "\xe2\x80\xa2 " : "") + name + (dirty ? " (unsaved)" : "") + " \xe2\x80\x94 Haulpath";
 }
 
 void drawFileMenu(AppState& state) {
@@ -169,7 +161,9 @@ void drawFileMenu(AppState& state) {
     if (ImGui::MenuItem("Locate site image...")) {
         openFileBrowser(state.ui.browser, BrowsePurpose::LocateImage, projectDirectory(state));
     }
-    if (!state.scene.site.image.empty() && ImGui::MenuItem("Remove site image")) state.scene.site.image.clear();
+    if (!state.doc.scene().site.image.empty() && ImGui::MenuItem("Remove site image")) {
+        state.doc.edit(kSitePart, [](Scene& s) { s.site.image.clear(); });
+    }
     ImGui::Separator();
     if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestAction(state, PendingAction::Quit);
     ImGui::EndMenu();
@@ -177,7 +171,7 @@ void drawFileMenu(AppState& state) {
 
 void handleFileShortcuts(AppState& state) {
     const ImGuiIO& io = ImGui::GetIO();
-    if (!io.KeyCtrl || state.ui.browser.open || state.doc.prompt_open) return;
+    if (!io.KeyCtrl || state.ui.browser.open || state.files.prompt_open) return;
     if (ImGui::IsKeyPressed(keys::kN, false)) requestAction(state, PendingAction::New);
     if (ImGui::IsKeyPressed(keys::kO, false)) requestAction(state, PendingAction::Open);
     if (ImGui::IsKeyPressed(keys::kS, false)) {
@@ -195,7 +189,7 @@ void handleDroppedFiles(AppState& state) {
     dropped.swap(state.dropped_paths);
     for (const auto& path : dropped) {
         if (isImage(path)) {
-            setSiteImage(state, imagePathForProject(state, path), path);
+            setSiteImage(state, image_path_for_project(path, projectDirectory(state)), path);
         } else {
             requestAction(state, PendingAction::Open, path);
             return;
@@ -204,12 +198,13 @@ void handleDroppedFiles(AppState& state) {
 }
 
 void drawFileDialogs(AppState& state) {
-    Document& doc = state.doc;
+    FileState& doc = state.files;
     if (doc.prompt_open && !ImGui::IsPopupOpen(kPromptName)) ImGui::OpenPopup(kPromptName);
     const ImVec2 centre(0.5f * ImGui::GetIO().DisplaySize.x, 0.5f * ImGui::GetIO().DisplaySize.y);
     ImGui::SetNextWindowPos(centre, ImGuiCond_Always, ImVec2(0.5f, 0.5f));
     if (ImGui::BeginPopupModal(kPromptName, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-        ImGui::Text("%s has unsaved changes.", doc.path.empty() ? "This project" : doc.path.c_str());
+        const std::string& project = state.doc.path;
+        ImGui::Text("%s has unsaved changes.", project.empty() ? "This project" : project.c_str());
         ImGui::Text("Save them first?");
         ImGui::Spacing();
         const PendingAction action = doc.pending;
@@ -221,8 +216,8 @@ void drawFileDialogs(AppState& state) {
         };
         if (ImGui::Button("Save", ImVec2(110, 0))) {
             close();
-            if (!doc.path.empty() && saveProjectTo(state, doc.path)) runAction(state, action, path);
-            if (doc.path.empty()) {
+            if (!project.empty() && saveProjectTo(state, project)) runAction(state, action, path);
+            if (state.doc.path.empty()) {
                 doc.after_save = action;
                 doc.after_save_path = path;
                 openFileBrowser(state.ui.browser, BrowsePurpose::SaveProject, "", "site.json");
@@ -231,7 +226,6 @@ void drawFileDialogs(AppState& state) {
         ImGui::SameLine();
         if (ImGui::Button("Discard", ImVec2(110, 0))) {
             close();
-            doc.dirty = false;
             runAction(state, action, path);
         }
         ImGui::SameLine();
@@ -267,7 +261,9 @@ void drawFileDialogs(AppState& state) {
                 }
                 doc.after_save = PendingAction::None;
                 break;
-            case BrowsePurpose::LocateImage: setSiteImage(state, imagePathForProject(state, chosen), chosen); break;
+            case BrowsePurpose::LocateImage:
+                setSiteImage(state, image_path_for_project(chosen, projectDirectory(state)), chosen);
+                break;
             default:
                 if (isExport(purpose)) exportTo(state, purpose, chosen);
                 break;

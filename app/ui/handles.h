@@ -4,7 +4,7 @@
 // second turns it (Shift snaps the bearing to 15 degrees).
 #include <imgui.h>
 
-#include "haulpath/geometry.h"
+#include "haulpath/geom/geometry.h"
 #include "view.h"
 
 namespace haulpath::ui {

@@ -7,7 +7,8 @@
 
 #include "canvas.h"
 #include "colours.h"
-#include "scene_edits.h"
+#include "haulpath/scene/scene_edits.h"
+#include "selection_edits.h"
 
 namespace haulpath::ui {
 
@@ -42,32 +43,39 @@ const char* listName(WaypointList list) {
 }
 
 // x, y and bearing of a pose; the bearing is shown as the UI speaks it.
-void poseFields(UiState& ui, Pose& pose) {
-    ImGui::InputDouble("x (east), m", &pose.x_m, 1.0, 10.0, "%.2f");
+// Returns whether the user changed any of them.
+bool poseFields(UiState& ui, Pose& pose) {
+    bool changed = ImGui::InputDouble("x (east), m", &pose.x_m, 1.0, 10.0, "%.2f");
     recordWidget(ui, "inspector.x");
-    ImGui::InputDouble("y (north), m", &pose.y_m, 1.0, 10.0, "%.2f");
+    changed |= ImGui::InputDouble("y (north), m", &pose.y_m, 1.0, 10.0, "%.2f");
     recordWidget(ui, "inspector.y");
     double bearing_deg = bearing_deg_from_heading(pose.heading_rad);
     if (ImGui::InputDouble("bearing, \xc2\xb0", &bearing_deg, 1.0, 15.0, "%.2f")) {
         pose.heading_rad = heading_from_bearing_rad(bearing_deg);
+        changed = true;
     }
     recordWidget(ui, "inspector.bearing");
+    return changed;
 }
 
 void nameField(AppState& state) {
     Selection& sel = state.ui.selection;
+    const Scene& scene = state.doc.scene();
     const bool is_pair = sel.kind == ItemKind::Entry || sel.kind == ItemKind::Exit;
-    const std::string& current = is_pair ? state.scene.pairs[sel.index].name : state.scene.dumps[sel.index].name;
+    const std::string current = is_pair ? scene.pairs[sel.index].name : scene.dumps[sel.index].name;
     ImGui::InputText(is_pair ? "pair name" : "dump name", &state.ui.name_buffer);
     if (!ImGui::IsItemActive()) {
         if (ImGui::IsItemDeactivatedAfterEdit() && state.ui.name_buffer != current) {
-            const bool renamed = is_pair ? renamePair(state.scene, sel.index, state.ui.name_buffer)
-                                         : renameDump(state.scene, sel.index, state.ui.name_buffer);
+            bool renamed = false;
+            state.doc.edit(kRoutesPart | (is_pair ? kPairsPart : kDumpsPart), [&](Scene& s) {
+                renamed = is_pair ? rename_pair(s, sel.index, state.ui.name_buffer)
+                                  : rename_dump(s, sel.index, state.ui.name_buffer);
+            });
             if (!renamed) state.ui.status = "Names must be unique and not empty: \"" + state.ui.name_buffer + "\" kept as \"" + current + "\"";
             if (renamed && state.ui.selected_route.pair == current && is_pair) state.ui.selected_route.pair = state.ui.name_buffer;
             if (renamed && state.ui.selected_route.dump == current && !is_pair) state.ui.selected_route.dump = state.ui.name_buffer;
         }
-        state.ui.name_buffer = is_pair ? state.scene.pairs[sel.index].name : state.scene.dumps[sel.index].name;
+        state.ui.name_buffer = is_pair ? scene.pairs[sel.index].name : scene.dumps[sel.index].name;
     }
 }
 
@@ -88,32 +96,32 @@ void selectedItem(AppState& state) {
     if (sel.kind == ItemKind::Entry || sel.kind == ItemKind::Exit || sel.kind == ItemKind::Dump) nameField(state);
 
     if (sel.kind == ItemKind::ReversePoint) {
-        Pose* pinned = selectedPose(state.scene, sel);
-        if (pinned) {
+        if (const Pose* pinned = selectedPose(state.doc.scene(), sel)) {
             ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.4f, 1.0f), "Pinned where you set it");
-            poseFields(state.ui, *pinned);
-            if (ImGui::Button("Reset to optimal")) {
-                state.scene.route_settings_for_edit(sel.route.pair, sel.route.dump).reverse_point.reset();
-            }
+            Pose pose = *pinned;
+            if (poseFields(state.ui, pose)) setSelectedPose(state.doc, sel, pose);
+            if (ImGui::Button("Reset to optimal")) setReversePoint(state.doc, sel.route, std::nullopt);
             recordWidget(state.ui, "inspector.reset_reverse_point");
         } else {
-            const int r = findRoute(state.solution, sel.route);
-            if (r >= 0 && !state.solution.routes[r].error.empty()) {
-                routeError(state.solution.routes[r].error);
+            const Solution& solution = state.doc.solution();
+            const int r = findRoute(solution, sel.route);
+            if (r >= 0 && !solution.routes[r].error.empty()) {
+                routeError(solution.routes[r].error);
             } else if (r >= 0) {
-                ImGui::TextDisabled("Where the rule puts it: %s", state.solution.routes[r].reverse.rule.c_str());
-                const Pose& p = state.solution.routes[r].reverse.reverse_point;
+                ImGui::TextDisabled("Where the rule puts it: %s", solution.routes[r].reverse.rule.c_str());
+                const Pose p = solution.routes[r].reverse.reverse_point;
                 ImGui::Text("x %.2f m, y %.2f m, bearing %.2f\xc2\xb0", p.x_m, p.y_m, bearing_deg_from_heading(p.heading_rad));
-                if (ImGui::Button("Pin here")) {
-                    state.scene.route_settings_for_edit(sel.route.pair, sel.route.dump).reverse_point = p;
-                }
+                if (ImGui::Button("Pin here")) setReversePoint(state.doc, sel.route, p);
             }
         }
         return;
     }
-    if (Pose* pose = selectedPose(state.scene, sel)) poseFields(state.ui, *pose);
+    if (const Pose* current = selectedPose(state.doc.scene(), sel)) {
+        Pose pose = *current;
+        if (poseFields(state.ui, pose)) setSelectedPose(state.doc, sel, pose);
+    }
     if (ImGui::Button(sel.kind == ItemKind::Waypoint ? "Delete waypoint" : sel.kind == ItemKind::Dump ? "Delete dump" : "Delete pair")) {
-        deleteSelected(state.scene, sel);
+        deleteSelected(state.doc, sel);
         sel = Selection{};
     }
 }
@@ -126,7 +134,7 @@ void variantSummary(const char* title, const VariantResult& v, bool reverse) {
         for (const auto& section : v.sections) {
             ImGui::TableNextRow();
             ImGui::TableNextColumn();
-            ImGui::TextUnformatted(section.name.c_str());
+            ImGui::TextUnformatted(section_name(section.kind));
             ImGui::TableNextColumn();
             ImGui::TextUnformatted(section.form.empty() ? "-" : section.form.c_str());
             ImGui::TableNextColumn();
@@ -143,17 +151,18 @@ void variantSummary(const char* title, const VariantResult& v, bool reverse) {
 }  // namespace
 
 void drawInspector(AppState& state) {
-    validateSelection(state.scene, state.ui.selection);
+    validateSelection(state.doc.scene(), state.ui.selection);
     selectedItem(state);
 
     ImGui::Spacing();
     ImGui::Separator();
-    const int r = findRoute(state.solution, state.ui.selected_route);
+    const Solution& solution = state.doc.solution();
+    const int r = findRoute(solution, state.ui.selected_route);
     if (r < 0) {
         ImGui::TextDisabled("No route selected: click a path or a row of the results.");
         return;
     }
-    const RouteResult& route = state.solution.routes[r];
+    const RouteResult route = solution.routes[r];
     ImGui::Text("Route %s \xe2\x86\x92 %s", route.pair.c_str(), route.dump.c_str());
     if (!route.error.empty()) {
         routeError(route.error);
@@ -166,13 +175,11 @@ void drawInspector(AppState& state) {
         state.ui.selection.kind = ItemKind::ReversePoint;
         state.ui.selection.route = state.ui.selected_route;
     }
-    RouteSettings* settings = nullptr;
-    for (auto& s : state.scene.routes) {
-        if (s.pair == route.pair && s.dump == route.dump) settings = &s;
-    }
+    const RouteSettings* settings = state.doc.scene().route_settings(route.pair, route.dump);
     double share = settings ? settings->trip_share : 1.0;
     if (ImGui::InputDouble("trip share", &share, 0.0, 0.0, "%.3f") && share >= 0.0) {
-        state.scene.route_settings_for_edit(route.pair, route.dump).trip_share = share;
+        state.doc.edit(kRoutesPart,
+                       [&](Scene& s) { s.route_settings_for_edit(route.pair, route.dump).trip_share = share; });
     }
 }
 

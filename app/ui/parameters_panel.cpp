@@ -6,6 +6,7 @@
 #include <string>
 
 #include "number_field.h"
+#include "haulpath/trip/operations.h"
 #include "solver_panel.h"
 
 namespace haulpath::ui {
@@ -21,12 +22,19 @@ bool resetButton(const char* id, Params& params) {
     return pressed;
 }
 
+// Each group edits a copy of its parameters; a changed copy goes to the document.
+template <class Params>
+void applyIfChanged(Document& doc, PartMask part, Params Scene::*member, const Params& edited) {
+    if (doc.scene().*member == edited) return;
+    doc.edit(part, [&](Scene& s) { s.*member = edited; });
+}
+
 }  // namespace
 
 void drawParametersPanel(AppState& state) {
-    Scene& scene = state.scene;
+    const Scene& scene = state.doc.scene();
     UiState& ui = state.ui;
-    TruckParams& t = scene.truck;
+    TruckParams t = scene.truck;
     // The rules first: comparing them is what a meeting does most.
     drawSolverSettings(state);
     if (ImGui::CollapsingHeader("Truck", ImGuiTreeNodeFlags_DefaultOpen)) {
@@ -49,7 +57,8 @@ void drawParametersPanel(AppState& state) {
         };
         for (const Field& f : fields) numberField(ui, f);
     }
-    TurntableParams& tt = scene.turntable;
+    applyIfChanged(state.doc, kTruckPart, &Scene::truck, t);
+    TurntableParams tt = scene.turntable;
     if (ImGui::CollapsingHeader("Turntable", ImGuiTreeNodeFlags_DefaultOpen)) {
         resetButton("turntable", tt);
         const Field fields[] = {
@@ -59,7 +68,8 @@ void drawParametersPanel(AppState& state) {
         };
         for (const Field& f : fields) numberField(ui, f);
     }
-    OperationsParams& ops = scene.operations;
+    applyIfChanged(state.doc, kTurntablePart, &Scene::turntable, tt);
+    OperationsParams ops = scene.operations;
     if (ImGui::CollapsingHeader("Operations", ImGuiTreeNodeFlags_DefaultOpen)) {
         resetButton("operations", ops);
         const Field fields[] = {
@@ -68,9 +78,10 @@ void drawParametersPanel(AppState& state) {
             {"days per year", "days", &ops.days_per_year, Bound::NonNegative, "%.0f"},
         };
         for (const Field& f : fields) numberField(ui, f);
-        ImGui::TextDisabled("%.0f trips a year", ops.trips_per_shift * ops.shifts_per_day * ops.days_per_year);
+        ImGui::TextDisabled("%.0f trips a year", trips_per_year(ops));
     }
-    CostRates& costs = scene.costs;
+    applyIfChanged(state.doc, kOperationsPart, &Scene::operations, ops);
+    CostRates costs = scene.costs;
     if (ImGui::CollapsingHeader("Costs", ImGuiTreeNodeFlags_DefaultOpen)) {
         resetButton("costs", costs);
         const std::string per_hour = costs.currency + "/h";
@@ -85,6 +96,7 @@ void drawParametersPanel(AppState& state) {
         ImGui::SetNextItemWidth(120.0f);
         ImGui::InputText("currency", &costs.currency);
     }
+    applyIfChanged(state.doc, kCostsPart, &Scene::costs, costs);
 }
 
 }  // namespace haulpath::ui

@@ -102,7 +102,7 @@ void drawVariant(ImDrawList* draw, const View& view, const VariantResult& varian
     const ImU32 colour = style.dimmed ? (style.colour & 0x00FFFFFFu) | (150u << 24) : style.colour;
     for (std::size_t s = 0; s < variant.sections.size(); ++s) {
         const Section& section = variant.sections[s];
-        if (skip_outbound && section.name == "outbound") continue;
+        if (skip_outbound && section.kind == SectionKind::Outbound) continue;
         PathHit candidate;
         candidate.route = route_index;
         candidate.reverse_variant = reverse_variant;

@@ -3,8 +3,8 @@
 // section under the cursor (for the tooltip, selection and waypoint insertion).
 #include <imgui.h>
 
-#include "haulpath/scene.h"
-#include "haulpath/solution.h"
+#include "haulpath/scene/scene.h"
+#include "haulpath/scene/solution.h"
 #include "ui_state.h"
 #include "view.h"
 

@@ -5,8 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "haulpath/project_file.h"
-#include "haulpath/solve.h"
+#include "haulpath/io/project_file.h"
 #include "files.h"
 
 namespace haulpath::ui {
@@ -22,14 +21,14 @@ std::string sourcePath(const AppState& state) { return state.config_dir + "/reco
 
 void updateRecovery(AppState& state, double now_s) {
     if (state.config_dir.empty()) return;
-    if (!state.doc.dirty) {
-        state.doc.last_recovery_s = now_s;
+    if (!state.doc.dirty()) {
+        state.files.last_recovery_s = now_s;
         return;
     }
-    if (now_s - state.doc.last_recovery_s < kRecoveryIntervalS) return;
-    state.doc.last_recovery_s = now_s;
+    if (now_s - state.files.last_recovery_s < kRecoveryIntervalS) return;
+    state.files.last_recovery_s = now_s;
     try {
-        save_project(state.scene, copyPath(state));
+        save_project(state.doc.scene(), copyPath(state));
         std::ofstream(sourcePath(state), std::ios::trunc) << state.doc.path << "\n";
     } catch (const std::exception& error) {
         state.ui.status = std::string("Recovery copy not written: ") + error.what();
@@ -58,16 +57,13 @@ bool recoverProject(AppState& state) {
         std::ifstream in(copyPath(state));
         const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
         LoadedProject loaded = parse_project(text, "recovered project", base_dir);
-        state.scene = std::move(loaded.scene);
+        state.doc.reset(std::move(loaded.scene));
     } catch (const std::exception& error) {
-        state.doc.error = error.what();
+        state.files.error = error.what();
         return false;
     }
-    state.solution = solve(state.scene);
     state.doc.path = source;
-    state.undo.reset(state.scene);
-    state.doc.saved_text.clear();  // unsaved until the user saves it
-    state.doc.dirty = true;
+    state.doc.markUnsaved();  // unsaved until the user saves it
     state.ui.view_fitted = false;
     state.ui.selection = Selection{};
     state.ui.status = "Recovered unsaved work" + (source.empty() ? std::string() : " of " + source);

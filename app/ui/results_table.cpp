@@ -60,8 +60,8 @@ void savingText(double value, const char* format) {
 }  // namespace
 
 void drawResultsTable(AppState& state) {
-    const Solution& solution = state.solution;
-    const std::vector<int> colour_of_route = routeColourIndices(state.scene, solution);
+    const Solution& solution = state.doc.solution();
+    const std::vector<int> colour_of_route = routeColourIndices(state.doc.scene(), solution);
     const AnnualSaving& annual = solution.annual;
     const char* currency = solution.currency.c_str();
 

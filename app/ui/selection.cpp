@@ -2,19 +2,6 @@
 
 namespace haulpath::ui {
 
-const std::vector<Pose>& waypointList(const RouteSettings& route, WaypointList list) {
-    switch (list) {
-        case WaypointList::InboundTurntable: return route.waypoints.inbound_turntable;
-        case WaypointList::InboundReverse: return route.waypoints.inbound_reverse;
-        case WaypointList::Outbound: break;
-    }
-    return route.waypoints.outbound;
-}
-
-std::vector<Pose>& waypointList(RouteSettings& route, WaypointList list) {
-    return const_cast<std::vector<Pose>&>(waypointList(static_cast<const RouteSettings&>(route), list));
-}
-
 const Pose* selectedPose(const Scene& scene, const Selection& selection) {
     const auto in_range = [](int index, std::size_t size) {
         return index >= 0 && static_cast<std::size_t>(index) < size;
@@ -29,7 +16,7 @@ const Pose* selectedPose(const Scene& scene, const Selection& selection) {
         case ItemKind::Waypoint: {
             const RouteSettings* route = scene.route_settings(selection.route.pair, selection.route.dump);
             if (!route) return nullptr;
-            const auto& list = waypointList(*route, selection.list);
+            const auto& list = waypoint_list(route->waypoints, selection.list);
             return in_range(selection.waypoint, list.size()) ? &list[selection.waypoint] : nullptr;
         }
         case ItemKind::ReversePoint: {
@@ -39,10 +26,6 @@ const Pose* selectedPose(const Scene& scene, const Selection& selection) {
         case ItemKind::None: break;
     }
     return nullptr;
-}
-
-Pose* selectedPose(Scene& scene, const Selection& selection) {
-    return const_cast<Pose*>(selectedPose(static_cast<const Scene&>(scene), selection));
 }
 
 void validateSelection(const Scene& scene, Selection& selection) {

@@ -2,7 +2,7 @@
 // What the user has picked: one editable item, and one route.
 #include <string>
 
-#include "haulpath/scene.h"
+#include "haulpath/scene/scene.h"
 
 namespace haulpath::ui {
 
@@ -16,7 +16,6 @@ struct RouteKey {
 };
 
 enum class ItemKind { None, Entry, Exit, Dump, Waypoint, ReversePoint };
-enum class WaypointList { InboundTurntable, InboundReverse, Outbound };
 
 struct Selection {
     ItemKind kind = ItemKind::None;
@@ -26,13 +25,9 @@ struct Selection {
     int waypoint = -1;     // index in `list`
 };
 
-std::vector<Pose>& waypointList(RouteSettings& route, WaypointList list);
-const std::vector<Pose>& waypointList(const RouteSettings& route, WaypointList list);
-
 // The pose a selection refers to, or nullptr when it no longer exists (an
 // unpinned reverse point has no pose in the scene).
 const Pose* selectedPose(const Scene& scene, const Selection& selection);
-Pose* selectedPose(Scene& scene, const Selection& selection);
 // Clears a selection whose item is gone (after a delete or an undo).
 void validateSelection(const Scene& scene, Selection& selection);
 

@@ -36,12 +36,6 @@ std::vector<std::uint8_t> downsample(const std::uint8_t* rgba, int width_px, int
 
 }  // namespace
 
-std::string resolveImagePath(const std::string& image, const std::string& project_dir) {
-    if (image.empty()) return "";
-    if (image.front() == '/' || project_dir.empty()) return image;
-    return project_dir + "/" + image;
-}
-
 void releaseSiteImage(SiteImage& image, const TextureUploader& textures) {
     if (image.texture && textures.release) textures.release(image.texture);
     image = SiteImage{};
@@ -78,16 +72,6 @@ void syncSiteImage(SiteImage& image, const std::string& resolved_path, const Tex
         }
     }
     stbi_image_free(pixels);
-}
-
-Vec2 worldFromImagePixel(const Calibration& calibration, double x_px, double y_px) {
-    const double m_per_px = calibration.metres_per_pixel();
-    return {(x_px - calibration.origin_x_px) * m_per_px, (calibration.origin_y_px - y_px) * m_per_px};
-}
-
-Vec2 imagePixelFromWorld(const Calibration& calibration, Vec2 world_m) {
-    const double m_per_px = calibration.metres_per_pixel();
-    return {calibration.origin_x_px + world_m.x_m / m_per_px, calibration.origin_y_px - world_m.y_m / m_per_px};
 }
 
 }  // namespace haulpath::ui

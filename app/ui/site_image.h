@@ -4,7 +4,7 @@
 // project's calibration.
 #include <string>
 
-#include "haulpath/scene.h"
+#include "haulpath/scene/calibration.h"
 #include "texture.h"
 
 namespace haulpath::ui {
@@ -19,15 +19,8 @@ struct SiteImage {
     std::string error;
 };
 
-// `project_dir` resolves a relative image path; returns "" for no image.
-std::string resolveImagePath(const std::string& image, const std::string& project_dir);
-
 // Loads (or unloads) the image when `resolved_path` differs from the one loaded.
 void syncSiteImage(SiteImage& image, const std::string& resolved_path, const TextureUploader& textures);
 void releaseSiteImage(SiteImage& image, const TextureUploader& textures);
-
-// Image pixel (x right, y down) to world metres, through the calibration.
-Vec2 worldFromImagePixel(const Calibration& calibration, double x_px, double y_px);
-Vec2 imagePixelFromWorld(const Calibration& calibration, Vec2 world_m);
 
 }  // namespace haulpath::ui

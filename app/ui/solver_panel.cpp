@@ -48,7 +48,7 @@ void choiceRow(UiState& ui, const char* title, Value& current, const Choice<Valu
 
 void drawSolverSettings(AppState& state) {
     if (!ImGui::CollapsingHeader("Solver", ImGuiTreeNodeFlags_DefaultOpen)) return;
-    SolverSettings& solver = state.scene.solver;
+    SolverSettings solver = state.doc.scene().solver;
     UiState& ui = state.ui;
 
     static const Choice<WordSet> kWords[] = {
@@ -110,6 +110,7 @@ void drawSolverSettings(AppState& state) {
             solver.max_reverse_length_m = max_m;
         }
     }
+    if (!(solver == state.doc.scene().solver)) state.doc.edit(kSolverPart, [&](Scene& s) { s.solver = solver; });
 }
 
 }  // namespace haulpath::ui

@@ -90,13 +90,15 @@ double totalTimeS(const std::vector<Phase>& phases) {
 }  // namespace
 
 void drawSpeedProfile(AppState& state) {
-    const int r = findRoute(state.solution, state.ui.selected_route);
-    if (r < 0 || !state.solution.routes[r].error.empty()) {
+    const Solution& solution = state.doc.solution();
+    const TruckParams& truck = state.doc.scene().truck;
+    const int r = findRoute(solution, state.ui.selected_route);
+    if (r < 0 || !solution.routes[r].error.empty()) {
         ImGui::TextDisabled("Select a route to see its speed profile.");
         return;
     }
-    const RouteResult& route = state.solution.routes[r];
-    const ImU32 colour = colours::route(routeColourIndices(state.scene, state.solution)[r]);
+    const RouteResult& route = solution.routes[r];
+    const ImU32 colour = colours::route(routeColourIndices(state.doc.scene(), solution)[r]);
     ImGui::Text("Speed profile: %s \xe2\x86\x92 %s", route.pair.c_str(), route.dump.c_str());
     ImGui::SameLine();
     ImGui::TextDisabled("  solid: turntable %.0f s   light: reversing %.0f s", route.turntable.time_s, route.reverse.time_s);
@@ -112,8 +114,8 @@ void drawSpeedProfile(AppState& state) {
     plot.lo = ImVec2(origin.x + 58.0f, origin.y + strip_h + 4.0f);
     plot.hi = ImVec2(origin.x + size.x - 12.0f, origin.y + size.y - 24.0f - strip_h - 4.0f);
     plot.time_max_s = std::max({totalTimeS(route.turntable.phases), totalTimeS(route.reverse.phases), 1.0});
-    plot.speed_max_kmh = state.scene.truck.max_forward_speed_kmh * 1.1;
-    plot.speed_min_kmh = -state.scene.truck.max_reverse_speed_kmh * 1.6;
+    plot.speed_max_kmh = truck.max_forward_speed_kmh * 1.1;
+    plot.speed_min_kmh = -truck.max_reverse_speed_kmh * 1.6;
     draw->AddRectFilled(plot.lo, plot.hi, IM_COL32(20, 22, 28, 255));
 
     // The turntable variant's phases in a strip above the plot, the reversing variant's below it.
@@ -126,7 +128,7 @@ void drawSpeedProfile(AppState& state) {
     const ImVec2 zero_a = plot.at(0.0, 0.0), zero_b = plot.at(plot.time_max_s, 0.0);
     draw->AddLine(zero_a, zero_b, IM_COL32(200, 200, 210, 120));
     char text[32];
-    for (double kmh : {state.scene.truck.max_forward_speed_kmh, 0.0, -state.scene.truck.max_reverse_speed_kmh}) {
+    for (double kmh : {truck.max_forward_speed_kmh, 0.0, -truck.max_reverse_speed_kmh}) {
         std::snprintf(text, sizeof text, "%.1f", kmh);
         const ImVec2 p = plot.at(0.0, kmh);
         draw->AddText(ImVec2(plot.lo.x - ImGui::CalcTextSize(text).x - 6.0f, p.y - 0.5f * line_h), colours::kTextDim, text);

@@ -4,32 +4,22 @@
 
 #include "calibration_tools.h"
 #include "canvas.h"
-#include "scene_edits.h"
+#include "selection_edits.h"
 
 namespace haulpath::ui {
 
 void drawToolbar(AppState& state) {
     UiState& ui = state.ui;
-    if (ImGui::Button("+ Pair")) {
-        const int index = addPair(state.scene, ui.view.centre());
-        ui.selection = Selection{};
-        ui.selection.kind = ItemKind::Entry;
-        ui.selection.index = index;
-    }
+    if (ImGui::Button("+ Pair")) ui.selection = addPair(state.doc, ui.view.centre());
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Add an entry/exit pair at the centre of the view");
     ImGui::SameLine();
-    if (ImGui::Button("+ Dump")) {
-        const int index = addDump(state.scene, ui.view.centre());
-        ui.selection = Selection{};
-        ui.selection.kind = ItemKind::Dump;
-        ui.selection.index = index;
-    }
+    if (ImGui::Button("+ Dump")) ui.selection = addDump(state.doc, ui.view.centre());
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Add a dump point at the centre of the view");
     ImGui::SameLine();
     const bool can_delete = ui.selection.kind != ItemKind::None;
     if (!can_delete) ImGui::BeginDisabled();
     if (ImGui::Button("Delete")) {
-        deleteSelected(state.scene, ui.selection);
+        deleteSelected(state.doc, ui.selection);
         ui.selection = Selection{};
     }
     if (!can_delete) ImGui::EndDisabled();

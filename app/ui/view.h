@@ -3,7 +3,7 @@
 // and the screen (y down). Nothing else converts between pixels and metres.
 #include <imgui.h>
 
-#include "haulpath/geometry.h"
+#include "haulpath/geom/geometry.h"
 
 namespace haulpath::ui {
 

@@ -18,10 +18,11 @@
 #include <cstring>
 #include <random>
 
-#include "haulpath/approach_objective.h"
-#include "haulpath/dubins.h"
-#include "haulpath/reverse_point_search.h"
-#include "haulpath/reverse_rule.h"
+#include "haulpath/approach/reverse_objective.h"
+#include "haulpath/curves/dubins.h"
+#include "haulpath/approach/reverse_search.h"
+#include "haulpath/approach/reverse_rule.h"
+#include "haulpath/scene/scene.h"
 
 using namespace haulpath;
 
@@ -39,7 +40,7 @@ struct Options {
 // every straight from the minimum in `step_m` steps up to 60 m longer, within
 // the maximum length; a cell whose reverse alone costs more than the best is
 // skipped, which cannot change the minimum.
-double dense_value(const Pose& from, const Pose& dump, const Scene& scene, const ApproachObjective& objective,
+double dense_value(const Pose& from, const Pose& dump, const Scene& scene, const ReverseObjective& objective,
                    const Options& options) {
     const double r = scene.truck.turning_radius_m;
     const double min_m = scene.solver.effective_min_reverse_straight_m();
@@ -107,11 +108,11 @@ int main(int argc, char** argv) {
         const Pose dump = pose(100.0);
         const Pose from = money ? pose(150.0) : Pose{dump.x_m + uniform(-60, 60), dump.y_m + uniform(-60, 60), uniform(0, kTwoPi)};
         const double fixed_m = i % 7 == 0 ? 120.0 : 0.0;
-        const ApproachObjective objective(scene.truck, scene.costs, money ? ApproachMeasure::Money : ApproachMeasure::Time,
+        const ReverseObjective objective(scene.truck, scene.costs, money ? ReverseMeasure::Money : ReverseMeasure::Time,
                                           fixed_m);
 
         const auto start = std::chrono::steady_clock::now();
-        const ReverseChoice choice = choose_reverse_point(from, dump, scene, fixed_m);
+        const ReverseChoice choice = choose_reverse_point(from, dump, scene.truck, scene.costs, scene.solver, fixed_m);
         search_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         const double dense = dense_value(from, dump, scene, objective, options);
         const double value = choice.error.empty()

@@ -1,0 +1,83 @@
+#include "selection_edits.h"
+
+#include "haulpath/scene/scene_edits.h"
+
+namespace haulpath::ui {
+
+bool setSelectedPose(Document& doc, const Selection& selection, const Pose& pose) {
+    const Scene& scene = doc.scene();
+    switch (selection.kind) {
+        case ItemKind::Entry:
+        case ItemKind::Exit:
+            if (!selectedPose(scene, selection)) return false;
+            doc.edit(kPairsPart, [&](Scene& s) {
+                EntryExitPair& pair = s.pairs[selection.index];
+                (selection.kind == ItemKind::Entry ? pair.entry : pair.exit) = pose;
+            });
+            return true;
+        case ItemKind::Dump:
+            if (!selectedPose(scene, selection)) return false;
+            doc.edit(kDumpsPart, [&](Scene& s) { s.dumps[selection.index].pose = pose; });
+            return true;
+        case ItemKind::Waypoint:
+            if (!selectedPose(scene, selection)) return false;
+            doc.edit(kRoutesPart, [&](Scene& s) {
+                RouteSettings& route = s.route_settings_for_edit(selection.route.pair, selection.route.dump);
+                waypoint_list(route.waypoints, selection.list)[selection.waypoint] = pose;
+            });
+            return true;
+        case ItemKind::ReversePoint:
+            setReversePoint(doc, selection.route, pose);
+            return true;
+        case ItemKind::None: break;
+    }
+    return false;
+}
+
+bool deleteSelected(Document& doc, const Selection& selection) {
+    bool changed = false;
+    switch (selection.kind) {
+        case ItemKind::Entry:
+        case ItemKind::Exit:
+            doc.edit(kPairsPart | kRoutesPart, [&](Scene& s) { changed = delete_pair(s, selection.index); });
+            break;
+        case ItemKind::Dump:
+            doc.edit(kDumpsPart | kRoutesPart, [&](Scene& s) { changed = delete_dump(s, selection.index); });
+            break;
+        case ItemKind::Waypoint:
+            doc.edit(kRoutesPart, [&](Scene& s) {
+                changed = delete_waypoint(s, selection.route.pair, selection.route.dump, selection.list,
+                                          selection.waypoint);
+            });
+            break;
+        case ItemKind::ReversePoint:
+            if (!selectedPose(doc.scene(), selection)) return false;
+            setReversePoint(doc, selection.route, std::nullopt);
+            changed = true;
+            break;
+        case ItemKind::None: break;
+    }
+    return changed;
+}
+
+Selection addPair(Document& doc, Vec2 centre_m) {
+    Selection selection;
+    selection.kind = ItemKind::Entry;
+    doc.edit(kPairsPart, [&](Scene& s) { selection.index = add_pair(s, centre_m); });
+    return selection;
+}
+
+Selection addDump(Document& doc, Vec2 centre_m) {
+    Selection selection;
+    selection.kind = ItemKind::Dump;
+    doc.edit(kDumpsPart, [&](Scene& s) { selection.index = add_dump(s, centre_m); });
+    return selection;
+}
+
+void setReversePoint(Document& doc, const RouteKey& route, const std::optional<Pose>& pose) {
+    const RouteSettings* settings = doc.scene().route_settings(route.pair, route.dump);
+    if (!pose && (!settings || !settings->reverse_point)) return;  // nothing pinned: nothing to unpin
+    doc.edit(kRoutesPart, [&](Scene& s) { s.route_settings_for_edit(route.pair, route.dump).reverse_point = pose; });
+}
+
+}  // namespace haulpath::ui

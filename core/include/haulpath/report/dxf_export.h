@@ -1,0 +1,18 @@
+#pragma once
+// The layout as a DXF drawing for CAD: every route and variant on its own layer,
+// arcs as ARC entities and straights as LINEs, in metres, with the directed
+// points (entries, exits, dumps, waypoints, reverse points) marked and named.
+#include <string>
+
+#include "haulpath/scene/scene.h"
+#include "haulpath/scene/solution.h"
+
+namespace haulpath {
+
+// AutoCAD R12 ASCII DXF, the version every CAD reader imports.
+std::string export_dxf(const Scene& scene, const Solution& solution);
+
+// The layer that holds one route's variant, e.g. "WEST-FRONT-TURNTABLE".
+std::string dxf_layer_name(const std::string& pair, const std::string& dump, const std::string& variant);
+
+}  // namespace haulpath

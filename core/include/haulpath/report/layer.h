@@ -1,0 +1,10 @@
+// The solution for people and other programs: the results table, JSON and CSV,
+// the client report in HTML, the DXF layout, and the route palette.
+#pragma once
+
+#include "haulpath/report/dxf_export.h"
+#include "haulpath/report/html_report.h"
+#include "haulpath/report/results_csv.h"
+#include "haulpath/report/results_json.h"
+#include "haulpath/report/results_table.h"
+#include "haulpath/report/route_palette.h"

@@ -1,0 +1,12 @@
+#pragma once
+// The results as one CSV table (RFC 4180), full precision, no exponents: three
+// rows a route (turntable, reverse, saving) and the annual row.
+#include <string>
+
+#include "haulpath/scene/solution.h"
+
+namespace haulpath {
+
+std::string report_csv(const Solution& solution);
+
+}  // namespace haulpath

@@ -1,0 +1,12 @@
+#pragma once
+// The results as a table for a terminal: per route the two variants and the saving,
+// then the annual saving; figures rounded as the README states.
+#include <string>
+
+#include "haulpath/scene/solution.h"
+
+namespace haulpath {
+
+std::string report_table(const Solution& solution);
+
+}  // namespace haulpath

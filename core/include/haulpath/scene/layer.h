@@ -1,0 +1,11 @@
+// A project as the solver sees it: the scene (site, pairs, dumps, routes, rules),
+// each route solved and costed, the whole solution, and edits that keep it whole.
+#pragma once
+
+#include "haulpath/scene/calibration.h"
+#include "haulpath/scene/route.h"
+#include "haulpath/scene/scene.h"
+#include "haulpath/scene/scene_edits.h"
+#include "haulpath/scene/solution.h"
+#include "haulpath/scene/solve.h"
+#include "haulpath/scene/solve_cache.h"

@@ -1,0 +1,10 @@
+// The truck, its turntable and its trips: parameters (Table 1), speed profiles,
+// phases, and what each phase costs in time, fuel, tyre wear and money.
+#pragma once
+
+#include "haulpath/trip/cost_model.h"
+#include "haulpath/trip/cost_rates.h"
+#include "haulpath/trip/operations.h"
+#include "haulpath/trip/speed_profile.h"
+#include "haulpath/trip/truck.h"
+#include "haulpath/trip/turntable.h"

@@ -1,0 +1,111 @@
+#pragma once
+// The project file's vocabulary, shared by its reader and its writer: the keys
+// of every parameter section, the words of every choice, and the JSON type
+// that keeps keys in order (internal to core).
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "haulpath/scene/scene.h"
+
+namespace haulpath::project_format {
+
+// ordered_json keeps keys in the order they were written, so a saved file reads
+// top-down like the format description and unknown objects come back unchanged.
+using Json = nlohmann::ordered_json;
+
+enum class Range { Any, Positive, NonNegative };
+
+// The parameter sections: one table per struct drives both reading and writing,
+// so the two cannot drift apart.
+
+template <class Params>
+struct NumberField {
+    const char* key;
+    double Params::*member;
+    Range range;
+};
+
+constexpr NumberField<TruckParams> kTruckFields[] = {
+    {"max_forward_speed_kmh", &TruckParams::max_forward_speed_kmh, Range::Positive},
+    {"max_reverse_speed_kmh", &TruckParams::max_reverse_speed_kmh, Range::Positive},
+    {"acceleration_mps2", &TruckParams::acceleration_mps2, Range::Positive},
+    {"deceleration_mps2", &TruckParams::deceleration_mps2, Range::Positive},
+    {"tipping_duration_s", &TruckParams::tipping_duration_s, Range::NonNegative},
+    {"turning_radius_m", &TruckParams::turning_radius_m, Range::Positive},
+    {"fuel_forward_lph", &TruckParams::fuel_forward_lph, Range::NonNegative},
+    {"fuel_reverse_lph", &TruckParams::fuel_reverse_lph, Range::NonNegative},
+    {"fuel_accelerating_forward_empty_lph", &TruckParams::fuel_accelerating_forward_empty_lph,
+     Range::NonNegative},
+    {"fuel_accelerating_reverse_loaded_lph", &TruckParams::fuel_accelerating_reverse_loaded_lph,
+     Range::NonNegative},
+    {"fuel_decelerating_idling_lph", &TruckParams::fuel_decelerating_idling_lph, Range::NonNegative},
+    {"fuel_tipping_lph", &TruckParams::fuel_tipping_lph, Range::NonNegative},
+    {"tyre_wear_loaded_mmph", &TruckParams::tyre_wear_loaded_mmph, Range::NonNegative},
+    {"tyre_wear_empty_mmph", &TruckParams::tyre_wear_empty_mmph, Range::NonNegative},
+};
+
+constexpr NumberField<TurntableParams> kTurntableFields[] = {
+    {"max_angular_speed_degps", &TurntableParams::max_angular_speed_degps, Range::Positive},
+    {"angular_acceleration_degps2", &TurntableParams::angular_acceleration_degps2, Range::Positive},
+    {"diameter_m", &TurntableParams::diameter_m, Range::Positive},
+};
+
+constexpr NumberField<OperationsParams> kOperationsFields[] = {
+    {"trips_per_shift", &OperationsParams::trips_per_shift, Range::NonNegative},
+    {"shifts_per_day", &OperationsParams::shifts_per_day, Range::NonNegative},
+    {"days_per_year", &OperationsParams::days_per_year, Range::NonNegative},
+};
+
+// `currency`, a string, is read and written beside these.
+constexpr NumberField<CostRates> kCostFields[] = {
+    {"per_truck_hour", &CostRates::per_truck_hour, Range::NonNegative},
+    {"per_litre_fuel", &CostRates::per_litre_fuel, Range::NonNegative},
+    {"per_mm_tyre", &CostRates::per_mm_tyre, Range::NonNegative},
+};
+
+struct WaypointListField {
+    const char* key;
+    std::vector<Pose> RouteWaypoints::*member;
+};
+
+constexpr WaypointListField kWaypointLists[] = {
+    {"inbound_turntable", &RouteWaypoints::inbound_turntable},
+    {"inbound_reverse", &RouteWaypoints::inbound_reverse},
+    {"outbound", &RouteWaypoints::outbound},
+};
+
+// The words a solver setting is written as; one table reads and writes each.
+template <class Value>
+struct Choice {
+    const char* name;
+    Value value;
+};
+
+constexpr Choice<WordSet> kWordSets[] = {{"all", WordSet::All}, {"paper", WordSet::Paper}};
+
+constexpr Choice<TurntableEntryRule> kTurntableEntryRules[] = {{"exact", TurntableEntryRule::Exact},
+                                                               {"paper", TurntableEntryRule::Paper}};
+
+constexpr Choice<ReversePointRule> kReversePointRules[] = {{"paper", ReversePointRule::Paper},
+                                                           {"fastest", ReversePointRule::Fastest},
+                                                           {"cheapest", ReversePointRule::Cheapest}};
+
+template <class Value, std::size_t N>
+inline const char* choice_name(const Choice<Value> (&choices)[N], Value value) {
+    for (const Choice<Value>& choice : choices) {
+        if (choice.value == value) return choice.name;
+    }
+    return choices[0].name;
+}
+
+
+// nlohmann starts every message with "[json.exception.NAME.ID] ".
+inline std::string without_exception_id(const std::string& what) {
+    const std::size_t end = what.find("] ");
+    return what.rfind("[json.exception.", 0) == 0 && end != std::string::npos ? what.substr(end + 2) : what;
+}
+
+}  // namespace haulpath::project_format

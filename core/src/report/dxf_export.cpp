@@ -1,0 +1,204 @@
+#include "haulpath/report/dxf_export.h"
+
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+namespace haulpath {
+namespace {
+
+// DXF is a list of (group code, value) lines.
+class DxfWriter {
+public:
+    void pair(int code, const std::string& value) {
+        text_ += std::to_string(code);
+        text_ += '\n';
+        text_ += value;
+        text_ += '\n';
+    }
+    void number(int code, double value) {
+        char buf[64];
+        // Fixed to 1e-6 m: CAD readers differ on exponents.
+        std::snprintf(buf, sizeof buf, "%.6f", std::fabs(value) < 5e-7 ? 0.0 : value);
+        pair(code, buf);
+    }
+    void integer(int code, int value) { pair(code, std::to_string(value)); }
+    const std::string& text() const { return text_; }
+
+private:
+    std::string text_;
+};
+
+struct Layer {
+    std::string name;
+    int colour;  // AutoCAD colour index
+};
+
+// The paper's route colours (red, green, yellow, purple), then more; the
+// reversing variant takes the next index so the two read apart in CAD.
+constexpr int kRouteColours[] = {1, 3, 2, 6, 4, 5, 30, 140};
+
+void header(DxfWriter& w) {
+    w.pair(0, "SECTION");
+    w.pair(2, "HEADER");
+    w.pair(9, "$ACADVER");
+    w.pair(1, "AC1009");
+    w.pair(9, "$INSUNITS");
+    w.integer(70, 6);  // metres
+    w.pair(0, "ENDSEC");
+}
+
+void layer_table(DxfWriter& w, const std::vector<Layer>& layers) {
+    w.pair(0, "SECTION");
+    w.pair(2, "TABLES");
+    w.pair(0, "TABLE");
+    w.pair(2, "LAYER");
+    w.integer(70, static_cast<int>(layers.size()));
+    for (const Layer& l : layers) {
+        w.pair(0, "LAYER");
+        w.pair(2, l.name);
+        w.integer(70, 0);
+        w.integer(62, l.colour);
+        w.pair(6, "CONTINUOUS");
+    }
+    w.pair(0, "ENDTAB");
+    w.pair(0, "ENDSEC");
+}
+
+void line(DxfWriter& w, const std::string& layer, Vec2 a, Vec2 b) {
+    w.pair(0, "LINE");
+    w.pair(8, layer);
+    w.number(10, a.x_m);
+    w.number(20, a.y_m);
+    w.number(30, 0.0);
+    w.number(11, b.x_m);
+    w.number(21, b.y_m);
+    w.number(31, 0.0);
+}
+
+void arc(DxfWriter& w, const std::string& layer, Vec2 centre, double radius_m, double from_deg, double to_deg) {
+    w.pair(0, "ARC");
+    w.pair(8, layer);
+    w.number(10, centre.x_m);
+    w.number(20, centre.y_m);
+    w.number(30, 0.0);
+    w.number(40, radius_m);
+    w.number(50, from_deg);
+    w.number(51, to_deg);
+}
+
+void circle(DxfWriter& w, const std::string& layer, Vec2 centre, double radius_m) {
+    w.pair(0, "CIRCLE");
+    w.pair(8, layer);
+    w.number(10, centre.x_m);
+    w.number(20, centre.y_m);
+    w.number(30, 0.0);
+    w.number(40, radius_m);
+}
+
+void label(DxfWriter& w, const std::string& layer, Vec2 at, double height_m, const std::string& text) {
+    w.pair(0, "TEXT");
+    w.pair(8, layer);
+    w.number(10, at.x_m);
+    w.number(20, at.y_m);
+    w.number(30, 0.0);
+    w.number(40, height_m);
+    w.pair(1, text);
+}
+
+// Counter-clockwise from +x in [0, 360), as DXF measures arc angles.
+double angle_deg(Vec2 v) { return deg_from_rad(wrap_two_pi(std::atan2(v.y_m, v.x_m))); }
+
+// One path's segments. DXF arcs run counter-clockwise from their start angle,
+// so arcs the truck traces clockwise are written from their far end.
+void path_entities(DxfWriter& w, const std::string& layer, const Path& path) {
+    Pose at = path.start;
+    for (const Segment& seg : path.segments) {
+        const Pose next = advance(at, seg, path.turning_radius_m);
+        if (seg.steer == Steer::Straight) {
+            line(w, layer, at.position(), next.position());
+        } else {
+            const double side = seg.steer == Steer::Left ? 1.0 : -1.0;
+            const Vec2 centre = at.position() + (side * path.turning_radius_m) * perp(direction(at.heading_rad));
+            const bool ccw = (seg.steer == Steer::Left) == (seg.gear == Gear::Forward);
+            const double a = angle_deg(at.position() - centre), b = angle_deg(next.position() - centre);
+            // A full circle would collapse to a zero-length arc: split it.
+            if (seg.length_m > 0.999 * kTwoPi * path.turning_radius_m) {
+                const double mid = std::fmod((ccw ? a : b) + 180.0, 360.0);
+                arc(w, layer, centre, path.turning_radius_m, ccw ? a : b, mid);
+                arc(w, layer, centre, path.turning_radius_m, mid, ccw ? b : a);
+            } else {
+                arc(w, layer, centre, path.turning_radius_m, ccw ? a : b, ccw ? b : a);
+            }
+        }
+        at = next;
+    }
+}
+
+// A directed point: a small circle, a tick in its bearing, and its name.
+void marker(DxfWriter& w, const std::string& layer, const Pose& p, const std::string& name) {
+    const double size_m = 3.0;
+    circle(w, layer, p.position(), size_m);
+    line(w, layer, p.position(), p.position() + (2.5 * size_m) * direction(p.heading_rad));
+    label(w, layer, p.position() + Vec2{size_m * 1.3, size_m * 1.3}, 2.5, name);
+}
+
+// Layer names: letters and digits upper-cased, anything else (one UTF-8
+// character at a time) an underscore.
+std::string upper_ascii(const std::string& s) {
+    std::string out;
+    for (unsigned char c : s) {
+        if ((c & 0xC0) == 0x80) continue;  // UTF-8 continuation byte
+        out += c < 0x80 && std::isalnum(c) ? static_cast<char>(std::toupper(c)) : '_';
+    }
+    return out;
+}
+
+}  // namespace
+
+std::string dxf_layer_name(const std::string& pair, const std::string& dump, const std::string& variant) {
+    return upper_ascii(pair) + "-" + upper_ascii(dump) + "-" + upper_ascii(variant);
+}
+
+std::string export_dxf(const Scene& scene, const Solution& solution) {
+    std::vector<Layer> layers{{"POINTS", 7}};
+    for (size_t i = 0; i < solution.routes.size(); ++i) {
+        const RouteResult& r = solution.routes[i];
+        const int colour = kRouteColours[i % (sizeof kRouteColours / sizeof kRouteColours[0])];
+        layers.push_back({dxf_layer_name(r.pair, r.dump, "turntable"), colour});
+        layers.push_back({dxf_layer_name(r.pair, r.dump, "reverse"), colour + 10});
+    }
+
+    DxfWriter w;
+    header(w);
+    layer_table(w, layers);
+    w.pair(0, "SECTION");
+    w.pair(2, "ENTITIES");
+    for (const RouteResult& r : solution.routes) {
+        for (const auto& [variant, result] : {std::pair{"turntable", &r.turntable}, std::pair{"reverse", &r.reverse}}) {
+            const std::string layer = dxf_layer_name(r.pair, r.dump, variant);
+            for (const Section& s : result->sections) path_entities(w, layer, s.path);
+        }
+        if (r.error.empty()) marker(w, "POINTS", r.reverse.reverse_point, r.pair + " > " + r.dump + " reverse point");
+    }
+    for (const EntryExitPair& p : scene.pairs) {
+        marker(w, "POINTS", p.entry, p.name + " entry");
+        marker(w, "POINTS", p.exit, p.name + " exit");
+    }
+    for (const DumpPoint& d : scene.dumps) {
+        marker(w, "POINTS", d.pose, d.name + " dump");
+        circle(w, "POINTS", d.pose.position(), 0.5 * scene.turntable.diameter_m);
+    }
+    for (const RouteSettings& rs : scene.routes) {
+        int n = 1;
+        for (const std::vector<Pose>* list :
+             {&rs.waypoints.inbound_turntable, &rs.waypoints.inbound_reverse, &rs.waypoints.outbound})
+            for (const Pose& wp : *list) marker(w, "POINTS", wp, rs.pair + " > " + rs.dump + " waypoint " + std::to_string(n++));
+    }
+    w.pair(0, "ENDSEC");
+    w.pair(0, "EOF");
+    return w.text();
+}
+
+}  // namespace haulpath

@@ -1,0 +1,215 @@
+#include "haulpath/report/html_report.h"
+
+#include <optional>
+
+#include "haulpath/report/route_palette.h"
+#include "html_util.h"
+#include "html_map.h"
+#include "html_speed_chart.h"
+
+namespace haulpath {
+namespace {
+
+using html::css_colour;
+using html::escape;
+using html::fmt;
+using html::grouped;
+
+std::string results_table(const Solution& s) {
+    const std::string cur = escape(s.currency);
+    std::string out =
+        "<table class=\"results\"><thead><tr><th>Route</th><th></th><th>Form</th><th>Length m</th><th>Time s</th>"
+        "<th>Fuel L</th><th>Tyre mm</th><th>Cost " + cur + "</th></tr></thead><tbody>\n";
+    for (size_t i = 0; i < s.routes.size(); ++i) {
+        const RouteResult& r = s.routes[i];
+        const std::string swatch = "<span class=\"swatch\" style=\"background:" +
+                                   css_colour(route_colour(static_cast<int>(i))) + "\"></span>";
+        const std::string name = swatch + escape(r.pair) + " &rarr; " + escape(r.dump);
+        if (!r.error.empty()) {
+            out += "<tr class=\"first\"><td>" + name + "</td><td colspan=\"7\" class=\"error\">" + escape(r.error) + "</td></tr>\n";
+            continue;
+        }
+        auto row = [&](const char* label, const VariantResult& v, bool first) {
+            out += std::string("<tr") + (first ? " class=\"first\"" : "") + "><td>" + (first ? name : "") + "</td><td>" +
+                   label + "</td><td class=\"form\">" + escape(v.form) + "</td><td>" + fmt("%.1f", v.length_m) +
+                   "</td><td>" + fmt("%.1f", v.time_s) + "</td><td>" + fmt("%.2f", v.fuel_l) + "</td><td>" +
+                   fmt("%.6f", v.tyre_mm) + "</td><td>" + fmt("%.2f", v.cost) + "</td></tr>\n";
+        };
+        row("with turntable", r.turntable, true);
+        row("reversing in", r.reverse, false);
+        out += "<tr class=\"saving\"><td></td><td>saving</td><td></td><td></td><td>" + fmt("%.1f", r.saving.time_s) +
+               "</td><td>" + fmt("%.2f", r.saving.fuel_l) + "</td><td>" + fmt("%.6f", r.saving.tyre_mm) + "</td><td>" +
+               fmt("%.2f", r.saving.cost) + "</td></tr>\n";
+    }
+    out += "</tbody></table>\n";
+    return out;
+}
+
+std::string parameters_table(const Scene& scene) {
+    const TruckParams& t = scene.truck;
+    const TurntableParams& tt = scene.turntable;
+    const OperationsParams& o = scene.operations;
+    const CostRates& c = scene.costs;
+    struct Row {
+        const char* name;
+        std::string value;
+    };
+    const Row rows[] = {
+        {"Maximum forward speed", fmt("%g", t.max_forward_speed_kmh) + " km/h"},
+        {"Maximum reverse speed", fmt("%g", t.max_reverse_speed_kmh) + " km/h"},
+        {"Acceleration / deceleration", fmt("%g", t.acceleration_mps2) + " / " + fmt("%g", t.deceleration_mps2) + " m/s&sup2;"},
+        {"Tipping duration", fmt("%g", t.tipping_duration_s) + " s"},
+        {"Turning circle radius", fmt("%g", t.turning_radius_m) + " m"},
+        {"Turntable maximum angular speed", fmt("%g", tt.max_angular_speed_degps) + " &deg;/s"},
+        {"Turntable angular acceleration", fmt("%g", tt.angular_acceleration_degps2) + " &deg;/s&sup2;"},
+        {"Turntable diameter", fmt("%g", tt.diameter_m) + " m"},
+        {"Fuel: forward at speed / reverse at speed", fmt("%g", t.fuel_forward_lph) + " / " + fmt("%g", t.fuel_reverse_lph) + " L/h"},
+        {"Fuel: accelerating forward empty / in reverse loaded",
+         fmt("%g", t.fuel_accelerating_forward_empty_lph) + " / " + fmt("%g", t.fuel_accelerating_reverse_loaded_lph) + " L/h"},
+        {"Fuel: decelerating or idling / tipping",
+         fmt("%g", t.fuel_decelerating_idling_lph) + " / " + fmt("%g", t.fuel_tipping_lph) + " L/h"},
+        {"Tyre wear loaded / empty", fmt("%g", t.tyre_wear_loaded_mmph) + " / " + fmt("%g", t.tyre_wear_empty_mmph) + " mm/h"},
+        {"Trips per shift, shifts per day, days per year",
+         fmt("%g", o.trips_per_shift) + ", " + fmt("%g", o.shifts_per_day) + ", " + fmt("%g", o.days_per_year)},
+        {"Money rates", escape(c.currency) + " " + fmt("%g", c.per_truck_hour) + " per truck-hour, " +
+                            fmt("%g", c.per_litre_fuel) + " per litre, " + fmt("%g", c.per_mm_tyre) + " per mm of tyre"},
+        {"Dubins words", scene.solver.dubins_words == WordSet::All ? "all six (LSL, LSR, RSL, RSR, LRL, RLR)"
+                                                                  : "the paper's four (LSL, LSR, RSL, RSR)"},
+    };
+    std::string out = "<table class=\"params\"><tbody>\n";
+    for (const Row& r : rows) out += std::string("<tr><td>") + r.name + "</td><td>" + r.value + "</td></tr>\n";
+    return out + "</tbody></table>\n";
+}
+
+const char* kStyle = R"(
+@page { size: A4; margin: 14mm 12mm; }
+* { box-sizing: border-box; }
+body { font-family: "DejaVu Sans", "Helvetica Neue", Arial, sans-serif; color: #1f2430; margin: 0 auto;
+       max-width: 186mm; font-size: 10pt; line-height: 1.4; background: white; }
+h1 { font-size: 20pt; margin: 0 0 2mm; }
+h2 { font-size: 13pt; margin: 7mm 0 2mm; border-bottom: 1px solid #d5d9e0; padding-bottom: 1mm; }
+.subtitle { color: #5a6272; margin-bottom: 5mm; }
+.headline { display: flex; gap: 3mm; margin: 3mm 0 2mm; }
+.card { flex: 1; border: 1px solid #d5d9e0; border-radius: 2mm; padding: 3mm; background: #f6f8fb; }
+.card .value { font-size: 17pt; font-weight: bold; color: #136f3a; }
+.card .unit { color: #5a6272; }
+.maps { display: block; }
+.maps figure { margin-bottom: 4mm; }
+figure { margin: 0; flex: 1; break-inside: avoid; }
+figcaption { font-size: 9pt; color: #5a6272; margin-top: 1mm; }
+svg.map { width: 100%; border: 1px solid #c9ced8; display: block; }
+svg.chart { width: 100%; display: block; }
+.legend span { margin-right: 4mm; white-space: nowrap; }
+.swatch { display: inline-block; width: 3.2mm; height: 3.2mm; border-radius: 0.6mm; margin-right: 1.5mm;
+          vertical-align: -0.4mm; }
+table { border-collapse: collapse; width: 100%; }
+table.results th, table.results td { padding: 1mm 1.6mm; text-align: right; font-size: 9pt; }
+table.results th:nth-child(-n+3), table.results td:nth-child(-n+3) { text-align: left; }
+table.results thead th { border-bottom: 1.5px solid #1f2430; }
+table.results tr.first td { border-top: 1px solid #d5d9e0; }
+table.results tr.saving td { font-weight: bold; color: #136f3a; }
+td.form { font-family: "DejaVu Sans Mono", monospace; }
+td.error { color: #b3261e; text-align: left; }
+table.params td { padding: 0.8mm 1.6mm; border-bottom: 1px solid #eceef2; font-size: 9pt; }
+.profile { break-inside: avoid; margin-bottom: 3mm; }
+.profile h3 { font-size: 10pt; margin: 2mm 0 0; }
+ul { padding-left: 5mm; }
+)";
+
+std::string assumptions() {
+    return "<ul>\n"
+           "<li>Paths are shortest curvature-constrained paths between directed points (Dubins 1957), at the "
+           "truck's turning radius, through the waypoints set for each section.</li>\n"
+           "<li>With a turntable the truck enters from any heading within 90&deg; of facing the crusher; the "
+           "turntable turns it to the exit bearing before tipping (trapezoidal angular profile).</li>\n"
+           "<li>Without one the truck stops at a reverse point and reverses into the dump (Reeds and Shepp 1990, "
+           "one cusp), through the reverse point set in the project where there is one.</li>\n"
+           "<li>The truck reaches the entry at full speed, stops at the dump or reverse point, reverses from rest "
+           "to rest, and leaves the dump from rest; speed profiles are trapezoidal, or shorter where a section "
+           "is too short to reach full speed.</li>\n"
+           "<li>Fuel follows the rate of each phase; tyres wear only while the truck moves, at the loaded rate "
+           "until tipping ends and the empty rate after.</li>\n"
+           "<li>Annual figures weight each route by its share of trips. Money rates are the project's own.</li>\n"
+           "</ul>\n";
+}
+
+}  // namespace
+
+std::string base64(const std::string& bytes) {
+    static constexpr char kDigits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    out.reserve((bytes.size() + 2) / 3 * 4);
+    size_t i = 0;
+    for (; i + 2 < bytes.size(); i += 3) {
+        const unsigned v = (unsigned(std::uint8_t(bytes[i])) << 16) | (unsigned(std::uint8_t(bytes[i + 1])) << 8) |
+                           unsigned(std::uint8_t(bytes[i + 2]));
+        out += kDigits[(v >> 18) & 63];
+        out += kDigits[(v >> 12) & 63];
+        out += kDigits[(v >> 6) & 63];
+        out += kDigits[v & 63];
+    }
+    if (i < bytes.size()) {
+        unsigned v = unsigned(std::uint8_t(bytes[i])) << 16;
+        if (i + 1 < bytes.size()) v |= unsigned(std::uint8_t(bytes[i + 1])) << 8;
+        out += kDigits[(v >> 18) & 63];
+        out += kDigits[(v >> 12) & 63];
+        out += i + 1 < bytes.size() ? kDigits[(v >> 6) & 63] : '=';
+        out += '=';
+    }
+    return out;
+}
+
+std::string report_html(const Scene& scene, const Solution& solution, const HtmlReportInput& input) {
+    const std::optional<html::SiteImage> image = html::site_image(scene, input.site_image_bytes);
+    const html::Frame frame = image ? image->extent : html::paths_frame(scene, solution);
+    const AnnualSaving& a = solution.annual;
+    const std::string cur = escape(solution.currency);
+
+    std::string out = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>" + escape(input.title) +
+                      " — turntable savings</title>\n<style>" + kStyle + "</style></head><body>\n";
+    out += "<h1>What a turntable saves: " + escape(input.title) + "</h1>\n";
+    out += "<div class=\"subtitle\">" + std::to_string(solution.routes.size()) + " routes; " + grouped(a.trips) +
+           " trips a year (" + fmt("%g", scene.operations.trips_per_shift) + " a shift, " +
+           fmt("%g", scene.operations.shifts_per_day) + " shifts a day, " + fmt("%g", scene.operations.days_per_year) +
+           " days).</div>\n";
+    out += "<h2>Saving per year</h2>\n<div class=\"headline\">\n";
+    out += "<div class=\"card\"><div class=\"value\">" + grouped(a.time_h) + "</div><div class=\"unit\">truck hours</div></div>\n";
+    out += "<div class=\"card\"><div class=\"value\">" + grouped(a.fuel_l) + "</div><div class=\"unit\">litres of fuel</div></div>\n";
+    out += "<div class=\"card\"><div class=\"value\">" + fmt("%.1f", a.tyre_mm) + "</div><div class=\"unit\">mm of tyre tread</div></div>\n";
+    out += "<div class=\"card\"><div class=\"value\">" + grouped(a.cost) + "</div><div class=\"unit\">" + cur + "</div></div>\n";
+    out += "</div>\n";
+
+    // The site image is embedded once and drawn in both maps.
+    if (image)
+        out += "<svg width=\"0\" height=\"0\" style=\"position:absolute\"><defs><image id=\"site-image\" href=\"" +
+               image->data_uri + "\" x=\"" + fmt("%.3f", image->extent.min_x_m) + "\" y=\"" +
+               fmt("%.3f", -image->extent.max_y_m) + "\" width=\"" + fmt("%.3f", image->extent.width_m()) +
+               "\" height=\"" + fmt("%.3f", image->extent.height_m()) +
+               "\" preserveAspectRatio=\"none\"/></defs></svg>\n";
+    out += "<h2>Paths</h2>\n<div class=\"maps\">\n";
+    out += "<figure>" + html::map_svg(scene, solution, image.has_value(), frame, html::Variant::Turntable) +
+           "<figcaption>With turntables (drawn to scale at each dump).</figcaption></figure>\n";
+    out += "<figure>" + html::map_svg(scene, solution, image.has_value(), frame, html::Variant::Reverse) +
+           "<figcaption>Without: driving to the reverse point, then reversing in (dashed).</figcaption></figure>\n";
+    out += "</div>\n<p class=\"legend\">";
+    for (size_t i = 0; i < solution.routes.size(); ++i)
+        out += "<span><span class=\"swatch\" style=\"background:" + css_colour(route_colour(static_cast<int>(i))) +
+               "\"></span>" + escape(solution.routes[i].pair) + " &rarr; " + escape(solution.routes[i].dump) + "</span>";
+    out += "</p>\n";
+
+    out += "<h2>Per trip</h2>\n" + results_table(solution);
+    out += "<h2>Speed profiles</h2>\n";
+    for (size_t i = 0; i < solution.routes.size(); ++i) {
+        const RouteResult& r = solution.routes[i];
+        if (!r.error.empty()) continue;
+        out += "<div class=\"profile\"><h3>" + escape(r.pair) + " &rarr; " + escape(r.dump) + ": " +
+               fmt("%.1f", r.turntable.time_s) + " s with a turntable (solid), " + fmt("%.1f", r.reverse.time_s) +
+               " s reversing in (dashed)</h3>\n" + html::speed_chart(r, scene.truck, route_colour(static_cast<int>(i))) + "</div>\n";
+    }
+    out += "<h2>Parameters</h2>\n" + parameters_table(scene);
+    out += "<h2>Assumptions</h2>\n" + assumptions();
+    out += "</body></html>\n";
+    return out;
+}
+
+}  // namespace haulpath

@@ -1,0 +1,40 @@
+#include "haulpath/scene/solve.h"
+
+#include "haulpath/scene/route.h"
+
+namespace haulpath {
+
+AnnualSaving annual_saving(const std::vector<RouteResult>& routes, const OperationsParams& ops,
+                           const CostRates& rates) {
+    AnnualSaving annual;
+    annual.trips = trips_per_year(ops);
+    double share_sum = 0.0, time_s = 0.0, fuel_l = 0.0, tyre_mm = 0.0;
+    for (const RouteResult& route : routes) {
+        if (!route.error.empty()) continue;
+        share_sum += route.trip_share;
+        time_s += route.trip_share * route.saving.time_s;
+        fuel_l += route.trip_share * route.saving.fuel_l;
+        tyre_mm += route.trip_share * route.saving.tyre_mm;
+    }
+    if (share_sum <= 0.0) return annual;
+    // The mean saving per trip over the route mix, times the trips in a year.
+    const double trips_per_share = annual.trips / share_sum;
+    annual.time_h = time_s * trips_per_share / 3600.0;
+    annual.fuel_l = fuel_l * trips_per_share;
+    annual.tyre_mm = tyre_mm * trips_per_share;
+    annual.cost = money(annual.time_h * 3600.0, annual.fuel_l, annual.tyre_mm, rates);
+    return annual;
+}
+
+Solution solve(const Scene& scene) {
+    Solution solution;
+    solution.currency = scene.costs.currency;
+    solution.routes.reserve(scene.pairs.size() * scene.dumps.size());
+    for (const EntryExitPair& pair : scene.pairs)
+        for (const DumpPoint& dump : scene.dumps)
+            solution.routes.push_back(solve_route(scene, pair, dump, scene.route_settings(pair.name, dump.name)));
+    solution.annual = annual_saving(solution.routes, scene.operations, scene.costs);
+    return solution;
+}
+
+}  // namespace haulpath
