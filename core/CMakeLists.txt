@@ -10,6 +10,7 @@ set(HAULPATH_CORE_SOURCES
   src/trip/cost_rates.cpp
   src/trip/operations.cpp
   src/trip/speed_profile.cpp
+  src/trip/speed_trace.cpp
   src/trip/truck.cpp
   src/trip/turntable.cpp
   src/approach/approach_rules.cpp
@@ -34,6 +35,7 @@ set(HAULPATH_CORE_SOURCES
   src/io/project_reader.cpp
   src/io/project_writer.cpp
   src/io/world_file.cpp
+  src/report/chart_axis.cpp
   src/report/dxf_export.cpp
   src/report/html_map.cpp
   src/report/html_report.cpp

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "colours.h"
+#include "haulpath/report/chart_axis.h"
 
 namespace haulpath::ui {
 
@@ -27,14 +28,6 @@ std::string lengthLabel(double length_m) {
 
 }  // namespace
 
-double niceLengthM(double limit_m) {
-    const double decade_m = std::pow(10.0, std::floor(std::log10(limit_m)));
-    for (double factor : {5.0, 2.0, 1.0}) {
-        if (factor * decade_m <= limit_m) return factor * decade_m;
-    }
-    return decade_m;
-}
-
 void drawLabel(ImDrawList* draw, ImVec2 at_px, ImU32 colour, const char* text) {
     for (const ImVec2 d : {ImVec2(-1, 0), ImVec2(1, 0), ImVec2(0, -1), ImVec2(0, 1)}) {
         draw->AddText(ImVec2(at_px.x + d.x, at_px.y + d.y), colours::kHalo, text);
@@ -52,7 +45,7 @@ void drawSiteImage(ImDrawList* draw, const View& view, const SiteImage& image, c
 void drawGrid(ImDrawList* draw, const View& view) {
     const ImVec2 lo = view.origin();
     const ImVec2 hi(lo.x + view.size().x, lo.y + view.size().y);
-    const double major_m = niceLengthM(view.metresFromPixels(kGridMajorMinPx) * 2.2);
+    const double major_m = nice_step(view.metresFromPixels(kGridMajorMinPx) * 2.2);
     const double minor_m = major_m / 5.0;
     const Vec2 world_lo = view.screenToWorld(ImVec2(lo.x, hi.y));
     const Vec2 world_hi = view.screenToWorld(ImVec2(hi.x, lo.y));
@@ -80,7 +73,7 @@ void drawGrid(ImDrawList* draw, const View& view) {
 }
 
 void drawScaleBar(ImDrawList* draw, const View& view) {
-    const double length_m = niceLengthM(view.metresFromPixels(kScaleBarMaxPx));
+    const double length_m = nice_step(view.metresFromPixels(kScaleBarMaxPx));
     const float length_px = static_cast<float>(view.pixelsFromMetres(length_m));
     const ImVec2 base(view.origin().x + kMarginPx + 50.0f, view.origin().y + view.size().y - kMarginPx - 30.0f);
     const float height_px = 7.0f;

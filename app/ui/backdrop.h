@@ -10,9 +10,6 @@
 
 namespace haulpath::ui {
 
-// The largest "nice" length (1, 2 or 5 times a power of ten) at most `limit_m`.
-double niceLengthM(double limit_m);
-
 void drawSiteImage(ImDrawList* draw, const View& view, const SiteImage& image, const Calibration& calibration);
 void drawGrid(ImDrawList* draw, const View& view);
 void drawScaleBar(ImDrawList* draw, const View& view);

@@ -5,15 +5,14 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "backdrop.h"
 #include "canvas.h"
 #include "colours.h"
+#include "haulpath/report/chart_axis.h"
+#include "haulpath/trip/speed_trace.h"
 
 namespace haulpath::ui {
 
 namespace {
-
-constexpr double kKmhPerMps = 3.6;
 
 struct Plot {
     ImVec2 lo, hi;           // plot area on screen
@@ -28,9 +27,9 @@ struct Plot {
     }
 };
 
-ImU32 phaseColour(const Phase& phase) {
-    if (phase.gear == Gear::Reverse && phase.kind != PhaseKind::Decelerate) return IM_COL32(190, 95, 50, 255);
-    switch (phase.kind) {
+ImU32 bandColour(const PhaseBand& band) {
+    if (band_is_reversing(band)) return IM_COL32(190, 95, 50, 255);
+    switch (band.kind) {
         case PhaseKind::Accelerate: return IM_COL32(50, 100, 170, 255);
         case PhaseKind::Cruise: return IM_COL32(55, 60, 72, 255);
         case PhaseKind::Decelerate: return IM_COL32(150, 125, 30, 255);
@@ -40,9 +39,10 @@ ImU32 phaseColour(const Phase& phase) {
     return 0;
 }
 
-const char* phaseLabel(const Phase& phase) {
-    if (phase.gear == Gear::Reverse && phase.kind != PhaseKind::Decelerate) return "reverse";
-    switch (phase.kind) {
+// Short, for the strip's narrow bands.
+const char* bandLabel(const PhaseBand& band) {
+    if (band_is_reversing(band)) return "reverse";
+    switch (band.kind) {
         case PhaseKind::Accelerate: return "accel.";
         case PhaseKind::Cruise: return "cruise";
         case PhaseKind::Decelerate: return "decel.";
@@ -52,39 +52,22 @@ const char* phaseLabel(const Phase& phase) {
     return "";
 }
 
-double signedKmh(const Phase& phase, double speed_mps) {
-    return (phase.gear == Gear::Reverse ? -speed_mps : speed_mps) * kKmhPerMps;
-}
-
-// Speed is linear in time within every phase (constant accelerations).
-// Phases as a strip of labelled bands between `strip_top` and `strip_bottom`.
-void drawCurve(ImDrawList* draw, const Plot& plot, const std::vector<Phase>& phases, ImU32 colour, float strip_top,
+// The curve, and the phases as a strip of labelled bands between `strip_top`
+// and `strip_bottom`.
+void drawTrace(ImDrawList* draw, const Plot& plot, const SpeedTrace& trace, ImU32 colour, float strip_top,
                float strip_bottom) {
-    double time_s = 0.0;
-    std::vector<ImVec2> points;
-    for (const Phase& phase : phases) {
-        const ImVec2 a = plot.at(time_s, signedKmh(phase, phase.start_speed_mps));
-        const ImVec2 b = plot.at(time_s + phase.duration_s, signedKmh(phase, phase.end_speed_mps));
-        if (phase.duration_s > 0.0) {
-            draw->AddRectFilled(ImVec2(a.x, strip_top), ImVec2(b.x, strip_bottom), phaseColour(phase));
-            draw->AddLine(ImVec2(a.x, strip_top), ImVec2(a.x, strip_bottom), IM_COL32(20, 22, 28, 255));
-            const char* label = phaseLabel(phase);
-            const float width = ImGui::CalcTextSize(label).x;
-            if (b.x - a.x > width + 4.0f) {
-                draw->AddText(ImVec2(0.5f * (a.x + b.x - width), strip_top + 1.0f), colours::kText, label);
-            }
-        }
-        points.push_back(a);
-        points.push_back(b);
-        time_s += phase.duration_s;
+    for (const PhaseBand& band : trace.bands) {
+        const float x0 = plot.at(band.start_s, 0.0).x, x1 = plot.at(band.end_s, 0.0).x;
+        draw->AddRectFilled(ImVec2(x0, strip_top), ImVec2(x1, strip_bottom), bandColour(band));
+        draw->AddLine(ImVec2(x0, strip_top), ImVec2(x0, strip_bottom), IM_COL32(20, 22, 28, 255));
+        const char* label = bandLabel(band);
+        const float width = ImGui::CalcTextSize(label).x;
+        if (x1 - x0 > width + 4.0f) draw->AddText(ImVec2(0.5f * (x0 + x1 - width), strip_top + 1.0f), colours::kText, label);
     }
+    std::vector<ImVec2> points;
+    points.reserve(trace.points.size());
+    for (const SpeedPoint& p : trace.points) points.push_back(plot.at(p.time_s, p.speed_kmh));
     if (points.size() >= 2) draw->AddPolyline(points.data(), static_cast<int>(points.size()), colour, 0, 2.5f);
-}
-
-double totalTimeS(const std::vector<Phase>& phases) {
-    double time_s = 0.0;
-    for (const Phase& p : phases) time_s += p.duration_s;
-    return time_s;
 }
 
 }  // namespace
@@ -113,15 +96,15 @@ void drawSpeedProfile(AppState& state) {
     Plot plot;
     plot.lo = ImVec2(origin.x + 58.0f, origin.y + strip_h + 4.0f);
     plot.hi = ImVec2(origin.x + size.x - 12.0f, origin.y + size.y - 24.0f - strip_h - 4.0f);
-    plot.time_max_s = std::max({totalTimeS(route.turntable.phases), totalTimeS(route.reverse.phases), 1.0});
+    const SpeedTrace turntable = speed_trace(route.turntable.phases), reverse = speed_trace(route.reverse.phases);
+    plot.time_max_s = std::max({turntable.total_s, reverse.total_s, 1.0});
     plot.speed_max_kmh = truck.max_forward_speed_kmh * 1.1;
     plot.speed_min_kmh = -truck.max_reverse_speed_kmh * 1.6;
     draw->AddRectFilled(plot.lo, plot.hi, IM_COL32(20, 22, 28, 255));
 
     // The turntable variant's phases in a strip above the plot, the reversing variant's below it.
-    drawCurve(draw, plot, route.reverse.phases, (colour & 0x00FFFFFFu) | (120u << 24), plot.hi.y + 2.0f,
-              plot.hi.y + 2.0f + strip_h);
-    drawCurve(draw, plot, route.turntable.phases, colour, plot.lo.y - strip_h - 2.0f, plot.lo.y - 2.0f);
+    drawTrace(draw, plot, reverse, (colour & 0x00FFFFFFu) | (120u << 24), plot.hi.y + 2.0f, plot.hi.y + 2.0f + strip_h);
+    drawTrace(draw, plot, turntable, colour, plot.lo.y - strip_h - 2.0f, plot.lo.y - 2.0f);
     draw->AddText(ImVec2(origin.x, plot.lo.y - strip_h - 2.0f), colours::kTextDim, "turnt.");
     draw->AddText(ImVec2(origin.x, plot.hi.y + 2.0f), colours::kTextDim, "revers.");
 
@@ -134,8 +117,9 @@ void drawSpeedProfile(AppState& state) {
         draw->AddText(ImVec2(plot.lo.x - ImGui::CalcTextSize(text).x - 6.0f, p.y - 0.5f * line_h), colours::kTextDim, text);
     }
     draw->AddText(ImVec2(origin.x, 0.5f * (plot.lo.y + plot.hi.y) - 0.5f * line_h), colours::kTextDim, "km/h");
-    const double tick_s = niceLengthM(plot.time_max_s / 5.0);
-    for (double t = 0.0; t <= plot.time_max_s + 1e-9; t += tick_s) {
+    // Room for a label every 70 pixels or so.
+    const int max_ticks = std::max(2, static_cast<int>((plot.hi.x - plot.lo.x) / 70.0f));
+    for (double t : axis_ticks(plot.time_max_s, max_ticks)) {
         const ImVec2 p = plot.at(t, plot.speed_min_kmh);
         const float axis_y = plot.hi.y + strip_h + 4.0f;
         draw->AddLine(ImVec2(p.x, axis_y), ImVec2(p.x, axis_y + 4.0f), colours::kTextDim);

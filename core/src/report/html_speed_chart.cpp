@@ -4,33 +4,18 @@
 #include <utility>
 #include <vector>
 
-#include "haulpath/trip/speed_profile.h"
+#include "haulpath/report/chart_axis.h"
+#include "haulpath/trip/speed_trace.h"
 #include "html_util.h"
 
 namespace haulpath::html {
 namespace {
 
-// Speed (km/h, negative in reverse) against time, with the phases marked.
-struct Trace {
-    std::vector<std::pair<double, double>> points;  // (time s, speed km/h)
-    double total_s = 0.0;
-};
+// A time axis as wide as the chart has room for this many labels.
+constexpr int kMaxTimeTicks = 12;
 
-Trace trace(const VariantResult& v) {
-    Trace t;
-    t.points.push_back({0.0, 0.0});
-    for (const Phase& p : v.phases) {
-        const double sign = p.gear == Gear::Reverse ? -3.6 : 3.6;
-        t.points.push_back({t.total_s, sign * p.start_speed_mps});
-        t.total_s += p.duration_s;
-        t.points.push_back({t.total_s, sign * p.end_speed_mps});
-    }
-    if (!v.phases.empty()) t.points.front().second = t.points[1].second;
-    return t;
-}
-
-const char* phase_colour(const Phase& p) {
-    switch (p.kind) {
+const char* band_colour(const PhaseBand& band) {
+    switch (band.kind) {
         case PhaseKind::Accelerate: return "#7aa6d8";
         case PhaseKind::Cruise: return "#9aa3b2";
         case PhaseKind::Decelerate: return "#c9a063";
@@ -40,16 +25,13 @@ const char* phase_colour(const Phase& p) {
     return "#999";
 }
 
-std::string phase_label(const Phase& p) {
-    if (p.kind == PhaseKind::Cruise && p.gear == Gear::Reverse) return "reverse";
-    return phase_name(p.kind);
-}
+std::string band_label(const PhaseBand& band) { return band_is_reversing(band) ? "reverse" : phase_name(band.kind); }
 
 }  // namespace
 
 std::string speed_chart(const RouteResult& r, const TruckParams& truck, Rgb8 colour) {
     const double w = 640.0, h = 210.0, left = 46.0, right = 12.0, top = 10.0, plot_h = 120.0, band_h = 18.0;
-    const Trace tt = trace(r.turntable), rv = trace(r.reverse);
+    const SpeedTrace tt = speed_trace(r.turntable.phases), rv = speed_trace(r.reverse.phases);
     const double span_s = std::max({tt.total_s, rv.total_s, 1.0});
     const double v_max = truck.max_forward_speed_kmh * 1.15, v_min = -truck.max_reverse_speed_kmh * 1.6;
     auto sx = [&](double t_s) { return left + (w - left - right) * t_s / span_s; };
@@ -63,28 +45,23 @@ std::string speed_chart(const RouteResult& r, const TruckParams& truck, Rgb8 col
         out += "<text x=\"" + fmt("%.1f", left - 5) + "\" y=\"" + fmt("%.1f", sy(v) + 3.5) + "\" text-anchor=\"end\" fill=\"#555\">" +
                fmt("%.1f", v) + "</text>\n";
     }
-    double tick_s = 10.0;
-    for (double candidate : {10.0, 20.0, 30.0, 60.0, 120.0})
-        if (span_s / candidate >= 5.0) tick_s = candidate;
-    for (double t = 0.0; t <= span_s + 1e-9; t += tick_s)
+    for (double t : axis_ticks(span_s, kMaxTimeTicks))
         out += "<text x=\"" + fmt("%.1f", sx(t)) + "\" y=\"" + fmt("%.1f", h - 4.0) + "\" text-anchor=\"middle\" fill=\"#555\">" +
                fmt("%.0f", t) + " s</text>\n";
     out += "<text x=\"8\" y=\"" + fmt("%.1f", top + 10) + "\" fill=\"#555\">km/h</text>\n";
     // Phase bands: turntable above, reversing below.
     int row = 0;
-    for (const VariantResult* v : {&r.turntable, &r.reverse}) {
-        double t = 0.0;
+    for (const SpeedTrace* trace : {&tt, &rv}) {
         const double y = top + plot_h + 6.0 + row * (band_h + 3.0);
-        for (const Phase& p : v->phases) {
-            const double x0 = sx(t), x1 = sx(t + p.duration_s);
+        for (const PhaseBand& band : trace->bands) {
+            const double x0 = sx(band.start_s), x1 = sx(band.end_s);
             out += "<rect x=\"" + fmt("%.2f", x0) + "\" y=\"" + fmt("%.1f", y) + "\" width=\"" +
                    fmt("%.2f", std::max(x1 - x0, 0.5)) + "\" height=\"" + fmt("%.1f", band_h) + "\" fill=\"" +
-                   phase_colour(p) + "\"/>\n";
-            const std::string label = phase_label(p);
+                   band_colour(band) + "\"/>\n";
+            const std::string label = band_label(band);
             if (x1 - x0 > 6.2 * static_cast<double>(label.size()))
                 out += "<text x=\"" + fmt("%.1f", 0.5 * (x0 + x1)) + "\" y=\"" + fmt("%.1f", y + 12.5) +
                        "\" text-anchor=\"middle\" fill=\"white\">" + label + "</text>\n";
-            t += p.duration_s;
         }
         out += "<text x=\"" + fmt("%.1f", left - 5) + "\" y=\"" + fmt("%.1f", y + 12.5) + "\" text-anchor=\"end\" fill=\"#555\">" +
                (row == 0 ? "turnt." : "revers.") + "</text>\n";
@@ -95,7 +72,7 @@ std::string speed_chart(const RouteResult& r, const TruckParams& truck, Rgb8 col
         out += "<polyline fill=\"none\" stroke=\"" + css_colour(colour) + "\" stroke-width=\"2\"";
         if (dashed) out += " stroke-dasharray=\"5 3\" opacity=\"0.75\"";
         out += " points=\"";
-        for (const auto& [t, v] : tr->points) out += fmt("%.1f", sx(t)) + "," + fmt("%.1f", sy(v)) + " ";
+        for (const SpeedPoint& p : tr->points) out += fmt("%.1f", sx(p.time_s)) + "," + fmt("%.1f", sy(p.speed_kmh)) + " ";
         out += "\"/>\n";
     }
     out += "</svg>\n";

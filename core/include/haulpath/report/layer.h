@@ -2,6 +2,7 @@
 // the client report in HTML, the DXF layout, and the route palette.
 #pragma once
 
+#include "haulpath/report/chart_axis.h"
 #include "haulpath/report/dxf_export.h"
 #include "haulpath/report/html_report.h"
 #include "haulpath/report/results_csv.h"

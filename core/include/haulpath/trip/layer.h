@@ -6,5 +6,6 @@
 #include "haulpath/trip/cost_rates.h"
 #include "haulpath/trip/operations.h"
 #include "haulpath/trip/speed_profile.h"
+#include "haulpath/trip/speed_trace.h"
 #include "haulpath/trip/truck.h"
 #include "haulpath/trip/turntable.h"
