@@ -28,6 +28,7 @@ set(HAULPATH_UI_SOURCES
   ui/results_table.cpp
   ui/selection_edits.cpp
   ui/selection.cpp
+  ui/sensitivity_panel.cpp
   ui/settings.cpp
   ui/site_image.cpp
   ui/speed_profile.cpp

@@ -25,6 +25,8 @@
 #include "haulpath/report/results_csv.h"
 #include "haulpath/report/results_json.h"
 #include "haulpath/report/results_table.h"
+#include "haulpath/report/sensitivity_report.h"
+#include "haulpath/scene/sensitivity.h"
 #include "haulpath/scene/solve.h"
 
 namespace {
@@ -137,8 +139,18 @@ std::string render_report(ReportFormat format, const haulpath::Solution& solutio
 // Prints this command's usage when asked; true when it did.
 bool print_command_help(const ParsedArgs& parsed, const std::string& command, Streams io);
 
+std::string render_sensitivity(ReportFormat format, const haulpath::Scene& scene) {
+    const std::vector<haulpath::SensitivityGroup> groups = haulpath::sensitivity(scene);
+    switch (format) {
+        case ReportFormat::Table: return haulpath::sensitivity_table(groups, scene.costs.currency);
+        case ReportFormat::Json: return haulpath::sensitivity_json(groups, scene.costs.currency);
+        case ReportFormat::Csv: return haulpath::sensitivity_csv(groups, scene.costs.currency);
+    }
+    throw std::logic_error("unhandled report format");
+}
+
 int run_solve(const Args& args, Streams io) {
-    const ParsedArgs parsed = parse_args(args, {{"--format", true}});
+    const ParsedArgs parsed = parse_args(args, {{"--format", true}, {"--sensitivity", false}});
     if (print_command_help(parsed, "solve", io)) return kExitOk;
     const std::string& file = single_positional(parsed, "solve", "FILE");
     // Check the whole command line before the (slower) load, so a typo fails fast.
@@ -146,7 +158,11 @@ int run_solve(const Args& args, Streams io) {
 
     const haulpath::LoadedProject project = haulpath::load_project(file);
     for (const std::string& warning : project.warnings) io.err << "warning: " << warning << '\n';
-    io.out << render_report(format, haulpath::solve(project.scene));
+    if (parsed.options.count("--sensitivity")) {
+        io.out << render_sensitivity(format, project.scene);
+    } else {
+        io.out << render_report(format, haulpath::solve(project.scene));
+    }
     return kExitOk;
 }
 
@@ -287,11 +303,14 @@ struct Command {
 };
 
 const Command kCommands[] = {
-    {"solve", "FILE [--format table|json|csv]",
+    {"solve", "FILE [--format table|json|csv] [--sensitivity]",
      "    Solve the project FILE: for every entry/exit pair and dump point, the\n"
      "    path with a turntable and the path reversing in, their time, fuel, tyre\n"
      "    wear and cost, and what the turntable saves per trip and per year.\n"
-     "    --format FORMAT  table (default, for a terminal), json or csv\n",
+     "    --format FORMAT  table (default, for a terminal), json or csv\n"
+     "    --sensitivity    instead, how the saving moves with the assumptions that\n"
+     "                     decide it: the rule set, the minimum reverse straight, a\n"
+     "                     stop to change gear, the reverse and turntable speeds\n",
      run_solve},
     {"export", "FILE [--csv OUT.csv] [--dxf OUT.dxf] [--json OUT.json]",
      "    Solve the project FILE and write the results table as CSV (for Excel\n"

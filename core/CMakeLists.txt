@@ -22,9 +22,11 @@ set(HAULPATH_CORE_SOURCES
   src/approach/turntable_entry.cpp
   src/approach/turntable_entry_exact.cpp
   src/scene/calibration.cpp
+  src/scene/model_notes.cpp
   src/scene/route.cpp
   src/scene/scene.cpp
   src/scene/scene_edits.cpp
+  src/scene/sensitivity.cpp
   src/scene/solution.cpp
   src/scene/solve.cpp
   src/scene/solve_cache.cpp
@@ -39,11 +41,13 @@ set(HAULPATH_CORE_SOURCES
   src/report/dxf_export.cpp
   src/report/html_map.cpp
   src/report/html_report.cpp
+  src/report/html_sensitivity.cpp
   src/report/html_speed_chart.cpp
   src/report/report_text.cpp
   src/report/results_csv.cpp
   src/report/results_json.cpp
   src/report/results_table.cpp
+  src/report/sensitivity_report.cpp
 )
 
 # The core is built twice: optimised for the programs and benchmarks, and with

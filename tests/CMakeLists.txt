@@ -27,6 +27,7 @@ set(HAULPATH_TESTS
   test_layers
   test_solve_cache
   test_speed_trace
+  test_sensitivity
 )
 
 foreach(test ${HAULPATH_TESTS})

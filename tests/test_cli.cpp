@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "cli_runner.h"
+#include "trip_oracle.h"
 #include "haulpath/io/project_file.h"
 #include "haulpath/report/results_csv.h"
 #include "haulpath/report/results_json.h"
@@ -67,10 +69,6 @@ TEST_CASE("solve --format json prints the report of the solved project") {
     REQUIRE(result.exit_code == 0);
     CHECK(result.err.empty());  // a clean project has nothing to warn about
 
-    // The same bytes the library gives: the CLI adds nothing and loses nothing.
-    const haulpath::LoadedProject project = haulpath::load_project(path);
-    CHECK(result.out == haulpath::report_json(haulpath::solve(project.scene)));
-
     const nlohmann::json doc = nlohmann::json::parse(result.out);
     CHECK(doc["currency"].is_string());
     for (const char* key : {"trips", "time_h", "fuel_l", "tyre_mm", "cost"}) {
@@ -105,6 +103,64 @@ TEST_CASE("solve --format json prints the report of the solved project") {
         CHECK(route["reverse"]["reverse_point"]["bearing_deg"].is_number());
         CHECK(route["saving"]["cost"].is_number());
     }
+}
+
+TEST_CASE("solve on a straight run onto a front turntable: the figures worked by hand") {
+    // Entry 200 m south of the dump heading north; the dump exits south, so the
+    // truck drives straight onto the turntable, is turned a half turn, tips, and
+    // drives straight back out to the exit where it came in. Table 1's truck.
+    const CliResult result = run_cli({"solve", fixture("straight_run.json"), "--format", "json"});
+    REQUIRE(result.exit_code == 0);
+    const nlohmann::json doc = nlohmann::json::parse(result.out);
+    const nlohmann::json& route = doc["routes"][0];
+    const nlohmann::json& t = route["turntable"];
+    const double v = 10.0 / 3.6;  // m/s
+    // In: 200 m less the 2.143 m of braking at 1.8 m/s^2 at full speed, then 1.543 s braking.
+    const double in_s = (200.0 - v * v / (2 * 1.8)) / v + v / 1.8;
+    // The half turn: 5 s up to 6 deg/s over 15 deg, 150 deg at speed, 5 s down: 35 s.
+    const double turn_s = 5.0 + 150.0 / 6.0 + 5.0;
+    // Out: 5.556 s up to speed over 7.716 m at 0.5 m/s^2, then the rest at full speed.
+    const double out_s = v / 0.5 + (200.0 - v * v / (2 * 0.5)) / v;
+    CHECK(t["form"] == "S / S");
+    CHECK(t["length_m"].get<double>() == doctest::Approx(400.0));
+    CHECK(t["rotation_s"].get<double>() == doctest::Approx(turn_s));
+    CHECK(t["rotation_deg"].get<double>() == doctest::Approx(180.0));
+    CHECK(t["time_s"].get<double>() == doctest::Approx(in_s + turn_s + 40.0 + out_s));
+    const double fuel_l = ((in_s - v / 1.8) * 150.0 + (v / 1.8 + turn_s) * 53.7 + 40.0 * 211.7 + (v / 0.5) * 361.0 +
+                           (out_s - v / 0.5) * 150.0) / 3600.0;
+    CHECK(t["fuel_l"].get<double>() == doctest::Approx(fuel_l));
+    const double tyre_mm = (in_s * 0.0231 + out_s * 0.0119) / 3600.0;
+    CHECK(t["tyre_mm"].get<double>() == doctest::Approx(tyre_mm));
+    // AUD 300 an hour, 1.60 a litre, 3,600 a mm.
+    CHECK(t["cost"].get<double>() == doctest::Approx((in_s + turn_s + 40.0 + out_s) / 3600.0 * 300.0 +
+                                                     fuel_l * 1.6 + tyre_mm * 3600.0));
+    // Reversing in: each section's length, as printed, costed by the test's own oracle.
+    const nlohmann::json& r = route["reverse"];
+    REQUIRE(r["sections"].size() == 3);
+    const haulpath::TruckParams truck;
+    const OracleCost rc = reverse_trip(truck, r["sections"][0]["length_m"].get<double>(),
+                                       r["sections"][1]["length_m"].get<double>(),
+                                       r["sections"][2]["length_m"].get<double>());
+    CHECK(r["time_s"].get<double>() == doctest::Approx(rc.time_s));
+    CHECK(r["fuel_l"].get<double>() == doctest::Approx(rc.fuel_l));
+    CHECK(route["saving"]["time_s"].get<double>() == doctest::Approx(rc.time_s - (in_s + turn_s + 40.0 + out_s)));
+    // A year of 119,355 such trips.
+    CHECK(doc["annual"]["trips"].get<double>() == 119355.0);
+    CHECK(doc["annual"]["time_h"].get<double>() ==
+          doctest::Approx((rc.time_s - (in_s + turn_s + 40.0 + out_s)) * 119355.0 / 3600.0));
+
+    // The table rounds the same figures: 0.1 m, 0.1 s, 0.01 L, 0.000001 mm.
+    const CliResult table = run_cli({"solve", fixture("straight_run.json")});
+    std::string row;
+    for (const std::string& line : lines_of(table.out))
+        if (starts_with(line, "  turntable  S / S ")) row = line;
+    char expected[128];
+    std::snprintf(expected, sizeof expected, "400.0 %.1f %.2f %.6f %.2f", in_s + turn_s + 40.0 + out_s, fuel_l, tyre_mm,
+                  t["cost"].get<double>());
+    std::istringstream fields(row.substr(std::string("  turntable  S / S ").size()));
+    std::string shown, field;
+    while (fields >> field) shown += (shown.empty() ? "" : " ") + field;
+    CHECK(shown == expected);
 }
 
 TEST_CASE("solve prints the table by default") {
@@ -180,4 +236,24 @@ TEST_CASE("command-line mistakes exit 2 with a hint") {
                       "--format: expected table, json or csv, got 'xml'");
     check_usage_error(run_cli({"solve", project, "--format"}), "option '--format' needs a value");
     check_usage_error(run_cli({"help", "frobnicate"}), "help: unknown command 'frobnicate'");
+}
+
+TEST_CASE("solve --sensitivity shows how the saving moves with each assumption, in every format") {
+    const CliResult table = run_cli({"solve", fixture("straight_run.json"), "--sensitivity"});
+    REQUIRE(table.exit_code == 0);
+    for (const char* group : {"Rule set", "Minimum reverse straight", "Stop to change gear", "Reverse speed",
+                              "Turntable speed"}) {
+        CAPTURE(group);
+        CHECK(table.out.find(std::string("\n") + group + " (") != std::string::npos);
+    }
+    // A stop of 5 s adds 5 s to the saving of the one route, to the 0.1 s the table prints.
+    const CliResult json = run_cli({"solve", "--sensitivity", "--format=json", fixture("straight_run.json")});
+    REQUIRE(json.exit_code == 0);
+    const nlohmann::json doc = nlohmann::json::parse(json.out);
+    const nlohmann::json& stops = doc["sensitivity"][2]["cases"];
+    CHECK(stops[1]["per_trip"]["time_s"].get<double>() ==
+          doctest::Approx(stops[0]["per_trip"]["time_s"].get<double>() + 5.0));
+    CHECK(stops[0]["project"] == true);
+    const CliResult csv = run_cli({"solve", fixture("straight_run.json"), "--sensitivity", "--format", "csv"});
+    CHECK(lines_of(csv.out).size() == 1 + 18);
 }

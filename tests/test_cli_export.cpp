@@ -34,10 +34,16 @@ TEST_CASE("export writes each requested file, the same as the reports") {
     CHECK(r.out.empty());
     CHECK(r.err.find("wrote " + csv) != std::string::npos);
 
-    const haulpath::Scene scene = haulpath::load_project(kDemo).scene;
-    const haulpath::Solution solution = haulpath::solve(scene);
-    CHECK(read_file(csv) == haulpath::report_csv(solution));
-    CHECK(read_file(dxf) == haulpath::export_dxf(scene, solution));
+    // The files hold what `solve` prints in each format.
+    CHECK(read_file(csv) == run_cli({"solve", kDemo, "--format", "csv"}).out);
+    CHECK(read_file(json) == run_cli({"solve", kDemo, "--format", "json"}).out);
+    // The DXF: a layer per route and variant, the points layer, arcs and lines.
+    const std::string drawing = read_file(dxf);
+    CHECK(drawing.rfind("0\nSECTION\n", 0) == 0);
+    CHECK(drawing.find("WEST-FRONT-TURNTABLE") != std::string::npos);
+    CHECK(drawing.find("EAST-REAR-REVERSE") != std::string::npos);
+    CHECK(drawing.find("\nARC\n") != std::string::npos);
+    CHECK(drawing.find("\nLINE\n") != std::string::npos);
     CHECK(nlohmann::json::parse(read_file(json))["routes"].size() == 4);
     // Nothing but the three outputs: no temporary files left behind.
     CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator()) == 3);

@@ -69,17 +69,23 @@ TEST_CASE("Table 1's fuel and tyre rates per phase, worked by hand") {
 
 TEST_CASE("the paper's annual arithmetic: 109 trips x 3 shifts x 365 days") {
     const OperationsParams ops;  // the paper's defaults
-    CHECK(trips_per_year(ops) == doctest::Approx(119355.0));
-    // The middle of the paper's per-trip ranges (15-85 s, 2.0-5.8 L, 0.0003-0.0007 mm).
-    const std::vector<RouteResult> routes = {route_saving(15.0, 2.0, 0.0003), route_saving(85.0, 5.8, 0.0007)};
+    CHECK(trips_per_year(ops) == 119355.0);
+    // The paper reports "around 1666 hours of truck time, 480 000 L of fuel, and
+    // 57 mm of tyre wear" a year over 119,355 trips: per trip on average 50.25 s,
+    // 4.02 L and 0.00048 mm, as it would print them. Four routes with savings in
+    // the paper's ranges (15-85 s, 2.0-5.8 L, 0.0003-0.0007 mm) and those means.
+    const std::vector<RouteResult> routes = {route_saving(15.0, 2.0, 0.0003), route_saving(85.0, 5.8, 0.0007),
+                                             route_saving(40.0, 3.5, 0.00045), route_saving(61.0, 4.78, 0.00047)};
     const AnnualSaving a = annual_saving(routes, ops, CostRates{});
-    CHECK(a.time_h == doctest::Approx(50.0 * 119355.0 / 3600.0));
-    CHECK(a.fuel_l == doctest::Approx(3.9 * 119355.0));
-    CHECK(a.tyre_mm == doctest::Approx(0.0005 * 119355.0));
-    // The paper reports about 1666 h, 480,000 L and 57 mm.
-    CHECK(a.time_h == doctest::Approx(1666.0).epsilon(0.01));
-    CHECK(a.fuel_l == doctest::Approx(480000.0).epsilon(0.05));
-    CHECK(a.tyre_mm == doctest::Approx(57.0).epsilon(0.05));
+    // Within the rounding of the figures it prints: 1666 to the hour (+-0.5 h is
+    // +-0.015 s a trip), 480 000 to two figures (+-5 000 L), 57 to the mm.
+    CHECK(std::fabs(a.time_h - 1666.0) <= 0.5 + 0.005 * 119355.0 / 3600.0);
+    CHECK(std::fabs(a.fuel_l - 480000.0) <= 5000.0);
+    CHECK(std::fabs(a.tyre_mm - 57.0) <= 0.5 + 0.000005 * 119355.0);
+    // And exactly the mean saving per trip times the trips a year.
+    CHECK(a.time_h == doctest::Approx(50.25 * 119355.0 / 3600.0));
+    CHECK(a.fuel_l == doctest::Approx(4.02 * 119355.0));
+    CHECK(a.tyre_mm == doctest::Approx(0.0004800 * 119355.0));
 }
 
 TEST_CASE("routes weigh in by their share of trips; failed routes do not count") {

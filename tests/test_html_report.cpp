@@ -98,13 +98,21 @@ TEST_CASE("base64 and image headers") {
 TEST_CASE("the report holds both maps, the results, a speed profile per route and the parameters") {
     const std::string html = demo_report();
     CHECK(count(html, "<svg class=\"map\"") == 2);
-    CHECK(count(html, "<svg class=\"chart\"") == 4);
+    CHECK(count(html, "<svg class=\"chart\"") == 4);  // a speed profile a route
+    CHECK(count(html, "<svg class=\"chart sensitivity\"") == 1);
     CHECK(count(html, "data:image/png;base64,") == 1);  // embedded once, drawn twice
     CHECK(count(html, "<use href=\"#site-image\"/>") == 2);
     CHECK(html.find("truck hours") != std::string::npos);
     CHECK(html.find("West &rarr; Front") != std::string::npos);
     CHECK(html.find("Turning circle radius") != std::string::npos);
     CHECK(html.find("@page { size: A4;") != std::string::npos);
+    // What the figures hang on: the sensitivity, the rules in force, our assumptions.
+    CHECK(html.find("What the saving hangs on") != std::string::npos);
+    CHECK(html.find("Rules in force") != std::string::npos);
+    CHECK(html.find("4 of 4 routes reverse from a point set in the project") != std::string::npos);
+    CHECK(html.find("Fastest: the reverse point that makes the trip quickest, with a straight of 15 m") !=
+          std::string::npos);
+    CHECK(html.find("no time is given to the gear change") != std::string::npos);
     // Names are escaped.
     Scene scene = load_project(kDemoDir + "/demo.json").scene;
     scene.pairs[0].name = "<b>West & co</b>";

@@ -142,6 +142,7 @@ void check_same_truck(const TruckParams& a, const TruckParams& b) {
     check_same(a.fuel_tipping_lph, b.fuel_tipping_lph, "fuel_tipping_lph");
     check_same(a.tyre_wear_loaded_mmph, b.tyre_wear_loaded_mmph, "tyre_wear_loaded_mmph");
     check_same(a.tyre_wear_empty_mmph, b.tyre_wear_empty_mmph, "tyre_wear_empty_mmph");
+    check_same(a.gear_change_s, b.gear_change_s, "gear_change_s");
 }
 
 void check_same_site(const Site& a, const Site& b) {
@@ -494,6 +495,7 @@ TEST_CASE("quantities that must not be negative") {
         "truck/fuel_tipping_lph",
         "truck/tyre_wear_loaded_mmph",
         "truck/tyre_wear_empty_mmph",
+        "truck/gear_change_s",
         "operations/trips_per_shift",
         "operations/shifts_per_day",
         "operations/days_per_year",
@@ -781,6 +783,7 @@ TEST_CASE("every section and parameter is written, indented by two spaces") {
         "/truck/fuel_tipping_lph",
         "/truck/tyre_wear_loaded_mmph",
         "/truck/tyre_wear_empty_mmph",
+        "/truck/gear_change_s",
         "/turntable/max_angular_speed_degps",
         "/turntable/angular_acceleration_degps2",
         "/turntable/diameter_m",

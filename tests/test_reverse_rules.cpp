@@ -6,12 +6,12 @@
 #include <vector>
 
 #include "haulpath/approach/reverse_objective.h"
-#include "haulpath/trip/cost_model.h"
 #include "haulpath/approach/reverse_search.h"
 #include "haulpath/approach/reverse_rule.h"
 #include "haulpath/scene/route.h"
 #include "haulpath/scene/scene.h"
 #include "test_support.h"
+#include "trip_oracle.h"
 
 using namespace haulpath;
 using namespace haulpath::test;
@@ -22,20 +22,19 @@ ReverseChoice choose(const Pose& from, const Pose& dump, const Scene& scene, dou
     return choose_reverse_point(from, dump, scene.truck, scene.costs, scene.solver, fixed_m);
 }
 
-// The part of a reversing trip that depends on the reverse point, from the
-// route's phases: the inbound drive (after `fixed_m` of waypoint legs) and the
+// The part of a reversing trip that depends on the reverse point, costed by
+// the test's own oracle (trip_oracle.h, not the library's speed profiles or
+// cost model): the inbound drive (after `fixed_m` of waypoint legs) and the
 // reverse, in seconds or money.
 double approach_value(const Scene& scene, double fixed_m, double forward_m, double reverse_m, bool money_wanted) {
     const TruckParams& t = scene.truck;
-    const LinearLimits forward{mps_from_kmh(t.max_forward_speed_kmh), t.acceleration_mps2, t.deceleration_mps2};
-    const LinearLimits reverse{mps_from_kmh(t.max_reverse_speed_kmh), t.acceleration_mps2, t.deceleration_mps2};
-    std::vector<Phase> phases =
-        drive_phases(fixed_m + forward_m, Boundary::FullSpeed, Boundary::Rest, forward, Gear::Forward, true);
-    const std::vector<Phase> back = drive_phases(reverse_m, Boundary::Rest, Boundary::Rest, reverse, Gear::Reverse, true);
-    phases.insert(phases.end(), back.begin(), back.end());
-    apply_rates(phases, t);
-    const TripCost trip = total(phases, scene.costs);
-    return money_wanted ? trip.cost : trip.time_s;
+    OracleCost c = drive_cost(fixed_m + forward_m, true, false, t.max_forward_speed_kmh / 3.6, t.acceleration_mps2,
+                                t.deceleration_mps2, forward_loaded(t));
+    c += drive_cost(reverse_m, false, false, t.max_reverse_speed_kmh / 3.6, t.acceleration_mps2, t.deceleration_mps2,
+                      reverse_loaded(t));
+    if (!money_wanted) return c.time_s;
+    const CostRates& rates = scene.costs;
+    return c.time_s / 3600.0 * rates.per_truck_hour + c.fuel_l * rates.per_litre_fuel + c.tyre_mm * rates.per_mm_tyre;
 }
 
 struct DenseResult {

@@ -203,3 +203,32 @@ TEST_CASE("a large scene solves completely") {
     REQUIRE(sol.routes.size() == 200);
     for (const RouteResult& r : sol.routes) check_route_geometry(scene, r);
 }
+
+TEST_CASE("a gear change at the reverse point: so many seconds standing, at idle fuel, no tyre, the same path") {
+    Scene scene = two_by_two();
+    const Solution without = solve(scene);
+    scene.truck.gear_change_s = 5.0;
+    const Solution with = solve(scene);
+    for (std::size_t i = 0; i < with.routes.size(); ++i) {
+        const RouteResult& a = without.routes[i];
+        const RouteResult& b = with.routes[i];
+        CAPTURE(b.pair + " -> " + b.dump);
+        // 5 s at Table 1's 53.7 L/h decelerating/idling rate is 0.0745833 L.
+        CHECK(b.reverse.time_s == doctest::Approx(a.reverse.time_s + 5.0));
+        CHECK(b.reverse.fuel_l == doctest::Approx(a.reverse.fuel_l + 5.0 * 53.7 / 3600.0));
+        CHECK(b.reverse.tyre_mm == doctest::Approx(a.reverse.tyre_mm));
+        CHECK(b.reverse.length_m == doctest::Approx(a.reverse.length_m));
+        CHECK(b.reverse.reverse_point == a.reverse.reverse_point);
+        CHECK(b.turntable.time_s == a.turntable.time_s);
+        CHECK(b.saving.time_s == doctest::Approx(a.saving.time_s + 5.0));
+        // The stop sits between braking at the reverse point and reversing.
+        const auto stop = std::find_if(b.reverse.phases.begin(), b.reverse.phases.end(),
+                                       [](const Phase& p) { return p.kind == PhaseKind::GearChange; });
+        REQUIRE(stop != b.reverse.phases.end());
+        CHECK(stop->duration_s == 5.0);
+        CHECK(std::prev(stop)->kind == PhaseKind::Decelerate);
+        CHECK(std::next(stop)->gear == Gear::Reverse);
+    }
+    // None by default: the paper's case has no stop.
+    for (const Phase& p : without.routes[0].reverse.phases) CHECK(p.kind != PhaseKind::GearChange);
+}

@@ -14,6 +14,7 @@
 #include "recovery.h"
 #include "results_table.h"
 #include "selection_edits.h"
+#include "sensitivity_panel.h"
 #include "speed_profile.h"
 #include "toolbar.h"
 
@@ -167,6 +168,12 @@ void drawApp(AppState& state) {
             recordWidget(state.ui, "tab.parameters");
             if (parameters) {
                 drawParametersPanel(state);
+                ImGui::EndTabItem();
+            }
+            const bool sensitivity = ImGui::BeginTabItem("Sensitivity");
+            recordWidget(state.ui, "tab.sensitivity");
+            if (sensitivity) {
+                drawSensitivityPanel(state);
                 ImGui::EndTabItem();
             }
             ImGui::EndTabBar();

@@ -46,6 +46,7 @@ void drawParametersPanel(AppState& state) {
             {"deceleration", "m/s\xc2\xb2", &t.deceleration_mps2, Bound::Positive, "%.3f"},
             {"turning radius", "m", &t.turning_radius_m, Bound::Positive, "%.2f"},
             {"tipping duration", "s", &t.tipping_duration_s, Bound::NonNegative, "%.1f"},
+            {"gear change at the reverse point", "s", &t.gear_change_s, Bound::NonNegative, "%.1f"},
             {"fuel, forward", "L/h", &t.fuel_forward_lph, Bound::NonNegative, "%.1f"},
             {"fuel, reverse", "L/h", &t.fuel_reverse_lph, Bound::NonNegative, "%.1f"},
             {"fuel, accelerating empty", "L/h", &t.fuel_accelerating_forward_empty_lph, Bound::NonNegative, "%.1f"},

@@ -34,6 +34,7 @@ ImU32 bandColour(const PhaseBand& band) {
         case PhaseKind::Cruise: return IM_COL32(55, 60, 72, 255);
         case PhaseKind::Decelerate: return IM_COL32(150, 125, 30, 255);
         case PhaseKind::Rotate: return IM_COL32(110, 60, 160, 255);
+        case PhaseKind::GearChange: return IM_COL32(150, 80, 95, 255);
         case PhaseKind::Tip: return IM_COL32(40, 120, 65, 255);
     }
     return 0;
@@ -47,6 +48,7 @@ const char* bandLabel(const PhaseBand& band) {
         case PhaseKind::Cruise: return "cruise";
         case PhaseKind::Decelerate: return "decel.";
         case PhaseKind::Rotate: return "rotate";
+        case PhaseKind::GearChange: return "gear";
         case PhaseKind::Tip: return "tip";
     }
     return "";

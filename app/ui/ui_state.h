@@ -3,10 +3,12 @@
 // which variants are shown, gestures in progress. No UI state lives in statics.
 #include <map>
 #include <string>
+#include <vector>
 
 #include <imgui.h>
 
 #include "file_browser.h"
+#include "haulpath/scene/sensitivity.h"
 #include "handles.h"
 #include "selection.h"
 #include "view.h"
@@ -38,6 +40,13 @@ struct FieldError {
     std::string message;
 };
 
+// The Sensitivity tab's figures and the scene they were worked out for.
+struct SensitivityView {
+    bool valid = false;
+    Scene scene;
+    std::vector<SensitivityGroup> groups;
+};
+
 struct UiState {
     View view;
     bool view_fitted = false;  // false: fit the site on the next frame
@@ -54,6 +63,7 @@ struct UiState {
     ScaleTool scale_tool;
     std::string status;        // one line at the foot of the canvas
     bool recovery_offered = false;  // a recovery copy awaits the user's answer
+    SensitivityView sensitivity;
     // Screen rectangles of named widgets, recorded only when asked: scripted
     // input (tests, the off-screen shell) finds the fields it types into.
     bool record_widgets = false;

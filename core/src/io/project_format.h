@@ -45,6 +45,7 @@ constexpr NumberField<TruckParams> kTruckFields[] = {
     {"fuel_tipping_lph", &TruckParams::fuel_tipping_lph, Range::NonNegative},
     {"tyre_wear_loaded_mmph", &TruckParams::tyre_wear_loaded_mmph, Range::NonNegative},
     {"tyre_wear_empty_mmph", &TruckParams::tyre_wear_empty_mmph, Range::NonNegative},
+    {"gear_change_s", &TruckParams::gear_change_s, Range::NonNegative},
 };
 
 constexpr NumberField<TurntableParams> kTurntableFields[] = {

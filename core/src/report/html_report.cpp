@@ -3,8 +3,11 @@
 #include <optional>
 
 #include "haulpath/report/route_palette.h"
+#include "haulpath/scene/model_notes.h"
+#include "haulpath/scene/sensitivity.h"
 #include "html_util.h"
 #include "html_map.h"
+#include "html_sensitivity.h"
 #include "html_speed_chart.h"
 
 namespace haulpath {
@@ -59,6 +62,7 @@ std::string parameters_table(const Scene& scene) {
         {"Maximum reverse speed", fmt("%g", t.max_reverse_speed_kmh) + " km/h"},
         {"Acceleration / deceleration", fmt("%g", t.acceleration_mps2) + " / " + fmt("%g", t.deceleration_mps2) + " m/s&sup2;"},
         {"Tipping duration", fmt("%g", t.tipping_duration_s) + " s"},
+        {"Stop to change gear at the reverse point (ours)", fmt("%g", t.gear_change_s) + " s"},
         {"Turning circle radius", fmt("%g", t.turning_radius_m) + " m"},
         {"Turntable maximum angular speed", fmt("%g", tt.max_angular_speed_degps) + " &deg;/s"},
         {"Turntable angular acceleration", fmt("%g", tt.angular_acceleration_degps2) + " &deg;/s&sup2;"},
@@ -107,6 +111,8 @@ table.results th, table.results td { padding: 1mm 1.6mm; text-align: right; font
 table.results th:nth-child(-n+3), table.results td:nth-child(-n+3) { text-align: left; }
 table.results thead th { border-bottom: 1.5px solid #1f2430; }
 table.results tr.first td { border-top: 1px solid #d5d9e0; }
+table.sens th:nth-child(3), table.sens td:nth-child(3) { text-align: right; }
+table.sens td:nth-child(4) { white-space: nowrap; }
 table.results tr.saving td { font-weight: bold; color: #136f3a; }
 td.form { font-family: "DejaVu Sans Mono", monospace; }
 td.error { color: #b3261e; text-align: left; }
@@ -116,20 +122,22 @@ table.params td { padding: 0.8mm 1.6mm; border-bottom: 1px solid #eceef2; font-s
 ul { padding-left: 5mm; }
 )";
 
-std::string assumptions() {
+std::string notes_list(const std::vector<ModelNote>& notes) {
+    std::string out = "<ul>\n";
+    for (const ModelNote& note : notes) out += "<li><b>" + escape(note.topic) + ".</b> " + escape(note.text) + "</li>\n";
+    return out + "</ul>\n";
+}
+
+std::string method() {
     return "<ul>\n"
            "<li>Paths are shortest curvature-constrained paths between directed points (Dubins 1957), at the "
            "truck's turning radius, through the waypoints set for each section.</li>\n"
            "<li>With a turntable the truck enters from any heading within 90&deg; of facing the crusher; the "
            "turntable turns it to the exit bearing before tipping (trapezoidal angular profile).</li>\n"
            "<li>Without one the truck stops at a reverse point and reverses into the dump (Reeds and Shepp 1990, "
-           "one cusp), through the reverse point set in the project where there is one.</li>\n"
-           "<li>The truck reaches the entry at full speed, stops at the dump or reverse point, reverses from rest "
-           "to rest, and leaves the dump from rest; speed profiles are trapezoidal, or shorter where a section "
-           "is too short to reach full speed.</li>\n"
-           "<li>Fuel follows the rate of each phase; tyres wear only while the truck moves, at the loaded rate "
-           "until tipping ends and the empty rate after.</li>\n"
-           "<li>Annual figures weight each route by its share of trips. Money rates are the project's own.</li>\n"
+           "one cusp).</li>\n"
+           "<li>Fuel follows Table 1's rate for each phase; annual figures weight each route by its share of "
+           "trips. Money rates are the project's own.</li>\n"
            "</ul>\n";
 }
 
@@ -206,8 +214,11 @@ std::string report_html(const Scene& scene, const Solution& solution, const Html
                fmt("%.1f", r.turntable.time_s) + " s with a turntable (solid), " + fmt("%.1f", r.reverse.time_s) +
                " s reversing in (dashed)</h3>\n" + html::speed_chart(r, scene.truck, route_colour(static_cast<int>(i))) + "</div>\n";
     }
+    out += "<h2>What the saving hangs on</h2>\n" + html::sensitivity_section(sensitivity(scene), solution.currency);
     out += "<h2>Parameters</h2>\n" + parameters_table(scene);
-    out += "<h2>Assumptions</h2>\n" + assumptions();
+    out += "<h2>The method</h2>\n" + method();
+    out += "<h2>Rules in force</h2>\n" + notes_list(rules_in_force(scene));
+    out += "<h2>Assumptions of ours, not the paper's</h2>\n" + notes_list(our_assumptions(scene));
     out += "</body></html>\n";
     return out;
 }

@@ -20,6 +20,7 @@ const char* band_colour(const PhaseBand& band) {
         case PhaseKind::Cruise: return "#9aa3b2";
         case PhaseKind::Decelerate: return "#c9a063";
         case PhaseKind::Rotate: return "#8e6bbf";
+        case PhaseKind::GearChange: return "#b5838d";
         case PhaseKind::Tip: return "#5aa469";
     }
     return "#999";

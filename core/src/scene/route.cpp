@@ -136,9 +136,11 @@ VariantResult reverse_variant(const Scene& scene, const EntryExitPair& pair, con
     v.reverse_point = approach.reverse_point;
     Section reverse{SectionKind::Reverse, approach.reverse.form(), approach.reverse, Gear::Reverse};
     v.form = display_form(inbound.form) + "|" + display_form(reverse.form) + " / " + display_form(outbound.form);
-    // Full speed at the entry, stopped at the reverse point; reverse from rest to rest.
+    // Full speed at the entry, stopped at the reverse point (for the gear change,
+    // when the project gives it a time); reverse from rest to rest.
     v.phases = drive_phases(inbound.path.length_m(), Boundary::FullSpeed, Boundary::Rest, limits.forward,
                             Gear::Forward, true);
+    if (scene.truck.gear_change_s > 0.0) v.phases.push_back(still_phase(PhaseKind::GearChange, scene.truck.gear_change_s));
     append_phases(v.phases, drive_phases(reverse.path.length_m(), Boundary::Rest, Boundary::Rest,
                                          limits.reverse, Gear::Reverse, true));
     v.sections.push_back(inbound);

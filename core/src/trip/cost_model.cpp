@@ -12,7 +12,8 @@ double fuel_rate_lph(const Phase& phase, const TruckParams& truck) {
         case PhaseKind::Cruise:
             return phase.gear == Gear::Forward ? truck.fuel_forward_lph : truck.fuel_reverse_lph;
         case PhaseKind::Decelerate:
-        case PhaseKind::Rotate: return truck.fuel_decelerating_idling_lph;
+        case PhaseKind::Rotate:
+        case PhaseKind::GearChange: return truck.fuel_decelerating_idling_lph;
         case PhaseKind::Tip: return truck.fuel_tipping_lph;
     }
     return 0.0;
@@ -20,7 +21,9 @@ double fuel_rate_lph(const Phase& phase, const TruckParams& truck) {
 
 namespace {
 
-bool moving(const Phase& phase) { return phase.kind != PhaseKind::Rotate && phase.kind != PhaseKind::Tip; }
+bool moving(const Phase& phase) {
+    return phase.kind != PhaseKind::Rotate && phase.kind != PhaseKind::GearChange && phase.kind != PhaseKind::Tip;
+}
 
 }  // namespace
 

@@ -11,6 +11,7 @@ const char* phase_name(PhaseKind kind) {
         case PhaseKind::Cruise: return "cruise";
         case PhaseKind::Decelerate: return "decelerate";
         case PhaseKind::Rotate: return "rotate";
+        case PhaseKind::GearChange: return "gear change";
         case PhaseKind::Tip: return "tip";
     }
     return "?";

@@ -11,7 +11,7 @@ bool operator==(const TruckParams& a, const TruckParams& b) {
            a.fuel_accelerating_reverse_loaded_lph == b.fuel_accelerating_reverse_loaded_lph &&
            a.fuel_decelerating_idling_lph == b.fuel_decelerating_idling_lph &&
            a.fuel_tipping_lph == b.fuel_tipping_lph && a.tyre_wear_loaded_mmph == b.tyre_wear_loaded_mmph &&
-           a.tyre_wear_empty_mmph == b.tyre_wear_empty_mmph;
+           a.tyre_wear_empty_mmph == b.tyre_wear_empty_mmph && a.gear_change_s == b.gear_change_s;
 }
 
 }  // namespace haulpath

@@ -9,3 +9,4 @@
 #include "haulpath/report/results_json.h"
 #include "haulpath/report/results_table.h"
 #include "haulpath/report/route_palette.h"
+#include "haulpath/report/sensitivity_report.h"

@@ -3,9 +3,11 @@
 #pragma once
 
 #include "haulpath/scene/calibration.h"
+#include "haulpath/scene/model_notes.h"
 #include "haulpath/scene/route.h"
 #include "haulpath/scene/scene.h"
 #include "haulpath/scene/scene_edits.h"
+#include "haulpath/scene/sensitivity.h"
 #include "haulpath/scene/solution.h"
 #include "haulpath/scene/solve.h"
 #include "haulpath/scene/solve_cache.h"

@@ -7,7 +7,8 @@
 
 namespace haulpath {
 
-enum class PhaseKind { Accelerate, Cruise, Decelerate, Rotate, Tip };
+// GearChange: stopped at the reverse point while the driver changes gear.
+enum class PhaseKind { Accelerate, Cruise, Decelerate, Rotate, GearChange, Tip };
 
 const char* phase_name(PhaseKind kind);
 

@@ -19,6 +19,9 @@ struct TruckParams {
     double fuel_tipping_lph = 211.7;
     double tyre_wear_loaded_mmph = 0.0231;
     double tyre_wear_empty_mmph = 0.0119;
+    // Ours, not Table 1's: the time the truck stands at the reverse point while
+    // the driver changes gear. 0 keeps the paper's case, which has no such stop.
+    double gear_change_s = 0.0;
 };
 
 bool operator==(const TruckParams& a, const TruckParams& b);
