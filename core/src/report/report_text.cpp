@@ -54,4 +54,15 @@ std::string cost_label(const std::string& currency, char separator) {
     return currency.empty() ? "cost" : "cost" + std::string(1, separator) + currency;
 }
 
+// RFC 4180: a field with a comma, quote or line break is quoted, quotes doubled.
+std::string csv_field(const std::string& text) {
+    if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+    std::string quoted = "\"";
+    for (char c : text) {
+        if (c == '"') quoted += '"';
+        quoted += c;
+    }
+    return quoted + '"';
+}
+
 }  // namespace haulpath::report_text

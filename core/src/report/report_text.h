@@ -21,4 +21,7 @@ std::string route_label(const RouteResult& route);
 // "cost AUD" in the table, "cost_AUD" in the CSV header; just "cost" without a currency.
 std::string cost_label(const std::string& currency, char separator);
 
+// RFC 4180: a field with a comma, quote or line break is quoted, quotes doubled.
+std::string csv_field(const std::string& text);
+
 }  // namespace haulpath::report_text

@@ -23,17 +23,6 @@ std::string range_text(const SensitivityCase& c) {
     return fixed(c.min_time_s, 1) + " to " + fixed(c.max_time_s, 1);
 }
 
-// RFC 4180: quote a field with a comma, quote or line break, doubling quotes.
-std::string csv_field(const std::string& text) {
-    if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
-    std::string quoted = "\"";
-    for (char ch : text) {
-        if (ch == '"') quoted += '"';
-        quoted += ch;
-    }
-    return quoted + '"';
-}
-
 }  // namespace
 
 std::string sensitivity_table(const std::vector<SensitivityGroup>& groups, const std::string& currency) {
