@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "haulpath/io/atomic_file.h"
+#include "haulpath/io/image_path.h"
 #include "haulpath/report/dxf_export.h"
 #include "haulpath/report/html_report.h"
 #include "haulpath/io/project_file.h"
@@ -196,9 +197,8 @@ int run_export(const Args& args, Streams io) {
 // The site image's bytes, or "" (with a warning already given by the loader)
 // when the project has none or it cannot be read.
 std::string site_image_bytes(const std::string& project_file, const haulpath::Scene& scene) {
-    if (scene.site.image.empty()) return "";
-    const std::filesystem::path image =
-        std::filesystem::path(project_file).parent_path() / std::filesystem::path(scene.site.image);
+    const std::string image = haulpath::resolve_image_path(scene.site.image, haulpath::project_directory(project_file));
+    if (image.empty()) return "";
     std::ifstream in(image, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }

@@ -72,10 +72,10 @@ std::optional<SiteImage> site_image(const Scene& scene, const std::string& bytes
     const std::optional<ImageSize> size = image_size(bytes);
     const double mpp = scene.site.calibration.metres_per_pixel();
     if (!size || !std::isfinite(mpp) || mpp <= 0.0) return std::nullopt;
-    const Calibration& c = scene.site.calibration;
-    // Pixel rows run down the image, north is up (DESIGN.md conventions).
-    const Frame extent{-c.origin_x_px * mpp, (size->width_px - c.origin_x_px) * mpp,
-                       (c.origin_y_px - size->height_px) * mpp, c.origin_y_px * mpp};
+    // The image's top-left and bottom-right corners in the world.
+    const Vec2 top_left = world_from_image_pixel(scene.site.calibration, 0.0, 0.0);
+    const Vec2 bottom_right = world_from_image_pixel(scene.site.calibration, size->width_px, size->height_px);
+    const Frame extent{top_left.x_m, bottom_right.x_m, bottom_right.y_m, top_left.y_m};
     return SiteImage{std::string("data:") + image_mime_type(bytes) + ";base64," + base64(bytes), extent};
 }
 
