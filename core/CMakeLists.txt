@@ -22,6 +22,7 @@ set(HAULPATH_CORE_SOURCES
   src/approach/turntable_entry.cpp
   src/approach/turntable_entry_exact.cpp
   src/scene/calibration.cpp
+  src/scene/limits.cpp
   src/scene/model_notes.cpp
   src/scene/route.cpp
   src/scene/scene.cpp

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -459,60 +460,103 @@ TEST_CASE("numbers beyond the range of a double are rejected where they are") {
     CHECK(error_of("1e400") == "site.json: /: expected a finite number");
 }
 
-TEST_CASE("quantities that must be positive") {
-    CHECK(error_of(project(R"("truck": {"turning_radius_m": -3})")) ==
-          "site.json: /truck/turning_radius_m: must be greater than 0, got -3");
-    const std::vector<std::string> pointers = {
-        "truck/max_forward_speed_kmh",
-        "truck/max_reverse_speed_kmh",
-        "truck/acceleration_mps2",
-        "truck/deceleration_mps2",
-        "truck/turning_radius_m",
-        "turntable/max_angular_speed_degps",
-        "turntable/angular_acceleration_degps2",
-        "turntable/diameter_m",
+// The plausible range of every number, as the README's parameter tables state
+// them: (lowest, highest, whether the lowest itself is excluded, unit).
+struct RangeCase {
+    std::string pointer;
+    std::string section_json;  // how to write the value at `pointer`, with VALUE for it
+    double lo, hi;
+    bool lo_excluded;
+    std::string text;          // the range as the message words it
+};
+
+std::vector<RangeCase> range_cases() {
+    const auto field = [](const std::string& section, const std::string& key, double lo, double hi, bool excluded,
+                          const std::string& text) {
+        return RangeCase{"/" + section + "/" + key, "\"" + section + "\": {\"" + key + "\": VALUE}", lo, hi, excluded, text};
     };
-    for (const std::string& pointer : pointers) {
-        const std::string section = pointer.substr(0, pointer.find('/'));
-        const std::string key = pointer.substr(pointer.find('/') + 1);
-        CAPTURE(pointer);
-        CHECK(error_of(project("\"" + section + "\": {\"" + key + "\": 0}")) ==
-              "site.json: /" + pointer + ": must be greater than 0, got 0");
-        CHECK(error_of(project("\"" + section + "\": {\"" + key + "\": 1e-300}")).empty());
-    }
-    CHECK(error_of(project(R"("site": {"calibration": {"distance_m": -0.5}})")) ==
-          "site.json: /site/calibration/distance_m: must be greater than 0, got -0.5");
+    std::vector<RangeCase> cases = {
+        field("truck", "max_forward_speed_kmh", 0, 200, true, "greater than 0 and at most 200 km/h"),
+        field("truck", "max_reverse_speed_kmh", 0, 200, true, "greater than 0 and at most 200 km/h"),
+        field("truck", "acceleration_mps2", 0, 20, true, "greater than 0 and at most 20 m/s^2"),
+        field("truck", "deceleration_mps2", 0, 20, true, "greater than 0 and at most 20 m/s^2"),
+        field("truck", "tipping_duration_s", 0, 3600, false, "from 0 to 3600 s"),
+        field("truck", "turning_radius_m", 1, 1000, false, "from 1 to 1000 m"),
+        field("truck", "gear_change_s", 0, 3600, false, "from 0 to 3600 s"),
+        field("turntable", "max_angular_speed_degps", 0, 360, true, "greater than 0 and at most 360 degrees/s"),
+        field("turntable", "angular_acceleration_degps2", 0, 360, true, "greater than 0 and at most 360 degrees/s^2"),
+        field("turntable", "diameter_m", 0, 200, true, "greater than 0 and at most 200 m"),
+        field("operations", "trips_per_shift", 0, 100000, false, "from 0 to 100000 trips"),
+        field("operations", "shifts_per_day", 0, 24, false, "from 0 to 24 shifts"),
+        field("operations", "days_per_year", 0, 366, false, "from 0 to 366 days"),
+        field("costs", "per_truck_hour", 0, 1e7, false, "from 0 to 10000000 per hour"),
+        field("costs", "per_litre_fuel", 0, 1e5, false, "from 0 to 100000 per litre"),
+        field("costs", "per_mm_tyre", 0, 1e9, false, "from 0 to 1000000000 per mm"),
+        field("solver", "min_reverse_straight_m", 0, 1000, false, "from 0 to 1000 m"),
+        field("solver", "max_reverse_length_m", 0, 10000, true, "greater than 0 and at most 10000 m"),
+        {"/site/calibration/distance_m", R"("site": {"calibration": {"distance_m": VALUE}})", 0, 1e7, true,
+         "greater than 0 and at most 10000000 m"},
+        {"/site/calibration/origin/x_px", R"("site": {"calibration": {"origin": {"x_px": VALUE}}})", -1e7, 1e7, false,
+         "from -10000000 to 10000000 pixels"},
+        {"/routes/0/trip_share", R"("routes": [{"pair": "West", "dump": "Front", "trip_share": VALUE}])", 0, 1e6, false,
+         "from 0 to 1000000"},
+        {"/dumps/0/x_m", R"("dumps": [{"name": "Front", "x_m": VALUE, "y_m": 0, "bearing_deg": 180}])", -1e6, 1e6,
+         false, "from -1000000 to 1000000 m"},
+        {"/pairs/0/entry/bearing_deg",
+         R"("pairs": [{"name": "West", "entry": {"x_m": 0, "y_m": 0, "bearing_deg": VALUE}, "exit": {"x_m": 0, "y_m": 0, "bearing_deg": 0}}])",
+         -1e6, 1e6, false, "from -1000000 to 1000000 degrees"},
+    };
+    for (const char* key : {"fuel_forward_lph", "fuel_reverse_lph", "fuel_accelerating_forward_empty_lph",
+                            "fuel_accelerating_reverse_loaded_lph", "fuel_decelerating_idling_lph", "fuel_tipping_lph"})
+        cases.push_back(field("truck", key, 0, 10000, false, "from 0 to 10000 L/h"));
+    for (const char* key : {"tyre_wear_loaded_mmph", "tyre_wear_empty_mmph"})
+        cases.push_back(field("truck", key, 0, 10, false, "from 0 to 10 mm/h"));
+    return cases;
 }
 
-TEST_CASE("quantities that must not be negative") {
-    const std::vector<std::string> pointers = {
-        "truck/tipping_duration_s",
-        "truck/fuel_forward_lph",
-        "truck/fuel_reverse_lph",
-        "truck/fuel_accelerating_forward_empty_lph",
-        "truck/fuel_accelerating_reverse_loaded_lph",
-        "truck/fuel_decelerating_idling_lph",
-        "truck/fuel_tipping_lph",
-        "truck/tyre_wear_loaded_mmph",
-        "truck/tyre_wear_empty_mmph",
-        "truck/gear_change_s",
-        "operations/trips_per_shift",
-        "operations/shifts_per_day",
-        "operations/days_per_year",
-        "costs/per_truck_hour",
-        "costs/per_litre_fuel",
-        "costs/per_mm_tyre",
-    };
-    for (const std::string& pointer : pointers) {
-        const std::string section = pointer.substr(0, pointer.find('/'));
-        const std::string key = pointer.substr(pointer.find('/') + 1);
-        CAPTURE(pointer);
-        CHECK(error_of(project("\"" + section + "\": {\"" + key + "\": -1}")) ==
-              "site.json: /" + pointer + ": must be at least 0, got -1");
-        CHECK(error_of(project("\"" + section + "\": {\"" + key + "\": 0}")).empty());
+std::string with_value(const RangeCase& c, const std::string& value) {
+    std::string text = c.section_json;
+    text.replace(text.find("VALUE"), 5, value);
+    return text;
+}
+
+// A whole project around one section: the pair and dump that routes name,
+// unless the section is the pairs or dumps themselves.
+std::string project_with(const std::string& section) {
+    std::string text = "{\"haulpath_project\": 1, " + section;
+    if (section.rfind("\"pairs\"", 0) != 0)
+        text += R"(, "pairs": [{"name": "West", "entry": {"x_m": 0, "y_m": 0, "bearing_deg": 0}, "exit": {"x_m": 0, "y_m": 0, "bearing_deg": 0}}])";
+    if (section.rfind("\"dumps\"", 0) != 0) text += R"(, "dumps": [{"name": "Front", "x_m": 0, "y_m": 0, "bearing_deg": 180}])";
+    return text + "}";
+}
+
+std::string shown(double value) {
+    std::ostringstream out;
+    out << nlohmann::json(value).dump();
+    return out.str();
+}
+
+TEST_CASE("every number has a plausible range: its ends load, beyond them the message gives the range") {
+    for (const RangeCase& c : range_cases()) {
+        CAPTURE(c.pointer);
+        const auto error_with = [&](double value) {
+            return error_of(project_with(with_value(c, nlohmann::json(value).dump())));
+        };
+        CHECK(error_with(c.hi).empty());
+        const double above = c.hi + std::max(1.0, std::fabs(c.hi) * 1e-6);
+        CHECK(error_with(above) == "site.json: " + c.pointer + ": must be " + c.text + ", got " + shown(above));
+        CHECK(error_with(1e308) == "site.json: " + c.pointer + ": must be " + c.text + ", got 1e+308");
+        const double below = c.lo - std::max(1.0, std::fabs(c.lo) * 1e-6);
+        CHECK(error_with(below) == "site.json: " + c.pointer + ": must be " + c.text + ", got " + shown(below));
+        if (c.lo_excluded) {
+            CHECK(error_with(c.lo) == "site.json: " + c.pointer + ": must be " + c.text + ", got " + shown(c.lo));
+            CHECK(error_with(c.lo + 1e-9).empty());
+        } else {
+            CHECK(error_with(c.lo).empty());
+        }
     }
-    CHECK(error_of(project_with_routes(R"([{"pair": "West", "dump": "Front", "trip_share": -0.25}])")) ==
-          "site.json: /routes/0/trip_share: must be at least 0, got -0.25");
+    CHECK(error_of(project(R"("truck": {"turning_radius_m": -3})")) ==
+          "site.json: /truck/turning_radius_m: must be from 1 to 1000 m, got -3");
 }
 
 TEST_CASE("calibration points must differ") {
@@ -542,11 +586,11 @@ TEST_CASE("the solver's rules take their words, the limits a number or null") {
     CHECK(error_of(project(R"("solver": {"reverse_point": null})")) ==
           R"(site.json: /solver/reverse_point: expected "paper", "fastest" or "cheapest", got null)");
     CHECK(error_of(project(R"("solver": {"min_reverse_straight_m": -1})")) ==
-          "site.json: /solver/min_reverse_straight_m: must be at least 0, got -1");
+          "site.json: /solver/min_reverse_straight_m: must be from 0 to 1000 m, got -1");
     CHECK(error_of(project(R"("solver": {"min_reverse_straight_m": "15"})")) ==
           R"(site.json: /solver/min_reverse_straight_m: expected a number or null, got "15")");
     CHECK(error_of(project(R"("solver": {"max_reverse_length_m": 0})")) ==
-          "site.json: /solver/max_reverse_length_m: must be greater than 0, got 0");
+          "site.json: /solver/max_reverse_length_m: must be greater than 0 and at most 10000 m, got 0");
     CHECK(error_of(project(R"("solver": {"max_reverse_length_m": [40]})")) ==
           "site.json: /solver/max_reverse_length_m: expected a number or null, got [40]");
 
@@ -651,7 +695,7 @@ TEST_CASE("load_project names the file as given in its messages") {
     std::ofstream(path)
         << R"({"haulpath_project": 1, "pairs": [], "dumps": [], "truck": {"acceleration_mps2": 0}})";
     CHECK(load_error_of(path.string()) ==
-          path.string() + ": /truck/acceleration_mps2: must be greater than 0, got 0");
+          path.string() + ": /truck/acceleration_mps2: must be greater than 0 and at most 20 m/s^2, got 0");
 }
 
 // ---------------------------------------------------------------------------
@@ -848,49 +892,57 @@ TEST_CASE("any bearing read from a file is written back to the same heading") {
     std::uniform_real_distribution<double> any_bearing(-720.0, 720.0);
     std::uniform_int_distribution<int> whole_bearing(0, 359);
     std::uniform_real_distribution<double> near_zero(-1e-6, 1e-6);
-    Scene scene;
-    for (int i = 0; i < 3000; ++i) {
-        double bearing_deg = any_bearing(random);
-        if (i % 3 == 1) bearing_deg = whole_bearing(random) + near_zero(random);
-        if (i % 3 == 2) bearing_deg = whole_bearing(random) * 0.25;
-        scene.dumps.push_back({"d" + std::to_string(i), {0.0, 0.0, heading_from_bearing_rad(bearing_deg)}});
-    }
-    const Scene reread = round_trip(scene);
-    REQUIRE(reread.dumps.size() == scene.dumps.size());
-    for (std::size_t i = 0; i < scene.dumps.size(); ++i) {
-        CAPTURE(i);
-        check_same(reread.dumps[i].pose.heading_rad, scene.dumps[i].pose.heading_rad, "heading_rad");
+    for (int part = 0; part < 3; ++part) {  // a project holds at most 1000 dumps
+        Scene scene;
+        for (int i = 0; i < 1000; ++i) {
+            double bearing_deg = any_bearing(random);
+            if (i % 3 == 1) bearing_deg = whole_bearing(random) + near_zero(random);
+            if (i % 3 == 2) bearing_deg = whole_bearing(random) * 0.25;
+            scene.dumps.push_back({"d" + std::to_string(i), {0.0, 0.0, heading_from_bearing_rad(bearing_deg)}});
+        }
+        const Scene reread = round_trip(scene);
+        REQUIRE(reread.dumps.size() == scene.dumps.size());
+        for (std::size_t i = 0; i < scene.dumps.size(); ++i) {
+            CAPTURE(i);
+            check_same(reread.dumps[i].pose.heading_rad, scene.dumps[i].pose.heading_rad, "heading_rad");
+        }
     }
 }
 
 TEST_CASE("any heading survives a save within a few ulps, and exactly from then on") {
     std::mt19937_64 random(7);
     std::uniform_real_distribution<double> any_heading(0.0, kTwoPi);
-    Scene scene;
-    for (int i = 0; i < 3000; ++i) {
-        scene.dumps.push_back({"d" + std::to_string(i), {0.0, 0.0, any_heading(random)}});
-    }
-    const Scene once = round_trip(scene);
-    const Scene twice = round_trip(once);
-    for (std::size_t i = 0; i < scene.dumps.size(); ++i) {
-        CAPTURE(i);
-        CHECK(std::fabs(once.dumps[i].pose.heading_rad - scene.dumps[i].pose.heading_rad) <= 4e-15);
-        check_same(twice.dumps[i].pose.heading_rad, once.dumps[i].pose.heading_rad, "heading_rad");
+    for (int part = 0; part < 3; ++part) {  // a project holds at most 1000 dumps
+        Scene scene;
+        for (int i = 0; i < 1000; ++i) {
+            scene.dumps.push_back({"d" + std::to_string(i), {0.0, 0.0, any_heading(random)}});
+        }
+        const Scene once = round_trip(scene);
+        const Scene twice = round_trip(once);
+        for (std::size_t i = 0; i < scene.dumps.size(); ++i) {
+            CAPTURE(i);
+            CHECK(std::fabs(once.dumps[i].pose.heading_rad - scene.dumps[i].pose.heading_rad) <= 4e-15);
+            check_same(twice.dumps[i].pose.heading_rad, once.dumps[i].pose.heading_rad, "heading_rad");
+        }
     }
 }
 
 TEST_CASE("awkward numbers survive a round trip") {
     Scene scene;
-    scene.truck.turning_radius_m = 0.1 + 0.2;
+    scene.truck.turning_radius_m = 10.1 + 0.2;
     scene.truck.tyre_wear_loaded_mmph = 1e-300;
-    scene.costs.per_mm_tyre = 1e300;
-    scene.costs.per_truck_hour = 1152921504606846976.0;  // 2^60: whole, but beyond 2^53
-    scene.operations.days_per_year = 123456789.0;
+    scene.costs.per_mm_tyre = 999999999.99999988;
+    scene.costs.per_truck_hour = 9999999.0;
+    scene.operations.days_per_year = 365.2425;
     scene.site.calibration.ax_px = -0.0;
     scene.site.calibration.origin_x_px = -12345.678901234567;
-    scene.pairs.push_back({"Ünïcødé \"pair\"", {-1e-9, 3.0, 2.0}, {1e9, -4.5, 6.0}});
+    scene.pairs.push_back({"Ünïcødé \"pair\"", {-1e-9, 3.0, 2.0}, {999999.99999999988, -4.5, 6.0}});
     scene.dumps.push_back({"tab\there", {0.0, 0.0, heading_from_bearing_rad(-1e-12)}});
     check_same_scene(round_trip(scene), scene);
+    // The writer keeps whole numbers beyond 2^53 as they are, though no field allows them.
+    Scene large;
+    large.costs.per_truck_hour = 1152921504606846976.0;  // 2^60
+    CHECK(serialize_project(large).find("\"per_truck_hour\": 1.152921504606847e+18") != std::string::npos);
 }
 
 TEST_CASE("text that is not UTF-8 cannot be saved") {
@@ -959,4 +1011,70 @@ TEST_CASE("a failed save throws and leaves nothing behind") {
           in_the_way.string() + ": cannot save: Is a directory");
     CHECK(entries(dir.path()) == std::vector<std::string>{"site.json"});
     CHECK(fs::is_directory(in_the_way));
+}
+
+// ---------------------------------------------------------------------------
+// Bounds on the file itself
+
+TEST_CASE("counts have their limits: pairs, dumps, the routes they make, waypoints") {
+    const auto pose_json = [](int i) {
+        return "{\"x_m\": " + std::to_string(i) + ", \"y_m\": 0, \"bearing_deg\": 0}";
+    };
+    const auto list = [](int count, const std::function<std::string(int)>& item) {
+        std::string text = "[";
+        for (int i = 0; i < count; ++i) text += (i ? ", " : "") + item(i);
+        return text + "]";
+    };
+    const auto pairs = [&](int count) {
+        return list(count, [&](int i) {
+            return "{\"name\": \"P" + std::to_string(i) + "\", \"entry\": " + pose_json(i) + ", \"exit\": " + pose_json(i) + "}";
+        });
+    };
+    const auto dumps = [&](int count) {
+        return list(count, [&](int i) { return "{\"name\": \"D" + std::to_string(i) + "\", \"x_m\": 0, \"y_m\": 0, \"bearing_deg\": 0}"; });
+    };
+    const auto file = [](const std::string& p, const std::string& d, const std::string& more = "") {
+        return "{\"haulpath_project\": 1, \"pairs\": " + p + ", \"dumps\": " + d + more + "}";
+    };
+    CHECK(error_of(file(pairs(1001), dumps(1))) == "site.json: /pairs: at most 1000 pairs, got 1001");
+    CHECK(error_of(file(pairs(1), dumps(1001))) == "site.json: /dumps: at most 1000 dumps, got 1001");
+    CHECK(error_of(file(pairs(100), dumps(101))) ==
+          "site.json: /dumps: 100 pairs and 101 dumps make 10100 routes; at most 10000");
+    CHECK(error_of(file(pairs(100), dumps(100))).empty());
+    CHECK(error_of(file(pairs(50), dumps(20))).empty());
+    const std::string waypoints =
+        ", \"routes\": [{\"pair\": \"P0\", \"dump\": \"D0\", \"waypoints\": {\"outbound\": " + list(101, pose_json) + "}}]";
+    CHECK(error_of(file(pairs(1), dumps(1), waypoints)) ==
+          "site.json: /routes/0/waypoints/outbound: at most 100 waypoints in a list, got 101");
+}
+
+TEST_CASE("text has its limits: names, the currency, the image path") {
+    const std::string long_name(201, 'n');
+    CHECK(error_of(project(R"("dumps": [{"name": ")" + long_name + R"(", "x_m": 0, "y_m": 0, "bearing_deg": 0}])")) ==
+          "site.json: /dumps/0/name: must be at most 200 bytes long, got 201");
+    CHECK(error_of(project(R"("costs": {"currency": "AUSTRALIAN DOLLARS"})")) ==
+          "site.json: /costs/currency: must be at most 16 bytes long, got 18");
+    CHECK(error_of(project("\"site\": {\"image\": \"" + std::string(4097, 'i') + "\"}")) ==
+          "site.json: /site/image: must be at most 4096 bytes long, got 4097");
+}
+
+TEST_CASE("a file nested too deep, or too large, is refused before it is parsed") {
+    // Deep nesting, at the top, under an unknown key and inside the pairs: the
+    // message gives where the 65th level opens.
+    const std::string deep = std::string(80000, '[') + std::string(80000, ']');
+    CHECK(error_of(deep) == "site.json: line 1, column 65: nested more than 64 levels deep");
+    CHECK(error_of(project("\"extra\": " + deep)).find(": nested more than 64 levels deep") != std::string::npos);
+    CHECK(error_of(project("\"pairs\": " + deep)).find(": nested more than 64 levels deep") != std::string::npos);
+    // Brackets inside strings are text, not nesting.
+    CHECK(error_of(project("\"costs\": {\"currency\": \"" + std::string(10, '[') + "\"}")).empty());
+    CHECK(error_of(project("\"extra\": " + std::string(60, '[') + std::string(60, ']'))).empty());
+
+    TempDir dir;
+    const std::string path = (dir.path() / "big.json").string();
+    {
+        std::ofstream out(path);
+        out << "{\"haulpath_project\": 1, \"pairs\": [], \"dumps\": [], \"extra\": \"";
+        out << std::string(17u << 20, 'x') << "\"}";
+    }
+    CHECK(load_error_of(path) == path + ": larger than 16 MiB, the most a project file may be");
 }

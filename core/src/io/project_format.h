@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "haulpath/scene/limits.h"
 #include "haulpath/scene/scene.h"
 
 namespace haulpath::project_format {
@@ -16,8 +17,6 @@ namespace haulpath::project_format {
 // top-down like the format description and unknown objects come back unchanged.
 using Json = nlohmann::ordered_json;
 
-enum class Range { Any, Positive, NonNegative };
-
 // The parameter sections: one table per struct drives both reading and writing,
 // so the two cannot drift apart.
 
@@ -25,46 +24,45 @@ template <class Params>
 struct NumberField {
     const char* key;
     double Params::*member;
-    Range range;
+    ValueRange range;
 };
 
 constexpr NumberField<TruckParams> kTruckFields[] = {
-    {"max_forward_speed_kmh", &TruckParams::max_forward_speed_kmh, Range::Positive},
-    {"max_reverse_speed_kmh", &TruckParams::max_reverse_speed_kmh, Range::Positive},
-    {"acceleration_mps2", &TruckParams::acceleration_mps2, Range::Positive},
-    {"deceleration_mps2", &TruckParams::deceleration_mps2, Range::Positive},
-    {"tipping_duration_s", &TruckParams::tipping_duration_s, Range::NonNegative},
-    {"turning_radius_m", &TruckParams::turning_radius_m, Range::Positive},
-    {"fuel_forward_lph", &TruckParams::fuel_forward_lph, Range::NonNegative},
-    {"fuel_reverse_lph", &TruckParams::fuel_reverse_lph, Range::NonNegative},
-    {"fuel_accelerating_forward_empty_lph", &TruckParams::fuel_accelerating_forward_empty_lph,
-     Range::NonNegative},
-    {"fuel_accelerating_reverse_loaded_lph", &TruckParams::fuel_accelerating_reverse_loaded_lph,
-     Range::NonNegative},
-    {"fuel_decelerating_idling_lph", &TruckParams::fuel_decelerating_idling_lph, Range::NonNegative},
-    {"fuel_tipping_lph", &TruckParams::fuel_tipping_lph, Range::NonNegative},
-    {"tyre_wear_loaded_mmph", &TruckParams::tyre_wear_loaded_mmph, Range::NonNegative},
-    {"tyre_wear_empty_mmph", &TruckParams::tyre_wear_empty_mmph, Range::NonNegative},
-    {"gear_change_s", &TruckParams::gear_change_s, Range::NonNegative},
+    {"max_forward_speed_kmh", &TruckParams::max_forward_speed_kmh, limits::kSpeedKmh},
+    {"max_reverse_speed_kmh", &TruckParams::max_reverse_speed_kmh, limits::kSpeedKmh},
+    {"acceleration_mps2", &TruckParams::acceleration_mps2, limits::kAccelerationMps2},
+    {"deceleration_mps2", &TruckParams::deceleration_mps2, limits::kAccelerationMps2},
+    {"tipping_duration_s", &TruckParams::tipping_duration_s, limits::kDurationS},
+    {"turning_radius_m", &TruckParams::turning_radius_m, limits::kTurningRadiusM},
+    {"fuel_forward_lph", &TruckParams::fuel_forward_lph, limits::kFuelRateLph},
+    {"fuel_reverse_lph", &TruckParams::fuel_reverse_lph, limits::kFuelRateLph},
+    {"fuel_accelerating_forward_empty_lph", &TruckParams::fuel_accelerating_forward_empty_lph, limits::kFuelRateLph},
+    {"fuel_accelerating_reverse_loaded_lph", &TruckParams::fuel_accelerating_reverse_loaded_lph, limits::kFuelRateLph},
+    {"fuel_decelerating_idling_lph", &TruckParams::fuel_decelerating_idling_lph, limits::kFuelRateLph},
+    {"fuel_tipping_lph", &TruckParams::fuel_tipping_lph, limits::kFuelRateLph},
+    {"tyre_wear_loaded_mmph", &TruckParams::tyre_wear_loaded_mmph, limits::kTyreWearMmph},
+    {"tyre_wear_empty_mmph", &TruckParams::tyre_wear_empty_mmph, limits::kTyreWearMmph},
+    {"gear_change_s", &TruckParams::gear_change_s, limits::kDurationS},
 };
 
 constexpr NumberField<TurntableParams> kTurntableFields[] = {
-    {"max_angular_speed_degps", &TurntableParams::max_angular_speed_degps, Range::Positive},
-    {"angular_acceleration_degps2", &TurntableParams::angular_acceleration_degps2, Range::Positive},
-    {"diameter_m", &TurntableParams::diameter_m, Range::Positive},
+    {"max_angular_speed_degps", &TurntableParams::max_angular_speed_degps, limits::kAngularSpeedDegps},
+    {"angular_acceleration_degps2", &TurntableParams::angular_acceleration_degps2,
+     limits::kAngularAccelerationDegps2},
+    {"diameter_m", &TurntableParams::diameter_m, limits::kDiameterM},
 };
 
 constexpr NumberField<OperationsParams> kOperationsFields[] = {
-    {"trips_per_shift", &OperationsParams::trips_per_shift, Range::NonNegative},
-    {"shifts_per_day", &OperationsParams::shifts_per_day, Range::NonNegative},
-    {"days_per_year", &OperationsParams::days_per_year, Range::NonNegative},
+    {"trips_per_shift", &OperationsParams::trips_per_shift, limits::kTripsPerShift},
+    {"shifts_per_day", &OperationsParams::shifts_per_day, limits::kShiftsPerDay},
+    {"days_per_year", &OperationsParams::days_per_year, limits::kDaysPerYear},
 };
 
 // `currency`, a string, is read and written beside these.
 constexpr NumberField<CostRates> kCostFields[] = {
-    {"per_truck_hour", &CostRates::per_truck_hour, Range::NonNegative},
-    {"per_litre_fuel", &CostRates::per_litre_fuel, Range::NonNegative},
-    {"per_mm_tyre", &CostRates::per_mm_tyre, Range::NonNegative},
+    {"per_truck_hour", &CostRates::per_truck_hour, limits::kPerTruckHour},
+    {"per_litre_fuel", &CostRates::per_litre_fuel, limits::kPerLitre},
+    {"per_mm_tyre", &CostRates::per_mm_tyre, limits::kPerMmTyre},
 };
 
 struct WaypointListField {

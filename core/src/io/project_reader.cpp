@@ -171,7 +171,35 @@ private:
     std::vector<Frame> frames_;
 };
 
+// Refuses text nested deeper than kMaxJsonDepth before the parser sees it: a
+// deep value would otherwise cost a stack frame a level wherever it is
+// printed. Counts brackets outside strings.
+void check_depth(const std::string& text, const std::string& file_label) {
+    int depth = 0;
+    bool in_string = false;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (in_string) {
+            if (c == '\\') {
+                ++i;
+            } else if (c == '"') {
+                in_string = false;
+            }
+        } else if (c == '"') {
+            in_string = true;
+        } else if (c == '[' || c == '{') {
+            if (++depth > kMaxJsonDepth) {
+                throw ProjectError(file_label + ": " + describe_position(text, i) + ": nested more than " +
+                                   std::to_string(kMaxJsonDepth) + " levels deep");
+            }
+        } else if (c == ']' || c == '}') {
+            --depth;
+        }
+    }
+}
+
 Json parse_json(const std::string& text, const std::string& file_label) {
+    check_depth(text, file_label);
     try {
         return Json::parse(text);
     } catch (const Json::parse_error& error) {
@@ -220,21 +248,23 @@ private:
 };
 
 
-double read_number(const LoadContext& context, const Json& value, const std::string& pointer, Range range) {
+double read_number(const LoadContext& context, const Json& value, const std::string& pointer, const ValueRange& range) {
     if (!value.is_number()) context.fail(pointer, "expected a number, got " + shown_value(value));
     const double number = value.get<double>();
-    if (range == Range::Positive && !(number > 0.0)) {
-        context.fail(pointer, "must be greater than 0, got " + shown_value(value));
-    }
-    if (range == Range::NonNegative && number < 0.0) {
-        context.fail(pointer, "must be at least 0, got " + shown_value(value));
-    }
+    if (!range.contains(number)) context.fail(pointer, range.problem(shown_value(value)));
     return number;
 }
 
-std::string read_string(const LoadContext& context, const Json& value, const std::string& pointer) {
+// Names and other text: at most `max_bytes` of UTF-8.
+std::string read_string(const LoadContext& context, const Json& value, const std::string& pointer,
+                        std::size_t max_bytes) {
     if (!value.is_string()) context.fail(pointer, "expected a string, got " + shown_value(value));
-    return value.get<std::string>();
+    const std::string& text = value.get_ref<const std::string&>();
+    if (text.size() > max_bytes) {
+        context.fail(pointer, "must be at most " + std::to_string(max_bytes) + " bytes long, got " +
+                                  std::to_string(text.size()));
+    }
+    return text;
 }
 
 // One JSON object being read. It hands out fields by name and remembers which
@@ -265,20 +295,20 @@ public:
     }
 
     // Leaves `number` (the default) as it is when the field is absent.
-    void optional_number(const std::string& key, Range range, double& number) {
+    void optional_number(const std::string& key, const ValueRange& range, double& number) {
         if (const Json* value = optional(key)) number = read_number(context_, *value, pointer_to(key), range);
     }
 
-    double required_number(const std::string& key) {
-        return read_number(context_, required(key), pointer_to(key), Range::Any);
+    double required_number(const std::string& key, const ValueRange& range) {
+        return read_number(context_, required(key), pointer_to(key), range);
     }
 
-    void optional_string(const std::string& key, std::string& text) {
-        if (const Json* value = optional(key)) text = read_string(context_, *value, pointer_to(key));
+    void optional_string(const std::string& key, std::size_t max_bytes, std::string& text) {
+        if (const Json* value = optional(key)) text = read_string(context_, *value, pointer_to(key), max_bytes);
     }
 
-    std::string required_string(const std::string& key) {
-        return read_string(context_, required(key), pointer_to(key));
+    std::string required_string(const std::string& key, std::size_t max_bytes) {
+        return read_string(context_, required(key), pointer_to(key), max_bytes);
     }
 
     // Call once every known field has been read.
@@ -310,10 +340,16 @@ void read_optional_object(ObjectReader& parent, const std::string& key, Read&& r
     }
 }
 
-// Reads each element of an array of objects.
+// Reads each element of an array of objects, of which there may be at most
+// `max_count` (`what` names them in the message).
 template <class Read>
-void read_object_array(LoadContext& context, const Json& value, const std::string& pointer, Read&& read) {
+void read_object_array(LoadContext& context, const Json& value, const std::string& pointer, std::size_t max_count,
+                       const char* what, Read&& read) {
     if (!value.is_array()) context.fail(pointer, "expected an array, got " + shown_value(value));
+    if (value.size() > max_count) {
+        context.fail(pointer, "at most " + std::to_string(max_count) + " " + what + ", got " +
+                                  std::to_string(value.size()));
+    }
     for (std::size_t i = 0; i < value.size(); ++i) {
         read_object(context, value[i], child_pointer(pointer, i), read);
     }
@@ -355,15 +391,15 @@ void check_format_version(ObjectReader& root) {
 
 void read_pixel(ObjectReader& calibration, const std::string& key, double& x_px, double& y_px) {
     read_optional_object(calibration, key, [&](ObjectReader& point) {
-        point.optional_number("x_px", Range::Any, x_px);
-        point.optional_number("y_px", Range::Any, y_px);
+        point.optional_number("x_px", limits::kPixel, x_px);
+        point.optional_number("y_px", limits::kPixel, y_px);
     });
 }
 
 void read_calibration(ObjectReader& object, Calibration& calibration) {
     read_pixel(object, "point_a", calibration.ax_px, calibration.ay_px);
     read_pixel(object, "point_b", calibration.bx_px, calibration.by_px);
-    object.optional_number("distance_m", Range::Positive, calibration.distance_m);
+    object.optional_number("distance_m", limits::kCalibrationDistanceM, calibration.distance_m);
     read_pixel(object, "origin", calibration.origin_x_px, calibration.origin_y_px);
     // Coincident points would make the scale a division by zero.
     if (calibration.ax_px == calibration.bx_px && calibration.ay_px == calibration.by_px) {
@@ -382,7 +418,7 @@ void warn_if_image_missing(ObjectReader& site, const std::string& base_dir, cons
 
 void read_site(ObjectReader& root, const std::string& base_dir, Site& site) {
     read_optional_object(root, "site", [&](ObjectReader& object) {
-        object.optional_string("image", site.image);
+        object.optional_string("image", limits::kMaxPathBytes, site.image);
         warn_if_image_missing(object, base_dir, site.image);
         read_optional_object(object, "calibration", [&](ObjectReader& calibration) {
             read_calibration(calibration, site.calibration);
@@ -392,7 +428,7 @@ void read_site(ObjectReader& root, const std::string& base_dir, Site& site) {
 
 void read_costs(ObjectReader& root, CostRates& costs) {
     read_optional_object(root, "costs", [&](ObjectReader& object) {
-        object.optional_string("currency", costs.currency);
+        object.optional_string("currency", limits::kMaxCurrencyBytes, costs.currency);
         read_numbers(object, kCostFields, costs);
     });
 }
@@ -413,7 +449,8 @@ void read_choice(ObjectReader& object, const std::string& key, const Choice<Valu
 }
 
 // A number, or null for "not set" (the rule's default, or no limit).
-void read_optional_limit(ObjectReader& object, const std::string& key, Range range, std::optional<double>& limit) {
+void read_optional_limit(ObjectReader& object, const std::string& key, const ValueRange& range,
+                         std::optional<double>& limit) {
     const Json* value = object.optional(key);
     if (value == nullptr) return;
     if (value->is_null()) {
@@ -433,17 +470,17 @@ void read_solver(ObjectReader& root, SolverSettings& solver) {
                     solver.turntable_entry);
         read_choice(object, "reverse_point", kReversePointRules, "\"paper\", \"fastest\" or \"cheapest\"",
                     solver.reverse_point);
-        read_optional_limit(object, "min_reverse_straight_m", Range::NonNegative, solver.min_reverse_straight_m);
-        read_optional_limit(object, "max_reverse_length_m", Range::Positive, solver.max_reverse_length_m);
+        read_optional_limit(object, "min_reverse_straight_m", limits::kReverseStraightM, solver.min_reverse_straight_m);
+        read_optional_limit(object, "max_reverse_length_m", limits::kReverseLengthM, solver.max_reverse_length_m);
     });
 }
 
 // The pose fields of `object`, which may hold other fields too (a dump's name).
 Pose read_pose_fields(ObjectReader& object) {
     Pose pose;
-    pose.x_m = object.required_number("x_m");
-    pose.y_m = object.required_number("y_m");
-    pose.heading_rad = heading_from_bearing_rad(object.required_number("bearing_deg"));
+    pose.x_m = object.required_number("x_m", limits::kCoordinateM);
+    pose.y_m = object.required_number("y_m", limits::kCoordinateM);
+    pose.heading_rad = heading_from_bearing_rad(object.required_number("bearing_deg", limits::kBearingDeg));
     return pose;
 }
 
@@ -458,7 +495,7 @@ Pose read_required_pose(ObjectReader& parent, const std::string& key) {
 }
 
 std::string read_unique_name(ObjectReader& object, std::set<std::string>& names, const std::string& kind) {
-    std::string name = object.required_string("name");
+    std::string name = object.required_string("name", limits::kMaxNameBytes);
     if (!names.insert(name).second) {
         object.context().fail(object.pointer_to("name"), "duplicate " + kind + " name " + json_quoted(name));
     }
@@ -475,7 +512,8 @@ std::vector<EntryExitPair> read_pairs(ObjectReader& root) {
         pair.exit = read_required_pose(object, "exit");
         pairs.push_back(std::move(pair));
     };
-    read_object_array(root.context(), root.required("pairs"), root.pointer_to("pairs"), read_pair);
+    read_object_array(root.context(), root.required("pairs"), root.pointer_to("pairs"), limits::kMaxPairs, "pairs",
+                      read_pair);
     return pairs;
 }
 
@@ -488,7 +526,8 @@ std::vector<DumpPoint> read_dumps(ObjectReader& root) {
         dump.pose = read_pose_fields(object);
         dumps.push_back(std::move(dump));
     };
-    read_object_array(root.context(), root.required("dumps"), root.pointer_to("dumps"), read_dump);
+    read_object_array(root.context(), root.required("dumps"), root.pointer_to("dumps"), limits::kMaxDumps, "dumps",
+                      read_dump);
     return dumps;
 }
 
@@ -497,7 +536,8 @@ void read_waypoints(ObjectReader& object, RouteWaypoints& waypoints) {
         const Json* value = object.optional(list.key);
         if (value == nullptr) continue;
         std::vector<Pose>& poses = waypoints.*list.member;
-        read_object_array(object.context(), *value, object.pointer_to(list.key),
+        read_object_array(object.context(), *value, object.pointer_to(list.key), limits::kMaxWaypointsPerList,
+                          "waypoints in a list",
                           [&](ObjectReader& pose) { poses.push_back(read_pose_fields(pose)); });
     }
 }
@@ -516,7 +556,7 @@ std::optional<Pose> read_reverse_point(ObjectReader& route) {
 // A route's pair or dump name, which must name one the project has.
 template <class Item>
 std::string read_reference(ObjectReader& route, const std::string& key, const std::vector<Item>& items) {
-    std::string name = route.required_string(key);
+    std::string name = route.required_string(key, limits::kMaxNameBytes);
     const bool found =
         std::any_of(items.begin(), items.end(), [&](const Item& item) { return item.name == name; });
     if (!found) route.context().fail(route.pointer_to(key), "no " + key + " named " + json_quoted(name));
@@ -527,7 +567,8 @@ void read_routes(ObjectReader& root, Scene& scene) {
     const Json* value = root.optional("routes");
     if (value == nullptr) return;
     std::set<std::pair<std::string, std::string>> seen;
-    read_object_array(root.context(), *value, root.pointer_to("routes"), [&](ObjectReader& object) {
+    read_object_array(root.context(), *value, root.pointer_to("routes"), limits::kMaxRoutes, "routes",
+                      [&](ObjectReader& object) {
         RouteSettings route;
         route.pair = read_reference(object, "pair", scene.pairs);
         route.dump = read_reference(object, "dump", scene.dumps);
@@ -535,7 +576,7 @@ void read_routes(ObjectReader& root, Scene& scene) {
             object.context().fail(object.pointer(), "duplicate route for pair " + json_quoted(route.pair) +
                                                         " and dump " + json_quoted(route.dump));
         }
-        object.optional_number("trip_share", Range::NonNegative, route.trip_share);
+        object.optional_number("trip_share", limits::kTripShare, route.trip_share);
         read_optional_object(object, "waypoints",
                              [&](ObjectReader& waypoints) { read_waypoints(waypoints, route.waypoints); });
         route.reverse_point = read_reverse_point(object);
@@ -554,6 +595,14 @@ void read_scene(ObjectReader& root, const std::string& base_dir, Scene& scene) {
     read_solver(root, scene.solver);
     scene.pairs = read_pairs(root);
     scene.dumps = read_dumps(root);
+    // Every pair with every dump is a route to solve.
+    const std::size_t routes = scene.pairs.size() * scene.dumps.size();
+    if (routes > limits::kMaxRoutes) {
+        root.context().fail(root.pointer_to("dumps"),
+                            std::to_string(scene.pairs.size()) + " pairs and " + std::to_string(scene.dumps.size()) +
+                                " dumps make " + std::to_string(routes) + " routes; at most " +
+                                std::to_string(limits::kMaxRoutes));
+    }
     read_routes(root, scene);  // after the pairs and dumps it refers to
 }
 
@@ -561,13 +610,21 @@ struct FileCloser {
     void operator()(std::FILE* file) const { std::fclose(file); }
 };
 
+std::string size_text(std::size_t bytes) { return std::to_string(bytes >> 20) + " MiB"; }
+
 std::string read_file(const std::string& path) {
     const std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path.c_str(), "rb"));
     if (!file) throw ProjectError(path + ": cannot open file: " + system_message(errno));
     std::string text;
     char buffer[1 << 16];
     std::size_t count = 0;
-    while ((count = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) text.append(buffer, count);
+    while ((count = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) {
+        text.append(buffer, count);
+        if (text.size() > kMaxProjectFileBytes) {
+            throw ProjectError(path + ": larger than " + size_text(kMaxProjectFileBytes) +
+                               ", the most a project file may be");
+        }
+    }
     if (std::ferror(file.get())) throw ProjectError(path + ": cannot read file: " + system_message(errno));
     return text;
 }
@@ -575,6 +632,10 @@ std::string read_file(const std::string& path) {
 
 LoadedProject parse_project(const std::string& json_text, const std::string& file_label,
                             const std::string& base_dir) {
+    if (json_text.size() > kMaxProjectFileBytes) {
+        throw ProjectError(file_label + ": larger than " + size_text(kMaxProjectFileBytes) +
+                           ", the most a project file may be");
+    }
     const Json root = parse_json(json_text, file_label);
     LoadedProject project;
     LoadContext context(file_label, project);

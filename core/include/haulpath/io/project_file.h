@@ -1,5 +1,6 @@
 #pragma once
 // The project file (JSON, format version 1): read, validated and written by core.
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -9,6 +10,12 @@
 namespace haulpath {
 
 constexpr int kProjectFormatVersion = 1;
+
+// A project file is at most this large, and its JSON nested at most this deep:
+// the largest project the other limits allow (scene/limits.h) fits many times
+// over, while a runaway file is refused before it is parsed.
+constexpr std::size_t kMaxProjectFileBytes = 16u << 20;
+constexpr int kMaxJsonDepth = 64;
 
 // Bad input, with a message of the form "FILE: /json/pointer: problem".
 class ProjectError : public std::runtime_error {

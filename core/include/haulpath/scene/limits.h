@@ -1,0 +1,79 @@
+#pragma once
+// The plausible range of every number and every count a project holds: wide
+// enough for any real site and truck, narrow enough that the geometry stays
+// meaningful and every solve ends in bounded work. The project file rejects a
+// value outside its range with the range in the message; the app's fields
+// refuse to apply one and say why.
+#include <cstddef>
+#include <string>
+
+namespace haulpath {
+
+struct ValueRange {
+    double min = 0.0;
+    double max = 0.0;
+    bool min_exclusive = false;  // (min, max] rather than [min, max]
+    const char* unit = "";
+
+    bool contains(double value) const {
+        return (min_exclusive ? value > min : value >= min) && value <= max;  // false for NaN
+    }
+    // "from 1 to 1000 m", "greater than 0 and at most 200 km/h".
+    std::string text() const;
+    // "must be from 1 to 1000 m, got 5000" (with `got` as the value is shown).
+    std::string problem(const std::string& got) const;
+};
+
+namespace limits {
+
+// Positions: a mine site is a few kilometres across; a thousand kilometres
+// either way from its origin leaves room for any local grid.
+inline constexpr ValueRange kCoordinateM{-1e6, 1e6, false, "m"};
+// Bearings in degrees, any number of turns within this.
+inline constexpr ValueRange kBearingDeg{-1e6, 1e6, false, "degrees"};
+
+// The truck (Table 1's fields and ours).
+inline constexpr ValueRange kSpeedKmh{0.0, 200.0, true, "km/h"};
+inline constexpr ValueRange kAccelerationMps2{0.0, 20.0, true, "m/s^2"};
+inline constexpr ValueRange kDurationS{0.0, 3600.0, false, "s"};
+// From a wheel loader's turning circle to a road train's; the solver's scans
+// step in fractions of it.
+inline constexpr ValueRange kTurningRadiusM{1.0, 1000.0, false, "m"};
+inline constexpr ValueRange kFuelRateLph{0.0, 10000.0, false, "L/h"};
+inline constexpr ValueRange kTyreWearMmph{0.0, 10.0, false, "mm/h"};
+
+// The turntable.
+inline constexpr ValueRange kAngularSpeedDegps{0.0, 360.0, true, "degrees/s"};
+inline constexpr ValueRange kAngularAccelerationDegps2{0.0, 360.0, true, "degrees/s^2"};
+inline constexpr ValueRange kDiameterM{0.0, 200.0, true, "m"};
+
+// Operations and money.
+inline constexpr ValueRange kTripsPerShift{0.0, 100000.0, false, "trips"};
+inline constexpr ValueRange kShiftsPerDay{0.0, 24.0, false, "shifts"};
+inline constexpr ValueRange kDaysPerYear{0.0, 366.0, false, "days"};
+inline constexpr ValueRange kPerTruckHour{0.0, 1e7, false, "per hour"};
+inline constexpr ValueRange kPerLitre{0.0, 1e5, false, "per litre"};
+inline constexpr ValueRange kPerMmTyre{0.0, 1e9, false, "per mm"};
+inline constexpr ValueRange kTripShare{0.0, 1e6, false, ""};
+
+// The solver's reverse.
+inline constexpr ValueRange kReverseStraightM{0.0, 1000.0, false, "m"};
+inline constexpr ValueRange kReverseLengthM{0.0, 10000.0, true, "m"};
+
+// The site image's calibration.
+inline constexpr ValueRange kPixel{-1e7, 1e7, false, "pixels"};
+inline constexpr ValueRange kCalibrationDistanceM{0.0, 1e7, true, "m"};
+
+// Counts: a site with a thousand entry/exit pairs or dumps is far beyond any
+// crusher pad, and ten thousand routes solve in well under a second.
+inline constexpr std::size_t kMaxPairs = 1000;
+inline constexpr std::size_t kMaxDumps = 1000;
+inline constexpr std::size_t kMaxRoutes = 10000;
+inline constexpr std::size_t kMaxWaypointsPerList = 100;
+inline constexpr std::size_t kMaxNameBytes = 200;
+inline constexpr std::size_t kMaxCurrencyBytes = 16;
+inline constexpr std::size_t kMaxPathBytes = 4096;
+
+}  // namespace limits
+
+}  // namespace haulpath
