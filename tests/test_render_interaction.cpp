@@ -50,7 +50,6 @@ void checkKnobAt(const Rgba8Image& image, ImVec2 at, ImU32 colour) { CHECK(colou
 // Types a value and confirms it with Enter, as a user keys in a coordinate.
 void enterInto(UiHarness& h, const std::string& field, const std::string& text) {
     h.typeInto(field, text);
-    h.tapKey(ui::keys::kEnter);
 }
 
 }  // namespace
@@ -159,7 +158,7 @@ TEST_CASE("setting the scale with two clicks redraws the site image at its new s
     h.click(b);
     REQUIRE(h.state.ui.scale_tool.stage == ui::ScaleTool::Stage::Distance);
     h.frame();
-    h.typeInto("set_scale.distance", "50");
+    h.typeWithoutApplying("set_scale.distance", "50");
     h.click(h.widgetCentre("set_scale.apply"));
     const haulpath::Calibration& after = h.state.doc.scene().site.calibration;
     CHECK(after.metres_per_pixel() == doctest::Approx(50.0 / clicked_px));

@@ -144,7 +144,8 @@ TEST_CASE("the turntable is drawn at its diameter on the view's scale") {
 }
 
 TEST_CASE("moving the layout by 10 m east and 6 m north moves the drawn path 25 px right and 15 px up") {
-    const std::string path = (std::filesystem::temp_directory_path() / "haulpath_render_moved_site.json").string();
+    const std::string path = (std::filesystem::temp_directory_path() /
+                             ("haulpath_render_moved_site_" + std::to_string(getpid()) + ".json")).string();
     haulpath::test::writeSmallProject(path);
     shell::OffscreenApp app(800, 500);
     app.open(path);

@@ -14,7 +14,8 @@ using haulpath::test::writeSmallProject;
 namespace ui = haulpath::ui;
 
 struct TempProject {
-    std::string path = (std::filesystem::temp_directory_path() / "haulpath_ui_calibration_site.json").string();
+    std::string path = (std::filesystem::temp_directory_path() /
+                        ("haulpath_ui_calibration_site_" + std::to_string(getpid()) + ".json")).string();
     TempProject() { writeSmallProject(path); }
     ~TempProject() { std::filesystem::remove(path); }
 };
@@ -22,7 +23,7 @@ struct TempProject {
 }  // namespace
 
 TEST_CASE("a world file beside the image sets scale and placement") {
-    const auto dir = std::filesystem::temp_directory_path() / "haulpath_world_file_test";
+    const auto dir = std::filesystem::temp_directory_path() / ("haulpath_world_file_test_" + std::to_string(getpid()));
     std::filesystem::create_directories(dir);
     const std::string image = (dir / "site.png").string();
     // 0.25 m pixels; the top-left pixel's centre at (1000.125, 2000.875).
@@ -60,7 +61,7 @@ TEST_CASE("set scale: two clicks and a typed distance calibrate the image") {
     h.click(b);
     CHECK(h.state.ui.scale_tool.stage == ui::ScaleTool::Stage::Distance);
     h.frame();
-    h.typeInto("set_scale.distance", "50");
+    h.typeWithoutApplying("set_scale.distance", "50");
     h.click(h.widgetCentre("set_scale.apply"));
     CHECK(h.state.ui.scale_tool.stage == ui::ScaleTool::Stage::Off);
     const haulpath::Calibration& after = h.state.doc.scene().site.calibration;

@@ -105,11 +105,9 @@ TEST_CASE("a value typed in the inspector changes the scene, as one undo step") 
     const std::size_t steps_before = h.state.doc.undoCount();
 
     h.typeInto("inspector.x", "12.5");
-    h.tapKey(ui::keys::kEnter);
     CHECK(h.state.doc.scene().dumps[0].pose.x_m == doctest::Approx(12.5));
 
     h.typeInto("inspector.bearing", "90");
-    h.tapKey(ui::keys::kEnter);
     CHECK(bearing_deg_from_heading(h.state.doc.scene().dumps[0].pose.heading_rad) == doctest::Approx(90.0));
     CHECK(h.state.doc.undoCount() == steps_before + 2);
 

@@ -14,7 +14,8 @@ using haulpath::test::writeSmallProject;
 namespace ui = haulpath::ui;
 
 struct TempProject {
-    std::string path = (std::filesystem::temp_directory_path() / "haulpath_ui_files_site.json").string();
+    std::string path = (std::filesystem::temp_directory_path() /
+                        ("haulpath_ui_files_site_" + std::to_string(getpid()) + ".json")).string();
     TempProject() { writeSmallProject(path); }
     ~TempProject() { std::filesystem::remove(path); }
 };
@@ -58,7 +59,7 @@ TEST_CASE("edits mark the title unsaved; New asks first; Discard starts a new pr
 }
 
 TEST_CASE("settings round-trip through the config folder") {
-    const std::string dir = (std::filesystem::temp_directory_path() / "haulpath_ui_settings_test").string();
+    const std::string dir = (std::filesystem::temp_directory_path() / ("haulpath_ui_settings_test_" + std::to_string(getpid()))).string();
     std::filesystem::create_directories(dir);
     ui::Settings settings;
     settings.window_width_px = 1234;

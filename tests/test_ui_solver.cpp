@@ -75,7 +75,6 @@ TEST_CASE("a typed straight is reversed into the dump until reset to the rule's 
     CHECK(reversedStraightM(h) == doctest::Approx(15.0));
 
     h.typeInto("solver.min_straight", "25");
-    h.tapKey(ui::keys::kEnter);
     REQUIRE(h.state.doc.scene().solver.min_reverse_straight_m);
     CHECK(*h.state.doc.scene().solver.min_reverse_straight_m == doctest::Approx(25.0));
     CHECK(reversedStraightM(h) >= 25.0 - 1e-9);
@@ -96,12 +95,10 @@ TEST_CASE("a reverse length limit below the straight gives each route its messag
     CHECK(h.state.doc.solution().routes[0].error.empty());
 
     h.typeInto("solver.max_reverse", "10");
-    h.tapKey(ui::keys::kEnter);
     CHECK(h.state.doc.solution().routes[0].error ==
           "no reverse point satisfies max_reverse_length_m = 10 m: the straight into the dump alone is "
           "min_reverse_straight_m = 15 m");
     h.typeInto("solver.max_reverse", "40");
-    h.tapKey(ui::keys::kEnter);
     CHECK(h.state.doc.solution().routes[0].error.empty());
     CHECK(h.state.doc.solution().routes[0].reverse.length_m > 0.0);
 

@@ -2,11 +2,13 @@
 // Drives the shared UI with no display: an ImGui context with its font atlas
 // built in memory (no GL), a fixed display size, and scripted mouse and keys.
 #include <imgui.h>
+#include <stdlib.h>
 #include <unistd.h>
 
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -23,9 +25,10 @@ class UiHarness {
 public:
     // Opens `project_path` with settings and recovery copies in a fresh folder.
     explicit UiHarness(const std::string& project_path) {
-        temp_dir_ = std::filesystem::temp_directory_path() /
-                    ("haulpath_ui_test_" + std::to_string(std::rand()) + std::to_string(reinterpret_cast<std::uintptr_t>(this)));
-        std::filesystem::create_directories(temp_dir_);
+        // A folder of its own, whatever else runs beside it (ctest runs cases in parallel).
+        std::string pattern = (std::filesystem::temp_directory_path() / "haulpath_ui_test_XXXXXX").string();
+        if (!::mkdtemp(pattern.data())) throw std::runtime_error("cannot make a temporary folder");
+        temp_dir_ = pattern;
         ImGui::CreateContext();
         ui::applyTheme();
         unsigned char* pixels = nullptr;
@@ -104,8 +107,14 @@ public:
             frame();
         }
     }
-    // Clicks a recorded text field, selects what it holds and types over it.
+    // Clicks a recorded text field, selects what it holds and types over it;
+    // Enter applies it, as a user would.
     void typeInto(const std::string& field, const std::string& text) {
+        typeWithoutApplying(field, text);
+        tapKey(ui::keys::kEnter);
+    }
+    // The same, leaving the field still being typed in.
+    void typeWithoutApplying(const std::string& field, const std::string& text) {
         click(widgetCentre(field));
         ImGui::GetIO().KeyCtrl = true;
         tapKey(ui::keys::kA);

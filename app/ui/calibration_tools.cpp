@@ -6,6 +6,7 @@
 
 #include "colours.h"
 #include "haulpath/io/world_file.h"
+#include "haulpath/scene/limits.h"
 
 namespace haulpath::ui {
 
@@ -77,9 +78,14 @@ void drawSetScale(AppState& state, ImDrawList* draw) {
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
     ImGui::InputDouble("m", &tool.distance_m, 0.0, 0.0, "%.2f");
     recordWidget(state.ui, "set_scale.distance");
-    const bool valid = tool.distance_m > 0.0 && std::isfinite(tool.distance_m);
-    if (!valid) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "must be greater than 0");
-    const bool apply = ImGui::Button("Apply", ImVec2(110, 0));
+    const bool valid = limits::kCalibrationDistanceM.contains(tool.distance_m);
+    if (!valid) {
+        ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "must be %s",
+                           limits::kCalibrationDistanceM.text().c_str());
+    }
+    // Enter applies, as the button does.
+    const bool enter = ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter), false);
+    const bool apply = ImGui::Button("Apply", ImVec2(110, 0)) || enter;
     recordWidget(state.ui, "set_scale.apply");
     ImGui::SameLine();
     const bool cancel = ImGui::Button("Cancel", ImVec2(110, 0));

@@ -7,6 +7,7 @@
 
 #include "canvas.h"
 #include "colours.h"
+#include "number_field.h"
 #include "haulpath/scene/scene_edits.h"
 #include "selection_edits.h"
 
@@ -45,16 +46,14 @@ const char* listName(WaypointList list) {
 // x, y and bearing of a pose; the bearing is shown as the UI speaks it.
 // Returns whether the user changed any of them.
 bool poseFields(UiState& ui, Pose& pose) {
-    bool changed = ImGui::InputDouble("x (east), m", &pose.x_m, 1.0, 10.0, "%.2f");
-    recordWidget(ui, "inspector.x");
-    changed |= ImGui::InputDouble("y (north), m", &pose.y_m, 1.0, 10.0, "%.2f");
-    recordWidget(ui, "inspector.y");
+    bool changed = numberField(ui, {"x, east", "m", &pose.x_m, limits::kCoordinateM, "%.2f"}, "inspector.x");
+    changed |= numberField(ui, {"y, north", "m", &pose.y_m, limits::kCoordinateM, "%.2f"}, "inspector.y");
     double bearing_deg = bearing_deg_from_heading(pose.heading_rad);
-    if (ImGui::InputDouble("bearing, \xc2\xb0", &bearing_deg, 1.0, 15.0, "%.2f")) {
+    if (numberField(ui, {"bearing", "\xc2\xb0 from north", &bearing_deg, limits::kBearingDeg, "%.2f"},
+                    "inspector.bearing")) {
         pose.heading_rad = heading_from_bearing_rad(bearing_deg);
         changed = true;
     }
-    recordWidget(ui, "inspector.bearing");
     return changed;
 }
 
@@ -177,7 +176,8 @@ void drawInspector(AppState& state) {
     }
     const RouteSettings* settings = state.doc.scene().route_settings(route.pair, route.dump);
     double share = settings ? settings->trip_share : 1.0;
-    if (ImGui::InputDouble("trip share", &share, 0.0, 0.0, "%.3f") && share >= 0.0) {
+    const Field trip_share{"trip share", "relative", &share, limits::kTripShare, "%.3f", 1.0, "ours: routes equal"};
+    if (numberField(state.ui, trip_share, "inspector.trip_share")) {
         state.doc.edit(kRoutesPart,
                        [&](Scene& s) { s.route_settings_for_edit(route.pair, route.dump).trip_share = share; });
     }

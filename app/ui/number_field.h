@@ -1,22 +1,28 @@
 #pragma once
-// A number typed with its unit, range-checked as typed: an out-of-range value
-// is shown with its problem, not applied.
+// A number typed with its unit. What is typed applies when the user presses
+// Enter or leaves the field, not on every keystroke (typing 1000 goes through
+// 1, 10 and 100 on its way); a value outside the field's plausible range
+// (core's scene/limits.h, as the project file) is not applied, and the field
+// says why and keeps the last good value.
+#include "haulpath/scene/limits.h"
 #include "ui_state.h"
 
 namespace haulpath::ui {
-
-enum class Bound { Positive, NonNegative };
 
 struct Field {
     const char* label;
     const char* unit;
     double* value;
-    Bound bound;
+    ValueRange range;
     const char* format;
+    // For the tooltip: the value a new project starts with, and where it comes
+    // from ("Table 1", "ours"); none when `source` is null.
+    double default_value = 0.0;
+    const char* source = nullptr;
 };
 
-// True when a valid value was applied this frame. `widget`, when given, names
-// the field for recordWidget.
+// True on the frame a valid, changed value was applied. `widget`, when given,
+// names the field for recordWidget.
 bool numberField(UiState& ui, const Field& field, const char* widget = nullptr);
 
 }  // namespace haulpath::ui

@@ -77,7 +77,9 @@ void drawSolverSettings(AppState& state) {
 
     // The straight: the rule's default until typed over.
     double straight_m = solver.effective_min_reverse_straight_m();
-    if (numberField(ui, {"min reverse straight", "m", &straight_m, Bound::NonNegative, "%.1f"},
+    const Field straight{"min reverse straight", "m", &straight_m, limits::kReverseStraightM, "%.1f",
+                         kDefaultMinReverseStraightM, "ours; 0 under the paper's rule"};
+    if (numberField(ui, straight,
                     "solver.min_straight")) {
         solver.min_reverse_straight_m = straight_m;
     }
@@ -106,7 +108,8 @@ void drawSolverSettings(AppState& state) {
     recordWidget(ui, "solver.limit_reverse");
     if (solver.max_reverse_length_m) {
         double max_m = *solver.max_reverse_length_m;
-        if (numberField(ui, {"max reverse length", "m", &max_m, Bound::NonNegative, "%.1f"}, "solver.max_reverse")) {
+        const Field longest{"max reverse length", "m", &max_m, limits::kReverseLengthM, "%.1f"};
+        if (numberField(ui, longest, "solver.max_reverse")) {
             solver.max_reverse_length_m = max_m;
         }
     }

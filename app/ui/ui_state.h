@@ -34,6 +34,12 @@ struct WidgetRect {
 // Records the last submitted widget's rectangle under `name` when enabled.
 void recordWidget(struct UiState& ui, const std::string& name);
 
+// The number field being typed into, and what it holds so far.
+struct NumberEdit {
+    ImGuiID id = 0;
+    double value = 0.0;
+};
+
 // A typed value outside its range: shown under the field, not applied.
 struct FieldError {
     std::string field;
@@ -55,6 +61,7 @@ struct UiState {
     Selection selection;
     HandleDrag drag;
     FieldError field_error;
+    NumberEdit number_edit;
     // The name field edits a copy, applied when the user leaves the field.
     std::string name_buffer;
     bool show_grid = true;

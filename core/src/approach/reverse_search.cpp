@@ -36,9 +36,13 @@ constexpr double kRestartStepFraction = 0.25;
 constexpr int kNearCornerSteps = 10;
 constexpr double kNearCornerStepRad = kArcStepRad / kNearCornerSteps;
 constexpr double kNearCornerTolRad = 1e-6;
-// The reverse budget is found to this, within this bound.
+// The reverse budget is found to this, within this bound; every bisection and
+// scan here also stops after a fixed number of steps, so no input can keep a
+// search going (a tolerance below the spacing of doubles would, otherwise).
 constexpr double kBudgetTolM = 1e-3;
 constexpr double kMaxBudgetM = 1e5;
+constexpr int kMaxBisectionSteps = 100;
+constexpr int kMaxScanStraights = 64;
 // Basins refined: the best scan cells that are not neighbours of each other.
 constexpr std::size_t kRefined = 1;
 constexpr std::size_t kKeptCells = 8;
@@ -65,7 +69,7 @@ public:
 
     void scan() {
         const double step_m = kStraightStepRadii * r_;
-        for (int j = 0;; ++j) {
+        for (int j = 0; j < kMaxScanStraights; ++j) {
             const double s = limits_.min_straight_m + j * step_m;
             if (s > straight_hi_m_) break;
             // Reversing costs more the longer it is, and the inbound costs at
@@ -211,7 +215,8 @@ private:
             hi *= 2.0;
             if (hi > kMaxBudgetM) return INFINITY;
         }
-        while (hi - lo > kBudgetTolM) (within(0.5 * (lo + hi)) ? lo : hi) = 0.5 * (lo + hi);
+        for (int step = 0; step < kMaxBisectionSteps && hi - lo > kBudgetTolM; ++step)
+            (within(0.5 * (lo + hi)) ? lo : hi) = 0.5 * (lo + hi);
         return hi;
     }
 

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <cstdint>
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -22,7 +23,7 @@ namespace haulpath {
 
 namespace fast_math_detail {
 // atan(k/16) for k = 0..16.
-extern const std::array<double, 17> kAtanTable;
+extern const std::array<double, 32> kAtanTable;
 
 constexpr double kPiD = 3.14159265358979323846;
 
@@ -62,9 +63,14 @@ inline double fast_atan2(double y, double x) {
     // atan(z) = atan(c) + atan((z - c) / (1 + z c)) with c the nearest sixteenth,
     // leaving |w| <= 1/32, where five terms of the series are exact to 3e-18.
     const double z = o.num / o.den;
-    const double k_rounded = (z * 16.0 + kRoundMagic) - kRoundMagic;
-    const int k = static_cast<int>(k_rounded);
-    const double c = k_rounded * (1.0 / 16.0);
+    // The table index from the rounded sum's low bits, as the lanes do: a NaN
+    // argument indexes the table harmlessly (and the result stays NaN) where
+    // converting it to int would be undefined.
+    const double k_magic = z * 16.0 + kRoundMagic;
+    std::uint64_t k_bits = 0;
+    std::memcpy(&k_bits, &k_magic, sizeof k_bits);
+    const std::size_t k = static_cast<std::size_t>(k_bits & 31);
+    const double c = (k_magic - kRoundMagic) * (1.0 / 16.0);
     const double w = (z - c) / (1.0 + z * c);
     const double w2 = w * w;
     const double series =
@@ -121,6 +127,7 @@ inline SinCos fast_sincos(double x) {
     const double c = cos_kernel(r2);
     // Quadrant q = k mod 4 rotates (s, c) by q quarter turns: odd quadrants swap
     // sin and cos (picked by index), quadrants 2 and 3 negate sin, 1 and 2 cos.
+    // |x| < 1e5 here, so kf is a whole number well within a long.
     const int q = static_cast<int>(static_cast<long>(kf) & 3);
     const double sc[2] = {s, c};
     return {sc[q & 1] * (1 - (q & 2)), sc[(q & 1) ^ 1] * (1 - ((q + 1) & 2))};

@@ -1,0 +1,88 @@
+// Typed numbers apply when the user presses Enter or leaves the field, within
+// the range the project file allows; the field says why when it refuses one.
+#include <doctest/doctest.h>
+
+#include <string>
+
+#include "ui_harness.h"
+
+using haulpath::test::SmallSite;
+using haulpath::test::UiHarness;
+namespace ui = haulpath::ui;
+
+namespace {
+
+void openParameters(UiHarness& h) {
+    h.click(h.widgetCentre("tab.parameters"));
+    h.frame();
+    h.frame();
+}
+
+}  // namespace
+
+TEST_CASE("a turning radius applies on Enter, not on each keystroke, and one step of undo takes it back") {
+    SmallSite site;
+    UiHarness h(site.path);
+    openParameters(h);
+    const std::size_t solved_before = h.state.doc.routesSolved();
+    const std::size_t steps_before = h.state.doc.undoCount();
+    // Typing 1000 passes through 1, 10 and 100: none of them reaches the scene.
+    h.typeWithoutApplying("turning radius", "1000");
+    CHECK(h.state.doc.scene().truck.turning_radius_m == 28.4);
+    CHECK(h.state.doc.routesSolved() == solved_before);
+    h.tapKey(ui::keys::kEnter);
+    CHECK(h.state.doc.scene().truck.turning_radius_m == 1000.0);
+    CHECK(h.state.doc.undoCount() == steps_before + 1);
+    CHECK(h.state.doc.solution().routes.at(0).error.empty());
+    h.setCtrl(true);
+    h.moveTo(ImVec2(5.0f, 500.0f));
+    h.tapKey(ui::keys::kZ);
+    h.setCtrl(false);
+    CHECK(h.state.doc.scene().truck.turning_radius_m == 28.4);
+}
+
+TEST_CASE("a value outside the plausible range is refused with the range, and the last good value kept") {
+    SmallSite site;
+    UiHarness h(site.path);
+    openParameters(h);
+    h.typeInto("turning radius", "100000");
+    CHECK(h.state.doc.scene().truck.turning_radius_m == 28.4);
+    CHECK(h.state.ui.field_error.message == "must be from 1 to 1000 m, got 100000");
+    h.typeInto("turning radius", "0.5");
+    CHECK(h.state.ui.field_error.message == "must be from 1 to 1000 m, got 0.5");
+    CHECK(h.state.doc.scene().truck.turning_radius_m == 28.4);
+    h.typeInto("max reverse speed", "0");
+    CHECK(h.state.ui.field_error.message == "must be greater than 0 and at most 200 km/h, got 0");
+    CHECK(h.state.doc.scene().truck.max_reverse_speed_kmh == 2.5);
+    // A good value clears the message.
+    h.typeInto("max reverse speed", "3");
+    CHECK(h.state.doc.scene().truck.max_reverse_speed_kmh == 3.0);
+    CHECK(h.state.ui.field_error.message.empty());
+}
+
+TEST_CASE("leaving a field applies what was typed; Escape leaves the value as it was") {
+    SmallSite site;
+    UiHarness h(site.path);
+    openParameters(h);
+    h.typeWithoutApplying("tipping duration", "55");
+    CHECK(h.state.doc.scene().truck.tipping_duration_s == 40.0);
+    h.click(ImVec2(400.0f, 400.0f));  // on the canvas: the field loses focus
+    CHECK(h.state.doc.scene().truck.tipping_duration_s == 55.0);
+    h.typeWithoutApplying("tipping duration", "70");
+    h.tapKey(ui::keys::kEscape);
+    h.frame();
+    CHECK(h.state.doc.scene().truck.tipping_duration_s == 55.0);
+}
+
+TEST_CASE("typed coordinates in the inspector keep within the site's range") {
+    SmallSite site;
+    UiHarness h(site.path);
+    // Select the dump by clicking its knob.
+    h.click(haulpath::test::screenOf(h, h.state.doc.scene().dumps[0].pose));
+    h.frame();
+    h.typeInto("inspector.x", "2e6");
+    CHECK(h.state.doc.scene().dumps[0].pose.x_m == 0.0);
+    CHECK(h.state.ui.field_error.message == "must be from -1000000 to 1000000 m, got 2e+06");
+    h.typeInto("inspector.x", "-120");
+    CHECK(h.state.doc.scene().dumps[0].pose.x_m == -120.0);
+}
