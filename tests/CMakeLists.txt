@@ -18,6 +18,8 @@ set(HAULPATH_TESTS
   test_cost_model
   test_solve
   test_project_file
+  test_atomic_file
+  test_atomic_kill
   test_report
   test_cli
   test_demo
