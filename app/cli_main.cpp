@@ -169,6 +169,13 @@ int run_solve(const Args& args, Streams io) {
 
 // ---------------------------------------------------------------- export
 
+// An output that is the project itself would replace the project with a
+// report of it; refused whatever the spelling (./, .., a link of either kind).
+void check_not_project(const std::string& output, const std::string& project) {
+    if (haulpath::same_file(output, project))
+        throw haulpath::FileWriteError(output + ": cannot write: it is the project file");
+}
+
 int run_export(const Args& args, Streams io) {
     const ParsedArgs parsed = parse_args(args, {{"--csv", true}, {"--dxf", true}, {"--json", true}});
     if (print_command_help(parsed, "export", io)) return kExitOk;
@@ -176,19 +183,27 @@ int run_export(const Args& args, Streams io) {
     if (parsed.options.empty()) throw UsageError("export: give at least one of --csv, --dxf, --json");
     for (const auto& [option, path] : parsed.options)
         if (path.empty()) throw UsageError("option '" + option + "' needs a file name");
+    for (auto first = parsed.options.begin(); first != parsed.options.end(); ++first)
+        for (auto second = std::next(first); second != parsed.options.end(); ++second)
+            if (haulpath::same_file(first->second, second->second))
+                throw UsageError("export: " + first->first + " " + first->second + " and " + second->first + " " +
+                                 second->second + " are the same file");
+    for (const auto& entry : parsed.options) check_not_project(entry.second, file);
 
     const haulpath::LoadedProject project = haulpath::load_project(file);
     for (const std::string& warning : project.warnings) io.err << "warning: " << warning << '\n';
     const haulpath::Solution solution = haulpath::solve(project.scene);
-    // Each output is written whole or not at all.
+    // All the outputs or none of them: a failure leaves every file as it was.
+    std::vector<haulpath::FileToWrite> outputs;
     for (const auto& [option, path] : parsed.options) {
         std::string text;
         if (option == "--csv") text = haulpath::report_csv(solution);
         if (option == "--json") text = haulpath::report_json(solution);
         if (option == "--dxf") text = haulpath::export_dxf(project.scene, solution);
-        haulpath::write_file_atomically(path, text, "write");
-        io.err << "wrote " << path << '\n';
+        outputs.push_back({path, std::move(text)});
     }
+    haulpath::write_files_atomically(outputs, "write");
+    for (const haulpath::FileToWrite& output : outputs) io.err << "wrote " << output.path << '\n';
     return kExitOk;
 }
 
@@ -209,6 +224,7 @@ int run_report(const Args& args, Streams io) {
     const std::string& file = single_positional(parsed, "report", "FILE");
     const std::string out = parsed.option_or("-o", parsed.option_or("--output", ""));
     if (out.empty()) throw UsageError("report: missing -o OUT.html");
+    check_not_project(out, file);
 
     const haulpath::LoadedProject project = haulpath::load_project(file);
     for (const std::string& warning : project.warnings) io.err << "warning: " << warning << '\n';
@@ -277,6 +293,7 @@ int run_render(const Args& args, Streams io) {
     const std::string variant = parse_choice(parsed, "--variant", {"both", "turntable", "reverse"});
     const std::string view = parse_choice(parsed, "--view", {"app", "canvas"});
     const std::string select = parsed.option_or("--select", "");
+    check_not_project(output, file);
 
     const std::string renderer = renderer_path();
     if (access(renderer.c_str(), X_OK) != 0)

@@ -72,3 +72,94 @@ TEST_CASE("export: usage mistakes and bad projects exit 2") {
     CHECK(help.exit_code == 0);
     CHECK(help.out.find("--dxf OUT.dxf") != std::string::npos);
 }
+
+namespace {
+
+// The project in a scratch folder, with every other way to name it: the
+// ./ and .. spellings, a symbolic link and a hard link.
+struct NamedProject {
+    fs::path dir = scratch_dir();
+    std::string path = (dir / "a.json").string();
+    std::string bytes;
+    NamedProject() {
+        fs::copy_file(kDemo, path, fs::copy_options::overwrite_existing);
+        bytes = read_file(path);
+        fs::create_directories(dir / "sub");
+        fs::create_symlink("a.json", dir / "soft.json");
+        fs::create_hard_link(path, dir / "hard.json");
+    }
+    ~NamedProject() { fs::remove_all(dir); }
+    std::vector<std::string> spellings() const {
+        return {path, (dir / "." / "a.json").string(), (dir / "sub" / ".." / "a.json").string(),
+                (dir / "soft.json").string(), (dir / "hard.json").string()};
+    }
+    std::size_t entries() const { return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), {})); }
+};
+
+}  // namespace
+
+TEST_CASE("an output that is the project file is refused, however it is named") {
+    NamedProject project;
+    const std::size_t entries = project.entries();
+    for (const std::string& out : project.spellings()) {
+        for (const std::vector<std::string>& command :
+             std::vector<std::vector<std::string>>{{"export", project.path, "--csv", out},
+                                                   {"export", project.path, "--dxf", out},
+                                                   {"export", project.path, "--json", out},
+                                                   {"report", project.path, "-o", out},
+                                                   {"render", project.path, "-o", out}}) {
+            CAPTURE(command[0]);
+            CAPTURE(command[2]);
+            CAPTURE(out);
+            const CliResult r = run_cli(command);
+            CHECK(r.exit_code == 2);
+            CHECK(r.err == "haulpath-cli: " + out + ": cannot write: it is the project file\n");
+            CHECK(read_file(project.path) == project.bytes);
+            CHECK(project.entries() == entries);
+        }
+    }
+}
+
+TEST_CASE("the project is refused in the ./ spelling relative to the working folder") {
+    NamedProject project;
+    const fs::path previous = fs::current_path();
+    fs::current_path(project.dir);
+    const CliResult r = run_cli({"export", "a.json", "--csv", "results.csv", "--json", "./a.json"});
+    const CliResult render = run_cli({"render", "./sub/../a.json", "-o", "a.json"});
+    fs::current_path(previous);
+    CHECK(r.exit_code == 2);
+    CHECK(r.err == "haulpath-cli: ./a.json: cannot write: it is the project file\n");
+    CHECK(render.exit_code == 2);
+    CHECK(render.err == "haulpath-cli: a.json: cannot write: it is the project file\n");
+    CHECK(read_file(project.path) == project.bytes);
+    CHECK_FALSE(fs::exists(project.dir / "results.csv"));
+}
+
+TEST_CASE("export: two outputs naming one file are a usage error") {
+    const fs::path dir = scratch_dir();
+    const std::string csv = (dir / "x.txt").string(), json = (dir / "." / "x.txt").string();
+    const CliResult r = run_cli({"export", kDemo, "--csv", csv, "--json", json});
+    CHECK(r.exit_code == 2);
+    CHECK(r.err == "haulpath-cli: export: --csv " + csv + " and --json " + json +
+                       " are the same file\nTry 'haulpath-cli --help'.\n");
+    CHECK(fs::is_empty(dir));
+    fs::remove_all(dir);
+}
+
+TEST_CASE("export writes all its outputs or none") {
+    const fs::path dir = scratch_dir();
+    const std::string good = (dir / "good.csv").string(), bad = (dir / "nodir" / "x.json").string();
+    const CliResult fresh = run_cli({"export", kDemo, "--csv", good, "--json", bad});
+    CHECK(fresh.exit_code == 2);
+    CHECK(fresh.err == "haulpath-cli: " + bad + ": cannot write: No such file or directory\n");
+    CHECK_FALSE(fs::exists(good));
+    CHECK(fs::is_empty(dir));
+
+    // An existing output stays byte for byte what it was.
+    std::ofstream(good, std::ios::binary) << "old,results\n";
+    const CliResult again = run_cli({"export", kDemo, "--csv", good, "--dxf", (dir / "d.dxf").string(), "--json", bad});
+    CHECK(again.exit_code == 2);
+    CHECK(read_file(good) == "old,results\n");
+    CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator()) == 1);
+    fs::remove_all(dir);
+}
