@@ -62,3 +62,33 @@ TEST_CASE("the file browser's choice for an export writes it, adding the extensi
     h.frame();
     CHECK(slurp(h.tempPath("results.csv")) == report_csv(h.state.doc.solution()));
 }
+
+TEST_CASE("an export onto the open project is refused, however it is named, and Save As onto another is not") {
+    SmallSite site;
+    UiHarness h(site.path);
+    const std::string bytes = slurp(site.path);
+    const std::filesystem::path dir = std::filesystem::path(site.path).parent_path();
+    const std::string name = std::filesystem::path(site.path).filename().string();
+    const std::string soft = h.tempPath("soft.json"), hard = h.tempPath("hard.json");
+    std::filesystem::create_symlink(site.path, soft);
+    std::filesystem::create_hard_link(site.path, hard);
+    for (const std::string& path : {site.path, (dir / "." / name).string(), soft, hard}) {
+        for (ui::BrowsePurpose purpose : {ui::BrowsePurpose::ExportCsv, ui::BrowsePurpose::ExportJson,
+                                          ui::BrowsePurpose::ExportDxf, ui::BrowsePurpose::ExportReport}) {
+            CAPTURE(path);
+            h.state.files.error.clear();
+            CHECK_FALSE(ui::exportTo(h.state, purpose, path));
+            CHECK(h.state.files.error == path + ": cannot write: it is the project file");
+            CHECK(slurp(site.path) == bytes);
+        }
+    }
+    h.frame();  // the refusal shows in the error dialog
+    CHECK(ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel));
+
+    const std::string other = h.tempPath("other.json");
+    writeSmallProject(other);
+    h.state.doc.edit(ui::kAllParts, [](Scene& s) { s.dumps[0].pose.x_m = 7.0; });
+    REQUIRE(ui::saveProjectTo(h.state, other));
+    CHECK(load_project(other).scene.dumps[0].pose.x_m == 7.0);
+    CHECK(slurp(site.path) == bytes);
+}

@@ -1,7 +1,9 @@
 // Files, settings and recovery through the shared UI, with no display.
 #include <doctest/doctest.h>
 
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "recovery.h"
 #include "settings.h"
@@ -9,6 +11,7 @@
 
 namespace {
 
+using haulpath::test::SmallSite;
 using haulpath::test::UiHarness;
 using haulpath::test::writeSmallProject;
 namespace ui = haulpath::ui;
@@ -126,4 +129,113 @@ TEST_CASE("Save in the prompt of an untitled project asks for a file, then carri
     CHECK(h.state.doc.path == h.tempPath("untitled_saved.json"));
     CHECK_FALSE(h.state.doc.dirty());
     CHECK(h.state.quit_confirmed);
+}
+
+namespace {
+
+std::string slurp(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// Runs in `dir` as the working folder, and back.
+struct WorkingFolder {
+    std::filesystem::path previous = std::filesystem::current_path();
+    explicit WorkingFolder(const std::filesystem::path& dir) { std::filesystem::current_path(dir); }
+    ~WorkingFolder() { std::filesystem::current_path(previous); }
+    WorkingFolder(const WorkingFolder&) = delete;
+    WorkingFolder& operator=(const WorkingFolder&) = delete;
+};
+
+}  // namespace
+
+TEST_CASE("a save that fails after a change of folder shows why and changes nothing") {
+    SmallSite project;
+    UiHarness h(project.path);
+    h.state.doc.edit(ui::kSitePart, [](haulpath::Scene& s) { s.site.image = "site.png"; });
+    h.frame();
+    const std::string bytes = slurp(project.path);
+
+    // Save As into a folder that does not exist: the image path would move with it.
+    const std::string missing = h.tempPath("no/such/folder/site.json");
+    bool saved = true;
+    CHECK_NOTHROW(saved = ui::saveProjectTo(h.state, missing));
+    CHECK_FALSE(saved);
+    CHECK(h.state.files.error == missing + ": cannot save: No such file or directory");
+    CHECK(h.state.doc.path == project.path);
+    CHECK(h.state.doc.scene().site.image == "site.png");
+    CHECK(h.state.doc.dirty());
+    CHECK(slurp(project.path) == bytes);
+    h.frame();  // the error dialog, drawn without a throw
+    CHECK(ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel));
+    h.state.files.error.clear();
+    h.frame();
+
+    // A project opened by a relative name, whose working folder has since gone:
+    // the image path cannot be moved, which is an error, not a throw.
+    const std::filesystem::path gone = h.tempPath("gone");
+    std::filesystem::create_directories(gone);
+    {
+        WorkingFolder in(gone);
+        writeSmallProject("relative.json");
+        REQUIRE(ui::openProject(h.state, "relative.json"));
+        h.state.doc.edit(ui::kSitePart, [](haulpath::Scene& s) { s.site.image = "site.png"; });
+        std::filesystem::remove_all(gone);
+        const std::string elsewhere = h.tempPath("elsewhere.json");
+        CHECK_NOTHROW(saved = ui::saveProjectTo(h.state, elsewhere));
+        CHECK_FALSE(saved);
+        CHECK(h.state.files.error == elsewhere + ": cannot save: No such file or directory");
+        CHECK_FALSE(std::filesystem::exists(elsewhere));
+        CHECK(h.state.doc.path == "relative.json");
+        CHECK(h.state.doc.scene().site.image == "site.png");
+    }
+}
+
+TEST_CASE("settings and recovery copies that cannot be written are said on the status line") {
+    SmallSite project;
+    UiHarness h(project.path);
+    const std::string config = h.state.config_dir;
+    h.state.config_dir = h.tempPath("no_config_folder");
+
+    // The save itself succeeds; the settings failure follows it.
+    REQUIRE(ui::saveProjectTo(h.state, h.tempPath("saved.json")));
+    CHECK(h.state.ui.status == "Saved " + h.tempPath("saved.json") + "; settings not saved: " +
+                                   h.tempPath("no_config_folder") + "/settings.txt: cannot write: No such file or directory");
+    std::string error;
+    CHECK_FALSE(ui::saveSettings(h.state.settings, h.tempPath("no_config_folder"), &error));
+    CHECK(error == h.tempPath("no_config_folder") + "/settings.txt: cannot write: No such file or directory");
+
+    h.state.doc.edit(ui::kAllParts, [](haulpath::Scene& s) { s.dumps[0].pose.x_m = 42.0; });
+    h.frame();
+    CHECK_NOTHROW(ui::updateRecovery(h.state, h.state.files.last_recovery_s + ui::kRecoveryIntervalS + 1.0));
+    CHECK(h.state.ui.status.rfind("Recovery copy not written: " + h.tempPath("no_config_folder") + "/recovery", 0) == 0);
+    CHECK_FALSE(ui::recoveryAvailable(h.state));
+    h.state.config_dir = config;
+}
+
+TEST_CASE("the recovery copy records the project's absolute path, and is found from another folder") {
+    SmallSite project;
+    UiHarness h(project.path);
+    const std::filesystem::path folder = std::filesystem::path(project.path).parent_path();
+    const std::string name = std::filesystem::path(project.path).filename().string();
+    {
+        WorkingFolder in(folder);
+        REQUIRE(ui::openProject(h.state, name));
+        h.state.doc.edit(ui::kAllParts, [](haulpath::Scene& s) { s.dumps[0].pose.x_m = 42.0; });
+        h.frame();
+        ui::updateRecovery(h.state, h.state.files.last_recovery_s + ui::kRecoveryIntervalS + 1.0);
+    }
+    REQUIRE(ui::recoveryAvailable(h.state));
+    const std::string absolute = (std::filesystem::absolute(folder) / name).lexically_normal().string();
+    CHECK(slurp(h.state.config_dir + "/recovery-source.txt") == absolute + "\n");
+    // Nothing else in the config folder: no temporaries left.
+    for (const auto& entry : std::filesystem::directory_iterator(h.state.config_dir)) {
+        const std::string file = entry.path().filename().string();
+        CHECK((file == "recovery.json" || file == "recovery-source.txt" || file == "settings.txt"));
+    }
+
+    WorkingFolder elsewhere(std::filesystem::path(h.tempPath("x")).parent_path());
+    REQUIRE(ui::recoverProject(h.state));
+    CHECK(h.state.doc.path == absolute);
+    CHECK(h.state.doc.scene().dumps[0].pose.x_m == 42.0);
 }

@@ -4,6 +4,7 @@
 #include <imgui_internal.h>
 
 #include <algorithm>
+#include <cstdio>
 
 #include "haulpath/io/image_path.h"
 #include "canvas.h"
@@ -116,7 +117,10 @@ void shutdownApp(AppState& state, int window_width_px, int window_height_px) {
     state.settings.show_grid = state.ui.show_grid;
     state.settings.show_arrows = state.ui.show_arrows;
     state.settings.variant_shown = static_cast<int>(state.ui.variant);
-    saveSettings(state.settings, state.config_dir);
+    // No window is left to show it in: the terminal is the one place to say.
+    std::string error;
+    if (!state.config_dir.empty() && !saveSettings(state.settings, state.config_dir, &error))
+        std::fprintf(stderr, "haulpath: settings not saved: %s\n", error.c_str());
     if (!state.doc.dirty()) clearRecovery(state);
     releaseSiteImage(state.site_image, state.textures);
 }

@@ -77,9 +77,18 @@ void drawExportMenu(AppState& state) {
 
 bool exportTo(AppState& state, BrowsePurpose purpose, const std::string& path) {
     try {
+        // Save As is the way to write the project; an export there would
+        // replace it with a report of it.
+        if (!state.doc.path.empty() && same_file(path, state.doc.path)) {
+            state.files.error = path + ": cannot write: it is the project file";
+            return false;
+        }
         write_file_atomically(path, exportText(state, purpose), "write");
     } catch (const FileWriteError& error) {
         state.files.error = error.what();
+        return false;
+    } catch (const std::exception& error) {
+        state.files.error = path + ": cannot write: " + error.what();
         return false;
     }
     state.ui.status = "Exported " + path;

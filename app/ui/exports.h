@@ -15,7 +15,8 @@ void drawExportMenu(AppState& state);
 bool isExport(BrowsePurpose purpose);
 
 // Writes the export to `path` atomically; on failure the error goes to the
-// error dialog and nothing is left at `path`. True on success.
+// error dialog and nothing is left at `path`. The open project's own file is
+// refused, whatever the spelling. True on success.
 bool exportTo(AppState& state, BrowsePurpose purpose, const std::string& path);
 
 }  // namespace haulpath::ui

@@ -55,6 +55,21 @@ bool isImage(const fs::path& path) {
     return ext == ".png" || ext == ".jpg" || ext == ".jpeg";
 }
 
+// `dir` as an absolute folder without ".", ".." or a trailing separator.
+std::string absoluteFolder(const std::string& dir) {
+    fs::path folder = fs::absolute(dir).lexically_normal();
+    if (folder.filename().empty() && folder != folder.root_path()) folder = folder.parent_path();
+    return folder.string();
+}
+
+// Settings are a convenience: a failure to write them is told on the status
+// line, after what was done.
+std::string settingsNote(AppState& state) {
+    std::string error;
+    if (state.config_dir.empty() || saveSettings(state.settings, state.config_dir, &error)) return "";
+    return "; settings not saved: " + error;
+}
+
 }  // namespace
 
 std::string projectDirectory(const AppState& state) { return project_directory(state.doc.path); }
@@ -65,8 +80,7 @@ bool openProject(AppState& state, const std::string& path) {
         adoptScene(state, std::move(loaded.scene), path);
         state.files.warnings = std::move(loaded.warnings);
         addRecentFile(state.settings, path);
-        saveSettings(state.settings, state.config_dir);
-        state.ui.status = "Opened " + path;
+        state.ui.status = "Opened " + path + settingsNote(state);
         return true;
     } catch (const ProjectError& error) {
         state.files.error = error.what();
@@ -77,33 +91,39 @@ bool openProject(AppState& state, const std::string& path) {
 }
 
 bool saveProjectTo(AppState& state, const std::string& path) {
-    // A relative image path follows the project to its new folder: the scene is
-    // saved with the path as the new folder sees it, and takes it only once saved.
-    Scene saved = state.doc.scene();
-    const std::string old_dir = projectDirectory(state);
-    const std::string new_dir = project_directory(path);
-    if (!saved.site.image.empty() && new_dir != old_dir) {
-        saved.site.image = image_path_for_project(resolve_image_path(saved.site.image, old_dir), new_dir);
-    }
     try {
+        // A relative image path follows the project to its new folder: the
+        // scene is saved with the path as the new folder sees it, and takes it
+        // only once saved. The folders are made absolute first, the one step
+        // that needs the working folder, so the rewrite after the save cannot
+        // fail.
+        const std::string old_dir = projectDirectory(state);  // "" when untitled
+        const std::string old_abs = old_dir.empty() ? "" : absoluteFolder(old_dir);
+        const std::string new_abs = absoluteFolder(project_directory(path));
+        const auto moved = [&](const std::string& image) {
+            return image_path_for_project(resolve_image_path(image, old_abs), new_abs);
+        };
+        Scene saved = state.doc.scene();
+        if (!saved.site.image.empty() && new_abs != old_abs) saved.site.image = moved(saved.site.image);
         save_project(saved, path);
+        if (saved.site.image != state.doc.scene().site.image) {
+            // Every state in the history stored the path as the old folder saw it.
+            state.doc.rewrite(kSitePart, [&](Scene& s) {
+                if (!s.site.image.empty()) s.site.image = moved(s.site.image);
+            });
+        }
+    } catch (const fs::filesystem_error& error) {
+        state.files.error = path + ": cannot save: " + error.code().message();
+        return false;
     } catch (const std::exception& error) {
         state.files.error = error.what();
         return false;
     }
-    if (saved.site.image != state.doc.scene().site.image) {
-        // Every state in the history stored the path as the old folder saw it.
-        state.doc.rewrite(kSitePart, [&](Scene& s) {
-            if (!s.site.image.empty())
-                s.site.image = image_path_for_project(resolve_image_path(s.site.image, old_dir), new_dir);
-        });
-    }
     state.doc.path = path;
     state.doc.markSaved();
     addRecentFile(state.settings, path);
-    saveSettings(state.settings, state.config_dir);
     clearRecovery(state);
-    state.ui.status = "Saved " + path;
+    state.ui.status = "Saved " + path + settingsNote(state);
     return true;
 }
 

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "haulpath/io/atomic_file.h"
 #include "haulpath/io/project_file.h"
 #include "files.h"
 
@@ -17,6 +18,14 @@ constexpr const char* kPopupName = "Recover unsaved work?###recovery";
 std::string copyPath(const AppState& state) { return state.config_dir + "/recovery.json"; }
 std::string sourcePath(const AppState& state) { return state.config_dir + "/recovery-source.txt"; }
 
+// "" stays "" (untitled); a path the working folder cannot complete stays as given.
+std::string absoluteProjectPath(const std::string& path) {
+    if (path.empty()) return "";
+    std::error_code error;
+    const std::filesystem::path absolute = std::filesystem::absolute(path, error);
+    return error ? path : absolute.lexically_normal().string();
+}
+
 }  // namespace
 
 void updateRecovery(AppState& state, double now_s) {
@@ -28,8 +37,11 @@ void updateRecovery(AppState& state, double now_s) {
     if (now_s - state.files.last_recovery_s < kRecoveryIntervalS) return;
     state.files.last_recovery_s = now_s;
     try {
-        save_project(state.doc.scene(), copyPath(state));
-        std::ofstream(sourcePath(state), std::ios::trunc) << state.doc.path << "\n";
+        // The copy and the project it belongs to, both or neither; the project
+        // as an absolute path, so a later session started elsewhere finds it.
+        write_files_atomically({{copyPath(state), serialize_project(state.doc.scene())},
+                                {sourcePath(state), absoluteProjectPath(state.doc.path) + "\n"}},
+                               "write");
     } catch (const std::exception& error) {
         state.ui.status = std::string("Recovery copy not written: ") + error.what();
     }

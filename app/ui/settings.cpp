@@ -4,6 +4,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+
+#include "haulpath/io/atomic_file.h"
 
 namespace haulpath::ui {
 
@@ -55,24 +58,25 @@ Settings loadSettings(const std::string& config_dir) {
     return settings;
 }
 
-bool saveSettings(const Settings& settings, const std::string& config_dir) {
-    if (config_dir.empty()) return false;
-    const std::string path = config_dir + "/" + kFileName;
-    const std::string temp = path + ".tmp";
-    {
-        std::ofstream out(temp, std::ios::trunc);
-        if (!out) return false;
-        out << "window_width_px=" << settings.window_width_px << "\n"
-            << "window_height_px=" << settings.window_height_px << "\n"
-            << "variant_shown=" << settings.variant_shown << "\n"
-            << "show_grid=" << (settings.show_grid ? 1 : 0) << "\n"
-            << "show_arrows=" << (settings.show_arrows ? 1 : 0) << "\n";
-        for (const auto& file : settings.recent_files) out << "recent=" << file << "\n";
-        if (!out.flush()) return false;
+bool saveSettings(const Settings& settings, const std::string& config_dir, std::string* error) {
+    if (config_dir.empty()) {
+        if (error) *error = "no config folder ($XDG_CONFIG_HOME or $HOME)";
+        return false;
     }
-    std::error_code error;
-    std::filesystem::rename(temp, path, error);
-    return !error;
+    std::ostringstream text;
+    text << "window_width_px=" << settings.window_width_px << "\n"
+         << "window_height_px=" << settings.window_height_px << "\n"
+         << "variant_shown=" << settings.variant_shown << "\n"
+         << "show_grid=" << (settings.show_grid ? 1 : 0) << "\n"
+         << "show_arrows=" << (settings.show_arrows ? 1 : 0) << "\n";
+    for (const auto& file : settings.recent_files) text << "recent=" << file << "\n";
+    try {
+        write_file_atomically(config_dir + "/" + kFileName, text.str(), "write");
+    } catch (const std::exception& failure) {
+        if (error) *error = failure.what();
+        return false;
+    }
+    return true;
 }
 
 void addRecentFile(Settings& settings, const std::string& path) {

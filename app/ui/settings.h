@@ -21,8 +21,10 @@ constexpr std::size_t kMaxRecentFiles = 8;
 std::string configDirectory();
 
 Settings loadSettings(const std::string& config_dir);
-// Returns false when the file cannot be written (settings are a convenience).
-bool saveSettings(const Settings& settings, const std::string& config_dir);
+// Written atomically. Returns false, with the reason in `error` when given,
+// when the file cannot be written: settings are a convenience, so callers
+// report it and carry on.
+bool saveSettings(const Settings& settings, const std::string& config_dir, std::string* error = nullptr);
 
 void addRecentFile(Settings& settings, const std::string& path);
 
