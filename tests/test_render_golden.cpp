@@ -18,6 +18,8 @@ constexpr int kGoldenHeightPx = 500;
 shell::Rgba8Image renderDemo(shell::FrameKind kind, ui::VariantShown variant) {
     shell::OffscreenApp app(kGoldenWidthPx, kGoldenHeightPx);
     app.open(std::string(HAULPATH_ASSETS_DIR) + "/demo/demo.json");
+    // The status line names the file opened, which lives wherever the checkout does.
+    app.state.ui.status.clear();
     app.state.ui.variant = variant;
     return app.render(kind);
 }
