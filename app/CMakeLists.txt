@@ -55,7 +55,8 @@ target_include_directories(haulpath_shell_common PUBLIC ${CMAKE_CURRENT_SOURCE_D
 target_compile_definitions(haulpath_shell_common PRIVATE HAULPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(haulpath_shell_common PRIVATE haulpath_warnings)
 
-# gl_textures.cpp is compiled into each shell against the GL that shell links.
-add_executable(haulpath shell_glfw/main.cpp shell_common/gl_textures.cpp)
+# gl_renderer.cpp and gl_textures.cpp are compiled into each shell against the
+# GL that shell links.
+add_executable(haulpath shell_glfw/main.cpp shell_common/gl_renderer.cpp shell_common/gl_textures.cpp)
 target_link_libraries(haulpath PRIVATE haulpath_ui haulpath_shell_common haulpath_gui_glfw haulpath_warnings)
 add_subdirectory(shell_osmesa)

@@ -63,7 +63,8 @@ target_link_libraries(test_html_report PRIVATE ${HAULPATH_STB_LIBRARY})
 # (app/shell_osmesa), sanitized like the rest. libOSMesa leaks a little at
 # exit; the suppressions file names that library and nothing else.
 if(TARGET haulpath_offscreen_sanitized)
-  foreach(test test_render_golden test_render_semantic test_render_interaction test_render_cli)
+  foreach(test test_render_golden test_render_semantic test_render_interaction test_render_cli
+               test_render_renderer)
     add_executable(${test} ${test}.cpp $<TARGET_OBJECTS:haulpath_test_main>)
     target_include_directories(${test} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(${test} PRIVATE haulpath_offscreen_sanitized doctest::doctest haulpath_warnings)

@@ -237,6 +237,55 @@ inline std::vector<ImVec2> canvasOverlayMarks(const ui::View& view, std::size_t 
     return marks;
 }
 
+// ---------------------------------------------------------------- draw data
+
+// 16-bit indices reach this many vertices from a command's VtxOffset.
+constexpr int kIndexableVertices = 1 << 16;
+
+// What one frame hands the renderer.
+struct DrawDataStats {
+    long vertices = 0;        // over every draw list
+    int largest_list = 0;     // vertices in the largest list
+    int largest_reach = 0;    // most vertices any command's indices span from its VtxOffset
+    bool split = false;       // some command starts past vertex 0 (VtxOffset > 0)
+    bool consistent = true;   // every index, from its command's VtxOffset, names a vertex of the list
+};
+
+inline DrawDataStats drawDataStats(const ImDrawData* data) {
+    DrawDataStats stats;
+    for (int n = 0; n < data->CmdListsCount; ++n) {
+        const ImDrawList* list = data->CmdLists[n];
+        stats.vertices += list->VtxBuffer.Size;
+        stats.largest_list = std::max(stats.largest_list, list->VtxBuffer.Size);
+        for (const ImDrawCmd& cmd : list->CmdBuffer) {
+            if (cmd.UserCallback != nullptr) continue;
+            stats.split = stats.split || cmd.VtxOffset > 0;
+            if (cmd.IdxOffset + cmd.ElemCount > static_cast<unsigned>(list->IdxBuffer.Size)) {
+                stats.consistent = false;
+                continue;
+            }
+            for (unsigned i = cmd.IdxOffset; i < cmd.IdxOffset + cmd.ElemCount; ++i) {
+                const unsigned index = list->IdxBuffer[static_cast<int>(i)];
+                stats.largest_reach = std::max(stats.largest_reach, static_cast<int>(index) + 1);
+                if (cmd.VtxOffset + index >= static_cast<unsigned>(list->VtxBuffer.Size)) stats.consistent = false;
+            }
+        }
+    }
+    return stats;
+}
+
+// A frame any renderer could draw: its lists are whole, and no command needs
+// more than 16-bit indices reach. A list past 65,536 vertices is allowed only
+// where the renderer declared it honours VtxOffset, which splits it.
+inline void checkDrawable(const ImDrawData* data) {
+    const DrawDataStats stats = drawDataStats(data);
+    CHECK(stats.consistent);
+    CHECK(stats.largest_reach <= kIndexableVertices);
+    if (!(ImGui::GetIO().BackendFlags & ImGuiBackendFlags_RendererHasVtxOffset)) {
+        CHECK(stats.largest_list <= kIndexableVertices);
+    }
+}
+
 // ---------------------------------------------------------------- the UI harness, rendered
 
 // UiHarness (ui_harness.h) drives the app; this renders its frames through the

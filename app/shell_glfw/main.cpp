@@ -1,18 +1,20 @@
-// haulpath: the interactive app in a GLFW window, drawn by ImGui's OpenGL2
-// backend (which runs on libGL here and on OSMesa in the off-screen shell).
+// haulpath: the interactive app in a GLFW window, drawn by our fixed-function
+// GL renderer (gl_renderer.h, which runs on libGL here and on OSMesa in the
+// off-screen shell); ImGui's GLFW backend brings the input.
 //
 //   haulpath [PROJECT]
 //   haulpath --bench-frames N PROJECT
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
-#include <imgui_impl_opengl2.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +22,7 @@
 #include "assets.h"
 #include "colours.h"
 #include "files.h"
+#include "gl_renderer.h"
 #include "gl_textures.h"
 #include "keys.h"
 #include "settings.h"
@@ -70,7 +73,7 @@ void usage(std::FILE* out) {
                out);
 }
 
-void renderFrame(GLFWwindow* window) {
+void renderFrame(GLFWwindow* window, const haulpath::shell::GlRenderer& renderer) {
     ImGui::Render();
     int width_px = 0, height_px = 0;
     glfwGetFramebufferSize(window, &width_px, &height_px);
@@ -78,7 +81,7 @@ void renderFrame(GLFWwindow* window) {
     const float* clear = ui::colours::kClearRgba;
     glClearColor(clear[0], clear[1], clear[2], clear[3]);
     glClear(GL_COLOR_BUFFER_BIT);
-    ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());
+    renderer.render(ImGui::GetDrawData());
     glfwSwapBuffers(window);
 }
 
@@ -164,7 +167,14 @@ int main(int argc, char** argv) {
     ImGui::CreateContext();
     ui::applyTheme();
     ImGui_ImplGlfw_InitForOpenGL(window, true);
-    ImGui_ImplOpenGL2_Init();
+    // Reset before ImGui's context goes: it frees the font texture through it.
+    std::optional<haulpath::shell::GlRenderer> renderer;
+    try {
+        renderer.emplace();
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "haulpath: %s\n", e.what());
+        return 1;
+    }
 
     ui::AppState& app = shell.app;
     app.textures = haulpath::shell::glTextureUploader();
@@ -196,7 +206,6 @@ int main(int argc, char** argv) {
             idle_frames = 0;
         }
 
-        ImGui_ImplOpenGL2_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         if (bench_frames > 0) scriptBenchInput(app, frame, bench_frames, press_at);
         ImGui::NewFrame();
@@ -204,7 +213,7 @@ int main(int argc, char** argv) {
         ui::drawApp(app);
         ImGui::EndFrame();
         ui_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - ui_start).count());
-        renderFrame(window);
+        renderFrame(window, *renderer);
 
         const std::string new_title = ui::windowTitle(app);
         if (new_title != title) {
@@ -232,7 +241,7 @@ int main(int argc, char** argv) {
         ui::shutdownApp(app, w, h);
     }
 
-    ImGui_ImplOpenGL2_Shutdown();
+    renderer.reset();
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();
     glfwDestroyWindow(window);

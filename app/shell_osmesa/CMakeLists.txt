@@ -1,6 +1,7 @@
-# The off-screen shell: the shared UI drawn by ImGui's OpenGL2 backend into an
-# OSMesa buffer. haulpath-render (run by `haulpath-cli render`) and the
-# rendered-image tests use it. Nothing here links libGL.
+# The off-screen shell: the shared UI drawn by our fixed-function GL renderer
+# (shell_common/gl_renderer.h) into an OSMesa buffer. haulpath-render (run by
+# `haulpath-cli render`) and the rendered-image tests use it. Nothing here
+# links libGL.
 if(NOT TARGET haulpath_gui_osmesa)
   message(FATAL_ERROR "The off-screen shell needs libOSMesa (Debian: libosmesa6-dev)")
 endif()
@@ -11,7 +12,8 @@ set(HAULPATH_OFFSCREEN_SOURCES
   offscreen_app.cpp
   offscreen_renderer.cpp
   osmesa_context.cpp
-  # Compiled here against OSMesa's GL, as the window shell compiles it against libGL.
+  # Compiled here against OSMesa's GL, as the window shell compiles them against libGL.
+  ${CMAKE_CURRENT_SOURCE_DIR}/../shell_common/gl_renderer.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../shell_common/gl_textures.cpp
 )
 

@@ -1,6 +1,7 @@
 #pragma once
 // Renders the current ImGui context's frames off-screen: an OSMesa context and
-// ImGui's OpenGL2 backend, the same renderer the window shell runs on libGL.
+// our fixed-function GL renderer, the same one the window shell runs on libGL.
+#include "gl_renderer.h"
 #include "image.h"
 #include "osmesa_context.h"
 #include "texture.h"
@@ -23,6 +24,7 @@ public:
 
 private:
     OsMesaContext context_;
+    GlRenderer gl_;  // after the context, which it needs until it is gone
 };
 
 }  // namespace haulpath::shell
