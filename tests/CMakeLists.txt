@@ -46,7 +46,8 @@ add_dependencies(test_cli_export haulpath-cli)
 
 # UI tests: the shared UI with no display (no GL), sanitized like the core.
 if(HAULPATH_BUILD_APP)
-  foreach(test test_ui_document test_ui_view test_ui_editing test_ui_files test_ui_calibration test_ui_exports test_ui_solver)
+  foreach(test test_ui_document test_ui_view test_ui_editing test_ui_files test_ui_calibration test_ui_exports test_ui_solver
+               test_ui_path_drawing)
     add_executable(${test} ${test}.cpp $<TARGET_OBJECTS:haulpath_test_main>)
     target_include_directories(${test} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(${test} PRIVATE haulpath_ui_sanitized doctest::doctest haulpath_warnings)
@@ -64,7 +65,7 @@ target_link_libraries(test_html_report PRIVATE ${HAULPATH_STB_LIBRARY})
 # exit; the suppressions file names that library and nothing else.
 if(TARGET haulpath_offscreen_sanitized)
   foreach(test test_render_golden test_render_semantic test_render_interaction test_render_cli
-               test_render_renderer)
+               test_render_renderer test_render_bounds)
     add_executable(${test} ${test}.cpp $<TARGET_OBJECTS:haulpath_test_main>)
     target_include_directories(${test} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(${test} PRIVATE haulpath_offscreen_sanitized doctest::doctest haulpath_warnings)

@@ -15,6 +15,9 @@ namespace {
 constexpr float kMarginPx = 16.0f;
 constexpr double kGridMajorMinPx = 90.0;
 constexpr double kScaleBarMaxPx = 160.0;
+// More grid lines than any screen needs at the steps above (one in 12 px or
+// more): a bound that holds whatever the viewport.
+constexpr double kMaxGridLines = 2000.0;
 
 std::string lengthLabel(double length_m) {
     char text[32];
@@ -37,9 +40,21 @@ void drawLabel(ImDrawList* draw, ImVec2 at_px, ImU32 colour, const char* text) {
 
 void drawSiteImage(ImDrawList* draw, const View& view, const SiteImage& image, const Calibration& calibration) {
     if (!image.texture) return;
-    const ImVec2 top_left = view.worldToScreen(world_from_image_pixel(calibration, 0.0, 0.0));
-    const ImVec2 bottom_right = view.worldToScreen(world_from_image_pixel(calibration, image.width_px, image.height_px));
-    draw->AddImage(image.texture, top_left, bottom_right);
+    const ScreenPoint a = view.worldToScreenExact(world_from_image_pixel(calibration, 0.0, 0.0));
+    const ScreenPoint b = view.worldToScreenExact(world_from_image_pixel(calibration, image.width_px, image.height_px));
+    if (!(b.x_px > a.x_px && b.y_px > a.y_px)) return;
+    // Only the part in the viewport, its texture coordinates cut to match: at
+    // a close zoom the whole image would be a quad far wider than float
+    // vertices and the rasteriser hold precisely.
+    const double x0 = std::max(a.x_px, static_cast<double>(view.origin().x));
+    const double y0 = std::max(a.y_px, static_cast<double>(view.origin().y));
+    const double x1 = std::min(b.x_px, static_cast<double>(view.origin().x + view.size().x));
+    const double y1 = std::min(b.y_px, static_cast<double>(view.origin().y + view.size().y));
+    if (x1 <= x0 || y1 <= y0) return;
+    const auto u = [&](double x) { return static_cast<float>((x - a.x_px) / (b.x_px - a.x_px)); };
+    const auto v = [&](double y) { return static_cast<float>((y - a.y_px) / (b.y_px - a.y_px)); };
+    draw->AddImage(image.texture, ImVec2(static_cast<float>(x0), static_cast<float>(y0)),
+                   ImVec2(static_cast<float>(x1), static_cast<float>(y1)), ImVec2(u(x0), v(y0)), ImVec2(u(x1), v(y1)));
 }
 
 void drawGrid(ImDrawList* draw, const View& view) {
@@ -51,25 +66,29 @@ void drawGrid(ImDrawList* draw, const View& view) {
     const Vec2 world_hi = view.screenToWorld(ImVec2(hi.x, lo.y));
     const bool draw_minor = view.pixelsFromMetres(minor_m) >= 12.0;
     const double step_m = draw_minor ? minor_m : major_m;
-
-    for (double x_m = std::floor(world_lo.x_m / step_m) * step_m; x_m <= world_hi.x_m; x_m += step_m) {
-        const bool major = std::fabs(std::remainder(x_m, major_m)) < 1e-6 * major_m;
+    // Lines by index, not by adding steps, so far from the origin every line
+    // stays on its multiple and the count is known before drawing.
+    const auto lines = [&](double from_m, double to_m, auto&& line) {
+        const double first = std::floor(from_m / step_m), last = std::floor(to_m / step_m);
+        if (!(last - first <= kMaxGridLines)) return;
+        for (double i = first; i <= last; ++i) line(i * step_m, !draw_minor || std::fmod(i, 5.0) == 0.0);
+    };
+    lines(world_lo.x_m, world_hi.x_m, [&](double x_m, bool major) {
         const float x_px = view.worldToScreen({x_m, 0.0}).x;
         draw->AddLine(ImVec2(x_px, lo.y), ImVec2(x_px, hi.y), major ? colours::kGridMajor : colours::kGridMinor);
         if (major) {
             const std::string label = lengthLabel(std::round(x_m / minor_m) * minor_m);
             draw->AddText(ImVec2(x_px + 4.0f, hi.y - 20.0f), colours::kGridLabel, label.c_str());
         }
-    }
-    for (double y_m = std::floor(world_lo.y_m / step_m) * step_m; y_m <= world_hi.y_m; y_m += step_m) {
-        const bool major = std::fabs(std::remainder(y_m, major_m)) < 1e-6 * major_m;
+    });
+    lines(world_lo.y_m, world_hi.y_m, [&](double y_m, bool major) {
         const float y_px = view.worldToScreen({0.0, y_m}).y;
         draw->AddLine(ImVec2(lo.x, y_px), ImVec2(hi.x, y_px), major ? colours::kGridMajor : colours::kGridMinor);
         if (major) {
             const std::string label = lengthLabel(std::round(y_m / minor_m) * minor_m);
             draw->AddText(ImVec2(lo.x + 6.0f, y_px - 18.0f), colours::kGridLabel, label.c_str());
         }
-    }
+    });
 }
 
 void drawScaleBar(ImDrawList* draw, const View& view) {

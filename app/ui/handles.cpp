@@ -115,8 +115,15 @@ HandleEvents directedPointHandle(const char* id, Pose& pose, const View& view, c
     }
     ImGui::PopID();
 
-    // Drawn from the pose as it is after this frame's edit, so nothing lags.
-    const ImVec2 new_centre = view.worldToScreen(pose.position());
+    // Drawn from the pose as it is after this frame's edit, so nothing lags;
+    // not at all when none of it would show.
+    const ScreenPoint at = view.worldToScreenExact(pose.position());
+    const double reach_px = style.arm_px + 2.0 * style.radius_px + 16.0;
+    if (at.x_px + reach_px < view.origin().x || at.x_px - reach_px > view.origin().x + view.size().x ||
+        at.y_px + reach_px < view.origin().y || at.y_px - reach_px > view.origin().y + view.size().y) {
+        return events;
+    }
+    const ImVec2 new_centre(static_cast<float>(at.x_px), static_cast<float>(at.y_px));
     const ImVec2 dir = view.screenDirection(pose.heading_rad);
     const ImVec2 new_knob = add(new_centre, scale(dir, style.arm_px));
     draw->AddLine(new_centre, new_knob, kOutline, 4.0f);

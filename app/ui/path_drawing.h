@@ -1,6 +1,9 @@
 #pragma once
 // Drawing the solved paths of a route on the canvas, and finding the path
 // section under the cursor (for the tooltip, selection and waypoint insertion).
+// What is drawn is bounded by the screen: each section is tessellated segment
+// by segment, straights as their ends clipped to the viewport, arcs as chords
+// within a quarter pixel over their visible parts alone.
 #include <imgui.h>
 
 #include "haulpath/scene/scene.h"
@@ -10,7 +13,8 @@
 
 namespace haulpath::ui {
 
-// The nearest drawn path point to the cursor.
+// The point of a drawn path nearest the cursor, found exactly on its arcs and
+// straights.
 struct PathHit {
     bool found = false;
     int route = -1;               // index into Solution::routes
@@ -37,10 +41,10 @@ void drawRoute(ImDrawList* draw, const View& view, const RouteResult& route, int
 // The turntable at a dump, to scale, with its exit direction.
 void drawTurntable(ImDrawList* draw, const View& view, const DumpPoint& dump, const TurntableParams& turntable);
 
-// Distance along `path` of the sample nearest `point`.
+// Distance along `path` of the sample nearest `point`, samples `step_m` apart.
 double distanceAlongM(const Path& path, Vec2 point, double step_m);
 
-// The path's sampling step for the current zoom: about two pixels.
+// A sampling step for the current zoom: about two pixels.
 double sampleStepM(const View& view);
 
 }  // namespace haulpath::ui

@@ -11,10 +11,14 @@ void View::setViewport(ImVec2 origin_px, ImVec2 size_px) {
 }
 
 ImVec2 View::worldToScreen(Vec2 world) const {
+    const ScreenPoint p = worldToScreenExact(world);
+    return ImVec2(static_cast<float>(p.x_px), static_cast<float>(p.y_px));
+}
+
+ScreenPoint View::worldToScreenExact(Vec2 world) const {
     const double cx_px = origin_px_.x + 0.5 * size_px_.x;
     const double cy_px = origin_px_.y + 0.5 * size_px_.y;
-    return ImVec2(static_cast<float>(cx_px + (world.x_m - centre_m_.x_m) * pixels_per_m_),
-                  static_cast<float>(cy_px - (world.y_m - centre_m_.y_m) * pixels_per_m_));
+    return {cx_px + (world.x_m - centre_m_.x_m) * pixels_per_m_, cy_px - (world.y_m - centre_m_.y_m) * pixels_per_m_};
 }
 
 Vec2 View::screenToWorld(ImVec2 screen) const {

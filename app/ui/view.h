@@ -7,6 +7,15 @@
 
 namespace haulpath::ui {
 
+// A screen position in double precision. Drawing clips its geometry in these
+// and makes float vertices only of what lies near the viewport, so a point
+// a million metres off at the closest zoom keeps its precision (and stays
+// finite) on the way.
+struct ScreenPoint {
+    double x_px = 0.0;
+    double y_px = 0.0;
+};
+
 class View {
 public:
     // Where the canvas sits on the screen this frame.
@@ -15,6 +24,7 @@ public:
     ImVec2 size() const { return size_px_; }
 
     ImVec2 worldToScreen(Vec2 world) const;
+    ScreenPoint worldToScreenExact(Vec2 world) const;
     Vec2 screenToWorld(ImVec2 screen) const;
     // A length on the ground as screen pixels, and back.
     double pixelsFromMetres(double length_m) const { return length_m * pixels_per_m_; }
