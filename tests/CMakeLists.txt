@@ -65,7 +65,7 @@ target_link_libraries(test_html_report PRIVATE ${HAULPATH_STB_LIBRARY})
 # exit; the suppressions file names that library and nothing else.
 if(TARGET haulpath_offscreen_sanitized)
   foreach(test test_render_golden test_render_semantic test_render_interaction test_render_cli
-               test_render_renderer test_render_bounds)
+               test_render_renderer test_render_bounds test_render_large_site)
     add_executable(${test} ${test}.cpp $<TARGET_OBJECTS:haulpath_test_main>)
     target_include_directories(${test} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(${test} PRIVATE haulpath_offscreen_sanitized doctest::doctest haulpath_warnings)
@@ -78,6 +78,7 @@ if(TARGET haulpath_offscreen_sanitized)
       PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_osmesa.supp")
   endforeach()
   add_dependencies(test_render_cli haulpath-cli)
+  add_dependencies(test_render_large_site haulpath-cli)
   # Never run by ctest: rewrites tests/data/golden/*.png from this build.
   add_custom_target(update-goldens
     COMMAND ${CMAKE_COMMAND} -E env HAULPATH_UPDATE_GOLDENS=1 $<TARGET_FILE:test_render_golden> --test-case=*golden*
