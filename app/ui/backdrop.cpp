@@ -21,7 +21,7 @@ constexpr double kMaxGridLines = 2000.0;
 
 std::string lengthLabel(double length_m) {
     char text[32];
-    if (length_m >= 1000.0) {
+    if (std::fabs(length_m) >= 1000.0) {
         std::snprintf(text, sizeof text, "%g km", length_m / 1000.0);
     } else {
         std::snprintf(text, sizeof text, "%g m", length_m);
