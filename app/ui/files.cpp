@@ -80,7 +80,7 @@ bool openProject(AppState& state, const std::string& path) {
         adoptScene(state, std::move(loaded.scene), path);
         state.files.warnings = std::move(loaded.warnings);
         addRecentFile(state.settings, path);
-        state.ui.status = "Opened " + path + settingsNote(state);
+        state.ui.status = "Opened " + fs::path(path).filename().string() + settingsNote(state);
         return true;
     } catch (const ProjectError& error) {
         state.files.error = error.what();
@@ -123,7 +123,7 @@ bool saveProjectTo(AppState& state, const std::string& path) {
     state.doc.markSaved();
     addRecentFile(state.settings, path);
     clearRecovery(state);
-    state.ui.status = "Saved " + path + settingsNote(state);
+    state.ui.status = "Saved " + fs::path(path).filename().string() + settingsNote(state);
     return true;
 }
 
