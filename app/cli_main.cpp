@@ -3,9 +3,11 @@
 // Each command is a row in kCommands: a name, its usage and help text, and a
 // function of its arguments. A new command (render, export, ...) is a new row
 // and a new run_* function; parsing, help and error handling stay shared.
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstddef>
 #include <cstring>
 #include <exception>
@@ -304,8 +306,22 @@ int run_render(const Args& args, Streams io) {
                           variant.c_str(), view.c_str(),  select.c_str(), nullptr};
     io.out.flush();
     io.err.flush();
-    execv(renderer.c_str(), const_cast<char* const*>(argv));
-    throw std::runtime_error("cannot run " + renderer + ": " + std::strerror(errno));
+    // A child, not an exec: if the renderer dies (a bug, or the system's GL),
+    // this program still ends with an exit status the README lists.
+    const pid_t child = fork();
+    if (child < 0) throw std::runtime_error(std::string("cannot start the renderer: ") + std::strerror(errno));
+    if (child == 0) {
+        execv(renderer.c_str(), const_cast<char* const*>(argv));
+        std::fprintf(stderr, "%s: cannot run %s: %s\n", kProgram, renderer.c_str(), std::strerror(errno));
+        _exit(kExitInternalError);
+    }
+    int status = 0;
+    while (waitpid(child, &status, 0) < 0) {
+        if (errno != EINTR) throw std::runtime_error(std::string("cannot wait for the renderer: ") + std::strerror(errno));
+    }
+    if (WIFEXITED(status)) return WEXITSTATUS(status);
+    throw std::runtime_error("the renderer stopped on signal " + std::to_string(WTERMSIG(status)) + " (" +
+                             strsignal(WTERMSIG(status)) + ")");
 }
 
 // ---------------------------------------------------------------- commands

@@ -64,6 +64,11 @@ endfunction()
 haulpath_core_library(haulpath_core)
 add_library(haulpath::core ALIAS haulpath_core)
 
+if(HAULPATH_BUILD_FUZZ)
+  haulpath_core_library(haulpath_core_fuzz haulpath_fuzz_instrumented)
+  target_link_libraries(haulpath_core_fuzz PUBLIC haulpath_fuzz_instrumented)
+endif()
+
 if(HAULPATH_BUILD_TESTS)
   haulpath_core_library(haulpath_core_sanitized haulpath_sanitizers)
   target_link_libraries(haulpath_core_sanitized PUBLIC haulpath_sanitizers)

@@ -30,6 +30,7 @@ set(HAULPATH_TESTS
   test_solve_cache
   test_speed_trace
   test_sensitivity
+  test_fuzz_mutations
 )
 
 foreach(test ${HAULPATH_TESTS})
@@ -49,7 +50,7 @@ add_dependencies(test_cli_export haulpath-cli)
 # UI tests: the shared UI with no display (no GL), sanitized like the core.
 if(HAULPATH_BUILD_APP)
   foreach(test test_ui_document test_ui_fields test_ui_view test_ui_editing test_ui_files test_ui_calibration
-               test_ui_exports test_ui_solver test_ui_path_drawing)
+               test_ui_exports test_ui_solver test_ui_path_drawing test_ui_monkey)
     add_executable(${test} ${test}.cpp $<TARGET_OBJECTS:haulpath_test_main>)
     target_include_directories(${test} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(${test} PRIVATE haulpath_ui_sanitized doctest::doctest haulpath_warnings)

@@ -35,6 +35,9 @@ public:
         int width = 0, height = 0;
         ImGui::GetIO().Fonts->GetTexDataAsRGBA32(&pixels, &width, &height);
         ImGuiIO& io = ImGui::GetIO();
+        // As both shells' renderer does (app/shell_common/gl_renderer): large
+        // draw lists are split rather than refused.
+        io.BackendFlags |= ImGuiBackendFlags_RendererHasVtxOffset;
         io.DisplaySize = ImVec2(1600.0f, 1000.0f);
         io.DeltaTime = 1.0f / 60.0f;
         ui::keys::mapImGuiKeys();

@@ -96,7 +96,11 @@ void drawSetScale(AppState& state, ImDrawList* draw) {
             // origin pixel stays where it was.
             const Vec2 a_px = image_pixel_from_world(c, tool.a_m);
             const Vec2 b_px = image_pixel_from_world(c, tool.b_m);
-            if (a_px.x_m != b_px.x_m || a_px.y_m != b_px.y_m) {
+            const bool on_image = limits::kPixel.contains(a_px.x_m) && limits::kPixel.contains(a_px.y_m) &&
+                                  limits::kPixel.contains(b_px.x_m) && limits::kPixel.contains(b_px.y_m);
+            if (!on_image) {
+                state.ui.status = "Set scale: click two points on or near the image";
+            } else if (a_px.x_m != b_px.x_m || a_px.y_m != b_px.y_m) {
                 c.ax_px = a_px.x_m;
                 c.ay_px = a_px.y_m;
                 c.bx_px = b_px.x_m;

@@ -7,6 +7,7 @@
 #include "backdrop.h"
 #include "calibration_tools.h"
 #include "colours.h"
+#include "haulpath/scene/limits.h"
 #include "haulpath/scene/scene_edits.h"
 #include "handles.h"
 #include "keys.h"
@@ -45,7 +46,12 @@ HandleEvents pointHandle(AppState& state, const char* id, const Pose& pose, cons
                          bool interactive, Apply&& apply) {
     Pose edited = pose;
     const HandleEvents events = directedPointHandle(id, edited, state.ui.view, style, state.ui.drag);
-    if (interactive && events.changed) apply(edited);
+    if (interactive && events.changed) {
+        // A point dragged far out stops at the edge of the coordinates a project may hold.
+        edited.x_m = std::clamp(edited.x_m, limits::kCoordinateM.min, limits::kCoordinateM.max);
+        edited.y_m = std::clamp(edited.y_m, limits::kCoordinateM.min, limits::kCoordinateM.max);
+        apply(edited);
+    }
     return events;
 }
 

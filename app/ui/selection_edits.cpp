@@ -1,5 +1,8 @@
 #include "selection_edits.h"
 
+#include <algorithm>
+
+#include "haulpath/scene/limits.h"
 #include "haulpath/scene/scene_edits.h"
 
 namespace haulpath::ui {
@@ -60,7 +63,19 @@ bool deleteSelected(Document& doc, const Selection& selection) {
     return changed;
 }
 
+namespace {
+
+// A new point goes where the user looks, within the coordinates a project may
+// hold, with room for the pair's offsets.
+Vec2 withinSite(Vec2 centre_m) {
+    const double reach_m = limits::kCoordinateM.max - 200.0;
+    return {std::clamp(centre_m.x_m, -reach_m, reach_m), std::clamp(centre_m.y_m, -reach_m, reach_m)};
+}
+
+}  // namespace
+
 Selection addPair(Document& doc, Vec2 centre_m) {
+    centre_m = withinSite(centre_m);
     Selection selection;
     selection.kind = ItemKind::Entry;
     doc.edit(kPairsPart, [&](Scene& s) { selection.index = add_pair(s, centre_m); });
@@ -68,6 +83,7 @@ Selection addPair(Document& doc, Vec2 centre_m) {
 }
 
 Selection addDump(Document& doc, Vec2 centre_m) {
+    centre_m = withinSite(centre_m);
     Selection selection;
     selection.kind = ItemKind::Dump;
     doc.edit(kDumpsPart, [&](Scene& s) { selection.index = add_dump(s, centre_m); });
