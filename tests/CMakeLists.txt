@@ -31,6 +31,7 @@ set(HAULPATH_TESTS
   test_speed_trace
   test_sensitivity
   test_fuzz_mutations
+  test_scene_edits
 )
 
 foreach(test ${HAULPATH_TESTS})

@@ -8,6 +8,7 @@
 #include "canvas.h"
 #include "colours.h"
 #include "number_field.h"
+#include "haulpath/scene/limits.h"
 #include "haulpath/scene/scene_edits.h"
 #include "selection_edits.h"
 
@@ -70,7 +71,10 @@ void nameField(AppState& state) {
                 renamed = is_pair ? rename_pair(s, sel.index, state.ui.name_buffer)
                                   : rename_dump(s, sel.index, state.ui.name_buffer);
             });
-            if (!renamed) state.ui.status = "Names must be unique and not empty: \"" + state.ui.name_buffer + "\" kept as \"" + current + "\"";
+            if (!renamed) {
+                state.ui.status = "Names must be unique, not empty and at most " +
+                                  std::to_string(limits::kMaxNameBytes) + " bytes: kept \"" + current + "\"";
+            }
             if (renamed && state.ui.selected_route.pair == current && is_pair) state.ui.selected_route.pair = state.ui.name_buffer;
             if (renamed && state.ui.selected_route.dump == current && !is_pair) state.ui.selected_route.dump = state.ui.name_buffer;
         }

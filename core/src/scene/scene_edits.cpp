@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "haulpath/scene/limits.h"
+
 namespace haulpath {
 
 namespace {
@@ -32,6 +34,9 @@ template <class Predicate>
 void erase_routes(Scene& scene, Predicate names_it) {
     scene.routes.erase(std::remove_if(scene.routes.begin(), scene.routes.end(), names_it), scene.routes.end());
 }
+
+// A name the project file accepts: not empty, not too long.
+bool acceptable_name(const std::string& name) { return !name.empty() && name.size() <= limits::kMaxNameBytes; }
 
 }  // namespace
 
@@ -72,7 +77,7 @@ bool delete_dump(Scene& scene, int index) {
 }
 
 bool rename_pair(Scene& scene, int index, const std::string& name) {
-    if (!in_range(scene.pairs, index) || name.empty() || name_taken(scene.pairs, name, index)) return false;
+    if (!in_range(scene.pairs, index) || !acceptable_name(name) || name_taken(scene.pairs, name, index)) return false;
     for (auto& route : scene.routes) {
         if (route.pair == scene.pairs[index].name) route.pair = name;
     }
@@ -81,7 +86,7 @@ bool rename_pair(Scene& scene, int index, const std::string& name) {
 }
 
 bool rename_dump(Scene& scene, int index, const std::string& name) {
-    if (!in_range(scene.dumps, index) || name.empty() || name_taken(scene.dumps, name, index)) return false;
+    if (!in_range(scene.dumps, index) || !acceptable_name(name) || name_taken(scene.dumps, name, index)) return false;
     for (auto& route : scene.routes) {
         if (route.dump == scene.dumps[index].name) route.dump = name;
     }

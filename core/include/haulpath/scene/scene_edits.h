@@ -25,7 +25,8 @@ bool delete_pair(Scene& scene, int index);
 bool delete_dump(Scene& scene, int index);
 
 // Renames the pair (dump) and the route settings that name it. False (and no
-// change) when `name` is empty or another pair (dump) has it.
+// change) when `name` is empty, longer than the file allows, or another pair
+// (dump) has it.
 bool rename_pair(Scene& scene, int index, const std::string& name);
 bool rename_dump(Scene& scene, int index, const std::string& name);
 

@@ -1,0 +1,80 @@
+// Edits that keep a scene whole: unique names, route settings that follow
+// their pair and dump through renames and deletes, waypoints in their lists.
+#include <string>
+
+#include "haulpath/scene/scene_edits.h"
+#include "test_support.h"
+
+using namespace haulpath;
+
+namespace {
+
+Scene two_by_two() {
+    Scene s;
+    add_pair(s, {0.0, 0.0});
+    add_pair(s, {100.0, 0.0});
+    add_dump(s, {0.0, 50.0});
+    add_dump(s, {50.0, 50.0});
+    insert_waypoint(s, "Pair 1", "Dump 2", WaypointList::Outbound, 0, {1.0, 2.0, 0.0});
+    s.route_settings_for_edit("Pair 2", "Dump 1").reverse_point = Pose{3.0, 4.0, 1.0};
+    return s;
+}
+
+}  // namespace
+
+TEST_CASE("new pairs and dumps get names no other has, around the point given") {
+    Scene s = two_by_two();
+    CHECK(s.pairs[0].name == "Pair 1");
+    CHECK(s.pairs[1].name == "Pair 2");
+    CHECK(s.dumps[1].name == "Dump 2");
+    CHECK(s.pairs[1].entry.x_m == 70.0);
+    CHECK(s.pairs[1].exit.y_m == -120.0);
+    REQUIRE(rename_pair(s, 0, "Pair 3"));
+    CHECK(s.pairs[add_pair(s, {0.0, 0.0})].name == "Pair 4");
+}
+
+TEST_CASE("renames carry the routes' settings; an empty, taken or too long name is refused") {
+    Scene s = two_by_two();
+    REQUIRE(rename_dump(s, 1, "Front"));
+    REQUIRE(s.route_settings("Pair 1", "Front") != nullptr);
+    CHECK(s.route_settings("Pair 1", "Front")->waypoints.outbound.size() == 1);
+    CHECK(s.route_settings("Pair 1", "Dump 2") == nullptr);
+    CHECK_FALSE(rename_dump(s, 1, ""));
+    CHECK_FALSE(rename_dump(s, 1, "Dump 1"));
+    CHECK_FALSE(rename_dump(s, 1, std::string(201, 'x')));
+    CHECK(rename_dump(s, 1, std::string(200, 'x')));
+    CHECK_FALSE(rename_pair(s, 5, "Nowhere"));
+    REQUIRE(rename_pair(s, 1, "East"));
+    CHECK(s.route_settings("East", "Dump 1")->reverse_point.has_value());
+}
+
+TEST_CASE("deleting a pair or a dump deletes the settings of its routes, and nothing else") {
+    Scene s = two_by_two();
+    REQUIRE(delete_dump(s, 1));
+    CHECK(s.dumps.size() == 1);
+    CHECK(s.route_settings("Pair 1", "Dump 2") == nullptr);
+    CHECK(s.route_settings("Pair 2", "Dump 1") != nullptr);
+    REQUIRE(delete_pair(s, 1));
+    CHECK(s.routes.empty());
+    CHECK_FALSE(delete_pair(s, 3));
+    CHECK_FALSE(delete_dump(s, -1));
+}
+
+TEST_CASE("waypoints go into their list at the place asked, and come out of it") {
+    Scene s = two_by_two();
+    CHECK(insert_waypoint(s, "Pair 1", "Dump 2", WaypointList::Outbound, 99, {5.0, 5.0, 0.0}) == 1);
+    CHECK(insert_waypoint(s, "Pair 1", "Dump 2", WaypointList::Outbound, -3, {6.0, 6.0, 0.0}) == 0);
+    const auto& list = s.route_settings("Pair 1", "Dump 2")->waypoints.outbound;
+    REQUIRE(list.size() == 3);
+    CHECK(list[0].x_m == 6.0);
+    CHECK(list[2].x_m == 5.0);
+    REQUIRE(delete_waypoint(s, "Pair 1", "Dump 2", WaypointList::Outbound, 1));
+    CHECK(list.size() == 2);
+    CHECK_FALSE(delete_waypoint(s, "Pair 1", "Dump 2", WaypointList::Outbound, 2));
+    CHECK_FALSE(delete_waypoint(s, "Pair 2", "Dump 2", WaypointList::InboundReverse, 0));
+    CHECK(s.route_settings("Pair 2", "Dump 2") == nullptr);  // asking made none
+    CHECK(waypoint_list_of_section(SectionKind::Outbound, true) == WaypointList::Outbound);
+    CHECK(waypoint_list_of_section(SectionKind::Inbound, true) == WaypointList::InboundReverse);
+    CHECK(waypoint_list_of_section(SectionKind::Inbound, false) == WaypointList::InboundTurntable);
+    CHECK_FALSE(waypoint_list_of_section(SectionKind::Reverse, true).has_value());
+}
