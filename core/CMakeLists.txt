@@ -1,8 +1,10 @@
 # In layer order: each folder includes only from the folders above it.
 set(HAULPATH_CORE_SOURCES
+  src/geom/distance.cpp
   src/geom/fast_math.cpp
   src/geom/geometry.cpp
   src/geom/path.cpp
+  src/geom/polygon.cpp
   src/curves/dubins.cpp
   src/curves/one_cusp.cpp
   src/curves/point_approach.cpp

@@ -32,6 +32,7 @@ set(HAULPATH_TESTS
   test_sensitivity
   test_fuzz_mutations
   test_scene_edits
+  test_distance
 )
 
 foreach(test ${HAULPATH_TESTS})
