@@ -23,6 +23,9 @@ set(HAULPATH_CORE_SOURCES
   src/approach/reverse_search_edge_walk.cpp
   src/approach/turntable_entry.cpp
   src/approach/turntable_entry_exact.cpp
+  src/site/barrier.cpp
+  src/site/body.cpp
+  src/site/clearance.cpp
   src/scene/calibration.cpp
   src/scene/limits.cpp
   src/scene/model_notes.cpp

@@ -33,6 +33,7 @@ set(HAULPATH_TESTS
   test_fuzz_mutations
   test_scene_edits
   test_distance
+  test_clearance
 )
 
 foreach(test ${HAULPATH_TESTS})

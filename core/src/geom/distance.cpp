@@ -7,8 +7,11 @@ namespace haulpath {
 
 namespace {
 
+// The nearer, and of two as near the earlier along the first piece: where a
+// moving point first comes that near.
 void keep(Closest& best, const Closest& candidate) {
-    if (candidate.distance_m < best.distance_m) best = candidate;
+    if (candidate.distance_m < best.distance_m || (candidate.distance_m == best.distance_m && candidate.t < best.t))
+        best = candidate;
 }
 
 // Orientation of c about the directed line a-b: positive to the left.

@@ -11,7 +11,9 @@ bool operator==(const TruckParams& a, const TruckParams& b) {
            a.fuel_accelerating_reverse_loaded_lph == b.fuel_accelerating_reverse_loaded_lph &&
            a.fuel_decelerating_idling_lph == b.fuel_decelerating_idling_lph &&
            a.fuel_tipping_lph == b.fuel_tipping_lph && a.tyre_wear_loaded_mmph == b.tyre_wear_loaded_mmph &&
-           a.tyre_wear_empty_mmph == b.tyre_wear_empty_mmph && a.gear_change_s == b.gear_change_s;
+           a.tyre_wear_empty_mmph == b.tyre_wear_empty_mmph && a.gear_change_s == b.gear_change_s &&
+           a.body_width_m == b.body_width_m && a.body_length_m == b.body_length_m &&
+           a.rear_overhang_m == b.rear_overhang_m && a.clearance_m == b.clearance_m;
 }
 
 }  // namespace haulpath

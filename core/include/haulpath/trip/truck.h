@@ -22,6 +22,13 @@ struct TruckParams {
     // Ours, not Table 1's: the time the truck stands at the reverse point while
     // the driver changes gear. 0 keeps the paper's case, which has no such stop.
     double gear_change_s = 0.0;
+    // The body, for clearance: a rectangle about the rear axle's centre, the
+    // point whose path the paths are (a bicycle model's usual reference). A
+    // 220 t class rigid haul truck, and the margin kept from every barrier.
+    double body_width_m = 7.6;
+    double body_length_m = 12.9;
+    double rear_overhang_m = 3.0;  // from the rear axle back to the rear of the body
+    double clearance_m = 1.0;
 };
 
 bool operator==(const TruckParams& a, const TruckParams& b);

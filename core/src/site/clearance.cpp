@@ -1,0 +1,218 @@
+#include "haulpath/site/clearance.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "haulpath/geom/distance.h"
+
+namespace haulpath {
+
+namespace {
+
+// The box of an arc: its ends and whichever compass points it passes.
+Box arc_box(const Arc& arc) {
+    Box box;
+    box.add(arc.at(0.0));
+    box.add(arc.at(1.0));
+    for (int quarter = 0; quarter < 4; ++quarter) {
+        const double angle = quarter * kHalfPi;
+        const double from = arc.sweep_rad >= 0.0 ? arc.start_rad : arc.start_rad + arc.sweep_rad;
+        const double delta = wrap_two_pi(angle - from);
+        if (delta <= std::fabs(arc.sweep_rad)) box.add(arc.centre + arc.radius_m * direction(angle));
+    }
+    return box;
+}
+
+Box segment_box(Vec2 a, Vec2 b) {
+    Box box;
+    box.add(a);
+    box.add(b);
+    return box;
+}
+
+// One segment of a path: the body translates by `delta`, or turns by `sweep`
+// about `centre`.
+struct Motion {
+    bool turning = false;
+    Vec2 delta;
+    Vec2 centre;
+    double sweep_rad = 0.0;
+
+    // Where a point of the body at the segment's start is at parameter t.
+    Vec2 carry(Vec2 p, double t) const {
+        if (!turning) return p + t * delta;
+        const SinCos sc = fast_sincos(t * sweep_rad);
+        const Vec2 r = p - centre;
+        return centre + Vec2{r.x_m * sc.cos - r.y_m * sc.sin, r.x_m * sc.sin + r.y_m * sc.cos};
+    }
+};
+
+Motion motion_of(const Pose& start, const Segment& segment, double r) {
+    const double s_m = segment.gear == Gear::Forward ? segment.length_m : -segment.length_m;
+    Motion m;
+    if (segment.steer == Steer::Straight) {
+        m.delta = s_m * direction(start.heading_rad);
+        return m;
+    }
+    const double k = segment.steer == Steer::Left ? 1.0 : -1.0;
+    m.turning = true;
+    m.centre = start.position() + (k * r) * perp(direction(start.heading_rad));
+    m.sweep_rad = k * s_m / r;
+    return m;
+}
+
+// A point's trace over the segment: in the world for a body corner, relative
+// to the body at the segment's start (the motion undone) for an obstacle's
+// vertex. Its distance to a fixed edge, and where along the segment.
+struct Trace {
+    bool turning = false;
+    Vec2 from, to;  // a straight trace
+    Arc arc;
+    Box box;
+
+    Closest to_edge(Vec2 a, Vec2 b) const { return turning ? arc_segment(arc, a, b) : segment_segment(from, to, a, b); }
+};
+
+Trace trace_of(Vec2 p, const Motion& m, bool undone) {
+    Trace trace;
+    trace.turning = m.turning;
+    if (m.turning) {
+        trace.arc = arc_of_point(p, m.centre, undone ? -m.sweep_rad : m.sweep_rad);
+        trace.box = arc_box(trace.arc);
+    } else {
+        trace.from = p;
+        trace.to = undone ? p - m.delta : p + m.delta;
+        trace.box = segment_box(trace.from, trace.to);
+    }
+    return trace;
+}
+
+Polygon corners_polygon(const std::array<Vec2, 4>& corners) { return Polygon(corners.begin(), corners.end()); }
+
+// Whether the segments cross at a point inside both (touching does not count).
+bool cross_properly(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1) {
+    const double d1 = cross(b1 - b0, a0 - b0), d2 = cross(b1 - b0, a1 - b0);
+    const double d3 = cross(a1 - a0, b0 - a0), d4 = cross(a1 - a0, b1 - a0);
+    return ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0)) && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0));
+}
+
+// Part of the body lies outside the boundary: a corner out, or an edge across it.
+bool body_outside_boundary(const std::array<Vec2, 4>& corners, const Polygon& boundary) {
+    for (Vec2 corner : corners)
+        if (!point_in_polygon(corner, boundary)) return true;
+    for (std::size_t i = 0; i < 4; ++i)
+        for (std::size_t j = 0; j < boundary.size(); ++j)
+            if (cross_properly(corners[i], corners[(i + 1) % 4], boundary[j], boundary[(j + 1) % boundary.size()]))
+                return true;
+    return false;
+}
+
+// Nearer than the best so far, or as near and sooner: a contact is reported
+// where it begins.
+bool nearer(const Closest& c, const Approach& best) {
+    return c.distance_m < best.clearance_m || (c.distance_m == best.clearance_m && c.t < best.along_m);
+}
+
+// The nearest the body comes to one obstacle over one segment; `bound` is the
+// distance beyond which nothing matters (pairs whose boxes are farther apart
+// are skipped).
+Approach segment_approach(const std::array<Vec2, 4>& corners, const Motion& motion, const Obstacles::Item& item,
+                          double bound) {
+    Approach best;
+    best.obstacle = item.barrier;
+    const Polygon& outline = *item.outline;
+    const std::size_t n = outline.size();
+    // Body corners against the obstacle's edges.
+    for (Vec2 corner : corners) {
+        const Trace trace = trace_of(corner, motion, false);
+        if (!item.keep_inside && box_distance(trace.box, item.box) >= std::min(bound, best.clearance_m)) continue;
+        for (std::size_t j = 0; j < n; ++j) {
+            const Vec2 a = outline[j], b = outline[(j + 1) % n];
+            if (box_distance(trace.box, segment_box(a, b)) >= std::min(bound, best.clearance_m)) continue;
+            const Closest c = trace.to_edge(a, b);
+            if (nearer(c, best)) {
+                best.clearance_m = c.distance_m;
+                best.along_m = c.t;
+                best.body_point = c.on_first;
+                best.obstacle_point = c.on_second;
+            }
+        }
+    }
+    // The obstacle's vertices, seen from the body, against the body's edges.
+    Box body_box;
+    for (Vec2 corner : corners) body_box.add(corner);
+    for (std::size_t j = 0; j < n; ++j) {
+        const Trace trace = trace_of(outline[j], motion, true);
+        if (box_distance(trace.box, body_box) >= std::min(bound, best.clearance_m)) continue;
+        for (std::size_t i = 0; i < 4; ++i) {
+            const Closest c = trace.to_edge(corners[i], corners[(i + 1) % 4]);
+            if (nearer(c, best)) {
+                best.clearance_m = c.distance_m;
+                best.along_m = c.t;
+                best.obstacle_point = outline[j];
+                best.body_point = motion.carry(c.on_second, c.t);
+            }
+        }
+    }
+    return best;
+}
+
+}  // namespace
+
+Obstacles::Obstacles(const std::vector<Barrier>& barriers, const Polygon* boundary) {
+    for (std::size_t i = 0; i < barriers.size(); ++i)
+        items_.push_back({&barriers[i].vertices, bounding_box(barriers[i].vertices), static_cast<int>(i), false});
+    if (boundary && !boundary->empty()) items_.push_back({boundary, bounding_box(*boundary), kBoundary, true});
+}
+
+PathClearance path_clearance(const Path& path, const BodyShape& body, const Obstacles& obstacles, double margin_m) {
+    PathClearance result;
+    if (obstacles.empty()) return result;
+    const double r = path.turning_radius_m;
+    Pose pose = path.start;
+    double along_m = 0.0;
+    const auto note = [&](Approach approach, double segment_start_m, double length_m) {
+        approach.along_m = segment_start_m + approach.along_m * length_m;
+        if (approach.clearance_m < margin_m) result.conflicts.push_back(approach);
+        if (approach.clearance_m < result.closest.clearance_m) result.closest = approach;
+    };
+    // A path of no length still places the body once.
+    std::vector<Segment> segments = path.segments;
+    if (segments.empty()) segments.push_back({Steer::Straight, Gear::Forward, 0.0});
+    for (const Segment& segment : segments) {
+        const std::array<Vec2, 4> corners = body_corners(body, pose);
+        const Motion motion = motion_of(pose, segment, r);
+        const Polygon body_outline = corners_polygon(corners);
+        Box body_box, swept_box;
+        for (Vec2 corner : corners) {
+            body_box.add(corner);
+            swept_box.add(trace_of(corner, motion, false).box);
+        }
+        for (const Obstacles::Item& item : obstacles.items()) {
+            const double bound = std::max(margin_m, result.closest.clearance_m);
+            // A barrier whose box stays farther than matters cannot come nearer.
+            if (!item.keep_inside && box_distance(swept_box, item.box) >= bound) continue;
+            // Overlapping already at the segment's start: the pairs would not see it.
+            const bool overlapping =
+                item.keep_inside ? body_outside_boundary(corners, *item.outline)
+                                 : box_distance(body_box, item.box) == 0.0 && polygons_overlap(body_outline, *item.outline);
+            if (overlapping) {
+                Approach a;
+                a.clearance_m = 0.0;
+                a.obstacle = item.barrier;
+                a.overlapping = true;
+                a.body_point = 0.25 * (corners[0] + corners[1] + corners[2] + corners[3]);
+                a.obstacle_point = a.body_point;
+                note(a, along_m, 0.0);
+                continue;
+            }
+            const Approach a = segment_approach(corners, motion, item, bound);
+            if (a.clearance_m < INFINITY) note(a, along_m, segment.length_m);
+        }
+        pose = advance(pose, segment, r);
+        along_m += segment.length_m;
+    }
+    return result;
+}
+
+}  // namespace haulpath
