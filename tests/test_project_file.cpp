@@ -481,7 +481,14 @@ std::vector<RangeCase> range_cases() {
         field("truck", "acceleration_mps2", 0, 20, true, "greater than 0 and at most 20 m/s^2"),
         field("truck", "deceleration_mps2", 0, 20, true, "greater than 0 and at most 20 m/s^2"),
         field("truck", "tipping_duration_s", 0, 3600, false, "from 0 to 3600 s"),
-        field("truck", "turning_radius_m", 1, 1000, false, "from 1 to 1000 m"),
+        {"/truck/turning_radius_m", R"("truck": {"turning_radius_m": VALUE, "body_width_m": 1})", 1, 1000, false,
+         "from 1 to 1000 m"},
+        field("truck", "body_width_m", 0, 20, true, "greater than 0 and at most 20 m"),
+        {"/truck/body_length_m", R"("truck": {"body_length_m": VALUE, "rear_overhang_m": 0})", 0, 50, true,
+         "greater than 0 and at most 50 m"},
+        {"/truck/rear_overhang_m", R"("truck": {"rear_overhang_m": VALUE, "body_length_m": 50})", 0, 50, false,
+         "from 0 to 50 m"},
+        field("truck", "clearance_m", 0, 50, false, "from 0 to 50 m"),
         field("truck", "gear_change_s", 0, 3600, false, "from 0 to 3600 s"),
         field("turntable", "max_angular_speed_degps", 0, 360, true, "greater than 0 and at most 360 degrees/s"),
         field("turntable", "angular_acceleration_degps2", 0, 360, true, "greater than 0 and at most 360 degrees/s^2"),
@@ -1077,4 +1084,63 @@ TEST_CASE("a file nested too deep, or too large, is refused before it is parsed"
         out << std::string(17u << 20, 'x') << "\"}";
     }
     CHECK(load_error_of(path) == path + ": larger than 16 MiB, the most a project file may be");
+}
+
+// ---------------------------------------------------------------------------
+// Barriers, the boundary and the body
+
+TEST_CASE("barriers and the boundary load, save and load again the same") {
+    const std::string text = project(R"("site": {"boundary": [{"x_m": -300, "y_m": -300}, {"x_m": 300, "y_m": -300}, {"x_m": 300, "y_m": 300}, {"x_m": -300, "y_m": 300}]},
+        "barriers": [{"name": "Crusher", "kind": "building", "vertices": [{"x_m": -15, "y_m": -10}, {"x_m": 15, "y_m": -10}, {"x_m": 15, "y_m": 10}, {"x_m": -15, "y_m": 10}]},
+                     {"name": "Pile", "vertices": [{"x_m": 50, "y_m": 50}, {"x_m": 70, "y_m": 50}, {"x_m": 60, "y_m": 65}]}],
+        "truck": {"body_width_m": 6, "body_length_m": 11, "rear_overhang_m": 2.5, "clearance_m": 1.5})");
+    const Scene scene = parse_project(text, "site.json", "").scene;
+    REQUIRE(scene.barriers.size() == 2);
+    CHECK(scene.barriers[0].name == "Crusher");
+    CHECK(scene.barriers[0].kind == BarrierKind::Building);
+    CHECK(scene.barriers[1].kind == BarrierKind::Other);  // the default kind
+    CHECK(scene.barriers[1].vertices.size() == 3);
+    REQUIRE(scene.site.boundary.has_value());
+    CHECK(scene.site.boundary->size() == 4);
+    CHECK(scene.truck.body_width_m == 6.0);
+    CHECK(scene.truck.clearance_m == 1.5);
+    const Scene again = round_trip(scene);
+    CHECK(again == scene);
+    // A project without them writes an empty list and a null boundary, and reads the same.
+    const nlohmann::json empty = nlohmann::json::parse(serialize_project(Scene{}));
+    CHECK(empty["barriers"].is_array());
+    CHECK(empty["barriers"].empty());
+    CHECK(empty["site"]["boundary"].is_null());
+}
+
+TEST_CASE("a barrier or boundary that is not a simple polygon is refused with where and why") {
+    const auto barrier = [](const std::string& vertices, const std::string& extra = "") {
+        return project(R"("barriers": [{"name": "B")" + extra + R"(, "vertices": )" + vertices + "}]");
+    };
+    CHECK(error_of(barrier(R"([{"x_m": 0, "y_m": 0}, {"x_m": 1, "y_m": 0}])")) ==
+          "site.json: /barriers/0/vertices: fewer than 3 vertices (2)");
+    CHECK(error_of(barrier(R"([{"x_m": 0, "y_m": 0}, {"x_m": 1, "y_m": 0}, {"x_m": 1, "y_m": 1}, {"x_m": 0, "y_m": 0}])")) ==
+          "site.json: /barriers/0/vertices: vertices 0 and 3 are the same point");
+    CHECK(error_of(barrier(R"([{"x_m": 0, "y_m": 0}, {"x_m": 10, "y_m": 0}, {"x_m": 0, "y_m": 10}, {"x_m": 10, "y_m": 10}])")) ==
+          "site.json: /barriers/0/vertices: edges 1-2 and 3-0 cross");
+    CHECK(error_of(barrier(R"([{"x_m": 0, "y_m": 0}, {"x_m": 1e400, "y_m": 0}, {"x_m": 1, "y_m": 1}])")) ==
+          "site.json: /barriers/0/vertices/1/x_m: expected a finite number");
+    CHECK(error_of(barrier(R"([{"x_m": 0, "y_m": 0}, {"x_m": 2e6, "y_m": 0}, {"x_m": 1, "y_m": 1}])")) ==
+          "site.json: /barriers/0/vertices/1/x_m: must be from -1000000 to 1000000 m, got 2000000.0");
+    CHECK(error_of(barrier(R"([{"x_m": 0, "y_m": 0}, {"x_m": 1, "y_m": 0}, {"x_m": 1, "y_m": 1}])", R"(, "kind": "wall")")) ==
+          "site.json: /barriers/0/kind: expected \"building\", \"stockpile\", \"berm\" or \"other\", got \"wall\"");
+    CHECK(error_of(project(R"("barriers": [{"name": "B", "vertices": [{"x_m": 0, "y_m": 0}, {"x_m": 1, "y_m": 0}, {"x_m": 1, "y_m": 1}]},
+                                         {"name": "B", "vertices": [{"x_m": 5, "y_m": 0}, {"x_m": 6, "y_m": 0}, {"x_m": 6, "y_m": 1}]}])")) ==
+          "site.json: /barriers/1/name: duplicate barrier name \"B\"");
+    CHECK(error_of(project(R"("site": {"boundary": [{"x_m": 0, "y_m": 0}, {"x_m": 1, "y_m": 0}]})")) ==
+          "site.json: /site/boundary: fewer than 3 vertices (2)");
+    CHECK(error_of(project(R"("site": {"boundary": null})")).empty());
+}
+
+TEST_CASE("the body's proportions are checked against each other and the turning circle") {
+    CHECK(error_of(project(R"("truck": {"body_length_m": 10, "rear_overhang_m": 11})")) ==
+          "site.json: /truck/rear_overhang_m: longer than the body (10 m)");
+    CHECK(error_of(project(R"("truck": {"turning_radius_m": 3})")) ==
+          "site.json: /truck/body_width_m: a body 7.6 m wide is wider than twice the turning radius (6 m)");
+    CHECK(error_of(project(R"("truck": {"turning_radius_m": 3, "body_width_m": 5})")).empty());
 }

@@ -43,6 +43,10 @@ constexpr NumberField<TruckParams> kTruckFields[] = {
     {"tyre_wear_loaded_mmph", &TruckParams::tyre_wear_loaded_mmph, limits::kTyreWearMmph},
     {"tyre_wear_empty_mmph", &TruckParams::tyre_wear_empty_mmph, limits::kTyreWearMmph},
     {"gear_change_s", &TruckParams::gear_change_s, limits::kDurationS},
+    {"body_width_m", &TruckParams::body_width_m, limits::kBodyWidthM},
+    {"body_length_m", &TruckParams::body_length_m, limits::kBodyLengthM},
+    {"rear_overhang_m", &TruckParams::rear_overhang_m, limits::kRearOverhangM},
+    {"clearance_m", &TruckParams::clearance_m, limits::kClearanceM},
 };
 
 constexpr NumberField<TurntableParams> kTurntableFields[] = {
@@ -91,6 +95,11 @@ constexpr Choice<TurntableEntryRule> kTurntableEntryRules[] = {{"exact", Turntab
 constexpr Choice<ReversePointRule> kReversePointRules[] = {{"paper", ReversePointRule::Paper},
                                                            {"fastest", ReversePointRule::Fastest},
                                                            {"cheapest", ReversePointRule::Cheapest}};
+
+constexpr Choice<BarrierKind> kBarrierKinds[] = {{"building", BarrierKind::Building},
+                                                 {"stockpile", BarrierKind::Stockpile},
+                                                 {"berm", BarrierKind::Berm},
+                                                 {"other", BarrierKind::Other}};
 
 template <class Value, std::size_t N>
 inline const char* choice_name(const Choice<Value> (&choices)[N], Value value) {

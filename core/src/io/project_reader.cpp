@@ -416,6 +416,17 @@ void warn_if_image_missing(ObjectReader& site, const std::string& base_dir, cons
     }
 }
 
+// An outline: [{"x_m", "y_m"}, ...], a simple polygon.
+Polygon read_outline(LoadContext& context, const Json& value, const std::string& pointer) {
+    Polygon outline;
+    read_object_array(context, value, pointer, limits::kMaxOutlineVertices, "vertices", [&](ObjectReader& vertex) {
+        outline.push_back({vertex.required_number("x_m", limits::kCoordinateM),
+                           vertex.required_number("y_m", limits::kCoordinateM)});
+    });
+    if (const std::optional<std::string> problem = polygon_problem(outline)) context.fail(pointer, *problem);
+    return outline;
+}
+
 void read_site(ObjectReader& root, const std::string& base_dir, Site& site) {
     read_optional_object(root, "site", [&](ObjectReader& object) {
         object.optional_string("image", limits::kMaxPathBytes, site.image);
@@ -423,8 +434,14 @@ void read_site(ObjectReader& root, const std::string& base_dir, Site& site) {
         read_optional_object(object, "calibration", [&](ObjectReader& calibration) {
             read_calibration(calibration, site.calibration);
         });
+        // Absent and null both mean a site with no boundary.
+        const Json* boundary = object.optional("boundary");
+        if (boundary && !boundary->is_null()) {
+            site.boundary = read_outline(object.context(), *boundary, object.pointer_to("boundary"));
+        }
     });
 }
+
 
 void read_costs(ObjectReader& root, CostRates& costs) {
     read_optional_object(root, "costs", [&](ObjectReader& object) {
@@ -584,11 +601,49 @@ void read_routes(ObjectReader& root, Scene& scene) {
     });
 }
 
+std::vector<Barrier> read_barriers(ObjectReader& root) {
+    std::vector<Barrier> barriers;
+    const Json* value = root.optional("barriers");
+    if (value == nullptr) return barriers;
+    std::set<std::string> names;
+    read_object_array(root.context(), *value, root.pointer_to("barriers"), limits::kMaxBarriers, "barriers",
+                      [&](ObjectReader& object) {
+                          Barrier barrier;
+                          barrier.name = read_unique_name(object, names, "barrier");
+                          read_choice(object, "kind", kBarrierKinds,
+                                      "\"building\", \"stockpile\", \"berm\" or \"other\"", barrier.kind);
+                          barrier.vertices =
+                              read_outline(object.context(), object.required("vertices"), object.pointer_to("vertices"));
+                          barriers.push_back(std::move(barrier));
+                      });
+    return barriers;
+}
+
+// The body's proportions among themselves and against the turning circle.
+void check_body(ObjectReader& root, const TruckParams& truck) {
+    const std::string truck_pointer = root.pointer_to("truck");
+    const auto metres = [](double value) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%g m", value);
+        return std::string(text);
+    };
+    if (truck.rear_overhang_m > truck.body_length_m) {
+        root.context().fail(truck_pointer + "/rear_overhang_m", "longer than the body (" + metres(truck.body_length_m) + ")");
+    }
+    // Wider than that, the body's inner side would pass the turning circle's centre.
+    if (truck.body_width_m > 2.0 * truck.turning_radius_m) {
+        root.context().fail(truck_pointer + "/body_width_m",
+                            "a body " + metres(truck.body_width_m) + " wide is wider than twice the turning radius (" +
+                                metres(2.0 * truck.turning_radius_m) + ")");
+    }
+}
+
 void read_scene(ObjectReader& root, const std::string& base_dir, Scene& scene) {
     // First, so that a newer file fails on its version, not on what changed.
     check_format_version(root);
     read_site(root, base_dir, scene.site);
     read_number_section(root, "truck", kTruckFields, scene.truck);
+    check_body(root, scene.truck);
     read_number_section(root, "turntable", kTurntableFields, scene.turntable);
     read_number_section(root, "operations", kOperationsFields, scene.operations);
     read_costs(root, scene.costs);
@@ -604,6 +659,7 @@ void read_scene(ObjectReader& root, const std::string& base_dir, Scene& scene) {
                                 std::to_string(limits::kMaxRoutes));
     }
     read_routes(root, scene);  // after the pairs and dumps it refers to
+    scene.barriers = read_barriers(root);
 }
 
 struct FileCloser {

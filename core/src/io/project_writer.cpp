@@ -66,6 +66,25 @@ Json pixel_json(double x_px, double y_px) {
     return point;
 }
 
+Json outline_json(const Polygon& outline) {
+    Json list = Json::array();
+    for (const Vec2& v : outline) {
+        Json vertex = Json::object();
+        vertex["x_m"] = number_json(v.x_m);
+        vertex["y_m"] = number_json(v.y_m);
+        list.push_back(std::move(vertex));
+    }
+    return list;
+}
+
+Json barrier_json(const Barrier& barrier) {
+    Json object = Json::object();
+    object["name"] = barrier.name;
+    object["kind"] = choice_name(kBarrierKinds, barrier.kind);
+    object["vertices"] = outline_json(barrier.vertices);
+    return object;
+}
+
 Json site_json(const Site& site) {
     const Calibration& c = site.calibration;
     Json calibration = Json::object();
@@ -76,6 +95,8 @@ Json site_json(const Site& site) {
     Json object = Json::object();
     object["image"] = site.image;
     object["calibration"] = std::move(calibration);
+    // null, not absent, so that the file shows the field exists.
+    object["boundary"] = site.boundary ? outline_json(*site.boundary) : Json(nullptr);
     return object;
 }
 
@@ -170,6 +191,7 @@ std::string serialize_project(const Scene& scene) {
     root["pairs"] = list_json(scene.pairs, pair_json);
     root["dumps"] = list_json(scene.dumps, dump_json);
     root["routes"] = list_json(scene.routes, route_json);
+    root["barriers"] = list_json(scene.barriers, barrier_json);
     restore_unknown_fields(root, scene.unknown_fields);
     try {
         return root.dump(2) + "\n";

@@ -1,5 +1,6 @@
 #include "haulpath/report/results_json.h"
 
+#include <cmath>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -18,13 +19,47 @@ Json pose_json(const Pose& pose) {
     return {{"x_m", pose.x_m}, {"y_m", pose.y_m}, {"bearing_deg", bearing_deg_from_heading(pose.heading_rad)}};
 }
 
+// The segments in order, so that any tool can trace the section again from
+// its start: L and R arcs of the turning radius, S straights.
+Json segments_json(const Path& path) {
+    Json list = Json::array();
+    for (const Segment& segment : path.segments) {
+        list.push_back({{"kind", std::string(1, steer_letter(segment.steer))},
+                        {"length_m", segment.length_m},
+                        {"gear", gear_name(segment.gear)}});
+    }
+    return list;
+}
+
 Json section_json(const Section& section) {
     return {{"name", section_name(section.kind)},
             {"form", section.form},
             {"length_m", section.path.length_m()},
             {"direction", gear_name(section.gear)},
             {"start", pose_json(section.path.start)},
-            {"end", pose_json(section.path.end_pose())}};
+            {"end", pose_json(section.path.end_pose())},
+            {"turning_radius_m", section.path.turning_radius_m},
+            {"segments", segments_json(section.path)}};
+}
+
+// null when the site has no barriers or boundary to check against.
+Json clearance_json(const VariantClearance& c) {
+    if (!c.checked) return nullptr;
+    Json conflicts = Json::array();
+    for (const Conflict& conflict : c.conflicts) {
+        conflicts.push_back({{"barrier", conflict.obstacle_name},
+                             {"clearance_m", conflict.clearance_m},
+                             {"at_m", conflict.along_m},
+                             {"overlapping", conflict.overlapping},
+                             {"x_m", conflict.at.x_m},
+                             {"y_m", conflict.at.y_m}});
+    }
+    const bool none = c.min_m == INFINITY;
+    return {{"min_m", none ? Json(nullptr) : Json(c.min_m)},
+            {"barrier", none ? Json(nullptr) : Json(c.obstacle_name)},
+            {"at_m", none ? Json(nullptr) : Json(c.along_m)},
+            {"ok", c.ok()},
+            {"conflicts", std::move(conflicts)}};
 }
 
 Json phase_json(const Phase& phase) {
@@ -47,7 +82,8 @@ Json variant_summary_json(const VariantResult& variant) {
             {"cost", variant.cost},
             {"length_m", variant.length_m},
             {"form", variant.form},
-            {"rule", variant.rule}};
+            {"rule", variant.rule},
+            {"clearance", clearance_json(variant.clearance)}};
 }
 
 void add_lists(Json& out, const VariantResult& variant) {

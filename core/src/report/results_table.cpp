@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <string>
+#include <cmath>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -101,15 +103,53 @@ private:
     std::vector<Entry> entries_;
 };
 
+constexpr int kClearanceDecimals = 2;
+// Conflicts listed under a route, per variant; the rest are counted.
+constexpr std::size_t kConflictsShown = 3;
+
+bool clearance_checked(const Solution& solution) {
+    return std::any_of(solution.routes.begin(), solution.routes.end(),
+                       [](const RouteResult& r) { return r.turntable.clearance.checked; });
+}
+
+// The least clearance, marked "!" when the body comes nearer than the margin.
+std::string clearance_cell(const VariantClearance& c) {
+    if (!c.checked) return "";
+    if (c.min_m == INFINITY) return "-";
+    return fixed(c.min_m, kClearanceDecimals) + (c.ok() ? "" : " !");
+}
+
 // The first cell is indented under the route's name line.
-std::vector<std::string> variant_row(const char* name, const VariantResult& variant) {
-    return {std::string("  ") + name,
-            variant.form,
-            fixed(variant.length_m, kLengthDecimals),
-            fixed(variant.time_s, kTimeDecimals),
-            fixed(variant.fuel_l, kFuelDecimals),
-            fixed(variant.tyre_mm, kTyreDecimals),
-            fixed(variant.cost, kMoneyDecimals)};
+std::vector<std::string> variant_row(const char* name, const VariantResult& variant, bool with_clearance) {
+    std::vector<std::string> row = {std::string("  ") + name,
+                                    variant.form,
+                                    fixed(variant.length_m, kLengthDecimals),
+                                    fixed(variant.time_s, kTimeDecimals),
+                                    fixed(variant.fuel_l, kFuelDecimals),
+                                    fixed(variant.tyre_mm, kTyreDecimals),
+                                    fixed(variant.cost, kMoneyDecimals)};
+    if (with_clearance) row.push_back(clearance_cell(variant.clearance));
+    return row;
+}
+
+// "  conflicts, reversing: 0.40 m from Crusher at 212.3 m; ..." for each variant that has any.
+std::vector<std::string> conflict_lines(const RouteResult& route) {
+    std::vector<std::string> lines;
+    for (const auto& [label, variant] : {std::pair{"with turntable", &route.turntable}, std::pair{"reversing", &route.reverse}}) {
+        const std::vector<Conflict>& conflicts = variant->clearance.conflicts;
+        if (conflicts.empty()) continue;
+        std::string line = std::string("  conflicts, ") + label + ":";
+        for (std::size_t i = 0; i < conflicts.size() && i < kConflictsShown; ++i) {
+            const Conflict& c = conflicts[i];
+            line += std::string(i ? ";" : "") + " " +
+                    (c.overlapping ? (c.obstacle == kBoundary ? "outside the boundary" : "into " + c.obstacle_name)
+                                   : fixed(c.clearance_m, kClearanceDecimals) + " m from " + c.obstacle_name) +
+                    " at " + fixed(c.along_m, kLengthDecimals) + " m";
+        }
+        if (conflicts.size() > kConflictsShown) line += "; and " + std::to_string(conflicts.size() - kConflictsShown) + " more";
+        lines.push_back(line);
+    }
+    return lines;
 }
 
 std::vector<std::string> saving_row(const Saving& saving) {
@@ -131,13 +171,17 @@ std::string rules_line(const RouteResult& route) {
 }
 
 std::string routes_table(const Solution& solution) {
-    TextTable table({{"route", Align::Left},
-                     {"form", Align::Left},
-                     {"length m", Align::Right},
-                     {"time s", Align::Right},
-                     {"fuel L", Align::Right},
-                     {"tyre mm", Align::Right},
-                     {cost_label(solution.currency, ' '), Align::Right}});
+    std::vector<Column> columns = {{"route", Align::Left},
+                                   {"form", Align::Left},
+                                   {"length m", Align::Right},
+                                   {"time s", Align::Right},
+                                   {"fuel L", Align::Right},
+                                   {"tyre mm", Align::Right},
+                                   {cost_label(solution.currency, ' '), Align::Right}};
+    // Only a site with barriers or a boundary has clearances to show.
+    const bool with_clearance = clearance_checked(solution);
+    if (with_clearance) columns.push_back({"clearance m", Align::Right});
+    TextTable table(std::move(columns));
     for (std::size_t i = 0; i < solution.routes.size(); ++i) {
         const RouteResult& route = solution.routes[i];
         if (i > 0) table.add_line("");
@@ -146,10 +190,11 @@ std::string routes_table(const Solution& solution) {
             table.add_line("  error: " + route.error);
             continue;
         }
-        table.add_row(variant_row("turntable", route.turntable));
-        table.add_row(variant_row("reverse", route.reverse));
+        table.add_row(variant_row("turntable", route.turntable, with_clearance));
+        table.add_row(variant_row("reverse", route.reverse, with_clearance));
         table.add_row(saving_row(route.saving));
         if (const std::string rules = rules_line(route); !rules.empty()) table.add_line(rules);
+        for (const std::string& line : conflict_lines(route)) table.add_line(line);
     }
     return table.render();
 }

@@ -4,6 +4,8 @@
 #include <utility>
 
 #include "haulpath/curves/one_cusp.h"
+#include "haulpath/site/body.h"
+#include "haulpath/site/clearance.h"
 #include "haulpath/approach/reverse_rule.h"
 #include "haulpath/approach/turntable_entry.h"
 
@@ -149,6 +151,37 @@ VariantResult reverse_variant(const Scene& scene, const EntryExitPair& pair, con
     return v;
 }
 
+// The body's clearance along each section, in order, as the trip drives them.
+std::string obstacle_name(const Scene& scene, int obstacle) {
+    if (obstacle == kBoundary) return "boundary";
+    if (obstacle >= 0 && obstacle < static_cast<int>(scene.barriers.size())) return scene.barriers[obstacle].name;
+    return "";
+}
+
+void check_clearance(VariantResult& v, const Scene& scene, const Obstacles& obstacles) {
+    if (obstacles.empty()) return;
+    VariantClearance& c = v.clearance;
+    c.checked = true;
+    const BodyShape body = body_shape(scene.truck);
+    double trip_m = 0.0;
+    for (std::size_t s = 0; s < v.sections.size(); ++s) {
+        const Path& path = v.sections[s].path;
+        const PathClearance section = path_clearance(path, body, obstacles, scene.truck.clearance_m);
+        if (section.closest.clearance_m < c.min_m) {
+            c.min_m = section.closest.clearance_m;
+            c.obstacle = section.closest.obstacle;
+            c.obstacle_name = obstacle_name(scene, c.obstacle);
+            c.along_m = trip_m + section.closest.along_m;
+            c.at = section.closest.obstacle_point;
+        }
+        for (const Approach& a : section.conflicts) {
+            c.conflicts.push_back({static_cast<int>(s), a.obstacle, obstacle_name(scene, a.obstacle), a.clearance_m,
+                                   trip_m + a.along_m, a.obstacle_point, a.overlapping});
+        }
+        trip_m += path.length_m();
+    }
+}
+
 bool finite_variant(const VariantResult& v) {
     return std::isfinite(v.time_s) && std::isfinite(v.fuel_l) && std::isfinite(v.tyre_mm) &&
            std::isfinite(v.cost) && std::isfinite(v.length_m);
@@ -176,6 +209,9 @@ RouteResult solve_route(const Scene& scene, const EntryExitPair& pair, const Dum
                                               scene.truck.turning_radius_m, scene.solver.dubins_words);
     result.turntable = turntable_variant(scene, pair, dump, waypoints, outbound, limits);
     result.reverse = reverse_variant(scene, pair, dump, settings, outbound, limits, result.error);
+    const Obstacles obstacles(scene.barriers, scene.site.boundary ? &*scene.site.boundary : nullptr);
+    check_clearance(result.turntable, scene, obstacles);
+    check_clearance(result.reverse, scene, obstacles);
     if (!result.error.empty()) {
         result.turntable = {};
         return result;

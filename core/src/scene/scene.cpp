@@ -44,7 +44,9 @@ const std::vector<Pose>& waypoint_list(const RouteWaypoints& waypoints, Waypoint
     return waypoint_list(const_cast<RouteWaypoints&>(waypoints), list);
 }
 
-bool operator==(const Site& a, const Site& b) { return a.image == b.image && a.calibration == b.calibration; }
+bool operator==(const Site& a, const Site& b) {
+    return a.image == b.image && a.calibration == b.calibration && a.boundary == b.boundary;
+}
 
 bool operator==(const EntryExitPair& a, const EntryExitPair& b) {
     return a.name == b.name && a.entry == b.entry && a.exit == b.exit;
@@ -65,7 +67,7 @@ bool operator==(const RouteSettings& a, const RouteSettings& b) {
 bool operator==(const Scene& a, const Scene& b) {
     return a.site == b.site && a.truck == b.truck && a.turntable == b.turntable && a.operations == b.operations &&
            a.costs == b.costs && a.solver == b.solver && a.pairs == b.pairs && a.dumps == b.dumps &&
-           a.routes == b.routes && a.unknown_fields == b.unknown_fields;
+           a.routes == b.routes && a.barriers == b.barriers && a.unknown_fields == b.unknown_fields;
 }
 
 }  // namespace haulpath

@@ -22,11 +22,13 @@ void SolveCache::clear() {
 }
 
 const Solution& SolveCache::solve(const Scene& scene) {
-    const Shared shared{scene.truck, scene.turntable, scene.costs, scene.solver};
-    const bool shared_same = shared_ && shared_->truck == shared.truck && shared_->turntable == shared.turntable &&
-                             shared_->costs == shared.costs && shared_->solver == shared.solver;
-    if (!shared_same) entries_.clear();
-    shared_ = shared;
+    const bool shared_same = shared_ && shared_->truck == scene.truck && shared_->turntable == scene.turntable &&
+                             shared_->costs == scene.costs && shared_->solver == scene.solver &&
+                             shared_->barriers == scene.barriers && shared_->boundary == scene.site.boundary;
+    if (!shared_same) {
+        entries_.clear();
+        shared_ = Shared{scene.truck, scene.turntable, scene.costs, scene.solver, scene.barriers, scene.site.boundary};
+    }
 
     std::map<std::pair<std::string, std::string>, Entry> kept;
     solution_.routes.clear();

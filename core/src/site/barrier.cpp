@@ -13,10 +13,7 @@ const char* barrier_kind_name(BarrierKind kind) {
 }
 
 bool operator==(const Barrier& a, const Barrier& b) {
-    if (a.name != b.name || a.kind != b.kind || a.vertices.size() != b.vertices.size()) return false;
-    for (std::size_t i = 0; i < a.vertices.size(); ++i)
-        if (a.vertices[i].x_m != b.vertices[i].x_m || a.vertices[i].y_m != b.vertices[i].y_m) return false;
-    return true;
+    return a.name == b.name && a.kind == b.kind && a.vertices == b.vertices;
 }
 
 }  // namespace haulpath

@@ -20,6 +20,8 @@ struct Vec2 {
     double y_m = 0.0;
 };
 
+inline bool operator==(Vec2 a, Vec2 b) { return a.x_m == b.x_m && a.y_m == b.y_m; }
+inline bool operator!=(Vec2 a, Vec2 b) { return !(a == b); }
 inline Vec2 operator+(Vec2 a, Vec2 b) { return {a.x_m + b.x_m, a.y_m + b.y_m}; }
 inline Vec2 operator-(Vec2 a, Vec2 b) { return {a.x_m - b.x_m, a.y_m - b.y_m}; }
 inline Vec2 operator*(double s, Vec2 a) { return {s * a.x_m, s * a.y_m}; }

@@ -41,6 +41,12 @@ inline constexpr ValueRange kDurationS{0.0, 3600.0, false, "s"};
 inline constexpr ValueRange kTurningRadiusM{1.0, 1000.0, false, "m"};
 inline constexpr ValueRange kFuelRateLph{0.0, 10000.0, false, "L/h"};
 inline constexpr ValueRange kTyreWearMmph{0.0, 10.0, false, "mm/h"};
+// The body and the margin kept from barriers: a haul truck is some 10 m wide
+// and 16 m long at most; these leave room for any vehicle a pad sees.
+inline constexpr ValueRange kBodyWidthM{0.0, 20.0, true, "m"};
+inline constexpr ValueRange kBodyLengthM{0.0, 50.0, true, "m"};
+inline constexpr ValueRange kRearOverhangM{0.0, 50.0, false, "m"};
+inline constexpr ValueRange kClearanceM{0.0, 50.0, false, "m"};
 
 // The turntable.
 inline constexpr ValueRange kAngularSpeedDegps{0.0, 360.0, true, "degrees/s"};
@@ -70,6 +76,8 @@ inline constexpr std::size_t kMaxPairs = 1000;
 inline constexpr std::size_t kMaxDumps = 1000;
 inline constexpr std::size_t kMaxRoutes = 10000;
 inline constexpr std::size_t kMaxWaypointsPerList = 100;
+inline constexpr std::size_t kMaxBarriers = 500;
+inline constexpr std::size_t kMaxOutlineVertices = 1000;
 inline constexpr std::size_t kMaxNameBytes = 200;
 inline constexpr std::size_t kMaxCurrencyBytes = 16;
 inline constexpr std::size_t kMaxPathBytes = 4096;

@@ -11,6 +11,7 @@
 #include "haulpath/approach/approach_rules.h"
 #include "haulpath/geom/geometry.h"
 #include "haulpath/scene/calibration.h"
+#include "haulpath/site/barrier.h"
 #include "haulpath/trip/cost_rates.h"
 #include "haulpath/trip/operations.h"
 #include "haulpath/trip/truck.h"
@@ -24,6 +25,9 @@ struct SolverSettings : ApproachRules {};
 struct Site {
     std::string image;  // path relative to the project file; may be empty
     Calibration calibration;
+    // The drivable area (the pad and its roads) the body must stay within; none
+    // when the site has no boundary.
+    std::optional<Polygon> boundary;
 };
 
 struct EntryExitPair {
@@ -70,6 +74,7 @@ struct Scene {
     std::vector<EntryExitPair> pairs;
     std::vector<DumpPoint> dumps;
     std::vector<RouteSettings> routes;
+    std::vector<Barrier> barriers;  // what trucks must not touch
 
     // Keys the file had that this version does not know, by JSON pointer, as
     // JSON text: written back on save so nothing is lost.

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "haulpath/geom/path.h"
+#include "haulpath/site/clearance.h"
 #include "haulpath/trip/cost_model.h"
 #include "haulpath/trip/speed_profile.h"
 
@@ -25,6 +26,31 @@ struct Section {
     Gear gear = Gear::Forward;
 };
 
+// A place where the body comes nearer a barrier than the margin, or overlaps
+// it, or leaves the boundary: one per segment and obstacle, at the nearest.
+struct Conflict {
+    int section = 0;             // index into VariantResult::sections
+    int obstacle = kNoObstacle;  // a barrier's index, or kBoundary
+    std::string obstacle_name;   // the barrier's name, or "boundary"
+    double clearance_m = 0.0;    // 0 when touching or overlapping
+    double along_m = 0.0;        // from the start of the trip
+    Vec2 at;                     // the obstacle's nearest point
+    bool overlapping = false;
+};
+
+// How the variant's body keeps clear of the site's barriers and boundary.
+struct VariantClearance {
+    bool checked = false;        // the site has barriers or a boundary to check against
+    double min_m = INFINITY;     // the least clearance over the whole trip
+    int obstacle = kNoObstacle;  // what it is to
+    std::string obstacle_name;
+    double along_m = 0.0;        // where, from the start of the trip
+    Vec2 at;
+    std::vector<Conflict> conflicts;
+
+    bool ok() const { return conflicts.empty(); }
+};
+
 struct VariantResult {
     std::vector<Section> sections;
     std::vector<Phase> phases;
@@ -40,6 +66,7 @@ struct VariantResult {
     double rotation_rad = 0.0;
     Pose reverse_point;
     bool reverse_point_pinned = false;
+    VariantClearance clearance;
 };
 
 struct Saving {

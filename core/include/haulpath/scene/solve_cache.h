@@ -37,6 +37,8 @@ private:
         TurntableParams turntable;
         CostRates costs;
         SolverSettings solver;
+        std::vector<Barrier> barriers;
+        std::optional<Polygon> boundary;
     };
 
     std::optional<Shared> shared_;
