@@ -200,7 +200,7 @@ TEST_CASE("settings and recovery copies that cannot be written are said on the s
 
     // The save itself succeeds; the settings failure follows it.
     REQUIRE(ui::saveProjectTo(h.state, h.tempPath("saved.json")));
-    CHECK(h.state.ui.status == "Saved " + h.tempPath("saved.json") + "; settings not saved: " +
+    CHECK(h.state.ui.status == "Saved saved.json; settings not saved: " +
                                    h.tempPath("no_config_folder") + "/settings.txt: cannot write: No such file or directory");
     std::string error;
     CHECK_FALSE(ui::saveSettings(h.state.settings, h.tempPath("no_config_folder"), &error));
