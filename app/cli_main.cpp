@@ -10,7 +10,6 @@
 #include <cstring>
 #include <exception>
 #include <filesystem>
-#include <fstream>
 #include <iterator>
 #include <iostream>
 #include <map>
@@ -20,6 +19,7 @@
 
 #include "haulpath/io/atomic_file.h"
 #include "haulpath/io/image_path.h"
+#include "haulpath/io/image_size.h"
 #include "haulpath/report/dxf_export.h"
 #include "haulpath/report/html_report.h"
 #include "haulpath/io/project_file.h"
@@ -209,13 +209,17 @@ int run_export(const Args& args, Streams io) {
 
 // ---------------------------------------------------------------- report
 
-// The site image's bytes, or "" (with a warning already given by the loader)
-// when the project has none or it cannot be read.
-std::string site_image_bytes(const std::string& project_file, const haulpath::Scene& scene) {
+// The site image as the report embeds it, or none when the project has none
+// or it cannot be used. The loader has warned of what its check finds; only a
+// file that passes and still cannot be decoded is news here.
+haulpath::ReportImage site_image(const std::string& project_file, const haulpath::Scene& scene, Streams io) {
     const std::string image = haulpath::resolve_image_path(scene.site.image, haulpath::project_directory(project_file));
-    if (image.empty()) return "";
-    std::ifstream in(image, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    if (image.empty()) return {};
+    haulpath::ReportImage embedded = haulpath::report_image(image);
+    if (!embedded.decode_error.empty())
+        io.err << "warning: site image " << haulpath::image_problem_message(image, embedded.decode_error)
+               << "; the report shows none\n";
+    return embedded;
 }
 
 int run_report(const Args& args, Streams io) {
@@ -231,7 +235,7 @@ int run_report(const Args& args, Streams io) {
     const haulpath::Solution solution = haulpath::solve(project.scene);
     haulpath::HtmlReportInput input;
     input.title = std::filesystem::path(file).stem().string();
-    input.site_image_bytes = site_image_bytes(file, project.scene);
+    input.site_image = site_image(file, project.scene, io);
     haulpath::write_file_atomically(out, haulpath::report_html(project.scene, solution, input), "write");
     io.err << "wrote " << out << '\n';
     return kExitOk;

@@ -32,6 +32,9 @@ set(HAULPATH_CORE_SOURCES
   src/scene/solve.cpp
   src/scene/solve_cache.cpp
   src/io/atomic_file.cpp
+  src/io/box_filter.cpp
+  src/io/image_decode.cpp
+  src/io/image_encode.cpp
   src/io/image_path.cpp
   src/io/image_size.cpp
   src/io/exact_bearing.cpp
@@ -44,6 +47,7 @@ set(HAULPATH_CORE_SOURCES
   src/report/html_report.cpp
   src/report/html_sensitivity.cpp
   src/report/html_speed_chart.cpp
+  src/report/report_image.cpp
   src/report/report_text.cpp
   src/report/results_csv.cpp
   src/report/results_json.cpp
@@ -56,7 +60,7 @@ set(HAULPATH_CORE_SOURCES
 function(haulpath_core_library name)
   add_library(${name} STATIC ${HAULPATH_CORE_SOURCES})
   target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-  target_link_libraries(${name} PUBLIC nlohmann_json::nlohmann_json PRIVATE haulpath_warnings ${ARGN})
+  target_link_libraries(${name} PUBLIC nlohmann_json::nlohmann_json PRIVATE PNG::PNG JPEG::JPEG haulpath_warnings ${ARGN})
   # errno is never read, so sqrt can stay a single instruction.
   target_compile_options(${name} PRIVATE -fno-math-errno)
 endfunction()

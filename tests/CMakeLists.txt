@@ -26,11 +26,15 @@ set(HAULPATH_TESTS
   test_dxf
   test_cli_export
   test_html_report
+  test_image_files
   test_layers
   test_solve_cache
   test_speed_trace
   test_sensitivity
 )
+
+# Suites whose cases read the large generated site images (below).
+set(HAULPATH_SITE_IMAGE_TESTS test_html_report)
 
 foreach(test ${HAULPATH_TESTS})
   add_executable(${test} ${test}.cpp $<TARGET_OBJECTS:haulpath_test_main>)
@@ -41,10 +45,33 @@ foreach(test ${HAULPATH_TESTS})
     HAULPATH_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
     HAULPATH_CLI_PATH="$<TARGET_FILE:haulpath-cli>"
     HAULPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  doctest_discover_tests(${test} TEST_PREFIX "${test}: ")
+  set(properties)
+  if(test IN_LIST HAULPATH_SITE_IMAGE_TESTS)
+    set(properties PROPERTIES FIXTURES_REQUIRED site_images)
+  endif()
+  doctest_discover_tests(${test} TEST_PREFIX "${test}: " ${properties})
 endforeach()
 add_dependencies(test_cli haulpath-cli)
 add_dependencies(test_cli_export haulpath-cli)
+
+# Large site images, written once a run by the fixture below (tests/test_images.h)
+# into a folder of the build tree and removed after; a test run alone makes
+# the ones it needs.
+set(HAULPATH_GENERATED_IMAGE_DIR "${CMAKE_CURRENT_BINARY_DIR}/generated_images")
+add_executable(make_test_images make_test_images.cpp)
+target_include_directories(make_test_images PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(make_test_images PRIVATE PNG::PNG haulpath_warnings)
+target_compile_definitions(make_test_images PRIVATE HAULPATH_GENERATED_IMAGE_DIR="${HAULPATH_GENERATED_IMAGE_DIR}")
+add_test(NAME generate_site_images COMMAND make_test_images)
+set_tests_properties(generate_site_images PROPERTIES FIXTURES_SETUP site_images)
+add_test(NAME remove_site_images COMMAND ${CMAKE_COMMAND} -E rm -rf ${HAULPATH_GENERATED_IMAGE_DIR})
+set_tests_properties(remove_site_images PROPERTIES FIXTURES_CLEANUP site_images)
+function(haulpath_uses_site_images test)
+  target_link_libraries(${test} PRIVATE PNG::PNG)
+  target_compile_definitions(${test} PRIVATE HAULPATH_GENERATED_IMAGE_DIR="${HAULPATH_GENERATED_IMAGE_DIR}")
+endfunction()
+haulpath_uses_site_images(test_image_files)
+haulpath_uses_site_images(test_html_report)
 
 # UI tests: the shared UI with no display (no GL), sanitized like the core.
 if(HAULPATH_BUILD_APP)
@@ -76,8 +103,11 @@ if(TARGET haulpath_offscreen_sanitized)
       HAULPATH_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
       HAULPATH_CLI_PATH="$<TARGET_FILE:haulpath-cli>"
       HAULPATH_RENDER_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/render_output")
-    doctest_discover_tests(${test} TEST_PREFIX "${test}: "
-      PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_osmesa.supp")
+    set(properties ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_osmesa.supp")
+    if(test IN_LIST HAULPATH_SITE_IMAGE_TESTS)
+      list(APPEND properties FIXTURES_REQUIRED site_images)
+    endif()
+    doctest_discover_tests(${test} TEST_PREFIX "${test}: " PROPERTIES ${properties})
   endforeach()
   add_dependencies(test_render_cli haulpath-cli)
   add_dependencies(test_render_large_site haulpath-cli)

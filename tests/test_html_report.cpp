@@ -6,15 +6,18 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <string>
 
 #include <stb/stb_image.h>
 
 #include "haulpath/report/html_report.h"
+#include "haulpath/io/image_pixels.h"
 #include "haulpath/io/image_size.h"
 #include "haulpath/io/project_file.h"
 #include "haulpath/report/route_palette.h"
 #include "haulpath/scene/solve.h"
+#include "test_images.h"
 
 using namespace haulpath;
 namespace fs = std::filesystem;
@@ -36,7 +39,7 @@ size_t count(const std::string& text, const std::string& what) {
 
 std::string demo_report() {
     const Scene scene = load_project(kDemoDir + "/demo.json").scene;
-    return report_html(scene, solve(scene), {"demo", read_file(kDemoDir + "/site.png")});
+    return report_html(scene, solve(scene), {"demo", report_image(kDemoDir + "/site.png")});
 }
 
 // Runs Chromium headless as the probe of this machine does; true on success.
@@ -74,25 +77,13 @@ Image load_png(const std::string& path) {
 
 }  // namespace
 
-TEST_CASE("base64 and image headers") {
+TEST_CASE("base64") {
     CHECK(base64("") == "");
     CHECK(base64("f") == "Zg==");
     CHECK(base64("fo") == "Zm8=");
     CHECK(base64("foo") == "Zm9v");
     CHECK(base64("foobar") == "Zm9vYmFy");
     CHECK(base64(std::string("\xff\x00\x80", 3)) == "/wCA");
-    const std::optional<ImageSize> png = image_size(read_file(kDemoDir + "/site.png"));
-    REQUIRE(png.has_value());
-    CHECK(png->width_px == 1600);
-    CHECK(png->height_px == 1200);
-    // A JPEG: start of image, an APP0 segment, then a baseline frame 200 x 100.
-    const std::string jpeg("\xff\xd8\xff\xe0\x00\x04\x00\x00\xff\xc0\x00\x11\x08\x00\x64\x00\xc8\x03", 18);
-    const std::optional<ImageSize> j = image_size(jpeg + std::string(20, '\0'));
-    REQUIRE(j.has_value());
-    CHECK(j->width_px == 200);
-    CHECK(j->height_px == 100);
-    CHECK(std::string(image_mime_type(jpeg)) == "image/jpeg");
-    CHECK_FALSE(image_size("GIF89a............................").has_value());
 }
 
 TEST_CASE("the report holds both maps, the results, a speed profile per route and the parameters") {
@@ -100,7 +91,7 @@ TEST_CASE("the report holds both maps, the results, a speed profile per route an
     CHECK(count(html, "<svg class=\"map\"") == 2);
     CHECK(count(html, "<svg class=\"chart\"") == 4);  // a speed profile a route
     CHECK(count(html, "<svg class=\"chart sensitivity\"") == 1);
-    CHECK(count(html, "data:image/png;base64,") == 1);  // embedded once, drawn twice
+    CHECK(count(html, "data:image/") == 1);  // embedded once, drawn twice
     CHECK(count(html, "<use href=\"#site-image\"/>") == 2);
     CHECK(html.find("truck hours") != std::string::npos);
     CHECK(html.find("West &rarr; Front") != std::string::npos);
@@ -116,7 +107,7 @@ TEST_CASE("the report holds both maps, the results, a speed profile per route an
     // Names are escaped.
     Scene scene = load_project(kDemoDir + "/demo.json").scene;
     scene.pairs[0].name = "<b>West & co</b>";
-    const std::string escaped = report_html(scene, solve(scene), {"t", ""});
+    const std::string escaped = report_html(scene, solve(scene), {"t", {}});
     CHECK(escaped.find("<b>West") == std::string::npos);
     CHECK(escaped.find("&lt;b&gt;West &amp; co&lt;/b&gt;") != std::string::npos);
     // Without an image the maps frame the paths on a plain ground.
@@ -149,4 +140,153 @@ TEST_CASE("headless Chromium draws the report: site, every route's colour, the h
     CHECK(pages >= 2);
     CHECK(pages <= 6);
     fs::remove_all(dir);
+}
+
+namespace {
+
+std::string base64_decode(const std::string& text) {
+    static const std::string kDigits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    unsigned value = 0;
+    int bits = 0;
+    for (char c : text) {
+        const std::size_t digit = kDigits.find(c);
+        if (digit == std::string::npos) break;
+        value = (value << 6) | static_cast<unsigned>(digit);
+        bits += 6;
+        if (bits >= 8) {
+            bits -= 8;
+            out += static_cast<char>((value >> bits) & 0xFF);
+        }
+    }
+    return out;
+}
+
+struct EmbeddedImage {
+    std::string mime_type;
+    std::string bytes;
+};
+
+// The one data: URI in a page, decoded.
+EmbeddedImage embedded_image(const std::string& html) {
+    const std::size_t at = html.find("href=\"data:");
+    REQUIRE(at != std::string::npos);
+    const std::size_t mime = at + 11, comma = html.find(";base64,", mime);
+    const std::size_t end = html.find('"', comma);
+    return {html.substr(mime, comma - mime), base64_decode(html.substr(comma + 8, end - comma - 8))};
+}
+
+std::string fixed(const char* format, double value) {
+    char text[64];
+    std::snprintf(text, sizeof text, format, value);
+    return text;
+}
+
+std::string attribute(const std::string& html, const std::string& element, const std::string& name) {
+    const std::size_t at = html.find(element);
+    REQUIRE(at != std::string::npos);
+    const std::size_t value = html.find(" " + name + "=\"", at) + name.size() + 3;
+    return html.substr(value, html.find('"', value) - value);
+}
+
+}  // namespace
+
+TEST_CASE("a 4096 px photograph is embedded at 2400 px as JPEG, a few MB, placed by its full size") {
+    const std::string photo = test::photo_4096();
+    const ReportImage image = report_image(photo);
+    REQUIRE(image.check.ok());
+    CHECK(image.check.size.width_px == 4096);
+    CHECK(image.mime_type == "image/jpeg");
+    const ImageCheck embedded = check_image(image.bytes);
+    REQUIRE(embedded.ok());
+    CHECK(embedded.format == ImageFormat::Jpeg);
+    CHECK(embedded.size.width_px == kReportImageMaxSidePx);
+    CHECK(embedded.size.height_px == kReportImageMaxSidePx);
+
+    Scene scene = load_project(kDemoDir + "/demo.json").scene;
+    const std::string html = report_html(scene, solve(scene), {"photo", image});
+    CHECK(html.size() < 4u * 1024 * 1024);
+    CHECK(count(html, "data:image/") == 1);
+    const EmbeddedImage uri = embedded_image(html);
+    CHECK(uri.bytes == image.bytes);
+    CHECK(uri.mime_type == image_mime_type(check_image(uri.bytes).format));
+    // The smaller copy spans the whole image's rectangle in metres.
+    const double mpp = scene.site.calibration.metres_per_pixel();
+    CHECK(attribute(html, "<image id=\"site-image\"", "width") == fixed("%.3f", 4096 * mpp));
+    CHECK(attribute(html, "<image id=\"site-image\"", "height") == fixed("%.3f", 4096 * mpp));
+    CHECK(attribute(html, "<svg class=\"map\"", "viewBox") ==
+          "0 0 " + fixed("%.2f", 4096 * mpp) + " " + fixed("%.2f", 4096 * mpp));
+}
+
+TEST_CASE("the demo's image stays the file itself when that is the smallest, its type named truly") {
+    const ReportImage image = report_image(kDemoDir + "/site.png");
+    REQUIRE(image.check.ok());
+    const ImageCheck embedded = check_image(image.bytes);
+    REQUIRE(embedded.ok());
+    CHECK(image.mime_type == image_mime_type(embedded.format));
+    CHECK(embedded.size.width_px == 1600);
+    CHECK(embedded.size.height_px == 1200);
+    CHECK(image.bytes.size() <= read_file(kDemoDir + "/site.png").size());
+}
+
+TEST_CASE("an unusable image is left out of the report, the maps framed on the paths") {
+    const fs::path dir = fs::temp_directory_path() / ("haulpath_report_images_" + std::to_string(getpid()));
+    fs::create_directories(dir);
+    const Scene scene = load_project(kDemoDir + "/demo.json").scene;
+    for (const test::CraftedImage& file : test::crafted_site_images()) {
+        CAPTURE(file.name);
+        std::ofstream((dir / file.name).string(), std::ios::binary) << file.bytes;
+        const ReportImage image = report_image((dir / file.name).string());
+        CHECK(image.check.problem == file.problem);
+        CHECK(image.bytes.empty());
+        const std::string html = report_html(scene, solve(scene), {"t", image});
+        CHECK(html.find("data:") == std::string::npos);
+        CHECK(count(html, "<use href=\"#site-image\"/>") == 0);
+        CHECK(attribute(html, "<svg class=\"map\"", "viewBox").find('-') == std::string::npos);
+    }
+    fs::remove_all(dir);
+}
+
+TEST_CASE("map polylines are sampled by the map's scale: bounded, and small numbers however far or wide the site") {
+    for (const double offset_m : {0.0, 990000.0}) {
+        for (const double spread_m : {150.0, 60000.0}) {
+            CAPTURE(offset_m);
+            CAPTURE(spread_m);
+            Scene scene;
+            EntryExitPair pair;
+            pair.name = "West";
+            pair.entry = {offset_m - spread_m, offset_m - 0.5 * spread_m, heading_from_bearing_rad(45.0)};
+            pair.exit = {offset_m - spread_m, offset_m - 0.5 * spread_m - 60.0, heading_from_bearing_rad(225.0)};
+            scene.pairs.push_back(pair);
+            DumpPoint dump;
+            dump.name = "Bay";
+            dump.pose = {offset_m, offset_m, heading_from_bearing_rad(270.0)};
+            scene.dumps.push_back(dump);
+            const Solution solution = solve(scene);
+            REQUIRE(solution.routes.at(0).error.empty());
+            const std::string html = report_html(scene, solution, {"t", {}});
+            std::size_t points = 0;
+            double largest = 0.0;
+            for (std::size_t at = html.find("<polyline points=\""); at != std::string::npos;
+                 at = html.find("<polyline points=\"", at + 1)) {
+                const std::size_t from = at + 18, to = html.find('"', from);
+                std::istringstream list(html.substr(from, to - from));
+                std::string point;
+                while (list >> point) {
+                    ++points;
+                    const std::size_t comma = point.find(',');
+                    largest = std::max({largest, std::fabs(std::stod(point.substr(0, comma))),
+                                        std::fabs(std::stod(point.substr(comma + 1)))});
+                }
+            }
+            // The chords of every arc, a turn at most each, and the ends of
+            // each straight: hundreds, where a metre's step would give tens of
+            // thousands across the wide site.
+            CHECK(points > 8);
+            CHECK(points < 3000);
+            // Coordinates from the frame's corner: within the frame, not a million.
+            CHECK(largest < 1.5 * spread_m + 400.0);
+            if (spread_m > 1000.0) CHECK(html.find(" km</text>") != std::string::npos);
+        }
+    }
 }

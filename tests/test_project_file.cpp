@@ -720,7 +720,7 @@ TEST_CASE("a missing site image is a warning, resolved beside the project file")
     const LoadedProject before = load_project(path.string());
     REQUIRE(before.warnings.size() == 1);
     CHECK(before.warnings[0] == path.string() + R"(: /site/image: image file "photo.jpg" not found)");
-    std::ofstream(dir.path() / "photo.jpg") << "jpeg";
+    fs::copy_file(kProjectData + "/aerial.png", dir.path() / "photo.jpg");  // an image, whatever its name
     CHECK(load_project(path.string()).warnings.empty());
 }
 

@@ -39,7 +39,8 @@ TEST_CASE("each export writes what the command line writes, of the scene on scre
     CHECK(slurp(h.tempPath("r.dxf")) == export_dxf(h.state.doc.scene(), h.state.doc.solution()));
     REQUIRE(ui::exportTo(h.state, ui::BrowsePurpose::ExportReport, h.tempPath("r.html")));
     const std::string html = slurp(h.tempPath("r.html"));
-    CHECK(html.find("data:image/png;base64,") != std::string::npos);  // the site image, found beside the project
+    // The site image, found beside the project, as JPEG: smaller than its PNG.
+    CHECK(html.find("href=\"data:image/jpeg;base64,") != std::string::npos);
     CHECK(h.state.ui.status == "Exported " + h.tempPath("r.html"));
 }
 

@@ -2,7 +2,8 @@
 # Sourced, not executed.
 
 haulpath_packages=(cmake g++ make nlohmann-json3-dev doctest-dev libbenchmark-dev
-  libimgui-dev libglfw3-dev libgl-dev libosmesa6-dev libstb-dev fonts-dejavu-core)
+  libimgui-dev libglfw3-dev libgl-dev libosmesa6-dev libstb-dev fonts-dejavu-core
+  libpng-dev libjpeg62-turbo-dev)
 
 haulpath_install() {
   local missing=()

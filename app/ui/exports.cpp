@@ -3,8 +3,6 @@
 #include <imgui.h>
 
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 
 #include "files.h"
 #include "haulpath/io/atomic_file.h"
@@ -38,11 +36,9 @@ std::string projectStem(const AppState& state) {
     return state.doc.path.empty() ? "site" : fs::path(state.doc.path).stem().string();
 }
 
-std::string siteImageBytes(const AppState& state) {
+ReportImage siteImage(const AppState& state) {
     const std::string path = resolve_image_path(state.doc.scene().site.image, projectDirectory(state));
-    if (path.empty()) return "";
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    return path.empty() ? ReportImage{} : report_image(path);
 }
 
 std::string exportText(AppState& state, BrowsePurpose purpose) {
@@ -53,7 +49,7 @@ std::string exportText(AppState& state, BrowsePurpose purpose) {
         case BrowsePurpose::ExportJson: return report_json(solution);
         case BrowsePurpose::ExportDxf: return export_dxf(scene, solution);
         case BrowsePurpose::ExportReport:
-            return report_html(scene, solution, {projectStem(state), siteImageBytes(state)});
+            return report_html(scene, solution, {projectStem(state), siteImage(state)});
         default: return "";
     }
 }

@@ -14,6 +14,7 @@
 #include <system_error>
 #include <utility>
 
+#include "haulpath/io/image_size.h"
 #include "project_format.h"
 
 namespace haulpath {
@@ -407,19 +408,23 @@ void read_calibration(ObjectReader& object, Calibration& calibration) {
     }
 }
 
-// A missing image is only a warning: the paths do not need it.
-void warn_if_image_missing(ObjectReader& site, const std::string& base_dir, const std::string& image) {
+// A missing or unsound image is only a warning: the paths do not need it.
+void warn_if_image_unusable(ObjectReader& site, const std::string& base_dir, const std::string& image) {
     if (image.empty()) return;
+    const std::filesystem::path path = std::filesystem::path(base_dir) / image;
     std::error_code error;
-    if (!std::filesystem::is_regular_file(std::filesystem::path(base_dir) / image, error)) {
+    if (!std::filesystem::is_regular_file(path, error)) {
         site.context().warn(site.pointer_to("image"), "image file " + json_quoted(image) + " not found");
+        return;
     }
+    const ImageCheck check = check_image_file(path.string());
+    if (!check.ok()) site.context().warn(site.pointer_to("image"), image_problem_message(image, check.problem));
 }
 
 void read_site(ObjectReader& root, const std::string& base_dir, Site& site) {
     read_optional_object(root, "site", [&](ObjectReader& object) {
         object.optional_string("image", limits::kMaxPathBytes, site.image);
-        warn_if_image_missing(object, base_dir, site.image);
+        warn_if_image_unusable(object, base_dir, site.image);
         read_optional_object(object, "calibration", [&](ObjectReader& calibration) {
             read_calibration(calibration, site.calibration);
         });

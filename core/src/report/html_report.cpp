@@ -168,7 +168,7 @@ std::string base64(const std::string& bytes) {
 }
 
 std::string report_html(const Scene& scene, const Solution& solution, const HtmlReportInput& input) {
-    const std::optional<html::SiteImage> image = html::site_image(scene, input.site_image_bytes);
+    const std::optional<html::SiteImage> image = html::site_image(scene, input.site_image);
     const html::Frame frame = image ? image->extent : html::paths_frame(scene, solution);
     const AnnualSaving& a = solution.annual;
     const std::string cur = escape(solution.currency);
@@ -188,12 +188,7 @@ std::string report_html(const Scene& scene, const Solution& solution, const Html
     out += "</div>\n";
 
     // The site image is embedded once and drawn in both maps.
-    if (image)
-        out += "<svg width=\"0\" height=\"0\" style=\"position:absolute\"><defs><image id=\"site-image\" href=\"" +
-               image->data_uri + "\" x=\"" + fmt("%.3f", image->extent.min_x_m) + "\" y=\"" +
-               fmt("%.3f", -image->extent.max_y_m) + "\" width=\"" + fmt("%.3f", image->extent.width_m()) +
-               "\" height=\"" + fmt("%.3f", image->extent.height_m()) +
-               "\" preserveAspectRatio=\"none\"/></defs></svg>\n";
+    if (image) out += html::site_image_defs(*image, frame);
     out += "<h2>Paths</h2>\n<div class=\"maps\">\n";
     out += "<figure>" + html::map_svg(scene, solution, image.has_value(), frame, html::Variant::Turntable) +
            "<figcaption>With turntables (drawn to scale at each dump).</figcaption></figure>\n";

@@ -51,7 +51,11 @@ std::string chart(const std::vector<SensitivityGroup>& groups) {
     // The time axis: round steps across the span, zero emphasised.
     const std::vector<double> ticks = axis_ticks(hi - lo, 9);
     const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : hi - lo;
-    for (double t = std::ceil(lo / step) * step; t <= hi + 1e-9; t += step) {
+    // Lines by index, not by adding steps: the count is the axis's, whatever the magnitudes.
+    const double first = std::ceil(lo / step), last = std::floor(hi / step + 1e-9);
+    const int most = 2 * static_cast<int>(ticks.size()) + 2;
+    for (int k = 0; k <= most && first + k <= last; ++k) {
+        const double t = (first + k) * step;
         out += "<line x1=\"" + fmt("%.1f", sx(t)) + "\" x2=\"" + fmt("%.1f", sx(t)) + "\" y1=\"" + fmt("%.1f", top) +
                "\" y2=\"" + fmt("%.1f", h - axis_h + 3) + "\" stroke=\"" + (std::fabs(t) < 1e-9 ? "#1f2430" : "#e1e4ea") +
                "\" stroke-width=\"" + (std::fabs(t) < 1e-9 ? "1" : "0.6") + "\"/>\n";

@@ -1,19 +1,45 @@
 #pragma once
-// The pixel size of a PNG or JPEG from its header, without decoding it: enough
-// to place a site image in world coordinates.
-#include <optional>
+// A site image's format and pixel size from its structure, without decoding
+// it, and whether it can be trusted: the project loader, the commands and the
+// app all check an image here before any pixel is allocated.
+#include <cstdint>
 #include <string>
 
 namespace haulpath {
+
+// The largest image accepted: a 20,000 px orthophoto fits with room; a header
+// claiming more is refused before decoding.
+constexpr int kMaxImageSidePx = 32768;
+constexpr std::int64_t kMaxImagePixels = std::int64_t{1} << 29;  // 536,870,912, a 23,170 px square
+
+enum class ImageFormat { Png, Jpeg };
 
 struct ImageSize {
     int width_px = 0;
     int height_px = 0;
 };
 
-std::optional<ImageSize> image_size(const std::string& bytes);
+struct ImageCheck {
+    ImageFormat format = ImageFormat::Png;
+    ImageSize size;
+    // Empty when the image is sound, else what is wrong, to follow its name:
+    // "is not a PNG or JPEG image", "is truncated", "is a damaged PNG",
+    // "is 100000 x 100000 pixels; at most 32768 a side", "cannot be read: REASON".
+    std::string problem;
 
-// "image/png", "image/jpeg", or "" when the bytes are neither.
-const char* image_mime_type(const std::string& bytes);
+    bool ok() const { return problem.empty(); }
+};
+
+// Checks the whole structure: a PNG's chunks up to a whole IEND, a JPEG's
+// segments up to its first scan and its end-of-image marker after it.
+ImageCheck check_image(const std::string& bytes);
+// The same on a file, read in small pieces (never held whole).
+ImageCheck check_image_file(const std::string& path);
+
+// "image/png" or "image/jpeg".
+const char* image_mime_type(ImageFormat format);
+
+// `"x.png" is truncated`: the name quoted as JSON, then the problem.
+std::string image_problem_message(const std::string& name, const std::string& problem);
 
 }  // namespace haulpath

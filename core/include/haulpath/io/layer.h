@@ -1,9 +1,10 @@
-// Files: the project file (reader and writer), atomic writes, site images' sizes
-// and paths, and world files.
+// Files: the project file (reader and writer), atomic writes, site images
+// (checks, sizes, paths, bounded decoding and encoding), and world files.
 #pragma once
 
 #include "haulpath/io/atomic_file.h"
 #include "haulpath/io/image_path.h"
+#include "haulpath/io/image_pixels.h"
 #include "haulpath/io/image_size.h"
 #include "haulpath/io/project_file.h"
 #include "haulpath/io/world_file.h"

@@ -6,14 +6,33 @@
 // page prints crisply to A4.
 #include <string>
 
+#include "haulpath/io/image_size.h"
 #include "haulpath/scene/scene.h"
 #include "haulpath/scene/solution.h"
 
 namespace haulpath {
 
+// The site image in the report is at most this on its longer side: sharp
+// across an A4 page at 300 dpi, and a few MB whatever the file's size.
+constexpr int kReportImageMaxSidePx = 2400;
+constexpr int kReportJpegQuality = 85;
+
+// The site image as the report embeds it.
+struct ReportImage {
+    ImageCheck check;          // the file's format and full size, or what is wrong with it
+    std::string decode_error;  // set when the file passed its check and still could not be decoded
+    std::string mime_type;     // of `bytes`: "image/png" or "image/jpeg"
+    std::string bytes;         // empty when the image cannot be used
+};
+
+// Reads the image at `path` scaled to at most kReportImageMaxSidePx a side
+// (the file's own bytes when it is that small and no larger), as JPEG when
+// that is smaller than PNG and the image is opaque.
+ReportImage report_image(const std::string& path);
+
 struct HtmlReportInput {
-    std::string title;             // shown as the report's heading, e.g. the project's file name
-    std::string site_image_bytes;  // the PNG or JPEG file, or empty for none
+    std::string title;       // shown as the report's heading, e.g. the project's file name
+    ReportImage site_image;  // no bytes for none
 };
 
 std::string report_html(const Scene& scene, const Solution& solution, const HtmlReportInput& input);
