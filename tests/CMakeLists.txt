@@ -34,7 +34,7 @@ set(HAULPATH_TESTS
 )
 
 # Suites whose cases read the large generated site images (below).
-set(HAULPATH_SITE_IMAGE_TESTS test_html_report)
+set(HAULPATH_SITE_IMAGE_TESTS test_html_report test_render_site_images)
 
 foreach(test ${HAULPATH_TESTS})
   add_executable(${test} ${test}.cpp $<TARGET_OBJECTS:haulpath_test_main>)
@@ -94,7 +94,7 @@ target_link_libraries(test_html_report PRIVATE ${HAULPATH_STB_LIBRARY})
 # exit; the suppressions file names that library and nothing else.
 if(TARGET haulpath_offscreen_sanitized)
   foreach(test test_render_golden test_render_semantic test_render_interaction test_render_cli
-               test_render_renderer test_render_bounds test_render_large_site)
+               test_render_renderer test_render_bounds test_render_large_site test_render_site_images)
     add_executable(${test} ${test}.cpp $<TARGET_OBJECTS:haulpath_test_main>)
     target_include_directories(${test} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(${test} PRIVATE haulpath_offscreen_sanitized doctest::doctest haulpath_warnings)
@@ -111,6 +111,8 @@ if(TARGET haulpath_offscreen_sanitized)
   endforeach()
   add_dependencies(test_render_cli haulpath-cli)
   add_dependencies(test_render_large_site haulpath-cli)
+  add_dependencies(test_render_site_images haulpath-cli)
+  haulpath_uses_site_images(test_render_site_images)
   # Never run by ctest: rewrites tests/data/golden/*.png from this build.
   add_custom_target(update-goldens
     COMMAND ${CMAKE_COMMAND} -E env HAULPATH_UPDATE_GOLDENS=1 $<TARGET_FILE:test_render_golden> --test-case=*golden*

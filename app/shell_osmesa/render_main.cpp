@@ -13,6 +13,7 @@
 #include <string>
 
 #include "haulpath/io/atomic_file.h"
+#include "haulpath/io/image_size.h"
 #include "haulpath/io/project_file.h"
 #include "offscreen_app.h"
 
@@ -75,9 +76,11 @@ int render(char** argv) {
     app.state.ui.variant = parseVariant(argv[5]);
     if (argv[7][0] != '\0') app.state.ui.selected_route = parseSelect(argv[7], app.state.doc.scene());
     const shell::Rgba8Image image = app.render(view == "canvas" ? shell::FrameKind::Canvas : shell::FrameKind::App);
-    if (!app.state.site_image.error.empty()) {
-        std::fprintf(stderr, "warning: site image %s: %s\n", app.state.site_image.path.c_str(),
-                     app.state.site_image.error.c_str());
+    // What core's check finds the loader has said already; this is the rest.
+    const ui::SiteImage& site_image = app.state.site_image;
+    if (!site_image.error.empty() && !site_image.rejected) {
+        std::fprintf(stderr, "warning: site image %s; the image shows none\n",
+                     haulpath::image_problem_message(site_image.path, site_image.error).c_str());
     }
     shell::writePngAtomically(output_path, image);
     std::fprintf(stderr, "wrote %s (%dx%d)\n", output_path.c_str(), width_px, height_px);

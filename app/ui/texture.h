@@ -9,13 +9,18 @@
 
 namespace haulpath::ui {
 
+// A texture is made empty, then filled a band of rows at a time as they are
+// decoded, so no whole copy of its pixels need exist outside the GPU.
 struct TextureUploader {
-    // RGBA, 8 bits a channel, rows top to bottom; returns 0 on failure.
-    std::function<ImTextureID(const std::uint8_t* rgba, int width_px, int height_px)> upload;
+    // A texture `width_px` x `height_px`, its pixels to come; 0 on failure.
+    std::function<ImTextureID(int width_px, int height_px)> create;
+    // Rows [y_px, y_px + rows) of it: RGBA, 8 bits a channel, top to bottom.
+    // The band that reaches the last row completes it. False on failure.
+    std::function<bool(ImTextureID texture, int y_px, int rows, const std::uint8_t* rgba)> update;
     std::function<void(ImTextureID)> release;
     int max_size_px = 4096;
 
-    bool available() const { return static_cast<bool>(upload); }
+    bool available() const { return create && update; }
 };
 
 }  // namespace haulpath::ui
