@@ -21,6 +21,7 @@ void forEachPart(PartMask parts, Visit&& visit) {
     each(kPairsPart, &Scene::pairs);
     each(kDumpsPart, &Scene::dumps);
     each(kRoutesPart, &Scene::routes);
+    each(kBarriersPart, &Scene::barriers);
 }
 
 }  // namespace

@@ -27,9 +27,10 @@ enum ScenePart : unsigned {
     kPairsPart = 1u << 6,
     kDumpsPart = 1u << 7,
     kRoutesPart = 1u << 8,
+    kBarriersPart = 1u << 9,
 };
 using PartMask = unsigned;
-constexpr PartMask kAllParts = (1u << 9) - 1;
+constexpr PartMask kAllParts = (1u << 10) - 1;
 
 class Document {
 public:
