@@ -8,6 +8,8 @@
 #include "haulpath/io/project_file.h"
 #include "haulpath/scene/solve.h"
 #include "haulpath/curves/dubins.h"
+#include "haulpath/site/body.h"
+#include "clearance_oracle.h"
 #include "test_support.h"
 #include "trip_oracle.h"
 
@@ -16,12 +18,6 @@ using namespace haulpath;
 namespace {
 
 const std::string kDemo = std::string(HAULPATH_ASSETS_DIR) + "/demo/demo.json";
-
-// The crusher building on the demo image (tools/demo_site/demo_site_layout.h).
-double crusher_clearance_m(const Pose& p) {
-    const double qx = std::fabs(p.x_m) - 11.0, qy = std::fabs(p.y_m) - 8.0;
-    return std::hypot(std::max(qx, 0.0), std::max(qy, 0.0)) + std::min(std::max(qx, qy), 0.0);
-}
 
 }  // namespace
 
@@ -53,22 +49,40 @@ TEST_CASE("the demo's savings per trip fall inside the paper's ranges") {
     }
 }
 
-TEST_CASE("the demo's paths keep clear of the crusher") {
-    const Solution s = solve(load_project(kDemo).scene);
+TEST_CASE("the demo's barriers and boundary trace its image, and every route keeps the margin from them") {
+    const Scene scene = load_project(kDemo).scene;
+    REQUIRE(scene.barriers.size() == 4);
+    CHECK(scene.barriers[0].name == "Crusher");
+    CHECK(scene.barriers[0].kind == BarrierKind::Building);
+    // The crusher's walls are those make_demo_site draws: 22 m by 16 m about the origin.
+    for (const Vec2& v : scene.barriers[0].vertices) {
+        CHECK(std::fabs(v.x_m) == doctest::Approx(11.0));
+        CHECK(std::fabs(v.y_m) == doctest::Approx(8.0));
+    }
+    REQUIRE(scene.site.boundary.has_value());
+    const BodyShape body = body_shape(scene.truck);
+    const Solution s = solve(scene);
     for (const RouteResult& r : s.routes)
-        for (const VariantResult* v : {&r.turntable, &r.reverse})
+        for (const VariantResult* v : {&r.turntable, &r.reverse}) {
+            CAPTURE(r.pair);
+            CAPTURE(r.dump);
+            REQUIRE(v->clearance.checked);
+            CHECK(v->clearance.ok());
+            CHECK(v->clearance.min_m >= scene.truck.clearance_m);
+            // The body placed every 5 cm: never nearer than the exact least clearance.
+            double sampled_m = INFINITY;
             for (const Section& section : v->sections) {
-                CAPTURE(r.pair);
-                CAPTURE(r.dump);
-                CAPTURE(section_name(section.kind));
-                const Pose start = section.path.start, end = section.path.end_pose();
-                for (const Pose& q : section.path.sample(0.5)) {
-                    // The last metres into the dump are alongside the hopper by design.
-                    const double from_dump_m = std::min(test::position_error_m(q, start), test::position_error_m(q, end));
-                    if (from_dump_m < 12.0) continue;
-                    CHECK(crusher_clearance_m(q) > 9.0);
-                }
+                for (const Barrier& barrier : scene.barriers)
+                    sampled_m = std::min(
+                        sampled_m, test::brute_clearance(section.path, body, barrier.vertices, 0.05).clearance_m);
+                sampled_m = std::min(
+                    sampled_m,
+                    test::brute_clearance(section.path, body, *scene.site.boundary, 0.05, true).clearance_m);
             }
+            CHECK(sampled_m >= scene.truck.clearance_m);
+            CHECK(sampled_m >= v->clearance.min_m - 1e-6);
+            CHECK(sampled_m <= v->clearance.min_m + 1e-3);
+        }
 }
 
 namespace {
