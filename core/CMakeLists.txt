@@ -29,6 +29,7 @@ set(HAULPATH_CORE_SOURCES
   src/scene/calibration.cpp
   src/scene/limits.cpp
   src/scene/model_notes.cpp
+  src/scene/outline_edits.cpp
   src/scene/route.cpp
   src/scene/scene.cpp
   src/scene/scene_edits.cpp

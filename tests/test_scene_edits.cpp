@@ -2,6 +2,7 @@
 // their pair and dump through renames and deletes, waypoints in their lists.
 #include <string>
 
+#include "haulpath/scene/outline_edits.h"
 #include "haulpath/scene/scene_edits.h"
 #include "test_support.h"
 
@@ -77,4 +78,58 @@ TEST_CASE("waypoints go into their list at the place asked, and come out of it")
     CHECK(waypoint_list_of_section(SectionKind::Inbound, true) == WaypointList::InboundReverse);
     CHECK(waypoint_list_of_section(SectionKind::Inbound, false) == WaypointList::InboundTurntable);
     CHECK_FALSE(waypoint_list_of_section(SectionKind::Reverse, true).has_value());
+}
+
+TEST_CASE("barriers are added valid and named apart; an outline that crosses itself is refused") {
+    Scene scene;
+    const Polygon square{{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+    CHECK(add_barrier(scene, "Barrier", BarrierKind::Building, square) == 0);
+    CHECK(add_barrier(scene, "Barrier", BarrierKind::Berm, square) == 1);
+    CHECK(scene.barriers[0].name == "Barrier 1");
+    CHECK(scene.barriers[1].name == "Barrier 2");
+    CHECK(scene.barriers[1].kind == BarrierKind::Berm);
+    // A bow tie: its edges 0-1 and 2-3 cross.
+    CHECK(add_barrier(scene, "Barrier", BarrierKind::Other, {{0, 0}, {10, 10}, {10, 0}, {0, 10}}) == -1);
+    CHECK(add_barrier(scene, "Barrier", BarrierKind::Other, {{0, 0}, {10, 0}}) == -1);
+    CHECK(add_barrier(scene, "Barrier", BarrierKind::Other, {{0, 0}, {2e6, 0}, {0, 1}}) == -1);
+    CHECK(scene.barriers.size() == 2);
+    CHECK_FALSE(rename_barrier(scene, 0, "Barrier 2"));
+    CHECK_FALSE(rename_barrier(scene, 0, ""));
+    CHECK(rename_barrier(scene, 0, "Crusher"));
+    CHECK(delete_barrier(scene, 1));
+    CHECK_FALSE(delete_barrier(scene, 1));
+    CHECK(scene.barriers.size() == 1);
+    CHECK(scene.barriers[0].name == "Crusher");
+}
+
+TEST_CASE("vertices move, come and go only while the outline stays simple") {
+    Scene scene;
+    const Polygon square{{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+    REQUIRE(add_barrier(scene, "B", BarrierKind::Other, square) == 0);
+    CHECK(move_vertex(scene, 0, 2, {12, 12}));
+    CHECK(scene.barriers[0].vertices[2] == Vec2{12, 12});
+    // Dragged across the opposite edge: the outline would cross itself.
+    CHECK_FALSE(move_vertex(scene, 0, 2, {-5, 5}));
+    CHECK(scene.barriers[0].vertices[2] == Vec2{12, 12});
+    CHECK(insert_vertex(scene, 0, 1, {5, -3}));
+    CHECK(scene.barriers[0].vertices == Polygon{{0, 0}, {5, -3}, {10, 0}, {12, 12}, {0, 10}});
+    CHECK(delete_vertex(scene, 0, 1));
+    CHECK(delete_vertex(scene, 0, 0));
+    CHECK_FALSE(delete_vertex(scene, 0, 0));  // three is the least
+    CHECK(scene.barriers[0].vertices.size() == 3);
+    CHECK(move_outline(scene, 0, {1, 2}));
+    CHECK(scene.barriers[0].vertices[0] == Vec2{11, 2});
+    CHECK_FALSE(move_vertex(scene, 3, 0, {0, 0}));
+}
+
+TEST_CASE("the boundary is set, edited and cleared the same way") {
+    Scene scene;
+    CHECK(outline(scene, kBoundary) == nullptr);
+    CHECK_FALSE(move_vertex(scene, kBoundary, 0, {1, 1}));
+    CHECK_FALSE(set_boundary(scene, Polygon{{0, 0}, {1, 1}, {1, 0}, {0, 1}}));
+    CHECK(set_boundary(scene, Polygon{{-100, -100}, {100, -100}, {100, 100}, {-100, 100}}));
+    CHECK(move_vertex(scene, kBoundary, 0, {-120, -100}));
+    CHECK((*scene.site.boundary)[0] == Vec2{-120, -100});
+    CHECK(set_boundary(scene, std::nullopt));
+    CHECK_FALSE(scene.site.boundary.has_value());
 }

@@ -5,6 +5,7 @@
 #include "haulpath/scene/calibration.h"
 #include "haulpath/scene/limits.h"
 #include "haulpath/scene/model_notes.h"
+#include "haulpath/scene/outline_edits.h"
 #include "haulpath/scene/route.h"
 #include "haulpath/scene/scene.h"
 #include "haulpath/scene/scene_edits.h"
