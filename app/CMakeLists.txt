@@ -14,6 +14,8 @@ set(HAULPATH_UI_SOURCES
   ui/calibration_tools.cpp
   ui/canvas.cpp
   ui/colours.cpp
+  ui/conflict_markers.cpp
+  ui/delete_action.cpp
   ui/exports.cpp
   ui/file_browser.cpp
   ui/files.cpp
@@ -22,6 +24,9 @@ set(HAULPATH_UI_SOURCES
   ui/keys.cpp
   ui/parameters_panel.cpp
   ui/number_field.cpp
+  ui/outline_drawing.cpp
+  ui/outline_editing.cpp
+  ui/outline_inspector.cpp
   ui/solver_panel.cpp
   ui/path_drawing.cpp
   ui/recovery.cpp

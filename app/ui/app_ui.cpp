@@ -1,3 +1,4 @@
+#include "delete_action.h"
 #include "app_ui.h"
 
 #include <imgui.h>
@@ -40,8 +41,7 @@ void drawEditMenu(AppState& state) {
     if (ImGui::MenuItem("Add pair")) state.ui.selection = addPair(state.doc, state.ui.view.centre());
     if (ImGui::MenuItem("Add dump")) state.ui.selection = addDump(state.doc, state.ui.view.centre());
     if (ImGui::MenuItem("Delete selected", "Del", false, state.ui.selection.kind != ItemKind::None)) {
-        deleteSelected(state.doc, state.ui.selection);
-        state.ui.selection = Selection{};
+        deleteSelection(state);
     }
     ImGui::EndMenu();
 }
@@ -71,8 +71,7 @@ void handleEditShortcuts(AppState& state) {
     }
     if (io.KeyCtrl && ImGui::IsKeyPressed(keys::kY)) state.doc.redo();
     if (ImGui::IsKeyPressed(keys::kDelete, false) && state.ui.selection.kind != ItemKind::None) {
-        deleteSelected(state.doc, state.ui.selection);
-        state.ui.selection = Selection{};
+        deleteSelection(state);
     }
     if (ImGui::IsKeyPressed(keys::kHome, false)) fitSite(state);
 }

@@ -7,10 +7,13 @@
 #include "backdrop.h"
 #include "calibration_tools.h"
 #include "colours.h"
+#include "conflict_markers.h"
 #include "haulpath/scene/limits.h"
 #include "haulpath/scene/scene_edits.h"
 #include "handles.h"
 #include "keys.h"
+#include "outline_drawing.h"
+#include "outline_editing.h"
 #include "path_drawing.h"
 #include "selection_edits.h"
 
@@ -240,15 +243,21 @@ void handleCanvasInput(AppState& state, const PathHit& hit, bool background_hove
         setScaleClick(state, ui.view.screenToWorld(io.MousePos))) {
         return;
     }
+    if (outlineToolInput(state, background_hovered && !space_held)) return;
+    outlineDrag(state, background_active);
     if (background_hovered && !space_held) {
-        if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left) && hit.found) {
-            insertWaypointAt(state, hit);
+        const Vec2 cursor_m = ui.view.screenToWorld(io.MousePos);
+        if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) {
+            // An edge of the selected outline takes a vertex before a path takes a waypoint.
+            if (!outlineClick(state, cursor_m, true) && hit.found) insertWaypointAt(state, hit);
         } else if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
             if (hit.found) {
                 const RouteResult& result = state.doc.solution().routes[hit.route];
                 ui.selected_route = {result.pair, result.dump};
+                ui.selection = Selection{};
+            } else if (!outlineClick(state, cursor_m, false)) {
+                ui.selection = Selection{};
             }
-            ui.selection = Selection{};
         }
     }
     if (background_hovered && hit.found && !ImGui::IsMouseDown(ImGuiMouseButton_Left)) showPathTooltip(state, hit);
@@ -330,6 +339,7 @@ void drawCanvas(AppState& state, const CanvasOptions& options) {
     enum Channel { kUnder, kHandles, kOver, kChannelCount };
     draw->ChannelsSplit(kChannelCount);
     draw->ChannelsSetCurrent(kHandles);
+    outlineVertexHandles(state, draw, options.interactive);
     drawRouteHandles(state, options.interactive);
     drawPointHandles(state, draw, options.interactive);
 
@@ -339,6 +349,7 @@ void drawCanvas(AppState& state, const CanvasOptions& options) {
     const bool image_shown = state.site_image.texture != nullptr;
     if (image_shown) drawSiteImage(draw, ui.view, state.site_image, scene.site.calibration);
     if (!image_shown || ui.show_grid) drawGrid(draw, ui.view);
+    drawOutlines(draw, ui.view, scene, ui.selection);
     if (showsTurntable(ui.variant)) {
         for (const auto& dump : scene.dumps) drawTurntable(draw, ui.view, dump, scene.turntable);
     }
@@ -361,6 +372,7 @@ void drawCanvas(AppState& state, const CanvasOptions& options) {
             drawRoute(draw, ui.view, solution.routes[r], static_cast<int>(r), ui.variant, style, cursor, hit);
         }
     }
+    drawConflicts(draw, ui.view, scene, solution, ui.variant);
 
     bool background_hovered = false, background_active = false;
     if (options.interactive) {
@@ -376,6 +388,7 @@ void drawCanvas(AppState& state, const CanvasOptions& options) {
     drawLegend(draw, ui.view, solution, colour_of_route);
     drawScaleBar(draw, ui.view);
     if (options.interactive) drawSetScale(state, draw);
+    if (options.interactive) drawOutlineTool(state, draw);
     drawNorthArrow(draw, ui.view);
     if (state.site_image.missing) {
         const std::string text = "Site image not found: " + state.site_image.path + "  (File \xe2\x86\x92 Locate site image)";

@@ -1,13 +1,17 @@
+#include "delete_action.h"
 #include "inspector.h"
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include <cmath>
 #include <string>
 
 #include "canvas.h"
 #include "colours.h"
+#include "conflict_markers.h"
 #include "number_field.h"
+#include "outline_inspector.h"
 #include "haulpath/scene/limits.h"
 #include "haulpath/scene/scene_edits.h"
 #include "selection_edits.h"
@@ -30,6 +34,7 @@ const char* kindName(ItemKind kind) {
         case ItemKind::Dump: return "Dump point";
         case ItemKind::Waypoint: return "Waypoint";
         case ItemKind::ReversePoint: return "Reverse point";
+        case ItemKind::Outline: return "Outline";
         case ItemKind::None: break;
     }
     return "";
@@ -90,6 +95,10 @@ void selectedItem(AppState& state) {
                            "Double-click a path to add a waypoint. Right- or middle-drag pans, the wheel zooms, Home fits the site.");
         return;
     }
+    if (sel.kind == ItemKind::Outline) {
+        drawOutlineInspector(state);
+        return;
+    }
     ImGui::TextColored(ImVec4(0.55f, 0.75f, 1.0f, 1.0f), "%s", kindName(sel.kind));
     if (sel.kind == ItemKind::Waypoint || sel.kind == ItemKind::ReversePoint) {
         ImGui::SameLine();
@@ -124,12 +133,36 @@ void selectedItem(AppState& state) {
         if (poseFields(state.ui, pose)) setSelectedPose(state.doc, sel, pose);
     }
     if (ImGui::Button(sel.kind == ItemKind::Waypoint ? "Delete waypoint" : sel.kind == ItemKind::Dump ? "Delete dump" : "Delete pair")) {
-        deleteSelected(state.doc, sel);
-        sel = Selection{};
+        deleteSelection(state);
     }
 }
 
-void variantSummary(const char* title, const VariantResult& v, bool reverse) {
+// The variant's least clearance and every conflict, each a button that brings
+// its place to the middle of the canvas.
+void clearanceSummary(UiState& ui, const VariantResult& v) {
+    const VariantClearance& c = v.clearance;
+    if (!c.checked) return;
+    if (c.min_m == INFINITY) {
+        ImGui::TextDisabled("clearance: nothing near");
+        return;
+    }
+    const ImVec4 colour = c.ok() ? ImVec4(0.55f, 0.9f, 0.65f, 1.0f) : ImVec4(1.0f, 0.45f, 0.4f, 1.0f);
+    ImGui::TextColored(colour, "clearance %.2f m to %s, %.0f m into the trip", c.min_m, c.obstacle_name.c_str(),
+                       c.along_m);
+    for (std::size_t i = 0; i < c.conflicts.size(); ++i) {
+        const Conflict& conflict = c.conflicts[i];
+        ImGui::PushID(static_cast<int>(i));
+        const std::string text = "  " + conflictText(conflict) + ", " + section_name(v.sections[conflict.section].kind) +
+                                 ", at " + std::to_string(static_cast<int>(std::lround(conflict.along_m))) + " m";
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
+        if (ImGui::Selectable(text.c_str())) ui.view.setCentre(conflict.at);
+        ImGui::PopStyleColor();
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("Show it on the canvas");
+        ImGui::PopID();
+    }
+}
+
+void variantSummary(UiState& ui, const char* title, const VariantResult& v, bool reverse) {
     if (!ImGui::TreeNodeEx(title, ImGuiTreeNodeFlags_DefaultOpen)) return;
     ImGui::Text("%s", v.form.c_str());
     ImGui::TextDisabled("rule: %s", v.rule.c_str());
@@ -148,6 +181,7 @@ void variantSummary(const char* title, const VariantResult& v, bool reverse) {
     ImGui::Text("%.1f m   %.1f s   %.2f L", v.length_m, v.time_s, v.fuel_l);
     if (!reverse) ImGui::Text("turntable turns %.1f\xc2\xb0 in %.1f s", deg_from_rad(v.rotation_rad), v.rotation_s);
     if (reverse) ImGui::TextDisabled("reverse point %s", v.reverse_point_pinned ? "pinned" : "optimal");
+    clearanceSummary(ui, v);
     ImGui::TreePop();
 }
 
@@ -171,8 +205,8 @@ void drawInspector(AppState& state) {
         routeError(route.error);
         return;
     }
-    variantSummary("With turntable", route.turntable, false);
-    variantSummary("Reversing in", route.reverse, true);
+    variantSummary(state.ui, "With turntable", route.turntable, false);
+    variantSummary(state.ui, "Reversing in", route.reverse, true);
     if (ImGui::Button("Select reverse point")) {
         state.ui.selection = Selection{};
         state.ui.selection.kind = ItemKind::ReversePoint;

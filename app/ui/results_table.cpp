@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <vector>
 
@@ -15,7 +16,9 @@ namespace {
 
 enum Column {
     kRoute, kTimeTurntable, kTimeReverse, kTimeSaving, kFuelTurntable, kFuelReverse, kFuelSaving,
-    kTyreSaving, kCostSaving, kColumnCount
+    kTyreSaving, kCostSaving, kColumnCount,
+    // On a site with barriers or a boundary: each variant's least clearance.
+    kClearanceTurntable = kColumnCount, kClearanceReverse, kColumnCountWithClearance
 };
 
 double sortValue(const RouteResult& r, int column) {
@@ -28,6 +31,8 @@ double sortValue(const RouteResult& r, int column) {
         case kFuelSaving: return r.saving.fuel_l;
         case kTyreSaving: return r.saving.tyre_mm;
         case kCostSaving: return r.saving.cost;
+        case kClearanceTurntable: return r.turntable.clearance.min_m;
+        case kClearanceReverse: return r.reverse.clearance.min_m;
         default: return 0.0;
     }
 }
@@ -57,6 +62,22 @@ void savingText(double value, const char* format) {
     ImGui::TextColored(colour, format, value);
 }
 
+// The least clearance, red when the body comes nearer than the margin anywhere.
+void clearanceCell(const VariantClearance& c) {
+    if (c.min_m == INFINITY) {
+        ImGui::TextDisabled("-");
+    } else if (!c.ok()) {
+        ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%.2f", c.min_m);
+    } else {
+        ImGui::Text("%.2f", c.min_m);
+    }
+    if (!ImGui::IsItemHovered() || c.min_m == INFINITY) return;
+    ImGui::BeginTooltip();
+    ImGui::Text("%.2f m to %s, %.0f m into the trip", c.min_m, c.obstacle_name.c_str(), c.along_m);
+    if (!c.ok()) ImGui::Text("%zu conflict%s: nearer than the margin", c.conflicts.size(), c.conflicts.size() == 1 ? "" : "s");
+    ImGui::EndTooltip();
+}
+
 }  // namespace
 
 void drawResultsTable(AppState& state) {
@@ -73,7 +94,10 @@ void drawResultsTable(AppState& state) {
     const ImGuiTableFlags flags = ImGuiTableFlags_Sortable | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
                                   ImGuiTableFlags_BordersOuterH | ImGuiTableFlags_ScrollY |
                                   ImGuiTableFlags_SizingStretchProp;
-    if (!ImGui::BeginTable("results", kColumnCount, flags, ImGui::GetContentRegionAvail())) return;
+    const bool clearance = std::any_of(solution.routes.begin(), solution.routes.end(),
+                                       [](const RouteResult& r) { return r.turntable.clearance.checked; });
+    const int columns = clearance ? kColumnCountWithClearance : kColumnCount;
+    if (!ImGui::BeginTable("results", columns, flags, ImGui::GetContentRegionAvail())) return;
     ImGui::TableSetupScrollFreeze(0, 2);
     // Weights given, not measured: a route's error message must not widen its column.
     ImGui::TableSetupColumn("Route", ImGuiTableColumnFlags_DefaultSort, 1.7f);
@@ -81,11 +105,16 @@ void drawResultsTable(AppState& state) {
         ImGui::TableSetupColumn(name, 0, 1.0f);
     }
     ImGui::TableSetupColumn("saved ", 0, 1.3f);
+    if (clearance) {
+        ImGui::TableSetupColumn("turntable ", 0, 1.0f);
+        ImGui::TableSetupColumn("reversing ", 0, 1.0f);
+    }
     // A group row over the sortable header row names the quantity and unit.
     ImGui::TableNextRow(ImGuiTableRowFlags_Headers);
     const std::string cost_group = std::string("Cost, ") + currency;
-    const char* groups[kColumnCount] = {"", "Time (s)", "", "", "Fuel (L)", "", "", "Tyre (mm)", cost_group.c_str()};
-    for (int column = 0; column < kColumnCount; ++column) {
+    const char* groups[kColumnCountWithClearance] = {"", "Time (s)", "", "", "Fuel (L)", "", "", "Tyre (mm)",
+                                                     cost_group.c_str(), "Clearance (m)", ""};
+    for (int column = 0; column < columns; ++column) {
         ImGui::TableSetColumnIndex(column);
         ImGui::TextDisabled("%s", groups[column]);
     }
@@ -137,6 +166,12 @@ void drawResultsTable(AppState& state) {
         savingText(route.saving.tyre_mm, "%.6f");
         ImGui::TableNextColumn();
         savingText(route.saving.cost, "%.2f");
+        if (clearance) {
+            ImGui::TableNextColumn();
+            clearanceCell(route.turntable.clearance);
+            ImGui::TableNextColumn();
+            clearanceCell(route.reverse.clearance);
+        }
     }
     ImGui::EndTable();
 }

@@ -1,5 +1,7 @@
 #include "selection.h"
 
+#include "haulpath/scene/outline_edits.h"
+
 namespace haulpath::ui {
 
 const Pose* selectedPose(const Scene& scene, const Selection& selection) {
@@ -23,13 +25,31 @@ const Pose* selectedPose(const Scene& scene, const Selection& selection) {
             const RouteSettings* route = scene.route_settings(selection.route.pair, selection.route.dump);
             return route && route->reverse_point ? &*route->reverse_point : nullptr;
         }
+        case ItemKind::Outline:
         case ItemKind::None: break;
     }
     return nullptr;
 }
 
+Selection outlineSelection(int which, int vertex) {
+    Selection s;
+    s.kind = ItemKind::Outline;
+    s.index = which;
+    s.vertex = vertex;
+    return s;
+}
+
 void validateSelection(const Scene& scene, Selection& selection) {
     if (selection.kind == ItemKind::None) return;
+    if (selection.kind == ItemKind::Outline) {
+        const Polygon* vertices = outline(scene, selection.index);
+        if (!vertices) {
+            selection = Selection{};
+        } else if (selection.vertex >= static_cast<int>(vertices->size())) {
+            selection.vertex = -1;
+        }
+        return;
+    }
     if (selection.kind == ItemKind::ReversePoint) {
         // An unpinned reverse point stays selectable: the inspector offers to pin it.
         bool pair_found = false, dump_found = false;

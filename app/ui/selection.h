@@ -15,15 +15,19 @@ struct RouteKey {
     bool operator==(const RouteKey& other) const { return pair == other.pair && dump == other.dump; }
 };
 
-enum class ItemKind { None, Entry, Exit, Dump, Waypoint, ReversePoint };
+// An Outline is a barrier (index) or the site's boundary (index kBoundary).
+enum class ItemKind { None, Entry, Exit, Dump, Waypoint, ReversePoint, Outline };
 
 struct Selection {
     ItemKind kind = ItemKind::None;
-    int index = -1;        // pair (Entry, Exit) or dump (Dump) index
+    int index = -1;        // pair (Entry, Exit), dump (Dump) or barrier (Outline) index
     RouteKey route;        // Waypoint and ReversePoint
     WaypointList list = WaypointList::Outbound;
     int waypoint = -1;     // index in `list`
+    int vertex = -1;       // Outline: the vertex picked, -1 for the whole outline
 };
+
+Selection outlineSelection(int which, int vertex = -1);
 
 // The pose a selection refers to, or nullptr when it no longer exists (an
 // unpinned reverse point has no pose in the scene).

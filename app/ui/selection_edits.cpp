@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "haulpath/scene/limits.h"
+#include "haulpath/scene/outline_edits.h"
 #include "haulpath/scene/scene_edits.h"
 
 namespace haulpath::ui {
@@ -32,12 +33,15 @@ bool setSelectedPose(Document& doc, const Selection& selection, const Pose& pose
         case ItemKind::ReversePoint:
             setReversePoint(doc, selection.route, pose);
             return true;
+        case ItemKind::Outline:
         case ItemKind::None: break;
     }
     return false;
 }
 
-bool deleteSelected(Document& doc, const Selection& selection) {
+namespace {
+
+bool deleteSelectedItem(Document& doc, const Selection& selection) {
     bool changed = false;
     switch (selection.kind) {
         case ItemKind::Entry:
@@ -58,7 +62,32 @@ bool deleteSelected(Document& doc, const Selection& selection) {
             setReversePoint(doc, selection.route, std::nullopt);
             changed = true;
             break;
+        case ItemKind::Outline: {
+            const PartMask part = selection.index == kBoundary ? kSitePart : kBarriersPart;
+            doc.edit(part, [&](Scene& s) {
+                if (selection.vertex >= 0) {
+                    changed = delete_vertex(s, selection.index, selection.vertex);
+                } else if (selection.index == kBoundary) {
+                    changed = set_boundary(s, std::nullopt);
+                } else {
+                    changed = delete_barrier(s, selection.index);
+                }
+            });
+            break;
+        }
         case ItemKind::None: break;
+    }
+    return changed;
+}
+
+}  // namespace
+
+bool deleteSelected(Document& doc, Selection& selection) {
+    const bool changed = deleteSelectedItem(doc, selection);
+    if (selection.kind == ItemKind::Outline && selection.vertex >= 0) {
+        selection.vertex = -1;
+    } else if (changed) {
+        selection = Selection{};
     }
     return changed;
 }

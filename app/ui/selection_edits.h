@@ -1,7 +1,7 @@
 #pragma once
 // Edits of the selected item, through the document: moving or turning it, and
 // deleting it (a pair with its routes' settings, a dump likewise, a waypoint,
-// or a reverse point's pin).
+// a reverse point's pin, a barrier, the boundary, or one of their vertices).
 #include "document.h"
 #include "selection.h"
 
@@ -11,8 +11,10 @@ namespace haulpath::ui {
 // selection has no pose to set.
 bool setSelectedPose(Document& doc, const Selection& selection, const Pose& pose);
 
-// Deletes the selected item; returns whether anything changed.
-bool deleteSelected(Document& doc, const Selection& selection);
+// Deletes the selected item and updates the selection: an outline whose vertex
+// was deleted stays selected, anything else deleted leaves nothing selected.
+// Returns whether anything changed (an outline keeps three vertices).
+bool deleteSelected(Document& doc, Selection& selection);
 
 // Adds a pair (a dump) around `centre_m` and returns it selected.
 Selection addPair(Document& doc, Vec2 centre_m);

@@ -1,9 +1,11 @@
+#include "delete_action.h"
 #include "toolbar.h"
 
 #include <imgui.h>
 
 #include "calibration_tools.h"
 #include "canvas.h"
+#include "outline_editing.h"
 #include "selection_edits.h"
 
 namespace haulpath::ui {
@@ -16,11 +18,18 @@ void drawToolbar(AppState& state) {
     if (ImGui::Button("+ Dump")) ui.selection = addDump(state.doc, ui.view.centre());
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Add a dump point at the centre of the view");
     ImGui::SameLine();
+    if (ImGui::Button("+ Barrier")) beginOutline(state, false);
+    if (ImGui::IsItemHovered()) {
+        ImGui::SetTooltip("Draw a barrier: click each vertex, double-click or Enter to close, Esc to cancel");
+    }
+    ImGui::SameLine();
+    if (ImGui::Button(state.doc.scene().site.boundary ? "Redraw boundary" : "+ Boundary")) beginOutline(state, true);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Draw the site's drivable area: the body must keep within it");
+    ImGui::SameLine();
     const bool can_delete = ui.selection.kind != ItemKind::None;
     if (!can_delete) ImGui::BeginDisabled();
     if (ImGui::Button("Delete")) {
-        deleteSelected(state.doc, ui.selection);
-        ui.selection = Selection{};
+        deleteSelection(state);
     }
     if (!can_delete) ImGui::EndDisabled();
     ImGui::SameLine();

@@ -10,6 +10,7 @@
 #include "file_browser.h"
 #include "haulpath/scene/sensitivity.h"
 #include "handles.h"
+#include "haulpath/geom/polygon.h"
 #include "selection.h"
 #include "view.h"
 
@@ -24,6 +25,21 @@ struct ScaleTool {
     Vec2 a_m, b_m;          // the clicks, in world metres under the old calibration
     double distance_m = 0.0;
     bool open_popup = false;
+};
+
+// The "+ Barrier" and "+ Boundary" tools: each click places a vertex, a
+// double click or Enter closes the outline, Backspace takes back the last
+// vertex, Esc drops it all.
+struct OutlineTool {
+    bool active = false;
+    bool boundary = false;  // drawing the site's boundary rather than a barrier
+    Polygon vertices;
+};
+
+// A selected barrier or boundary dragged by its inside, moved as a whole.
+struct OutlineMove {
+    bool active = false;
+    Vec2 last_m;  // the cursor on the previous frame of the drag
 };
 
 struct WidgetRect {
@@ -68,6 +84,9 @@ struct UiState {
     bool show_arrows = true;
     FileBrowser browser;
     ScaleTool scale_tool;
+    OutlineTool outline_tool;
+    OutlineMove outline_move;
+    bool show_envelope = false;  // the bodies' swept envelopes around the paths
     std::string status;        // one line at the foot of the canvas
     bool recovery_offered = false;  // a recovery copy awaits the user's answer
     SensitivityView sensitivity;

@@ -51,6 +51,16 @@ Pose Path::end_pose() const {
     return pose;
 }
 
+Pose Path::pose_at(double along_m) const {
+    Pose pose = start;
+    for (const Segment& seg : segments) {
+        if (along_m <= seg.length_m) return advance(pose, {seg.steer, seg.gear, std::max(0.0, along_m)}, turning_radius_m);
+        pose = advance(pose, seg, turning_radius_m);
+        along_m -= seg.length_m;
+    }
+    return pose;
+}
+
 std::string Path::form() const {
     std::string text;
     const Segment* previous = nullptr;

@@ -29,6 +29,8 @@ struct Path {
     double length_m() const;
     double length_m(Gear gear) const;
     Pose end_pose() const;
+    // The pose `along_m` from the start (clamped to the path).
+    Pose pose_at(double along_m) const;
     // Form such as "LSR" or "RSL|R": one letter per non-zero segment, '|' at each
     // change of gear.
     std::string form() const;

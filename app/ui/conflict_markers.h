@@ -1,0 +1,21 @@
+#pragma once
+// Where a route's body comes nearer a barrier than the margin, or leaves the
+// boundary: on the canvas, the body drawn in red where the approach is closest
+// and a ring on the obstacle, named with the clearance.
+#include <imgui.h>
+
+#include "haulpath/scene/scene.h"
+#include "haulpath/scene/solution.h"
+#include "ui_state.h"
+#include "view.h"
+
+namespace haulpath::ui {
+
+void drawConflicts(ImDrawList* draw, const View& view, const Scene& scene, const Solution& solution,
+                   VariantShown shown);
+
+// The conflict's wording, as the canvas and the inspector give it:
+// "Crusher 0.42 m", "Crusher: overlaps", "leaves the boundary".
+std::string conflictText(const Conflict& conflict);
+
+}  // namespace haulpath::ui

@@ -1,0 +1,229 @@
+#include "outline_drawing.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "backdrop.h"
+#include "colours.h"
+#include "haulpath/scene/outline_edits.h"
+
+namespace haulpath::ui {
+
+namespace {
+
+constexpr double kHatchSpacingPx = 9.0;
+constexpr float kEdgePx = 2.0f;
+constexpr float kBoundaryPx = 3.0f;
+constexpr double kBoundaryDashPx = 14.0;
+// Hatching is the one part whose cost grows with an outline's size on screen
+// times its vertices; past this many edge tests in a frame the rest go unhatched.
+constexpr long kHatchBudget = 4000000;
+
+// The viewport in screen pixels (double), grown by a margin for line caps.
+struct ScreenBox {
+    double x0, y0, x1, y1;
+};
+
+ScreenBox viewportBox(const View& view, double margin_px) {
+    return {view.origin().x - margin_px, view.origin().y - margin_px, view.origin().x + view.size().x + margin_px,
+            view.origin().y + view.size().y + margin_px};
+}
+
+std::vector<ScreenPoint> toScreen(const View& view, const Polygon& outline) {
+    std::vector<ScreenPoint> points;
+    points.reserve(outline.size());
+    for (const Vec2& v : outline) points.push_back(view.worldToScreenExact(v));
+    return points;
+}
+
+ScreenBox boundsOf(const std::vector<ScreenPoint>& points) {
+    ScreenBox b{INFINITY, INFINITY, -INFINITY, -INFINITY};
+    for (const ScreenPoint& p : points) {
+        b.x0 = std::min(b.x0, p.x_px);
+        b.y0 = std::min(b.y0, p.y_px);
+        b.x1 = std::max(b.x1, p.x_px);
+        b.y1 = std::max(b.y1, p.y_px);
+    }
+    return b;
+}
+
+bool overlaps(const ScreenBox& a, const ScreenBox& b) { return a.x0 <= b.x1 && b.x0 <= a.x1 && a.y0 <= b.y1 && b.y0 <= a.y1; }
+
+// The part [t0, t1] of a -> b inside `box` (Liang-Barsky); false when none is.
+bool clip(ScreenPoint a, ScreenPoint b, const ScreenBox& box, double& t0, double& t1) {
+    t0 = 0.0;
+    t1 = 1.0;
+    const double dx = b.x_px - a.x_px, dy = b.y_px - a.y_px;
+    const double p[4] = {-dx, dx, -dy, dy};
+    const double q[4] = {a.x_px - box.x0, box.x1 - a.x_px, a.y_px - box.y0, box.y1 - a.y_px};
+    for (int i = 0; i < 4; ++i) {
+        if (p[i] == 0.0) {
+            if (q[i] < 0.0) return false;
+            continue;
+        }
+        const double r = q[i] / p[i];
+        if (p[i] < 0.0) {
+            t0 = std::max(t0, r);
+        } else {
+            t1 = std::min(t1, r);
+        }
+        if (t0 > t1) return false;
+    }
+    return true;
+}
+
+ImVec2 lerp(ScreenPoint a, ScreenPoint b, double t) {
+    return ImVec2(static_cast<float>(a.x_px + t * (b.x_px - a.x_px)), static_cast<float>(a.y_px + t * (b.y_px - a.y_px)));
+}
+
+void strokeEdge(ImDrawList* draw, ScreenPoint a, ScreenPoint b, const ScreenBox& box, ImU32 colour, float px) {
+    double t0, t1;
+    if (clip(a, b, box, t0, t1)) draw->AddLine(lerp(a, b, t0), lerp(a, b, t1), colour, px);
+}
+
+// Dashes along an edge, their phase counted in pixels from the outline's first
+// vertex so they stay in place as the view moves.
+void dashEdge(ImDrawList* draw, ScreenPoint a, ScreenPoint b, double start_px, const ScreenBox& box, ImU32 colour,
+              float px) {
+    double t0, t1;
+    const double length_px = std::hypot(b.x_px - a.x_px, b.y_px - a.y_px);
+    if (length_px <= 0.0 || !clip(a, b, box, t0, t1)) return;
+    const double period_px = 2.0 * kBoundaryDashPx;
+    double s = t0 * length_px;
+    const double end = t1 * length_px;
+    s = std::floor((start_px + s) / period_px) * period_px - start_px;
+    for (; s < end; s += period_px) {
+        const double d0 = std::max(s, t0 * length_px), d1 = std::min(s + kBoundaryDashPx, end);
+        if (d1 > d0) draw->AddLine(lerp(a, b, d0 / length_px), lerp(a, b, d1 / length_px), colour, px);
+    }
+}
+
+// Hatches the outline with 45-degree lines kHatchSpacingPx apart: each line's
+// crossings with the edges, in order, pair up into the stretches inside, so a
+// concave outline hatches right.
+void hatch(ImDrawList* draw, const std::vector<ScreenPoint>& points, const ScreenBox& bounds, const ScreenBox& view_box,
+           ImU32 colour, long& budget) {
+    // Lines x - y = c, for c over what both boxes cover.
+    const ScreenBox b{std::max(bounds.x0, view_box.x0), std::max(bounds.y0, view_box.y0), std::min(bounds.x1, view_box.x1),
+                      std::min(bounds.y1, view_box.y1)};
+    if (b.x0 > b.x1 || b.y0 > b.y1) return;
+    const double c0 = std::ceil((b.x0 - b.y1) / kHatchSpacingPx) * kHatchSpacingPx, c1 = b.x1 - b.y0;
+    const std::size_t n = points.size();
+    std::vector<double> crossings;
+    for (double c = c0; c <= c1; c += kHatchSpacingPx) {
+        budget -= static_cast<long>(n);
+        if (budget < 0) return;
+        crossings.clear();
+        for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+            const double fa = points[j].x_px - points[j].y_px - c, fb = points[i].x_px - points[i].y_px - c;
+            if ((fa > 0.0) == (fb > 0.0)) continue;
+            const double t = fa / (fa - fb);
+            crossings.push_back(points[j].y_px + t * (points[i].y_px - points[j].y_px));  // y along the line
+        }
+        std::sort(crossings.begin(), crossings.end());
+        for (std::size_t k = 0; k + 1 < crossings.size(); k += 2) {
+            const ScreenPoint a{c + crossings[k], crossings[k]}, e{c + crossings[k + 1], crossings[k + 1]};
+            strokeEdge(draw, a, e, view_box, colour, 1.0f);
+        }
+    }
+}
+
+// Inside the outline: its vertices' mean when that is inside (most shapes),
+// else the middle of its longest edge (a berm bending round a pad).
+ImVec2 labelPlace(const Polygon& outline, const View& view) {
+    Vec2 mean{0.0, 0.0};
+    for (const Vec2& v : outline) mean = mean + v;
+    mean = {mean.x_m / outline.size(), mean.y_m / outline.size()};
+    if (!point_in_polygon(mean, outline)) {
+        double longest_m = -1.0;
+        for (std::size_t i = 0; i < outline.size(); ++i) {
+            const Vec2 a = outline[i], b = outline[(i + 1) % outline.size()];
+            if (norm(b - a) > longest_m) {
+                longest_m = norm(b - a);
+                mean = {0.5 * (a.x_m + b.x_m), 0.5 * (a.y_m + b.y_m)};
+            }
+        }
+    }
+    return view.worldToScreen(mean);
+}
+
+void drawBarrier(ImDrawList* draw, const View& view, const Barrier& barrier, bool selected, long& budget) {
+    const std::vector<ScreenPoint> points = toScreen(view, barrier.vertices);
+    const ScreenBox bounds = boundsOf(points);
+    const ScreenBox view_box = viewportBox(view, 4.0);
+    if (points.size() < 3 || !overlaps(bounds, view_box)) return;
+    hatch(draw, points, bounds, view_box, barrierColour(barrier.kind, selected ? 220 : 150), budget);
+    const ImU32 edge = selected ? IM_COL32(255, 255, 255, 255) : barrierColour(barrier.kind);
+    for (std::size_t i = 0, j = points.size() - 1; i < points.size(); j = i++) {
+        strokeEdge(draw, points[j], points[i], view_box, colours::kHalo, kEdgePx + 2.0f);
+        strokeEdge(draw, points[j], points[i], view_box, edge, kEdgePx);
+    }
+    // Named where there is room for it.
+    if (bounds.x1 - bounds.x0 > 40.0 || bounds.y1 - bounds.y0 > 24.0) {
+        const ImVec2 at = labelPlace(barrier.vertices, view);
+        const ImVec2 size = ImGui::CalcTextSize(barrier.name.c_str());
+        if (at.x > view_box.x0 && at.x < view_box.x1 && at.y > view_box.y0 && at.y < view_box.y1) {
+            drawLabel(draw, ImVec2(at.x - 0.5f * size.x, at.y - 0.5f * size.y), colours::kText, barrier.name.c_str());
+        }
+    }
+}
+
+void drawBoundary(ImDrawList* draw, const View& view, const Polygon& boundary, bool selected) {
+    const std::vector<ScreenPoint> points = toScreen(view, boundary);
+    const ScreenBox view_box = viewportBox(view, 4.0);
+    if (points.size() < 3) return;
+    const ImU32 colour = selected ? IM_COL32(255, 255, 255, 255) : IM_COL32(255, 214, 90, 255);
+    double along_px = 0.0;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const ScreenPoint a = points[i], b = points[(i + 1) % points.size()];
+        strokeEdge(draw, a, b, view_box, IM_COL32(10, 12, 16, 150), kBoundaryPx + 2.0f);
+        dashEdge(draw, a, b, along_px, view_box, colour, kBoundaryPx);
+        along_px += std::hypot(b.x_px - a.x_px, b.y_px - a.y_px);
+        if (!std::isfinite(along_px)) along_px = 0.0;
+    }
+}
+
+}  // namespace
+
+ImU32 barrierColour(BarrierKind kind, int alpha) {
+    switch (kind) {
+        case BarrierKind::Building: return IM_COL32(150, 170, 205, alpha);
+        case BarrierKind::Stockpile: return IM_COL32(215, 140, 80, alpha);
+        case BarrierKind::Berm: return IM_COL32(200, 175, 120, alpha);
+        case BarrierKind::Other: break;
+    }
+    return IM_COL32(215, 120, 200, alpha);
+}
+
+void drawOutlines(ImDrawList* draw, const View& view, const Scene& scene, const Selection& selection) {
+    const bool outline_selected = selection.kind == ItemKind::Outline;
+    if (scene.site.boundary) {
+        drawBoundary(draw, view, *scene.site.boundary, outline_selected && selection.index == kBoundary);
+    }
+    long budget = kHatchBudget;
+    for (std::size_t i = 0; i < scene.barriers.size(); ++i) {
+        drawBarrier(draw, view, scene.barriers[i], outline_selected && selection.index == static_cast<int>(i), budget);
+    }
+}
+
+void drawOutlineInProgress(ImDrawList* draw, const View& view, const Polygon& vertices, Vec2 cursor_m, bool boundary) {
+    const ImU32 colour = boundary ? IM_COL32(255, 214, 90, 255) : IM_COL32(255, 255, 255, 255);
+    const ScreenBox view_box = viewportBox(view, 4.0);
+    std::vector<ScreenPoint> points = toScreen(view, vertices);
+    points.push_back(view.worldToScreenExact(cursor_m));
+    for (std::size_t i = 1; i < points.size(); ++i) {
+        strokeEdge(draw, points[i - 1], points[i], view_box, colours::kHalo, kEdgePx + 2.0f);
+        strokeEdge(draw, points[i - 1], points[i], view_box, colour, kEdgePx);
+    }
+    // The closing edge, faint, once there is a polygon to close.
+    if (points.size() >= 3) strokeEdge(draw, points.back(), points.front(), view_box, IM_COL32(255, 255, 255, 90), 1.0f);
+    for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+        const ImVec2 p(static_cast<float>(points[i].x_px), static_cast<float>(points[i].y_px));
+        if (p.x < view_box.x0 || p.x > view_box.x1 || p.y < view_box.y0 || p.y > view_box.y1) continue;
+        draw->AddRectFilled(ImVec2(p.x - 4, p.y - 4), ImVec2(p.x + 4, p.y + 4), colours::kHalo);
+        draw->AddRectFilled(ImVec2(p.x - 3, p.y - 3), ImVec2(p.x + 3, p.y + 3), colour);
+    }
+}
+
+}  // namespace haulpath::ui
