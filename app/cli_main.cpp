@@ -15,11 +15,13 @@
 #include <iterator>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "haulpath/io/atomic_file.h"
+#include "haulpath/io/dxf_outlines.h"
 #include "haulpath/io/image_path.h"
 #include "haulpath/io/image_size.h"
 #include "haulpath/report/dxf_export.h"
@@ -29,6 +31,7 @@
 #include "haulpath/report/results_json.h"
 #include "haulpath/report/results_table.h"
 #include "haulpath/report/sensitivity_report.h"
+#include "haulpath/scene/barrier_import.h"
 #include "haulpath/scene/sensitivity.h"
 #include "haulpath/scene/solve.h"
 
@@ -328,6 +331,93 @@ int run_render(const Args& args, Streams io) {
                              strsignal(WTERMSIG(status)) + ")");
 }
 
+// ---------------------------------------------------------------- import-barriers
+
+// The non-empty value of an option, if given.
+std::optional<std::string> named_option(const ParsedArgs& parsed, const std::string& option) {
+    const auto found = parsed.options.find(option);
+    if (found == parsed.options.end()) return std::nullopt;
+    if (found->second.empty()) throw UsageError("option '" + option + "' needs a layer name");
+    return found->second;
+}
+
+// The project as it reads from `out`'s folder: a relative image path is
+// rewritten so that it still finds the image.
+haulpath::Scene moved_to(haulpath::Scene scene, const std::string& project, const std::string& out) {
+    if (scene.site.image.empty()) return scene;
+    namespace fs = std::filesystem;
+    const std::string from = fs::absolute(haulpath::project_directory(project)).lexically_normal().string();
+    const std::string to = fs::absolute(haulpath::project_directory(out)).lexically_normal().string();
+    scene.site.image = haulpath::image_path_for_project(haulpath::resolve_image_path(scene.site.image, from), to);
+    return scene;
+}
+
+int run_import_barriers(const Args& args, Streams io) {
+    const ParsedArgs parsed = parse_args(
+        args, {{"-o", true}, {"--output", true}, {"--layer", true}, {"--boundary-layer", true}});
+    if (print_command_help(parsed, "import-barriers", io)) return kExitOk;
+    if (parsed.positionals.empty()) throw UsageError("import-barriers: missing PROJECT");
+    if (parsed.positionals.size() == 1) throw UsageError("import-barriers: missing DRAWING.dxf");
+    if (parsed.positionals.size() > 2)
+        throw UsageError("import-barriers: unexpected argument '" + parsed.positionals[2] + "'");
+    const std::string& file = parsed.positionals[0];
+    const std::string& drawing = parsed.positionals[1];
+    const bool to_file = parsed.options.count("-o") || parsed.options.count("--output");
+    const std::string out = parsed.option_or("-o", parsed.option_or("--output", ""));
+    if (to_file && out.empty()) throw UsageError("option '-o' needs a file name");
+    haulpath::BarrierImportOptions options;
+    options.barrier_layer = named_option(parsed, "--layer");
+    options.boundary_layer = named_option(parsed, "--boundary-layer");
+    if (options.barrier_layer && options.boundary_layer &&
+        haulpath::same_layer(*options.barrier_layer, *options.boundary_layer))
+        throw UsageError("import-barriers: --layer and --boundary-layer name the same layer");
+    if (to_file) {
+        check_not_project(out, file);
+        if (haulpath::same_file(out, drawing))
+            throw haulpath::FileWriteError(out + ": cannot write: it is the drawing");
+    }
+
+    const haulpath::LoadedProject project = haulpath::load_project(file);
+    for (const std::string& warning : project.warnings) io.err << "warning: " << warning << '\n';
+    haulpath::DxfReadOptions reading;
+    // With a layer named, the others are not read, nor their problems told.
+    if (options.barrier_layer) {
+        reading.layers.push_back(*options.barrier_layer);
+        if (options.boundary_layer) reading.layers.push_back(*options.boundary_layer);
+    }
+    const haulpath::CadOutlines outlines = haulpath::read_dxf_outlines(drawing, reading);
+    haulpath::Scene scene = project.scene;
+    haulpath::BarrierImportSummary summary;
+    try {
+        summary = haulpath::import_barriers(scene, outlines, options);
+    } catch (const haulpath::BarrierImportError& error) {
+        for (const haulpath::CadProblem& problem : outlines.problems)
+            io.err << "warning: " << drawing << ": " << problem.text() << '\n';
+        throw haulpath::DxfError(drawing + ": " + error.what());
+    }
+    for (const haulpath::CadProblem& problem : summary.problems)
+        io.err << "warning: " << drawing << ": " << problem.text() << '\n';
+
+    if (to_file) {
+        haulpath::write_file_atomically(out, haulpath::serialize_project(moved_to(scene, file, out)), "write");
+    } else {
+        // Never over the project: the new project goes to standard output.
+        io.out << haulpath::serialize_project(scene);
+    }
+    const std::size_t added = summary.barriers_added;
+    std::string said = "imported " + std::to_string(added) + (added == 1 ? " barrier" : " barriers");
+    if (summary.barriers_replaced > 0)
+        said += " (replacing " + std::to_string(summary.barriers_replaced) + " from an earlier import)";
+    if (summary.boundary_set) said += " and the boundary";
+    said += " from " + drawing;
+    if (!summary.problems.empty())
+        said += "; " + std::to_string(summary.problems.size()) +
+                (summary.problems.size() == 1 ? " outline left out" : " outlines left out");
+    io.err << said << '\n';
+    if (to_file) io.err << "wrote " << out << '\n';
+    return kExitOk;
+}
+
 // ---------------------------------------------------------------- commands
 
 int run_help(const Args& args, Streams io);
@@ -368,6 +458,19 @@ const Command kCommands[] = {
      "    --variant V      the paths with a turntable, reversing in, or both\n"
      "    --select R       highlight the route R, as PAIR->DUMP (e.g. West->Front)\n",
      run_render},
+    {"import-barriers", "PROJECT DRAWING.dxf [--layer NAME] [--boundary-layer NAME] [-o OUT.json]",
+     "    Take barriers (and the site's boundary) from a CAD drawing in metres:\n"
+     "    closed LWPOLYLINEs and POLYLINEs, their arcs drawn as chords within\n"
+     "    0.05 m, and CIRCLEs. Each is named after its layer and added to the\n"
+     "    project's barriers, replacing those an earlier import of the layer made.\n"
+     "    Outlines that are not closed or cross themselves are listed, with their\n"
+     "    layer and handle, and left out. The new project is printed, or written\n"
+     "    to OUT.json; never over PROJECT.\n"
+     "    --layer NAME           barriers from this layer only (default: every\n"
+     "                           layer but the boundary's)\n"
+     "    --boundary-layer NAME  the layer whose one closed outline is the boundary\n"
+     "    -o OUT.json            write the project here instead of printing it\n",
+     run_import_barriers},
     {"help", "[COMMAND]", "    Show this help, or the help of one command.\n", run_help},
 };
 
@@ -390,8 +493,8 @@ void print_usage(std::ostream& out) {
     out << "\nOptions:\n"
         << "  -h, --help  Show this help (also after a command).\n\n"
         << "Exit status: 0 success; 1 internal error; 2 bad input (an unreadable or\n"
-        << "invalid project file, an output that cannot be written, or a mistake in\n"
-        << "the command line).\n";
+        << "invalid project file or drawing, a drawing with no usable outline, an\n"
+        << "output that cannot be written, or a mistake in the command line).\n";
 }
 
 bool print_command_help(const ParsedArgs& parsed, const std::string& command, Streams io) {
@@ -439,6 +542,9 @@ int run_cli(const Args& args, Streams io) {
         io.err << kProgram << ": " << e.what() << '\n';
         return kExitBadInput;
     } catch (const haulpath::FileWriteError& e) {
+        io.err << kProgram << ": " << e.what() << '\n';
+        return kExitBadInput;
+    } catch (const haulpath::DxfError& e) {
         io.err << kProgram << ": " << e.what() << '\n';
         return kExitBadInput;
     } catch (const std::exception& e) {

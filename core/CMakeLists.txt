@@ -26,6 +26,7 @@ set(HAULPATH_CORE_SOURCES
   src/site/barrier.cpp
   src/site/body.cpp
   src/site/clearance.cpp
+  src/scene/barrier_import.cpp
   src/scene/calibration.cpp
   src/scene/limits.cpp
   src/scene/model_notes.cpp
@@ -38,6 +39,7 @@ set(HAULPATH_CORE_SOURCES
   src/scene/solve_cache.cpp
   src/io/atomic_file.cpp
   src/io/box_filter.cpp
+  src/io/dxf_outlines.cpp
   src/io/image_decode.cpp
   src/io/image_encode.cpp
   src/io/image_path.cpp
@@ -65,7 +67,7 @@ set(HAULPATH_CORE_SOURCES
 function(haulpath_core_library name)
   add_library(${name} STATIC ${HAULPATH_CORE_SOURCES})
   target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-  target_link_libraries(${name} PUBLIC nlohmann_json::nlohmann_json PRIVATE PNG::PNG JPEG::JPEG haulpath_warnings ${ARGN})
+  target_link_libraries(${name} PUBLIC nlohmann_json::nlohmann_json PRIVATE PNG::PNG JPEG::JPEG haulpath::dxflib haulpath_warnings ${ARGN})
   # errno is never read, so sqrt can stay a single instruction.
   target_compile_options(${name} PRIVATE -fno-math-errno)
 endfunction()

@@ -1,8 +1,9 @@
-// Files: the project file (reader and writer), atomic writes, site images
-// (checks, sizes, paths, bounded decoding and encoding), and world files.
+// Files: the project file (reader and writer), atomic writes, site images (checks,
+// sizes, paths, bounded decoding and encoding), world files, outlines from DXF.
 #pragma once
 
 #include "haulpath/io/atomic_file.h"
+#include "haulpath/io/dxf_outlines.h"
 #include "haulpath/io/image_path.h"
 #include "haulpath/io/image_pixels.h"
 #include "haulpath/io/image_size.h"

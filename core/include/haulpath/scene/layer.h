@@ -1,7 +1,8 @@
-// A project as the solver sees it: the scene (site, pairs, dumps, routes, rules),
-// each route solved and costed, the whole solution, and edits that keep it whole.
+// A project as the solver sees it: the scene (site, pairs, dumps, routes, rules), each route
+// solved and costed, the whole solution, edits that keep it whole, barriers from CAD.
 #pragma once
 
+#include "haulpath/scene/barrier_import.h"
 #include "haulpath/scene/calibration.h"
 #include "haulpath/scene/limits.h"
 #include "haulpath/scene/model_notes.h"

@@ -1,0 +1,84 @@
+#pragma once
+// Outlines drawn in CAD, taken into a scene: which layer gives barriers and
+// which the site's boundary, the names and kinds the barriers take, and what a
+// second import of the same drawing replaces. The drawing itself is read in io
+// (io/dxf_outlines.h); this layer only needs its outlines.
+#include <cstddef>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "haulpath/geom/polygon.h"
+#include "haulpath/scene/scene.h"
+
+namespace haulpath {
+
+// Where in a drawing an outline or a problem comes from.
+struct CadSource {
+    std::string layer;
+    std::string handle;       // the entity's handle as the drawing writes it; empty when it has none
+    std::size_t entity = 0;   // its position among the drawing's entities, from 1, for one without a handle
+    std::string entity_type;  // "LWPOLYLINE", "POLYLINE", "CIRCLE"
+
+    // "layer STOCKPILE, LWPOLYLINE 2F" (or "..., LWPOLYLINE entity 7" without a handle).
+    std::string text() const;
+};
+
+// A closed, simple outline, its arcs already drawn as chords.
+struct CadOutline {
+    CadSource source;
+    Polygon vertices;
+};
+
+// An outline left out, and why ("not closed", "crosses itself: ...").
+struct CadProblem {
+    CadSource source;
+    std::string problem;
+
+    std::string text() const { return source.text() + ": " + problem; }
+};
+
+struct CadOutlines {
+    std::vector<CadOutline> outlines;
+    std::vector<CadProblem> problems;
+};
+
+struct BarrierImportOptions {
+    // Barriers from this layer only; none: from every layer but the boundary's.
+    std::optional<std::string> barrier_layer;
+    // The layer holding the site's boundary; none: the boundary stays as it is.
+    std::optional<std::string> boundary_layer;
+};
+
+struct BarrierImportSummary {
+    std::size_t barriers_added = 0;
+    std::size_t barriers_replaced = 0;  // earlier imports of the same layers, removed
+    bool boundary_set = false;
+    // The problems on the layers this import read (the others are not its business).
+    std::vector<CadProblem> problems;
+};
+
+// An import that cannot be done as asked; the scene is left as it was.
+class BarrierImportError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// Layer names compare as CAD compares them: ASCII letters in any case.
+bool same_layer(const std::string& a, const std::string& b);
+
+// What a layer's name says of what is drawn on it: building, stockpile, berm,
+// else other.
+BarrierKind barrier_kind_for_layer(const std::string& layer);
+
+// Adds the chosen outlines to `scene` as barriers (and the boundary), or throws
+// BarrierImportError and leaves it unchanged. Barriers are named after their
+// layer, numbered from 1 when a layer has several ("STOCKPILE 2"); the
+// barriers of an earlier import of a layer (named the layer, or the layer and
+// a number) are replaced by the layer's outlines now, so importing a drawing
+// again does not duplicate it. A layer none of whose outlines can be used
+// keeps its barriers.
+BarrierImportSummary import_barriers(Scene& scene, const CadOutlines& drawing, const BarrierImportOptions& options);
+
+}  // namespace haulpath

@@ -1,0 +1,164 @@
+#include "haulpath/scene/barrier_import.h"
+
+#include <algorithm>
+#include <cctype>
+#include <map>
+#include <set>
+
+#include "haulpath/scene/limits.h"
+
+namespace haulpath {
+
+namespace {
+
+std::string lower(std::string text) {
+    for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return text;
+}
+
+bool contains_any(const std::string& text, std::initializer_list<const char*> words) {
+    for (const char* word : words)
+        if (text.find(word) != std::string::npos) return true;
+    return false;
+}
+
+// At most `bytes` bytes of `text`, not cutting a UTF-8 character in two.
+std::string truncated(const std::string& text, std::size_t bytes) {
+    if (text.size() <= bytes) return text;
+    std::size_t end = bytes;
+    while (end > 0 && (static_cast<unsigned char>(text[end]) & 0xC0) == 0x80) --end;
+    return text.substr(0, end);
+}
+
+// The part of a barrier's name its layer gives, leaving room for " 500".
+std::string name_base(const std::string& layer) {
+    const std::string base = layer.empty() ? std::string("layer") : layer;
+    return truncated(base, limits::kMaxNameBytes - 4);
+}
+
+// Whether an existing barrier's name is one an import of `base` gives: the
+// base itself, or the base, a space and a number.
+bool named_from(const std::string& name, const std::string& base) {
+    if (same_layer(name, base)) return true;
+    if (name.size() < base.size() + 2 || name[base.size()] != ' ') return false;
+    if (!same_layer(name.substr(0, base.size()), base)) return false;
+    const std::string number = name.substr(base.size() + 1);
+    return number.find_first_not_of("0123456789") == std::string::npos && number[0] != '0';
+}
+
+std::size_t count_on(const std::vector<CadProblem>& problems, const std::string& layer) {
+    return static_cast<std::size_t>(std::count_if(problems.begin(), problems.end(),
+                                                  [&](const CadProblem& p) { return same_layer(p.source.layer, layer); }));
+}
+
+}  // namespace
+
+std::string CadSource::text() const {
+    std::string text = "layer " + layer + ", " + (entity_type.empty() ? std::string("entity") : entity_type);
+    if (!handle.empty()) return text + " " + handle;
+    return text + " entity " + std::to_string(entity);
+}
+
+bool same_layer(const std::string& a, const std::string& b) { return a.size() == b.size() && lower(a) == lower(b); }
+
+BarrierKind barrier_kind_for_layer(const std::string& layer) {
+    const std::string name = lower(layer);
+    if (contains_any(name, {"build", "bldg"})) return BarrierKind::Building;
+    if (contains_any(name, {"stockpile", "stock pile", "stock_pile", "stock-pile"})) return BarrierKind::Stockpile;
+    if (contains_any(name, {"berm", "bund", "windrow"})) return BarrierKind::Berm;
+    return BarrierKind::Other;
+}
+
+BarrierImportSummary import_barriers(Scene& scene, const CadOutlines& drawing, const BarrierImportOptions& options) {
+    const std::optional<std::string>& barrier_layer = options.barrier_layer;
+    const std::optional<std::string>& boundary_layer = options.boundary_layer;
+    if (barrier_layer && boundary_layer && same_layer(*barrier_layer, *boundary_layer))
+        throw BarrierImportError("layer " + *barrier_layer + " cannot give both the barriers and the boundary");
+
+    const auto is_boundary = [&](const std::string& layer) { return boundary_layer && same_layer(layer, *boundary_layer); };
+    const auto is_barrier = [&](const std::string& layer) {
+        return barrier_layer ? same_layer(layer, *barrier_layer) : !is_boundary(layer);
+    };
+
+    BarrierImportSummary summary;
+    for (const CadProblem& problem : drawing.problems)
+        if (is_barrier(problem.source.layer) || is_boundary(problem.source.layer)) summary.problems.push_back(problem);
+
+    // The boundary: exactly one closed outline on its layer, and nothing there
+    // that failed, so that the one taken is surely the one meant.
+    std::optional<Polygon> boundary;
+    if (boundary_layer) {
+        std::vector<const CadOutline*> found;
+        for (const CadOutline& outline : drawing.outlines)
+            if (is_boundary(outline.source.layer)) found.push_back(&outline);
+        const std::size_t failed = count_on(drawing.problems, *boundary_layer);
+        if (found.size() > 1)
+            throw BarrierImportError("layer " + *boundary_layer + ": " + std::to_string(found.size()) +
+                                     " closed outlines; the boundary must be exactly one");
+        if (failed > 0)
+            throw BarrierImportError("layer " + *boundary_layer + ": " + std::to_string(failed) +
+                                     (failed == 1 ? " outline has a problem" : " outlines have problems") +
+                                     "; the boundary must be exactly one closed outline");
+        if (found.empty()) throw BarrierImportError("layer " + *boundary_layer + ": no closed outline for the boundary");
+        boundary = found.front()->vertices;
+    }
+
+    // The barrier outlines, layer by layer in the order the drawing first uses
+    // each layer (named as the drawing first spells it).
+    std::vector<std::string> layers;
+    std::map<std::string, std::vector<const CadOutline*>> by_layer;  // by lower-case name
+    for (const CadOutline& outline : drawing.outlines) {
+        if (!is_barrier(outline.source.layer)) continue;
+        auto& list = by_layer[lower(outline.source.layer)];
+        if (list.empty()) layers.push_back(outline.source.layer);
+        list.push_back(&outline);
+    }
+    if (barrier_layer && layers.empty())
+        throw BarrierImportError("layer " + *barrier_layer + ": no closed outline to import" +
+                                 (count_on(drawing.problems, *barrier_layer) > 0 ? " (see the problems above)" : ""));
+    if (layers.empty() && !boundary) throw BarrierImportError("no closed outline to import");
+
+    std::vector<Barrier> kept;
+    for (const Barrier& barrier : scene.barriers) {
+        const bool replaced = std::any_of(layers.begin(), layers.end(),
+                                          [&](const std::string& layer) { return named_from(barrier.name, name_base(layer)); });
+        if (replaced) {
+            ++summary.barriers_replaced;
+        } else {
+            kept.push_back(barrier);
+        }
+    }
+    std::set<std::string> taken;
+    for (const Barrier& barrier : kept) taken.insert(lower(barrier.name));
+
+    std::vector<Barrier> added;
+    for (const std::string& layer : layers) {
+        const std::vector<const CadOutline*>& outlines = by_layer[lower(layer)];
+        const std::string base = name_base(layer);
+        std::size_t number = outlines.size() == 1 ? 0 : 1;  // a layer's only outline takes the layer's name
+        for (const CadOutline* outline : outlines) {
+            std::string name;
+            // Numbers skip names a barrier drawn in Haulpath already has.
+            do {
+                name = number == 0 ? base : base + " " + std::to_string(number);
+                ++number;
+            } while (taken.count(lower(name)) != 0);
+            taken.insert(lower(name));
+            added.push_back({name, barrier_kind_for_layer(layer), outline->vertices});
+        }
+    }
+    if (kept.size() + added.size() > limits::kMaxBarriers)
+        throw BarrierImportError("the drawing's outlines would make " + std::to_string(kept.size() + added.size()) +
+                                 " barriers; a project holds at most " + std::to_string(limits::kMaxBarriers));
+
+    summary.barriers_added = added.size();
+    kept.insert(kept.end(), added.begin(), added.end());
+    scene.barriers = std::move(kept);
+    if (boundary) {
+        scene.site.boundary = std::move(boundary);
+        summary.boundary_set = true;
+    }
+    return summary;
+}
+
+}  // namespace haulpath
