@@ -62,12 +62,19 @@ set(HAULPATH_CORE_SOURCES
   src/report/sensitivity_report.cpp
 )
 
+# Only the DXF reader includes dxflib, so its headers are given to that file
+# alone (as system headers: their warnings are not ours), not to every source
+# of the core as linking haulpath::dxflib's usage requirements would; the
+# library itself is linked.
+set_source_files_properties(src/io/dxf_outlines.cpp PROPERTIES COMPILE_OPTIONS "-isystem;${HAULPATH_DXFLIB_INCLUDE}")
+
 # The core is built twice: optimised for the programs and benchmarks, and with
 # the sanitizers for the tests.
 function(haulpath_core_library name)
   add_library(${name} STATIC ${HAULPATH_CORE_SOURCES})
   target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-  target_link_libraries(${name} PUBLIC nlohmann_json::nlohmann_json PRIVATE PNG::PNG JPEG::JPEG haulpath::dxflib haulpath_warnings ${ARGN})
+  target_link_libraries(${name} PUBLIC nlohmann_json::nlohmann_json PRIVATE PNG::PNG JPEG::JPEG haulpath_warnings ${ARGN})
+  target_link_libraries(${name} PRIVATE $<TARGET_FILE:haulpath::dxflib>)
   # errno is never read, so sqrt can stay a single instruction.
   target_compile_options(${name} PRIVATE -fno-math-errno)
 endfunction()

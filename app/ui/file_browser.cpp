@@ -21,13 +21,17 @@ constexpr const char* kPopupName = "Choose a file###file_browser";
 const char* extension(BrowsePurpose purpose) {
     switch (purpose) {
         case BrowsePurpose::ExportCsv: return ".csv";
-        case BrowsePurpose::ExportDxf: return ".dxf";
+        case BrowsePurpose::ExportDxf:
+        case BrowsePurpose::ImportBarriers: return ".dxf";
         case BrowsePurpose::ExportReport: return ".html";
         default: return ".json";
     }
 }
 
-bool writes(BrowsePurpose purpose) { return purpose != BrowsePurpose::OpenProject && purpose != BrowsePurpose::LocateImage; }
+bool writes(BrowsePurpose purpose) {
+    return purpose != BrowsePurpose::OpenProject && purpose != BrowsePurpose::LocateImage &&
+           purpose != BrowsePurpose::ImportBarriers;
+}
 
 bool matches(BrowsePurpose purpose, const fs::path& path) {
     std::string ext = path.extension().string();
@@ -41,6 +45,7 @@ const char* title(BrowsePurpose purpose) {
         case BrowsePurpose::OpenProject: return "Open project";
         case BrowsePurpose::SaveProject: return "Save project as";
         case BrowsePurpose::LocateImage: return "Locate the site image";
+        case BrowsePurpose::ImportBarriers: return "Import barriers from a CAD drawing (DXF, in metres)";
         case BrowsePurpose::ExportCsv: return "Export the results as CSV";
         case BrowsePurpose::ExportJson: return "Export the results as JSON";
         case BrowsePurpose::ExportDxf: return "Export the layout as DXF";

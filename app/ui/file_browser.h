@@ -5,7 +5,16 @@
 
 namespace haulpath::ui {
 
-enum class BrowsePurpose { OpenProject, SaveProject, LocateImage, ExportCsv, ExportJson, ExportDxf, ExportReport };
+enum class BrowsePurpose {
+    OpenProject,
+    SaveProject,
+    LocateImage,
+    ImportBarriers,
+    ExportCsv,
+    ExportJson,
+    ExportDxf,
+    ExportReport
+};
 
 struct FileBrowser {
     bool open = false;

@@ -5,9 +5,21 @@
 #include <string>
 #include <vector>
 
+#include "haulpath/scene/barrier_import.h"
+
 namespace haulpath::ui {
 
 enum class PendingAction { None, New, Open, Quit };
+
+// A drawing read for File > Import barriers, waiting for the layers to be chosen.
+struct BarrierImportChoice {
+    bool open = false;
+    std::string path;
+    CadOutlines outlines;
+    std::vector<std::string> layers;  // every layer with an outline or a problem, in drawing order
+    int barrier_layer = 0;            // 0: every layer but the boundary's; else layers[i - 1]
+    int boundary_layer = 0;           // 0: none; else layers[i - 1]
+};
 
 struct FileState {
     std::string error;           // shown in a dialog until dismissed
@@ -20,6 +32,7 @@ struct FileState {
     PendingAction after_save = PendingAction::None;
     std::string after_save_path;
     double last_recovery_s = 0.0;  // ImGui time of the last recovery copy
+    BarrierImportChoice barrier_import;
 };
 
 }  // namespace haulpath::ui

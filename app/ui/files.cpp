@@ -4,8 +4,9 @@
 
 #include <filesystem>
 
-#include "haulpath/io/project_file.h"
+#include "haulpath/io/dxf_outlines.h"
 #include "haulpath/io/image_path.h"
+#include "haulpath/io/project_file.h"
 #include "calibration_tools.h"
 #include "exports.h"
 #include "keys.h"
@@ -19,6 +20,7 @@ namespace fs = std::filesystem;
 
 constexpr const char* kPromptName = "Unsaved changes###unsaved";
 constexpr const char* kErrorName = "Haulpath###file_error";
+constexpr const char* kImportName = "Import barriers###barrier_import";
 
 void adoptScene(AppState& state, Scene scene, const std::string& path) {
     state.doc.reset(std::move(scene));
@@ -70,7 +72,123 @@ std::string settingsNote(AppState& state) {
     return "; settings not saved: " + error;
 }
 
+// The layers a drawing's outlines and problems lie on, each once (any case), in
+// the order the drawing first uses them.
+std::vector<std::string> drawingLayers(const CadOutlines& outlines) {
+    std::vector<std::string> layers;
+    const auto add = [&](const std::string& layer) {
+        for (const std::string& known : layers)
+            if (same_layer(known, layer)) return;
+        layers.push_back(layer);
+    };
+    for (const CadOutline& outline : outlines.outlines) add(outline.source.layer);
+    for (const CadProblem& problem : outlines.problems) add(problem.source.layer);
+    return layers;
+}
+
+// The chooser after File > Import barriers: which layer gives the barriers
+// (all but the boundary's by default) and which the boundary (none by default).
+void drawBarrierImportChoice(AppState& state, ImVec2 centre) {
+    BarrierImportChoice& choice = state.files.barrier_import;
+    if (choice.open && !ImGui::IsPopupOpen(kImportName)) ImGui::OpenPopup(kImportName);
+    ImGui::SetNextWindowPos(centre, ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+    if (!ImGui::BeginPopupModal(kImportName, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+    ImGui::Text("%s: %zu closed outlines, %zu with problems", fs::path(choice.path).filename().string().c_str(),
+                choice.outlines.outlines.size(), choice.outlines.problems.size());
+    const auto layerCombo = [&](const char* label, const char* none, int& chosen) {
+        const std::string shown = chosen == 0 ? none : choice.layers[static_cast<std::size_t>(chosen - 1)];
+        ImGui::SetNextItemWidth(ImGui::GetFontSize() * 18.0f);
+        if (!ImGui::BeginCombo(label, shown.c_str())) return;
+        if (ImGui::Selectable(none, chosen == 0)) chosen = 0;
+        for (std::size_t i = 0; i < choice.layers.size(); ++i) {
+            const int index = static_cast<int>(i) + 1;
+            if (ImGui::Selectable(choice.layers[i].c_str(), chosen == index)) chosen = index;
+        }
+        ImGui::EndCombo();
+    };
+    layerCombo("Barriers from", "every layer but the boundary's", choice.barrier_layer);
+    layerCombo("Boundary from", "no layer (keep the boundary)", choice.boundary_layer);
+    const bool same = choice.barrier_layer != 0 && choice.barrier_layer == choice.boundary_layer;
+    if (same) ImGui::TextColored(ImVec4(1.0f, 0.5f, 0.45f, 1.0f), "One layer cannot give both.");
+    ImGui::Spacing();
+    const auto close = [&] {
+        choice = BarrierImportChoice{};
+        ImGui::CloseCurrentPopup();
+    };
+    ImGui::BeginDisabled(same);
+    if (ImGui::Button("Import", ImVec2(110, 0))) {
+        BarrierImportOptions options;
+        if (choice.barrier_layer != 0) options.barrier_layer = choice.layers[static_cast<std::size_t>(choice.barrier_layer - 1)];
+        if (choice.boundary_layer != 0)
+            options.boundary_layer = choice.layers[static_cast<std::size_t>(choice.boundary_layer - 1)];
+        const std::string path = choice.path;
+        const CadOutlines outlines = std::move(choice.outlines);
+        close();
+        applyBarrierImport(state, path, outlines, options);
+    }
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel", ImVec2(110, 0))) close();
+    ImGui::EndPopup();
+}
+
 }  // namespace
+
+bool beginBarrierImport(AppState& state, const std::string& path) {
+    try {
+        CadOutlines outlines = read_dxf_outlines(path);
+        BarrierImportChoice& choice = state.files.barrier_import;
+        choice = BarrierImportChoice{};
+        choice.layers = drawingLayers(outlines);
+        if (choice.layers.empty()) {
+            state.files.error = path + ": no closed outline to import";
+            return false;
+        }
+        choice.path = path;
+        choice.outlines = std::move(outlines);
+        choice.open = true;
+        return true;
+    } catch (const std::exception& error) {
+        state.files.error = error.what();
+    }
+    return false;
+}
+
+bool applyBarrierImport(AppState& state, const std::string& path, const CadOutlines& outlines,
+                        const BarrierImportOptions& options) {
+    // Worked on a copy, so a refused import leaves the scene and the history alone.
+    Scene imported = state.doc.scene();
+    BarrierImportSummary summary;
+    try {
+        summary = import_barriers(imported, outlines, options);
+    } catch (const BarrierImportError& error) {
+        state.files.error = path + ": " + error.what();
+        return false;
+    }
+    state.doc.edit(kBarriersPart | kSitePart, [&](Scene& scene) {
+        scene.barriers = imported.barriers;
+        scene.site.boundary = imported.site.boundary;
+    });
+    const std::string name = fs::path(path).filename().string();
+    for (const CadProblem& problem : summary.problems) state.files.warnings.push_back(name + ": " + problem.text());
+    std::string said = "Imported " + std::to_string(summary.barriers_added) +
+                       (summary.barriers_added == 1 ? " barrier" : " barriers");
+    if (summary.barriers_replaced > 0) said += " (replacing " + std::to_string(summary.barriers_replaced) + ")";
+    if (summary.boundary_set) said += " and the boundary";
+    said += " from " + name;
+    if (!summary.problems.empty()) said += "; " + std::to_string(summary.problems.size()) + " left out, see Messages";
+    state.ui.status = said;
+    return true;
+}
+
+bool importBarriers(AppState& state, const std::string& path, const BarrierImportOptions& options) {
+    try {
+        return applyBarrierImport(state, path, read_dxf_outlines(path), options);
+    } catch (const DxfError& error) {
+        state.files.error = error.what();
+    }
+    return false;
+}
 
 std::string projectDirectory(const AppState& state) { return project_directory(state.doc.path); }
 
@@ -184,6 +302,9 @@ void drawFileMenu(AppState& state) {
     if (!state.doc.scene().site.image.empty() && ImGui::MenuItem("Remove site image")) {
         state.doc.edit(kSitePart, [](Scene& s) { s.site.image.clear(); });
     }
+    if (ImGui::MenuItem("Import barriers...")) {
+        openFileBrowser(state.ui.browser, BrowsePurpose::ImportBarriers, projectDirectory(state));
+    }
     ImGui::Separator();
     if (ImGui::MenuItem("Quit", "Ctrl+Q")) requestAction(state, PendingAction::Quit);
     ImGui::EndMenu();
@@ -269,6 +390,8 @@ void drawFileDialogs(AppState& state) {
         ImGui::EndPopup();
     }
 
+    drawBarrierImportChoice(state, centre);
+
     std::string chosen;
     const BrowsePurpose purpose = state.ui.browser.purpose;
     const bool browsing = state.ui.browser.open;
@@ -284,6 +407,7 @@ void drawFileDialogs(AppState& state) {
             case BrowsePurpose::LocateImage:
                 setSiteImage(state, image_path_for_project(chosen, projectDirectory(state)), chosen);
                 break;
+            case BrowsePurpose::ImportBarriers: beginBarrierImport(state, chosen); break;
             default:
                 if (isExport(purpose)) exportTo(state, purpose, chosen);
                 break;

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "app_state.h"
+#include "haulpath/scene/barrier_import.h"
 
 namespace haulpath::ui {
 
@@ -16,6 +17,16 @@ void newProject(AppState& state);
 
 // New, Open or Quit, after asking whether to save unsaved changes.
 void requestAction(AppState& state, PendingAction action, const std::string& path = "");
+
+// File > Import barriers: reads the drawing and asks which layers give the
+// barriers and the boundary; on an unreadable drawing shows its error.
+bool beginBarrierImport(AppState& state, const std::string& path);
+// Reads the drawing at `path` and takes its outlines into the scene as one
+// undo step; on an error shows it and changes nothing. Problems with single
+// outlines go to the messages.
+bool importBarriers(AppState& state, const std::string& path, const BarrierImportOptions& options);
+bool applyBarrierImport(AppState& state, const std::string& path, const CadOutlines& outlines,
+                        const BarrierImportOptions& options);
 
 std::string windowTitle(const AppState& state);
 void drawFileMenu(AppState& state);

@@ -500,7 +500,8 @@ private:
     static std::string lwpolyline_problem(const Entity& entity) {
         if (entity.x_count > kMostVertices || entity.overflow) return more_than_vertices(false);
         if (!entity.declared_vertices) return "no vertex count (group 90)";
-        if (entity.data_before_first_x || entity.x_count != entity.y_count) return "a vertex lacks its x or y coordinate";
+        if (entity.data_before_first_x) return "a bulge or coordinate before its first vertex";
+        if (entity.x_count != entity.y_count) return "a vertex lacks its x or y coordinate";
         if (*entity.declared_vertices != static_cast<long>(entity.x_count))
             return "says it has " + std::to_string(*entity.declared_vertices) + " vertices (group 90) but has " +
                    std::to_string(entity.x_count);

@@ -1,0 +1,163 @@
+// haulpath-cli import-barriers: a drawing's outlines into a project, printed
+// or written beside it, never over it; exit statuses and messages.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "cli_runner.h"
+#include "dxf_writer.h"
+#include "haulpath/io/project_file.h"
+
+using namespace haulpath::test;
+
+namespace {
+
+const std::string kProject = R"({
+  "haulpath_project": 1,
+  "pairs": [{"name": "West", "entry": {"x_m": -200, "y_m": 0, "bearing_deg": 90},
+             "exit": {"x_m": -200, "y_m": -40, "bearing_deg": 270}}],
+  "dumps": [{"name": "Front", "x_m": 0, "y_m": 0, "bearing_deg": 270}],
+  "barriers": [{"name": "Crusher", "kind": "building",
+                "vertices": [{"x_m": 10, "y_m": -10}, {"x_m": 30, "y_m": -10}, {"x_m": 30, "y_m": 10}]}]
+}
+)";
+
+// Two stockpiles, a building, a boundary, an unclosed berm and a bow tie.
+DxfDrawing site_drawing() {
+    DxfDrawing drawing;
+    drawing.lwpolyline("STOCKPILE", "A1", {{-100, 50}, {-80, 50, 1.0}, {-80, 70}, {-100, 70}}, true);
+    drawing.circle("STOCKPILE", "A2", -150, 80, 10);
+    drawing.polyline("WORKSHOP BUILDING", "A3", {{50, 50}, {80, 50}, {80, 70}, {50, 70}}, true);
+    drawing.lwpolyline("PAD", "A4", {{-300, -150}, {150, -150}, {150, 150}, {-300, 150}}, true);
+    drawing.lwpolyline("BERM", "A5", {{0, 100}, {40, 100}, {40, 110}}, false);
+    drawing.lwpolyline("ROCKS", "A6", {{0, 0}, {10, 10}, {10, 0}, {0, 10}}, true);
+    return drawing;
+}
+
+struct Site {
+    TempDir dir;
+    std::string project = dir.write("site.json", kProject);
+    std::string drawing = dir.write("site.dxf", site_drawing().text());
+};
+
+haulpath::Scene scene_of(const std::string& json) { return haulpath::parse_project(json, "out.json", ".").scene; }
+
+std::vector<std::string> barrier_names(const haulpath::Scene& scene) {
+    std::vector<std::string> names;
+    for (const haulpath::Barrier& barrier : scene.barriers) names.push_back(barrier.name);
+    return names;
+}
+
+}  // namespace
+
+TEST_CASE("import-barriers prints the new project, tells what came in and lists each problem") {
+    Site site;
+    const CliResult r = run_cli({"import-barriers", site.project, site.drawing, "--boundary-layer", "PAD"});
+    CHECK(r.exit_code == 0);
+    const haulpath::Scene scene = scene_of(r.out);
+    CHECK(barrier_names(scene) ==
+          std::vector<std::string>{"Crusher", "STOCKPILE 1", "STOCKPILE 2", "WORKSHOP BUILDING"});
+    CHECK(scene.barriers[3].kind == haulpath::BarrierKind::Building);
+    REQUIRE(scene.site.boundary);
+    CHECK(scene.site.boundary->size() == 4);
+    CHECK(r.err == "warning: " + site.drawing + ": layer BERM, LWPOLYLINE A5: not closed: its ends are 41.231 m apart\n" +
+                       "warning: " + site.drawing + ": layer ROCKS, LWPOLYLINE A6: crosses itself: edges 0-1 and 2-3 cross\n" +
+                       "imported 3 barriers and the boundary from " + site.drawing + "; 2 outlines left out\n");
+    // The project itself is as it was.
+    CHECK(read_file(site.project) == kProject);
+}
+
+TEST_CASE("import-barriers -o writes a project that loads, and a second import replaces the first") {
+    Site site;
+    const std::string out = site.dir.file("with-barriers.json");
+    const CliResult r = run_cli({"import-barriers", site.project, site.drawing, "--layer", "stockpile",
+                                 "--boundary-layer=PAD", "-o", out});
+    CHECK(r.exit_code == 0);
+    CHECK(r.out.empty());
+    CHECK(r.err == "imported 2 barriers and the boundary from " + site.drawing + "\nwrote " + out + "\n");
+    const haulpath::Scene scene = haulpath::load_project(out).scene;
+    CHECK(barrier_names(scene) == std::vector<std::string>{"Crusher", "STOCKPILE 1", "STOCKPILE 2"});
+    CHECK(scene.barriers[1].kind == haulpath::BarrierKind::Stockpile);
+    CHECK(scene.site.boundary);
+
+    // From the written project, into another file: no duplicates.
+    const std::string again = site.dir.file("again.json");
+    const CliResult second = run_cli({"import-barriers", out, site.drawing, "--layer", "STOCKPILE", "-o", again});
+    CHECK(second.exit_code == 0);
+    CHECK(second.err.find("imported 2 barriers (replacing 2 from an earlier import) from") == 0);
+    CHECK(barrier_names(haulpath::load_project(again).scene) ==
+          std::vector<std::string>{"Crusher", "STOCKPILE 1", "STOCKPILE 2"});
+}
+
+TEST_CASE("import-barriers never writes over the project, however it is named") {
+    Site site;
+    const std::string before = read_file(site.project);
+    const std::string dotted = (site.dir.path() / "." / "site.json").string();
+    const std::string link = site.dir.file("link.json");
+    fs::create_symlink(site.project, link);
+    for (const std::string& out : {site.project, dotted, link}) {
+        CAPTURE(out);
+        const CliResult r = run_cli({"import-barriers", site.project, site.drawing, "-o", out});
+        CHECK(r.exit_code == 2);
+        CHECK(r.err == "haulpath-cli: " + out + ": cannot write: it is the project file\n");
+    }
+    const CliResult onto_drawing = run_cli({"import-barriers", site.project, site.drawing, "-o", site.drawing});
+    CHECK(onto_drawing.exit_code == 2);
+    CHECK(onto_drawing.err == "haulpath-cli: " + site.drawing + ": cannot write: it is the drawing\n");
+    CHECK(read_file(site.project) == before);
+    CHECK(fs::is_symlink(link));
+}
+
+TEST_CASE("import-barriers: a boundary layer with no outline or two, or nothing usable, exits 2") {
+    Site site;
+    const CliResult none = run_cli({"import-barriers", site.project, site.drawing, "--boundary-layer", "LEASE"});
+    CHECK(none.exit_code == 2);
+    CHECK(none.out.empty());
+    CHECK(none.err.find("haulpath-cli: " + site.drawing + ": layer LEASE: no closed outline for the boundary\n") !=
+          std::string::npos);
+    const CliResult two = run_cli({"import-barriers", site.project, site.drawing, "--boundary-layer", "STOCKPILE"});
+    CHECK(two.exit_code == 2);
+    CHECK(two.err.find(": layer STOCKPILE: 2 closed outlines; the boundary must be exactly one\n") != std::string::npos);
+    // Only problems on the layer asked for: they are listed, and nothing is imported.
+    const CliResult bad = run_cli({"import-barriers", site.project, site.drawing, "--layer", "BERM"});
+    CHECK(bad.exit_code == 2);
+    CHECK(bad.err == "warning: " + site.drawing + ": layer BERM, LWPOLYLINE A5: not closed: its ends are 41.231 m apart\n" +
+                         "haulpath-cli: " + site.drawing + ": layer BERM: no closed outline to import (see the problems above)\n");
+    const std::string out = site.dir.file("out.json");
+    const CliResult missing_layer = run_cli({"import-barriers", site.project, site.drawing, "--layer", "TREES", "-o", out});
+    CHECK(missing_layer.exit_code == 2);
+    CHECK_FALSE(fs::exists(out));
+}
+
+TEST_CASE("import-barriers: bad drawings, bad projects and bad command lines") {
+    Site site;
+    const std::string json = site.dir.write("not.dxf", kProject);
+    const CliResult not_dxf = run_cli({"import-barriers", site.project, json});
+    CHECK(not_dxf.exit_code == 2);
+    CHECK(not_dxf.err == "haulpath-cli: " + json + ": not a DXF drawing: it does not begin with a group code\n");
+    const std::string empty = site.dir.write("empty.dxf", "");
+    CHECK(run_cli({"import-barriers", site.project, empty}).err ==
+          "haulpath-cli: " + empty + ": the file is empty, not a DXF drawing\n");
+    const std::string missing = site.dir.file("missing.dxf");
+    const CliResult gone = run_cli({"import-barriers", site.project, missing});
+    CHECK(gone.exit_code == 2);
+    CHECK(gone.err == "haulpath-cli: " + missing + ": cannot open file: No such file or directory\n");
+    const CliResult bad_project = run_cli({"import-barriers", site.dir.file("nope.json"), site.drawing});
+    CHECK(bad_project.exit_code == 2);
+    CHECK(bad_project.err.find("cannot open file") != std::string::npos);
+
+    const CliResult no_drawing = run_cli({"import-barriers", site.project});
+    CHECK(no_drawing.exit_code == 2);
+    CHECK(no_drawing.err == "haulpath-cli: import-barriers: missing DRAWING.dxf\nTry 'haulpath-cli --help'.\n");
+    const CliResult same = run_cli({"import-barriers", site.project, site.drawing, "--layer", "PAD", "--boundary-layer", "pad"});
+    CHECK(same.exit_code == 2);
+    CHECK(same.err.find("--layer and --boundary-layer name the same layer") != std::string::npos);
+    CHECK(run_cli({"import-barriers", site.project, site.drawing, "--layer="}).exit_code == 2);
+
+    const CliResult help = run_cli({"import-barriers", "--help"});
+    CHECK(help.exit_code == 0);
+    CHECK(help.out.find("haulpath-cli import-barriers PROJECT DRAWING.dxf [--layer NAME] [--boundary-layer NAME] [-o OUT.json]") !=
+          std::string::npos);
+    CHECK(run_cli({"--help"}).out.find("import-barriers") != std::string::npos);
+}

@@ -1,0 +1,102 @@
+// File > Import barriers through the shared UI, with no display: one undo
+// step, problems in the messages, a refused import changing nothing.
+#include <doctest/doctest.h>
+
+#include <fstream>
+#include <string>
+
+#include "dxf_writer.h"
+#include "ui_harness.h"
+
+namespace {
+
+using haulpath::test::DxfDrawing;
+using haulpath::test::SmallSite;
+using haulpath::test::UiHarness;
+namespace ui = haulpath::ui;
+
+std::string writeDrawing(const UiHarness& h) {
+    DxfDrawing drawing;
+    drawing.lwpolyline("STOCKPILE", "B1", {{-100, 50}, {-80, 50}, {-80, 70}, {-100, 70}}, true);
+    drawing.circle("STOCKPILE", "B2", -150, 80, 10);
+    drawing.lwpolyline("PAD", "B3", {{-300, -150}, {150, -150}, {150, 150}, {-300, 150}}, true);
+    drawing.lwpolyline("BERM", "B4", {{0, 100}, {40, 100}, {40, 110}}, false);
+    const std::string path = h.tempPath("site.dxf");
+    std::ofstream(path) << drawing.text();
+    return path;
+}
+
+}  // namespace
+
+TEST_CASE("importing barriers is one undo step; its problems go to the messages") {
+    SmallSite site;
+    UiHarness h(site.path);
+    const std::string drawing = writeDrawing(h);
+    const haulpath::Scene before = h.state.doc.scene();
+    const std::size_t steps = h.state.doc.undoCount();
+
+    haulpath::BarrierImportOptions options;
+    options.boundary_layer = "PAD";
+    REQUIRE(ui::importBarriers(h.state, drawing, options));
+    h.frame();
+    CHECK(h.state.doc.undoCount() == steps + 1);
+    CHECK(h.state.doc.dirty());
+    REQUIRE(h.state.doc.scene().barriers.size() == 2);
+    CHECK(h.state.doc.scene().barriers[0].name == "STOCKPILE 1");
+    CHECK(h.state.doc.scene().site.boundary);
+    REQUIRE(h.state.files.warnings.size() == 1);
+    CHECK(h.state.files.warnings[0] == "site.dxf: layer BERM, LWPOLYLINE B4: not closed: its ends are 41.231 m apart");
+    CHECK(h.state.ui.status == "Imported 2 barriers and the boundary from site.dxf; 1 left out, see Messages");
+
+    h.state.doc.undo();
+    h.frame();
+    CHECK(h.state.doc.scene() == before);
+    CHECK_FALSE(h.state.doc.dirty());
+    h.state.doc.redo();
+    h.frame();
+    CHECK(h.state.doc.scene().barriers.size() == 2);
+
+    // Again: the layer's barriers are replaced, not doubled.
+    REQUIRE(ui::importBarriers(h.state, drawing, options));
+    h.frame();
+    CHECK(h.state.doc.scene().barriers.size() == 2);
+    CHECK(h.state.doc.undoCount() == steps + 2);
+}
+
+TEST_CASE("a refused import or an unreadable drawing shows why and changes nothing") {
+    SmallSite site;
+    UiHarness h(site.path);
+    const std::string drawing = writeDrawing(h);
+    const std::size_t steps = h.state.doc.undoCount();
+    haulpath::BarrierImportOptions options;
+    options.boundary_layer = "STOCKPILE";
+    CHECK_FALSE(ui::importBarriers(h.state, drawing, options));
+    CHECK(h.state.files.error == drawing + ": layer STOCKPILE: 2 closed outlines; the boundary must be exactly one");
+    h.state.files.error.clear();
+    const std::string text = h.tempPath("notes.dxf");
+    std::ofstream(text) << "hello\n";
+    CHECK_FALSE(ui::importBarriers(h.state, text, {}));
+    CHECK(h.state.files.error == text + ": not a DXF drawing: it does not begin with a group code");
+    CHECK_FALSE(ui::beginBarrierImport(h.state, text));
+    h.frame();
+    CHECK(h.state.doc.undoCount() == steps);
+    CHECK(h.state.doc.scene().barriers.empty());
+}
+
+TEST_CASE("the chooser lists the drawing's layers and imports with the layers chosen") {
+    SmallSite site;
+    UiHarness h(site.path);
+    const std::string drawing = writeDrawing(h);
+    REQUIRE(ui::beginBarrierImport(h.state, drawing));
+    const ui::BarrierImportChoice& choice = h.state.files.barrier_import;
+    CHECK(choice.open);
+    CHECK(choice.layers == std::vector<std::string>{"STOCKPILE", "PAD", "BERM"});
+    h.frame();
+    CHECK(ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel));
+    // What the Import button does with "Barriers from STOCKPILE".
+    haulpath::BarrierImportOptions options;
+    options.barrier_layer = choice.layers[0];
+    REQUIRE(ui::applyBarrierImport(h.state, choice.path, choice.outlines, options));
+    CHECK(h.state.doc.scene().barriers.size() == 2);
+    CHECK(h.state.files.warnings.empty());
+}
