@@ -185,7 +185,8 @@ TEST_CASE("outlines dxflib would be misled by are refused one by one, with bound
 }
 
 TEST_CASE("the chord count is bounded for huge radii and degenerate arcs") {
-    CHECK(arc_chord_count(1e300, 1.0, 1001) == 1);  // a sagitta below 0.05 m: one chord
+    CHECK(arc_chord_count(1e300, 1e-160, 1001) == 1);  // a sagitta far below 0.05 m: one chord
+    CHECK(arc_chord_count(1e300, 1.0, 1001) == 1001);
     CHECK(arc_chord_count(1e12, 6.0, 1001) == 1001);
     CHECK(arc_chord_count(0.0, 3.0, 1001) == 1);
     CHECK(arc_chord_count(NAN, 3.0, 1001) == 1);
