@@ -56,11 +56,12 @@ TEST_CASE("importing barriers is one undo step; its problems go to the messages"
     h.frame();
     CHECK(h.state.doc.scene().barriers.size() == 2);
 
-    // Again: the layer's barriers are replaced, not doubled.
+    // Again: the layer's barriers are replaced, not doubled; the scene is as
+    // it was, so the history gains no step.
     REQUIRE(ui::importBarriers(h.state, drawing, options));
     h.frame();
     CHECK(h.state.doc.scene().barriers.size() == 2);
-    CHECK(h.state.doc.undoCount() == steps + 2);
+    CHECK(h.state.doc.undoCount() == steps + 1);
 }
 
 TEST_CASE("a refused import or an unreadable drawing shows why and changes nothing") {
