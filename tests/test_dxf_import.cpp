@@ -184,6 +184,26 @@ TEST_CASE("outlines dxflib would be misled by are refused one by one, with bound
           "outline may have");
 }
 
+TEST_CASE("at most 1000 outlines are read from a drawing; the rest are said to be left") {
+    DxfDrawing drawing;
+    for (std::size_t i = 0; i < kMaxDxfOutlines + 3; ++i)
+        drawing.lwpolyline("ROCKS", std::to_string(100 + i), {{0, 0}, {1, 0}, {1, 1}}, true);
+    const CadOutlines read = parse(drawing);
+    CHECK(read.outlines.size() == kMaxDxfOutlines);
+    REQUIRE(read.problems.size() == 1);
+    CHECK(problem_text(read) ==
+          "layer ROCKS, LWPOLYLINE 1100: not read, nor the 2 after it: at most 1000 outlines are read from a drawing");
+}
+
+TEST_CASE("a POLYLINE cut off before its SEQEND is reported") {
+    DxfDrawing drawing;
+    drawing.raw("0\nPOLYLINE\n5\n7A\n8\nPAD\n66\n1\n70\n1\n0\nVERTEX\n10\n0\n20\n0\n0\nVERTEX\n10\n5\n20\n0\n");
+    drawing.circle("PAD", "7B", 0, 0, 3);
+    const CadOutlines read = parse(drawing);
+    CHECK(read.outlines.size() == 1);
+    CHECK(problem_text(read) == "layer PAD, POLYLINE 7A: ends without its SEQEND");
+}
+
 TEST_CASE("the chord count is bounded for huge radii and degenerate arcs") {
     CHECK(arc_chord_count(1e300, 1e-160, 1001) == 1);  // a sagitta far below 0.05 m: one chord
     CHECK(arc_chord_count(1e300, 1.0, 1001) == 1001);

@@ -329,9 +329,11 @@ public:
         if (first) throw DxfError(label_ + ": not a DXF drawing: it holds no SECTION");
         if (!saw_eof) throw DxfError(label_ + ": ends before its EOF group: the file is cut short");
         if (skipped_outlines_ > 0) {
-            result_.problems.push_back(
-                {first_skipped_, "not read, nor " + std::to_string(skipped_outlines_ - 1) + " outlines after it: at most " +
-                                     std::to_string(kMaxDxfOutlines) + " outlines are read from a drawing"});
+            const std::string rest =
+                skipped_outlines_ == 1 ? "" : ", nor the " + std::to_string(skipped_outlines_ - 1) + " after it";
+            result_.problems.push_back({first_skipped_, "not read" + rest + ": at most " +
+                                                            std::to_string(kMaxDxfOutlines) +
+                                                            " outlines are read from a drawing"});
         }
         return std::move(result_);
     }
