@@ -37,6 +37,7 @@ set(HAULPATH_TESTS
   test_clearance
   test_dxf_import
   test_cli_import
+  test_cli_clearance
 )
 
 # Suites whose cases read the large generated site images (below).
@@ -58,6 +59,7 @@ foreach(test ${HAULPATH_TESTS})
   doctest_discover_tests(${test} TEST_PREFIX "${test}: " ${properties})
 endforeach()
 add_dependencies(test_cli haulpath-cli)
+add_dependencies(test_cli_clearance haulpath-cli)
 add_dependencies(test_cli_export haulpath-cli)
 add_dependencies(test_cli_import haulpath-cli)
 

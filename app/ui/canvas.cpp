@@ -351,7 +351,10 @@ void drawCanvas(AppState& state, const CanvasOptions& options) {
     if (!image_shown || ui.show_grid) drawGrid(draw, ui.view);
     drawOutlines(draw, ui.view, scene, ui.selection);
     if (showsTurntable(ui.variant)) {
-        for (const auto& dump : scene.dumps) drawTurntable(draw, ui.view, dump, scene.turntable);
+        for (const auto& dump : scene.dumps) {
+            drawTurntable(draw, ui.view, dump, scene.turntable);
+            drawTurntableMisfit(draw, ui.view, dump, solution.turntable_fit);
+        }
     }
 
     const std::vector<int> colour_of_route = routeColourIndices(scene, solution);

@@ -52,6 +52,15 @@ void drawConflict(ImDrawList* draw, const View& view, const BodyShape& body, con
 
 }  // namespace
 
+void drawTurntableMisfit(ImDrawList* draw, const View& view, const DumpPoint& dump, const TurntableFit& fit) {
+    if (fit.fits()) return;
+    const ImVec2 at = view.worldToScreen(dump.pose.position());
+    const float r_px = static_cast<float>(view.pixelsFromMetres(fit.body_reach_m));
+    if (!onScreen(view, at, r_px + 60.0f) || r_px > 4.0f * (view.size().x + view.size().y)) return;
+    draw->AddCircle(at, r_px, kConflict, 0, 1.5f);
+    drawLabel(draw, ImVec2(at.x + r_px + 4.0f, at.y + 6.0f), kConflict, "truck does not fit the turntable");
+}
+
 std::string conflictText(const Conflict& conflict) {
     if (conflict.obstacle == kBoundary) {
         if (conflict.overlapping) return "leaves the boundary";

@@ -14,6 +14,10 @@ namespace haulpath::ui {
 void drawConflicts(ImDrawList* draw, const View& view, const Scene& scene, const Solution& solution,
                    VariantShown shown);
 
+// A truck that does not fit the turntable: the circle its corners sweep as the
+// disc turns, in red around the disc, and a note.
+void drawTurntableMisfit(ImDrawList* draw, const View& view, const DumpPoint& dump, const TurntableFit& fit);
+
 // The conflict's wording, as the canvas and the inspector give it:
 // "Crusher 0.42 m", "Crusher: overlaps", "leaves the boundary".
 std::string conflictText(const Conflict& conflict);

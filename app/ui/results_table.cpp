@@ -91,6 +91,14 @@ void drawResultsTable(AppState& state) {
     ImGui::TextColored(ImVec4(0.55f, 0.9f, 0.65f, 1.0f), "%.1f h    %.0f L fuel    %.2f mm tyre    %.0f %s",
                        annual.time_h, annual.fuel_l, annual.tyre_mm, annual.cost, currency);
 
+    const TurntableFit& fit = solution.turntable_fit;
+    if (!fit.fits()) {
+        ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f),
+                           "The truck does not fit the turntable: its corners reach %.2f m from the centre, the disc's "
+                           "radius is %.2f m",
+                           fit.body_reach_m, fit.radius_m);
+    }
+
     const ImGuiTableFlags flags = ImGuiTableFlags_Sortable | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
                                   ImGuiTableFlags_BordersOuterH | ImGuiTableFlags_ScrollY |
                                   ImGuiTableFlags_SizingStretchProp;

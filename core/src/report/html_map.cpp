@@ -160,6 +160,65 @@ std::string site_image_defs(const SiteImage& image, const Frame& frame) {
            "\" height=\"" + fmt("%.3f", image.extent.height_m()) + "\" preserveAspectRatio=\"none\"/></defs></svg>\n";
 }
 
+std::string polygon_points(const Polygon& outline, const Frame& f) {
+    std::string out;
+    for (const Vec2& v : outline) {
+        if (!out.empty()) out += ' ';
+        out += fmt("%.2f", f.svg_x(v.x_m)) + "," + fmt("%.2f", f.svg_y(v.y_m));
+    }
+    return out;
+}
+
+const char* barrier_fill(BarrierKind kind) {
+    switch (kind) {
+        case BarrierKind::Building: return "150,170,205";
+        case BarrierKind::Stockpile: return "215,140,80";
+        case BarrierKind::Berm: return "200,175,120";
+        case BarrierKind::Other: break;
+    }
+    return "215,120,200";
+}
+
+// The boundary dashed, each barrier filled and hatched in its kind's colour and
+// named, as the canvas draws them.
+std::string outlines_svg(const Scene& scene, const Frame& f, double unit, Variant variant) {
+    // Each map is its own SVG in one page: ids must differ between them.
+    const std::string hatch = variant == Variant::Turntable ? "hatch-turntable" : "hatch-reverse";
+    std::string out;
+    if (scene.site.boundary) {
+        out += "<polygon points=\"" + polygon_points(*scene.site.boundary, f) +
+               "\" fill=\"none\" stroke=\"#ffd65a\" stroke-width=\"" + fmt("%.2f", 0.4 * unit) +
+               "\" stroke-dasharray=\"" + fmt("%.2f", 1.5 * unit) + " " + fmt("%.2f", 1.5 * unit) + "\"/>\n";
+    }
+    if (scene.barriers.empty()) return out;
+    const std::string step = fmt("%.2f", 1.2 * unit);
+    out += "<defs><pattern id=\"" + hatch + "\" patternUnits=\"userSpaceOnUse\" width=\"" + step + "\" height=\"" +
+           step + "\" patternTransform=\"rotate(45)\"><line x1=\"0\" y1=\"0\" x2=\"0\" y2=\"" + step +
+           "\" stroke=\"rgba(20,20,20,0.55)\" stroke-width=\"" + fmt("%.2f", 0.25 * unit) + "\"/></pattern></defs>\n";
+    for (const Barrier& b : scene.barriers) {
+        const std::string points = polygon_points(b.vertices, f);
+        const std::string rgb = barrier_fill(b.kind);
+        out += "<polygon points=\"" + points + "\" fill=\"rgba(" + rgb + ",0.55)\" stroke=\"rgb(" + rgb +
+               ")\" stroke-width=\"" + fmt("%.2f", 0.3 * unit) + "\"/>\n";
+        out += "<polygon points=\"" + points + "\" fill=\"url(#" + hatch + ")\" stroke=\"none\"/>\n";
+    }
+    return out;
+}
+
+// Red rings where a variant's body comes nearer an obstacle than the margin.
+std::string conflicts_svg(const Solution& solution, const Frame& f, double unit, Variant variant) {
+    std::string out;
+    for (const RouteResult& r : solution.routes) {
+        const VariantResult& v = variant == Variant::Turntable ? r.turntable : r.reverse;
+        for (const Conflict& c : v.clearance.conflicts) {
+            out += circle(f, c.at, 1.4 * unit, "none", "#ff463c", 0.45 * unit);
+            out += svg_text(f.svg_x(c.at.x_m) + 1.8 * unit, f.svg_y(c.at.y_m) - 1.8 * unit, 2.0 * unit,
+                            c.obstacle_name + (c.overlapping ? ": overlaps" : " " + fmt("%.2f", c.clearance_m) + " m"));
+        }
+    }
+    return out;
+}
+
 // The map of one variant: the site, every route's path in its colour (reverse
 // gear dashed), the directed points, the turntables to scale.
 std::string map_svg(const Scene& scene, const Solution& solution, bool with_image, const Frame& frame, Variant variant) {
@@ -173,6 +232,7 @@ std::string map_svg(const Scene& scene, const Solution& solution, bool with_imag
         out += "<rect x=\"0\" y=\"0\" width=\"" + fmt("%.2f", frame.width_m()) + "\" height=\"" +
                fmt("%.2f", frame.height_m()) + "\" fill=\"#2b303b\"/>\n";
     }
+    out += outlines_svg(scene, frame, unit, variant);
     if (variant == Variant::Turntable)
         for (const DumpPoint& d : scene.dumps)
             out += circle(frame, d.pose.position(), 0.5 * scene.turntable.diameter_m, "rgba(40,50,70,0.55)", "white",
@@ -202,6 +262,7 @@ std::string map_svg(const Scene& scene, const Solution& solution, bool with_imag
         out += pose_marker(frame, d.pose, "#f5f5f5", 1.1 * unit);
         out += svg_text(frame.svg_x(d.pose.x_m) + 2.0 * unit, frame.svg_y(d.pose.y_m) - 1.8 * unit, 2.4 * unit, d.name);
     }
+    out += conflicts_svg(solution, frame, unit, variant);
     out += scale_bar(frame) + north_arrow(frame) + "</svg>\n";
     return out;
 }

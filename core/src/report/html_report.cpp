@@ -1,6 +1,8 @@
 #include "haulpath/report/html_report.h"
 
+#include <cmath>
 #include <optional>
+#include <utility>
 
 #include "haulpath/report/route_palette.h"
 #include "haulpath/scene/model_notes.h"
@@ -18,34 +20,80 @@ using html::escape;
 using html::fmt;
 using html::grouped;
 
+bool clearance_checked(const Solution& s) {
+    for (const RouteResult& r : s.routes)
+        if (r.turntable.clearance.checked) return true;
+    return false;
+}
+
+// The least clearance of a variant, marked when below the margin.
+std::string clearance_cell(const VariantClearance& c) {
+    if (c.min_m == INFINITY) return "<td>&ndash;</td>";
+    return std::string("<td") + (c.ok() ? "" : " class=\"conflict\"") + " title=\"to " + escape(c.obstacle_name) +
+           "\">" + fmt("%.2f", c.min_m) + "</td>";
+}
+
 std::string results_table(const Solution& s) {
     const std::string cur = escape(s.currency);
+    const bool clearance = clearance_checked(s);
     std::string out =
         "<table class=\"results\"><thead><tr><th>Route</th><th></th><th>Form</th><th>Length m</th><th>Time s</th>"
-        "<th>Fuel L</th><th>Tyre mm</th><th>Cost " + cur + "</th></tr></thead><tbody>\n";
+        "<th>Fuel L</th><th>Tyre mm</th><th>Cost " + cur + "</th>" + (clearance ? "<th>Clearance m</th>" : "") +
+        "</tr></thead><tbody>\n";
+    const std::string columns = clearance ? "8" : "7";
     for (size_t i = 0; i < s.routes.size(); ++i) {
         const RouteResult& r = s.routes[i];
         const std::string swatch = "<span class=\"swatch\" style=\"background:" +
                                    css_colour(route_colour(static_cast<int>(i))) + "\"></span>";
         const std::string name = swatch + escape(r.pair) + " &rarr; " + escape(r.dump);
         if (!r.error.empty()) {
-            out += "<tr class=\"first\"><td>" + name + "</td><td colspan=\"7\" class=\"error\">" + escape(r.error) + "</td></tr>\n";
+            out += "<tr class=\"first\"><td>" + name + "</td><td colspan=\"" + columns + "\" class=\"error\">" + escape(r.error) + "</td></tr>\n";
             continue;
         }
         auto row = [&](const char* label, const VariantResult& v, bool first) {
             out += std::string("<tr") + (first ? " class=\"first\"" : "") + "><td>" + (first ? name : "") + "</td><td>" +
                    label + "</td><td class=\"form\">" + escape(v.form) + "</td><td>" + fmt("%.1f", v.length_m) +
                    "</td><td>" + fmt("%.1f", v.time_s) + "</td><td>" + fmt("%.2f", v.fuel_l) + "</td><td>" +
-                   fmt("%.6f", v.tyre_mm) + "</td><td>" + fmt("%.2f", v.cost) + "</td></tr>\n";
+                   fmt("%.6f", v.tyre_mm) + "</td><td>" + fmt("%.2f", v.cost) + "</td>" +
+                   (clearance ? clearance_cell(v.clearance) : "") + "</tr>\n";
         };
         row("with turntable", r.turntable, true);
         row("reversing in", r.reverse, false);
         out += "<tr class=\"saving\"><td></td><td>saving</td><td></td><td></td><td>" + fmt("%.1f", r.saving.time_s) +
                "</td><td>" + fmt("%.2f", r.saving.fuel_l) + "</td><td>" + fmt("%.6f", r.saving.tyre_mm) + "</td><td>" +
-               fmt("%.2f", r.saving.cost) + "</td></tr>\n";
+               fmt("%.2f", r.saving.cost) + "</td>" + (clearance ? "<td></td>" : "") + "</tr>\n";
     }
     out += "</tbody></table>\n";
     return out;
+}
+
+// Every place a route's body comes nearer a barrier than the margin, or leaves
+// the boundary; a route with a conflict keeps its costs: it is a finding.
+std::string clearance_section(const Scene& scene, const Solution& s) {
+    std::string out = "<p>The body, " + fmt("%g", scene.truck.body_length_m) + " m long and " +
+                      fmt("%g", scene.truck.body_width_m) + " m wide with its rear " +
+                      fmt("%g", scene.truck.rear_overhang_m) + " m behind the rear axle, is checked exactly along every "
+                      "path against " + std::to_string(scene.barriers.size()) + " barrier" +
+                      (scene.barriers.size() == 1 ? "" : "s") + (scene.site.boundary ? " and the site boundary" : "") +
+                      ", keeping a margin of " + fmt("%g", scene.truck.clearance_m) + " m.";
+    out += "</p>\n";
+    std::string rows;
+    for (const RouteResult& r : s.routes) {
+        for (const auto& [label, v] : {std::pair<const char*, const VariantResult*>{"with turntable", &r.turntable},
+                                       {"reversing in", &r.reverse}}) {
+            for (const Conflict& c : v->clearance.conflicts) {
+                rows += "<tr><td>" + escape(r.pair) + " &rarr; " + escape(r.dump) + "</td><td>" + label + "</td><td>" +
+                        section_name(v->sections[c.section].kind) + "</td><td>" + escape(c.obstacle_name) +
+                        "</td><td class=\"conflict\">" +
+                        (c.overlapping ? std::string(c.obstacle == kBoundary ? "outside" : "overlaps")
+                                       : fmt("%.2f", c.clearance_m)) +
+                        "</td><td>" + fmt("%.0f", c.along_m) + "</td></tr>\n";
+            }
+        }
+    }
+    if (rows.empty()) return out + "<p>Every route keeps the margin.</p>\n";
+    return out + "<table class=\"results\"><thead><tr><th>Route</th><th></th><th>Section</th><th>Obstacle</th>"
+                 "<th>Clearance m</th><th>At m into the trip</th></tr></thead><tbody>\n" + rows + "</tbody></table>\n";
 }
 
 std::string parameters_table(const Scene& scene) {
@@ -114,6 +162,7 @@ table.results tr.first td { border-top: 1px solid #d5d9e0; }
 table.sens th:nth-child(3), table.sens td:nth-child(3) { text-align: right; }
 table.sens td:nth-child(4) { white-space: nowrap; }
 table.results tr.saving td { font-weight: bold; color: #136f3a; }
+.conflict { color: #c62828; font-weight: bold; }
 td.form { font-family: "DejaVu Sans Mono", monospace; }
 td.error { color: #b3261e; text-align: left; }
 table.params td { padding: 0.8mm 1.6mm; border-bottom: 1px solid #eceef2; font-size: 9pt; }
@@ -201,6 +250,13 @@ std::string report_html(const Scene& scene, const Solution& solution, const Html
     out += "</p>\n";
 
     out += "<h2>Per trip</h2>\n" + results_table(solution);
+    const TurntableFit& fit = solution.turntable_fit;
+    if (!fit.fits()) {
+        out += "<p class=\"conflict\">The truck does not fit the turntable: centred on it, its corners reach " +
+               fmt("%.2f", fit.body_reach_m) + " m from the centre, beyond the disc's " + fmt("%.2f", fit.radius_m) +
+               " m radius.</p>\n";
+    }
+    if (clearance_checked(solution)) out += "<h2>Clearance</h2>\n" + clearance_section(scene, solution);
     out += "<h2>Speed profiles</h2>\n";
     for (size_t i = 0; i < solution.routes.size(); ++i) {
         const RouteResult& r = solution.routes[i];

@@ -43,11 +43,13 @@ Json section_json(const Section& section) {
 }
 
 // null when the site has no barriers or boundary to check against.
-Json clearance_json(const VariantClearance& c) {
+Json clearance_json(const VariantResult& v) {
+    const VariantClearance& c = v.clearance;
     if (!c.checked) return nullptr;
     Json conflicts = Json::array();
     for (const Conflict& conflict : c.conflicts) {
         conflicts.push_back({{"barrier", conflict.obstacle_name},
+                             {"section", section_name(v.sections[conflict.section].kind)},
                              {"clearance_m", conflict.clearance_m},
                              {"at_m", conflict.along_m},
                              {"overlapping", conflict.overlapping},
@@ -83,7 +85,7 @@ Json variant_summary_json(const VariantResult& variant) {
             {"length_m", variant.length_m},
             {"form", variant.form},
             {"rule", variant.rule},
-            {"clearance", clearance_json(variant.clearance)}};
+            {"clearance", clearance_json(variant)}};
 }
 
 void add_lists(Json& out, const VariantResult& variant) {
@@ -144,6 +146,8 @@ std::string report_json(const Solution& solution) {
     Json out = {{"currency", solution.currency}, {"routes", Json::array()}};
     for (const RouteResult& route : solution.routes) out["routes"].push_back(route_json(route));
     out["annual"] = annual_json(solution.annual);
+    const TurntableFit& fit = solution.turntable_fit;
+    out["turntable_fit"] = {{"body_reach_m", fit.body_reach_m}, {"radius_m", fit.radius_m}, {"fits", fit.fits()}};
     // Replace, not throw, on a stray invalid UTF-8 byte: a report must not fail
     // over a name.
     return out.dump(2, ' ', false, Json::error_handler_t::replace) + '\n';

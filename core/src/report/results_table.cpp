@@ -219,6 +219,12 @@ std::string report_table(const Solution& solution) {
     } else {
         out += routes_table(solution);
     }
+    const TurntableFit& fit = solution.turntable_fit;
+    if (!fit.fits()) {
+        out += "\nnote: the truck does not fit the turntable: centred on it, its corners reach " +
+               fixed(fit.body_reach_m, 2) + " m from the centre, beyond the disc's " + fixed(fit.radius_m, 2) +
+               " m radius\n";
+    }
     return out + '\n' + annual_table(solution);
 }
 

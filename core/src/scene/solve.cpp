@@ -34,6 +34,7 @@ Solution solve(const Scene& scene) {
         for (const DumpPoint& dump : scene.dumps)
             solution.routes.push_back(solve_route(scene, pair, dump, scene.route_settings(pair.name, dump.name)));
     solution.annual = annual_saving(solution.routes, scene.operations, scene.costs);
+    solution.turntable_fit = turntable_fit(scene.truck, scene.turntable);
     return solution;
 }
 

@@ -14,10 +14,11 @@ std::array<Vec2, 4> body_corners(const BodyShape& body, const Pose& pose) {
             at + body.front_m * ahead - body.half_width_m * left, at + body.front_m * ahead + body.half_width_m * left};
 }
 
-bool body_fits_turntable(const BodyShape& body, double diameter_m) {
+double body_reach_m(const BodyShape& body) {
     // Centred, the body's corners are half its diagonal from the centre.
-    const double length_m = body.front_m + body.rear_m;
-    return 0.5 * std::hypot(length_m, 2.0 * body.half_width_m) <= 0.5 * diameter_m;
+    return 0.5 * std::hypot(body.front_m + body.rear_m, 2.0 * body.half_width_m);
 }
+
+bool body_fits_turntable(const BodyShape& body, double diameter_m) { return body_reach_m(body) <= 0.5 * diameter_m; }
 
 }  // namespace haulpath

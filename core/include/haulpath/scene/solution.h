@@ -8,6 +8,8 @@
 #include "haulpath/site/clearance.h"
 #include "haulpath/trip/cost_model.h"
 #include "haulpath/trip/speed_profile.h"
+#include "haulpath/trip/truck.h"
+#include "haulpath/trip/turntable.h"
 
 namespace haulpath {
 
@@ -95,10 +97,23 @@ struct AnnualSaving {
     double cost = 0.0;
 };
 
+// The truck stopped centred on a turntable: its corners reach body_reach_m
+// from the centre, and it fits when that is within the disc's radius. Paths
+// still end at the disc's centre, as the paper's do; a truck that does not fit
+// is a finding to flag, not a reason to stop.
+struct TurntableFit {
+    double body_reach_m = 0.0;
+    double radius_m = 0.0;
+    bool fits() const { return body_reach_m <= radius_m; }
+};
+
+TurntableFit turntable_fit(const TruckParams& truck, const TurntableParams& turntable);
+
 struct Solution {
     std::vector<RouteResult> routes;  // pairs in order, dumps in order within each
     AnnualSaving annual;
     std::string currency;
+    TurntableFit turntable_fit;
 };
 
 }  // namespace haulpath

@@ -20,6 +20,9 @@ BodyShape body_shape(const TruckParams& truck);
 // rear left, rear right, front right, front left.
 std::array<Vec2, 4> body_corners(const BodyShape& body, const Pose& pose);
 
+// How far the corners of the body, centred on a turntable, reach from its centre.
+double body_reach_m(const BodyShape& body);
+
 // Whether the body, centred on a turntable of this diameter, fits within it.
 bool body_fits_turntable(const BodyShape& body, double diameter_m);
 
