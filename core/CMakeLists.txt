@@ -5,6 +5,7 @@ set(HAULPATH_CORE_SOURCES
   src/geom/geometry.cpp
   src/geom/path.cpp
   src/geom/polygon.cpp
+  src/geom/trapezoids.cpp
   src/curves/dubins.cpp
   src/curves/one_cusp.cpp
   src/curves/point_approach.cpp
