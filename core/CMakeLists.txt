@@ -27,7 +27,9 @@ set(HAULPATH_CORE_SOURCES
   src/site/barrier.cpp
   src/site/body.cpp
   src/site/clearance.cpp
+  src/site/envelope.cpp
   src/scene/calibration.cpp
+  src/scene/envelopes.cpp
   src/scene/limits.cpp
   src/scene/model_notes.cpp
   src/scene/route.cpp
@@ -66,7 +68,7 @@ set(HAULPATH_CORE_SOURCES
 function(haulpath_core_library name)
   add_library(${name} STATIC ${HAULPATH_CORE_SOURCES})
   target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-  target_link_libraries(${name} PUBLIC nlohmann_json::nlohmann_json PRIVATE PNG::PNG JPEG::JPEG haulpath_warnings ${ARGN})
+  target_link_libraries(${name} PUBLIC nlohmann_json::nlohmann_json PRIVATE PNG::PNG JPEG::JPEG haulpath::clipper haulpath_warnings ${ARGN})
   # errno is never read, so sqrt can stay a single instruction.
   target_compile_options(${name} PRIVATE -fno-math-errno)
 endfunction()

@@ -35,6 +35,7 @@ set(HAULPATH_TESTS
   test_scene_edits
   test_distance
   test_clearance
+  test_envelope
   test_trapezoids
 )
 

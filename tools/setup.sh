@@ -3,7 +3,7 @@
 
 haulpath_packages=(cmake g++ make nlohmann-json3-dev doctest-dev libbenchmark-dev
   libimgui-dev libglfw3-dev libgl-dev libosmesa6-dev libstb-dev fonts-dejavu-core
-  libpng-dev libjpeg62-turbo-dev)
+  libpng-dev libjpeg62-turbo-dev libpolyclipping-dev)
 
 haulpath_install() {
   local missing=()

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "haulpath/scene/calibration.h"
+#include "haulpath/scene/envelopes.h"
 #include "haulpath/scene/limits.h"
 #include "haulpath/scene/model_notes.h"
 #include "haulpath/scene/route.h"
