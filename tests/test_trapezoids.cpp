@@ -110,7 +110,7 @@ void check_region(const std::vector<Polygon>& outlines, Rng& rng) {
 
 }  // namespace
 
-TEST_CASE("a square is one trapezoid; a triangle one with a point for its top") {
+TEST_CASE("a square is one trapezoid, and a triangle one with a point for its top") {
     const std::vector<Trapezoid> square = trapezoids({{{0, 0}, {2, 0}, {2, 3}, {0, 3}}});
     REQUIRE(square.size() == 1);
     CHECK(square[0].area_m2() == 6.0);
