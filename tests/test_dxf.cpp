@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "envelope_oracle.h"
 #include "haulpath/io/project_file.h"
 #include "haulpath/scene/solve.h"
 #include "test_support.h"
@@ -116,4 +117,105 @@ TEST_CASE("the DXF has a layer per route and variant whose arcs and lines retrac
 TEST_CASE("layer names are plain upper-case ASCII") {
     CHECK(dxf_layer_name("West pit", "Front", "turntable") == "WEST_PIT-FRONT-TURNTABLE");
     CHECK(dxf_layer_name("Nord-Öst", "R2", "reverse") == "NORD__ST-R2-REVERSE");
+}
+
+namespace {
+
+// POLYLINE ... VERTEX ... SEQEND runs, as (layer, closed, vertices).
+struct Outline {
+    std::string layer;
+    bool closed = false;
+    std::vector<Vec2> vertices;
+};
+
+std::vector<Outline> read_polylines(const std::vector<Entity>& entities) {
+    std::vector<Outline> outlines;
+    bool open = false;
+    for (const Entity& e : entities) {
+        if (e.type == "POLYLINE") {
+            outlines.push_back({e.str(8), (std::stoi(e.str(70)) & 1) == 1, {}});
+            open = true;
+        } else if (e.type == "VERTEX" && open) {
+            CHECK(e.str(8) == outlines.back().layer);
+            outlines.back().vertices.push_back({e.num(10), e.num(20)});
+        } else if (e.type == "SEQEND") {
+            open = false;
+        }
+    }
+    CHECK(!open);
+    return outlines;
+}
+
+// The demo with two barriers and a boundary around the pad.
+Scene demo_with_site() {
+    Scene scene = load_project(std::string(HAULPATH_ASSETS_DIR) + "/demo/demo.json").scene;
+    scene.barriers.push_back({"Crusher", BarrierKind::Building, {{10.0, 10.0}, {30.0, 10.0}, {30.0, 25.0}, {10.0, 25.0}}});
+    scene.barriers.push_back({"Stockpile", BarrierKind::Stockpile, {{-80.0, -60.0}, {-60.0, -70.0}, {-50.0, -40.0}}});
+    scene.site.boundary = Polygon{{-2000.0, -2000.0}, {2000.0, -2000.0}, {2000.0, 2000.0}, {-2000.0, 2000.0}};
+    return scene;
+}
+
+}  // namespace
+
+TEST_CASE("the DXF's barriers and boundary are closed polylines of the scene's vertices, on layers of their own") {
+    const Scene scene = demo_with_site();
+    std::vector<std::string> layers;
+    int units = 0;
+    const std::vector<Outline> outlines = read_polylines(read_entities(export_dxf(scene, solve(scene)), layers, units));
+    for (const char* layer : {"BARRIERS", "BOUNDARY"})
+        CHECK(std::find(layers.begin(), layers.end(), layer) != layers.end());
+    std::vector<const Outline*> barriers, boundary;
+    for (const Outline& o : outlines) {
+        CHECK(o.closed);
+        if (o.layer == "BARRIERS") barriers.push_back(&o);
+        if (o.layer == "BOUNDARY") boundary.push_back(&o);
+    }
+    REQUIRE(barriers.size() == scene.barriers.size());
+    for (std::size_t i = 0; i < barriers.size(); ++i) {
+        REQUIRE(barriers[i]->vertices.size() == scene.barriers[i].vertices.size());
+        for (std::size_t j = 0; j < barriers[i]->vertices.size(); ++j) {
+            CHECK(norm(barriers[i]->vertices[j] - scene.barriers[i].vertices[j]) < 1e-6);
+        }
+    }
+    REQUIRE(boundary.size() == 1);
+    CHECK(boundary[0]->vertices.size() == 4);
+
+    // Without them, no such layers.
+    const Scene plain = load_project(std::string(HAULPATH_ASSETS_DIR) + "/demo/demo.json").scene;
+    layers.clear();
+    read_entities(export_dxf(plain, solve(plain)), layers, units);
+    CHECK(std::find(layers.begin(), layers.end(), "BARRIERS") == layers.end());
+    CHECK(std::find(layers.begin(), layers.end(), "BOUNDARY") == layers.end());
+}
+
+TEST_CASE("each variant's envelope in the DXF, re-read from its text, holds the body placed along the path") {
+    const Scene scene = demo_with_site();
+    const Solution solution = solve(scene);
+    std::vector<std::string> layers;
+    int units = 0;
+    const std::vector<Outline> outlines = read_polylines(read_entities(export_dxf(scene, solution), layers, units));
+    const BodyShape body = body_shape(scene.truck);
+    const OracleBody b{body.front_m, body.rear_m, body.half_width_m};
+    for (const RouteResult& r : solution.routes) {
+        for (const auto& [variant, v] : {std::pair{"turntable", &r.turntable}, std::pair{"reverse", &r.reverse}}) {
+            const std::string layer = dxf_envelope_layer_name(r.pair, r.dump, variant);
+            CAPTURE(layer);
+            CHECK(std::find(layers.begin(), layers.end(), layer) != layers.end());
+            std::vector<std::vector<Vec2>> mine;
+            for (const Outline& o : outlines)
+                if (o.layer == layer) {
+                    CHECK(o.closed);
+                    CHECK(o.vertices.size() >= 3);
+                    mine.push_back(o.vertices);
+                }
+            REQUIRE(!mine.empty());
+            const EvenOddRegion region(mine);
+            long outside = 0;
+            for (const Section& s : v->sections)
+                for (const Placement& p : placements(s.path, 0.01))
+                    for (const Vec2 q : body_samples(p.pose(), b))
+                        if (!region.inside(q)) ++outside;
+            CHECK(outside == 0);
+        }
+    }
 }

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <vector>
 
+#include "haulpath/scene/envelopes.h"
+
 namespace haulpath {
 namespace {
 
@@ -136,6 +138,26 @@ void path_entities(DxfWriter& w, const std::string& layer, const Path& path) {
     }
 }
 
+// A closed outline: R12's POLYLINE (flag 1, closed) with a VERTEX each and a SEQEND.
+void closed_polyline(DxfWriter& w, const std::string& layer, const Polygon& outline) {
+    w.pair(0, "POLYLINE");
+    w.pair(8, layer);
+    w.integer(66, 1);  // vertices follow
+    w.number(10, 0.0);
+    w.number(20, 0.0);
+    w.number(30, 0.0);
+    w.integer(70, 1);
+    for (const Vec2 v : outline) {
+        w.pair(0, "VERTEX");
+        w.pair(8, layer);
+        w.number(10, v.x_m);
+        w.number(20, v.y_m);
+        w.number(30, 0.0);
+    }
+    w.pair(0, "SEQEND");
+    w.pair(8, layer);
+}
+
 // A directed point: a small circle, a tick in its bearing, and its name.
 void marker(DxfWriter& w, const std::string& layer, const Pose& p, const std::string& name) {
     const double size_m = 3.0;
@@ -161,24 +183,42 @@ std::string dxf_layer_name(const std::string& pair, const std::string& dump, con
     return upper_ascii(pair) + "-" + upper_ascii(dump) + "-" + upper_ascii(variant);
 }
 
+std::string dxf_envelope_layer_name(const std::string& pair, const std::string& dump, const std::string& variant) {
+    return dxf_layer_name(pair, dump, variant) + "-ENVELOPE";
+}
+
 std::string export_dxf(const Scene& scene, const Solution& solution) {
     std::vector<Layer> layers{{"POINTS", 7}};
+    if (!scene.barriers.empty()) layers.push_back({"BARRIERS", 8});
+    if (scene.site.boundary) layers.push_back({"BOUNDARY", 9});
     for (size_t i = 0; i < solution.routes.size(); ++i) {
         const RouteResult& r = solution.routes[i];
         const int colour = kRouteColours[i % (sizeof kRouteColours / sizeof kRouteColours[0])];
         layers.push_back({dxf_layer_name(r.pair, r.dump, "turntable"), colour});
         layers.push_back({dxf_layer_name(r.pair, r.dump, "reverse"), colour + 10});
+        layers.push_back({dxf_envelope_layer_name(r.pair, r.dump, "turntable"), colour});
+        layers.push_back({dxf_envelope_layer_name(r.pair, r.dump, "reverse"), colour + 10});
     }
+    const std::vector<RouteEnvelopes> envelopes = route_envelopes(scene, solution);
 
     DxfWriter w;
     header(w);
     layer_table(w, layers);
     w.pair(0, "SECTION");
     w.pair(2, "ENTITIES");
-    for (const RouteResult& r : solution.routes) {
+    for (const Barrier& b : scene.barriers) closed_polyline(w, "BARRIERS", b.vertices);
+    if (scene.site.boundary) closed_polyline(w, "BOUNDARY", *scene.site.boundary);
+    for (std::size_t i = 0; i < solution.routes.size(); ++i) {
+        const RouteResult& r = solution.routes[i];
         for (const auto& [variant, result] : {std::pair{"turntable", &r.turntable}, std::pair{"reverse", &r.reverse}}) {
             const std::string layer = dxf_layer_name(r.pair, r.dump, variant);
             for (const Section& s : result->sections) path_entities(w, layer, s.path);
+        }
+        // Outer outlines and holes alike, each a closed polyline on the layer.
+        for (const auto& [variant, envelope] :
+             {std::pair{"turntable", &envelopes[i].turntable}, std::pair{"reverse", &envelopes[i].reverse}}) {
+            const std::string layer = dxf_envelope_layer_name(r.pair, r.dump, variant);
+            for (const Polygon& outline : envelope->outlines) closed_polyline(w, layer, outline);
         }
         if (r.error.empty()) marker(w, "POINTS", r.reverse.reverse_point, r.pair + " > " + r.dump + " reverse point");
     }
