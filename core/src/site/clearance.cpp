@@ -107,17 +107,39 @@ bool body_outside_boundary(const std::array<Vec2, 4>& corners, const Polygon& bo
     return false;
 }
 
+// The distance from a point to the body's rectangle (0 inside): in the
+// rectangle's own frame, from its rear left corner along two of its edges.
+double point_rectangle_distance(Vec2 p, const std::array<Vec2, 4>& corners) {
+    const Vec2 along = corners[3] - corners[0], across = corners[1] - corners[0];
+    const double length_m = norm(along), width_m = norm(across);
+    if (!(length_m > 0.0) || !(width_m > 0.0)) return point_segment(p, corners[0], corners[2]).distance_m;
+    const Vec2 d = p - corners[0];
+    const double u = dot(d, along) / length_m, v = dot(d, across) / width_m;
+    const double du = std::max({-u, 0.0, u - length_m}), dv = std::max({-v, 0.0, v - width_m});
+    return std::hypot(du, dv);
+}
+
 // Nearer than the best so far, or as near and sooner: a contact is reported
 // where it begins.
 bool nearer(const Closest& c, const Approach& best) {
     return c.distance_m < best.clearance_m || (c.distance_m == best.clearance_m && c.t < best.along_m);
 }
 
+// Clearly beyond `limit`: farther than it by more than the last bits in which
+// a cheap lower bound and an exact distance may differ, so skipping the pair
+// changes nothing.
+bool clearly_beyond(double lower_bound_m, double limit_m) { return lower_bound_m > limit_m * (1.0 + 1e-9) + 1e-9; }
+
+double point_box_distance(Vec2 p, const Box& box) {
+    return std::hypot(std::max({box.min.x_m - p.x_m, 0.0, p.x_m - box.max.x_m}),
+                      std::max({box.min.y_m - p.y_m, 0.0, p.y_m - box.max.y_m}));
+}
+
 // The nearest the body comes to one obstacle over one segment; `bound` is the
 // distance beyond which nothing matters (pairs whose boxes are farther apart
 // are skipped).
 Approach segment_approach(const std::array<Vec2, 4>& corners, const Motion& motion, const Obstacles::Item& item,
-                          double bound) {
+                          const Box& swept_box, double bound) {
     Approach best;
     best.obstacle = item.barrier;
     const Polygon& outline = *item.outline;
@@ -142,9 +164,15 @@ Approach segment_approach(const std::array<Vec2, 4>& corners, const Motion& moti
     Box body_box;
     for (Vec2 corner : corners) body_box.add(corner);
     for (std::size_t j = 0; j < n; ++j) {
+        // A vertex farther from every place of the body over the segment (its
+        // swept box) than matters needs no trace.
+        if (clearly_beyond(point_box_distance(outline[j], swept_box), std::min(bound, best.clearance_m))) continue;
         const Trace trace = trace_of(outline[j], motion, true);
         if (box_distance(trace.box, body_box) >= std::min(bound, best.clearance_m)) continue;
         for (std::size_t i = 0; i < 4; ++i) {
+            if (clearly_beyond(box_distance(trace.box, segment_box(corners[i], corners[(i + 1) % 4])),
+                               std::min(bound, best.clearance_m)))
+                continue;
             const Closest c = trace.to_edge(corners[i], corners[(i + 1) % 4]);
             if (nearer(c, best)) {
                 best.clearance_m = c.distance_m;
@@ -179,17 +207,48 @@ PathClearance path_clearance(const Path& path, const BodyShape& body, const Obst
     // A path of no length still places the body once.
     std::vector<Segment> segments = path.segments;
     if (segments.empty()) segments.push_back({Steer::Straight, Gear::Forward, 0.0});
-    for (const Segment& segment : segments) {
-        const std::array<Vec2, 4> corners = body_corners(body, pose);
-        const Motion motion = motion_of(pose, segment, r);
-        const Polygon body_outline = corners_polygon(corners);
+    struct Placed {
+        std::array<Vec2, 4> corners;
+        Motion motion;
         Box body_box, swept_box;
-        for (Vec2 corner : corners) {
-            body_box.add(corner);
-            swept_box.add(trace_of(corner, motion, false).box);
+    };
+    std::vector<Placed> placed;
+    placed.reserve(segments.size());
+    for (const Segment& segment : segments) {
+        Placed p{body_corners(body, pose), motion_of(pose, segment, r), {}, {}};
+        for (Vec2 corner : p.corners) {
+            p.body_box.add(corner);
+            p.swept_box.add(trace_of(corner, p.motion, false).box);
         }
+        placed.push_back(p);
+        pose = advance(pose, segment, r);
+    }
+    // An upper bound on the least clearance to any barrier, cheaply: how near
+    // a barrier's vertex is to the body where a segment starts, for the
+    // barriers whose boxes come nearer than the bound so far. No pair of a
+    // segment and a barrier whose boxes stay farther apart than it can hold
+    // the least clearance (or a conflict, within the margin), so the search
+    // below skips them from the start instead of once it has found a near
+    // one; those it keeps, it works as before, so the results are the same.
+    // A little above the bound: this distance and the exact ones below are
+    // worked differently and may differ in their last bits, and a pair at
+    // the bound must still be worked.
+    double upper_m = INFINITY;
+    for (const Placed& p : placed) {
         for (const Obstacles::Item& item : obstacles.items()) {
-            const double bound = std::max(margin_m, result.closest.clearance_m);
+            if (item.keep_inside || box_distance(p.body_box, item.box) >= upper_m) continue;
+            for (Vec2 v : *item.outline) upper_m = std::min(upper_m, point_rectangle_distance(v, p.corners));
+        }
+    }
+    const double cull_above_m = upper_m * (1.0 + 1e-9) + 1e-9;
+    for (std::size_t s = 0; s < segments.size(); ++s) {
+        const Segment& segment = segments[s];
+        const std::array<Vec2, 4>& corners = placed[s].corners;
+        const Motion& motion = placed[s].motion;
+        const Box &body_box = placed[s].body_box, &swept_box = placed[s].swept_box;
+        const Polygon body_outline = corners_polygon(corners);
+        for (const Obstacles::Item& item : obstacles.items()) {
+            const double bound = std::max(margin_m, std::min(cull_above_m, result.closest.clearance_m));
             // A barrier whose box stays farther than matters cannot come nearer.
             if (!item.keep_inside && box_distance(swept_box, item.box) >= bound) continue;
             // Overlapping already at the segment's start: the pairs would not see it.
@@ -206,10 +265,9 @@ PathClearance path_clearance(const Path& path, const BodyShape& body, const Obst
                 note(a, along_m, 0.0);
                 continue;
             }
-            const Approach a = segment_approach(corners, motion, item, bound);
+            const Approach a = segment_approach(corners, motion, item, swept_box, bound);
             if (a.clearance_m < INFINITY) note(a, along_m, segment.length_m);
         }
-        pose = advance(pose, segment, r);
         along_m += segment.length_m;
     }
     return result;
