@@ -71,6 +71,25 @@ struct Trace {
     Box box;
 
     Closest to_edge(Vec2 a, Vec2 b) const { return turning ? arc_segment(arc, a, b) : segment_segment(from, to, a, b); }
+
+    // A cheap lower bound on to_edge's distance, tighter than the boxes'. A
+    // straight trace: the edge's distance from the trace's line when both its
+    // ends lie on one side. An arc: how far the edge stays outside or inside
+    // the arc's circle.
+    double edge_lower_bound_m(Vec2 a, Vec2 b) const {
+        if (turning) {
+            const double r = arc.radius_m;
+            const double far_m = std::max(norm(a - arc.centre), norm(b - arc.centre));
+            if (far_m < r) return r - far_m;
+            return std::max(0.0, point_segment(arc.centre, a, b).distance_m - r);
+        }
+        const Vec2 d = to - from;
+        const double length_m = norm(d);
+        if (!(length_m > 0.0)) return 0.0;
+        const double da = cross(d, a - from) / length_m, db = cross(d, b - from) / length_m;
+        if ((da > 0.0) != (db > 0.0)) return 0.0;
+        return std::min(std::fabs(da), std::fabs(db));
+    }
 };
 
 Trace trace_of(Vec2 p, const Motion& m, bool undone) {
@@ -151,6 +170,7 @@ Approach segment_approach(const std::array<Vec2, 4>& corners, const Motion& moti
         for (std::size_t j = 0; j < n; ++j) {
             const Vec2 a = outline[j], b = outline[(j + 1) % n];
             if (box_distance(trace.box, segment_box(a, b)) >= std::min(bound, best.clearance_m)) continue;
+            if (clearly_beyond(trace.edge_lower_bound_m(a, b), std::min(bound, best.clearance_m))) continue;
             const Closest c = trace.to_edge(a, b);
             if (nearer(c, best)) {
                 best.clearance_m = c.distance_m;
@@ -170,7 +190,8 @@ Approach segment_approach(const std::array<Vec2, 4>& corners, const Motion& moti
         const Trace trace = trace_of(outline[j], motion, true);
         if (box_distance(trace.box, body_box) >= std::min(bound, best.clearance_m)) continue;
         for (std::size_t i = 0; i < 4; ++i) {
-            if (clearly_beyond(box_distance(trace.box, segment_box(corners[i], corners[(i + 1) % 4])),
+            const Vec2 a = corners[i], b = corners[(i + 1) % 4];
+            if (clearly_beyond(std::max(box_distance(trace.box, segment_box(a, b)), trace.edge_lower_bound_m(a, b)),
                                std::min(bound, best.clearance_m)))
                 continue;
             const Closest c = trace.to_edge(corners[i], corners[(i + 1) % 4]);
