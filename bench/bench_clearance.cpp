@@ -1,0 +1,71 @@
+// The site's cost on a solve: the demo with ten barriers of twenty vertices
+// around the pad, solved with its clearance; the clearance check alone; and
+// the swept envelopes the canvas and the DXF draw.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "haulpath/io/project_file.h"
+#include "haulpath/scene/envelopes.h"
+#include "haulpath/scene/solve.h"
+#include "haulpath/site/clearance.h"
+
+using namespace haulpath;
+
+namespace {
+
+// Ten star-shaped barriers of twenty vertices, 4 to 12 m across, scattered
+// (seeded) over the pad between the two roads' ends; some touch the routes,
+// as barriers drawn on a real site do.
+Scene demo_with_barriers() {
+    Scene scene = load_project(HAULPATH_DEMO_PROJECT).scene;
+    std::mt19937_64 rng(12);
+    std::uniform_real_distribution<double> x(-100.0, 120.0), y(-80.0, 60.0), radius(2.0, 6.0);
+    for (int b = 0; b < 10; ++b) {
+        const Vec2 centre{x(rng), y(rng)};
+        Barrier barrier{"B" + std::to_string(b), BarrierKind::Stockpile, {}};
+        for (int k = 0; k < 20; ++k) {
+            const double angle = kTwoPi * k / 20.0, r = radius(rng);
+            barrier.vertices.push_back({centre.x_m + r * std::cos(angle), centre.y_m + r * std::sin(angle)});
+        }
+        scene.barriers.push_back(barrier);
+    }
+    return scene;
+}
+
+// (a) The whole solve, every variant's clearance included.
+void BM_SolveDemoWithBarriers(benchmark::State& state) {
+    const Scene scene = demo_with_barriers();
+    for (auto _ : state) benchmark::DoNotOptimize(solve(scene).annual.cost);
+}
+BENCHMARK(BM_SolveDemoWithBarriers)->Unit(benchmark::kMicrosecond);
+
+// (b) The clearance alone: every section of every variant against the barriers.
+void BM_ClearanceDemoWithBarriers(benchmark::State& state) {
+    const Scene scene = demo_with_barriers();
+    const Solution solution = solve(scene);
+    const BodyShape body = body_shape(scene.truck);
+    for (auto _ : state) {
+        const Obstacles obstacles(scene.barriers, nullptr);
+        double least_m = INFINITY;
+        for (const RouteResult& r : solution.routes)
+            for (const VariantResult* v : {&r.turntable, &r.reverse})
+                for (const Section& s : v->sections)
+                    least_m = std::min(least_m,
+                                       path_clearance(s.path, body, obstacles, scene.truck.clearance_m).closest.clearance_m);
+        benchmark::DoNotOptimize(least_m);
+    }
+}
+BENCHMARK(BM_ClearanceDemoWithBarriers)->Unit(benchmark::kMicrosecond);
+
+// (c) The swept envelopes of every route and variant, at 0.05 m.
+void BM_EnvelopesDemo(benchmark::State& state) {
+    const Scene scene = demo_with_barriers();
+    const Solution solution = solve(scene);
+    for (auto _ : state) benchmark::DoNotOptimize(route_envelopes(scene, solution).size());
+}
+BENCHMARK(BM_EnvelopesDemo)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
