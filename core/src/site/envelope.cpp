@@ -283,9 +283,10 @@ Envelope swept_envelope(const std::vector<const Path*>& paths, const BodyShape& 
             if (!(r > 0.0)) return fail();
             ++arcs;
             turn_rad += segment.length_m / r;
-            // The farthest corner's radius about the arc's centre.
+            // The farthest corner's radius about the arc's centre, and a
+            // millimetre for the pieces' growth (a few grid units).
             widest_m = std::max(widest_m, std::hypot(std::max(std::fabs(body.front_m), std::fabs(body.rear_m)),
-                                                     r + std::fabs(body.half_width_m)));
+                                                     r + std::fabs(body.half_width_m)) + 0.001);
             arc_reach_m = 2.1 * (r + reach_m);  // the outer tangents reach at most 1.09 of it from the centre
         }
         extent_m = std::max(extent_m, norm(path->start.position() - grid.origin) + path->length_m() + reach_m +
