@@ -5,6 +5,7 @@ set(HAULPATH_CORE_SOURCES
   src/geom/geometry.cpp
   src/geom/path.cpp
   src/geom/polygon.cpp
+  src/geom/trapezoids.cpp
   src/curves/dubins.cpp
   src/curves/one_cusp.cpp
   src/curves/point_approach.cpp
@@ -26,8 +27,10 @@ set(HAULPATH_CORE_SOURCES
   src/site/barrier.cpp
   src/site/body.cpp
   src/site/clearance.cpp
+  src/site/envelope.cpp
   src/scene/barrier_import.cpp
   src/scene/calibration.cpp
+  src/scene/envelopes.cpp
   src/scene/limits.cpp
   src/scene/model_notes.cpp
   src/scene/outline_edits.cpp
@@ -74,7 +77,7 @@ set_source_files_properties(src/io/dxf_outlines.cpp PROPERTIES COMPILE_OPTIONS "
 function(haulpath_core_library name)
   add_library(${name} STATIC ${HAULPATH_CORE_SOURCES})
   target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-  target_link_libraries(${name} PUBLIC nlohmann_json::nlohmann_json PRIVATE PNG::PNG JPEG::JPEG haulpath_warnings ${ARGN})
+  target_link_libraries(${name} PUBLIC nlohmann_json::nlohmann_json PRIVATE PNG::PNG JPEG::JPEG haulpath::clipper haulpath_warnings ${ARGN})
   target_link_libraries(${name} PRIVATE $<TARGET_FILE:haulpath::dxflib>)
   # errno is never read, so sqrt can stay a single instruction.
   target_compile_options(${name} PRIVATE -fno-math-errno)

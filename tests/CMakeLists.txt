@@ -38,6 +38,8 @@ set(HAULPATH_TESTS
   test_dxf_import
   test_cli_import
   test_cli_clearance
+  test_envelope
+  test_trapezoids
 )
 
 # Suites whose cases read the large generated site images (below).

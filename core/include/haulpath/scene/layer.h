@@ -4,6 +4,7 @@
 
 #include "haulpath/scene/barrier_import.h"
 #include "haulpath/scene/calibration.h"
+#include "haulpath/scene/envelopes.h"
 #include "haulpath/scene/limits.h"
 #include "haulpath/scene/model_notes.h"
 #include "haulpath/scene/outline_edits.h"
