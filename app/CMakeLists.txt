@@ -16,6 +16,7 @@ set(HAULPATH_UI_SOURCES
   ui/colours.cpp
   ui/conflict_markers.cpp
   ui/delete_action.cpp
+  ui/envelope_drawing.cpp
   ui/exports.cpp
   ui/file_browser.cpp
   ui/files.cpp

@@ -14,3 +14,10 @@ endif()
 # thousands of random layouts (see its header); not part of the tests.
 add_executable(reverse_sweep reverse_sweep/reverse_sweep.cpp)
 target_link_libraries(reverse_sweep PRIVATE haulpath::core haulpath_warnings)
+
+# make_demo_barriers traces the demo's barriers and boundary from the same
+# layout; `cmake --build build --target demo-barriers` prints them as project
+# JSON, for assets/demo/demo.json.
+add_executable(make_demo_barriers demo_site/make_demo_barriers.cpp)
+target_link_libraries(make_demo_barriers PRIVATE haulpath::clipper haulpath_warnings)
+add_custom_target(demo-barriers COMMAND make_demo_barriers COMMENT "Tracing the demo's barriers")

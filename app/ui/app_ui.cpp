@@ -55,6 +55,7 @@ void drawViewMenu(AppState& state) {
     ImGui::Separator();
     ImGui::MenuItem("Grid over the image", nullptr, &ui.show_grid);
     ImGui::MenuItem("Direction arrows", nullptr, &ui.show_arrows);
+    ImGui::MenuItem("Swept envelopes", nullptr, &ui.show_envelope);
     if (ImGui::MenuItem("Fit site", "Home")) fitSite(state);
     ImGui::EndMenu();
 }

@@ -8,6 +8,7 @@
 #include "calibration_tools.h"
 #include "colours.h"
 #include "conflict_markers.h"
+#include "envelope_drawing.h"
 #include "haulpath/scene/limits.h"
 #include "haulpath/scene/scene_edits.h"
 #include "handles.h"
@@ -358,6 +359,7 @@ void drawCanvas(AppState& state, const CanvasOptions& options) {
     }
 
     const std::vector<int> colour_of_route = routeColourIndices(scene, solution);
+    drawEnvelopes(state, draw, colour_of_route);
     const int selected_route = findRoute(solution, ui.selected_route);
     PathHit hit;
     // Off-screen the cursor is nowhere, so no path is picked.

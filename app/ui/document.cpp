@@ -51,7 +51,7 @@ void Document::reset(Scene scene) {
     scene_ = std::move(scene);
     cache_.clear();
     solution_ = nullptr;
-    stale_ = true;
+    touch();
     undo_.clear();
     redo_.clear();
     open_.reset();
@@ -95,7 +95,7 @@ bool Document::canUndo() const { return !undo_.empty() || open_.has_value(); }
 
 void Document::restore(const Scene& from, PartMask parts) {
     copyParts(from, scene_, parts);
-    stale_ = true;
+    touch();
 }
 
 void Document::undo() {

@@ -46,7 +46,7 @@ public:
     void edit(PartMask parts, Change&& change) {
         capture(parts);
         change(scene_);
-        stale_ = true;
+        touch();
     }
 
     // Applies `change` to the scene and to every state in the history that holds
@@ -63,7 +63,7 @@ public:
             }
         }
         if (open_ && (open_->parts & parts)) change(open_->before);
-        stale_ = true;
+        touch();
     }
 
     // A scene from a file, a new project or a recovery copy: a fresh history.
@@ -87,6 +87,10 @@ public:
     // The scene is nobody's saved state (recovered work).
     void markUnsaved();
 
+    // Counts every change of the scene (edits, undo, redo, a new scene), so what
+    // is worked out from the scene can be kept until it changes.
+    std::uint64_t revision() const { return revision_; }
+
     // Routes solved since the document was made (for tests and benchmarks).
     std::size_t routesSolved() const { return routes_solved_; }
 
@@ -101,6 +105,10 @@ private:
         std::uint64_t after_id = 0;
     };
 
+    void touch() {
+        stale_ = true;
+        ++revision_;
+    }
     void capture(PartMask parts);
     void closeStep();
     void restore(const Scene& from, PartMask parts);
@@ -109,6 +117,7 @@ private:
     SolveCache cache_;
     const Solution* solution_ = nullptr;
     bool stale_ = true;
+    std::uint64_t revision_ = 0;
     std::size_t routes_solved_ = 0;
 
     std::vector<Step> undo_;

@@ -23,8 +23,8 @@ void drawToolbar(AppState& state) {
         ImGui::SetTooltip("Draw a barrier: click each vertex, double-click or Enter to close, Esc to cancel");
     }
     ImGui::SameLine();
-    if (ImGui::Button(state.doc.scene().site.boundary ? "Redraw boundary" : "+ Boundary")) beginOutline(state, true);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Draw the site's drivable area: the body must keep within it");
+    if (ImGui::Button("+ Boundary")) beginOutline(state, true);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Draw the site's drivable area, replacing any: the body must keep within it");
     ImGui::SameLine();
     const bool can_delete = ui.selection.kind != ItemKind::None;
     if (!can_delete) ImGui::BeginDisabled();
@@ -59,6 +59,9 @@ void drawToolbar(AppState& state) {
     ImGui::Checkbox("Grid", &ui.show_grid);
     ImGui::SameLine();
     ImGui::Checkbox("Arrows", &ui.show_arrows);
+    ImGui::SameLine();
+    ImGui::Checkbox("Envelope", &ui.show_envelope);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("The region each route's body sweeps, forwards and in reverse");
 }
 
 }  // namespace haulpath::ui

@@ -7,6 +7,7 @@
 
 #include <imgui.h>
 
+#include "envelope_drawing.h"
 #include "file_browser.h"
 #include "haulpath/scene/sensitivity.h"
 #include "handles.h"
@@ -87,6 +88,7 @@ struct UiState {
     OutlineTool outline_tool;
     OutlineMove outline_move;
     bool show_envelope = false;  // the bodies' swept envelopes around the paths
+    EnvelopeCache envelopes;
     std::string status;        // one line at the foot of the canvas
     bool recovery_offered = false;  // a recovery copy awaits the user's answer
     SensitivityView sensitivity;

@@ -4,20 +4,19 @@
 // that break through its berm). Prints them as the `barriers` and
 // `site.boundary` of a project file, for assets/demo/demo.json.
 //
-//   c++ -std=c++17 -O2 -I/usr/include/polyclipping make_demo_barriers.cpp -lpolyclipping
-//   ./a.out > barriers.json
+//   cmake --build build --target demo-barriers
 //
 // Curves become chords with their vertices on the curve: a barrier's chords are
 // pushed out to enclose its arcs, the boundary's lie inside the pad's, so both
 // err on the side of the truck keeping clear.
-#include <clipper.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
 
 #include "demo_site_layout.h"
+
+#include <clipper.hpp>
 
 namespace {
 
