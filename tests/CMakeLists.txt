@@ -126,7 +126,9 @@ if(TARGET haulpath_offscreen_sanitized)
   haulpath_uses_site_images(test_render_site_images)
   # Never run by ctest: rewrites tests/data/golden/*.png from this build.
   add_custom_target(update-goldens
-    COMMAND ${CMAKE_COMMAND} -E env HAULPATH_UPDATE_GOLDENS=1 $<TARGET_FILE:test_render_golden> --test-case=*golden*
+    COMMAND ${CMAKE_COMMAND} -E env HAULPATH_UPDATE_GOLDENS=1
+            "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_osmesa.supp"
+            $<TARGET_FILE:test_render_golden> --test-case=*golden*
     DEPENDS test_render_golden
     COMMENT "Rewriting tests/data/golden/*.png; look at each before committing")
 endif()
