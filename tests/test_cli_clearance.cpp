@@ -69,7 +69,10 @@ TEST_CASE("a barrier 10 m east of the straight run: 6.2 m of clearance, no confl
     const CliResult csv = run_cli({"solve", run.path.string(), "--format", "csv"});
     REQUIRE(csv.exit_code == 0);
     CHECK(csv.out.find("clearance_m,clearance_to,clear") != std::string::npos);
-    CHECK(csv.out.find(",6.2,Stockpile,yes") != std::string::npos);
+    const std::size_t field = csv.out.find(",Stockpile,yes");
+    REQUIRE(field != std::string::npos);
+    const std::size_t start = csv.out.rfind(',', field - 1) + 1;
+    CHECK(std::stod(csv.out.substr(start, field - start)) == doctest::Approx(6.2));
 
     const CliResult table = run_cli({"solve", run.path.string()});
     REQUIRE(table.exit_code == 0);
@@ -91,9 +94,13 @@ TEST_CASE("a barrier 4.5 m east: 0.7 m, inside the 1 m margin, is a conflict and
     REQUIRE(c["conflicts"].size() >= 1);
     CHECK(c["conflicts"][0]["barrier"] == "Stockpile");
     CHECK(c["conflicts"][0]["clearance_m"].get<double>() == doctest::Approx(0.7));
-    // First nearest where the body's front corner, 9.9 m ahead of the rear axle,
-    // comes level with the barrier's south edge (y = -150 m): 200 - 150 - 9.9 m in.
-    CHECK(c["conflicts"][0]["at_m"].get<double>() == doctest::Approx(40.1));
+    // The body's side runs 0.7 m from the barrier's west edge from where its front
+    // corner, 9.9 m ahead of the rear axle, comes level with the south edge
+    // (y = -150 m, 200 - 150 - 9.9 m in) to where its rear corner, 3 m behind,
+    // leaves the north edge (y = -60 m, 143 m in): the nearest is on that stretch.
+    CHECK(c["conflicts"][0]["at_m"].get<double>() >= 40.1 - 1e-6);
+    CHECK(c["conflicts"][0]["at_m"].get<double>() <= 143.0 + 1e-6);
+    CHECK(c["conflicts"][0]["section"] == "inbound");
     CHECK(turntable_of(b)["time_s"].get<double>() == doctest::Approx(turntable_of(a)["time_s"].get<double>()));
 
     const CliResult csv = run_cli({"solve", near.path.string(), "--format", "csv"});

@@ -181,7 +181,9 @@ TEST_CASE("the DXF's barriers and boundary are closed polylines of the scene's v
     CHECK(boundary[0]->vertices.size() == 4);
 
     // Without them, no such layers.
-    const Scene plain = load_project(std::string(HAULPATH_ASSETS_DIR) + "/demo/demo.json").scene;
+    Scene plain = load_project(std::string(HAULPATH_ASSETS_DIR) + "/demo/demo.json").scene;
+    plain.barriers.clear();
+    plain.site.boundary.reset();
     layers.clear();
     read_entities(export_dxf(plain, solve(plain)), layers, units);
     CHECK(std::find(layers.begin(), layers.end(), "BARRIERS") == layers.end());

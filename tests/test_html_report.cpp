@@ -138,7 +138,7 @@ TEST_CASE("headless Chromium draws the report: site, every route's colour, the h
     const std::string pdf_bytes = read_file(pdf);
     const size_t pages = count(pdf_bytes, "/Type /Page") - count(pdf_bytes, "/Type /Pages");
     CHECK(pages >= 2);
-    CHECK(pages <= 6);
+    CHECK(pages <= 7);  // the demo with its clearance section: a page more than without barriers
     fs::remove_all(dir);
 }
 

@@ -148,11 +148,31 @@ ImVec2 labelPlace(const Polygon& outline, const View& view) {
     return view.worldToScreen(mean);
 }
 
-void drawBarrier(ImDrawList* draw, const View& view, const Barrier& barrier, bool selected, long& budget) {
+// A translucent fill of convex pieces that abut, drawn unfeathered so their
+// shared edges leave no seams.
+void fill(ImDrawList* draw, const View& view, const std::vector<Trapezoid>& pieces, const ScreenBox& view_box,
+          ImU32 colour) {
+    const ImDrawListFlags flags = draw->Flags;
+    draw->Flags &= ~ImDrawListFlags_AntiAliasedFill;
+    for (const Trapezoid& t : pieces) {
+        const std::array<Vec2, 4> corners = t.corners();
+        std::vector<ScreenPoint> screen;
+        for (const Vec2& c : corners) screen.push_back(view.worldToScreenExact(c));
+        if (!overlaps(boundsOf(screen), view_box)) continue;
+        ImVec2 quad[4];
+        for (int i = 0; i < 4; ++i) quad[i] = ImVec2(static_cast<float>(screen[i].x_px), static_cast<float>(screen[i].y_px));
+        draw->AddConvexPolyFilled(quad, 4, colour);
+    }
+    draw->Flags = flags;
+}
+
+void drawBarrier(ImDrawList* draw, const View& view, const Barrier& barrier, const std::vector<Trapezoid>& pieces,
+                 bool selected, long& budget) {
     const std::vector<ScreenPoint> points = toScreen(view, barrier.vertices);
     const ScreenBox bounds = boundsOf(points);
     const ScreenBox view_box = viewportBox(view, 4.0);
     if (points.size() < 3 || !overlaps(bounds, view_box)) return;
+    fill(draw, view, pieces, view_box, barrierColour(barrier.kind, selected ? 110 : 70));
     hatch(draw, points, bounds, view_box, barrierColour(barrier.kind, selected ? 220 : 150), budget);
     const ImU32 edge = selected ? IM_COL32(255, 255, 255, 255) : barrierColour(barrier.kind);
     for (std::size_t i = 0, j = points.size() - 1; i < points.size(); j = i++) {
@@ -196,14 +216,21 @@ ImU32 barrierColour(BarrierKind kind, int alpha) {
     return IM_COL32(215, 120, 200, alpha);
 }
 
-void drawOutlines(ImDrawList* draw, const View& view, const Scene& scene, const Selection& selection) {
+void drawOutlines(ImDrawList* draw, const View& view, const Scene& scene, const Selection& selection,
+                  OutlineFills& fills, std::uint64_t revision) {
+    if (fills.revision != revision || fills.barriers.size() != scene.barriers.size()) {
+        fills.revision = revision;
+        fills.barriers.clear();
+        for (const Barrier& b : scene.barriers) fills.barriers.push_back(trapezoids({b.vertices}));
+    }
     const bool outline_selected = selection.kind == ItemKind::Outline;
     if (scene.site.boundary) {
         drawBoundary(draw, view, *scene.site.boundary, outline_selected && selection.index == kBoundary);
     }
     long budget = kHatchBudget;
     for (std::size_t i = 0; i < scene.barriers.size(); ++i) {
-        drawBarrier(draw, view, scene.barriers[i], outline_selected && selection.index == static_cast<int>(i), budget);
+        drawBarrier(draw, view, scene.barriers[i], fills.barriers[i],
+                    outline_selected && selection.index == static_cast<int>(i), budget);
     }
 }
 

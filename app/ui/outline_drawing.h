@@ -6,13 +6,24 @@
 // bounded number of vertices.
 #include <imgui.h>
 
+#include <cstdint>
+#include <vector>
+
+#include "haulpath/geom/trapezoids.h"
 #include "haulpath/scene/scene.h"
 #include "selection.h"
 #include "view.h"
 
 namespace haulpath::ui {
 
-void drawOutlines(ImDrawList* draw, const View& view, const Scene& scene, const Selection& selection);
+// The barriers' fills as convex pieces, made again only when the scene changes.
+struct OutlineFills {
+    std::uint64_t revision = ~std::uint64_t{0};  // the document's, when they were made
+    std::vector<std::vector<Trapezoid>> barriers;
+};
+
+void drawOutlines(ImDrawList* draw, const View& view, const Scene& scene, const Selection& selection,
+                  OutlineFills& fills, std::uint64_t revision);
 
 // An outline being drawn by the "+ Barrier" or "+ Boundary" tool, with the
 // rubber band from its last vertex to the cursor.

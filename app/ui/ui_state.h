@@ -9,6 +9,7 @@
 
 #include "envelope_drawing.h"
 #include "file_browser.h"
+#include "outline_drawing.h"
 #include "haulpath/scene/sensitivity.h"
 #include "handles.h"
 #include "haulpath/geom/polygon.h"
@@ -89,6 +90,7 @@ struct UiState {
     OutlineMove outline_move;
     bool show_envelope = false;  // the bodies' swept envelopes around the paths
     EnvelopeCache envelopes;
+    OutlineFills outline_fills;
     std::string status;        // one line at the foot of the canvas
     bool recovery_offered = false;  // a recovery copy awaits the user's answer
     SensitivityView sensitivity;
