@@ -303,6 +303,15 @@ const char* unit_name(long code) {
     }
 }
 
+// An R12 POLYLINE read so far: its VERTEX entities follow it up to its SEQEND.
+// At namespace scope, so that std::optional may build one inside OutlineReader.
+struct Polyline {
+    CadSource source;
+    std::string problem;
+    std::string text;
+    std::size_t vertices = 0;
+};
+
 class OutlineReader {
 public:
     OutlineReader(const std::string& label, const DxfReadOptions& options) : label_(label), options_(options) {}
@@ -590,13 +599,6 @@ private:
         }
         return made;
     }
-
-    struct Polyline {
-        CadSource source;
-        std::string problem;
-        std::string text;
-        std::size_t vertices = 0;
-    };
 
     const std::string& label_;
     const DxfReadOptions& options_;
