@@ -15,35 +15,18 @@
 #include <string>
 #include <vector>
 
+#include "temp_dir.h"
 #include "haulpath/io/atomic_file.h"
 
 namespace {
 
 namespace fs = std::filesystem;
+using haulpath::test::TempDir;
 using haulpath::FileWriteError;
 using haulpath::same_file;
 using haulpath::write_file_atomically;
 using haulpath::write_files_atomically;
 
-class TempDir {
-public:
-    TempDir() {
-        std::string pattern = (fs::temp_directory_path() / "haulpath-atomic-XXXXXX").string();
-        REQUIRE(::mkdtemp(pattern.data()) != nullptr);
-        path_ = pattern;
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-    ~TempDir() {
-        std::error_code error;
-        fs::remove_all(path_, error);
-    }
-    std::string operator/(const std::string& name) const { return (path_ / name).string(); }
-    const fs::path& path() const { return path_; }
-
-private:
-    fs::path path_;
-};
 
 std::vector<std::string> entries(const fs::path& directory) {
     std::vector<std::string> names;
@@ -88,7 +71,7 @@ pid_t dead_pid() {
 }  // namespace
 
 TEST_CASE("a write keeps the file's mode, or follows the umask for a new file") {
-    TempDir dir;
+    TempDir dir("haulpath-atomic");
     const std::string path = dir / "out.csv";
     const mode_t old_mask = ::umask(027);
     write_file_atomically(path, "one", "write");
@@ -103,7 +86,7 @@ TEST_CASE("a write keeps the file's mode, or follows the umask for a new file") 
 }
 
 TEST_CASE("a symbolic link is followed: the link stays and the file it names changes") {
-    TempDir dir;
+    TempDir dir("haulpath-atomic");
     fs::create_directory(dir / "real");
     write_plain(dir / "real/site.json", "old");
     REQUIRE(::chmod((dir / "real/site.json").c_str(), 0640) == 0);
@@ -132,7 +115,7 @@ TEST_CASE("a symbolic link is followed: the link stays and the file it names cha
 }
 
 TEST_CASE("a failed write says PATH: cannot VERB: reason and leaves nothing behind") {
-    TempDir dir;
+    TempDir dir("haulpath-atomic");
     const std::string missing = dir / "missing/out.dxf";
     CHECK(error_of(missing, "x") == missing + ": cannot write: No such file or directory");
     CHECK(error_of(missing, "x", "save") == missing + ": cannot save: No such file or directory");
@@ -155,7 +138,7 @@ TEST_CASE("a failed write says PATH: cannot VERB: reason and leaves nothing behi
 }
 
 TEST_CASE("several files are written all or none") {
-    TempDir dir;
+    TempDir dir("haulpath-atomic");
     write_plain(dir / "good.csv", "old csv");
     const std::string bad = dir / "nodir/x.json";
     std::string message;
@@ -180,7 +163,7 @@ TEST_CASE("several files are written all or none") {
 }
 
 TEST_CASE("same_file compares the files, not the spellings") {
-    TempDir dir;
+    TempDir dir("haulpath-atomic");
     fs::create_directory(dir / "sub");
     write_plain(dir / "a.json", "{}");
     fs::create_symlink("a.json", dir / "soft.json");
@@ -203,7 +186,7 @@ TEST_CASE("same_file compares the files, not the spellings") {
 }
 
 TEST_CASE("temporaries of dead writers are removed on the next write, and nothing else") {
-    TempDir dir;
+    TempDir dir("haulpath-atomic");
     const std::string target = dir / "site.json";
     write_plain(target, "old");
     const std::string dead = std::to_string(dead_pid());

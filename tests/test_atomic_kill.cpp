@@ -18,11 +18,13 @@
 #include <string>
 #include <vector>
 
+#include "temp_dir.h"
 #include "haulpath/io/atomic_file.h"
 
 namespace {
 
 namespace fs = std::filesystem;
+using haulpath::test::TempDir;
 using Clock = std::chrono::steady_clock;
 
 constexpr int kKills = 300;
@@ -31,25 +33,6 @@ constexpr int kMinKills = 60;
 constexpr unsigned kSeed = 20261216;
 constexpr const char* kTempPrefix = ".site.json.tmp-";
 
-class TempDir {
-public:
-    TempDir() {
-        std::string pattern = (fs::temp_directory_path() / "haulpath-kill-XXXXXX").string();
-        REQUIRE(::mkdtemp(pattern.data()) != nullptr);
-        path_ = pattern;
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-    ~TempDir() {
-        std::error_code error;
-        fs::remove_all(path_, error);
-    }
-    std::string operator/(const std::string& name) const { return (path_ / name).string(); }
-    const fs::path& path() const { return path_; }
-
-private:
-    fs::path path_;
-};
 
 // In one read: a byte at a time is slow under the sanitizers, at megabytes a kill.
 std::string read_text(const std::string& path) {
@@ -105,7 +88,7 @@ int in_child(Write write, pid_t* pid = nullptr) {
 }  // namespace
 
 TEST_CASE("a writer killed at any moment leaves the whole old file or the whole new one") {
-    TempDir dir;
+    TempDir dir("haulpath-kill");
     const std::string target = dir / "site.json";
     const std::string first = contents(3u << 20, 1), second = contents(2u << 20, 2);
     haulpath::write_file_atomically(target, first, "save");

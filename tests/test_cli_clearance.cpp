@@ -4,7 +4,6 @@
 // 3.8 m all the way (Table 1's truck is 7.6 m wide). A barrier whose nearest
 // edge is at x = d is d - 3.8 m from the body.
 #include <doctest/doctest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -12,6 +11,7 @@
 #include <string>
 
 #include "cli_runner.h"
+#include "temp_dir.h"
 
 namespace {
 
@@ -22,13 +22,10 @@ using haulpath::test::CliResult;
 
 // The straight run with one rectangular barrier east of the path, in a file of its own.
 struct StraightRunWithBarrier {
-    fs::path dir;
-    fs::path path;
+    haulpath::test::TempDir folder{"haulpath-clearance"};
+    fs::path dir = folder.path();
+    fs::path path = dir / "run.json";
     explicit StraightRunWithBarrier(double west_edge_m, double diameter_m = 15.0) {
-        std::string pattern = (fs::temp_directory_path() / "haulpath_clearance_XXXXXX").string();
-        REQUIRE(::mkdtemp(pattern.data()) != nullptr);
-        dir = pattern;
-        path = dir / "run.json";
         std::ifstream in(fixture("straight_run.json"));
         nlohmann::json project = nlohmann::json::parse(in);
         project["barriers"] = {{{"name", "Stockpile"},
@@ -40,10 +37,6 @@ struct StraightRunWithBarrier {
                                   {{"x_m", west_edge_m}, {"y_m", -60.0}}}}}};
         project["turntable"]["diameter_m"] = diameter_m;
         std::ofstream(path) << project.dump(2);
-    }
-    ~StraightRunWithBarrier() {
-        std::error_code ignored;
-        fs::remove_all(dir, ignored);
     }
 };
 

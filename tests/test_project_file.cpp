@@ -18,9 +18,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "temp_dir.h"
 #include "haulpath/io/project_file.h"
 
 namespace fs = std::filesystem;
+using haulpath::test::TempDir;
 using namespace haulpath;
 
 namespace {
@@ -224,24 +226,6 @@ Scene round_trip(const Scene& scene) { return parse(serialize_project(scene)).sc
 // Files
 
 // A fresh directory, removed with everything in it.
-class TempDir {
-public:
-    TempDir() {
-        std::string pattern = (fs::temp_directory_path() / "haulpath-test-XXXXXX").string();
-        REQUIRE(::mkdtemp(pattern.data()) != nullptr);
-        path_ = pattern;
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-    ~TempDir() {
-        std::error_code error;
-        fs::remove_all(path_, error);
-    }
-    const fs::path& path() const { return path_; }
-
-private:
-    fs::path path_;
-};
 
 std::vector<std::string> entries(const fs::path& directory) {
     std::vector<std::string> names;
