@@ -47,6 +47,7 @@ set(HAULPATH_CORE_SOURCES
   src/scene/scene.cpp
   src/scene/scene_edits.cpp
   src/scene/sensitivity.cpp
+  src/scene/side_by_side.cpp
   src/scene/solution.cpp
   src/scene/solve.cpp
   src/scene/solve_cache.cpp

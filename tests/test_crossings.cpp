@@ -96,6 +96,46 @@ void check_against_brute_force(const Scene& scene, CrossingVariant variant) {
             }));
         }
     }
+    // Every side-by-side stretch is one: its trucks' centrelines, densely
+    // sampled, come no nearer than it says and are nearer than the width at
+    // its middle.
+    const auto sections_of = [&](int route) -> const std::vector<Section>& {
+        return (variant == CrossingVariant::Turntable ? solution.routes[route].turntable
+                                                      : solution.routes[route].reverse).sections;
+    };
+    std::vector<std::vector<test::Chord>> dense(solution.routes.size());
+    const auto distance_to = [&](Vec2 p, int route) {
+        if (dense[route].empty())
+            for (const Section& s : sections_of(route))
+                for (const test::Chord& c : test::chords(s.path, 0.05)) dense[route].push_back(c);
+        double best_m = INFINITY;
+        for (const test::Chord& c : dense[route]) {
+            const double ux = c.b.x_m - c.a.x_m, uy = c.b.y_m - c.a.y_m, len2 = ux * ux + uy * uy;
+            const double t = len2 > 0.0 ? std::clamp(((p.x_m - c.a.x_m) * ux + (p.y_m - c.a.y_m) * uy) / len2, 0.0, 1.0) : 0.0;
+            best_m = std::min(best_m, std::hypot(p.x_m - c.a.x_m - t * ux, p.y_m - c.a.y_m - t * uy));
+        }
+        return best_m;
+    };
+    const auto trip_point = [&](int route, double along_m) {
+        for (const Section& s : sections_of(route)) {
+            if (along_m <= s.path.length_m()) return s.path.pose_at(along_m).position();
+            along_m -= s.path.length_m();
+        }
+        return sections_of(route).back().path.end_pose().position();
+    };
+    int side_by_side = 0;
+    for (const SharedStretch& s : found.shared) {
+        if (!s.side_by_side) continue;
+        ++side_by_side;
+        CHECK(s.length_m() > 0.0);
+        CHECK(distance_to(trip_point(s.route_a, 0.5 * (s.from_a_m + s.to_a_m)), s.route_b) < scene.truck.body_width_m);
+        double least_m = INFINITY;
+        for (double along_m = s.from_a_m; along_m <= s.to_a_m; along_m += 0.25)
+            least_m = std::min(least_m, distance_to(trip_point(s.route_a, along_m), s.route_b));
+        CHECK(s.gap_m <= least_m + 0.05);
+        CHECK(s.gap_m >= least_m - 0.3);
+    }
+    CHECK(found.side_by_side == side_by_side);
     for (int count : found.per_route) sum += count;
     CHECK(sum == 2 * static_cast<int>(found.crossings.size()));
     CHECK(found.flagged == std::count_if(found.crossings.begin(), found.crossings.end(),
@@ -199,4 +239,105 @@ TEST_CASE("min_crossing_angle_deg: 70 when absent, 0 to 90, saved and read back"
     Scene scene;
     scene.solver.min_crossing_angle_deg = 62.5;
     CHECK(parse_project(serialize_project(scene), "p.json", ".").scene.solver.min_crossing_angle_deg == 62.5);
+}
+
+namespace {
+
+// A route whose turntable trip is the one given section.
+RouteResult route_on(const std::string& name, const Path& path) {
+    RouteResult r;
+    r.pair = name;
+    r.dump = name;
+    Section s;
+    s.path = path;
+    r.turntable.sections = {s};
+    return r;
+}
+
+Path straight(Pose start, double length_m) {
+    Path p;
+    p.start = start;
+    p.turning_radius_m = 20.0;
+    p.push(Steer::Straight, Gear::Forward, length_m);
+    return p;
+}
+
+Path arc(Pose start, double radius_m, Steer side, double length_m) {
+    Path p;
+    p.start = start;
+    p.turning_radius_m = radius_m;
+    p.push(side, Gear::Forward, length_m);
+    return p;
+}
+
+std::vector<SharedStretch> alongside(const Scene& scene, const Solution& solution) {
+    std::vector<SharedStretch> out;
+    for (const SharedStretch& s : route_crossings(scene, solution, CrossingVariant::Turntable).shared)
+        if (s.side_by_side) out.push_back(s);
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("side by side: trucks whose bodies would overlap without their paths meeting") {
+    Scene scene;  // no pairs or dumps by these names: no shared points
+    scene.truck.body_width_m = 7.6;
+    SUBCASE("two straights 3 m apart, driven towards each other, over 150 m") {
+        Solution solution;
+        solution.routes = {route_on("A", straight({-100.0, 0.0, 0.0}, 200.0)),
+                           route_on("B", straight({50.0, 3.0, kPi}, 300.0))};
+        const std::vector<SharedStretch> found = alongside(scene, solution);
+        REQUIRE(found.size() == 1);
+        // A is beside B from x = -100 (B's end at x = -250 is past it) to x = 50
+        // (B's start), and within the width a little past it: sqrt(7.6^2 - 3^2).
+        const double past_m = std::sqrt(7.6 * 7.6 - 9.0);
+        CHECK(std::fabs(found[0].from_a_m - (0.0)) <= 1e-9);
+        CHECK(std::fabs(found[0].to_a_m - (150.0 + past_m)) <= 0.05);
+        CHECK(found[0].gap_m == doctest::Approx(3.0));
+        CHECK_FALSE(found[0].same_direction);
+        CHECK(route_crossings(scene, solution, CrossingVariant::Turntable).side_by_side == 1);
+        // Further apart than the width: none.
+        solution.routes[1] = route_on("B", straight({50.0, 8.0, kPi}, 300.0));
+        CHECK(alongside(scene, solution).empty());
+    }
+    SUBCASE("concentric arcs 4 m apart, the same way round") {
+        Solution solution;
+        // A quarter turn left about the origin at 20 m, another at 24 m.
+        solution.routes = {route_on("A", arc({20.0, 0.0, kHalfPi}, 20.0, Steer::Left, 20.0 * kHalfPi)),
+                           route_on("B", arc({24.0, 0.0, kHalfPi}, 24.0, Steer::Left, 24.0 * kHalfPi))};
+        const std::vector<SharedStretch> found = alongside(scene, solution);
+        REQUIRE(found.size() == 1);
+        CHECK(std::fabs(found[0].length_m() - (20.0 * kHalfPi)) <= 0.05);
+        CHECK(found[0].gap_m == doctest::Approx(4.0).epsilon(1e-3));
+        CHECK(found[0].same_direction);
+    }
+    SUBCASE("a path that stops short of another, square to it: the bodies still meet") {
+        Solution solution;
+        solution.routes = {route_on("A", straight({-100.0, 0.0, 0.0}, 200.0)),
+                           route_on("B", straight({0.0, 5.0, kHalfPi}, 100.0))};
+        const std::vector<SharedStretch> found = alongside(scene, solution);
+        REQUIRE(found.size() == 1);
+        // Within 7.6 m of B's first point (0, 5): |x| < sqrt(7.6^2 - 5^2).
+        const double half_m = std::sqrt(7.6 * 7.6 - 25.0);
+        CHECK(std::fabs(found[0].from_a_m - (100.0 - half_m)) <= 0.05);
+        CHECK(std::fabs(found[0].to_a_m - (100.0 + half_m)) <= 0.05);
+        CHECK(found[0].gap_m == doctest::Approx(5.0).epsilon(1e-3));
+    }
+    SUBCASE("paths that cross: a crossing, not a side-by-side stretch") {
+        Solution solution;
+        solution.routes = {route_on("A", straight({-100.0, 0.0, 0.0}, 200.0)),
+                           route_on("B", straight({-100.0, -10.0, 0.2}, 200.0))};
+        const RouteCrossings found = route_crossings(scene, solution, CrossingVariant::Turntable);
+        CHECK(found.crossings.size() == 1);
+        CHECK(found.side_by_side == 0);
+    }
+    SUBCASE("one lane out of a point both routes pass, driven the same way: a queue, not a conflict") {
+        scene.pairs = {{"A", {-100.0, 0.0, 0.0}, {-100.0, 50.0, kPi}}};
+        Solution solution;
+        // Both leave A's entry, 2 m apart in heading... one straight on, the
+        // other a gentle turn away.
+        solution.routes = {route_on("A", straight({-100.0, 0.0, 0.0}, 200.0)),
+                           route_on("A", arc({-100.0, 0.0, 0.0}, 300.0, Steer::Left, 200.0))};
+        CHECK(alongside(scene, solution).empty());
+    }
 }

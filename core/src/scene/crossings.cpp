@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "haulpath/geom/path_crossings.h"
+#include "side_by_side.h"
 
 namespace haulpath {
 namespace {
@@ -31,6 +32,8 @@ struct Trip {
     const VariantResult* variant = nullptr;
     std::vector<double> offset_m;  // where each section starts along the trip
     std::vector<Box> boxes;
+    Box box;
+    Trace trace;
 };
 
 Trip trip_of(const VariantResult& variant) {
@@ -40,6 +43,10 @@ Trip trip_of(const VariantResult& variant) {
     for (const Section& s : variant.sections) {
         t.offset_m.push_back(along_m);
         t.boxes.push_back(box_of(s.path));
+        t.box.x0 = std::min(t.box.x0, t.boxes.back().x0);
+        t.box.y0 = std::min(t.box.y0, t.boxes.back().y0);
+        t.box.x1 = std::max(t.box.x1, t.boxes.back().x1);
+        t.box.y1 = std::max(t.box.y1, t.boxes.back().y1);
         along_m += s.path.length_m();
     }
     return t;
@@ -66,18 +73,88 @@ bool near_any(Vec2 at, const std::vector<Vec2>& points, double within_m) {
     return std::any_of(points.begin(), points.end(), [&](Vec2 p) { return norm(at - p) <= within_m; });
 }
 
+Box grown(Box b, double by_m) { return {b.x0 - by_m, b.y0 - by_m, b.x1 + by_m, b.y1 + by_m}; }
+
+struct Span {
+    double from_a_m, to_a_m, lo_b_m, hi_b_m;  // along each route's trip
+};
+
+// The side-by-side stretches of routes i and j: runs of i's trace nearer j's
+// than the truck's width, less those that hold a meeting of the two (that is
+// a crossing, or a join, counted as such) or a stretch on one trace, each cut
+// where it comes within a truck length of a point both pass; a piece driven
+// the same way next to such a point is one lane into it.
+void add_side_by_side(const Trip& a, const Trip& b, int i, int j, double width_m, const std::vector<Vec2>& shared,
+                      double queue_m, const std::vector<double>& met_along_a_m, const std::vector<Span>& stretches,
+                      std::vector<SharedStretch>& out) {
+    if (a.trace.empty() || b.trace.empty() || !grown(a.box, width_m).meets(b.box)) return;
+    const Trace& t = a.trace;
+    for (const Alongside& run : alongside_runs(t, b.trace, width_m)) {
+        const double from_m = run.from_m, to_m = run.to_m;
+        const double slack_m = kAlongsideStepM;
+        const bool holds_meeting = std::any_of(met_along_a_m.begin(), met_along_a_m.end(), [&](double m) {
+            return m >= from_m - slack_m && m <= to_m + slack_m;
+        });
+        const bool holds_stretch = std::any_of(stretches.begin(), stretches.end(), [&](const Span& s) {
+            return s.from_a_m <= to_m + slack_m && s.to_a_m >= from_m - slack_m;
+        });
+        if (holds_meeting || holds_stretch) continue;
+        int k = run.first;
+        while (k <= run.last) {
+            if (near_any(t.at[k], shared, queue_m)) {
+                ++k;
+                continue;
+            }
+            const int first = k;
+            while (k + 1 <= run.last && !near_any(t.at[k + 1], shared, queue_m)) ++k;
+            const int last = k++;
+            const bool by_queue = (first > run.first) || (last < run.last);
+            if (last == first || (run.same_direction && by_queue)) continue;
+            SharedStretch s;
+            s.route_a = i;
+            s.route_b = j;
+            s.section_a = t.section[first];
+            s.section_b = run.section_b;
+            // A piece's ends are the run's where it was not cut.
+            s.from_a_m = first == run.first ? run.from_m : t.along_m[first];
+            s.to_a_m = last == run.last ? run.to_m : t.along_m[last];
+            s.from = first == run.first ? run.from : t.at[first];
+            s.to = last == run.last ? run.to : t.at[last];
+            s.same_direction = run.same_direction;
+            s.side_by_side = true;
+            s.gap_m = run.gap_m;
+            out.push_back(s);
+        }
+    }
+}
+
 }  // namespace
 
 RouteCrossings route_crossings(const Scene& scene, const Solution& solution, CrossingVariant variant) {
     RouteCrossings out;
     const std::size_t n = solution.routes.size();
+    out.min_angle_deg = scene.solver.min_crossing_angle_deg;
+    if (n > kCrossingsMaxRoutes) {
+        out.not_found = "not looked for: " + std::to_string(n) + " routes, more than the " +
+                        std::to_string(kCrossingsMaxRoutes) + " whose crossings are found on every solve";
+        return out;
+    }
     out.per_route.assign(n, 0);
+    out.per_route_flagged.assign(n, 0);
+    out.per_route_shared.assign(n, 0);
     std::vector<Trip> trips(n);
+    double total_m = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
         const RouteResult& r = solution.routes[i];
         const VariantResult& v = variant == CrossingVariant::Turntable ? r.turntable : r.reverse;
-        if (v.solved()) trips[i] = trip_of(v);
+        if (!v.solved()) continue;
+        trips[i] = trip_of(v);
+        total_m += trips[i].offset_m.empty() ? 0.0 : trips[i].offset_m.back() + v.sections.back().path.length_m();
     }
+    const double width_m = scene.truck.body_width_m;
+    const double step_m = std::max(kAlongsideStepM, total_m / kAlongsideMaxPoints);
+    for (Trip& t : trips)
+        if (t.variant) t.trace = trace_of(*t.variant, step_m);
     const double queue_m = scene.truck.body_length_m;
     const double min_angle_deg = scene.solver.min_crossing_angle_deg;
     for (std::size_t i = 0; i < n; ++i) {
@@ -91,15 +168,14 @@ RouteCrossings route_crossings(const Scene& scene, const Solution& solution, Cro
             // not: a meeting at a shared stretch's end is where the two paths
             // join or leave it, not a crossing.
             std::vector<RouteCrossing> meetings;
-            struct Span {
-                double from_a_m, to_a_m, lo_b_m, hi_b_m;  // along each route's trip
-            };
+            std::vector<double> met_along_a_m;  // every meeting, near a shared point or not
             std::vector<Span> stretches;
             for (std::size_t p = 0; p < sa.size(); ++p) {
                 for (std::size_t q = 0; q < sb.size(); ++q) {
                     if (!trips[i].boxes[p].meets(trips[j].boxes[q])) continue;
                     const PathCrossings found = path_crossings(sa[p].path, sb[q].path);
                     for (const PathMeeting& m : found.meetings) {
+                        met_along_a_m.push_back(trips[i].offset_m[p] + m.along_a_m);
                         if (near_any(m.at, shared, queue_m)) continue;
                         RouteCrossing c;
                         c.route_a = static_cast<int>(i);
@@ -151,6 +227,8 @@ RouteCrossings route_crossings(const Scene& scene, const Solution& solution, Cro
                 if (!on_stretch && !again) kept.push_back(c);
             }
             out.crossings.insert(out.crossings.end(), kept.begin(), kept.end());
+            add_side_by_side(trips[i], trips[j], static_cast<int>(i), static_cast<int>(j), width_m, shared, queue_m,
+                             met_along_a_m, stretches, out.shared);
         }
     }
     std::stable_sort(out.crossings.begin(), out.crossings.end(), [](const RouteCrossing& x, const RouteCrossing& y) {
@@ -161,7 +239,15 @@ RouteCrossings route_crossings(const Scene& scene, const Solution& solution, Cro
     for (const RouteCrossing& c : out.crossings) {
         ++out.per_route[c.route_a];
         ++out.per_route[c.route_b];
-        if (c.flagged) ++out.flagged;
+        if (!c.flagged) continue;
+        ++out.flagged;
+        ++out.per_route_flagged[c.route_a];
+        ++out.per_route_flagged[c.route_b];
+    }
+    for (const SharedStretch& s : out.shared) {
+        ++out.per_route_shared[s.route_a];
+        ++out.per_route_shared[s.route_b];
+        if (s.side_by_side) ++out.side_by_side;
     }
     return out;
 }

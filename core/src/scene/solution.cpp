@@ -15,6 +15,10 @@ const char* section_name(SectionKind kind) {
     return "outbound";
 }
 
+const char* crossing_variant_words(CrossingVariant variant) {
+    return variant == CrossingVariant::Turntable ? "with a turntable" : "reversing";
+}
+
 std::string planning_text(const VariantPlanning& planning) {
     switch (planning.status) {
         case PlanStatus::Direct: return "direct";

@@ -1,5 +1,6 @@
 #include "haulpath/scene/solve.h"
 
+#include "haulpath/scene/crossings.h"
 #include "haulpath/scene/route.h"
 
 namespace haulpath {
@@ -31,15 +32,21 @@ AnnualSaving annual_saving(const std::vector<RouteResult>& routes, const Operati
     return annual;
 }
 
+void complete_solution(const Scene& scene, Solution& solution) {
+    solution.currency = scene.costs.currency;
+    solution.annual = annual_saving(solution.routes, scene.operations, scene.costs);
+    solution.turntable_fit = turntable_fit(scene.truck, scene.turntable);
+    solution.turntable_crossings = route_crossings(scene, solution, CrossingVariant::Turntable);
+    solution.reverse_crossings = route_crossings(scene, solution, CrossingVariant::Reverse);
+}
+
 Solution solve(const Scene& scene, PlanMemo* memo) {
     Solution solution;
-    solution.currency = scene.costs.currency;
     solution.routes.reserve(scene.pairs.size() * scene.dumps.size());
     for (const EntryExitPair& pair : scene.pairs)
         for (const DumpPoint& dump : scene.dumps)
             solution.routes.push_back(solve_route(scene, pair, dump, scene.route_settings(pair.name, dump.name), memo));
-    solution.annual = annual_saving(solution.routes, scene.operations, scene.costs);
-    solution.turntable_fit = turntable_fit(scene.truck, scene.turntable);
+    complete_solution(scene, solution);
     return solution;
 }
 

@@ -58,9 +58,7 @@ const Solution& SolveCache::solve(const Scene& scene) {
         }
     }
     entries_ = std::move(kept);
-    solution_.currency = scene.costs.currency;
-    solution_.annual = annual_saving(solution_.routes, scene.operations, scene.costs);
-    solution_.turntable_fit = turntable_fit(scene.truck, scene.turntable);
+    complete_solution(scene, solution_);
     return solution_;
 }
 

@@ -155,11 +155,68 @@ struct TurntableFit {
 
 TurntableFit turntable_fit(const TruckParams& truck, const TurntableParams& turntable);
 
+enum class CrossingVariant { Turntable, Reverse };
+
+struct RouteCrossing {
+    int route_a = 0, route_b = 0;      // indices into Solution::routes, a < b
+    int section_a = 0, section_b = 0;  // into each variant's sections
+    Vec2 at;
+    double along_a_m = 0.0, along_b_m = 0.0;  // from the start of each route's trip
+    double angle_deg = 0.0;                   // between the tangents' lines, 0 to 90
+    bool touching = false;                    // the paths touch without crossing
+    bool reversing_a = false, reversing_b = false;
+    bool flagged = false;  // below solver.min_crossing_angle_deg
+};
+
+// A stretch where two routes' trucks would meet: on the same line or circle,
+// or side by side, their centrelines nearer than the truck's width so that
+// their bodies overlap (scene/crossings.h).
+struct SharedStretch {
+    int route_a = 0, route_b = 0;
+    int section_a = 0, section_b = 0;     // where the stretch starts
+    double from_a_m = 0.0, to_a_m = 0.0;  // along route a's trip
+    Vec2 from, to;
+    bool same_direction = false;  // both trucks drive it the same way
+    bool side_by_side = false;    // alongside, not on one trace
+    double gap_m = 0.0;           // the least distance between the centrelines
+    double length_m() const { return to_a_m - from_a_m; }
+};
+
+// Where one variant's routes cross and share stretches (scene/crossings.h).
+struct RouteCrossings {
+    std::vector<RouteCrossing> crossings;  // by route pair, then along route a
+    std::vector<SharedStretch> shared;
+    std::vector<int> per_route;            // crossings each route takes part in
+    std::vector<int> per_route_flagged;    // of them, below the rule
+    std::vector<int> per_route_shared;     // shared stretches each route takes part in
+    int flagged = 0;
+    int side_by_side = 0;        // of the shared stretches
+    double min_angle_deg = 0.0;  // the rule they were flagged by
+    // Why the crossings were not looked for (too many routes); empty when
+    // they were, and then the lists are complete.
+    std::string not_found;
+    bool found() const { return not_found.empty(); }
+};
+
 struct Solution {
     std::vector<RouteResult> routes;  // pairs in order, dumps in order within each
     AnnualSaving annual;
     std::string currency;
     TurntableFit turntable_fit;
+    RouteCrossings turntable_crossings, reverse_crossings;
+
+    const RouteCrossings& crossings(CrossingVariant variant) const {
+        return variant == CrossingVariant::Turntable ? turntable_crossings : reverse_crossings;
+    }
+    // Whether the reports show crossings: there are two routes or more, and
+    // their crossings were looked for (solve does; a solution made by hand
+    // may not), or it was said why not.
+    bool shows_crossings() const {
+        return routes.size() >= 2 && (turntable_crossings.per_route.size() == routes.size() || !turntable_crossings.found());
+    }
 };
+
+// "with a turntable" or "reversing".
+const char* crossing_variant_words(CrossingVariant variant);
 
 }  // namespace haulpath

@@ -10,6 +10,10 @@ namespace haulpath {
 // site (solve_route); the solution is the same with or without it.
 Solution solve(const Scene& scene, PlanMemo* memo = nullptr);
 
+// Fills in what follows from the solution's routes: the annual saving, the
+// turntable's fit and where the routes cross in each variant.
+void complete_solution(const Scene& scene, Solution& solution);
+
 // Per-trip savings weighted by each route's share of trips, times the trips a year.
 AnnualSaving annual_saving(const std::vector<RouteResult>& routes, const OperationsParams& ops,
                            const CostRates& rates);
