@@ -15,6 +15,8 @@ set(HAULPATH_UI_SOURCES
   ui/canvas.cpp
   ui/colours.cpp
   ui/conflict_markers.cpp
+  ui/crossing_actions.cpp
+  ui/crossing_markers.cpp
   ui/delete_action.cpp
   ui/envelope_drawing.cpp
   ui/via_knobs.cpp

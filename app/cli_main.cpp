@@ -30,9 +30,11 @@
 #include "haulpath/report/results_csv.h"
 #include "haulpath/report/results_json.h"
 #include "haulpath/report/results_table.h"
+#include "haulpath/report/reduction_report.h"
 #include "haulpath/report/sensitivity_report.h"
 #include "haulpath/scene/barrier_import.h"
 #include "haulpath/scene/ignored_entities.h"
+#include "haulpath/scene/reduce_crossings.h"
 #include "haulpath/scene/sensitivity.h"
 #include "haulpath/scene/solve.h"
 
@@ -157,7 +159,8 @@ std::string render_sensitivity(ReportFormat format, const haulpath::Scene& scene
 }
 
 int run_solve(const Args& args, Streams io) {
-    const ParsedArgs parsed = parse_args(args, {{"--format", true}, {"--sensitivity", false}});
+    const ParsedArgs parsed =
+        parse_args(args, {{"--format", true}, {"--sensitivity", false}, {"--reduce-crossings", false}});
     if (print_command_help(parsed, "solve", io)) return kExitOk;
     const std::string& file = single_positional(parsed, "solve", "FILE");
     // Check the whole command line before the (slower) load, so a typo fails fast.
@@ -165,6 +168,25 @@ int run_solve(const Args& args, Streams io) {
 
     const haulpath::LoadedProject project = haulpath::load_project(file);
     for (const std::string& warning : project.warnings) io.err << "warning: " << warning << '\n';
+    const bool reduce = parsed.options.count("--reduce-crossings") > 0;
+    if (reduce && parsed.options.count("--sensitivity"))
+        throw UsageError("solve: --sensitivity and --reduce-crossings cannot be used together");
+    if (reduce) {
+        // The reduced layout's results, with what the reduction did: in the
+        // table above it, in JSON as "reduction", beside CSV on standard error.
+        const haulpath::CrossingReduction reduction = haulpath::reduce_crossings(project.scene);
+        switch (format) {
+            case ReportFormat::Table:
+                io.out << haulpath::reduction_text(reduction) << '\n' << haulpath::report_table(reduction.after);
+                break;
+            case ReportFormat::Json: io.out << haulpath::reduced_solution_json(reduction); break;
+            case ReportFormat::Csv:
+                io.out << haulpath::report_csv(reduction.after);
+                io.err << haulpath::reduction_text(reduction);
+                break;
+        }
+        return kExitOk;
+    }
     if (parsed.options.count("--sensitivity")) {
         io.out << render_sensitivity(format, project.scene);
     } else {
@@ -426,6 +448,32 @@ int run_import_barriers(const Args& args, Streams io) {
     return kExitOk;
 }
 
+// ---------------------------------------------------------------- reduce-crossings
+
+int run_reduce_crossings(const Args& args, Streams io) {
+    const ParsedArgs parsed = parse_args(args, {{"-o", true}, {"--output", true}});
+    if (print_command_help(parsed, "reduce-crossings", io)) return kExitOk;
+    const std::string& file = single_positional(parsed, "reduce-crossings", "PROJECT");
+    const bool to_file = parsed.options.count("-o") || parsed.options.count("--output");
+    const std::string out = parsed.option_or("-o", parsed.option_or("--output", ""));
+    if (to_file && out.empty()) throw UsageError("option '-o' needs a file name");
+    if (to_file) check_not_project(out, file);
+
+    const haulpath::LoadedProject project = haulpath::load_project(file);
+    for (const std::string& warning : project.warnings) io.err << "warning: " << warning << '\n';
+    const haulpath::CrossingReduction reduction = haulpath::reduce_crossings(project.scene);
+    if (to_file) {
+        haulpath::write_file_atomically(out, haulpath::serialize_project(moved_to(reduction.scene, file, out)), "write");
+        io.out << haulpath::reduction_text(reduction);
+        io.err << "wrote " << out << '\n';
+    } else {
+        // Never over the project: the new project goes to standard output.
+        io.out << haulpath::serialize_project(reduction.scene);
+        io.err << haulpath::reduction_text(reduction);
+    }
+    return kExitOk;
+}
+
 // ---------------------------------------------------------------- commands
 
 int run_help(const Args& args, Streams io);
@@ -438,14 +486,16 @@ struct Command {
 };
 
 const Command kCommands[] = {
-    {"solve", "FILE [--format table|json|csv] [--sensitivity]",
+    {"solve", "FILE [--format table|json|csv] [--sensitivity | --reduce-crossings]",
      "    Solve the project FILE: for every entry/exit pair and dump point, the\n"
      "    path with a turntable and the path reversing in, their time, fuel, tyre\n"
      "    wear and cost, and what the turntable saves per trip and per year.\n"
      "    --format FORMAT  table (default, for a terminal), json or csv\n"
      "    --sensitivity    instead, how the saving moves with the assumptions that\n"
      "                     decide it: the rule set, the minimum reverse straight, a\n"
-     "                     stop to change gear, the reverse and turntable speeds\n",
+     "                     stop to change gear, the reverse and turntable speeds\n"
+     "    --reduce-crossings  the results of the layout with fewer crossings\n"
+     "                     (see reduce-crossings), with what changed and its cost\n",
      run_solve},
     {"export", "FILE [--csv OUT.csv] [--dxf OUT.dxf] [--json OUT.json]",
      "    Solve the project FILE and write the results table as CSV (for Excel\n"
@@ -481,6 +531,18 @@ const Command kCommands[] = {
      "    --boundary-layer NAME  the layer whose one closed outline is the boundary\n"
      "    -o OUT.json            write the project here instead of printing it\n",
      run_import_barriers},
+    {"reduce-crossings", "PROJECT [-o OUT.json]",
+     "    Change the layout to remove crossings between routes below\n"
+     "    solver.min_crossing_angle_deg, and shared stretches, or to raise their\n"
+     "    angles, at the least added cost: other Dubins words, square crossings\n"
+     "    and steps aside held by new waypoints, automatic reverse points moved and\n"
+     "    pinned. Entries, exits, dumps, their waypoints and pinned reverse points\n"
+     "    never move. Says what changed, what it costs per trip and per year, and\n"
+     "    what is left, with why. The new project is printed, or written to\n"
+     "    OUT.json; never over PROJECT.\n"
+     "    -o OUT.json      write the project here (the report then goes to\n"
+     "                     standard output)\n",
+     run_reduce_crossings},
     {"help", "[COMMAND]", "    Show this help, or the help of one command.\n", run_help},
 };
 

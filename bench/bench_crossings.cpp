@@ -1,5 +1,5 @@
 // Crossings between routes (scene/crossings.h): the demo's solved routes in
-// each variant, and a generated site of 100 routes.
+// each variant, and a generated site of 100 routes; and reducing the demo's.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -7,6 +7,7 @@
 
 #include "haulpath/io/project_file.h"
 #include "haulpath/scene/crossings.h"
+#include "haulpath/scene/reduce_crossings.h"
 #include "haulpath/scene/solve.h"
 
 using namespace haulpath;
@@ -36,5 +37,16 @@ void BM_CrossingsHundredRoutes(benchmark::State& state) {
         benchmark::DoNotOptimize(route_crossings(scene, solution, CrossingVariant::Turntable).crossings.size());
 }
 BENCHMARK(BM_CrossingsHundredRoutes)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+namespace {
+
+// Reducing the demo's crossings, as the button and reduce-crossings do.
+void BM_ReduceCrossingsDemo(benchmark::State& state) {
+    const Scene scene = load_project(HAULPATH_DEMO_PROJECT).scene;
+    for (auto _ : state) benchmark::DoNotOptimize(reduce_crossings(scene).changes.size());
+}
+BENCHMARK(BM_ReduceCrossingsDemo)->Unit(benchmark::kMillisecond);
 
 }  // namespace

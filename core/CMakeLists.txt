@@ -43,6 +43,7 @@ set(HAULPATH_CORE_SOURCES
   src/scene/model_notes.cpp
   src/scene/no_path_words.cpp
   src/scene/outline_edits.cpp
+  src/scene/reduce_crossings.cpp
   src/scene/route.cpp
   src/scene/scene.cpp
   src/scene/scene_edits.cpp
@@ -70,6 +71,8 @@ set(HAULPATH_CORE_SOURCES
   src/report/html_sensitivity.cpp
   src/report/html_speed_chart.cpp
   src/report/report_image.cpp
+  src/report/crossing_text.cpp
+  src/report/reduction_report.cpp
   src/report/report_text.cpp
   src/report/results_csv.cpp
   src/report/results_json.cpp

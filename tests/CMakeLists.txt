@@ -45,6 +45,8 @@ set(HAULPATH_TESTS
   test_plan_memo
   test_path_crossings
   test_crossings
+  test_reduce_crossings
+  test_crossing_reports
 )
 
 # Suites whose cases read the large generated site images (below).
@@ -69,6 +71,7 @@ add_dependencies(test_cli haulpath-cli)
 add_dependencies(test_cli_clearance haulpath-cli)
 add_dependencies(test_cli_export haulpath-cli)
 add_dependencies(test_cli_import haulpath-cli)
+add_dependencies(test_reduce_crossings haulpath-cli)
 
 # Large site images, written once a run by the fixture below (tests/test_images.h)
 # into a folder of the build tree and removed after; a test run alone makes
@@ -92,7 +95,8 @@ haulpath_uses_site_images(test_html_report)
 # UI tests: the shared UI with no display (no GL), sanitized like the core.
 if(HAULPATH_BUILD_APP)
   foreach(test test_ui_document test_ui_fields test_ui_view test_ui_editing test_ui_barriers test_ui_files test_ui_calibration
-               test_ui_exports test_ui_solver test_ui_path_drawing test_ui_monkey test_ui_import test_ui_planning)
+               test_ui_exports test_ui_solver test_ui_path_drawing test_ui_monkey test_ui_import test_ui_planning
+               test_ui_crossings)
     add_executable(${test} ${test}.cpp $<TARGET_OBJECTS:haulpath_test_main>)
     target_include_directories(${test} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(${test} PRIVATE haulpath_ui_sanitized doctest::doctest haulpath_warnings)

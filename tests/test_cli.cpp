@@ -178,10 +178,15 @@ TEST_CASE("solve --format csv prints a header with units and three rows a route"
         const CliResult result = run_cli(args);
         CHECK(result.exit_code == 0);
         const std::vector<std::string> lines = lines_of(result.out);
-        REQUIRE(lines.size() == 1 + 4 * 3 + 1);
-        CHECK(lines[0] == "pair,dump,variant,form,rule,length_m,time_s,fuel_l,tyre_mm,cost_AUD");
+        // Then a row for each variant's crossings over all routes.
+        REQUIRE(lines.size() == 1 + 4 * 3 + 1 + 2);
+        CHECK(lines[0] ==
+              "pair,dump,variant,form,rule,length_m,time_s,fuel_l,tyre_mm,cost_AUD,crossings,crossings_flagged,"
+              "shared_stretches");
         CHECK(starts_with(lines[1], "West,Front,turntable,"));
         CHECK(starts_with(lines[13], ",,annual,"));
+        CHECK(starts_with(lines[14], ",,crossings turntable,"));
+        CHECK(starts_with(lines[15], ",,crossings reverse,"));
     }
 }
 
@@ -215,7 +220,7 @@ TEST_CASE("a missing project file exits 2 and names the file") {
 TEST_CASE("a missing site image is a warning, not a failure") {
     const CliResult result = run_cli({"solve", fixture("missing_image.json"), "--format", "csv"});
     CHECK(result.exit_code == 0);
-    CHECK(lines_of(result.out).size() == 1 + 4 * 3 + 1);
+    CHECK(lines_of(result.out).size() == 1 + 4 * 3 + 1 + 2);
     const std::vector<std::string> warnings = lines_of(result.err);
     REQUIRE_FALSE(warnings.empty());
     for (const std::string& line : warnings) CHECK(starts_with(line, "warning: "));

@@ -52,7 +52,7 @@ TEST_CASE("a barrier across the demo's paths: every route plans round it, clear 
     const std::string table = report_table(solution);
     CHECK(table.find("  paths: turntable planned, ") != std::string::npos);
     CHECK(report_json(solution).find("\"status\": \"planned\"") != std::string::npos);
-    CHECK(report_csv(solution).find(",clear,path\n") != std::string::npos);
+    CHECK(report_csv(solution).find(",clear,path,crossings,crossings_flagged,shared_stretches\n") != std::string::npos);
 }
 
 TEST_CASE("with avoid_barriers off the paths are the rules' own, and the barrier is a conflict") {

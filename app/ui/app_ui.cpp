@@ -1,3 +1,4 @@
+#include "crossing_actions.h"
 #include "delete_action.h"
 #include "app_ui.h"
 
@@ -43,6 +44,8 @@ void drawEditMenu(AppState& state) {
     if (ImGui::MenuItem("Delete selected", "Del", false, state.ui.selection.kind != ItemKind::None)) {
         deleteSelection(state);
     }
+    ImGui::Separator();
+    if (ImGui::MenuItem("Reduce crossings", nullptr, false, state.doc.solution().routes.size() >= 2)) reduceCrossings(state);
     ImGui::EndMenu();
 }
 
@@ -201,6 +204,7 @@ void drawApp(AppState& state) {
     if (ImGui::Begin("Speed against time", nullptr, kPanelFlags | ImGuiWindowFlags_NoScrollbar)) drawSpeedProfile(state);
     ImGui::End();
 
+    drawReductionWindow(state);
     drawFileDialogs(state);
     drawRecoveryOffer(state);
 

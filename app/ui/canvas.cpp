@@ -8,6 +8,7 @@
 #include "calibration_tools.h"
 #include "colours.h"
 #include "conflict_markers.h"
+#include "crossing_markers.h"
 #include "envelope_drawing.h"
 #include "haulpath/scene/limits.h"
 #include "haulpath/scene/scene_edits.h"
@@ -384,6 +385,7 @@ void drawCanvas(AppState& state, const CanvasOptions& options) {
         }
     }
     drawConflicts(draw, ui.view, scene, solution, ui.variant);
+    drawCrossings(draw, ui.view, solution, ui.variant);
 
     bool background_hovered = false, background_active = false;
     if (options.interactive) {

@@ -4,25 +4,39 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 #include <vector>
 
+#include "haulpath/report/crossing_text.h"
+
 #include "canvas.h"
+#include "crossing_actions.h"
 #include "colours.h"
 
 namespace haulpath::ui {
 
 namespace {
 
+// Each column's user id, which sorting goes by: the clearance and crossing
+// columns are there only on some sites.
 enum Column {
     kRoute, kTimeTurntable, kTimeReverse, kTimeSaving, kFuelTurntable, kFuelReverse, kFuelSaving,
-    kTyreSaving, kCostSaving, kColumnCount,
+    kTyreSaving, kCostSaving,
     // On a site with barriers or a boundary: each variant's least clearance.
-    kClearanceTurntable = kColumnCount, kClearanceReverse, kColumnCountWithClearance
+    kClearanceTurntable, kClearanceReverse,
+    // With two routes or more: the crossings each variant takes part in.
+    kCrossingsTurntable, kCrossingsReverse
 };
 
-double sortValue(const RouteResult& r, int column) {
+double sortValue(const Solution& solution, int route, int column) {
+    const RouteResult& r = solution.routes[route];
+    const auto crossings = [&](const RouteCrossings& c) {
+        return route < static_cast<int>(c.per_route.size()) ? c.per_route[route] : 0;
+    };
     switch (column) {
+        case kCrossingsTurntable: return crossings(solution.turntable_crossings);
+        case kCrossingsReverse: return crossings(solution.reverse_crossings);
         case kTimeTurntable: return r.turntable.time_s;
         case kTimeReverse: return r.reverse.time_s;
         case kTimeSaving: return r.saving.time_s;
@@ -43,14 +57,15 @@ std::vector<int> sortedOrder(const Solution& solution, const ImGuiTableSortSpecs
     if (!specs || specs->SpecsCount == 0) return order;
     const ImGuiTableColumnSortSpecs& spec = specs->Specs[0];
     const bool ascending = spec.SortDirection == ImGuiSortDirection_Ascending;
+    const int column = static_cast<int>(spec.ColumnUserID);
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
         const RouteResult& ra = solution.routes[a];
         const RouteResult& rb = solution.routes[b];
-        if (spec.ColumnIndex == kRoute) {
+        if (column == kRoute) {
             const std::string ka = ra.pair + "\x1f" + ra.dump, kb = rb.pair + "\x1f" + rb.dump;
             return ascending ? ka < kb : kb < ka;
         }
-        const double va = sortValue(ra, spec.ColumnIndex), vb = sortValue(rb, spec.ColumnIndex);
+        const double va = sortValue(solution, a, column), vb = sortValue(solution, b, column);
         return ascending ? va < vb : vb < va;
     });
     return order;
@@ -75,6 +90,73 @@ void clearanceCell(const VariantClearance& c) {
     ImGui::BeginTooltip();
     ImGui::Text("%.2f m to %s, %.0f m into the trip", c.min_m, c.obstacle_name.c_str(), c.along_m);
     if (!c.ok()) ImGui::Text("%zu conflict%s: nearer than the margin", c.conflicts.size(), c.conflicts.size() == 1 ? "" : "s");
+    ImGui::EndTooltip();
+}
+
+// The crossings a route's variant takes part in, red when any is below the
+// rule; on hover, each of them.
+void crossingsCell(const Solution& solution, CrossingVariant variant, int route) {
+    const RouteCrossings& c = solution.crossings(variant);
+    if (route >= static_cast<int>(c.per_route.size())) return;
+    if (c.per_route_flagged[route] > 0) {
+        ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%d", c.per_route[route]);
+    } else {
+        ImGui::Text("%d", c.per_route[route]);
+    }
+    if (!ImGui::IsItemHovered() || c.per_route[route] + c.per_route_shared[route] == 0) return;
+    ImGui::BeginTooltip();
+    for (const RouteCrossing& x : c.crossings)
+        if (x.route_a == route || x.route_b == route) ImGui::TextUnformatted(crossing_line(solution, variant, x).c_str());
+    for (const SharedStretch& s : c.shared)
+        if (s.route_a == route || s.route_b == route) ImGui::TextUnformatted(shared_line(solution, variant, s).c_str());
+    ImGui::EndTooltip();
+}
+
+// "Crossings with a turntable: 2, 2 below 70°; reversing: ..." in red when
+// any is flagged or a stretch is shared; each of them on hover.
+void crossingsLine(AppState& state) {
+    const Solution& solution = state.doc.solution();
+    if (solution.routes.size() < 2) return;
+    std::string line = "Crossings";
+    bool alarm = false;
+    for (const CrossingVariant variant : {CrossingVariant::Turntable, CrossingVariant::Reverse}) {
+        const RouteCrossings& c = solution.crossings(variant);
+        if (!c.found()) {
+            ImGui::TextDisabled("Crossings %s", c.not_found.c_str());
+            return;
+        }
+        char text[160];
+        std::snprintf(text, sizeof text, "%s %s: %zu, %d below %.0f\xc2\xb0", variant == CrossingVariant::Turntable ? "" : ";",
+                      variant == CrossingVariant::Turntable ? "with turntable" : "reversing", c.crossings.size(),
+                      c.flagged, c.min_angle_deg);
+        line += text;
+        if (!c.shared.empty()) line += ", " + std::to_string(c.shared.size()) + " shared stretch" + (c.shared.size() == 1 ? "" : "es");
+        alarm = alarm || c.flagged > 0 || !c.shared.empty();
+    }
+    line += "  (hover for each)";
+    if (alarm) {
+        if (ImGui::SmallButton("Reduce crossings")) {
+            reduceCrossings(state);
+            return;
+        }
+        recordWidget(state.ui, "button.reduce_crossings");
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("Change the layout (new waypoints, automatic reverse points pinned elsewhere) to remove "
+                              "crossings below the rule and shared stretches, or raise their angles, at the least "
+                              "added cost. Entries, exits, dumps, your waypoints and pinned reverse points stay.");
+        ImGui::SameLine();
+        ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.4f, 1.0f), "%s", line.c_str());
+    } else {
+        ImGui::TextDisabled("%s", line.c_str());
+    }
+    if (!ImGui::IsItemHovered()) return;
+    ImGui::BeginTooltip();
+    for (const CrossingVariant variant : {CrossingVariant::Turntable, CrossingVariant::Reverse}) {
+        const RouteCrossings& c = solution.crossings(variant);
+        ImGui::TextDisabled("%s:", crossing_variant_words(variant));
+        for (const RouteCrossing& x : c.crossings) ImGui::BulletText("%s", crossing_line(solution, variant, x).c_str());
+        for (const SharedStretch& s : c.shared) ImGui::BulletText("%s", shared_line(solution, variant, s).c_str());
+    }
     ImGui::EndTooltip();
 }
 
@@ -109,6 +191,8 @@ void drawResultsTable(AppState& state) {
         }
     }
 
+    crossingsLine(state);
+
     const TurntableFit& fit = solution.turntable_fit;
     if (!fit.fits()) {
         ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f),
@@ -122,24 +206,31 @@ void drawResultsTable(AppState& state) {
                                   ImGuiTableFlags_SizingStretchProp;
     const bool clearance = std::any_of(solution.routes.begin(), solution.routes.end(),
                                        [](const RouteResult& r) { return r.turntable.clearance.checked; });
-    const int columns = clearance ? kColumnCountWithClearance : kColumnCount;
+    const bool crossings = solution.routes.size() >= 2;
+    const int columns = kCostSaving + 1 + (clearance ? 2 : 0) + (crossings ? 2 : 0);
     if (!ImGui::BeginTable("results", columns, flags, ImGui::GetContentRegionAvail())) return;
     ImGui::TableSetupScrollFreeze(0, 2);
     // Weights given, not measured: a route's error message must not widen its column.
-    ImGui::TableSetupColumn("Route", ImGuiTableColumnFlags_DefaultSort, 1.7f);
+    ImGui::TableSetupColumn("Route", ImGuiTableColumnFlags_DefaultSort, 1.7f, kRoute);
+    int id = kTimeTurntable;
     for (const char* name : {"turntable", "reversing", "saved", "turntable", "reversing", "saved", "saved"}) {
-        ImGui::TableSetupColumn(name, 0, 1.0f);
+        ImGui::TableSetupColumn(name, 0, 1.0f, id++);
     }
-    ImGui::TableSetupColumn("saved ", 0, 1.3f);
-    if (clearance) {
-        ImGui::TableSetupColumn("turntable ", 0, 1.0f);
-        ImGui::TableSetupColumn("reversing ", 0, 1.0f);
-    }
+    ImGui::TableSetupColumn("saved ", 0, 1.3f, kCostSaving);
     // A group row over the sortable header row names the quantity and unit.
-    ImGui::TableNextRow(ImGuiTableRowFlags_Headers);
     const std::string cost_group = std::string("Cost, ") + currency;
-    const char* groups[kColumnCountWithClearance] = {"", "Time (s)", "", "", "Fuel (L)", "", "", "Tyre (mm)",
-                                                     cost_group.c_str(), "Clearance (m)", ""};
+    std::vector<const char*> groups = {"", "Time (s)", "", "", "Fuel (L)", "", "", "Tyre (mm)", cost_group.c_str()};
+    if (clearance) {
+        ImGui::TableSetupColumn("turntable ", 0, 1.0f, kClearanceTurntable);
+        ImGui::TableSetupColumn("reversing ", 0, 1.0f, kClearanceReverse);
+        groups.insert(groups.end(), {"Clearance (m)", ""});
+    }
+    if (crossings) {
+        ImGui::TableSetupColumn("turntable  ", 0, 1.0f, kCrossingsTurntable);
+        ImGui::TableSetupColumn("reversing  ", 0, 1.0f, kCrossingsReverse);
+        groups.insert(groups.end(), {"Crossings", ""});
+    }
+    ImGui::TableNextRow(ImGuiTableRowFlags_Headers);
     for (int column = 0; column < columns; ++column) {
         ImGui::TableSetColumnIndex(column);
         ImGui::TextDisabled("%s", groups[column]);
@@ -211,6 +302,12 @@ void drawResultsTable(AppState& state) {
             if (route.turntable.solved()) clearanceCell(route.turntable.clearance);
             ImGui::TableNextColumn();
             if (route.reverse.solved()) clearanceCell(route.reverse.clearance);
+        }
+        if (crossings) {
+            ImGui::TableNextColumn();
+            if (route.turntable.solved()) crossingsCell(solution, CrossingVariant::Turntable, r);
+            ImGui::TableNextColumn();
+            if (route.reverse.solved()) crossingsCell(solution, CrossingVariant::Reverse, r);
         }
     }
     ImGui::EndTable();

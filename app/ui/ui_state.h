@@ -111,6 +111,9 @@ struct UiState {
     std::string status;        // one line at the foot of the canvas
     bool recovery_offered = false;  // a recovery copy awaits the user's answer
     SensitivityView sensitivity;
+    // What the last "Reduce crossings" did, shown in its window until closed.
+    std::string reduction_report;
+    bool show_reduction = false;
     // Screen rectangles of named widgets, recorded only when asked: scripted
     // input (tests, the off-screen shell) finds the fields it types into.
     bool record_widgets = false;

@@ -1,11 +1,13 @@
 #include "haulpath/report/dxf_export.h"
 
 #include <cctype>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
 
 #include "haulpath/scene/envelopes.h"
+#include "report_text.h"
 
 namespace haulpath {
 namespace {
@@ -40,6 +42,8 @@ struct Layer {
 // The paper's route colours (red, green, yellow, purple), then more; the
 // reversing variant takes the next index so the two read apart in CAD.
 constexpr int kRouteColours[] = {1, 3, 2, 6, 4, 5, 30, 140};
+// Where the routes cross, both variants: each text says which.
+constexpr const char* kCrossingsLayer = "CROSSINGS";
 
 void header(DxfWriter& w) {
     w.pair(0, "SECTION");
@@ -158,6 +162,66 @@ void closed_polyline(DxfWriter& w, const std::string& layer, const Polygon& outl
     w.pair(8, layer);
 }
 
+// An open polyline through `points` (flag 0).
+void open_polyline(DxfWriter& w, const std::string& layer, const std::vector<Vec2>& points) {
+    w.pair(0, "POLYLINE");
+    w.pair(8, layer);
+    w.integer(66, 1);
+    w.number(10, 0.0);
+    w.number(20, 0.0);
+    w.number(30, 0.0);
+    w.integer(70, 0);
+    for (const Vec2 v : points) {
+        w.pair(0, "VERTEX");
+        w.pair(8, layer);
+        w.number(10, v.x_m);
+        w.number(20, v.y_m);
+        w.number(30, 0.0);
+    }
+    w.pair(0, "SEQEND");
+    w.pair(8, layer);
+}
+
+// Route a's trip from `from_m` to `to_m` along it, as points a metre apart.
+std::vector<Vec2> trip_stretch(const VariantResult& v, double from_m, double to_m) {
+    constexpr double kStepM = 1.0;
+    std::vector<Vec2> points;
+    const auto at = [&](double along_m) {
+        for (const Section& s : v.sections) {
+            if (along_m <= s.path.length_m()) return s.path.pose_at(along_m).position();
+            along_m -= s.path.length_m();
+        }
+        return v.sections.back().path.end_pose().position();
+    };
+    const int steps = std::max(1, static_cast<int>(std::ceil((to_m - from_m) / kStepM)));
+    for (int k = 0; k <= steps; ++k) points.push_back(at(from_m + (to_m - from_m) * k / steps));
+    return points;
+}
+
+// Each crossing a ring with its angle and variant; each shared stretch drawn
+// along route a's path, with what it is.
+void crossing_entities(DxfWriter& w, const Solution& solution) {
+    constexpr double kRingM = 2.0, kTextM = 2.0;
+    for (const CrossingVariant variant : {CrossingVariant::Turntable, CrossingVariant::Reverse}) {
+        const char* name = variant == CrossingVariant::Turntable ? "turntable" : "reverse";
+        const RouteCrossings& c = solution.crossings(variant);
+        for (const RouteCrossing& x : c.crossings) {
+            circle(w, kCrossingsLayer, x.at, kRingM);
+            const std::string angle = x.touching ? std::string("touching") : report_text::fixed(x.angle_deg, 1) + " deg";
+            label(w, kCrossingsLayer, x.at + Vec2{kRingM * 1.2, -kRingM * 0.5}, kTextM,
+                  angle + (x.flagged ? " (below rule) " : " ") + name);
+        }
+        for (const SharedStretch& st : c.shared) {
+            const RouteResult& r = solution.routes[st.route_a];
+            const VariantResult& v = variant == CrossingVariant::Turntable ? r.turntable : r.reverse;
+            const std::vector<Vec2> points = trip_stretch(v, st.from_a_m, st.to_a_m);
+            open_polyline(w, kCrossingsLayer, points);
+            label(w, kCrossingsLayer, points[points.size() / 2], kTextM,
+                  std::string(st.side_by_side ? "side by side " : "shared ") + name);
+        }
+    }
+}
+
 // A directed point: a small circle, a tick in its bearing, and its name.
 void marker(DxfWriter& w, const std::string& layer, const Pose& p, const std::string& name) {
     const double size_m = 3.0;
@@ -199,6 +263,8 @@ std::string export_dxf(const Scene& scene, const Solution& solution) {
         layers.push_back({dxf_envelope_layer_name(r.pair, r.dump, "turntable"), colour});
         layers.push_back({dxf_envelope_layer_name(r.pair, r.dump, "reverse"), colour + 10});
     }
+    const bool with_crossings = solution.shows_crossings();
+    if (with_crossings) layers.push_back({kCrossingsLayer, 1});
     const std::vector<RouteEnvelopes> envelopes = route_envelopes(scene, solution);
 
     DxfWriter w;
@@ -222,6 +288,7 @@ std::string export_dxf(const Scene& scene, const Solution& solution) {
         }
         if (r.reverse.solved()) marker(w, "POINTS", r.reverse.reverse_point, r.pair + " > " + r.dump + " reverse point");
     }
+    if (with_crossings) crossing_entities(w, solution);
     for (const EntryExitPair& p : scene.pairs) {
         marker(w, "POINTS", p.entry, p.name + " entry");
         marker(w, "POINTS", p.exit, p.name + " exit");

@@ -219,6 +219,29 @@ std::string conflicts_svg(const Solution& solution, const Frame& f, double unit,
     return out;
 }
 
+// Each crossing of the variant's routes a ring with its angle, red when below
+// the rule; each shared stretch marked at its ends.
+std::string crossings_svg(const Solution& solution, const Frame& f, double unit, Variant variant) {
+    const RouteCrossings& c = solution.crossings(variant == Variant::Turntable ? CrossingVariant::Turntable
+                                                                                : CrossingVariant::Reverse);
+    std::string out;
+    for (const RouteCrossing& x : c.crossings) {
+        const char* colour = x.flagged ? "#ff463c" : "#ffd54f";
+        out += circle(f, x.at, 1.2 * unit, "rgba(0,0,0,0.35)", colour, 0.4 * unit);
+        out += "<text x=\"" + fmt("%.2f", f.svg_x(x.at.x_m) + 1.7 * unit) + "\" y=\"" +
+               fmt("%.2f", f.svg_y(x.at.y_m) + 0.7 * unit) + "\" font-size=\"" + fmt("%.2f", 2.0 * unit) +
+               "\" fill=\"" + colour + "\">" + (x.touching ? std::string("touch") : fmt("%.0f", x.angle_deg) + "&#176;") +
+               "</text>\n";
+    }
+    for (const SharedStretch& s : c.shared) {
+        out += "<line x1=\"" + fmt("%.2f", f.svg_x(s.from.x_m)) + "\" y1=\"" + fmt("%.2f", f.svg_y(s.from.y_m)) +
+               "\" x2=\"" + fmt("%.2f", f.svg_x(s.to.x_m)) + "\" y2=\"" + fmt("%.2f", f.svg_y(s.to.y_m)) +
+               "\" stroke=\"#ff463c\" stroke-width=\"" + fmt("%.2f", 0.3 * unit) + "\" stroke-dasharray=\"" +
+               fmt("%.2f", 0.8 * unit) + "\"/>\n";
+    }
+    return out;
+}
+
 // The map of one variant: the site, every route's path in its colour (reverse
 // gear dashed), the directed points, the turntables to scale.
 std::string map_svg(const Scene& scene, const Solution& solution, bool with_image, const Frame& frame, Variant variant) {
@@ -263,6 +286,7 @@ std::string map_svg(const Scene& scene, const Solution& solution, bool with_imag
         out += svg_text(frame.svg_x(d.pose.x_m) + 2.0 * unit, frame.svg_y(d.pose.y_m) - 1.8 * unit, 2.4 * unit, d.name);
     }
     out += conflicts_svg(solution, frame, unit, variant);
+    out += crossings_svg(solution, frame, unit, variant);
     out += scale_bar(frame) + north_arrow(frame) + "</svg>\n";
     return out;
 }

@@ -4,6 +4,7 @@
 #include <optional>
 #include <utility>
 
+#include "haulpath/report/crossing_text.h"
 #include "haulpath/report/route_palette.h"
 #include "haulpath/scene/model_notes.h"
 #include "haulpath/scene/sensitivity.h"
@@ -33,14 +34,48 @@ std::string clearance_cell(const VariantClearance& c) {
            "\">" + fmt("%.2f", c.min_m) + "</td>";
 }
 
+// Crossings are a matter for a site with two routes or more.
+bool with_crossings(const Solution& s) { return s.shows_crossings(); }
+
+// The crossings a route's variant takes part in, red when any is below the rule.
+std::string crossings_cell(const RouteCrossings& c, std::size_t route) {
+    if (route >= c.per_route.size()) return "<td></td>";
+    return std::string(c.per_route_flagged[route] > 0 ? "<td class=\"conflict\">" : "<td>") +
+           std::to_string(c.per_route[route]) + "</td>";
+}
+
+// Each variant's crossings and shared stretches, in words.
+std::string crossings_section(const Solution& s) {
+    std::string out = "<p>Where the paths of two routes cross, trucks must give way. A crossing is flagged when its "
+                      "angle is below " + fmt("%g", s.turntable_crossings.min_angle_deg) +
+                      " degrees (road-design practice for intersections: 70&ndash;90 degrees). A shared stretch is "
+                      "one two routes drive on one path, or side by side with their bodies overlapping. Meetings "
+                      "within one truck length of an entry, exit or dump both routes pass are left out: there the "
+                      "trucks queue for that point.</p>\n";
+    for (const CrossingVariant variant : {CrossingVariant::Turntable, CrossingVariant::Reverse}) {
+        const RouteCrossings& c = s.crossings(variant);
+        out += "<p><b>" + std::string(variant == CrossingVariant::Turntable ? "With turntable" : "Reversing in") +
+               ":</b> " + escape(crossings_summary(c)) + "</p>\n";
+        if (c.crossings.empty() && c.shared.empty()) continue;
+        out += "<ul>\n";
+        for (const RouteCrossing& x : c.crossings)
+            out += std::string("<li") + (x.flagged ? " class=\"conflict\"" : "") + ">" +
+                   escape(crossing_line(s, variant, x)) + "</li>\n";
+        for (const SharedStretch& st : c.shared)
+            out += "<li class=\"conflict\">" + escape(shared_line(s, variant, st)) + "</li>\n";
+        out += "</ul>\n";
+    }
+    return out;
+}
+
 std::string results_table(const Solution& s) {
     const std::string cur = escape(s.currency);
     const bool clearance = clearance_checked(s);
     std::string out =
         "<table class=\"results\"><thead><tr><th>Route</th><th></th><th>Form</th><th>Length m</th><th>Time s</th>"
         "<th>Fuel L</th><th>Tyre mm</th><th>Cost " + cur + "</th>" + (clearance ? "<th>Clearance m</th>" : "") +
-        "</tr></thead><tbody>\n";
-    const int column_count = clearance ? 8 : 7;
+        (with_crossings(s) ? "<th>Crossings</th>" : "") + "</tr></thead><tbody>\n";
+    const int column_count = (clearance ? 8 : 7) + (with_crossings(s) ? 1 : 0);
     const std::string columns = std::to_string(column_count);
     for (size_t i = 0; i < s.routes.size(); ++i) {
         const RouteResult& r = s.routes[i];
@@ -58,7 +93,11 @@ std::string results_table(const Solution& s) {
                    label + "</td><td class=\"form\">" + escape(v.form) + "</td><td>" + fmt("%.1f", v.length_m) +
                    "</td><td>" + fmt("%.1f", v.time_s) + "</td><td>" + fmt("%.2f", v.fuel_l) + "</td><td>" +
                    fmt("%.6f", v.tyre_mm) + "</td><td>" + fmt("%.2f", v.cost) + "</td>" +
-                   (clearance ? clearance_cell(v.clearance) : "") + "</tr>\n";
+                   (clearance ? clearance_cell(v.clearance) : "") +
+                   (with_crossings(s) ? crossings_cell(s.crossings(&v == &r.turntable ? CrossingVariant::Turntable
+                                                                                        : CrossingVariant::Reverse), i)
+                                      : "") +
+                   "</tr>\n";
         };
         if (!r.error.empty() && r.turntable.error.empty() && r.reverse.error.empty()) {
             out += "<tr class=\"first\"><td>" + name + "</td><td colspan=\"" + columns + "\" class=\"error\">" + escape(r.error) + "</td></tr>\n";
@@ -69,7 +108,8 @@ std::string results_table(const Solution& s) {
         if (!r.error.empty()) continue;  // no saving without both
         out += "<tr class=\"saving\"><td></td><td>saving</td><td></td><td></td><td>" + fmt("%.1f", r.saving.time_s) +
                "</td><td>" + fmt("%.2f", r.saving.fuel_l) + "</td><td>" + fmt("%.6f", r.saving.tyre_mm) + "</td><td>" +
-               fmt("%.2f", r.saving.cost) + "</td>" + (clearance ? "<td></td>" : "") + "</tr>\n";
+               fmt("%.2f", r.saving.cost) + "</td>" + (clearance ? "<td></td>" : "") +
+               (with_crossings(s) ? "<td></td>" : "") + "</tr>\n";
     }
     out += "</tbody></table>\n";
     return out;
@@ -283,6 +323,7 @@ std::string report_html(const Scene& scene, const Solution& solution, const Html
                " m radius.</p>\n";
     }
     if (clearance_checked(solution)) out += "<h2>Clearance</h2>\n" + clearance_section(scene, solution);
+    if (with_crossings(solution)) out += "<h2>Crossings between routes</h2>\n" + crossings_section(solution);
     out += "<h2>Speed profiles</h2>\n";
     for (size_t i = 0; i < solution.routes.size(); ++i) {
         const RouteResult& r = solution.routes[i];

@@ -34,62 +34,106 @@ std::vector<std::string> clearance_fields(const VariantResult& v) {
     return {shortest(c.min_m), c.obstacle_name, c.ok() ? "yes" : "no", path};
 }
 
-std::string row(std::vector<std::string> fields, bool with_clearance, const std::vector<std::string>& extra = {}) {
-    if (with_clearance) {
+// A solution of two routes or more adds, to each variant's row, the crossings
+// the route takes part in, how many are below the rule and its shared
+// stretches; and a row for each variant with the counts over all routes.
+constexpr std::size_t kCrossingColumns = 3;
+
+struct Columns {
+    bool clearance = false;
+    bool crossings = false;
+};
+
+std::string row(std::vector<std::string> fields, Columns columns, const std::vector<std::string>& extra = {},
+                const std::vector<std::string>& crossing_fields = {}) {
+    if (columns.clearance) {
         std::vector<std::string> more = extra;
         more.resize(kClearanceColumns);
+        fields.insert(fields.end(), more.begin(), more.end());
+    }
+    if (columns.crossings) {
+        std::vector<std::string> more = crossing_fields;
+        more.resize(kCrossingColumns);
         fields.insert(fields.end(), more.begin(), more.end());
     }
     return csv_line(fields);
 }
 
-std::string csv_variant(const RouteResult& route, const char* name, const VariantResult& variant, bool with_clearance) {
-    return row({route.pair, route.dump, name, variant.form, variant.rule, shortest(variant.length_m),
-                shortest(variant.time_s), shortest(variant.fuel_l), shortest(variant.tyre_mm), shortest(variant.cost)},
-               with_clearance, clearance_fields(variant));
+std::vector<std::string> crossing_fields(const RouteCrossings& c, std::size_t route) {
+    if (route >= c.per_route.size()) return {};
+    return {std::to_string(c.per_route[route]), std::to_string(c.per_route_flagged[route]),
+            std::to_string(c.per_route_shared[route])};
 }
 
-std::string csv_route(const RouteResult& route, bool with_clearance) {
+std::string csv_variant(const RouteResult& route, const char* name, const VariantResult& variant, Columns columns,
+                        const std::vector<std::string>& crossings) {
+    return row({route.pair, route.dump, name, variant.form, variant.rule, shortest(variant.length_m),
+                shortest(variant.time_s), shortest(variant.fuel_l), shortest(variant.tyre_mm), shortest(variant.cost)},
+               columns, clearance_fields(variant), crossings);
+}
+
+std::string csv_route(const Solution& solution, std::size_t index, Columns columns) {
+    const RouteResult& route = solution.routes[index];
+    const auto crossings_of = [&](const VariantResult* variant) {
+        return crossing_fields(variant == &route.turntable ? solution.turntable_crossings : solution.reverse_crossings,
+                               index);
+    };
     if (!route.error.empty()) {
         if (route.turntable.error.empty() && route.reverse.error.empty())
-            return row({route.pair, route.dump, "error", route.error, "", "", "", "", "", ""}, with_clearance);
+            return row({route.pair, route.dump, "error", route.error, "", "", "", "", "", ""}, columns);
         // The variant that has figures gives them; the other, why it has none.
         std::string out;
         for (const auto& [name, variant] : {std::pair{"turntable", &route.turntable}, std::pair{"reverse", &route.reverse}}) {
-            out += variant->solved() ? csv_variant(route, name, *variant, with_clearance)
+            out += variant->solved() ? csv_variant(route, name, *variant, columns, crossings_of(variant))
                                      : row({route.pair, route.dump, std::string(name) + " error", variant->error, "",
                                             "", "", "", "", ""},
-                                           with_clearance);
+                                           columns);
         }
         return out;
     }
     const Saving& saving = route.saving;
-    return csv_variant(route, "turntable", route.turntable, with_clearance) +
-           csv_variant(route, "reverse", route.reverse, with_clearance) +
+    return csv_variant(route, "turntable", route.turntable, columns, crossings_of(&route.turntable)) +
+           csv_variant(route, "reverse", route.reverse, columns, crossings_of(&route.reverse)) +
            row({route.pair, route.dump, "saving", "", "", "", shortest(saving.time_s), shortest(saving.fuel_l),
                 shortest(saving.tyre_mm), shortest(saving.cost)},
-               with_clearance);
+               columns);
 }
 
 // One more row in the same columns keeps the file a single rectangular table,
 // so the annual time is given in seconds like every other row.
-std::string csv_annual(const AnnualSaving& annual, bool with_clearance) {
+std::string csv_annual(const AnnualSaving& annual, Columns columns) {
     constexpr double kSecondsPerHour = 3600.0;
     return row({"", "", "annual", "", "", "", shortest(annual.time_h * kSecondsPerHour), shortest(annual.fuel_l),
                 shortest(annual.tyre_mm), shortest(annual.cost)},
-               with_clearance);
+               columns);
+}
+
+// The crossings of one variant over all routes, counted once each.
+std::string csv_crossings(const RouteCrossings& c, const char* variant, Columns columns) {
+    // When they were not looked for, the reason stands in the form column.
+    if (!c.found()) return row({"", "", std::string("crossings ") + variant, c.not_found, "", "", "", "", "", ""}, columns);
+    return row({"", "", std::string("crossings ") + variant, "", "", "", "", "", "", ""}, columns, {},
+               {std::to_string(c.crossings.size()), std::to_string(c.flagged), std::to_string(c.shared.size())});
 }
 
 }  // namespace
 
 std::string report_csv(const Solution& solution) {
-    const bool with_clearance = std::any_of(solution.routes.begin(), solution.routes.end(),
-                                            [](const RouteResult& r) { return r.turntable.clearance.checked; });
+    Columns columns;
+    columns.clearance = std::any_of(solution.routes.begin(), solution.routes.end(),
+                                    [](const RouteResult& r) { return r.turntable.clearance.checked; });
+    columns.crossings = solution.shows_crossings();
     std::string out = row({"pair", "dump", "variant", "form", "rule", "length_m", "time_s", "fuel_l", "tyre_mm",
                            cost_label(solution.currency, '_')},
-                          with_clearance, {"clearance_m", "clearance_to", "clear", "path"});
-    for (const RouteResult& route : solution.routes) out += csv_route(route, with_clearance);
-    return out + csv_annual(solution.annual, with_clearance);
+                          columns, {"clearance_m", "clearance_to", "clear", "path"},
+                          {"crossings", "crossings_flagged", "shared_stretches"});
+    for (std::size_t i = 0; i < solution.routes.size(); ++i) out += csv_route(solution, i, columns);
+    out += csv_annual(solution.annual, columns);
+    if (columns.crossings) {
+        out += csv_crossings(solution.turntable_crossings, "turntable", columns);
+        out += csv_crossings(solution.reverse_crossings, "reverse", columns);
+    }
+    return out;
 }
 
 }  // namespace haulpath

@@ -154,6 +154,58 @@ Json route_json(const RouteResult& route) {
     return out;
 }
 
+// What a route's variant crosses: counts, for the tables; the crossings
+// themselves are listed once, in the solution's "crossings".
+Json route_crossings_json(const RouteCrossings& c, std::size_t route) {
+    if (route >= c.per_route.size()) return nullptr;
+    return {{"crossings", c.per_route[route]},
+            {"flagged", c.per_route_flagged[route]},
+            {"shared_stretches", c.per_route_shared[route]}};
+}
+
+Json route_ref_json(const Solution& solution, CrossingVariant variant, int route, int section) {
+    const RouteResult& r = solution.routes[route];
+    const VariantResult& v = variant == CrossingVariant::Turntable ? r.turntable : r.reverse;
+    const Section& s = v.sections[section];
+    return {{"pair", r.pair}, {"dump", r.dump}, {"section", section_name(s.kind)}, {"direction", gear_name(s.gear)}};
+}
+
+Json variant_crossings_json(const Solution& solution, CrossingVariant variant) {
+    const RouteCrossings& c = solution.crossings(variant);
+    Json crossings = Json::array();
+    for (const RouteCrossing& x : c.crossings) {
+        crossings.push_back({{"a", route_ref_json(solution, variant, x.route_a, x.section_a)},
+                             {"b", route_ref_json(solution, variant, x.route_b, x.section_b)},
+                             {"x_m", x.at.x_m},
+                             {"y_m", x.at.y_m},
+                             {"at_a_m", x.along_a_m},
+                             {"at_b_m", x.along_b_m},
+                             {"angle_deg", x.angle_deg},
+                             {"touching", x.touching},
+                             {"flagged", x.flagged}});
+    }
+    Json shared = Json::array();
+    for (const SharedStretch& s : c.shared) {
+        shared.push_back({{"a", route_ref_json(solution, variant, s.route_a, s.section_a)},
+                          {"b", route_ref_json(solution, variant, s.route_b, s.section_b)},
+                          {"kind", s.side_by_side ? "side_by_side" : "one_path"},
+                          {"length_m", s.length_m()},
+                          {"gap_m", s.gap_m},
+                          {"same_direction", s.same_direction},
+                          {"from_a_m", s.from_a_m},
+                          {"to_a_m", s.to_a_m},
+                          {"from", {{"x_m", s.from.x_m}, {"y_m", s.from.y_m}}},
+                          {"to", {{"x_m", s.to.x_m}, {"y_m", s.to.y_m}}}});
+    }
+    if (!c.found()) return {{"not_found", c.not_found}};
+    return {{"count", c.crossings.size()},
+            {"flagged", c.flagged},
+            {"shared_stretches", c.shared.size()},
+            {"side_by_side", c.side_by_side},
+            {"crossings", std::move(crossings)},
+            {"shared", std::move(shared)}};
+}
+
 Json annual_json(const AnnualSaving& annual) {
     return {{"trips", annual.trips},
             {"time_h", annual.time_h},
@@ -169,8 +221,19 @@ Json annual_json(const AnnualSaving& annual) {
 
 std::string report_json(const Solution& solution) {
     Json out = {{"currency", solution.currency}, {"routes", Json::array()}};
-    for (const RouteResult& route : solution.routes) out["routes"].push_back(route_json(route));
+    for (std::size_t i = 0; i < solution.routes.size(); ++i) {
+        Json route = route_json(solution.routes[i]);
+        if (route.contains("turntable") && !route["turntable"].contains("error"))
+            route["turntable"]["crossings"] = route_crossings_json(solution.turntable_crossings, i);
+        if (route.contains("reverse") && !route["reverse"].contains("error"))
+            route["reverse"]["crossings"] = route_crossings_json(solution.reverse_crossings, i);
+        out["routes"].push_back(std::move(route));
+    }
     out["annual"] = annual_json(solution.annual);
+    if (solution.shows_crossings())
+        out["crossings"] = {{"min_angle_deg", solution.turntable_crossings.min_angle_deg},
+                        {"turntable", variant_crossings_json(solution, CrossingVariant::Turntable)},
+                        {"reverse", variant_crossings_json(solution, CrossingVariant::Reverse)}};
     const TurntableFit& fit = solution.turntable_fit;
     out["turntable_fit"] = {{"body_reach_m", fit.body_reach_m}, {"radius_m", fit.radius_m}, {"fits", fit.fits()}};
     // Replace, not throw, on a stray invalid UTF-8 byte: a report must not fail

@@ -7,6 +7,7 @@
 #include <variant>
 #include <vector>
 
+#include "haulpath/report/crossing_text.h"
 #include "report_text.h"
 
 namespace haulpath {
@@ -119,6 +120,15 @@ std::string clearance_cell(const VariantClearance& c) {
     return fixed(c.min_m, kClearanceDecimals) + (c.ok() ? "" : " !");
 }
 
+// Crossings a route takes part in, "2 !" when any is below the rule; shown
+// when the solution has routes to cross.
+bool crossings_shown(const Solution& solution) { return solution.shows_crossings(); }
+
+std::string crossings_cell(const RouteCrossings& c, std::size_t route) {
+    if (route >= c.per_route.size()) return "";
+    return std::to_string(c.per_route[route]) + (c.per_route_flagged[route] > 0 ? " !" : "");
+}
+
 // The first cell is indented under the route's name line.
 std::vector<std::string> variant_row(const char* name, const VariantResult& variant, bool with_clearance) {
     std::vector<std::string> row = {std::string("  ") + name,
@@ -188,7 +198,20 @@ std::string routes_table(const Solution& solution) {
     // Only a site with barriers or a boundary has clearances to show.
     const bool with_clearance = clearance_checked(solution);
     if (with_clearance) columns.push_back({"clearance m", Align::Right});
+    const bool with_crossings = crossings_shown(solution);
+    if (with_crossings) columns.push_back({"crossings", Align::Right});
     TextTable table(std::move(columns));
+    // The row of a variant, with its crossings when shown.
+    const auto row_of = [&](const char* name, const VariantResult& variant, std::size_t i) {
+        std::vector<std::string> row = variant_row(name, variant, with_clearance);
+        if (with_crossings) {
+            row.resize(with_clearance ? 8 : 7);
+            row.push_back(crossings_cell(&variant == &solution.routes[i].turntable ? solution.turntable_crossings
+                                                                                    : solution.reverse_crossings,
+                                         i));
+        }
+        return row;
+    };
     for (std::size_t i = 0; i < solution.routes.size(); ++i) {
         const RouteResult& route = solution.routes[i];
         if (i > 0) table.add_line("");
@@ -201,7 +224,7 @@ std::string routes_table(const Solution& solution) {
             }
             for (const auto& [name, variant] : {std::pair{"turntable", &route.turntable}, std::pair{"reverse", &route.reverse}}) {
                 if (variant->solved()) {
-                    table.add_row(variant_row(name, *variant, with_clearance));
+                    table.add_row(row_of(name, *variant, i));
                 } else {
                     table.add_line(std::string("  ") + name + ": " + variant->error);
                 }
@@ -210,14 +233,36 @@ std::string routes_table(const Solution& solution) {
             for (const std::string& line : conflict_lines(route)) table.add_line(line);
             continue;
         }
-        table.add_row(variant_row("turntable", route.turntable, with_clearance));
-        table.add_row(variant_row("reverse", route.reverse, with_clearance));
+        table.add_row(row_of("turntable", route.turntable, i));
+        table.add_row(row_of("reverse", route.reverse, i));
         table.add_row(saving_row(route.saving));
         if (const std::string rules = rules_line(route); !rules.empty()) table.add_line(rules);
         if (const std::string planning = planning_line(route); !planning.empty()) table.add_line(planning);
         for (const std::string& line : conflict_lines(route)) table.add_line(line);
     }
     return table.render();
+}
+
+// Crossings listed per variant in the table; the JSON lists them all.
+constexpr std::size_t kCrossingsShown = 12;
+
+// Where the routes cross, each variant: a summary line, then each crossing
+// and shared stretch.
+std::string crossings_block(const Solution& solution) {
+    std::string out = "Crossings between routes (flagged below " +
+                      shortest(solution.turntable_crossings.min_angle_deg) + " degrees)\n";
+    for (const CrossingVariant variant : {CrossingVariant::Turntable, CrossingVariant::Reverse}) {
+        const RouteCrossings& c = solution.crossings(variant);
+        out += std::string("  ") + crossing_variant_words(variant) + ": " + crossings_summary(c) + '\n';
+        std::size_t shown = 0;
+        for (const RouteCrossing& crossing : c.crossings)
+            if (shown++ < kCrossingsShown) out += "    " + crossing_line(solution, variant, crossing) + '\n';
+        for (const SharedStretch& stretch : c.shared)
+            if (shown++ < kCrossingsShown) out += "    " + shared_line(solution, variant, stretch) + '\n';
+        if (shown > kCrossingsShown)
+            out += "    and " + std::to_string(shown - kCrossingsShown) + " more (all in --format json)\n";
+    }
+    return out;
 }
 
 std::string annual_table(const Solution& solution) {
@@ -241,6 +286,7 @@ std::string report_table(const Solution& solution) {
         out += "No routes: the project needs at least one entry/exit pair and one dump point.\n";
     } else {
         out += routes_table(solution);
+        if (crossings_shown(solution)) out += '\n' + crossings_block(solution);
     }
     const TurntableFit& fit = solution.turntable_fit;
     if (!fit.fits()) {
