@@ -140,10 +140,16 @@ void crossingsLine(AppState& state) {
             return;
         }
         recordWidget(state.ui, "button.reduce_crossings");
-        if (ImGui::IsItemHovered())
-            ImGui::SetTooltip("Change the layout (new waypoints, automatic reverse points pinned elsewhere) to remove "
-                              "crossings below the rule and shared stretches, or raise their angles, at the least "
-                              "added cost. Entries, exits, dumps, your waypoints and pinned reverse points stay.");
+        if (ImGui::IsItemHovered()) {
+            ImGui::BeginTooltip();
+            ImGui::PushTextWrapPos(ImGui::GetFontSize() * 32.0f);
+            ImGui::TextUnformatted("Change the layout (new waypoints, automatic reverse points pinned elsewhere) to "
+                                   "remove crossings below the rule and shared stretches, or raise their angles, at "
+                                   "the least added cost. Entries, exits, dumps, your waypoints and pinned reverse "
+                                   "points stay. One undo step.");
+            ImGui::PopTextWrapPos();
+            ImGui::EndTooltip();
+        }
         ImGui::SameLine();
         ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.4f, 1.0f), "%s", line.c_str());
     } else {
