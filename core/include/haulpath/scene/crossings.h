@@ -4,7 +4,9 @@
 // solution (with a turntable, or reversing), every place where the paths of
 // two different routes cross, with the angle between their tangents, which
 // sections, and whether either truck is reversing there; and every stretch
-// their paths share.
+// their paths share: on one line or circle, or side by side, nearer than the
+// truck's width (truck.body_width_m) so that the bodies would overlap. A
+// side-by-side run that holds a crossing is that crossing.
 //
 // Near a point two routes both pass (the entry and the exit of one pair, or
 // one dump) their trucks are in one queue for that point, not crossing: a
