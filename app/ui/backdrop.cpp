@@ -122,10 +122,28 @@ void drawNorthArrow(ImDrawList* draw, const View& view) {
     draw->AddText(ImVec2(centre.x - 0.5f * text_size.x, centre.y - 26.0f - text_size.y), colours::kText, "N");
 }
 
-void drawLegend(ImDrawList* draw, const View& view, const Solution& solution, const std::vector<int>& colour_of_route) {
+void drawLegend(ImDrawList* draw, const View& view, const Solution& solution, const std::vector<int>& colour_of_route,
+                VariantShown shown) {
     const float line_h = ImGui::GetTextLineHeight() + 4.0f;
     const ImVec2 at(view.origin().x + kMarginPx, view.origin().y + kMarginPx);
-    const int rows = static_cast<int>(solution.routes.size()) + 3;
+    // The line styles of the variants shown, and the crossing rings when the
+    // variants shown have any.
+    const bool turntable = shown != VariantShown::Reverse, reverse = shown != VariantShown::Turntable;
+    const auto any_crossing = [&](bool flagged) {
+        for (const RouteCrossings* c : {turntable ? &solution.turntable_crossings : nullptr,
+                                        reverse ? &solution.reverse_crossings : nullptr}) {
+            if (!c) continue;
+            for (const RouteCrossing& x : c->crossings)
+                if (x.flagged == flagged) return true;
+        }
+        return false;
+    };
+    const bool flagged_rings = any_crossing(true), other_rings = any_crossing(false);
+    char flagged_label[48], other_label[48];
+    std::snprintf(flagged_label, sizeof flagged_label, "crossing below %.0f\xc2\xb0", solution.turntable_crossings.min_angle_deg);
+    std::snprintf(other_label, sizeof other_label, "crossing at %.0f\xc2\xb0 or more", solution.turntable_crossings.min_angle_deg);
+    const int rows = static_cast<int>(solution.routes.size()) + (turntable ? 1 : 0) + (reverse ? 2 : 0) +
+                     (flagged_rings ? 1 : 0) + (other_rings ? 1 : 0);
     float width_px = 210.0f;
     for (const auto& route : solution.routes) {
         width_px = std::max(width_px, 48.0f + ImGui::CalcTextSize((route.pair + "  \xe2\x86\x92  " + route.dump).c_str()).x + 16.0f);
@@ -149,9 +167,19 @@ void drawLegend(ImDrawList* draw, const View& view, const Solution& solution, co
         draw->AddText(ImVec2(at.x + 42, y), colours::kTextDim, label);
         y += line_h;
     };
-    sample_line("with turntable", 32.0f, 0.0f);
-    sample_line("reversing in", 11.0f, 7.0f);
-    sample_line("in reverse gear", 3.0f, 4.0f);
+    if (turntable) sample_line("with turntable", 32.0f, 0.0f);
+    if (reverse) {
+        sample_line("reversing in", 11.0f, 7.0f);
+        sample_line("in reverse gear", 3.0f, 4.0f);
+    }
+    const auto ring = [&](const char* label, ImU32 colour) {
+        const ImVec2 c(at.x + 16.0f, y + 0.5f * line_h);
+        draw->AddCircle(c, 6.0f, colour, 16, 2.0f);
+        draw->AddText(ImVec2(at.x + 42, y), colours::kTextDim, label);
+        y += line_h;
+    };
+    if (flagged_rings) ring(flagged_label, colours::kCrossingFlagged);
+    if (other_rings) ring(other_label, colours::kCrossingAccepted);
 }
 
 }  // namespace haulpath::ui

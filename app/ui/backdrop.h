@@ -6,6 +6,7 @@
 #include "haulpath/scene/scene.h"
 #include "haulpath/scene/solution.h"
 #include "site_image.h"
+#include "ui_state.h"
 #include "view.h"
 
 namespace haulpath::ui {
@@ -14,7 +15,10 @@ void drawSiteImage(ImDrawList* draw, const View& view, const SiteImage& image, c
 void drawGrid(ImDrawList* draw, const View& view);
 void drawScaleBar(ImDrawList* draw, const View& view);
 void drawNorthArrow(ImDrawList* draw, const View& view);
-void drawLegend(ImDrawList* draw, const View& view, const Solution& solution, const std::vector<int>& colour_of_route);
+// The routes' colours, the line styles of the variants shown and, when the
+// variants shown have crossings, their rings.
+void drawLegend(ImDrawList* draw, const View& view, const Solution& solution, const std::vector<int>& colour_of_route,
+                VariantShown shown);
 
 // Text with a dark halo, readable on any image.
 void drawLabel(ImDrawList* draw, ImVec2 at_px, ImU32 colour, const char* text);

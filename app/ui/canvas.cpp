@@ -398,7 +398,7 @@ void drawCanvas(AppState& state, const CanvasOptions& options) {
     }
 
     draw->ChannelsSetCurrent(kOver);
-    drawLegend(draw, ui.view, solution, colour_of_route);
+    drawLegend(draw, ui.view, solution, colour_of_route, ui.variant);
     drawScaleBar(draw, ui.view);
     if (options.interactive) drawSetScale(state, draw);
     if (options.interactive) drawOutlineTool(state, draw);

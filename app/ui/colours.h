@@ -21,6 +21,9 @@ constexpr ImU32 kGridLabel = IM_COL32(170, 176, 190, 200);
 constexpr ImU32 kText = IM_COL32(230, 232, 238, 255);
 constexpr ImU32 kTextDim = IM_COL32(160, 166, 180, 255);
 constexpr ImU32 kHalo = IM_COL32(10, 12, 16, 200);
+// Crossings between routes: below the rule, and at or above it.
+constexpr ImU32 kCrossingFlagged = IM_COL32(255, 70, 60, 255);
+constexpr ImU32 kCrossingAccepted = IM_COL32(255, 213, 79, 255);
 constexpr ImU32 kTurntableFill = IM_COL32(55, 65, 85, 175);
 constexpr ImU32 kTurntableEdge = IM_COL32(235, 240, 255, 255);
 constexpr ImU32 kPanelShade = IM_COL32(18, 20, 26, 215);

@@ -12,8 +12,6 @@ namespace haulpath::ui {
 
 namespace {
 
-constexpr ImU32 kFlagged = IM_COL32(255, 70, 60, 255);
-constexpr ImU32 kAccepted = IM_COL32(255, 213, 79, 255);
 constexpr ImU32 kSharedBand = IM_COL32(255, 70, 60, 110);
 constexpr float kRingPx = 7.0f;
 // Marks further off screen than this are not drawn; points nearer are, so a
@@ -68,7 +66,7 @@ void drawVariant(ImDrawList* draw, const View& view, const Solution& solution, C
     for (const RouteCrossing& x : c.crossings) {
         const ImVec2 at = view.worldToScreen(x.at);
         if (!nearScreen(view, at)) continue;
-        const ImU32 colour = x.flagged ? kFlagged : kAccepted;
+        const ImU32 colour = x.flagged ? colours::kCrossingFlagged : colours::kCrossingAccepted;
         draw->AddCircleFilled(at, kRingPx, IM_COL32(0, 0, 0, 110), 16);
         draw->AddCircle(at, kRingPx, colours::kHalo, 16, 4.0f);
         draw->AddCircle(at, kRingPx, colour, 16, 2.0f);

@@ -287,7 +287,7 @@ std::string report_html(const Scene& scene, const Solution& solution, const Html
     std::string out = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>" + escape(input.title) +
                       " — turntable savings</title>\n<style>" + kStyle + "</style></head><body>\n";
     out += "<h1>What a turntable saves: " + escape(input.title) + "</h1>\n";
-    out += "<div class=\"subtitle\">" + std::to_string(solution.routes.size()) + " routes; " + grouped(a.trips) +
+    out += "<div class=\"subtitle\">" + std::to_string(solution.routes.size()) + (solution.routes.size() == 1 ? " route; " : " routes; ") + grouped(a.trips) +
            " trips a year (" + fmt("%g", scene.operations.trips_per_shift) + " a shift, " +
            fmt("%g", scene.operations.shifts_per_day) + " shifts a day, " + fmt("%g", scene.operations.days_per_year) +
            " days).</div>\n";
