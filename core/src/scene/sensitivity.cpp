@@ -106,7 +106,7 @@ SensitivityGroup turntable_speeds(const Scene& scene, PlanMemo& memo) {
 }  // namespace
 
 SensitivityCase sensitivity_case(const Scene& scene, const std::string& label, PlanMemo* memo) {
-    const Solution solution = solve(scene, memo);
+    const Solution solution = solve_figures(scene, memo);
     SensitivityCase c;
     c.label = label;
     c.annual = solution.annual;

@@ -32,22 +32,36 @@ AnnualSaving annual_saving(const std::vector<RouteResult>& routes, const Operati
     return annual;
 }
 
-void complete_solution(const Scene& scene, Solution& solution) {
+void complete_solution(const Scene& scene, Solution& solution, bool with_crossings) {
     solution.currency = scene.costs.currency;
     solution.annual = annual_saving(solution.routes, scene.operations, scene.costs);
     solution.turntable_fit = turntable_fit(scene.truck, scene.turntable);
-    solution.turntable_crossings = route_crossings(scene, solution, CrossingVariant::Turntable);
-    solution.reverse_crossings = route_crossings(scene, solution, CrossingVariant::Reverse);
+    if (with_crossings) {
+        solution.turntable_crossings = route_crossings(scene, solution, CrossingVariant::Turntable);
+        solution.reverse_crossings = route_crossings(scene, solution, CrossingVariant::Reverse);
+    } else {
+        solution.turntable_crossings = {};
+        solution.reverse_crossings = {};
+        solution.turntable_crossings.not_found = solution.reverse_crossings.not_found = "not looked for";
+    }
 }
 
-Solution solve(const Scene& scene, PlanMemo* memo) {
+namespace {
+
+Solution solve_with(const Scene& scene, PlanMemo* memo, bool with_crossings) {
     Solution solution;
     solution.routes.reserve(scene.pairs.size() * scene.dumps.size());
     for (const EntryExitPair& pair : scene.pairs)
         for (const DumpPoint& dump : scene.dumps)
             solution.routes.push_back(solve_route(scene, pair, dump, scene.route_settings(pair.name, dump.name), memo));
-    complete_solution(scene, solution);
+    complete_solution(scene, solution, with_crossings);
     return solution;
 }
+
+}  // namespace
+
+Solution solve(const Scene& scene, PlanMemo* memo) { return solve_with(scene, memo, true); }
+
+Solution solve_figures(const Scene& scene, PlanMemo* memo) { return solve_with(scene, memo, false); }
 
 }  // namespace haulpath

@@ -10,9 +10,14 @@ namespace haulpath {
 // site (solve_route); the solution is the same with or without it.
 Solution solve(const Scene& scene, PlanMemo* memo = nullptr);
 
+// The same without the crossings between routes (left as not looked for):
+// for the many solves of one site that read only the figures, such as the
+// sensitivity's cases.
+Solution solve_figures(const Scene& scene, PlanMemo* memo = nullptr);
+
 // Fills in what follows from the solution's routes: the annual saving, the
-// turntable's fit and where the routes cross in each variant.
-void complete_solution(const Scene& scene, Solution& solution);
+// turntable's fit and, `with_crossings`, where the routes cross in each variant.
+void complete_solution(const Scene& scene, Solution& solution, bool with_crossings = true);
 
 // Per-trip savings weighted by each route's share of trips, times the trips a year.
 AnnualSaving annual_saving(const std::vector<RouteResult>& routes, const OperationsParams& ops,
