@@ -112,8 +112,9 @@ void crossingsCell(const Solution& solution, CrossingVariant variant, int route)
     ImGui::EndTooltip();
 }
 
-// "Crossings with a turntable: 2, 2 below 70°; reversing: ..." in red when
-// any is flagged or a stretch is shared; each of them on hover.
+// "Crossings with turntable: 2, 2 below 70°; reversing: ...", amber with the
+// Reduce crossings button before it when any is flagged or a stretch is
+// shared; each of them on hover.
 void crossingsLine(AppState& state) {
     const Solution& solution = state.doc.solution();
     if (solution.routes.size() < 2) return;
