@@ -142,35 +142,15 @@ void path_entities(DxfWriter& w, const std::string& layer, const Path& path) {
     }
 }
 
-// A closed outline: R12's POLYLINE (flag 1, closed) with a VERTEX each and a SEQEND.
-void closed_polyline(DxfWriter& w, const std::string& layer, const Polygon& outline) {
+// R12's POLYLINE through `points` (flag 1 when closed) with a VERTEX each and a SEQEND.
+void polyline(DxfWriter& w, const std::string& layer, const std::vector<Vec2>& points, bool closed) {
     w.pair(0, "POLYLINE");
     w.pair(8, layer);
     w.integer(66, 1);  // vertices follow
     w.number(10, 0.0);
     w.number(20, 0.0);
     w.number(30, 0.0);
-    w.integer(70, 1);
-    for (const Vec2 v : outline) {
-        w.pair(0, "VERTEX");
-        w.pair(8, layer);
-        w.number(10, v.x_m);
-        w.number(20, v.y_m);
-        w.number(30, 0.0);
-    }
-    w.pair(0, "SEQEND");
-    w.pair(8, layer);
-}
-
-// An open polyline through `points` (flag 0).
-void open_polyline(DxfWriter& w, const std::string& layer, const std::vector<Vec2>& points) {
-    w.pair(0, "POLYLINE");
-    w.pair(8, layer);
-    w.integer(66, 1);
-    w.number(10, 0.0);
-    w.number(20, 0.0);
-    w.number(30, 0.0);
-    w.integer(70, 0);
+    w.integer(70, closed ? 1 : 0);
     for (const Vec2 v : points) {
         w.pair(0, "VERTEX");
         w.pair(8, layer);
@@ -181,6 +161,8 @@ void open_polyline(DxfWriter& w, const std::string& layer, const std::vector<Vec
     w.pair(0, "SEQEND");
     w.pair(8, layer);
 }
+
+void closed_polyline(DxfWriter& w, const std::string& layer, const Polygon& outline) { polyline(w, layer, outline, true); }
 
 // Route a's trip from `from_m` to `to_m` along it, as points a metre apart.
 std::vector<Vec2> trip_stretch(const VariantResult& v, double from_m, double to_m) {
@@ -215,7 +197,7 @@ void crossing_entities(DxfWriter& w, const Solution& solution) {
             const RouteResult& r = solution.routes[st.route_a];
             const VariantResult& v = variant == CrossingVariant::Turntable ? r.turntable : r.reverse;
             const std::vector<Vec2> points = trip_stretch(v, st.from_a_m, st.to_a_m);
-            open_polyline(w, kCrossingsLayer, points);
+            polyline(w, kCrossingsLayer, points, false);
             label(w, kCrossingsLayer, points[points.size() / 2], kTextM,
                   std::string(st.side_by_side ? "side by side " : "shared ") + name);
         }
