@@ -18,6 +18,7 @@ set(HAULPATH_CORE_SOURCES
   src/trip/truck.cpp
   src/trip/turntable.cpp
   src/approach/approach_rules.cpp
+  src/approach/reverse_heading.cpp
   src/approach/reverse_objective.cpp
   src/approach/reverse_rule.cpp
   src/approach/reverse_search.cpp

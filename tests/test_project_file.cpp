@@ -859,9 +859,92 @@ TEST_CASE("a route is written with all its fields") {
         "pair": "West", "dump": "Front", "trip_share": 1,
         "waypoints": {"inbound_turntable": [], "inbound_reverse": [],
                       "outbound": [{"x_m": 5, "y_m": 6, "bearing_deg": 45}]},
-        "reverse_point": null})");
+        "reverse_point": null, "reverse_point_from_dump": null})");
     CHECK(at(saved, "/routes/0") == expected);
     check_same_scene(round_trip(scene), scene);
+}
+
+TEST_CASE("a pinned reverse point is written in its dump's frame too: metres ahead, to the left, and its turn") {
+    Scene scene;
+    scene.pairs.push_back({"West", {}, {}});
+    scene.dumps.push_back({"Front", {100.0, 200.0, heading_from_bearing_rad(90.0)}});
+    // Facing east from the dump, 10 m ahead and 10 m to the left (north),
+    // bearing 45: turned 45 degrees anticlockwise from the dump's 90.
+    scene.route_settings_for_edit("West", "Front").reverse_point = Pose{110.0, 210.0, heading_from_bearing_rad(45.0)};
+    const nlohmann::json saved = nlohmann::json::parse(serialize_project(scene));
+    CHECK(at(saved, "/routes/0/reverse_point") == nlohmann::json::parse(R"({"x_m": 110, "y_m": 210, "bearing_deg": 45})"));
+    const nlohmann::json relative = at(saved, "/routes/0/reverse_point_from_dump");
+    CHECK(relative["ahead_m"].get<double>() == doctest::Approx(10.0).epsilon(1e-12));
+    CHECK(relative["left_m"].get<double>() == doctest::Approx(10.0).epsilon(1e-12));
+    CHECK(relative["turn_deg"].get<double>() == doctest::Approx(-45.0).epsilon(1e-12));
+    // Read back exactly as it was, and saved again byte for byte.
+    check_same_scene(round_trip(scene), scene);
+    CHECK(serialize_project(round_trip(scene)) == serialize_project(scene));
+}
+
+TEST_CASE("a reverse point given from its dump is placed in the dump's frame, and wins over a stale absolute pose") {
+    // The dump "Front" is at (0, -30) facing south: ahead is -y, left is +x.
+    const auto pin_of = [](const std::string& fields) {
+        const LoadedProject loaded =
+            parse(project_with_routes(R"([{"pair": "West", "dump": "Front", )" + fields + "}]"));
+        REQUIRE(loaded.scene.routes.size() == 1);
+        REQUIRE(loaded.scene.routes[0].reverse_point.has_value());
+        return *loaded.scene.routes[0].reverse_point;
+    };
+    const Pose relative = pin_of(R"("reverse_point_from_dump": {"ahead_m": 34, "left_m": 5, "turn_deg": 10})");
+    CHECK(relative.x_m == doctest::Approx(5.0).epsilon(1e-12));
+    CHECK(relative.y_m == doctest::Approx(-64.0).epsilon(1e-12));
+    CHECK(bearing_deg_from_heading(relative.heading_rad) == doctest::Approx(190.0).epsilon(1e-12));
+
+    // An absolute pose alone (files before the relative form) is read as it is.
+    const Pose absolute = pin_of(R"("reverse_point": {"x_m": 1.5, "y_m": -70, "bearing_deg": 181})");
+    CHECK(absolute == Pose{1.5, -70.0, heading_from_bearing_rad(181.0)});
+
+    // Both that agree: the absolute pose, exactly.
+    const Pose both = pin_of(R"("reverse_point": {"x_m": 0.1, "y_m": -64, "bearing_deg": 180},
+                                 "reverse_point_from_dump": {"ahead_m": 34, "left_m": 0.1000000001, "turn_deg": 0})");
+    CHECK(both == Pose{0.1, -64.0, heading_from_bearing_rad(180.0)});
+
+    // Both that disagree: the dump was moved (by hand, in the file) since the
+    // pose was written; the pin goes with the dump.
+    const Pose stale = pin_of(R"("reverse_point": {"x_m": 0, "y_m": -100, "bearing_deg": 180},
+                                  "reverse_point_from_dump": {"ahead_m": 20, "left_m": 0, "turn_deg": 0})");
+    CHECK(stale.x_m == doctest::Approx(0.0));
+    CHECK(stale.y_m == doctest::Approx(-50.0).epsilon(1e-12));
+
+    // null leaves the absolute pose (or nothing) in charge.
+    const LoadedProject unpinned = parse(project_with_routes(
+        R"([{"pair": "West", "dump": "Front", "reverse_point": null, "reverse_point_from_dump": null}])"));
+    CHECK_FALSE(unpinned.scene.routes[0].reverse_point.has_value());
+}
+
+TEST_CASE("a dump moved in the file takes its pinned reverse points along") {
+    Scene scene;
+    scene.pairs.push_back({"West", {}, {}});
+    scene.dumps.push_back({"Front", {0.0, 0.0, heading_from_bearing_rad(180.0)}});
+    scene.route_settings_for_edit("West", "Front").reverse_point = Pose{0.0, -34.0, heading_from_bearing_rad(180.0)};
+    nlohmann::json saved = nlohmann::json::parse(serialize_project(scene));
+    saved["dumps"][0]["x_m"] = 25;
+    saved["dumps"][0]["bearing_deg"] = 90;  // now facing east: 34 m ahead is 34 m east
+    const Scene moved = parse(saved.dump()).scene;
+    const Pose pin = *moved.routes[0].reverse_point;
+    CHECK(pin.x_m == doctest::Approx(59.0).epsilon(1e-12));
+    CHECK(pin.y_m == doctest::Approx(0.0).epsilon(1e-12));
+    CHECK(bearing_deg_from_heading(pin.heading_rad) == doctest::Approx(90.0).epsilon(1e-12));
+}
+
+TEST_CASE("a reverse point from its dump that is malformed or off the site's coordinates is refused") {
+    const auto route = [](const std::string& value) {
+        return project_with_routes(R"([{"pair": "West", "dump": "Front", "reverse_point_from_dump": )" + value + "}]");
+    };
+    CHECK(error_of(route("5")) == "site.json: /routes/0/reverse_point_from_dump: expected an object or null, got 5");
+    CHECK(error_of(route(R"({"ahead_m": 34, "left_m": 0})")) ==
+          R"(site.json: /routes/0/reverse_point_from_dump: missing required field "turn_deg")");
+    CHECK(error_of(route(R"({"ahead_m": 3e6, "left_m": 0, "turn_deg": 0})")).rfind(
+              "site.json: /routes/0/reverse_point_from_dump/ahead_m: must be from -2000000 to 2000000 m", 0) == 0);
+    CHECK(error_of(route(R"({"ahead_m": 1999990, "left_m": 0, "turn_deg": 0})")) ==
+          "site.json: /routes/0/reverse_point_from_dump: puts the reverse point outside the coordinates a project "
+          "may hold (from -1000000 to 1000000 m each way)");
 }
 
 TEST_CASE("bearings are written plainly when that is exact") {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "haulpath/approach/reverse_heading.h"
 #include "haulpath/approach/reverse_objective.h"
 #include "haulpath/approach/reverse_search.h"
 #include "haulpath/approach/reverse_rule.h"
@@ -390,4 +391,76 @@ TEST_CASE("fastest over a whole route: never slower than the paper's reverse poi
         // Both variants share everything but the approach.
         CHECK(a.turntable.time_s == b.turntable.time_s);
     }
+}
+
+namespace {
+
+// A reverse that the rule would drive: at most one arc, of at most half a
+// turn, then a straight of at least `min_straight_m` into the dump. A scan's heading is a little off
+// the exact one, which the shortest path makes up with a last short arc into
+// the dump: one shorter than `slack_m` is let pass.
+bool rule_shaped(const Path& reverse, double turning_radius_m, double min_straight_m, double slack_m = 0.0) {
+    std::vector<Segment> segments = reverse.segments;
+    if (!segments.empty() && segments.back().steer != Steer::Straight && segments.back().length_m < slack_m)
+        segments.pop_back();
+    if (segments.empty() || segments.size() > 2) return false;
+    if (segments.back().steer != Steer::Straight) return false;
+    if (segments.size() == 2 && segments.front().steer == Steer::Straight) return false;
+    if (segments.size() == 2 && segments.front().length_m > kPi * turning_radius_m) return false;
+    return segments.back().length_m >= min_straight_m - 1e-9;
+}
+
+}  // namespace
+
+TEST_CASE("a reverse point placed by hand faces as the rule would: lined up on the dump's line, turned beside it") {
+    Scene scene;
+    const Pose dump{30.0, -10.0, heading_from_bearing_rad(200.0)};
+    const Pose from{-200.0, -120.0, heading_from_bearing_rad(60.0)};
+    const double r = scene.truck.turning_radius_m;
+    const double min_straight_m = scene.solver.effective_min_reverse_straight_m();
+    const auto value_of = [&](const Pose& cusp) {
+        const ReverseApproach a = reverse_approach_pinned(from, cusp, dump, r, scene.solver.dubins_words);
+        return approach_value(scene, 0.0, a.forward.length_m(), a.reverse.length_m(), false);
+    };
+    const auto at = [&](double ahead_m, double left_m) {
+        return pose_from_frame(dump, Pose{ahead_m, left_m, 0.0}).position();
+    };
+    const auto heading_at = [&](Vec2 p) {
+        return reverse_heading_at(p, from, dump, scene.truck, scene.costs, scene.solver, 0.0);
+    };
+
+    for (double ahead_m : {min_straight_m, 40.0, 90.0}) {
+        CAPTURE(ahead_m);
+        CHECK(std::fabs(wrap_pi(heading_at(at(ahead_m, 0.0)) - dump.heading_rad)) < 1e-12);
+    }
+
+    // Off the line: the best of a dense scan of headings among those whose
+    // reverse the rule would drive, each timed by the oracle.
+    for (const auto& [ahead_m, left_m] : {std::pair{40.0, 10.0}, {45.0, -8.0}, {70.0, 30.0}, {60.0, 50.0}}) {
+        CAPTURE(ahead_m);
+        CAPTURE(left_m);
+        const Vec2 p = at(ahead_m, left_m);
+        const Pose ours{p.x_m, p.y_m, heading_at(p)};
+        const ReverseApproach a = reverse_approach_pinned(from, ours, dump, r, scene.solver.dubins_words);
+        CHECK(rule_shaped(a.reverse, r, min_straight_m));
+        const Pose in = a.reverse.end_pose();
+        CHECK(std::hypot(in.x_m - dump.x_m, in.y_m - dump.y_m) < 1e-6);
+        CHECK(std::fabs(wrap_pi(in.heading_rad - dump.heading_rad)) < 1e-9);
+        double best = INFINITY;
+        for (int i = 0; i < 36000; ++i) {
+            const Pose cusp{p.x_m, p.y_m, i * kTwoPi / 36000};
+            const ReverseApproach b = reverse_approach_pinned(from, cusp, dump, r, scene.solver.dubins_words);
+            if (rule_shaped(b.reverse, r, min_straight_m - 0.005, 0.005)) best = std::min(best, value_of(cusp));
+        }
+        REQUIRE(best < INFINITY);
+        CHECK(value_of(ours) <= best + 0.02);  // the scan's slack lets it shave a little
+    }
+
+    // Beside the dump, where no such reverse exists: the heading that makes
+    // the shortest paths through the point quickest, against a dense scan.
+    const Vec2 beside = at(0.0, 12.0);
+    const Pose ours{beside.x_m, beside.y_m, heading_at(beside)};
+    double best = INFINITY;
+    for (int i = 0; i < 36000; ++i) best = std::min(best, value_of({beside.x_m, beside.y_m, i * kTwoPi / 36000}));
+    CHECK(value_of(ours) <= best + 1e-6);
 }

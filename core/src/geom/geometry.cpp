@@ -30,4 +30,16 @@ double bearing_deg_from_heading(double heading_rad) {
     return bearing_deg;
 }
 
+Pose pose_in_frame(const Pose& frame, const Pose& pose) {
+    const double c = std::cos(frame.heading_rad), s = std::sin(frame.heading_rad);
+    const double dx_m = pose.x_m - frame.x_m, dy_m = pose.y_m - frame.y_m;
+    return {c * dx_m + s * dy_m, -s * dx_m + c * dy_m, wrap_pi(pose.heading_rad - frame.heading_rad)};
+}
+
+Pose pose_from_frame(const Pose& frame, const Pose& local) {
+    const double c = std::cos(frame.heading_rad), s = std::sin(frame.heading_rad);
+    return {frame.x_m + c * local.x_m - s * local.y_m, frame.y_m + s * local.x_m + c * local.y_m,
+            wrap_two_pi(frame.heading_rad + local.heading_rad)};
+}
+
 }  // namespace haulpath

@@ -572,15 +572,47 @@ void read_waypoints(ObjectReader& object, RouteWaypoints& waypoints) {
     }
 }
 
-// Absent and null both mean "let the solver place it".
-std::optional<Pose> read_reverse_point(ObjectReader& route) {
+// A pinned reverse point given in its dump's frame (project_writer.cpp) within
+// this of the absolute pose beside it is that pose, read exactly as saved.
+constexpr double kSameReversePointM = 1e-6;
+constexpr double kSameReversePointRad = 1e-9;
+
+// Absent and null both mean "let the solver place it". The form relative to
+// the dump wins over the absolute one when they differ: the dump was moved in
+// the file, and its reverse points go with it as they do in the app.
+std::optional<Pose> read_reverse_point(ObjectReader& route, const Pose& dump) {
+    std::optional<Pose> absolute;
     const std::string key = "reverse_point";
-    const Json* value = route.optional(key);
-    if (value == nullptr || value->is_null()) return std::nullopt;
-    if (!value->is_object()) {
-        route.context().fail(route.pointer_to(key), "expected an object or null, got " + shown_value(*value));
+    if (const Json* value = route.optional(key); value != nullptr && !value->is_null()) {
+        if (!value->is_object()) {
+            route.context().fail(route.pointer_to(key), "expected an object or null, got " + shown_value(*value));
+        }
+        absolute = read_pose(route.context(), *value, route.pointer_to(key));
     }
-    return read_pose(route.context(), *value, route.pointer_to(key));
+    const std::string relative_key = "reverse_point_from_dump";
+    const Json* value = route.optional(relative_key);
+    if (value == nullptr || value->is_null()) return absolute;
+    if (!value->is_object()) {
+        route.context().fail(route.pointer_to(relative_key), "expected an object or null, got " + shown_value(*value));
+    }
+    Pose local;
+    read_object(route.context(), *value, route.pointer_to(relative_key), [&](ObjectReader& offset) {
+        local.x_m = offset.required_number("ahead_m", limits::kOffsetM);
+        local.y_m = offset.required_number("left_m", limits::kOffsetM);
+        local.heading_rad = -rad_from_deg(offset.required_number("turn_deg", limits::kBearingDeg));
+    });
+    const Pose relative = pose_from_frame(dump, local);
+    if (!limits::kCoordinateM.contains(relative.x_m) || !limits::kCoordinateM.contains(relative.y_m)) {
+        route.context().fail(route.pointer_to(relative_key),
+                             "puts the reverse point outside the coordinates a project may hold (" +
+                                 limits::kCoordinateM.text() + " each way)");
+    }
+    if (absolute && std::fabs(absolute->x_m - relative.x_m) <= kSameReversePointM &&
+        std::fabs(absolute->y_m - relative.y_m) <= kSameReversePointM &&
+        std::fabs(wrap_pi(absolute->heading_rad - relative.heading_rad)) <= kSameReversePointRad) {
+        return absolute;
+    }
+    return relative;
 }
 
 // A route's pair or dump name, which must name one the project has.
@@ -609,7 +641,9 @@ void read_routes(ObjectReader& root, Scene& scene) {
         object.optional_number("trip_share", limits::kTripShare, route.trip_share);
         read_optional_object(object, "waypoints",
                              [&](ObjectReader& waypoints) { read_waypoints(waypoints, route.waypoints); });
-        route.reverse_point = read_reverse_point(object);
+        const auto dump = std::find_if(scene.dumps.begin(), scene.dumps.end(),
+                                       [&](const DumpPoint& d) { return d.name == route.dump; });
+        route.reverse_point = read_reverse_point(object, dump->pose);
         scene.routes.push_back(std::move(route));
     });
 }

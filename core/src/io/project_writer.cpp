@@ -2,6 +2,7 @@
 // description, bearings that read back exactly, unknown keys put back.
 #include "haulpath/io/project_file.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -139,7 +140,23 @@ Json dump_json(const DumpPoint& dump) {
     return object;
 }
 
-Json route_json(const RouteSettings& route) {
+// A pinned reverse point in its dump's frame: metres ahead along the way the
+// truck leaves the dump, metres to its left, and its bearing turned clockwise
+// from the dump's. The reader prefers it to the absolute pose, so a dump moved
+// by hand in the file carries its reverse points, as a drag in the app does.
+// Rounded to a nanometre (nano-degree), far inside what the reader takes as
+// agreeing with the absolute pose, so a pin straight out reads "left_m": 0.
+Json reverse_point_from_dump_json(const Pose& reverse_point, const Pose& dump) {
+    const Pose local = pose_in_frame(dump, reverse_point);
+    const auto rounded = [](double value) { return std::round(value * 1e9) / 1e9 + 0.0; };  // + 0.0: no -0
+    Json object = Json::object();
+    object["ahead_m"] = number_json(rounded(local.x_m));
+    object["left_m"] = number_json(rounded(local.y_m));
+    object["turn_deg"] = number_json(rounded(-deg_from_rad(local.heading_rad)));
+    return object;
+}
+
+Json route_json(const RouteSettings& route, const Scene& scene) {
     Json waypoints = Json::object();
     for (const WaypointListField& list : kWaypointLists) {
         waypoints[list.key] = pose_list_json(route.waypoints.*list.member);
@@ -151,6 +168,11 @@ Json route_json(const RouteSettings& route) {
     object["waypoints"] = std::move(waypoints);
     // null, not absent, so that the file shows the field exists.
     object["reverse_point"] = route.reverse_point ? pose_json(*route.reverse_point) : Json(nullptr);
+    const auto dump = std::find_if(scene.dumps.begin(), scene.dumps.end(),
+                                   [&](const DumpPoint& d) { return d.name == route.dump; });
+    object["reverse_point_from_dump"] = route.reverse_point && dump != scene.dumps.end()
+                                            ? reverse_point_from_dump_json(*route.reverse_point, dump->pose)
+                                            : Json(nullptr);
     return object;
 }
 
@@ -192,7 +214,7 @@ std::string serialize_project(const Scene& scene) {
     root["solver"] = solver_json(scene.solver);
     root["pairs"] = list_json(scene.pairs, pair_json);
     root["dumps"] = list_json(scene.dumps, dump_json);
-    root["routes"] = list_json(scene.routes, route_json);
+    root["routes"] = list_json(scene.routes, [&](const RouteSettings& route) { return route_json(route, scene); });
     root["barriers"] = list_json(scene.barriers, barrier_json);
     restore_unknown_fields(root, scene.unknown_fields);
     try {

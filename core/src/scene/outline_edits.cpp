@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "haulpath/scene/limits.h"
+#include "haulpath/scene/scene_edits.h"
 
 namespace haulpath {
 
@@ -61,6 +62,15 @@ int add_barrier(Scene& scene, const std::string& stem, BarrierKind kind, const P
     if (scene.barriers.size() >= limits::kMaxBarriers || outline_problem(vertices)) return -1;
     scene.barriers.push_back({unique_barrier_name(scene, stem), kind, vertices});
     return static_cast<int>(scene.barriers.size()) - 1;
+}
+
+int duplicate_barrier(Scene& scene, int index, Vec2 by_m) {
+    if (index < 0 || index >= static_cast<int>(scene.barriers.size())) return -1;
+    const Barrier& original = scene.barriers[index];
+    Polygon vertices = original.vertices;
+    for (Vec2& v : vertices) v = v + by_m;
+    const BarrierKind kind = original.kind;
+    return add_barrier(scene, copy_stem(original.name), kind, vertices);
 }
 
 bool delete_barrier(Scene& scene, int index) {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "haulpath/approach/reverse_heading.h"
+#include "haulpath/curves/dubins.h"
 #include "haulpath/scene/limits.h"
 
 namespace haulpath {
@@ -61,6 +63,70 @@ int add_dump(Scene& scene, Vec2 centre_m) {
     return static_cast<int>(scene.dumps.size()) - 1;
 }
 
+std::string copy_stem(const std::string& name) {
+    constexpr std::size_t kNumberRoomBytes = 12;
+    std::size_t size = std::min(name.size(), limits::kMaxNameBytes - kNumberRoomBytes);
+    // Back off UTF-8 continuation bytes so no character is cut in two.
+    while (size > 0 && size < name.size() && (static_cast<unsigned char>(name[size]) & 0xC0) == 0x80) --size;
+    return name.substr(0, size);
+}
+
+namespace {
+
+bool within_coordinates(const Pose& pose) {
+    return limits::kCoordinateM.contains(pose.x_m) && limits::kCoordinateM.contains(pose.y_m);
+}
+
+Pose moved(const Pose& pose, Vec2 by_m) { return {pose.x_m + by_m.x_m, pose.y_m + by_m.y_m, pose.heading_rad}; }
+
+// The copy's route settings: each of the original's, renamed by `rename`,
+// with `adjust` for what else goes along.
+template <class Rename, class Adjust>
+void copy_routes(Scene& scene, const std::string& dump_or_pair, bool of_dump, Rename rename, Adjust adjust) {
+    std::vector<RouteSettings> copies;
+    for (const RouteSettings& route : scene.routes) {
+        if ((of_dump ? route.dump : route.pair) != dump_or_pair) continue;
+        RouteSettings copy;
+        copy.pair = route.pair;
+        copy.dump = route.dump;
+        rename(copy);
+        copy.trip_share = route.trip_share;
+        adjust(route, copy);
+        copies.push_back(std::move(copy));
+    }
+    if (scene.routes.size() + copies.size() > limits::kMaxRoutes) return;
+    scene.routes.insert(scene.routes.end(), copies.begin(), copies.end());
+}
+
+}  // namespace
+
+int duplicate_pair(Scene& scene, int index, Vec2 by_m) {
+    if (!in_range(scene.pairs, index) || scene.pairs.size() >= limits::kMaxPairs) return -1;
+    EntryExitPair copy = scene.pairs[index];
+    copy.name = unique_pair_name(scene, copy_stem(copy.name));
+    copy.entry = moved(copy.entry, by_m);
+    copy.exit = moved(copy.exit, by_m);
+    if (!within_coordinates(copy.entry) || !within_coordinates(copy.exit)) return -1;
+    copy_routes(scene, scene.pairs[index].name, false, [&](RouteSettings& r) { r.pair = copy.name; },
+                [](const RouteSettings&, RouteSettings&) {});
+    scene.pairs.push_back(copy);
+    return static_cast<int>(scene.pairs.size()) - 1;
+}
+
+int duplicate_dump(Scene& scene, int index, Vec2 by_m) {
+    if (!in_range(scene.dumps, index) || scene.dumps.size() >= limits::kMaxDumps) return -1;
+    DumpPoint copy = scene.dumps[index];
+    copy.name = unique_dump_name(scene, copy_stem(copy.name));
+    copy.pose = moved(copy.pose, by_m);
+    if (!within_coordinates(copy.pose)) return -1;
+    copy_routes(scene, scene.dumps[index].name, true, [&](RouteSettings& r) { r.dump = copy.name; },
+                [&](const RouteSettings& from, RouteSettings& to) {
+                    if (from.reverse_point) to.reverse_point = moved(*from.reverse_point, by_m);
+                });
+    scene.dumps.push_back(copy);
+    return static_cast<int>(scene.dumps.size()) - 1;
+}
+
 bool delete_pair(Scene& scene, int index) {
     if (!in_range(scene.pairs, index)) return false;
     const std::string name = scene.pairs[index].name;
@@ -83,16 +149,33 @@ bool move_dump(Scene& scene, int index, const Pose& pose) {
     const Pose from = dump.pose;
     dump.pose = pose;
     if (from.x_m == pose.x_m && from.y_m == pose.y_m && from.heading_rad == pose.heading_rad) return true;
-    // The rigid motion taking the old dump pose onto the new one.
-    const double turn_rad = pose.heading_rad - from.heading_rad;
-    const double c = std::cos(turn_rad), s = std::sin(turn_rad);
     for (RouteSettings& route : scene.routes) {
         if (route.dump != dump.name || !route.reverse_point) continue;
-        Pose& pin = *route.reverse_point;
-        const double dx_m = pin.x_m - from.x_m, dy_m = pin.y_m - from.y_m;
-        pin = {pose.x_m + c * dx_m - s * dy_m, pose.y_m + s * dx_m + c * dy_m, wrap_two_pi(pin.heading_rad + turn_rad)};
+        route.reverse_point = pose_from_frame(pose, pose_in_frame(from, *route.reverse_point));
     }
     return true;
+}
+
+std::optional<Pose> reverse_point_following_rule(const Scene& scene, const std::string& pair,
+                                                 const std::string& dump, Vec2 position) {
+    const auto p = std::find_if(scene.pairs.begin(), scene.pairs.end(),
+                                [&](const EntryExitPair& item) { return item.name == pair; });
+    const auto d = std::find_if(scene.dumps.begin(), scene.dumps.end(),
+                                [&](const DumpPoint& item) { return item.name == dump; });
+    if (p == scene.pairs.end() || d == scene.dumps.end()) return std::nullopt;
+    const double r = scene.truck.turning_radius_m;
+    // The waypoint legs before the approach, as the route drives them with no barriers.
+    Pose from = p->entry;
+    double fixed_inbound_m = 0.0;
+    if (const RouteSettings* settings = scene.route_settings(pair, dump)) {
+        for (const Pose& waypoint : settings->waypoints.inbound_reverse) {
+            fixed_inbound_m += dubins_shortest_length_m(from, waypoint, r, scene.solver.dubins_words);
+            from = waypoint;
+        }
+    }
+    const double heading_rad =
+        reverse_heading_at(position, from, d->pose, scene.truck, scene.costs, scene.solver, fixed_inbound_m);
+    return Pose{position.x_m, position.y_m, heading_rad};
 }
 
 bool rename_pair(Scene& scene, int index, const std::string& name) {

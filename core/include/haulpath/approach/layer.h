@@ -3,6 +3,7 @@
 #pragma once
 
 #include "haulpath/approach/approach_rules.h"
+#include "haulpath/approach/reverse_heading.h"
 #include "haulpath/approach/reverse_objective.h"
 #include "haulpath/approach/reverse_rule.h"
 #include "haulpath/approach/reverse_search.h"

@@ -76,6 +76,12 @@ inline double ccw_angle_rad(Vec2 from, Vec2 to) {
     return wrap_turn_rad(fast_atan2(cross(from, to), dot(from, to)));
 }
 
+// A pose as seen from `frame` (its position the origin, its heading +x), and
+// back: how a point fixed to something that moves (a reverse point to its
+// dump) is kept. Exact sines, not fast_sincos: a file stores the result.
+Pose pose_in_frame(const Pose& frame, const Pose& pose);
+Pose pose_from_frame(const Pose& frame, const Pose& local);
+
 inline Vec2 direction(double heading_rad) {
     const SinCos sc = fast_sincos(heading_rad);
     return {sc.cos, sc.sin};

@@ -29,6 +29,9 @@ namespace limits {
 // Positions: a mine site is a few kilometres across; a thousand kilometres
 // either way from its origin leaves room for any local grid.
 inline constexpr ValueRange kCoordinateM{-1e6, 1e6, false, "m"};
+// A point's offset from another (a reverse point from its dump): the span of
+// the coordinates either way.
+inline constexpr ValueRange kOffsetM{-2e6, 2e6, false, "m"};
 // Bearings in degrees, any number of turns within this.
 inline constexpr ValueRange kBearingDeg{-1e6, 1e6, false, "degrees"};
 

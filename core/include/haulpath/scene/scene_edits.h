@@ -19,6 +19,19 @@ std::string unique_dump_name(const Scene& scene, const std::string& stem);
 int add_pair(Scene& scene, Vec2 centre_m);
 int add_dump(Scene& scene, Vec2 centre_m);
 
+// A copy of the pair (dump) moved by `by_m`, named after it ("West 3"), with
+// its routes' trip shares; a dump's copy takes its pinned reverse points too,
+// moved with it (they belong to the dump, as in move_dump). Waypoints stay
+// with the original's paths. Returns the copy's index, or -1 when `index` is
+// out of range, the scene holds its most pairs (dumps), or the copy would
+// leave the coordinates a project may hold.
+int duplicate_pair(Scene& scene, int index, Vec2 by_m);
+int duplicate_dump(Scene& scene, int index, Vec2 by_m);
+
+// The stem a copy is numbered from: `name` cut, at a character boundary, to
+// leave room for " 1000" within the longest name a file holds.
+std::string copy_stem(const std::string& name);
+
 // Removes the pair (dump) and every route setting that names it. False when
 // `index` is out of range.
 bool delete_pair(Scene& scene, int index);
@@ -29,6 +42,14 @@ bool delete_dump(Scene& scene, int index);
 // for that dump ("34 m out, then straight back in"), so it keeps its offset
 // and bearing in the dump's frame. False when `index` is out of range.
 bool move_dump(Scene& scene, int index, const Pose& pose);
+
+// A reverse point for the route at `position`, facing as the project's rule
+// would have it (approach/reverse_heading.h): what a drag of the point gives
+// until the user turns its bearing. The approach runs from the route's last
+// reversing waypoint, or its entry. Nullopt when the route's pair or dump is
+// not in the scene.
+std::optional<Pose> reverse_point_following_rule(const Scene& scene, const std::string& pair,
+                                                 const std::string& dump, Vec2 position);
 
 // Renames the pair (dump) and the route settings that name it. False (and no
 // change) when `name` is empty, longer than the file allows, or another pair
