@@ -181,8 +181,8 @@ TEST_CASE("solve --format csv prints a header with units and three rows a route"
         // Then a row for each variant's crossings over all routes.
         REQUIRE(lines.size() == 1 + 4 * 3 + 1 + 2);
         CHECK(lines[0] ==
-              "pair,dump,variant,form,rule,length_m,time_s,fuel_l,tyre_mm,cost_AUD,crossings,crossings_flagged,"
-              "shared_stretches");
+              "pair,dump,variant,form,rule,length_m,time_s,fuel_l,tyre_mm,cost_AUD,annual_time_h,crossings,"
+              "crossings_flagged,shared_stretches");
         CHECK(starts_with(lines[1], "West,Front,turntable,"));
         CHECK(starts_with(lines[13], ",,annual,"));
         CHECK(starts_with(lines[14], ",,crossings turntable,"));

@@ -289,22 +289,25 @@ TEST_CASE("a route with one variant unsolved: the other's figures, the reason, a
 
     const std::vector<std::string> rows = lines_of(report_csv(solution));
     REQUIRE(rows.size() == 4);  // header, turntable, the reverse's reason, annual
-    CHECK(rows[1].rfind("West,Front,turntable,LS / LSR,paper: direct,123.44,98.66,", 0) == 0);
+    CHECK(rows[1].rfind("West,Front,turntable,LS / LSR,paper: direct,123.44,98.7,", 0) == 0);
     CHECK(rows[2].rfind("West,Front,reverse error,no clear path from West entry to a reverse point for Front: walled in", 0) == 0);
 }
 
-TEST_CASE("CSV quotes per RFC 4180 and keeps full precision") {
+TEST_CASE("CSV quotes per RFC 4180 and gives each figure the precision a sheet needs") {
+    // Metres and litres to 0.01, seconds to 0.1, tyre to 1e-6 mm, money to
+    // 0.01, hours to 0.1; rounded by hand from sample_solution's figures.
     const std::string expected =
-        "pair,dump,variant,form,rule,length_m,time_s,fuel_l,tyre_mm,cost_AUD\n"
-        "West,Front,turntable,LS / LSR,paper: direct,123.44,98.66,2.3449,0.00012345,12.3456\n"
-        "West,Front,reverse,RS / LSR|R,one cusp,150.21,140.04,3.1,0.00016,16\n"
-        "West,Front,saving,,,,41.38,0.7551,0.00003655,3.6544\n"
-        "\"North, \"\"old\"\"\",Rear,error,\"waypoint 2 unreachable, too close\",,,,,,\n"
-        "West,Rear,turntable,LSL+LS / RS,,80,60,1.5,0.0001,10\n"
-        "West,Rear,reverse,LS / RS|L,,75.06,57.5,1.4,0.00009,9.996\n"
-        "West,Rear,saving,,,,-2.5,-0.1,-0.00001,-0.004\n"
+        "pair,dump,variant,form,rule,length_m,time_s,fuel_l,tyre_mm,cost_AUD,annual_time_h\n"
+        "West,Front,turntable,LS / LSR,paper: direct,123.44,98.7,2.34,0.000123,12.35,\n"
+        "West,Front,reverse,RS / LSR|R,one cusp,150.21,140.0,3.10,0.000160,16.00,\n"
+        "West,Front,saving,,,,41.4,0.76,0.000037,3.65,\n"
+        "\"North, \"\"old\"\"\",Rear,error,\"waypoint 2 unreachable, too close\",,,,,,,\n"
+        "West,Rear,turntable,LSL+LS / RS,,80.00,60.0,1.50,0.000100,10.00,\n"
+        "West,Rear,reverse,LS / RS|L,,75.06,57.5,1.40,0.000090,10.00,\n"
+        // -0.004 is a cent's rounding of nothing: no minus sign.
+        "West,Rear,saving,,,,-2.5,-0.10,-0.000010,0.00,\n"
         // 1234.5625 h is 4444425 s.
-        ",,annual,,,,4444425,12345.6,1.234,98765.4\n";
+        ",,annual,,,,4444425.0,12345.60,1.234000,98765.40,1234.6\n";
     CHECK(report_csv(sample_solution()) == expected);
 }
 
@@ -315,9 +318,9 @@ TEST_CASE("CSV header without a currency, and a name with a line break") {
     solution.routes = {route};
     const std::vector<std::string> lines = lines_of(report_csv(solution));
     REQUIRE(lines.size() >= 3);
-    CHECK(lines[0] == "pair,dump,variant,form,rule,length_m,time_s,fuel_l,tyre_mm,cost");
+    CHECK(lines[0] == "pair,dump,variant,form,rule,length_m,time_s,fuel_l,tyre_mm,cost,annual_time_h");
     CHECK(lines[1] == "West,\"Rear");
-    CHECK(lines[2] == "lower bench\",turntable,LSL+LS / RS,,80,60,1.5,0.0001,10");
+    CHECK(lines[2] == "lower bench\",turntable,LSL+LS / RS,,80.00,60.0,1.50,0.000100,10.00,");
 }
 
 TEST_CASE("negative zero never shows as a minus sign") {
@@ -327,5 +330,5 @@ TEST_CASE("negative zero never shows as a minus sign") {
     solution.annual.time_h = -0.03125;  // exact in binary: -112.5 s
     const std::string table = report_table(solution);
     CHECK(table.find("-0") == std::string::npos);
-    CHECK(report_csv(solution).find(",,annual,,,,-112.5,0,0,0\n") != std::string::npos);
+    CHECK(report_csv(solution).find(",,annual,,,,-112.5,0.00,0.000000,0.00,0.0\n") != std::string::npos);
 }

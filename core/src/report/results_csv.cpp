@@ -12,6 +12,17 @@ namespace {
 
 using namespace report_text;
 
+// The figures to the precision a planner reads and a sheet sums: a centimetre,
+// a tenth of a second, a centilitre, a millionth of a millimetre of tyre (a
+// trip wears some thousandths), a cent; the annual time also in hours. The
+// JSON report keeps every digit.
+std::string metres(double value_m) { return fixed(value_m, 2); }
+std::string seconds(double value_s) { return fixed(value_s, 1); }
+std::string litres(double value_l) { return fixed(value_l, 2); }
+std::string tyre_mm(double value_mm) { return fixed(value_mm, 6); }
+std::string money(double value) { return fixed(value, 2); }
+std::string hours(double value_h) { return fixed(value_h, 1); }
+
 std::string csv_line(const std::vector<std::string>& fields) {
     std::string line;
     for (std::size_t i = 0; i < fields.size(); ++i) {
@@ -31,7 +42,7 @@ std::vector<std::string> clearance_fields(const VariantResult& v) {
     const VariantClearance& c = v.clearance;
     const std::string path = v.planning.active ? planning_text(v.planning) : "";
     if (c.min_m == INFINITY) return {"", "", c.ok() ? "yes" : "no", path};
-    return {shortest(c.min_m), c.obstacle_name, c.ok() ? "yes" : "no", path};
+    return {metres(c.min_m), c.obstacle_name, c.ok() ? "yes" : "no", path};
 }
 
 // A solution of two routes or more adds, to each variant's row, the crossings
@@ -44,8 +55,11 @@ struct Columns {
     bool crossings = false;
 };
 
+// `fields` are the ten columns from pair to cost; the annual hours follow
+// them (`annual_h`, empty but in the annual row), then the optional groups.
 std::string row(std::vector<std::string> fields, Columns columns, const std::vector<std::string>& extra = {},
-                const std::vector<std::string>& crossing_fields = {}) {
+                const std::vector<std::string>& crossing_fields = {}, const std::string& annual_h = "") {
+    fields.push_back(annual_h);
     if (columns.clearance) {
         std::vector<std::string> more = extra;
         more.resize(kClearanceColumns);
@@ -67,8 +81,8 @@ std::vector<std::string> crossing_fields(const RouteCrossings& c, std::size_t ro
 
 std::string csv_variant(const RouteResult& route, const char* name, const VariantResult& variant, Columns columns,
                         const std::vector<std::string>& crossings) {
-    return row({route.pair, route.dump, name, variant.form, variant.rule, shortest(variant.length_m),
-                shortest(variant.time_s), shortest(variant.fuel_l), shortest(variant.tyre_mm), shortest(variant.cost)},
+    return row({route.pair, route.dump, name, variant.form, variant.rule, metres(variant.length_m),
+                seconds(variant.time_s), litres(variant.fuel_l), tyre_mm(variant.tyre_mm), money(variant.cost)},
                columns, clearance_fields(variant), crossings);
 }
 
@@ -94,18 +108,18 @@ std::string csv_route(const Solution& solution, std::size_t index, Columns colum
     const Saving& saving = route.saving;
     return csv_variant(route, "turntable", route.turntable, columns, crossings_of(&route.turntable)) +
            csv_variant(route, "reverse", route.reverse, columns, crossings_of(&route.reverse)) +
-           row({route.pair, route.dump, "saving", "", "", "", shortest(saving.time_s), shortest(saving.fuel_l),
-                shortest(saving.tyre_mm), shortest(saving.cost)},
+           row({route.pair, route.dump, "saving", "", "", "", seconds(saving.time_s), litres(saving.fuel_l),
+                tyre_mm(saving.tyre_mm), money(saving.cost)},
                columns);
 }
 
-// One more row in the same columns keeps the file a single rectangular table,
-// so the annual time is given in seconds like every other row.
+// One more row in the same columns keeps the file a single rectangular table:
+// the annual time in seconds like every other row, and in hours beside it.
 std::string csv_annual(const AnnualSaving& annual, Columns columns) {
     constexpr double kSecondsPerHour = 3600.0;
-    return row({"", "", "annual", "", "", "", shortest(annual.time_h * kSecondsPerHour), shortest(annual.fuel_l),
-                shortest(annual.tyre_mm), shortest(annual.cost)},
-               columns);
+    return row({"", "", "annual", "", "", "", seconds(annual.time_h * kSecondsPerHour), litres(annual.fuel_l),
+                tyre_mm(annual.tyre_mm), money(annual.cost)},
+               columns, {}, {}, hours(annual.time_h));
 }
 
 // The crossings of one variant over all routes, counted once each.
@@ -126,7 +140,7 @@ std::string report_csv(const Solution& solution) {
     std::string out = row({"pair", "dump", "variant", "form", "rule", "length_m", "time_s", "fuel_l", "tyre_mm",
                            cost_label(solution.currency, '_')},
                           columns, {"clearance_m", "clearance_to", "clear", "path"},
-                          {"crossings", "crossings_flagged", "shared_stretches"});
+                          {"crossings", "crossings_flagged", "shared_stretches"}, "annual_time_h");
     for (std::size_t i = 0; i < solution.routes.size(); ++i) out += csv_route(solution, i, columns);
     out += csv_annual(solution.annual, columns);
     if (columns.crossings) {
