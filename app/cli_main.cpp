@@ -263,6 +263,7 @@ int run_report(const Args& args, Streams io) {
     const haulpath::Solution solution = haulpath::solve(project.scene);
     haulpath::HtmlReportInput input;
     input.title = std::filesystem::path(file).stem().string();
+    input.date = haulpath::report_date_today();
     input.site_image = site_image(file, project.scene, io);
     haulpath::write_file_atomically(out, haulpath::report_html(project.scene, solution, input), "write");
     io.err << "wrote " << out << '\n';

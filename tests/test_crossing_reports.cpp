@@ -77,7 +77,7 @@ TEST_CASE("the demo's crossings in the table, JSON, CSV, report and DXF") {
     CHECK(csv[csv.size() - 2].substr(csv[csv.size() - 2].size() - 6) == ",2,2,0");
     CHECK(csv.back().rfind(",,crossings reverse,", 0) == 0);
 
-    const std::string html = report_html(scene, solution, {"demo", {}});
+    const std::string html = report_html(scene, solution, {"demo", "", {}});
     CHECK(html.find("<h2>Crossings between routes</h2>") != std::string::npos);
     CHECK(html.find("35.8 degrees (below 70)") != std::string::npos);
 

@@ -1,5 +1,7 @@
 // The client report: what is in the page, and what headless Chromium draws of it.
 #include <doctest/doctest.h>
+
+#include <ctime>
 #include <unistd.h>
 
 #include <cmath>
@@ -39,7 +41,7 @@ size_t count(const std::string& text, const std::string& what) {
 
 std::string demo_report() {
     const Scene scene = load_project(kDemoDir + "/demo.json").scene;
-    return report_html(scene, solve(scene), {"demo", report_image(kDemoDir + "/site.png")});
+    return report_html(scene, solve(scene), {"demo", "", report_image(kDemoDir + "/site.png")});
 }
 
 // Runs Chromium headless as the probe of this machine does; true on success.
@@ -107,7 +109,7 @@ TEST_CASE("the report holds both maps, the results, a speed profile per route an
     // Names are escaped.
     Scene scene = load_project(kDemoDir + "/demo.json").scene;
     scene.pairs[0].name = "<b>West & co</b>";
-    const std::string escaped = report_html(scene, solve(scene), {"t", {}});
+    const std::string escaped = report_html(scene, solve(scene), {"t", "", {}});
     CHECK(escaped.find("<b>West") == std::string::npos);
     CHECK(escaped.find("&lt;b&gt;West &amp; co&lt;/b&gt;") != std::string::npos);
     // Without an image the maps frame the paths on a plain ground.
@@ -204,7 +206,7 @@ TEST_CASE("a 4096 px photograph is embedded at 2400 px as JPEG, a few MB, placed
     CHECK(embedded.size.height_px == kReportImageMaxSidePx);
 
     Scene scene = load_project(kDemoDir + "/demo.json").scene;
-    const std::string html = report_html(scene, solve(scene), {"photo", image});
+    const std::string html = report_html(scene, solve(scene), {"photo", "", image});
     CHECK(html.size() < 4u * 1024 * 1024);
     CHECK(count(html, "data:image/") == 1);
     const EmbeddedImage uri = embedded_image(html);
@@ -239,7 +241,7 @@ TEST_CASE("an unusable image is left out of the report, the maps framed on the p
         const ReportImage image = report_image((dir / file.name).string());
         CHECK(image.check.problem == file.problem);
         CHECK(image.bytes.empty());
-        const std::string html = report_html(scene, solve(scene), {"t", image});
+        const std::string html = report_html(scene, solve(scene), {"t", "", image});
         CHECK(html.find("data:") == std::string::npos);
         CHECK(count(html, "<use href=\"#site-image\"/>") == 0);
         CHECK(attribute(html, "<svg class=\"map\"", "viewBox").find('-') == std::string::npos);
@@ -264,7 +266,7 @@ TEST_CASE("map polylines are sampled by the map's scale: bounded, and small numb
             scene.dumps.push_back(dump);
             const Solution solution = solve(scene);
             REQUIRE(solution.routes.at(0).error.empty());
-            const std::string html = report_html(scene, solution, {"t", {}});
+            const std::string html = report_html(scene, solution, {"t", "", {}});
             std::size_t points = 0;
             double largest = 0.0;
             for (std::size_t at = html.find("<polyline points=\""); at != std::string::npos;
@@ -289,4 +291,32 @@ TEST_CASE("map polylines are sampled by the map's scale: bounded, and small numb
             if (spread_m > 1000.0) CHECK(html.find(" km</text>") != std::string::npos);
         }
     }
+}
+
+TEST_CASE("the report's title is the project's name, with its client, author and date beneath, escaped") {
+    Scene scene = load_project(kDemoDir + "/demo.json").scene;
+    const Solution solution = solve(scene);
+    // No name: the title the caller gives (the file's name), no byline without a date.
+    const std::string plain = report_html(scene, solution, {"demo", "", {}});
+    CHECK(plain.find("<h1>What a turntable saves: demo</h1>") != std::string::npos);
+    CHECK(plain.find("class=\"byline\"") == std::string::npos);
+
+    scene.site.name = "Crusher <3> pad";
+    scene.site.client = "Iron & Co";
+    scene.site.author = "J. Planner";
+    const std::string named = report_html(scene, solution, {"demo", "22 December 2026", {}});
+    CHECK(named.find("<title>Crusher &lt;3&gt; pad — turntable savings</title>") != std::string::npos);
+    CHECK(named.find("<h1>What a turntable saves: Crusher &lt;3&gt; pad</h1>") != std::string::npos);
+    CHECK(named.find("<div class=\"byline\">For Iron &amp; Co · Prepared by J. Planner · 22 December 2026</div>") !=
+          std::string::npos);
+    CHECK(report_title(scene, {"demo", "", {}}) == "Crusher <3> pad");
+}
+
+TEST_CASE("today's date for the report is the day, the month spelt out and the year") {
+    const std::string date = report_date_today();
+    const std::time_t now = std::time(nullptr);
+    std::tm local{};
+    REQUIRE(localtime_r(&now, &local) != nullptr);
+    CHECK(date.find(std::to_string(1900 + local.tm_year)) != std::string::npos);
+    CHECK(date.rfind(std::to_string(local.tm_mday) + " ", 0) == 0);
 }

@@ -149,6 +149,9 @@ void check_same_truck(const TruckParams& a, const TruckParams& b) {
 }
 
 void check_same_site(const Site& a, const Site& b) {
+    CHECK(a.name == b.name);
+    CHECK(a.client == b.client);
+    CHECK(a.author == b.author);
     CHECK(a.image == b.image);
     check_same(a.calibration.ax_px, b.calibration.ax_px, "ax_px");
     check_same(a.calibration.ay_px, b.calibration.ay_px, "ay_px");
@@ -793,10 +796,13 @@ TEST_CASE("load, save and load again gives the same scene, bit for bit") {
 
 TEST_CASE("every section and parameter is written, indented by two spaces") {
     const std::string text = serialize_project(Scene{});
-    CHECK(text.rfind("{\n  \"haulpath_project\": 1,\n  \"site\": {\n    \"image\": \"\",", 0) == 0);
+    CHECK(text.rfind("{\n  \"haulpath_project\": 1,\n  \"site\": {\n    \"name\": \"\",", 0) == 0);
     CHECK(text.back() == '\n');
     const nlohmann::json saved = nlohmann::json::parse(text);
     const std::vector<std::string> pointers = {
+        "/site/name",
+        "/site/client",
+        "/site/author",
         "/site/image",
         "/site/calibration/point_a/x_px",
         "/site/calibration/point_a/y_px",
@@ -945,6 +951,19 @@ TEST_CASE("a reverse point from its dump that is malformed or off the site's coo
     CHECK(error_of(route(R"({"ahead_m": 1999990, "left_m": 0, "turn_deg": 0})")) ==
           "site.json: /routes/0/reverse_point_from_dump: puts the reverse point outside the coordinates a project "
           "may hold (from -1000000 to 1000000 m each way)");
+}
+
+TEST_CASE("the site's name, client and author are read, kept and written; too long or not a string is refused") {
+    const LoadedProject loaded = parse(project(
+        R"("site": {"name": "Crusher 3 pad", "client": "Pilbara Iron \u00e9", "author": "J. Planner"})"));
+    CHECK(loaded.scene.site.name == "Crusher 3 pad");
+    CHECK(loaded.scene.site.client == "Pilbara Iron \xc3\xa9");
+    CHECK(loaded.scene.site.author == "J. Planner");
+    check_same_scene(round_trip(loaded.scene), loaded.scene);
+    CHECK(parse(project()).scene.site.name.empty());
+    CHECK(error_of(project(R"("site": {"name": 3})")) == "site.json: /site/name: expected a string, got 3");
+    CHECK(error_of(project(R"("site": {"author": ")" + std::string(201, 'a') + R"("})"))
+              .rfind("site.json: /site/author: ", 0) == 0);
 }
 
 TEST_CASE("bearings are written plainly when that is exact") {

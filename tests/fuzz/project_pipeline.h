@@ -62,7 +62,7 @@ inline bool run_pipeline(const std::string& text, const PipelineOptions& options
     require(!report_json(solution).empty(), "an empty JSON report");
     require(!report_csv(solution).empty(), "an empty CSV report");
     require(!export_dxf(scene, solution).empty(), "an empty DXF");
-    if (options.html) require(!report_html(scene, solution, HtmlReportInput{"fuzz", {}}).empty(), "an empty client report");
+    if (options.html) require(!report_html(scene, solution, HtmlReportInput{"fuzz", "", {}}).empty(), "an empty client report");
     if (options.sensitivity) require(sensitivity(scene).size() == 5, "a sensitivity without its five assumptions");
 
     // What is saved loads again as the same project, and saving is then stable.

@@ -434,6 +434,9 @@ Polygon read_outline(LoadContext& context, const Json& value, const std::string&
 
 void read_site(ObjectReader& root, const std::string& base_dir, Site& site) {
     read_optional_object(root, "site", [&](ObjectReader& object) {
+        object.optional_string("name", limits::kMaxNameBytes, site.name);
+        object.optional_string("client", limits::kMaxNameBytes, site.client);
+        object.optional_string("author", limits::kMaxNameBytes, site.author);
         object.optional_string("image", limits::kMaxPathBytes, site.image);
         warn_if_image_unusable(object, base_dir, site.image);
         read_optional_object(object, "calibration", [&](ObjectReader& calibration) {

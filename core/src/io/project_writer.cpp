@@ -94,6 +94,9 @@ Json site_json(const Site& site) {
     calibration["distance_m"] = number_json(c.distance_m);
     calibration["origin"] = pixel_json(c.origin_x_px, c.origin_y_px);
     Json object = Json::object();
+    object["name"] = site.name;
+    object["client"] = site.client;
+    object["author"] = site.author;
     object["image"] = site.image;
     object["calibration"] = std::move(calibration);
     // null, not absent, so that the file shows the field exists.

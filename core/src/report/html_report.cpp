@@ -1,6 +1,7 @@
 #include "haulpath/report/html_report.h"
 
 #include <cmath>
+#include <ctime>
 #include <optional>
 #include <utility>
 
@@ -202,6 +203,7 @@ body { font-family: "DejaVu Sans", "Helvetica Neue", Arial, sans-serif; color: #
 h1 { font-size: 20pt; margin: 0 0 2mm; }
 h2 { font-size: 13pt; margin: 7mm 0 2mm; border-bottom: 1px solid #d5d9e0; padding-bottom: 1mm; }
 .subtitle { color: #5a6272; margin-bottom: 5mm; }
+.byline { color: #5a6272; margin-bottom: 1mm; }
 .coverage { color: #5a6272; margin: 2mm 0 4mm; }
 .headline { display: flex; gap: 3mm; margin: 3mm 0 2mm; }
 .card { flex: 1; border: 1px solid #d5d9e0; border-radius: 2mm; padding: 3mm; background: #f6f8fb; }
@@ -278,15 +280,40 @@ std::string base64(const std::string& bytes) {
     return out;
 }
 
+std::string report_title(const Scene& scene, const HtmlReportInput& input) {
+    return scene.site.name.empty() ? input.title : scene.site.name;
+}
+
+std::string report_date_today() {
+    // Month names spelt out, whatever the locale: the report is in English.
+    static const char* const kMonths[] = {"January", "February", "March",     "April",   "May",      "June",
+                                          "July",    "August",   "September", "October", "November", "December"};
+    const std::time_t now = std::time(nullptr);
+    std::tm local{};
+    if (localtime_r(&now, &local) == nullptr) return "";
+    return std::to_string(local.tm_mday) + " " + kMonths[local.tm_mon] + " " + std::to_string(1900 + local.tm_year);
+}
+
 std::string report_html(const Scene& scene, const Solution& solution, const HtmlReportInput& input) {
     const std::optional<html::SiteImage> image = html::site_image(scene, input.site_image);
     const html::Frame frame = image ? image->extent : html::paths_frame(scene, solution);
     const AnnualSaving& a = solution.annual;
     const std::string cur = escape(solution.currency);
 
-    std::string out = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>" + escape(input.title) +
+    const std::string title = escape(report_title(scene, input));
+    std::string out = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>" + title +
                       " — turntable savings</title>\n<style>" + kStyle + "</style></head><body>\n";
-    out += "<h1>What a turntable saves: " + escape(input.title) + "</h1>\n";
+    out += "<h1>What a turntable saves: " + title + "</h1>\n";
+    // Who it is for, who made it and when: whichever the project and the caller give.
+    std::string byline;
+    for (const std::string& part : {scene.site.client.empty() ? "" : "For " + escape(scene.site.client),
+                                    scene.site.author.empty() ? "" : "Prepared by " + escape(scene.site.author),
+                                    escape(input.date)}) {
+        if (part.empty()) continue;
+        if (!byline.empty()) byline += " · ";
+        byline += part;
+    }
+    if (!byline.empty()) out += "<div class=\"byline\">" + byline + "</div>\n";
     out += "<div class=\"subtitle\">" + std::to_string(solution.routes.size()) + (solution.routes.size() == 1 ? " route; " : " routes; ") + grouped(a.trips) +
            " trips a year (" + fmt("%g", scene.operations.trips_per_shift) + " a shift, " +
            fmt("%g", scene.operations.shifts_per_day) + " shifts a day, " + fmt("%g", scene.operations.days_per_year) +

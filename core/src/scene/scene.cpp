@@ -45,7 +45,8 @@ const std::vector<Pose>& waypoint_list(const RouteWaypoints& waypoints, Waypoint
 }
 
 bool operator==(const Site& a, const Site& b) {
-    return a.image == b.image && a.calibration == b.calibration && a.boundary == b.boundary;
+    return a.name == b.name && a.client == b.client && a.author == b.author && a.image == b.image &&
+           a.calibration == b.calibration && a.boundary == b.boundary;
 }
 
 bool operator==(const EntryExitPair& a, const EntryExitPair& b) {

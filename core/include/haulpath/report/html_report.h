@@ -31,9 +31,17 @@ struct ReportImage {
 ReportImage report_image(const std::string& path);
 
 struct HtmlReportInput {
-    std::string title;       // shown as the report's heading, e.g. the project's file name
+    // The report's heading when the project has no site.name: the file's name.
+    std::string title;
+    std::string date;        // the day it was made, as its heading shows it, e.g. "22 December 2026"
     ReportImage site_image;  // no bytes for none
 };
+
+// The heading: the project's site.name, or else `input.title`.
+std::string report_title(const Scene& scene, const HtmlReportInput& input);
+
+// "22 December 2026": today's date where the report is made.
+std::string report_date_today();
 
 std::string report_html(const Scene& scene, const Solution& solution, const HtmlReportInput& input);
 

@@ -31,6 +31,11 @@ struct SolverSettings : ApproachRules {
 };
 
 struct Site {
+    // Who and what the study is for, as the client report heads it; any may be
+    // empty (the report then takes its title from the file's name).
+    std::string name;
+    std::string client;
+    std::string author;
     std::string image;  // path relative to the project file; may be empty
     Calibration calibration;
     // The drivable area (the pad and its roads) the body must stay within; none
