@@ -24,9 +24,13 @@ set(HAULPATH_UI_SOURCES
   ui/file_browser.cpp
   ui/files.cpp
   ui/handles.cpp
+  ui/help_menu.cpp
   ui/inspector.cpp
+  ui/key_taps.cpp
   ui/keys.cpp
   ui/parameters_panel.cpp
+  ui/measure_tool.cpp
+  ui/nudge.cpp
   ui/number_field.cpp
   ui/outline_drawing.cpp
   ui/outline_editing.cpp
@@ -52,6 +56,7 @@ function(haulpath_ui_library name core)
   add_library(${name} STATIC ${HAULPATH_UI_SOURCES})
   target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ui)
   target_link_libraries(${name} PUBLIC ${core} haulpath_imgui PRIVATE haulpath_warnings ${ARGN})
+  target_compile_definitions(${name} PRIVATE HAULPATH_VERSION="${PROJECT_VERSION}")
 endfunction()
 
 haulpath_ui_library(haulpath_ui haulpath::core)

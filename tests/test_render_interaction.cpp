@@ -33,7 +33,7 @@ void checkFrameShowsSolution(UiHarness& h, const Rgba8Image& image) {
     const auto overlay = haulpath::test::canvasOverlayMarks(view, state.doc.solution().routes.size());
     marks.insert(marks.end(), overlay.begin(), overlay.end());
     std::vector<ImU32> colours;
-    for (int index : ui::routeColourIndices(state.doc.scene(), state.doc.solution())) colours.push_back(ui::colours::route(index));
+    for (int index : ui::routeColourIndices(state.ui, state.doc.solution())) colours.push_back(ui::colours::route(index));
     const ImVec2 end(view.origin().x + view.size().x, view.origin().y + view.size().y);
     const auto checks = haulpath::test::checkRouteColours(image, view, state.doc.solution(), colours, state.ui.variant, marks,
                                                           view.origin(), end);

@@ -22,7 +22,7 @@ std::string demoPath() { return std::string(HAULPATH_ASSETS_DIR) + "/demo/demo.j
 
 std::vector<ImU32> routeColours(ui::AppState& state) {
     std::vector<ImU32> colours;
-    for (int index : ui::routeColourIndices(state.doc.scene(), state.doc.solution())) colours.push_back(ui::colours::route(index));
+    for (int index : ui::routeColourIndices(state.ui, state.doc.solution())) colours.push_back(ui::colours::route(index));
     return colours;
 }
 

@@ -244,3 +244,51 @@ TEST_CASE("a dump dragged or turned takes its pinned reverse points along, as on
     CHECK(h.state.doc.scene().route_settings("West", "Front")->reverse_point->x_m == pin.x_m);
     CHECK(h.state.doc.scene().route_settings("West", "Front")->reverse_point->y_m == pin.y_m);
 }
+
+TEST_CASE("a dragged reverse point faces as the rule would, lined up with the dump, until its arrow is turned") {
+    SmallSite site;  // the dump "Front" at the origin, trucks leaving it southward
+    UiHarness h(site.path);
+    const auto& route = h.state.doc.solution().routes.at(0);
+    REQUIRE_FALSE(route.reverse.reverse_point_pinned);
+    const double min_straight_m = h.state.doc.scene().solver.effective_min_reverse_straight_m();
+    const auto pin = [&] { return *h.state.doc.scene().route_settings("West", "Front")->reverse_point; };
+    const auto reverse_leg = [&] {
+        for (const auto& section : h.state.doc.solution().routes.at(0).reverse.sections)
+            if (section.kind == haulpath::SectionKind::Reverse) return section.path;
+        FAIL("no reverse section");
+        return haulpath::Path{};
+    };
+
+    // 40 m out on the dump's line (to the pixel): facing south within the
+    // arc a pixel's offset asks for, and a straight back in.
+    h.drag(screenOf(h, route.reverse.reverse_point), screenOf(h, Pose{0.0, -40.0, 0.0}));
+    REQUIRE(h.state.doc.scene().route_settings("West", "Front")->reverse_point.has_value());
+    CHECK(std::fabs(pin().x_m) <= 1.0 / h.state.ui.view.pixelsPerMetre());
+    CHECK(bearing_deg_from_heading(pin().heading_rad) == doctest::Approx(180.0).epsilon(0.02));
+    const auto lined = reverse_leg();
+    REQUIRE_FALSE(lined.segments.empty());
+    CHECK(lined.segments.back().steer == haulpath::Steer::Straight);
+    CHECK(lined.length_m() == doctest::Approx(std::hypot(pin().x_m, pin().y_m)).epsilon(0.005));
+
+    // 8 m to the side: turned so that an arc and a straight of at least the
+    // minimum bring it in, not the old bearing's long loop.
+    const Pose before = pin();
+    h.drag(screenOf(h, before), screenOf(h, Pose{8.0, -40.0, 0.0}));
+    const auto offset = reverse_leg();
+    REQUIRE(offset.segments.size() == 2);
+    CHECK(offset.segments[0].steer != haulpath::Steer::Straight);
+    CHECK(offset.segments[1].steer == haulpath::Steer::Straight);
+    CHECK(offset.segments[1].length_m >= min_straight_m - 1e-9);
+    CHECK(offset.length_m() < 50.0);
+    // Where the reverse ends, by the path's own geometry: on the dump, facing south.
+    const Pose in = offset.end_pose();
+    CHECK(std::hypot(in.x_m, in.y_m) < 1e-6);
+    CHECK(bearing_deg_from_heading(in.heading_rad) == doctest::Approx(180.0).epsilon(1e-9));
+
+    // The user turns its arrow: from then on a drag keeps their bearing.
+    h.drag(bearingKnobOf(h, pin(), 30.0f), screenOf(h, Pose{pin().x_m + 20.0, pin().y_m - 5.0, 0.0}));
+    const double turned_rad = pin().heading_rad;
+    CHECK(std::fabs(haulpath::wrap_pi(turned_rad - before.heading_rad)) > 0.1);
+    h.drag(screenOf(h, pin()), screenOf(h, Pose{pin().x_m - 3.0, pin().y_m - 6.0, 0.0}));
+    CHECK(pin().heading_rad == turned_rad);
+}

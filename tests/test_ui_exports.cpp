@@ -7,6 +7,7 @@
 
 #include "exports.h"
 #include "haulpath/report/dxf_export.h"
+#include "haulpath/report/html_report.h"
 #include "haulpath/report/results_csv.h"
 #include "haulpath/report/results_json.h"
 #include "haulpath/report/results_table.h"
@@ -92,4 +93,27 @@ TEST_CASE("an export onto the open project is refused, however it is named, and 
     REQUIRE(ui::saveProjectTo(h.state, other));
     CHECK(load_project(other).scene.dumps[0].pose.x_m == 7.0);
     CHECK(slurp(site.path) == bytes);
+}
+
+TEST_CASE("the project's name, client and author typed under Parameters head the report, one undo step each") {
+    UiHarness h(kDemo);
+    h.click(h.widgetCentre("tab.parameters"));
+    h.frame();
+    h.click(h.widgetCentre("project.header"));
+    h.frame();
+    const std::size_t steps = h.state.doc.undoCount();
+    h.typeInto("project.name", "North pad");
+    h.typeInto("project.client", "Iron & Co");
+    h.typeInto("project.author", "J. Planner");
+    CHECK(h.state.doc.scene().site.name == "North pad");
+    CHECK(h.state.doc.scene().site.client == "Iron & Co");
+    CHECK(h.state.doc.scene().site.author == "J. Planner");
+    CHECK(h.state.doc.undoCount() == steps + 3);
+
+    REQUIRE(ui::exportTo(h.state, ui::BrowsePurpose::ExportReport, h.tempPath("named.html")));
+    const std::string html = slurp(h.tempPath("named.html"));
+    CHECK(html.find("<h1>What a turntable saves: North pad</h1>") != std::string::npos);
+    CHECK(html.find("For Iron &amp; Co · Prepared by J. Planner · " + report_date_today()) != std::string::npos);
+    h.state.doc.undo();
+    CHECK(h.state.doc.scene().site.author.empty());
 }

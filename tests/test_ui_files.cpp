@@ -240,3 +240,38 @@ TEST_CASE("the recovery copy records the project's absolute path, and is found f
     CHECK(h.state.doc.path == absolute);
     CHECK(h.state.doc.scene().dumps[0].pose.x_m == 42.0);
 }
+
+TEST_CASE("recent files are kept by canonical path, once each; the missing ones can be removed") {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("haulpath_ui_recent_test_" + std::to_string(getpid()));
+    fs::create_directories(dir / "sub");
+    const fs::path file = dir / "site.json";
+    std::ofstream(file) << "{}";
+    fs::create_symlink(file, dir / "link.json");
+    const std::string canonical = fs::canonical(file).string();
+
+    ui::Settings settings;
+    ui::addRecentFile(settings, file.string());
+    ui::addRecentFile(settings, (dir / "sub" / ".." / "site.json").string());
+    ui::addRecentFile(settings, (dir / "link.json").string());
+    const fs::path before = fs::current_path();
+    fs::current_path(dir);
+    ui::addRecentFile(settings, "site.json");
+    fs::current_path(before);
+    REQUIRE(settings.recent_files.size() == 1);
+    CHECK(settings.recent_files[0] == canonical);
+
+    // A list written before canonical paths, naming the file twice, reads as one.
+    const fs::path config = dir / "config";
+    fs::create_directories(config);
+    ui::Settings old;
+    old.recent_files = {file.string(), (dir / "sub" / ".." / "site.json").string(), (dir / "gone.json").string()};
+    REQUIRE(ui::saveSettings(old, config.string()));
+    ui::Settings loaded = ui::loadSettings(config.string());
+    REQUIRE(loaded.recent_files.size() == 2);
+    CHECK(loaded.recent_files[0] == canonical);
+    CHECK(ui::removeMissingRecentFiles(loaded) == 1);
+    REQUIRE(loaded.recent_files.size() == 1);
+    CHECK(loaded.recent_files[0] == canonical);
+    fs::remove_all(dir);
+}

@@ -98,6 +98,7 @@ public:
         ImGui::GetIO().KeyCtrl = down;
         ImGui::GetIO().KeysDown[ui::keys::kLeftControl] = down;
     }
+    void setAlt(bool down) { ImGui::GetIO().KeyAlt = down; }
     void tapKey(int key) {
         ImGui::GetIO().KeysDown[key] = true;
         pressed_keys_.push_back(key);

@@ -24,6 +24,7 @@
 #include "files.h"
 #include "gl_renderer.h"
 #include "gl_textures.h"
+#include "key_taps.h"
 #include "keys.h"
 #include "settings.h"
 #include "theme.h"
@@ -46,6 +47,7 @@ constexpr double kIdleWaitS = 1.0;
 struct Shell {
     ui::AppState app;
     int events = 0;  // counts GLFW input events, to know when to stop waiting
+    ui::KeyTaps taps;
 };
 
 Shell& shellOf(GLFWwindow* window) { return *static_cast<Shell*>(glfwGetWindowUserPointer(window)); }
@@ -63,6 +65,20 @@ void installEventCounters(GLFWwindow* window) {
         for (int i = 0; i < count; ++i) shell.app.dropped_paths.emplace_back(paths[i]);
         ++shell.events;
     });
+}
+
+// Installed over ImGui's key callback (which it then calls): a key tapped
+// within one frame reaches the UI as a press on one frame, a release on the next.
+void installKeyTaps(GLFWwindow* window) {
+    glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int scancode, int action, int mods) {
+        if (action == GLFW_REPEAT || shellOf(w).taps.pass({key, scancode, mods}, action == GLFW_PRESS))
+            ImGui_ImplGlfw_KeyCallback(w, key, scancode, action, mods);
+    });
+}
+
+void releaseHeldKeys(GLFWwindow* window) {
+    for (const ui::KeyTaps::Event& e : shellOf(window).taps.takeHeld())
+        ImGui_ImplGlfw_KeyCallback(window, e.key, e.scancode, GLFW_RELEASE, e.mods);
 }
 
 void usage(std::FILE* out) {
@@ -167,6 +183,7 @@ int main(int argc, char** argv) {
     ImGui::CreateContext();
     ui::applyTheme();
     ImGui_ImplGlfw_InitForOpenGL(window, true);
+    installKeyTaps(window);
     // Reset before ImGui's context goes: it frees the font texture through it.
     std::optional<haulpath::shell::GlRenderer> renderer;
     try {
@@ -214,6 +231,7 @@ int main(int argc, char** argv) {
         ImGui::EndFrame();
         ui_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - ui_start).count());
         renderFrame(window, *renderer);
+        releaseHeldKeys(window);
 
         const std::string new_title = ui::windowTitle(app);
         if (new_title != title) {

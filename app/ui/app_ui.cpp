@@ -11,8 +11,11 @@
 #include "haulpath/io/image_path.h"
 #include "canvas.h"
 #include "files.h"
+#include "help_menu.h"
 #include "inspector.h"
 #include "keys.h"
+#include "measure_tool.h"
+#include "nudge.h"
 #include "parameters_panel.h"
 #include "recovery.h"
 #include "results_table.h"
@@ -34,6 +37,20 @@ void placeNextWindow(float x, float y, float w, float h) {
     ImGui::SetNextWindowSize(ImVec2(w, h), ImGuiCond_Always);
 }
 
+bool canDuplicate(const Selection& selection) {
+    return selection.kind == ItemKind::Entry || selection.kind == ItemKind::Exit || selection.kind == ItemKind::Dump ||
+           (selection.kind == ItemKind::Outline && selection.index != kBoundary);
+}
+
+// The copy goes a little way south-east, where it is seen beside the original.
+constexpr double kDuplicateOffsetPx = 40.0;
+
+void duplicateSelection(AppState& state) {
+    const double by_m = state.ui.view.metresFromPixels(kDuplicateOffsetPx);
+    if (!duplicateSelected(state.doc, state.ui.selection, {by_m, -by_m}))
+        state.ui.status = "Nothing to duplicate: select a pair, a dump or a barrier (the site has the most it can hold?)";
+}
+
 void drawEditMenu(AppState& state) {
     if (!ImGui::BeginMenu("Edit")) return;
     if (ImGui::MenuItem("Undo", "Ctrl+Z", false, state.doc.canUndo())) state.doc.undo();
@@ -41,6 +58,7 @@ void drawEditMenu(AppState& state) {
     ImGui::Separator();
     if (ImGui::MenuItem("Add pair")) state.ui.selection = addPair(state.doc, state.ui.view.centre());
     if (ImGui::MenuItem("Add dump")) state.ui.selection = addDump(state.doc, state.ui.view.centre());
+    if (ImGui::MenuItem("Duplicate", "Ctrl+D", false, canDuplicate(state.ui.selection))) duplicateSelection(state);
     if (ImGui::MenuItem("Delete selected", "Del", false, state.ui.selection.kind != ItemKind::None)) {
         deleteSelection(state);
     }
@@ -61,6 +79,9 @@ void drawViewMenu(AppState& state) {
     ImGui::MenuItem("Swept envelopes", nullptr, &ui.show_envelope);
     ImGui::MenuItem("Plain paths beside planned ones", nullptr, &ui.show_plain);
     if (ImGui::MenuItem("Fit site", "Home")) fitSite(state);
+    if (ImGui::MenuItem("Zoom to selection", "F", false,
+                        state.ui.selection.kind != ItemKind::None || !state.ui.selected_route.empty()))
+        zoomToSelection(state);
     ImGui::EndMenu();
 }
 
@@ -78,7 +99,11 @@ void handleEditShortcuts(AppState& state) {
     if (ImGui::IsKeyPressed(keys::kDelete, false) && state.ui.selection.kind != ItemKind::None) {
         deleteSelection(state);
     }
+    if (io.KeyCtrl && ImGui::IsKeyPressed(keys::kD, false)) duplicateSelection(state);
     if (ImGui::IsKeyPressed(keys::kHome, false)) fitSite(state);
+    if (!io.KeyCtrl && ImGui::IsKeyPressed(keys::kM, false)) toggleMeasure(state);
+    if (!io.KeyCtrl && ImGui::IsKeyPressed(keys::kF, false) && !zoomToSelection(state))
+        state.ui.status = "Select something to zoom to (F); Home fits the whole site.";
 }
 
 void drawWarnings(AppState& state) {
@@ -139,6 +164,7 @@ void drawApp(AppState& state) {
     syncSiteImage(state.site_image, resolve_image_path(state.doc.scene().site.image, project_directory(state.doc.path)),
                   state.textures);
     handleEditShortcuts(state);
+    handleNudgeKeys(state);
     handleFileShortcuts(state);
 
     float menu_h = 0.0f;
@@ -146,6 +172,7 @@ void drawApp(AppState& state) {
         drawFileMenu(state);
         drawEditMenu(state);
         drawViewMenu(state);
+        drawHelpMenu(state);
         menu_h = ImGui::GetWindowSize().y;
         ImGui::EndMainMenuBar();
     }
@@ -205,6 +232,7 @@ void drawApp(AppState& state) {
     ImGui::End();
 
     drawReductionWindow(state);
+    drawHelpWindows(state);
     drawFileDialogs(state);
     drawRecoveryOffer(state);
 

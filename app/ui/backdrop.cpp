@@ -57,15 +57,22 @@ void drawSiteImage(ImDrawList* draw, const View& view, const SiteImage& image, c
                    ImVec2(static_cast<float>(x1), static_cast<float>(y1)), ImVec2(u(x0), v(y0)), ImVec2(u(x1), v(y1)));
 }
 
+// Minor lines at a fifth of the major step, when they stay 12 px apart.
+double gridStepM(const View& view) {
+    const double major_m = nice_step(view.metresFromPixels(kGridMajorMinPx) * 2.2);
+    const double minor_m = major_m / 5.0;
+    return view.pixelsFromMetres(minor_m) >= 12.0 ? minor_m : major_m;
+}
+
 void drawGrid(ImDrawList* draw, const View& view) {
     const ImVec2 lo = view.origin();
     const ImVec2 hi(lo.x + view.size().x, lo.y + view.size().y);
     const double major_m = nice_step(view.metresFromPixels(kGridMajorMinPx) * 2.2);
     const double minor_m = major_m / 5.0;
+    const double step_m = gridStepM(view);
+    const bool draw_minor = step_m < major_m;
     const Vec2 world_lo = view.screenToWorld(ImVec2(lo.x, hi.y));
     const Vec2 world_hi = view.screenToWorld(ImVec2(hi.x, lo.y));
-    const bool draw_minor = view.pixelsFromMetres(minor_m) >= 12.0;
-    const double step_m = draw_minor ? minor_m : major_m;
     // Lines by index, not by adding steps, so far from the origin every line
     // stays on its multiple and the count is known before drawing.
     const auto lines = [&](double from_m, double to_m, auto&& line) {

@@ -13,6 +13,8 @@ namespace haulpath::ui {
 
 void drawSiteImage(ImDrawList* draw, const View& view, const SiteImage& image, const Calibration& calibration);
 void drawGrid(ImDrawList* draw, const View& view);
+// The spacing of the finest grid lines drawn at this zoom.
+double gridStepM(const View& view);
 void drawScaleBar(ImDrawList* draw, const View& view);
 void drawNorthArrow(ImDrawList* draw, const View& view);
 // The routes' colours, the line styles of the variants shown and, when the

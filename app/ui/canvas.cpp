@@ -11,9 +11,11 @@
 #include "crossing_markers.h"
 #include "envelope_drawing.h"
 #include "haulpath/scene/limits.h"
+#include "haulpath/scene/outline_edits.h"
 #include "haulpath/scene/scene_edits.h"
 #include "handles.h"
 #include "keys.h"
+#include "measure_tool.h"
 #include "outline_drawing.h"
 #include "outline_editing.h"
 #include "path_drawing.h"
@@ -45,6 +47,13 @@ void labelAt(ImDrawList* draw, const View& view, const Pose& pose, const std::st
     drawLabel(draw, ImVec2(p.x + 12.0f, p.y + 8.0f), colours::kText, text.c_str());
 }
 
+// A point dragged far out stops at the edge of the coordinates a project may hold.
+Pose withinCoordinates(Pose pose) {
+    pose.x_m = std::clamp(pose.x_m, limits::kCoordinateM.min, limits::kCoordinateM.max);
+    pose.y_m = std::clamp(pose.y_m, limits::kCoordinateM.min, limits::kCoordinateM.max);
+    return pose;
+}
+
 // A directed point's handle on a copy of its pose; a move or turn (when the
 // canvas takes input) goes to the document through `apply`.
 template <class Apply>
@@ -52,12 +61,20 @@ HandleEvents pointHandle(AppState& state, const char* id, const Pose& pose, cons
                          bool interactive, Apply&& apply) {
     Pose edited = pose;
     const HandleEvents events = directedPointHandle(id, edited, state.ui.view, style, state.ui.drag);
-    if (interactive && events.changed) {
-        // A point dragged far out stops at the edge of the coordinates a project may hold.
-        edited.x_m = std::clamp(edited.x_m, limits::kCoordinateM.min, limits::kCoordinateM.max);
-        edited.y_m = std::clamp(edited.y_m, limits::kCoordinateM.min, limits::kCoordinateM.max);
-        apply(edited);
-    }
+    if (interactive && events.changed) apply(withinCoordinates(edited));
+    return events;
+}
+
+// Dragging a reverse point pins it where the user puts it, facing as
+// movedReversePoint says.
+HandleEvents reversePointHandle(AppState& state, const RouteKey& key, const Pose& pose, bool pinned,
+                                const HandleStyle& style, bool interactive) {
+    Pose edited = pose;
+    const HandleEvents events = directedPointHandle("reverse_point", edited, state.ui.view, style, state.ui.drag);
+    if (!interactive || !events.changed) return events;
+    edited = withinCoordinates(edited);
+    if (!events.turning) edited = movedReversePoint(state.doc.scene(), key, pose, pinned, edited.position());
+    setReversePoint(state.doc, key, edited);
     return events;
 }
 
@@ -113,7 +130,7 @@ void drawRouteHandles(AppState& state, bool interactive) {
     // The routes as solved before this frame's edits: a handle dragged here
     // moves its pose, and the paths are drawn from the new solution after.
     const Solution& solution = state.doc.solution();
-    const std::vector<int> colour_of_route = routeColourIndices(state.doc.scene(), solution);
+    const std::vector<int> colour_of_route = routeColourIndices(state.ui, solution);
     struct Knob {
         RouteKey key;
         ImU32 colour;
@@ -172,9 +189,7 @@ void drawRouteHandles(AppState& state, bool interactive) {
             style.arm_px = 30.0f;
             style.hollow = !knob.pinned;
             style.selected = ui.selection.kind == ItemKind::ReversePoint && ui.selection.route == key;
-            // Dragging the rule's point pins it where the user puts it.
-            const HandleEvents events = pointHandle(state, "reverse_point", knob.reverse_point, style, interactive,
-                                                    [&](const Pose& p) { setReversePoint(state.doc, key, p); });
+            const HandleEvents events = reversePointHandle(state, key, knob.reverse_point, knob.pinned, style, interactive);
             if (events.activated) {
                 ui.selection = Selection{};
                 ui.selection.kind = ItemKind::ReversePoint;
@@ -247,6 +262,7 @@ void handleCanvasInput(AppState& state, const PathHit& hit, bool background_hove
         setScaleClick(state, ui.view.screenToWorld(io.MousePos))) {
         return;
     }
+    if (measureInput(state, background_hovered && !space_held)) return;
     if (outlineToolInput(state, background_hovered && !space_held)) return;
     outlineDrag(state, background_active);
     if (background_hovered && !space_held) {
@@ -281,21 +297,70 @@ int findRoute(const Solution& solution, const RouteKey& key) {
     return -1;
 }
 
-std::vector<int> routeColourIndices(const Scene& scene, const Solution& solution) {
-    std::vector<int> indices;
-    indices.reserve(solution.routes.size());
-    const int dump_count = std::max<int>(1, static_cast<int>(scene.dumps.size()));
-    for (const auto& route : solution.routes) {
-        int pair_index = 0, dump_index = 0;
-        for (std::size_t i = 0; i < scene.pairs.size(); ++i) {
-            if (scene.pairs[i].name == route.pair) pair_index = static_cast<int>(i);
-        }
-        for (std::size_t i = 0; i < scene.dumps.size(); ++i) {
-            if (scene.dumps[i].name == route.dump) dump_index = static_cast<int>(i);
-        }
-        indices.push_back(pair_index * dump_count + dump_index);
+std::vector<int> routeColourIndices(UiState& ui, const Solution& solution) {
+    std::vector<int> indices(solution.routes.size(), -1);
+    std::vector<bool> taken;
+    const auto take = [&](int colour) {
+        if (colour >= static_cast<int>(taken.size())) taken.resize(colour + 1, false);
+        taken[colour] = true;
+    };
+    // Routes seen before keep their colour; new ones take the lowest free.
+    for (std::size_t r = 0; r < solution.routes.size(); ++r) {
+        const auto kept = ui.route_colours.find({solution.routes[r].pair, solution.routes[r].dump});
+        if (kept == ui.route_colours.end()) continue;
+        const bool clash = kept->second < static_cast<int>(taken.size()) && taken[kept->second];
+        if (clash) continue;  // two kept routes on one colour (a rename onto another's name)
+        indices[r] = kept->second;
+        take(kept->second);
+    }
+    int next = 0;
+    for (std::size_t r = 0; r < solution.routes.size(); ++r) {
+        if (indices[r] >= 0) continue;
+        while (next < static_cast<int>(taken.size()) && taken[next]) ++next;
+        indices[r] = next;
+        take(next);
+        ui.route_colours[{solution.routes[r].pair, solution.routes[r].dump}] = next;
+    }
+    // Bounded over a long session: forget the routes that are gone.
+    if (ui.route_colours.size() > kMaxRouteColoursKept) {
+        ui.route_colours.clear();
+        for (std::size_t r = 0; r < solution.routes.size(); ++r)
+            ui.route_colours[{solution.routes[r].pair, solution.routes[r].dump}] = indices[r];
     }
     return indices;
+}
+
+bool zoomToSelection(AppState& state) {
+    Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
+    const Scene& scene = state.doc.scene();
+    const Selection& sel = state.ui.selection;
+    const Solution& solution = state.doc.solution();
+    if (sel.kind == ItemKind::Outline) {
+        if (const Polygon* vertices = outline(scene, sel.index)) {
+            if (sel.vertex >= 0 && sel.vertex < static_cast<int>(vertices->size())) {
+                expand(lo, hi, (*vertices)[sel.vertex]);
+            } else {
+                for (const Vec2& v : *vertices) expand(lo, hi, v);
+            }
+        }
+    } else if (const Pose* pose = selectedPose(scene, sel)) {
+        expand(lo, hi, pose->position());
+    } else if (sel.kind == ItemKind::ReversePoint) {
+        const int r = findRoute(solution, sel.route);
+        if (r >= 0 && solution.routes[r].reverse.solved()) expand(lo, hi, solution.routes[r].reverse.reverse_point.position());
+    } else if (sel.kind == ItemKind::None && !state.ui.selected_route.empty()) {
+        const int r = findRoute(solution, state.ui.selected_route);
+        if (r >= 0) {
+            for (const VariantResult* variant : {&solution.routes[r].turntable, &solution.routes[r].reverse})
+                for (const Section& section : variant->sections)
+                    for (const Pose& p : section.path.sample(kFitSampleStepM)) expand(lo, hi, p.position());
+        }
+    }
+    if (lo.x_m > hi.x_m) return false;
+    // Room to see the turns a truck makes there: two turning circles either way.
+    const double room_m = 2.0 * scene.truck.turning_radius_m;
+    state.ui.view.fit({lo.x_m - room_m, lo.y_m - room_m}, {hi.x_m + room_m, hi.y_m + room_m}, kFitMarginPx);
+    return true;
 }
 
 void fitSite(AppState& state) {
@@ -326,6 +391,28 @@ void fitSite(AppState& state) {
     state.ui.view.fit(lo, hi, kFitMarginPx);
 }
 
+// What a Ctrl-drag snaps to: every directed point and outline vertex.
+void collectSnapTargets(AppState& state) {
+    HandleDrag& drag = state.ui.drag;
+    drag.grid_step_m = gridStepM(state.ui.view);
+    drag.snap_points_m.clear();
+    const Scene& scene = state.doc.scene();
+    for (const EntryExitPair& pair : scene.pairs) {
+        drag.snap_points_m.push_back(pair.entry.position());
+        drag.snap_points_m.push_back(pair.exit.position());
+    }
+    for (const DumpPoint& dump : scene.dumps) drag.snap_points_m.push_back(dump.pose.position());
+    for (const RouteSettings& route : scene.routes) {
+        for (WaypointList list : {WaypointList::InboundTurntable, WaypointList::InboundReverse, WaypointList::Outbound})
+            for (const Pose& p : waypoint_list(route.waypoints, list)) drag.snap_points_m.push_back(p.position());
+        if (route.reverse_point) drag.snap_points_m.push_back(route.reverse_point->position());
+    }
+    for (const Barrier& barrier : scene.barriers)
+        drag.snap_points_m.insert(drag.snap_points_m.end(), barrier.vertices.begin(), barrier.vertices.end());
+    if (scene.site.boundary)
+        drag.snap_points_m.insert(drag.snap_points_m.end(), scene.site.boundary->begin(), scene.site.boundary->end());
+}
+
 void drawCanvas(AppState& state, const CanvasOptions& options) {
     UiState& ui = state.ui;
     const ImVec2 origin = ImGui::GetCursorScreenPos();
@@ -343,10 +430,15 @@ void drawCanvas(AppState& state, const CanvasOptions& options) {
     enum Channel { kUnder, kHandles, kOver, kChannelCount };
     draw->ChannelsSplit(kChannelCount);
     draw->ChannelsSetCurrent(kHandles);
+    collectSnapTargets(state);
+    // While measuring, a click on a knob measures to it instead of taking it.
+    const bool measuring = ui.measure.active;
+    if (measuring) ImGui::BeginDisabled();
     outlineVertexHandles(state, draw, options.interactive);
     drawRouteHandles(state, options.interactive);
     drawViaKnobs(state, options.interactive);
     drawPointHandles(state, draw, options.interactive);
+    if (measuring) ImGui::EndDisabled();
 
     const Scene& scene = state.doc.scene();
     const Solution& solution = state.doc.solution();
@@ -362,7 +454,7 @@ void drawCanvas(AppState& state, const CanvasOptions& options) {
         }
     }
 
-    const std::vector<int> colour_of_route = routeColourIndices(scene, solution);
+    const std::vector<int> colour_of_route = routeColourIndices(state.ui, solution);
     drawEnvelopes(state, draw, colour_of_route);
     if (ui.show_plain)
         for (std::size_t r = 0; r < solution.routes.size(); ++r)
@@ -402,6 +494,7 @@ void drawCanvas(AppState& state, const CanvasOptions& options) {
     drawScaleBar(draw, ui.view);
     if (options.interactive) drawSetScale(state, draw);
     if (options.interactive) drawOutlineTool(state, draw);
+    if (options.interactive) drawMeasure(state, draw);
     drawNorthArrow(draw, ui.view);
     if (state.site_image.missing) {
         const std::string text = "Site image not found: " + state.site_image.path + "  (File \xe2\x86\x92 Locate site image)";

@@ -49,7 +49,7 @@ std::string exportText(AppState& state, BrowsePurpose purpose) {
         case BrowsePurpose::ExportJson: return report_json(solution);
         case BrowsePurpose::ExportDxf: return export_dxf(scene, solution);
         case BrowsePurpose::ExportReport:
-            return report_html(scene, solution, {projectStem(state), siteImage(state)});
+            return report_html(scene, solution, {projectStem(state), report_date_today(), siteImage(state)});
         default: return "";
     }
 }

@@ -307,8 +307,22 @@ void drawFileMenu(AppState& state) {
     if (ImGui::MenuItem("New", "Ctrl+N")) requestAction(state, PendingAction::New);
     if (ImGui::MenuItem("Open...", "Ctrl+O")) requestAction(state, PendingAction::Open);
     if (ImGui::BeginMenu("Open recent", !state.settings.recent_files.empty())) {
+        bool any_missing = false;
         for (const auto& file : state.settings.recent_files) {
-            if (ImGui::MenuItem(file.c_str())) requestAction(state, PendingAction::Open, file);
+            std::error_code error;
+            const bool missing = !fs::is_regular_file(file, error);
+            any_missing |= missing;
+            // Still listed, so the user sees what went; it no longer opens.
+            if (ImGui::MenuItem(file.c_str(), missing ? "missing" : nullptr, false, !missing))
+                requestAction(state, PendingAction::Open, file);
+        }
+        if (any_missing) {
+            ImGui::Separator();
+            if (ImGui::MenuItem("Remove missing files")) {
+                const std::size_t removed = removeMissingRecentFiles(state.settings);
+                state.ui.status = "Removed " + std::to_string(removed) + " missing file" + (removed == 1 ? "" : "s") +
+                                  " from the recent files" + settingsNote(state);
+            }
         }
         ImGui::EndMenu();
     }

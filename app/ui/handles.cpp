@@ -64,6 +64,24 @@ double snappedHeadingRad(double heading_rad, double step_deg) {
     return heading_from_bearing_rad(std::round(bearing_deg / step_deg) * step_deg);
 }
 
+Vec2 snappedPosition(Vec2 target_m, Vec2 own_m, const View& view, const HandleDrag& drag) {
+    const double reach_m = view.metresFromPixels(kSnapPx);
+    double nearest_m = reach_m;
+    const Vec2* onto = nullptr;
+    for (const Vec2& point : drag.snap_points_m) {
+        if (point == own_m) continue;  // the dragged point itself, where it was last frame
+        const double d_m = norm(point - target_m);
+        if (d_m <= nearest_m) {
+            nearest_m = d_m;
+            onto = &point;
+        }
+    }
+    if (onto) return *onto;
+    if (!(drag.grid_step_m > 0.0)) return target_m;
+    const double step_m = drag.grid_step_m;
+    return {std::round(target_m.x_m / step_m) * step_m, std::round(target_m.y_m / step_m) * step_m};
+}
+
 HandleEvents directedPointHandle(const char* id, Pose& pose, const View& view, const HandleStyle& style,
                                  HandleDrag& drag) {
     HandleEvents events;
@@ -85,6 +103,7 @@ HandleEvents directedPointHandle(const char* id, Pose& pose, const View& view, c
     events.hovered |= ImGui::IsItemHovered();
     if (ImGui::IsItemActive()) {
         events.active = true;
+        events.turning = true;
         const Vec2 toward_m = view.screenToWorld(io.MousePos) - pose.position();
         if (norm(toward_m) > view.metresFromPixels(1.0)) {
             double heading_rad = std::atan2(toward_m.y_m, toward_m.x_m);
@@ -106,7 +125,8 @@ HandleEvents directedPointHandle(const char* id, Pose& pose, const View& view, c
     }
     if (ImGui::IsItemActive()) {
         events.active = true;
-        const Vec2 target_m = view.screenToWorld(io.MousePos) + drag.grab_offset_m;
+        Vec2 target_m = view.screenToWorld(io.MousePos) + drag.grab_offset_m;
+        if (io.KeyCtrl) target_m = snappedPosition(target_m, pose.position(), view, drag);
         if (target_m.x_m != pose.x_m || target_m.y_m != pose.y_m) {
             pose.x_m = target_m.x_m;
             pose.y_m = target_m.y_m;

@@ -1,8 +1,11 @@
 #pragma once
 // A directed-point handle: a position knob and, at the end of an arm along the
 // heading, a bearing knob. Dragging the first moves the point, dragging the
-// second turns it (Shift snaps the bearing to 15 degrees).
+// second turns it (Shift snaps the bearing to 15 degrees; Ctrl snaps the
+// position onto another point within a few pixels, or else onto the grid).
 #include <imgui.h>
+
+#include <vector>
 
 #include "haulpath/geom/geometry.h"
 #include "view.h"
@@ -22,15 +25,27 @@ struct HandleStyle {
     bool hollow = false;  // e.g. an unpinned reverse point
 };
 
+// Within this of a point, Ctrl puts a dragged point on it.
+constexpr float kSnapPx = 10.0f;
+
 // Per-gesture state that must outlive a frame; one drag happens at a time.
 struct HandleDrag {
     Vec2 grab_offset_m;  // point minus cursor, so the point does not jump to the cursor
+    // What Ctrl snaps to, set by the canvas each frame: the scene's points and
+    // the grid's step as drawn.
+    std::vector<Vec2> snap_points_m;
+    double grid_step_m = 0.0;
 };
+
+// `target_m` snapped as a Ctrl-drag of the point now at `own_m` snaps it: onto
+// the nearest other point within kSnapPx, or else onto the grid.
+Vec2 snappedPosition(Vec2 target_m, Vec2 own_m, const View& view, const HandleDrag& drag);
 
 struct HandleEvents {
     bool changed = false;    // the pose moved this frame
     bool activated = false;  // a knob was pressed this frame
     bool active = false;     // a knob is held
+    bool turning = false;    // the bearing knob is held
     bool hovered = false;
 };
 

@@ -110,6 +110,14 @@ void selectedItem(AppState& state) {
     if (sel.kind == ItemKind::ReversePoint) {
         if (const Pose* pinned = selectedPose(state.doc.scene(), sel)) {
             ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.4f, 1.0f), "Pinned where you set it");
+            for (const DumpPoint& dump : state.doc.scene().dumps) {
+                if (dump.name != sel.route.dump) continue;
+                // The form the file keeps it in, and what moves with the dump.
+                const Pose local = pose_in_frame(dump.pose, *pinned);
+                ImGui::TextDisabled("%.2f m ahead of %s, %.2f m %s, turned %.1f\xc2\xb0", local.x_m, dump.name.c_str(),
+                                    std::fabs(local.y_m), local.y_m >= 0.0 ? "left" : "right",
+                                    0.0 - deg_from_rad(local.heading_rad));  // 0.0 -: never "-0.0"
+            }
             Pose pose = *pinned;
             if (poseFields(state.ui, pose)) setSelectedPose(state.doc, sel, pose);
             if (ImGui::Button("Reset to optimal")) setReversePoint(state.doc, sel.route, std::nullopt);

@@ -7,6 +7,9 @@ namespace haulpath::ui::keys {
 
 constexpr int kSpace = 32;
 constexpr int kA = 'A';
+constexpr int kD = 'D';
+constexpr int kF = 'F';
+constexpr int kM = 'M';
 constexpr int kN = 'N';
 constexpr int kO = 'O';
 constexpr int kS = 'S';

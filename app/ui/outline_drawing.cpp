@@ -346,4 +346,8 @@ void drawOutlineInProgress(ImDrawList* draw, const View& view, const Polygon& ve
     }
 }
 
+void strokeWorldSegment(ImDrawList* draw, const View& view, Vec2 a_m, Vec2 b_m, ImU32 colour, float px) {
+    strokeEdge(draw, view.worldToScreenExact(a_m), view.worldToScreenExact(b_m), viewportBox(view, 4.0), colour, px);
+}
+
 }  // namespace haulpath::ui

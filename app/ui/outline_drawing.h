@@ -40,4 +40,8 @@ void drawOutlineInProgress(ImDrawList* draw, const View& view, const Polygon& ve
 // The outline's fill colour for a barrier kind (legend and inspector too).
 ImU32 barrierColour(BarrierKind kind, int alpha = 255);
 
+// A line between two world points, clipped to the viewport in double
+// precision first, so an end far off at a close zoom draws what shows.
+void strokeWorldSegment(ImDrawList* draw, const View& view, Vec2 a_m, Vec2 b_m, ImU32 colour, float px);
+
 }  // namespace haulpath::ui

@@ -1,6 +1,7 @@
 #include "parameters_panel.h"
 
 #include <imgui.h>
+#include <imgui_stdlib.h>
 
 #include <string>
 
@@ -38,12 +39,34 @@ void applyIfChanged(Document& doc, PartMask part, Params Scene::*member, const P
     doc.edit(part, [&](Scene& s) { s.*member = edited; });
 }
 
+// A text of the site's (its name, client, author) applied when the user
+// leaves the field, as one undo step; ImGui holds the text while it is typed.
+void siteTextField(AppState& state, const char* label, std::string Site::*member, const char* widget,
+                   const char* hint) {
+    std::string text = state.doc.scene().site.*member;
+    ImGui::InputTextWithHint(label, hint, &text);
+    recordWidget(state.ui, widget);
+    if (!ImGui::IsItemDeactivatedAfterEdit() || text == state.doc.scene().site.*member) return;
+    if (text.size() > limits::kMaxNameBytes) {
+        state.ui.status = std::string(label) + ": at most " + std::to_string(limits::kMaxNameBytes) + " bytes";
+        return;
+    }
+    state.doc.edit(kSitePart, [&](Scene& s) { s.site.*member = text; });
+}
+
 }  // namespace
 
 void drawParametersPanel(AppState& state) {
     const Scene& scene = state.doc.scene();
     UiState& ui = state.ui;
     TruckParams t = scene.truck;
+    const bool project_open = ImGui::CollapsingHeader("Project");
+    recordWidget(ui, "project.header");
+    if (project_open) {
+        siteTextField(state, "name", &Site::name, "project.name", "the report's title; the file's name if empty");
+        siteTextField(state, "client", &Site::client, "project.client", "who the study is for");
+        siteTextField(state, "author", &Site::author, "project.author", "who prepared it");
+    }
     // The rules first: comparing them is what a meeting does most.
     drawSolverSettings(state);
     if (ImGui::CollapsingHeader("Truck", ImGuiTreeNodeFlags_DefaultOpen)) {

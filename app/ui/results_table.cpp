@@ -171,7 +171,7 @@ void crossingsLine(AppState& state) {
 
 void drawResultsTable(AppState& state) {
     const Solution& solution = state.doc.solution();
-    const std::vector<int> colour_of_route = routeColourIndices(state.doc.scene(), solution);
+    const std::vector<int> colour_of_route = routeColourIndices(state.ui, solution);
     const AnnualSaving& annual = solution.annual;
     const char* currency = solution.currency.c_str();
 

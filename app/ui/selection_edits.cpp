@@ -1,6 +1,7 @@
 #include "selection_edits.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "haulpath/scene/limits.h"
 #include "haulpath/scene/outline_edits.h"
@@ -92,6 +93,29 @@ bool deleteSelected(Document& doc, Selection& selection) {
     return changed;
 }
 
+bool duplicateSelected(Document& doc, Selection& selection, Vec2 by_m) {
+    int copy = -1;
+    switch (selection.kind) {
+        case ItemKind::Entry:
+        case ItemKind::Exit:
+            doc.edit(kPairsPart | kRoutesPart, [&](Scene& s) { copy = duplicate_pair(s, selection.index, by_m); });
+            break;
+        case ItemKind::Dump:
+            doc.edit(kDumpsPart | kRoutesPart, [&](Scene& s) { copy = duplicate_dump(s, selection.index, by_m); });
+            break;
+        case ItemKind::Outline:
+            if (selection.index == kBoundary) return false;  // a site has one boundary
+            doc.edit(kBarriersPart, [&](Scene& s) { copy = duplicate_barrier(s, selection.index, by_m); });
+            if (copy >= 0) selection = outlineSelection(copy);
+            return copy >= 0;
+        case ItemKind::Waypoint:
+        case ItemKind::ReversePoint:
+        case ItemKind::None: return false;
+    }
+    if (copy >= 0) selection.index = copy;
+    return copy >= 0;
+}
+
 namespace {
 
 // A new point goes where the user looks, within the coordinates a project may
@@ -117,6 +141,22 @@ Selection addDump(Document& doc, Vec2 centre_m) {
     selection.kind = ItemKind::Dump;
     doc.edit(kDumpsPart, [&](Scene& s) { selection.index = add_dump(s, centre_m); });
     return selection;
+}
+
+namespace {
+
+// A bearing this near the rule's counts as the rule's: the user has not turned it.
+constexpr double kFollowsRuleRad = 1e-3;
+
+}  // namespace
+
+Pose movedReversePoint(const Scene& scene, const RouteKey& route, const Pose& current, bool pinned, Vec2 to) {
+    const Pose kept{to.x_m, to.y_m, current.heading_rad};
+    if (pinned) {
+        const std::optional<Pose> rule = reverse_point_following_rule(scene, route.pair, route.dump, current.position());
+        if (!rule || std::fabs(wrap_pi(rule->heading_rad - current.heading_rad)) >= kFollowsRuleRad) return kept;
+    }
+    return reverse_point_following_rule(scene, route.pair, route.dump, to).value_or(kept);
 }
 
 void setReversePoint(Document& doc, const RouteKey& route, const std::optional<Pose>& pose) {

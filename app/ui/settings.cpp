@@ -51,8 +51,12 @@ Settings loadSettings(const std::string& config_dir) {
         }
         if (key == "show_grid") settings.show_grid = parseBool(value);
         if (key == "show_arrows") settings.show_arrows = parseBool(value);
+        // Lists from before canonical paths may name one file twice.
         if (key == "recent" && !value.empty() && settings.recent_files.size() < kMaxRecentFiles) {
-            settings.recent_files.push_back(value);
+            const std::string file = canonicalRecentPath(value);
+            if (std::find(settings.recent_files.begin(), settings.recent_files.end(), file) ==
+                settings.recent_files.end())
+                settings.recent_files.push_back(file);
         }
     }
     return settings;
@@ -79,11 +83,30 @@ bool saveSettings(const Settings& settings, const std::string& config_dir, std::
     return true;
 }
 
+std::string canonicalRecentPath(const std::string& path) {
+    std::error_code error;
+    const std::filesystem::path canonical = std::filesystem::weakly_canonical(path, error);
+    return error || canonical.empty() ? path : canonical.string();
+}
+
 void addRecentFile(Settings& settings, const std::string& path) {
+    const std::string canonical = canonicalRecentPath(path);
     auto& files = settings.recent_files;
-    files.erase(std::remove(files.begin(), files.end(), path), files.end());
-    files.insert(files.begin(), path);
+    files.erase(std::remove(files.begin(), files.end(), canonical), files.end());
+    files.insert(files.begin(), canonical);
     if (files.size() > kMaxRecentFiles) files.resize(kMaxRecentFiles);
+}
+
+std::size_t removeMissingRecentFiles(Settings& settings) {
+    auto& files = settings.recent_files;
+    const std::size_t before = files.size();
+    files.erase(std::remove_if(files.begin(), files.end(),
+                               [](const std::string& file) {
+                                   std::error_code error;
+                                   return !std::filesystem::is_regular_file(file, error);
+                               }),
+                files.end());
+    return before - files.size();
 }
 
 }  // namespace haulpath::ui

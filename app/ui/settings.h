@@ -26,6 +26,13 @@ Settings loadSettings(const std::string& config_dir);
 // report it and carry on.
 bool saveSettings(const Settings& settings, const std::string& config_dir, std::string* error = nullptr);
 
+// Puts `path` first among the recent files, by its canonical path (the
+// demo reached as ./assets/demo/demo.json or through a link is listed once).
 void addRecentFile(Settings& settings, const std::string& path);
+// The form recent files are kept in: absolute, links and ".." resolved as far
+// as the file exists; `path` as given when even that fails.
+std::string canonicalRecentPath(const std::string& path);
+// Drops the recent files that are no longer there; returns how many.
+std::size_t removeMissingRecentFiles(Settings& settings);
 
 }  // namespace haulpath::ui

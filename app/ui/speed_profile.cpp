@@ -83,7 +83,7 @@ void drawSpeedProfile(AppState& state) {
         return;
     }
     const RouteResult& route = solution.routes[r];
-    const ImU32 colour = colours::route(routeColourIndices(state.doc.scene(), solution)[r]);
+    const ImU32 colour = colours::route(routeColourIndices(state.ui, solution)[r]);
     ImGui::Text("Speed profile: %s \xe2\x86\x92 %s", route.pair.c_str(), route.dump.c_str());
     ImGui::SameLine();
     ImGui::TextDisabled("  solid: turntable %.0f s   light: reversing %.0f s", route.turntable.time_s, route.reverse.time_s);

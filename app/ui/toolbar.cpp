@@ -5,6 +5,7 @@
 
 #include "calibration_tools.h"
 #include "canvas.h"
+#include "measure_tool.h"
 #include "outline_editing.h"
 #include "selection_edits.h"
 
@@ -35,6 +36,13 @@ void drawToolbar(AppState& state) {
     ImGui::SameLine();
     if (ImGui::Button("Fit site")) fitSite(state);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Home");
+    ImGui::SameLine();
+    const bool measuring = ui.measure.active;
+    if (measuring) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
+    if (ImGui::Button("Measure")) toggleMeasure(state);
+    if (measuring) ImGui::PopStyleColor();
+    recordWidget(ui, "toolbar.measure");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Distance and bearing between two points: click both, or drag (M)");
     ImGui::SameLine();
     // Scale is the image's: without one there is nothing to calibrate.
     const bool has_image = state.site_image.texture != nullptr || state.site_image.width_px > 0;

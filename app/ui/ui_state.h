@@ -38,6 +38,16 @@ struct OutlineTool {
     Polygon vertices;
 };
 
+// The measure tool (measure_tool.h): one end, then the other.
+struct MeasureTool {
+    bool active = false;
+    bool has_a = false;
+    bool has_b = false;  // a measurement finished (it shows until the next)
+    Vec2 a_m, b_m;
+    bool pressed = false;  // the button is down since the first end was placed
+    ImVec2 press_px;
+};
+
 // A selected barrier or boundary dragged by its inside, moved as a whole.
 struct OutlineMove {
     bool active = false;
@@ -86,6 +96,9 @@ struct SensitivityView {
     std::vector<SensitivityGroup> groups;
 };
 
+// Route colours kept over a session: at most this many routes remembered.
+constexpr std::size_t kMaxRouteColoursKept = 100000;
+
 struct UiState {
     View view;
     bool view_fitted = false;  // false: fit the site on the next frame
@@ -102,11 +115,14 @@ struct UiState {
     FileBrowser browser;
     ScaleTool scale_tool;
     OutlineTool outline_tool;
+    MeasureTool measure;
     OutlineMove outline_move;
     bool show_envelope = false;  // the bodies' swept envelopes around the paths
     bool show_plain = false;     // beside each planned path, the path with no barriers
     ViaDrag via_drag;
     EnvelopeCache envelopes;
+    // The colour each route (pair, dump) was given: see routeColourIndices.
+    std::map<std::pair<std::string, std::string>, int> route_colours;
     OutlineFills outline_fills;
     std::string status;        // one line at the foot of the canvas
     bool recovery_offered = false;  // a recovery copy awaits the user's answer
@@ -114,6 +130,8 @@ struct UiState {
     // What the last "Reduce crossings" did, shown in its window until closed.
     std::string reduction_report;
     bool show_reduction = false;
+    bool show_controls = false;  // Help > Controls
+    bool show_about = false;     // Help > About
     // Screen rectangles of named widgets, recorded only when asked: scripted
     // input (tests, the off-screen shell) finds the fields it types into.
     bool record_widgets = false;

@@ -62,7 +62,7 @@ void drawViaKnobs(AppState& state, bool interactive) {
     UiState& ui = state.ui;
     ViaDrag& drag = ui.via_drag;
     const Solution& solution = state.doc.solution();
-    const std::vector<int> colour_of_route = routeColourIndices(state.doc.scene(), solution);
+    const std::vector<int> colour_of_route = routeColourIndices(state.ui, solution);
     ImGui::PushID("planned-via");
     bool grabbed_now = false;
     for (std::size_t r = 0; r < solution.routes.size(); ++r) {

@@ -1,0 +1,147 @@
+// The arrow keys on the selection, and Ctrl snapping a dragged point, through
+// the UI with no display: the moves in metres and degrees a planner types
+// with, one undo step each.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "haulpath/scene/outline_edits.h"
+#include "haulpath/scene/scene_edits.h"
+#include "ui_harness.h"
+
+namespace {
+
+using namespace haulpath;
+using haulpath::test::screenOf;
+using haulpath::test::SmallSite;
+using haulpath::test::UiHarness;
+namespace keys = haulpath::ui::keys;
+
+const Pose& dumpPose(const UiHarness& h) { return h.state.doc.scene().dumps.at(0).pose; }
+
+}  // namespace
+
+TEST_CASE("arrows move the selected point 0.1 m, 1 m with Shift, 10 m with Ctrl; Alt turns it 1 or 15 degrees") {
+    SmallSite site;
+    UiHarness h(site.path);
+    h.click(screenOf(h, dumpPose(h)));
+    REQUIRE(h.state.ui.selection.kind == ui::ItemKind::Dump);
+    const Pose start = dumpPose(h);
+    const std::size_t steps = h.state.doc.undoCount();
+
+    h.tapKey(keys::kRight);
+    CHECK(dumpPose(h).x_m == start.x_m + 0.1);
+    CHECK(dumpPose(h).y_m == start.y_m);
+    h.setShift(true);
+    h.tapKey(keys::kUp);
+    h.setShift(false);
+    CHECK(dumpPose(h).y_m == start.y_m + 1.0);
+    h.setCtrl(true);
+    h.tapKey(keys::kLeft);
+    h.tapKey(keys::kDown);
+    h.setCtrl(false);
+    CHECK(dumpPose(h).x_m == doctest::Approx(start.x_m + 0.1 - 10.0).epsilon(1e-12));
+    CHECK(dumpPose(h).y_m == doctest::Approx(start.y_m + 1.0 - 10.0).epsilon(1e-12));
+    CHECK(dumpPose(h).heading_rad == start.heading_rad);
+
+    // Bearings: Right turns clockwise.
+    const double bearing_deg = bearing_deg_from_heading(start.heading_rad);
+    h.setAlt(true);
+    h.tapKey(keys::kRight);
+    CHECK(bearing_deg_from_heading(dumpPose(h).heading_rad) == doctest::Approx(bearing_deg + 1.0).epsilon(1e-9));
+    h.setShift(true);
+    h.tapKey(keys::kLeft);
+    h.tapKey(keys::kLeft);
+    h.setShift(false);
+    h.setAlt(false);
+    CHECK(bearing_deg_from_heading(dumpPose(h).heading_rad) == doctest::Approx(bearing_deg + 1.0 - 30.0).epsilon(1e-9));
+    CHECK(dumpPose(h).x_m == doctest::Approx(start.x_m - 9.9).epsilon(1e-12));
+
+    // One undo step a press: seven presses, seven undos back to the start.
+    CHECK(h.state.doc.undoCount() == steps + 7);
+    for (int i = 0; i < 7; ++i) h.state.doc.undo();
+    CHECK(dumpPose(h) == start);
+}
+
+TEST_CASE("arrows move a selected barrier, or one of its vertices; nothing moves while a field is typed in") {
+    SmallSite site;
+    UiHarness h(site.path);
+    h.state.doc.edit(ui::kBarriersPart, [](Scene& s) {
+        add_barrier(s, "Bund", BarrierKind::Berm, {{50, 50}, {70, 50}, {70, 60}, {50, 60}});
+    });
+    h.state.ui.selection = ui::outlineSelection(0);
+    h.frame();
+    h.setShift(true);
+    h.tapKey(keys::kRight);
+    h.setShift(false);
+    const Polygon& moved = h.state.doc.scene().barriers.at(0).vertices;
+    CHECK(moved[0] == Vec2{51.0, 50.0});
+    CHECK(moved[2] == Vec2{71.0, 60.0});
+
+    h.state.ui.selection = ui::outlineSelection(0, 2);
+    h.frame();
+    h.tapKey(keys::kDown);
+    CHECK(h.state.doc.scene().barriers.at(0).vertices[2].y_m == doctest::Approx(59.9).epsilon(1e-12));
+    CHECK(h.state.doc.scene().barriers.at(0).vertices[1] == Vec2{71.0, 50.0});
+
+    // A typed field takes the arrows for its caret.
+    h.state.ui.selection = ui::Selection{};
+    h.click(screenOf(h, dumpPose(h)));
+    const Pose before = dumpPose(h);
+    h.click(h.widgetCentre("inspector.x"));
+    h.tapKey(keys::kLeft);
+    CHECK(dumpPose(h) == before);
+}
+
+TEST_CASE("an arrow on the rule's reverse point pins it, moved, facing as the rule would there") {
+    SmallSite site;  // the dump at the origin, trucks leaving it southward
+    UiHarness h(site.path);
+    const Pose optimal = h.state.doc.solution().routes.at(0).reverse.reverse_point;
+    h.click(screenOf(h, optimal));
+    REQUIRE(h.state.ui.selection.kind == ui::ItemKind::ReversePoint);
+    REQUIRE_FALSE(h.state.doc.scene().route_settings("West", "Front"));
+    h.setCtrl(true);
+    h.tapKey(keys::kDown);
+    h.setCtrl(false);
+    const RouteSettings* route = h.state.doc.scene().route_settings("West", "Front");
+    REQUIRE(route);
+    REQUIRE(route->reverse_point.has_value());
+    CHECK(route->reverse_point->x_m == doctest::Approx(optimal.x_m).epsilon(1e-12));
+    CHECK(route->reverse_point->y_m == doctest::Approx(optimal.y_m - 10.0).epsilon(1e-12));
+    const std::optional<Pose> rule =
+        reverse_point_following_rule(h.state.doc.scene(), "West", "Front", route->reverse_point->position());
+    REQUIRE(rule);
+    CHECK(route->reverse_point->heading_rad == rule->heading_rad);
+}
+
+TEST_CASE("Ctrl while dragging puts the point onto another point nearby, or else onto the grid") {
+    SmallSite site;
+    UiHarness h(site.path);
+    const Pose entry = h.state.doc.scene().pairs.at(0).entry;
+    // Dragged into open ground: onto the grid's finest step as drawn.
+    const ImVec2 from = screenOf(h, dumpPose(h));
+    h.moveTo(from);
+    h.press();
+    h.setCtrl(true);
+    h.moveTo(ImVec2(from.x + 150.0f, from.y - 120.0f));
+    h.moveTo(ImVec2(from.x + 157.0f, from.y - 113.0f));
+    h.release();
+    h.setCtrl(false);
+    const double step_m = h.state.ui.drag.grid_step_m;
+    REQUIRE(step_m > 0.0);
+    const Pose snapped = dumpPose(h);
+    CHECK(std::fabs(std::remainder(snapped.x_m, step_m)) < 1e-9 * step_m);
+    CHECK(std::fabs(std::remainder(snapped.y_m, step_m)) < 1e-9 * step_m);
+
+    // Dragged to 4 px from the entry: onto it, exactly.
+    const ImVec2 near_entry = screenOf(h, entry);
+    h.moveTo(screenOf(h, dumpPose(h)));
+    h.press();
+    h.setCtrl(true);
+    h.moveTo(ImVec2(near_entry.x + 3.0f, near_entry.y - 2.5f));
+    h.moveTo(ImVec2(near_entry.x + 4.0f, near_entry.y - 2.0f));
+    h.release();
+    h.setCtrl(false);
+    CHECK(dumpPose(h).x_m == entry.x_m);
+    CHECK(dumpPose(h).y_m == entry.y_m);
+}
