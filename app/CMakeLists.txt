@@ -29,6 +29,7 @@ set(HAULPATH_UI_SOURCES
   ui/key_taps.cpp
   ui/keys.cpp
   ui/parameters_panel.cpp
+  ui/line_wrap.cpp
   ui/measure_tool.cpp
   ui/nudge.cpp
   ui/number_field.cpp

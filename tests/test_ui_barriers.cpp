@@ -5,6 +5,10 @@
 
 #include "haulpath/scene/outline_edits.h"
 #include "outline_editing.h"
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 #include "ui_harness.h"
 
 namespace {
@@ -19,10 +23,39 @@ namespace keys = haulpath::ui::keys;
 ImVec2 screen(const UiHarness& h, Vec2 p) { return h.state.ui.view.worldToScreen(p); }
 Vec2 world(const UiHarness& h, ImVec2 p) { return h.state.ui.view.screenToWorld(p); }
 
-// A spot of the canvas away from the small site's paths: its top right.
-Vec2 freeSpot(const UiHarness& h) {
+// A spot of the canvas away from the small site's points and paths: of a
+// grid over the canvas's right half, the one farthest from every knob and
+// every path point, whatever the fitted view.
+Vec2 freeSpot(UiHarness& h) {
+    std::vector<Vec2> taken;
+    const haulpath::Scene& scene = h.state.doc.scene();
+    for (const auto& pair : scene.pairs) taken.insert(taken.end(), {pair.entry.position(), pair.exit.position()});
+    for (const auto& dump : scene.dumps) taken.push_back(dump.pose.position());
+    for (const auto& route : h.state.doc.solution().routes) {
+        taken.push_back(route.reverse.reverse_point.position());
+        for (const auto* variant : {&route.turntable, &route.reverse})
+            for (const auto& section : variant->sections)
+                for (const auto& p : section.path.sample(2.0)) taken.push_back(p.position());
+    }
     const ImVec2 o = h.state.ui.view.origin(), size = h.state.ui.view.size();
-    return world(h, ImVec2(o.x + 0.8f * size.x, o.y + 0.25f * size.y));
+    Vec2 best;
+    double best_px = -1.0;
+    for (float fx = 0.55f; fx <= 0.86f; fx += 0.05f) {
+        for (float fy = 0.2f; fy <= 0.81f; fy += 0.05f) {
+            // Whole pixels: ImGui rounds the mouse position to them.
+            const ImVec2 at(std::round(o.x + fx * size.x), std::round(o.y + fy * size.y));
+            double nearest_px = 1e30;
+            for (const Vec2& t : taken) {
+                const ImVec2 s = screen(h, t);
+                nearest_px = std::min(nearest_px, static_cast<double>(std::hypot(s.x - at.x, s.y - at.y)));
+            }
+            if (nearest_px > best_px) {
+                best_px = nearest_px;
+                best = world(h, at);
+            }
+        }
+    }
+    return best;
 }
 
 // Two clicks within the double-click time, as a user's double click.
@@ -117,9 +150,11 @@ TEST_CASE("a vertex dragged moves by the cursor's metres; across the outline it 
     CHECK(h.state.doc.undoCount() == steps + 1);
     CHECK(h.state.ui.selection.vertex == 2);
 
-    // Dragged over the opposite corner: the square would cross itself.
+    // Dragged past the opposite edge, level with its middle: the edge from
+    // vertex 1 would cross it.
     const Vec2 opposite = h.state.doc.scene().barriers[0].vertices[0];
-    const ImVec2 target = screen(h, {opposite.x_m - 10.0, opposite.y_m - 10.0});
+    const double side_m = h.state.doc.scene().barriers[0].vertices[1].x_m - opposite.x_m;
+    const ImVec2 target = screen(h, {opposite.x_m - side_m, opposite.y_m + 0.5 * side_m});
     h.drag(screen(h, after), target, 24);
     const Polygon& now = h.state.doc.scene().barriers[0].vertices;
     CHECK_FALSE(haulpath::polygon_problem(now).has_value());

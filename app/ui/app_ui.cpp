@@ -6,6 +6,7 @@
 #include <imgui_internal.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "haulpath/io/image_path.h"
@@ -120,14 +121,58 @@ void drawWarnings(AppState& state) {
 
 }  // namespace
 
-Layout computeLayout(ImVec2 display_px, float menu_h) {
+Layout computeLayout(ImVec2 display_px, float menu_h, const Settings& settings) {
     Layout layout;
     layout.menu_h = menu_h;
-    layout.side_w = std::clamp(display_px.x * 0.25f, 330.0f, 440.0f);
-    layout.bottom_h = std::clamp(display_px.y * 0.28f, 200.0f, 320.0f);
-    layout.results_w = std::floor(display_px.x * 0.58f);
+    // Bounds that always hold (max never below min) however small the window.
+    const auto fit = [](float value, float lo, float hi) { return std::clamp(value, lo, std::max(lo, hi)); };
+    const float side_w = settings.side_panel_width_px > 0 ? static_cast<float>(settings.side_panel_width_px)
+                                                          : std::clamp(display_px.x * 0.25f, 260.0f, 440.0f);
+    layout.side_w = std::floor(fit(side_w, kMinSideW, display_px.x - kMinCanvasW));
+    const float bottom_h = settings.bottom_panel_height_px > 0 ? static_cast<float>(settings.bottom_panel_height_px)
+                                                               : std::clamp(display_px.y * 0.28f, 150.0f, 320.0f);
+    layout.bottom_h = std::floor(fit(bottom_h, kMinBottomH, display_px.y - menu_h - kMinCanvasH));
+    const float results_w =
+        settings.results_width_px > 0 ? static_cast<float>(settings.results_width_px) : display_px.x * 0.62f;
+    layout.results_w = std::floor(fit(results_w, kMinResultsW, display_px.x - kMinSpeedW));
     return layout;
 }
+
+namespace {
+
+// A border between panels the user drags to resize them: a thin window over
+// the border, so that the panels under it do not take the drag. `horizontal`:
+// the border runs left to right and moves up and down.
+void splitter(const char* id, ImVec2 min, ImVec2 size, bool horizontal, int& setting_px, float current_px,
+              float direction, UiState& ui) {
+    constexpr ImGuiWindowFlags kFlags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoBackground |
+                                        ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
+                                        ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove;
+    ImGui::SetNextWindowPos(min, ImGuiCond_Always);
+    ImGui::SetNextWindowSize(size, ImGuiCond_Always);
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0.0f, 0.0f));
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowMinSize, ImVec2(1.0f, 1.0f));
+    if (ImGui::Begin(id, nullptr, kFlags)) {
+        ImGui::SetCursorScreenPos(min);
+        ImGui::InvisibleButton("border", size);
+        recordWidget(ui, id);
+        const bool hot = ImGui::IsItemHovered() || ImGui::IsItemActive();
+        if (hot) ImGui::SetMouseCursor(horizontal ? ImGuiMouseCursor_ResizeNS : ImGuiMouseCursor_ResizeEW);
+        if (ImGui::IsItemActive()) {
+            const ImVec2 delta = ImGui::GetIO().MouseDelta;
+            const float moved_px = horizontal ? delta.y : delta.x;
+            if (moved_px != 0.0f) setting_px = std::max(1, static_cast<int>(std::lround(current_px + direction * moved_px)));
+        }
+        if (hot) {
+            ImGui::GetWindowDrawList()->AddRectFilled(min, ImVec2(min.x + size.x, min.y + size.y),
+                                                      ImGui::GetColorU32(ImGuiCol_SeparatorHovered));
+        }
+    }
+    ImGui::End();
+    ImGui::PopStyleVar(2);
+}
+
+}  // namespace
 
 void initApp(AppState& state, const std::string& project_path, const std::string& config_dir) {
     state.config_dir = config_dir;
@@ -177,7 +222,7 @@ void drawApp(AppState& state) {
         ImGui::EndMainMenuBar();
     }
     const ImVec2 display = ImGui::GetIO().DisplaySize;
-    const Layout layout = computeLayout(display, menu_h);
+    const Layout layout = computeLayout(display, menu_h, state.settings);
     const float canvas_w = display.x - layout.side_w;
     const float top_h = display.y - menu_h - layout.bottom_h;
 
@@ -230,6 +275,16 @@ void drawApp(AppState& state) {
     placeNextWindow(layout.results_w, menu_h + top_h, display.x - layout.results_w, layout.bottom_h);
     if (ImGui::Begin("Speed against time", nullptr, kPanelFlags | ImGuiWindowFlags_NoScrollbar)) drawSpeedProfile(state);
     ImGui::End();
+
+    // The borders, over the panels; drawn after them so they take the drag.
+    constexpr float kGripPx = 6.0f;
+    splitter("##border.side", ImVec2(canvas_w - 0.5f * kGripPx, menu_h), ImVec2(kGripPx, top_h), false,
+             state.settings.side_panel_width_px, layout.side_w, -1.0f, state.ui);
+    splitter("##border.bottom", ImVec2(0.0f, menu_h + top_h - 0.5f * kGripPx), ImVec2(display.x, kGripPx), true,
+             state.settings.bottom_panel_height_px, layout.bottom_h, -1.0f, state.ui);
+    splitter("##border.results", ImVec2(layout.results_w - 0.5f * kGripPx, menu_h + top_h + kGripPx),
+             ImVec2(kGripPx, layout.bottom_h - kGripPx), false, state.settings.results_width_px, layout.results_w,
+             1.0f, state.ui);
 
     drawReductionWindow(state);
     drawHelpWindows(state);

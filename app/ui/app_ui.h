@@ -4,6 +4,7 @@
 #include <string>
 
 #include "app_state.h"
+#include "settings.h"
 
 namespace haulpath::ui {
 
@@ -20,13 +21,23 @@ void shutdownApp(AppState& state, int window_width_px, int window_height_px);
 // the shell's GL context is still current.
 void releaseTextures(AppState& state);
 
-// Height of the results strip and width of the side panel at this display size.
+// Height of the results strip and width of the side panel at this display
+// size: the sizes the user dragged the borders to (settings), or the defaults,
+// each clamped so that every panel keeps room to be used.
 struct Layout {
     float menu_h = 0.0f;
     float side_w = 0.0f;
     float bottom_h = 0.0f;
     float results_w = 0.0f;
 };
-Layout computeLayout(ImVec2 display_px, float menu_h);
+Layout computeLayout(ImVec2 display_px, float menu_h, const Settings& settings = {});
+
+// The least each panel keeps when a border is dragged or the window shrinks.
+constexpr float kMinCanvasW = 320.0f;
+constexpr float kMinCanvasH = 200.0f;
+constexpr float kMinSideW = 240.0f;
+constexpr float kMinBottomH = 120.0f;
+constexpr float kMinResultsW = 260.0f;
+constexpr float kMinSpeedW = 200.0f;
 
 }  // namespace haulpath::ui

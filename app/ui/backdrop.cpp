@@ -129,9 +129,14 @@ void drawNorthArrow(ImDrawList* draw, const View& view) {
     draw->AddText(ImVec2(centre.x - 0.5f * text_size.x, centre.y - 26.0f - text_size.y), colours::kText, "N");
 }
 
+// The most of the canvas's height the legend may cover.
+constexpr float kLegendMaxShare = 0.45f;
+
 void drawLegend(ImDrawList* draw, const View& view, const Solution& solution, const std::vector<int>& colour_of_route,
                 VariantShown shown) {
     const float line_h = ImGui::GetTextLineHeight() + 4.0f;
+    // A canvas too small for the legend keeps the map; the results name the routes.
+    if (view.size().y * kLegendMaxShare < 2.0f * line_h) return;
     const ImVec2 at(view.origin().x + kMarginPx, view.origin().y + kMarginPx);
     // The line styles of the variants shown, and the crossing rings when the
     // variants shown have any.
@@ -149,20 +154,36 @@ void drawLegend(ImDrawList* draw, const View& view, const Solution& solution, co
     char flagged_label[48], other_label[48];
     std::snprintf(flagged_label, sizeof flagged_label, "crossing below %.0f\xc2\xb0", solution.turntable_crossings.min_angle_deg);
     std::snprintf(other_label, sizeof other_label, "crossing at %.0f\xc2\xb0 or more", solution.turntable_crossings.min_angle_deg);
-    const int rows = static_cast<int>(solution.routes.size()) + (turntable ? 1 : 0) + (reverse ? 2 : 0) +
-                     (flagged_rings ? 1 : 0) + (other_rings ? 1 : 0);
+    // The legend keeps to the upper part of the canvas. Short of room it
+    // leaves out the line styles first, then counts the routes it has no room
+    // for on one line (the results list them all).
+    const int room = static_cast<int>(kLegendMaxShare * view.size().y / line_h);
+    const int routes = static_cast<int>(solution.routes.size());
+    const int all_styles = (turntable ? 1 : 0) + (reverse ? 2 : 0) + (flagged_rings ? 1 : 0) + (other_rings ? 1 : 0);
+    const bool styles = routes + all_styles <= room;
+    const int style_rows = styles ? all_styles : 0;
+    const int listed = styles || routes <= room ? routes : std::max(0, room - 1);
+    char more[64];
+    std::snprintf(more, sizeof more, "+ %d more routes (see the results)", routes - listed);
+    const int rows = listed + (listed < routes ? 1 : 0) + style_rows;
     float width_px = 210.0f;
-    for (const auto& route : solution.routes) {
+    for (int i = 0; i < listed; ++i) {
+        const auto& route = solution.routes[i];
         width_px = std::max(width_px, 48.0f + ImGui::CalcTextSize((route.pair + "  \xe2\x86\x92  " + route.dump).c_str()).x + 16.0f);
     }
+    if (listed < routes) width_px = std::max(width_px, ImGui::CalcTextSize(more).x + 16.0f);
     draw->AddRectFilled(ImVec2(at.x - 8, at.y - 6), ImVec2(at.x + width_px, at.y + rows * line_h + 4),
                         colours::kPanelShade, 5.0f);
     float y = at.y;
-    for (std::size_t i = 0; i < solution.routes.size(); ++i) {
+    for (int i = 0; i < listed; ++i) {
         const auto& route = solution.routes[i];
         const ImU32 colour = colours::route(colour_of_route[i]);
         draw->AddLine(ImVec2(at.x, y + 0.5f * line_h), ImVec2(at.x + 32, y + 0.5f * line_h), colour, 3.0f);
         draw->AddText(ImVec2(at.x + 42, y), colours::kText, (route.pair + "  \xe2\x86\x92  " + route.dump).c_str());
+        y += line_h;
+    }
+    if (listed < routes) {
+        draw->AddText(ImVec2(at.x, y), colours::kTextDim, more);
         y += line_h;
     }
     const auto sample_line = [&](const char* label, float on_px, float off_px) {
@@ -174,6 +195,7 @@ void drawLegend(ImDrawList* draw, const View& view, const Solution& solution, co
         draw->AddText(ImVec2(at.x + 42, y), colours::kTextDim, label);
         y += line_h;
     };
+    if (!styles) return;
     if (turntable) sample_line("with turntable", 32.0f, 0.0f);
     if (reverse) {
         sample_line("reversing in", 11.0f, 7.0f);

@@ -253,10 +253,14 @@ void handleCanvasInput(AppState& state, const PathHit& hit, bool background_hove
     if (background_active) {
         const bool panning = ImGui::IsMouseDown(ImGuiMouseButton_Right) || ImGui::IsMouseDown(ImGuiMouseButton_Middle) ||
                              (space_held && ImGui::IsMouseDown(ImGuiMouseButton_Left));
-        if (panning && (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f)) ui.view.panByPixels(io.MouseDelta);
+        if (panning && (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f)) {
+            ui.view.panByPixels(io.MouseDelta);
+            ui.view_moved = true;
+        }
     }
     if (ImGui::IsWindowHovered() && io.MouseWheel != 0.0f) {
         ui.view.zoomAt(io.MousePos, std::pow(kWheelZoomFactor, io.MouseWheel));
+        ui.view_moved = true;
     }
     if (background_hovered && !space_held && ImGui::IsMouseClicked(ImGuiMouseButton_Left) &&
         setScaleClick(state, ui.view.screenToWorld(io.MousePos))) {
@@ -360,6 +364,7 @@ bool zoomToSelection(AppState& state) {
     // Room to see the turns a truck makes there: two turning circles either way.
     const double room_m = 2.0 * scene.truck.turning_radius_m;
     state.ui.view.fit({lo.x_m - room_m, lo.y_m - room_m}, {hi.x_m + room_m, hi.y_m + room_m}, kFitMarginPx);
+    state.ui.view_moved = true;
     return true;
 }
 
@@ -389,6 +394,7 @@ void fitSite(AppState& state) {
         }
     }
     state.ui.view.fit(lo, hi, kFitMarginPx);
+    state.ui.view_moved = false;
 }
 
 // What a Ctrl-drag snaps to: every directed point and outline vertex.
@@ -417,7 +423,11 @@ void drawCanvas(AppState& state, const CanvasOptions& options) {
     UiState& ui = state.ui;
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     const ImVec2 size = ImGui::GetContentRegionAvail();
+    // A canvas resized (the window, a panel's border) while the site is shown
+    // as fitted is fitted again; a view the user panned or zoomed is kept.
+    const bool resized = ui.view.size().x != size.x || ui.view.size().y != size.y;
     ui.view.setViewport(origin, size);
+    if (resized && !ui.view_moved) ui.view_fitted = false;
     if (!ui.view_fitted) {
         fitSite(state);
         ui.view_fitted = true;

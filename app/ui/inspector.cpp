@@ -163,7 +163,10 @@ void clearanceSummary(UiState& ui, const VariantResult& v) {
         const std::string text = "  " + conflictText(conflict) + ", " + section_name(v.sections[conflict.section].kind) +
                                  ", at " + std::to_string(static_cast<int>(std::lround(conflict.along_m))) + " m";
         ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
-        if (ImGui::Selectable(text.c_str())) ui.view.setCentre(conflict.at);
+        if (ImGui::Selectable(text.c_str())) {
+            ui.view.setCentre(conflict.at);
+            ui.view_moved = true;
+        }
         ImGui::PopStyleColor();
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("Show it on the canvas");
         ImGui::PopID();

@@ -13,6 +13,7 @@
 #include "canvas.h"
 #include "crossing_actions.h"
 #include "colours.h"
+#include "line_wrap.h"
 
 namespace haulpath::ui {
 
@@ -169,6 +170,10 @@ void crossingsLine(AppState& state) {
 
 }  // namespace
 
+// The widths below which the table's headers would be cut.
+constexpr float kRouteColumnW = 150.0f;
+constexpr float kFigureColumnW = 78.0f;
+
 void drawResultsTable(AppState& state) {
     const Solution& solution = state.doc.solution();
     const std::vector<int> colour_of_route = routeColourIndices(state.ui, solution);
@@ -176,14 +181,17 @@ void drawResultsTable(AppState& state) {
     const char* currency = solution.currency.c_str();
 
     ImGui::Text("Annual saving with a turntable over %.0f trips:", annual.trips);
-    ImGui::SameLine();
-    ImGui::TextColored(ImVec4(0.55f, 0.9f, 0.65f, 1.0f), "%.1f h    %.0f L fuel    %.2f mm tyre    %.0f %s",
-                       annual.time_h, annual.fuel_l, annual.tyre_mm, annual.cost, currency);
+    char figures[160];
+    std::snprintf(figures, sizeof figures, "%.1f h    %.0f L fuel    %.2f mm tyre    %.0f %s", annual.time_h,
+                  annual.fuel_l, annual.tyre_mm, annual.cost, currency);
+    sameLineOrWrap(ImGui::CalcTextSize(figures).x);
+    ImGui::TextColored(ImVec4(0.55f, 0.9f, 0.65f, 1.0f), "%s", figures);
     // What the figures cover: every route, or which are left out and why.
     const std::string coverage = annual_coverage(annual);
     if (annual.left_out.empty()) {
-        ImGui::SameLine();
-        ImGui::TextDisabled("(%s)", coverage.c_str());
+        const std::string text = "(" + coverage + ")";
+        sameLineOrWrap(ImGui::CalcTextSize(text.c_str()).x);
+        ImGui::TextDisabled("%s", text.c_str());
     } else {
         std::string names;
         for (const RouteResult& route : solution.routes) {
@@ -208,33 +216,40 @@ void drawResultsTable(AppState& state) {
                            fit.body_reach_m, fit.radius_m);
     }
 
-    const ImGuiTableFlags flags = ImGuiTableFlags_Sortable | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
-                                  ImGuiTableFlags_BordersOuterH | ImGuiTableFlags_ScrollY |
-                                  ImGuiTableFlags_SizingStretchProp;
     const bool clearance = std::any_of(solution.routes.begin(), solution.routes.end(),
                                        [](const RouteResult& r) { return r.turntable.clearance.checked; });
     const bool crossings = solution.routes.size() >= 2;
     const int columns = kCostSaving + 1 + (clearance ? 2 : 0) + (crossings ? 2 : 0);
+    // Where the columns would squeeze their headers ("tur..."), they keep a
+    // readable width and the table scrolls sideways instead.
+    const float readable_w = kRouteColumnW + (columns - 1) * kFigureColumnW;
+    const bool narrow = ImGui::GetContentRegionAvail().x < readable_w;
+    const ImGuiTableFlags flags = ImGuiTableFlags_Sortable | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
+                                  ImGuiTableFlags_BordersOuterH | ImGuiTableFlags_ScrollY |
+                                  (narrow ? ImGuiTableFlags_ScrollX | ImGuiTableFlags_SizingFixedFit
+                                          : ImGuiTableFlags_SizingStretchProp);
+    const ImGuiTableColumnFlags sizing = narrow ? ImGuiTableColumnFlags_WidthFixed : 0;
+    const auto weight = [&](float stretch) { return narrow ? kFigureColumnW : stretch; };
     if (!ImGui::BeginTable("results", columns, flags, ImGui::GetContentRegionAvail())) return;
-    ImGui::TableSetupScrollFreeze(0, 2);
+    ImGui::TableSetupScrollFreeze(narrow ? 1 : 0, 2);
     // Weights given, not measured: a route's error message must not widen its column.
-    ImGui::TableSetupColumn("Route", ImGuiTableColumnFlags_DefaultSort, 1.7f, kRoute);
+    ImGui::TableSetupColumn("Route", ImGuiTableColumnFlags_DefaultSort | sizing, narrow ? kRouteColumnW : 1.7f, kRoute);
     int id = kTimeTurntable;
     for (const char* name : {"turntable", "reversing", "saved", "turntable", "reversing", "saved", "saved"}) {
-        ImGui::TableSetupColumn(name, 0, 1.0f, id++);
+        ImGui::TableSetupColumn(name, sizing, weight(1.0f), id++);
     }
-    ImGui::TableSetupColumn("saved ", 0, 1.3f, kCostSaving);
+    ImGui::TableSetupColumn("saved ", sizing, weight(1.3f), kCostSaving);
     // A group row over the sortable header row names the quantity and unit.
     const std::string cost_group = std::string("Cost, ") + currency;
     std::vector<const char*> groups = {"", "Time (s)", "", "", "Fuel (L)", "", "", "Tyre (mm)", cost_group.c_str()};
     if (clearance) {
-        ImGui::TableSetupColumn("turntable ", 0, 1.0f, kClearanceTurntable);
-        ImGui::TableSetupColumn("reversing ", 0, 1.0f, kClearanceReverse);
+        ImGui::TableSetupColumn("turntable ", sizing, weight(1.0f), kClearanceTurntable);
+        ImGui::TableSetupColumn("reversing ", sizing, weight(1.0f), kClearanceReverse);
         groups.insert(groups.end(), {"Clearance (m)", ""});
     }
     if (crossings) {
-        ImGui::TableSetupColumn("turntable  ", 0, 1.0f, kCrossingsTurntable);
-        ImGui::TableSetupColumn("reversing  ", 0, 1.0f, kCrossingsReverse);
+        ImGui::TableSetupColumn("turntable  ", sizing, weight(1.0f), kCrossingsTurntable);
+        ImGui::TableSetupColumn("reversing  ", sizing, weight(1.0f), kCrossingsReverse);
         groups.insert(groups.end(), {"Crossings", ""});
     }
     ImGui::TableNextRow(ImGuiTableRowFlags_Headers);

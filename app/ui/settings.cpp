@@ -46,6 +46,11 @@ Settings loadSettings(const std::string& config_dir) {
             if (key == "window_width_px") settings.window_width_px = std::max(400, std::stoi(value));
             if (key == "window_height_px") settings.window_height_px = std::max(300, std::stoi(value));
             if (key == "variant_shown") settings.variant_shown = std::clamp(std::stoi(value), 0, 2);
+            // Any size is clamped to the window when used; here only to something sane.
+            const auto panel_px = [&] { return std::clamp(std::stoi(value), 0, 100000); };
+            if (key == "side_panel_width_px") settings.side_panel_width_px = panel_px();
+            if (key == "bottom_panel_height_px") settings.bottom_panel_height_px = panel_px();
+            if (key == "results_width_px") settings.results_width_px = panel_px();
         } catch (const std::exception&) {
             // A damaged line keeps its default: settings must never stop the app.
         }
@@ -72,7 +77,10 @@ bool saveSettings(const Settings& settings, const std::string& config_dir, std::
          << "window_height_px=" << settings.window_height_px << "\n"
          << "variant_shown=" << settings.variant_shown << "\n"
          << "show_grid=" << (settings.show_grid ? 1 : 0) << "\n"
-         << "show_arrows=" << (settings.show_arrows ? 1 : 0) << "\n";
+         << "show_arrows=" << (settings.show_arrows ? 1 : 0) << "\n"
+         << "side_panel_width_px=" << settings.side_panel_width_px << "\n"
+         << "bottom_panel_height_px=" << settings.bottom_panel_height_px << "\n"
+         << "results_width_px=" << settings.results_width_px << "\n";
     for (const auto& file : settings.recent_files) text << "recent=" << file << "\n";
     try {
         write_file_atomically(config_dir + "/" + kFileName, text.str(), "write");

@@ -13,6 +13,11 @@ struct Settings {
     bool show_grid = true;
     bool show_arrows = true;
     int variant_shown = 2;                  // VariantShown as a number
+    // The panels' sizes as the user dragged their borders; 0: the default for
+    // the window's size (computeLayout). Each is clamped to the window.
+    int side_panel_width_px = 0;
+    int bottom_panel_height_px = 0;
+    int results_width_px = 0;
 };
 
 constexpr std::size_t kMaxRecentFiles = 8;

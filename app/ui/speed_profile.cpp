@@ -3,10 +3,13 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "canvas.h"
 #include "colours.h"
+#include "line_wrap.h"
 #include "haulpath/report/chart_axis.h"
 #include "haulpath/trip/speed_trace.h"
 
@@ -85,8 +88,11 @@ void drawSpeedProfile(AppState& state) {
     const RouteResult& route = solution.routes[r];
     const ImU32 colour = colours::route(routeColourIndices(state.ui, solution)[r]);
     ImGui::Text("Speed profile: %s \xe2\x86\x92 %s", route.pair.c_str(), route.dump.c_str());
-    ImGui::SameLine();
-    ImGui::TextDisabled("  solid: turntable %.0f s   light: reversing %.0f s", route.turntable.time_s, route.reverse.time_s);
+    char times[96];
+    std::snprintf(times, sizeof times, "solid: turntable %.0f s   light: reversing %.0f s", route.turntable.time_s,
+                  route.reverse.time_s);
+    sameLineOrWrap(ImGui::CalcTextSize(times).x, 16.0f);
+    ImGui::TextDisabled("%s", times);
 
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     const ImVec2 size = ImGui::GetContentRegionAvail();
@@ -113,12 +119,22 @@ void drawSpeedProfile(AppState& state) {
     const ImVec2 zero_a = plot.at(0.0, 0.0), zero_b = plot.at(plot.time_max_s, 0.0);
     draw->AddLine(zero_a, zero_b, IM_COL32(200, 200, 210, 120));
     char text[32];
-    for (double kmh : {truck.max_forward_speed_kmh, 0.0, -truck.max_reverse_speed_kmh}) {
+    // The speed labels left of the plot, most telling first; one that would
+    // overlap a label already drawn is left out (a short panel has room for
+    // few), so no two ever collide.
+    std::vector<float> taken_y;
+    const auto label_left = [&](const char* label, float x, float centre_y) {
+        const float top = centre_y - 0.5f * line_h;
+        for (float y : taken_y)
+            if (std::fabs(y - top) < line_h) return;
+        taken_y.push_back(top);
+        draw->AddText(ImVec2(x, top), colours::kTextDim, label);
+    };
+    for (double kmh : {0.0, truck.max_forward_speed_kmh, -truck.max_reverse_speed_kmh}) {
         std::snprintf(text, sizeof text, "%.1f", kmh);
-        const ImVec2 p = plot.at(0.0, kmh);
-        draw->AddText(ImVec2(plot.lo.x - ImGui::CalcTextSize(text).x - 6.0f, p.y - 0.5f * line_h), colours::kTextDim, text);
+        label_left(text, plot.lo.x - ImGui::CalcTextSize(text).x - 6.0f, plot.at(0.0, kmh).y);
     }
-    draw->AddText(ImVec2(origin.x, 0.5f * (plot.lo.y + plot.hi.y) - 0.5f * line_h), colours::kTextDim, "km/h");
+    label_left("km/h", origin.x, 0.5f * (plot.lo.y + plot.hi.y));
     // Room for a label every 70 pixels or so.
     const int max_ticks = std::max(2, static_cast<int>((plot.hi.x - plot.lo.x) / 70.0f));
     for (double t : axis_ticks(plot.time_max_s, max_ticks)) {

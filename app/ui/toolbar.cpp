@@ -5,45 +5,57 @@
 
 #include "calibration_tools.h"
 #include "canvas.h"
+#include "line_wrap.h"
 #include "measure_tool.h"
 #include "outline_editing.h"
 #include "selection_edits.h"
 
 namespace haulpath::ui {
 
-void drawToolbar(AppState& state) {
+namespace {
+
+// Below this width the tools go into a menu: wrapped, they would take more
+// lines than the canvas can spare.
+constexpr float kCompactToolbarW = 720.0f;
+
+// The tools along a wrapping line, or (in the compact toolbar's menu) one
+// under another.
+void drawTools(AppState& state, bool stacked) {
     UiState& ui = state.ui;
+    const auto sameLineOrWrap = [stacked](float width_px, float spacing_px = -1.0f) {
+        if (!stacked) ui::sameLineOrWrap(width_px, spacing_px);
+    };
     if (ImGui::Button("+ Pair")) ui.selection = addPair(state.doc, ui.view.centre());
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Add an entry/exit pair at the centre of the view");
-    ImGui::SameLine();
+    sameLineOrWrap(buttonWidth("+ Dump"));
     if (ImGui::Button("+ Dump")) ui.selection = addDump(state.doc, ui.view.centre());
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Add a dump point at the centre of the view");
-    ImGui::SameLine();
+    sameLineOrWrap(buttonWidth("+ Barrier"));
     if (ImGui::Button("+ Barrier")) beginOutline(state, false);
     if (ImGui::IsItemHovered()) {
         ImGui::SetTooltip("Draw a barrier: click each vertex, double-click or Enter to close, Esc to cancel");
     }
-    ImGui::SameLine();
+    sameLineOrWrap(buttonWidth("+ Boundary"));
     if (ImGui::Button("+ Boundary")) beginOutline(state, true);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Draw the site's drivable area, replacing any: the body must keep within it");
-    ImGui::SameLine();
+    sameLineOrWrap(buttonWidth("Delete"));
     const bool can_delete = ui.selection.kind != ItemKind::None;
     if (!can_delete) ImGui::BeginDisabled();
     if (ImGui::Button("Delete")) {
         deleteSelection(state);
     }
     if (!can_delete) ImGui::EndDisabled();
-    ImGui::SameLine();
+    sameLineOrWrap(buttonWidth("Fit site"));
     if (ImGui::Button("Fit site")) fitSite(state);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Home");
-    ImGui::SameLine();
+    sameLineOrWrap(buttonWidth("Measure"));
     const bool measuring = ui.measure.active;
     if (measuring) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
     if (ImGui::Button("Measure")) toggleMeasure(state);
     if (measuring) ImGui::PopStyleColor();
     recordWidget(ui, "toolbar.measure");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Distance and bearing between two points: click both, or drag (M)");
-    ImGui::SameLine();
+    sameLineOrWrap(buttonWidth("Set scale"));
     // Scale is the image's: without one there is nothing to calibrate.
     const bool has_image = state.site_image.texture != nullptr || state.site_image.width_px > 0;
     if (!has_image) ImGui::BeginDisabled();
@@ -53,26 +65,47 @@ void drawToolbar(AppState& state) {
         ImGui::SetTooltip(has_image ? "Click two points on the image, then type the distance between them"
                                     : "Needs a site image (File \xe2\x86\x92 Locate site image)");
     }
-    ImGui::SameLine(0.0f, 24.0f);
+    // The label goes with its first choice.
+    sameLineOrWrap(ImGui::CalcTextSize("Show:").x + ImGui::GetStyle().ItemSpacing.x + checkWidth("Both"), 24.0f);
     ImGui::TextDisabled("Show:");
     int variant = static_cast<int>(ui.variant);
-    ImGui::SameLine();
+    sameLineOrWrap(checkWidth("Both"));
     ImGui::RadioButton("Both", &variant, static_cast<int>(VariantShown::Both));
-    ImGui::SameLine();
+    sameLineOrWrap(checkWidth("Turntable"));
     ImGui::RadioButton("Turntable", &variant, static_cast<int>(VariantShown::Turntable));
-    ImGui::SameLine();
+    sameLineOrWrap(checkWidth("Reversing"));
     ImGui::RadioButton("Reversing", &variant, static_cast<int>(VariantShown::Reverse));
     ui.variant = static_cast<VariantShown>(variant);
-    ImGui::SameLine(0.0f, 24.0f);
+    sameLineOrWrap(checkWidth("Grid"), 24.0f);
     ImGui::Checkbox("Grid", &ui.show_grid);
-    ImGui::SameLine();
+    sameLineOrWrap(checkWidth("Arrows"));
     ImGui::Checkbox("Arrows", &ui.show_arrows);
-    ImGui::SameLine();
+    sameLineOrWrap(checkWidth("Envelope"));
     ImGui::Checkbox("Envelope", &ui.show_envelope);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("The region each route's body sweeps, forwards and in reverse");
-    ImGui::SameLine();
+    sameLineOrWrap(checkWidth("Plain"));
     ImGui::Checkbox("Plain", &ui.show_plain);
+    recordWidget(ui, "toolbar.plain");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("Beside each planned path, the path it would take with no barriers");
+}
+
+}  // namespace
+
+void drawToolbar(AppState& state) {
+    if (ImGui::GetContentRegionAvail().x >= kCompactToolbarW) {
+        drawTools(state, false);
+        return;
+    }
+    if (ImGui::Button("Tools...")) ImGui::OpenPopup("toolbar.tools");
+    recordWidget(state.ui, "toolbar.tools");
+    ImGui::SameLine();
+    ImGui::TextDisabled("%s", state.ui.variant == VariantShown::Both        ? "both variants"
+                              : state.ui.variant == VariantShown::Turntable ? "with turntable"
+                                                                            : "reversing in");
+    if (ImGui::BeginPopup("toolbar.tools")) {
+        drawTools(state, true);
+        ImGui::EndPopup();
+    }
 }
 
 }  // namespace haulpath::ui

@@ -1,6 +1,7 @@
 #pragma once
-// The row above the canvas: add and delete items, fit the view, choose which
-// variants to show.
+// The row above the canvas: add and delete items, fit the view, measure,
+// choose which variants to show. It wraps in a narrow canvas, and in a very
+// narrow one its tools go into a "Tools" menu.
 #include "app_state.h"
 
 namespace haulpath::ui {

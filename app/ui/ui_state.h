@@ -102,6 +102,7 @@ constexpr std::size_t kMaxRouteColoursKept = 100000;
 struct UiState {
     View view;
     bool view_fitted = false;  // false: fit the site on the next frame
+    bool view_moved = false;   // panned or zoomed since the site was fitted
     VariantShown variant = VariantShown::Both;
     RouteKey selected_route;
     Selection selection;
