@@ -145,3 +145,35 @@ TEST_CASE("Ctrl while dragging puts the point onto another point nearby, or else
     CHECK(dumpPose(h).x_m == entry.x_m);
     CHECK(dumpPose(h).y_m == entry.y_m);
 }
+
+TEST_CASE("clicking the same spot again picks the next knob stacked there, then the first again") {
+    SmallSite site;
+    UiHarness h(site.path);
+    // The dump put exactly on the entry: two knobs under one cursor.
+    const Pose entry = h.state.doc.scene().pairs.at(0).entry;
+    h.state.doc.edit(ui::kDumpsPart, [&](Scene& s) { s.dumps[0].pose = Pose{entry.x_m, entry.y_m, s.dumps[0].pose.heading_rad}; });
+    h.frame();
+    const ImVec2 at = screenOf(h, entry);
+    h.moveTo(at);
+    h.click(at);
+    const ui::ItemKind first = h.state.ui.selection.kind;
+    CHECK((first == ui::ItemKind::Entry || first == ui::ItemKind::Dump));
+    h.click(at);
+    const ui::ItemKind second = h.state.ui.selection.kind;
+    CHECK((second == ui::ItemKind::Entry || second == ui::ItemKind::Dump));
+    CHECK(second != first);
+    h.click(at);
+    CHECK(h.state.ui.selection.kind == first);
+    // Nothing moved: clicks, not drags.
+    CHECK(h.state.doc.scene().pairs.at(0).entry == entry);
+    CHECK(h.state.doc.scene().dumps.at(0).pose.position() == entry.position());
+
+    // Their names are stacked, not drawn over each other.
+    const auto& labels = h.state.ui.labels_placed;
+    for (std::size_t i = 0; i < labels.size(); ++i)
+        for (std::size_t j = i + 1; j < labels.size(); ++j) {
+            const bool overlap = labels[i].min.x < labels[j].max.x && labels[j].min.x < labels[i].max.x &&
+                                 labels[i].min.y < labels[j].max.y && labels[j].min.y < labels[i].max.y;
+            CHECK_FALSE(overlap);
+        }
+}

@@ -30,6 +30,8 @@ constexpr double kWheelZoomFactor = 1.15;
 // Room for the legend, scale bar and north arrow around the site.
 constexpr double kFitMarginPx = 60.0;
 constexpr double kFitSampleStepM = 5.0;
+// How far the cursor moves after a release before a path's tooltip shows.
+constexpr float kTooltipHoldPx = 6.0f;
 
 bool showsTurntable(VariantShown v) { return v != VariantShown::Reverse; }
 bool showsReverse(VariantShown v) { return v != VariantShown::Turntable; }
@@ -42,9 +44,20 @@ void selectItem(UiState& ui, ItemKind kind, int index) {
     ui.selection.index = index;
 }
 
-void labelAt(ImDrawList* draw, const View& view, const Pose& pose, const std::string& text) {
-    const ImVec2 p = view.worldToScreen(pose.position());
-    drawLabel(draw, ImVec2(p.x + 12.0f, p.y + 8.0f), colours::kText, text.c_str());
+// A point's name beside it; a name that would overlap one placed this frame
+// (points that coincide, or nearly) goes a line lower, and so on.
+void labelAt(ImDrawList* draw, UiState& ui, const Pose& pose, const std::string& text) {
+    constexpr int kMaxStack = 8;
+    const ImVec2 p = ui.view.worldToScreen(pose.position());
+    const ImVec2 size = ImGui::CalcTextSize(text.c_str());
+    ImVec2 at(p.x + 12.0f, p.y + 8.0f);
+    const auto overlaps = [&](const WidgetRect& r) {
+        return at.x < r.max.x && r.min.x < at.x + size.x && at.y < r.max.y && r.min.y < at.y + size.y;
+    };
+    for (int i = 0; i < kMaxStack && std::any_of(ui.labels_placed.begin(), ui.labels_placed.end(), overlaps); ++i)
+        at.y += size.y + 1.0f;
+    ui.labels_placed.push_back({at, ImVec2(at.x + size.x, at.y + size.y)});
+    drawLabel(draw, at, colours::kText, text.c_str());
 }
 
 // A point dragged far out stops at the edge of the coordinates a project may hold.
@@ -103,8 +116,8 @@ void drawPointHandles(AppState& state, ImDrawList* draw, bool interactive) {
         }
         ImGui::PopID();
         const EntryExitPair& now = state.doc.scene().pairs[i];
-        labelAt(draw, ui.view, now.entry, now.name + " in");
-        labelAt(draw, ui.view, now.exit, now.name + " out");
+        labelAt(draw, ui, now.entry, now.name + " in");
+        labelAt(draw, ui, now.exit, now.name + " out");
     }
     for (std::size_t i = 0; i < scene.dumps.size(); ++i) {
         const int index = static_cast<int>(i);
@@ -121,7 +134,7 @@ void drawPointHandles(AppState& state, ImDrawList* draw, bool interactive) {
         }
         ImGui::PopID();
         const DumpPoint& now = state.doc.scene().dumps[i];
-        labelAt(draw, ui.view, now.pose, now.name);
+        labelAt(draw, ui, now.pose, now.name);
     }
 }
 
@@ -284,7 +297,15 @@ void handleCanvasInput(AppState& state, const PathHit& hit, bool background_hove
             }
         }
     }
-    if (background_hovered && hit.found && !ImGui::IsMouseDown(ImGuiMouseButton_Left)) showPathTooltip(state, hit);
+    // No path's tooltip over a knob just dropped, until the cursor moves on.
+    if (ImGui::IsMouseReleased(ImGuiMouseButton_Left)) {
+        ui.tooltip_held = true;
+        ui.tooltip_held_at = io.MousePos;
+    }
+    if (ui.tooltip_held && std::hypot(io.MousePos.x - ui.tooltip_held_at.x, io.MousePos.y - ui.tooltip_held_at.y) > kTooltipHoldPx)
+        ui.tooltip_held = false;
+    if (background_hovered && hit.found && !ui.tooltip_held && !ImGui::IsMouseDown(ImGuiMouseButton_Left))
+        showPathTooltip(state, hit);
 }
 
 void expand(Vec2& lo, Vec2& hi, Vec2 p) {
@@ -444,10 +465,13 @@ void drawCanvas(AppState& state, const CanvasOptions& options) {
     // While measuring, a click on a knob measures to it instead of taking it.
     const bool measuring = ui.measure.active;
     if (measuring) ImGui::BeginDisabled();
+    beginKnobCycle(ui.drag);
+    ui.labels_placed.clear();
     outlineVertexHandles(state, draw, options.interactive);
     drawRouteHandles(state, options.interactive);
     drawViaKnobs(state, options.interactive);
     drawPointHandles(state, draw, options.interactive);
+    endKnobCycle(ui.drag);
     if (measuring) ImGui::EndDisabled();
 
     const Scene& scene = state.doc.scene();

@@ -1,5 +1,7 @@
 #include "handles.h"
 
+#include <imgui_internal.h>
+
 #include <cmath>
 
 namespace haulpath::ui {
@@ -64,6 +66,24 @@ double snappedHeadingRad(double heading_rad, double step_deg) {
     return heading_from_bearing_rad(std::round(bearing_deg / step_deg) * step_deg);
 }
 
+// A second click within this of the last one is on the same spot.
+constexpr float kSameSpotPx = 3.0f;
+
+void beginKnobCycle(HandleDrag& drag) {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+        const bool same_spot = std::fabs(io.MousePos.x - drag.last_click_px.x) <= kSameSpotPx &&
+                               std::fabs(io.MousePos.y - drag.last_click_px.y) <= kSameSpotPx;
+        drag.skip = same_spot && drag.under_cursor_last > 1 ? (drag.skip + 1) % drag.under_cursor_last : 0;
+        drag.last_click_px = io.MousePos;
+    }
+    drag.under_cursor = 0;
+}
+
+void endKnobCycle(HandleDrag& drag) {
+    if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) drag.under_cursor_last = drag.under_cursor;
+}
+
 Vec2 snappedPosition(Vec2 target_m, Vec2 own_m, const View& view, const HandleDrag& drag) {
     const double reach_m = view.metresFromPixels(kSnapPx);
     double nearest_m = reach_m;
@@ -116,21 +136,30 @@ HandleEvents directedPointHandle(const char* id, Pose& pose, const View& view, c
     }
 
     ImGui::SetCursorScreenPos(ImVec2(centre.x - hit_px, centre.y - hit_px));
-    ImGui::InvisibleButton("position", hit_size);
-    const bool position_hot = ImGui::IsItemHovered() || ImGui::IsItemActive();
-    events.hovered |= ImGui::IsItemHovered();
-    if (ImGui::IsItemActivated()) {
-        events.activated = true;
-        drag.grab_offset_m = pose.position() - view.screenToWorld(io.MousePos);
-    }
-    if (ImGui::IsItemActive()) {
-        events.active = true;
-        Vec2 target_m = view.screenToWorld(io.MousePos) + drag.grab_offset_m;
-        if (io.KeyCtrl) target_m = snappedPosition(target_m, pose.position(), view, drag);
-        if (target_m.x_m != pose.x_m || target_m.y_m != pose.y_m) {
-            pose.x_m = target_m.x_m;
-            pose.y_m = target_m.y_m;
-            events.changed = true;
+    // One of several knobs under the cursor, passed over for the next: not
+    // submitted at all this frame (a disabled item would still take the
+    // hover). A knob held keeps its hold however the stack changes.
+    const bool held = ImGui::GetActiveID() == ImGui::GetID("position");
+    const bool under = std::fabs(io.MousePos.x - centre.x) <= hit_px && std::fabs(io.MousePos.y - centre.y) <= hit_px;
+    const bool passed_over = !held && under && drag.under_cursor++ < drag.skip;
+    bool position_hot = false;
+    if (!passed_over) {
+        ImGui::InvisibleButton("position", hit_size);
+        position_hot = ImGui::IsItemHovered() || ImGui::IsItemActive();
+        events.hovered |= ImGui::IsItemHovered();
+        if (ImGui::IsItemActivated()) {
+            events.activated = true;
+            drag.grab_offset_m = pose.position() - view.screenToWorld(io.MousePos);
+        }
+        if (ImGui::IsItemActive()) {
+            events.active = true;
+            Vec2 target_m = view.screenToWorld(io.MousePos) + drag.grab_offset_m;
+            if (io.KeyCtrl) target_m = snappedPosition(target_m, pose.position(), view, drag);
+            if (target_m.x_m != pose.x_m || target_m.y_m != pose.y_m) {
+                pose.x_m = target_m.x_m;
+                pose.y_m = target_m.y_m;
+                events.changed = true;
+            }
         }
     }
     ImGui::PopID();

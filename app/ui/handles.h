@@ -35,7 +35,18 @@ struct HandleDrag {
     // the grid's step as drawn.
     std::vector<Vec2> snap_points_m;
     double grid_step_m = 0.0;
+    // Knobs stacked under the cursor: a click where the last one was takes
+    // the next of them (beginKnobCycle), so every one can be picked.
+    ImVec2 last_click_px{-1e9f, -1e9f};
+    int skip = 0;             // knobs under the cursor passed over this frame
+    int under_cursor = 0;     // counted while this frame's knobs are submitted
+    int under_cursor_last = 0;
 };
+
+// Call before the frame's handles and after them: a click on the spot of the
+// last click moves on to the next knob stacked there.
+void beginKnobCycle(HandleDrag& drag);
+void endKnobCycle(HandleDrag& drag);
 
 // `target_m` snapped as a Ctrl-drag of the point now at `own_m` snaps it: onto
 // the nearest other point within kSnapPx, or else onto the grid.

@@ -126,6 +126,9 @@ struct UiState {
     std::map<std::pair<std::string, std::string>, int> route_colours;
     OutlineFills outline_fills;
     std::string status;        // one line at the foot of the canvas
+    std::vector<WidgetRect> labels_placed;  // the points' names drawn this frame, to stack the next
+    bool tooltip_held = false;  // a button was let go here: no path tooltip until the cursor moves on
+    ImVec2 tooltip_held_at;
     bool recovery_offered = false;  // a recovery copy awaits the user's answer
     SensitivityView sensitivity;
     // What the last "Reduce crossings" did, shown in its window until closed.
