@@ -25,6 +25,7 @@ set(HAULPATH_UI_SOURCES
   ui/files.cpp
   ui/handles.cpp
   ui/help_menu.cpp
+  ui/image_export.cpp
   ui/inspector.cpp
   ui/key_taps.cpp
   ui/keys.cpp

@@ -6,6 +6,7 @@
 #include <iterator>
 
 #include "exports.h"
+#include "image_export.h"
 #include "haulpath/report/dxf_export.h"
 #include "haulpath/report/html_report.h"
 #include "haulpath/report/results_csv.h"
@@ -116,4 +117,55 @@ TEST_CASE("the project's name, client and author typed under Parameters head the
     CHECK(html.find("For Iron &amp; Co · Prepared by J. Planner · " + report_date_today()) != std::string::npos);
     h.state.doc.undo();
     CHECK(h.state.doc.scene().site.author.empty());
+}
+
+namespace {
+
+// Width and height from a PNG's IHDR chunk, read from its bytes (PNG spec 11.2.2).
+std::pair<unsigned, unsigned> pngSize(const std::string& bytes) {
+    REQUIRE(bytes.size() > 24);
+    REQUIRE(bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0);
+    REQUIRE(bytes.compare(12, 4, "IHDR") == 0);
+    const auto be32 = [&](std::size_t at) {
+        unsigned value = 0;
+        for (std::size_t i = 0; i < 4; ++i) value = (value << 8) | static_cast<unsigned char>(bytes[at + i]);
+        return value;
+    };
+    return {be32(16), be32(20)};
+}
+
+}  // namespace
+
+TEST_CASE("File > Export image draws the scene as it is now, at the size chosen, canvas or whole window") {
+    UiHarness h(kDemo);
+    h.state.cli_path = HAULPATH_CLI_PATH;
+    h.state.ui.image_export.size_px[0] = 640;
+    h.state.ui.image_export.size_px[1] = 400;
+    // An unsaved edit is in the picture: it is drawn from the scene, not the file.
+    h.state.doc.edit(ui::kAllParts, [](Scene& s) { s.dumps[0].pose.x_m += 30.0; });
+    h.frame();
+    REQUIRE(ui::exportImage(h.state, h.tempPath("canvas.png")));
+    CHECK(pngSize(slurp(h.tempPath("canvas.png"))) == std::pair<unsigned, unsigned>{640, 400});
+    CHECK(h.state.ui.status == "Exported " + h.tempPath("canvas.png") + " (640x400)");
+    h.state.ui.image_export.whole_window = true;
+    h.state.ui.image_export.size_px[0] = 1024;
+    h.state.ui.image_export.size_px[1] = 700;
+    REQUIRE(ui::exportImage(h.state, h.tempPath("window.png")));
+    CHECK(pngSize(slurp(h.tempPath("window.png"))) == std::pair<unsigned, unsigned>{1024, 700});
+    CHECK(slurp(h.tempPath("window.png")) != slurp(h.tempPath("canvas.png")));
+
+    // Onto the project itself: refused. No renderer: said, nothing written.
+    CHECK_FALSE(ui::exportImage(h.state, h.state.doc.path));
+    CHECK(h.state.files.error == h.state.doc.path + ": cannot write: it is the project file");
+    h.state.cli_path.clear();
+    CHECK_FALSE(ui::exportImage(h.state, h.tempPath("none.png")));
+    CHECK(h.state.files.error.find("haulpath-cli was not found") != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(h.tempPath("none.png")));
+}
+
+TEST_CASE("runProgram runs a program, waits, and gives its exit code and output") {
+    std::string output;
+    CHECK(ui::runProgram({"/bin/sh", "-c", "echo made; exit 3"}, output) == 3);
+    CHECK(output == "made\n");
+    CHECK(ui::runProgram({"/nonexistent/program"}, output) != 0);
 }

@@ -20,4 +20,13 @@ std::string demoProjectPath() {
     return "";
 }
 
+std::string cliPath() {
+    namespace fs = std::filesystem;
+    std::error_code error;
+    const fs::path exe = fs::read_symlink("/proc/self/exe", error);
+    if (error) return "";
+    const fs::path cli = exe.parent_path() / "haulpath-cli";
+    return fs::exists(cli, error) ? cli.string() : "";
+}
+
 }  // namespace haulpath::shell

@@ -196,6 +196,7 @@ int main(int argc, char** argv) {
     ui::AppState& app = shell.app;
     app.textures = haulpath::shell::glTextureUploader();
     app.demo_project_path = haulpath::shell::demoProjectPath();
+    app.cli_path = haulpath::shell::cliPath();
     ui::initApp(app, project_path, config_dir);
     if (!app.files.error.empty() && bench_frames > 0) {
         std::fprintf(stderr, "haulpath: %s\n", app.files.error.c_str());

@@ -22,6 +22,7 @@ struct AppState {
     TextureUploader textures;       // from the shell; empty in tests
     std::string config_dir;         // settings and recovery copies; "" keeps nothing
     std::string demo_project_path;  // offered in the File menu
+    std::string cli_path;           // haulpath-cli, which draws exported images; "" when not found
     std::vector<std::string> dropped_paths;  // files dropped on the window, handled next frame
     bool quit_confirmed = false;    // the user quit (and answered any prompt): the shell may exit
 };

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "files.h"
+#include "image_export.h"
 #include "haulpath/io/atomic_file.h"
 #include "haulpath/io/image_path.h"
 #include "haulpath/report/dxf_export.h"
@@ -56,6 +57,8 @@ std::string exportText(AppState& state, BrowsePurpose purpose) {
 
 }  // namespace
 
+std::string exportedReport(AppState& state) { return exportText(state, BrowsePurpose::ExportReport); }
+
 bool isExport(BrowsePurpose purpose) {
     for (const ExportKind& kind : kExports)
         if (kind.purpose == purpose) return true;
@@ -68,6 +71,8 @@ void drawExportMenu(AppState& state) {
         if (ImGui::MenuItem(kind.label))
             openFileBrowser(state.ui.browser, kind.purpose, projectDirectory(state), projectStem(state) + kind.suffix);
     }
+    ImGui::Separator();
+    drawImageExportItems(state, projectStem(state));
     ImGui::EndMenu();
 }
 

@@ -19,4 +19,7 @@ bool isExport(BrowsePurpose purpose);
 // refused, whatever the spelling. True on success.
 bool exportTo(AppState& state, BrowsePurpose purpose, const std::string& path);
 
+// The client report of the scene as it is now, as File > Export writes it.
+std::string exportedReport(AppState& state);
+
 }  // namespace haulpath::ui

@@ -24,6 +24,7 @@ const char* extension(BrowsePurpose purpose) {
         case BrowsePurpose::ExportDxf:
         case BrowsePurpose::ImportBarriers: return ".dxf";
         case BrowsePurpose::ExportReport: return ".html";
+        case BrowsePurpose::ExportImage: return ".png";
         default: return ".json";
     }
 }
@@ -50,6 +51,7 @@ const char* title(BrowsePurpose purpose) {
         case BrowsePurpose::ExportJson: return "Export the results as JSON";
         case BrowsePurpose::ExportDxf: return "Export the layout as DXF";
         case BrowsePurpose::ExportReport: return "Write the client report";
+        case BrowsePurpose::ExportImage: return "Export an image (PNG)";
     }
     return "";
 }

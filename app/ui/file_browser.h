@@ -13,7 +13,8 @@ enum class BrowsePurpose {
     ExportCsv,
     ExportJson,
     ExportDxf,
-    ExportReport
+    ExportReport,
+    ExportImage
 };
 
 struct FileBrowser {

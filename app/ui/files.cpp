@@ -10,6 +10,7 @@
 #include "haulpath/scene/ignored_entities.h"
 #include "calibration_tools.h"
 #include "exports.h"
+#include "image_export.h"
 #include "keys.h"
 #include "recovery.h"
 
@@ -336,6 +337,7 @@ void drawFileMenu(AppState& state) {
                         state.doc.path.empty() ? "site.json" : fs::path(state.doc.path).filename().string());
     }
     drawExportMenu(state);
+    if (ImGui::MenuItem("Print report...")) printReport(state);
     ImGui::Separator();
     if (ImGui::MenuItem("Locate site image...")) {
         openFileBrowser(state.ui.browser, BrowsePurpose::LocateImage, projectDirectory(state));
@@ -449,6 +451,7 @@ void drawFileDialogs(AppState& state) {
                 setSiteImage(state, image_path_for_project(chosen, projectDirectory(state)), chosen);
                 break;
             case BrowsePurpose::ImportBarriers: beginBarrierImport(state, chosen); break;
+            case BrowsePurpose::ExportImage: exportImage(state, chosen); break;
             default:
                 if (isExport(purpose)) exportTo(state, purpose, chosen);
                 break;

@@ -99,6 +99,12 @@ struct SensitivityView {
 // Route colours kept over a session: at most this many routes remembered.
 constexpr std::size_t kMaxRouteColoursKept = 100000;
 
+// File > Export > image: its size and what it shows.
+struct ImageExport {
+    int size_px[2] = {1600, 1000};
+    bool whole_window = false;  // the whole window, or the canvas alone
+};
+
 struct UiState {
     View view;
     bool view_fitted = false;  // false: fit the site on the next frame
@@ -134,6 +140,7 @@ struct UiState {
     // What the last "Reduce crossings" did, shown in its window until closed.
     std::string reduction_report;
     bool show_reduction = false;
+    ImageExport image_export;
     bool show_controls = false;  // Help > Controls
     bool show_about = false;     // Help > About
     // Screen rectangles of named widgets, recorded only when asked: scripted
