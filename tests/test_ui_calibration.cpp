@@ -69,4 +69,20 @@ TEST_CASE("set scale: two clicks and a typed distance calibrate the image") {
     CHECK(after.metres_per_pixel() == doctest::Approx(50.0 / clicked_px));
     // Nothing else moved: no dump was dragged by the clicks.
     CHECK(h.state.doc.scene().dumps[0].pose.x_m == 0.0);
+    // The view is fitted again to the image's new extent on the next frame.
+    CHECK_FALSE(h.state.ui.view_fitted);
+    h.frame();
+    CHECK(h.state.ui.view_fitted);
+}
+
+TEST_CASE("set scale: Enter in the distance field applies it, as the button does") {
+    TempProject project;
+    UiHarness h(project.path);
+    ui::beginSetScale(h.state);
+    h.click(ImVec2(400.0f, 400.0f));
+    h.click(ImVec2(500.0f, 450.0f));
+    h.frame();
+    h.typeInto("set_scale.distance", "80");
+    CHECK(h.state.ui.scale_tool.stage == ui::ScaleTool::Stage::Off);
+    CHECK(h.state.doc.scene().site.calibration.distance_m == doctest::Approx(80.0));
 }

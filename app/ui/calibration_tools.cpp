@@ -3,7 +3,9 @@
 #include <imgui.h>
 
 #include <cmath>
+#include <cstdio>
 
+#include "backdrop.h"
 #include "colours.h"
 #include "haulpath/io/world_file.h"
 #include "haulpath/scene/limits.h"
@@ -67,6 +69,14 @@ void drawSetScale(AppState& state, ImDrawList* draw) {
         draw->AddLine(a, b, IM_COL32(255, 235, 80, 255), 2.5f);
         draw->AddCircleFilled(a, 5.0f, IM_COL32(255, 235, 80, 255));
         draw->AddCircleFilled(b, 5.0f, IM_COL32(255, 235, 80, 255));
+        // The line's length, live, in image pixels and under the scale as it is.
+        const Calibration& c = state.doc.scene().site.calibration;
+        const Vec2 b_m = view.screenToWorld(b);
+        const Vec2 a_px = image_pixel_from_world(c, tool.a_m), b_px = image_pixel_from_world(c, b_m);
+        char text[96];
+        std::snprintf(text, sizeof text, "%.1f px on the image, %.2f m at the present scale", norm(b_px - a_px),
+                      norm(b_m - tool.a_m));
+        drawLabel(draw, ImVec2(b.x + 12.0f, b.y + 10.0f), IM_COL32(255, 235, 80, 255), text);
     }
     if (tool.open_popup) {
         ImGui::OpenPopup(kDistancePopup);
@@ -108,6 +118,7 @@ void drawSetScale(AppState& state, ImDrawList* draw) {
                 c.distance_m = tool.distance_m;
                 state.doc.edit(kSitePart, [&](Scene& s) { s.site.calibration = c; });
                 state.ui.status = "Scale set: " + std::to_string(c.metres_per_pixel()) + " m per image pixel";
+                state.ui.view_fitted = false;  // the image's extent changed: show it whole
             }
         } else {
             state.ui.status.clear();
