@@ -2,6 +2,7 @@
 // their pair and dump through renames and deletes, waypoints in their lists.
 #include <string>
 
+#include "haulpath/scene/limits.h"
 #include "haulpath/scene/outline_edits.h"
 #include "haulpath/scene/scene_edits.h"
 #include "test_support.h"
@@ -156,4 +157,68 @@ TEST_CASE("moving a dump carries its routes' pinned reverse points, rigidly, and
     CHECK(s.route_settings("Pair 1", "Dump 2")->reverse_point == std::nullopt);
     CHECK_FALSE(move_dump(s, 2, to));
     CHECK_FALSE(move_dump(s, -1, to));
+}
+
+TEST_CASE("a duplicated pair, dump or barrier is a moved copy, named after it, with its routes' shares") {
+    Scene s = two_by_two();
+    s.route_settings_for_edit("Pair 2", "Dump 1").trip_share = 2.5;
+    const Vec2 by{20.0, -20.0};
+
+    const int pair = duplicate_pair(s, 1, by);
+    REQUIRE(pair == 2);
+    CHECK(s.pairs[2].name == "Pair 2 3");
+    CHECK(s.pairs[2].entry.x_m == s.pairs[1].entry.x_m + 20.0);
+    CHECK(s.pairs[2].exit.y_m == s.pairs[1].exit.y_m - 20.0);
+    CHECK(s.pairs[2].entry.heading_rad == s.pairs[1].entry.heading_rad);
+    const RouteSettings* copied = s.route_settings("Pair 2 3", "Dump 1");
+    REQUIRE(copied);
+    CHECK(copied->trip_share == 2.5);
+    // The pin belongs to the dump and stays with the original pair's route.
+    CHECK_FALSE(copied->reverse_point.has_value());
+
+    const int dump = duplicate_dump(s, 0, by);
+    REQUIRE(dump == 2);
+    CHECK(s.dumps[2].name == "Dump 1 3");
+    CHECK(s.dumps[2].pose.x_m == s.dumps[0].pose.x_m + 20.0);
+    // Pair 2 -> Dump 1 is pinned at (3, 4): the copy's pin is moved with it.
+    const RouteSettings* pinned = s.route_settings("Pair 2", "Dump 1 3");
+    REQUIRE(pinned);
+    REQUIRE(pinned->reverse_point.has_value());
+    CHECK(*pinned->reverse_point == Pose{23.0, -16.0, 1.0});
+    CHECK(pinned->trip_share == 2.5);
+    // Waypoints stay with the original's paths.
+    const RouteSettings* waypoints = s.route_settings("Pair 1", "Dump 2");
+    REQUIRE(waypoints);
+    CHECK(waypoints->waypoints.outbound.size() == 1);
+
+    REQUIRE(add_barrier(s, "Bund", BarrierKind::Berm, {{0, 0}, {10, 0}, {10, 10}}) == 0);
+    const int barrier = duplicate_barrier(s, 0, by);
+    REQUIRE(barrier == 1);
+    CHECK(s.barriers[1].name.rfind("Bund 1 ", 0) == 0);
+    CHECK(s.barriers[1].kind == BarrierKind::Berm);
+    CHECK(s.barriers[1].vertices[2] == Vec2{30.0, -10.0});
+
+    // Out of range, or off the coordinates a project may hold: nothing.
+    const Scene before = s;
+    CHECK(duplicate_pair(s, 7, by) == -1);
+    CHECK(duplicate_dump(s, -1, by) == -1);
+    CHECK(duplicate_barrier(s, 5, by) == -1);
+    CHECK(duplicate_dump(s, 0, {2e6, 0.0}) == -1);
+    CHECK(duplicate_barrier(s, 0, {2e6, 0.0}) == -1);
+    CHECK(s.pairs.size() == before.pairs.size());
+    CHECK(s.dumps.size() == before.dumps.size());
+    CHECK(s.barriers.size() == before.barriers.size());
+}
+
+TEST_CASE("a copy's name stem leaves room for its number and never cuts a character in two") {
+    CHECK(copy_stem("West") == "West");
+    const std::string long_name(300, 'a');
+    CHECK(copy_stem(long_name).size() + 12 == limits::kMaxNameBytes);
+    // "x" and two-byte characters: byte 188 is the second of one, so the
+    // stem stops before that character, at 187 bytes.
+    std::string accents = "x";
+    for (int i = 0; i < 100; ++i) accents += "\xc3\xa9";
+    const std::string stem = copy_stem(accents);
+    CHECK(stem.size() == 187);
+    CHECK(static_cast<unsigned char>(stem.back()) == 0xa9);
 }

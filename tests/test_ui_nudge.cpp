@@ -177,3 +177,63 @@ TEST_CASE("clicking the same spot again picks the next knob stacked there, then 
             CHECK_FALSE(overlap);
         }
 }
+
+TEST_CASE("Ctrl+D duplicates the selected dump or barrier beside it, selects the copy, one undo step") {
+    SmallSite site;
+    UiHarness h(site.path);
+    h.click(screenOf(h, dumpPose(h)));
+    REQUIRE(h.state.ui.selection.kind == ui::ItemKind::Dump);
+    const std::size_t steps = h.state.doc.undoCount();
+    h.setCtrl(true);
+    h.tapKey(keys::kD);
+    h.setCtrl(false);
+    const auto& dumps = h.state.doc.scene().dumps;
+    REQUIRE(dumps.size() == 2);
+    CHECK(h.state.ui.selection.kind == ui::ItemKind::Dump);
+    CHECK(h.state.ui.selection.index == 1);
+    // 40 px south-east of the original, on the screen as drawn.
+    const double d_m = h.state.ui.view.metresFromPixels(40.0);
+    CHECK(dumps[1].pose.x_m == doctest::Approx(dumps[0].pose.x_m + d_m));
+    CHECK(dumps[1].pose.y_m == doctest::Approx(dumps[0].pose.y_m - d_m));
+    CHECK(h.state.doc.undoCount() == steps + 1);
+    // A route to the copy is solved on the same frame.
+    CHECK(h.state.doc.solution().routes.size() == 2);
+    h.state.doc.undo();
+    CHECK(h.state.doc.scene().dumps.size() == 1);
+
+    h.state.doc.edit(ui::kBarriersPart, [](Scene& s) {
+        add_barrier(s, "Bund", BarrierKind::Berm, {{50, 50}, {70, 50}, {70, 60}, {50, 60}});
+    });
+    h.state.ui.selection = ui::outlineSelection(0);
+    h.frame();
+    h.setCtrl(true);
+    h.tapKey(keys::kD);
+    h.setCtrl(false);
+    REQUIRE(h.state.doc.scene().barriers.size() == 2);
+    CHECK(h.state.ui.selection.kind == ui::ItemKind::Outline);
+    CHECK(h.state.ui.selection.index == 1);
+    // Nothing to copy: a message, no change.
+    h.state.ui.selection = ui::Selection{};
+    h.setCtrl(true);
+    h.tapKey(keys::kD);
+    h.setCtrl(false);
+    CHECK(h.state.doc.scene().barriers.size() == 2);
+    CHECK(h.state.ui.status.rfind("Nothing to duplicate", 0) == 0);
+}
+
+TEST_CASE("F zooms to the selection, with room round a point; Home fits the site again") {
+    SmallSite site;
+    UiHarness h(site.path);
+    const double fitted = h.state.ui.view.pixelsPerMetre();
+    h.click(screenOf(h, dumpPose(h)));
+    h.tapKey(keys::kF);
+    const ui::View& view = h.state.ui.view;
+    CHECK(view.pixelsPerMetre() > fitted);
+    const ImVec2 at = view.worldToScreen(dumpPose(h).position());
+    CHECK(at.x == doctest::Approx(view.origin().x + 0.5f * view.size().x).epsilon(0.01));
+    // Two turning radii either way stay in view.
+    const double room_m = 2.0 * h.state.doc.scene().truck.turning_radius_m;
+    CHECK(view.pixelsFromMetres(2.0 * room_m) <= std::min(view.size().x, view.size().y));
+    h.tapKey(keys::kHome);
+    CHECK(view.pixelsPerMetre() == doctest::Approx(fitted));
+}

@@ -21,8 +21,8 @@ std::string unique_barrier_name(const Scene& scene, const std::string& stem);
 // is not a simple polygon within the limits or the scene holds its most barriers.
 int add_barrier(Scene& scene, const std::string& stem, BarrierKind kind, const Polygon& vertices);
 bool delete_barrier(Scene& scene, int index);
-// A copy of the barrier moved by `by_m`, named after it ("Bund 2"); its index,
-// or -1 as add_barrier.
+// A copy of the barrier moved by `by_m`, named after it with a number ("Bund 4");
+// its index, or -1 as add_barrier.
 int duplicate_barrier(Scene& scene, int index, Vec2 by_m);
 // False when `name` is empty, too long, or another barrier's.
 bool rename_barrier(Scene& scene, int index, const std::string& name);

@@ -19,10 +19,10 @@ std::string unique_dump_name(const Scene& scene, const std::string& stem);
 int add_pair(Scene& scene, Vec2 centre_m);
 int add_dump(Scene& scene, Vec2 centre_m);
 
-// A copy of the pair (dump) moved by `by_m`, named after it ("West 3"), with
-// its routes' trip shares; a dump's copy takes its pinned reverse points too,
-// moved with it (they belong to the dump, as in move_dump). Waypoints stay
-// with the original's paths. Returns the copy's index, or -1 when `index` is
+// A copy of the pair (dump) moved by `by_m`, named after it with a number
+// ("West 3"), with its routes' trip shares; a dump's copy takes its pinned
+// reverse points too, moved with it (they belong to the dump, as in
+// move_dump). Waypoints stay with the original's paths. Returns the copy's index, or -1 when `index` is
 // out of range, the scene holds its most pairs (dumps), or the copy would
 // leave the coordinates a project may hold.
 int duplicate_pair(Scene& scene, int index, Vec2 by_m);
