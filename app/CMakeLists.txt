@@ -32,6 +32,7 @@ set(HAULPATH_UI_SOURCES
   ui/parameters_panel.cpp
   ui/line_wrap.cpp
   ui/measure_tool.cpp
+  ui/multi_select.cpp
   ui/nudge.cpp
   ui/number_field.cpp
   ui/outline_drawing.cpp

@@ -7,6 +7,7 @@
 
 #include "haulpath/scene/outline_edits.h"
 #include "haulpath/scene/scene_edits.h"
+#include "multi_select.h"
 #include "ui_harness.h"
 
 namespace {
@@ -236,4 +237,71 @@ TEST_CASE("F zooms to the selection, with room round a point; Home fits the site
     CHECK(view.pixelsFromMetres(2.0 * room_m) <= std::min(view.size().x, view.size().y));
     h.tapKey(keys::kHome);
     CHECK(view.pixelsPerMetre() == doctest::Approx(fitted));
+}
+
+TEST_CASE("Shift+click selects several points; a drag of one moves them all, as one undo step") {
+    SmallSite site;
+    UiHarness h(site.path);
+    const Pose entry = h.state.doc.scene().pairs.at(0).entry;
+    const Pose dump = dumpPose(h);
+    h.click(screenOf(h, entry));
+    h.setShift(true);
+    h.click(screenOf(h, dump));
+    h.setShift(false);
+    REQUIRE(h.state.ui.selection.kind == ui::ItemKind::Dump);
+    REQUIRE(h.state.ui.group.size() == 1);
+    CHECK(h.state.ui.group[0].kind == ui::ItemKind::Entry);
+
+    const std::size_t steps = h.state.doc.undoCount();
+    const ImVec2 from = screenOf(h, dump);
+    h.drag(from, ImVec2(from.x + 30.0f, from.y - 12.0f));
+    const double px_m = 1.0 / h.state.ui.view.pixelsPerMetre();
+    const Pose moved_dump = dumpPose(h), moved_entry = h.state.doc.scene().pairs.at(0).entry;
+    CHECK(moved_dump.x_m - dump.x_m == doctest::Approx(30.0 * px_m).epsilon(1e-6));
+    CHECK(moved_entry.x_m - entry.x_m == doctest::Approx(moved_dump.x_m - dump.x_m).epsilon(1e-9));
+    CHECK(moved_entry.y_m - entry.y_m == doctest::Approx(moved_dump.y_m - dump.y_m).epsilon(1e-9));
+    CHECK(moved_entry.heading_rad == entry.heading_rad);
+    CHECK(h.state.doc.undoCount() == steps + 1);
+    h.state.doc.undo();
+    CHECK(h.state.doc.scene().pairs.at(0).entry == entry);
+    CHECK(dumpPose(h) == dump);
+
+    // Shift+click on one of them takes it out again.
+    h.frame();
+    h.setShift(true);
+    h.click(screenOf(h, entry));
+    h.setShift(false);
+    CHECK(h.state.ui.group.empty());
+    CHECK(h.state.ui.selection.kind == ui::ItemKind::Dump);
+}
+
+TEST_CASE("a box dragged over empty canvas selects the points inside; the arrows move them together") {
+    SmallSite site;
+    UiHarness h(site.path);
+    const Pose entry = h.state.doc.scene().pairs.at(0).entry, exit = h.state.doc.scene().pairs.at(0).exit;
+    // Zoomed out, so that open ground lies round the site.
+    ui::View& view = h.state.ui.view;
+    view.zoomAt(ImVec2(view.origin().x + 0.5f * view.size().x, view.origin().y + 0.5f * view.size().y), 0.5);
+    h.frame();
+    // A box round the West pair (entry and exit), starting in open ground
+    // south-west of them, clear of the dump and the paths.
+    const ImVec2 a = screenOf(h, Pose{std::min(entry.x_m, exit.x_m) - 25.0, std::min(entry.y_m, exit.y_m) - 25.0, 0.0});
+    const ImVec2 b = screenOf(h, Pose{std::max(entry.x_m, exit.x_m) + 12.0, std::max(entry.y_m, exit.y_m) + 12.0, 0.0});
+    h.drag(a, b);
+    const std::size_t selected = 1 + h.state.ui.group.size();
+    CHECK(selected == 2);
+    CHECK(ui::isInSelection(h.state.ui, [] {
+        ui::Selection s;
+        s.kind = ui::ItemKind::Entry;
+        s.index = 0;
+        return s;
+    }()));
+    const std::size_t steps = h.state.doc.undoCount();
+    h.setShift(true);
+    h.tapKey(keys::kUp);
+    h.setShift(false);
+    CHECK(h.state.doc.scene().pairs.at(0).entry.y_m == entry.y_m + 1.0);
+    CHECK(h.state.doc.scene().pairs.at(0).exit.y_m == exit.y_m + 1.0);
+    CHECK(dumpPose(h).y_m == 0.0);
+    CHECK(h.state.doc.undoCount() == steps + 1);
 }

@@ -16,6 +16,7 @@
 #include "handles.h"
 #include "keys.h"
 #include "measure_tool.h"
+#include "multi_select.h"
 #include "outline_drawing.h"
 #include "outline_editing.h"
 #include "path_drawing.h"
@@ -30,18 +31,28 @@ constexpr double kWheelZoomFactor = 1.15;
 // Room for the legend, scale bar and north arrow around the site.
 constexpr double kFitMarginPx = 60.0;
 constexpr double kFitSampleStepM = 5.0;
+// A drag on empty canvas longer than this draws a selection box.
+constexpr float kBoxStartPx = 4.0f;
 // How far the cursor moves after a release before a path's tooltip shows.
 constexpr float kTooltipHoldPx = 6.0f;
 
 bool showsTurntable(VariantShown v) { return v != VariantShown::Reverse; }
 bool showsReverse(VariantShown v) { return v != VariantShown::Turntable; }
 
-bool isSelected(const Selection& s, ItemKind kind, int index) { return s.kind == kind && s.index == index; }
+Selection pointItem(ItemKind kind, int index) {
+    Selection s;
+    s.kind = kind;
+    s.index = index;
+    return s;
+}
 
-void selectItem(UiState& ui, ItemKind kind, int index) {
-    ui.selection = Selection{};
-    ui.selection.kind = kind;
-    ui.selection.index = index;
+Selection routeItem(ItemKind kind, const RouteKey& route, WaypointList list = WaypointList::Outbound, int waypoint = -1) {
+    Selection s;
+    s.kind = kind;
+    s.route = route;
+    s.list = list;
+    s.waypoint = waypoint;
+    return s;
 }
 
 // A point's name beside it; a name that would overlap one placed this frame
@@ -67,27 +78,43 @@ Pose withinCoordinates(Pose pose) {
     return pose;
 }
 
-// A directed point's handle on a copy of its pose; a move or turn (when the
-// canvas takes input) goes to the document through `apply`.
+// A directed point's handle on a copy of its pose, the item `self`; a move or
+// turn (when the canvas takes input) goes to the document through `apply`,
+// and a move takes the others selected with it along (multi_select.h).
 template <class Apply>
-HandleEvents pointHandle(AppState& state, const char* id, const Pose& pose, const HandleStyle& style,
+HandleEvents pointHandle(AppState& state, const char* id, const Pose& pose, const Selection& self, HandleStyle style,
                          bool interactive, Apply&& apply) {
+    style.selected = isInSelection(state.ui, self);
+    const Pose before = pose;  // `pose` may be the scene's own, which `apply` changes
     Pose edited = pose;
     const HandleEvents events = directedPointHandle(id, edited, state.ui.view, style, state.ui.drag);
-    if (interactive && events.changed) apply(withinCoordinates(edited));
+    // Shift on the arrow snaps the bearing; on the knob it adds to the selection.
+    if (events.activated) pickItem(state.ui, self, ImGui::GetIO().KeyShift && !events.turning);
+    if (interactive && events.changed) {
+        const Pose placed = withinCoordinates(edited);
+        apply(placed);
+        moveOthersBy(state, self, placed.position() - before.position());
+    }
     return events;
 }
 
 // Dragging a reverse point pins it where the user puts it, facing as
 // movedReversePoint says.
 HandleEvents reversePointHandle(AppState& state, const RouteKey& key, const Pose& pose, bool pinned,
-                                const HandleStyle& style, bool interactive) {
+                                HandleStyle style, bool interactive) {
+    const Selection self = routeItem(ItemKind::ReversePoint, key);
+    style.selected = isInSelection(state.ui, self);
     Pose edited = pose;
     const HandleEvents events = directedPointHandle("reverse_point", edited, state.ui.view, style, state.ui.drag);
+    if (events.activated) {
+        pickItem(state.ui, self, ImGui::GetIO().KeyShift && !events.turning);
+        state.ui.selected_route = key;
+    }
     if (!interactive || !events.changed) return events;
     edited = withinCoordinates(edited);
     if (!events.turning) edited = movedReversePoint(state.doc.scene(), key, pose, pinned, edited.position());
     setReversePoint(state.doc, key, edited);
+    moveOthersBy(state, self, edited.position() - pose.position());
     return events;
 }
 
@@ -100,20 +127,12 @@ void drawPointHandles(AppState& state, ImDrawList* draw, bool interactive) {
         ImGui::PushID(index);
         HandleStyle entry_style;
         entry_style.fill = colours::kEntry;
-        entry_style.selected = isSelected(ui.selection, ItemKind::Entry, index);
-        if (pointHandle(state, "entry", pair.entry, entry_style, interactive, [&](const Pose& p) {
-                state.doc.edit(kPairsPart, [&](Scene& s) { s.pairs[i].entry = p; });
-            }).activated) {
-            selectItem(ui, ItemKind::Entry, index);
-        }
+        pointHandle(state, "entry", pair.entry, pointItem(ItemKind::Entry, index), entry_style, interactive,
+                    [&](const Pose& p) { state.doc.edit(kPairsPart, [&](Scene& s) { s.pairs[i].entry = p; }); });
         HandleStyle exit_style;
         exit_style.fill = colours::kExit;
-        exit_style.selected = isSelected(ui.selection, ItemKind::Exit, index);
-        if (pointHandle(state, "exit", pair.exit, exit_style, interactive, [&](const Pose& p) {
-                state.doc.edit(kPairsPart, [&](Scene& s) { s.pairs[i].exit = p; });
-            }).activated) {
-            selectItem(ui, ItemKind::Exit, index);
-        }
+        pointHandle(state, "exit", pair.exit, pointItem(ItemKind::Exit, index), exit_style, interactive,
+                    [&](const Pose& p) { state.doc.edit(kPairsPart, [&](Scene& s) { s.pairs[i].exit = p; }); });
         ImGui::PopID();
         const EntryExitPair& now = state.doc.scene().pairs[i];
         labelAt(draw, ui, now.entry, now.name + " in");
@@ -125,13 +144,11 @@ void drawPointHandles(AppState& state, ImDrawList* draw, bool interactive) {
         HandleStyle style;
         style.fill = colours::kDump;
         style.shape = HandleShape::Square;
-        style.selected = isSelected(ui.selection, ItemKind::Dump, index);
-        if (pointHandle(state, "dump", scene.dumps[i].pose, style, interactive, [&](const Pose& p) {
-                // Its pinned reverse points go with it (move_dump).
-                state.doc.edit(kDumpsPart | kRoutesPart, [&](Scene& s) { move_dump(s, index, p); });
-            }).activated) {
-            selectItem(ui, ItemKind::Dump, index);
-        }
+        pointHandle(state, "dump", scene.dumps[i].pose, pointItem(ItemKind::Dump, index), style, interactive,
+                    [&](const Pose& p) {
+                        // Its pinned reverse points go with it (move_dump).
+                        state.doc.edit(kDumpsPart | kRoutesPart, [&](Scene& s) { move_dump(s, index, p); });
+                    });
         ImGui::PopID();
         const DumpPoint& now = state.doc.scene().dumps[i];
         labelAt(draw, ui, now.pose, now.name);
@@ -173,22 +190,14 @@ void drawRouteHandles(AppState& state, bool interactive) {
                     style.fill = knob.colour;
                     style.radius_px = 5.5f;
                     style.arm_px = 28.0f;
-                    style.selected = ui.selection.kind == ItemKind::Waypoint && ui.selection.route == key &&
-                                     ui.selection.list == list && ui.selection.waypoint == static_cast<int>(w);
+                    const Selection self = routeItem(ItemKind::Waypoint, key, list, static_cast<int>(w));
                     const HandleEvents events =
-                        pointHandle(state, "waypoint", poses[w], style, interactive, [&](const Pose& p) {
+                        pointHandle(state, "waypoint", poses[w], self, style, interactive, [&](const Pose& p) {
                             state.doc.edit(kRoutesPart, [&](Scene& s) {
                                 waypoint_list(s.route_settings_for_edit(key.pair, key.dump).waypoints, list)[w] = p;
                             });
                         });
-                    if (events.activated) {
-                        ui.selection = Selection{};
-                        ui.selection.kind = ItemKind::Waypoint;
-                        ui.selection.route = key;
-                        ui.selection.list = list;
-                        ui.selection.waypoint = static_cast<int>(w);
-                        ui.selected_route = key;
-                    }
+                    if (events.activated) ui.selected_route = key;
                     ImGui::PopID();
                 }
             }
@@ -201,14 +210,7 @@ void drawRouteHandles(AppState& state, bool interactive) {
             style.radius_px = 6.0f;
             style.arm_px = 30.0f;
             style.hollow = !knob.pinned;
-            style.selected = ui.selection.kind == ItemKind::ReversePoint && ui.selection.route == key;
-            const HandleEvents events = reversePointHandle(state, key, knob.reverse_point, knob.pinned, style, interactive);
-            if (events.activated) {
-                ui.selection = Selection{};
-                ui.selection.kind = ItemKind::ReversePoint;
-                ui.selection.route = key;
-                ui.selected_route = key;
-            }
+            reversePointHandle(state, key, knob.reverse_point, knob.pinned, style, interactive);
         }
         ImGui::PopID();
     }
@@ -259,6 +261,43 @@ void showPathTooltip(AppState& state, const PathHit& hit) {
     ImGui::EndTooltip();
 }
 
+// A left drag over empty canvas (no tool on) draws a box; letting go selects
+// every point inside it, with Shift together with what was selected.
+bool boxSelectInput(AppState& state, bool background_hovered, bool background_active) {
+    UiState& ui = state.ui;
+    BoxSelect& box = ui.box_select;
+    const ImGuiIO& io = ImGui::GetIO();
+    // A drag inside a selected barrier moves it (outlineDrag), not a box.
+    if (ui.outline_tool.active || ui.scale_tool.stage != ScaleTool::Stage::Off || ui.outline_move.active) {
+        box = BoxSelect{};
+        return false;
+    }
+    if (background_hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+        box.pressed = true;
+        box.dragging = false;
+        box.start_px = io.MousePos;
+        return false;  // the click still selects a path or clears the selection
+    }
+    if (!box.pressed) return false;
+    if (!ImGui::IsMouseDown(ImGuiMouseButton_Left) || !background_active) {
+        const BoxSelect ended = box;
+        box = BoxSelect{};
+        if (!ended.dragging) return false;
+        selectInBox(state, ui.view.screenToWorld(ended.start_px), ui.view.screenToWorld(io.MousePos), io.KeyShift);
+        return true;
+    }
+    const float dx = io.MousePos.x - box.start_px.x, dy = io.MousePos.y - box.start_px.y;
+    if (dx * dx + dy * dy > kBoxStartPx * kBoxStartPx) box.dragging = true;
+    if (box.dragging) {
+        const ImVec2 lo(std::min(box.start_px.x, io.MousePos.x), std::min(box.start_px.y, io.MousePos.y));
+        const ImVec2 hi(std::max(box.start_px.x, io.MousePos.x), std::max(box.start_px.y, io.MousePos.y));
+        ImDrawList* draw = ImGui::GetWindowDrawList();
+        draw->AddRectFilled(lo, hi, IM_COL32(120, 190, 255, 40));
+        draw->AddRect(lo, hi, IM_COL32(120, 190, 255, 220), 0.0f, 0, 1.5f);
+    }
+    return box.dragging;
+}
+
 void handleCanvasInput(AppState& state, const PathHit& hit, bool background_hovered, bool background_active) {
     ImGuiIO& io = ImGui::GetIO();
     UiState& ui = state.ui;
@@ -282,6 +321,7 @@ void handleCanvasInput(AppState& state, const PathHit& hit, bool background_hove
     if (measureInput(state, background_hovered && !space_held)) return;
     if (outlineToolInput(state, background_hovered && !space_held)) return;
     outlineDrag(state, background_active);
+    if (boxSelectInput(state, background_hovered && !space_held, background_active)) return;
     if (background_hovered && !space_held) {
         const Vec2 cursor_m = ui.view.screenToWorld(io.MousePos);
         if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) {
@@ -292,8 +332,8 @@ void handleCanvasInput(AppState& state, const PathHit& hit, bool background_hove
                 const RouteResult& result = state.doc.solution().routes[hit.route];
                 ui.selected_route = {result.pair, result.dump};
                 ui.selection = Selection{};
-            } else if (!outlineClick(state, cursor_m, false)) {
-                ui.selection = Selection{};
+            } else if (!outlineClick(state, cursor_m, false) && !io.KeyShift) {
+                ui.selection = Selection{};  // with Shift, a box may add to it
             }
         }
     }
@@ -442,6 +482,7 @@ void collectSnapTargets(AppState& state) {
 
 void drawCanvas(AppState& state, const CanvasOptions& options) {
     UiState& ui = state.ui;
+    validateGroup(ui);
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     const ImVec2 size = ImGui::GetContentRegionAvail();
     // A canvas resized (the window, a panel's border) while the site is shown

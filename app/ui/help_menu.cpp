@@ -8,6 +8,8 @@ const std::vector<Control>& controls() {
     static const std::vector<Control> kControls = {
         {"move a point (entry, exit, dump, waypoint, reverse point)", "drag its round (square, diamond) knob"},
         {"turn it", "drag the arrow at the end of its arm; hold Shift for 15\xc2\xb0 steps"},
+        {"select several",
+         "Shift+click knobs, or drag a box over empty canvas; a drag of one, or the arrows, moves them all"},
         {"pick a knob under another", "click the same spot again: each click takes the next knob stacked there"},
         {"snap it", "hold Ctrl while dragging: onto another point within 10 px, or else onto the grid"},
         {"nudge the selection",

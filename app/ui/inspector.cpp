@@ -100,6 +100,10 @@ void selectedItem(AppState& state) {
         return;
     }
     ImGui::TextColored(ImVec4(0.55f, 0.75f, 1.0f, 1.0f), "%s", kindName(sel.kind));
+    if (!state.ui.group.empty()) {
+        ImGui::SameLine();
+        ImGui::TextDisabled("and %zu more selected: a drag or the arrows move them all", state.ui.group.size());
+    }
     if (sel.kind == ItemKind::Waypoint || sel.kind == ItemKind::ReversePoint) {
         ImGui::SameLine();
         ImGui::TextDisabled("%s \xe2\x86\x92 %s", sel.route.pair.c_str(), sel.route.dump.c_str());

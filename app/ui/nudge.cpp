@@ -5,6 +5,7 @@
 #include "haulpath/scene/outline_edits.h"
 #include "canvas.h"
 #include "keys.h"
+#include "multi_select.h"
 #include "selection_edits.h"
 
 namespace haulpath::ui {
@@ -76,7 +77,8 @@ void handleNudgeKeys(AppState& state) {
     }
     if (east == 0 && north == 0) return;
     const double step_m = io.KeyCtrl ? kNudgeCtrlM : io.KeyShift ? kNudgeShiftM : kNudgeM;
-    nudgeSelection(state, {east * step_m, north * step_m}, 0.0);
+    const Vec2 by_m{east * step_m, north * step_m};
+    if (nudgeSelection(state, by_m, 0.0)) moveOthersBy(state, state.ui.selection, by_m);
 }
 
 }  // namespace haulpath::ui

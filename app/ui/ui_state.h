@@ -48,6 +48,13 @@ struct MeasureTool {
     ImVec2 press_px;
 };
 
+// A box dragged over empty canvas to select the points inside it.
+struct BoxSelect {
+    bool pressed = false;   // the left button went down on empty canvas
+    bool dragging = false;  // and moved far enough to draw the box
+    ImVec2 start_px;
+};
+
 // A selected barrier or boundary dragged by its inside, moved as a whole.
 struct OutlineMove {
     bool active = false;
@@ -112,6 +119,10 @@ struct UiState {
     VariantShown variant = VariantShown::Both;
     RouteKey selected_route;
     Selection selection;
+    // The others selected with `selection` (multi_select.h), valid while
+    // `selection` is still `group_leader`.
+    std::vector<Selection> group;
+    Selection group_leader;
     HandleDrag drag;
     FieldError field_error;
     NumberEdit number_edit;
@@ -123,6 +134,7 @@ struct UiState {
     ScaleTool scale_tool;
     OutlineTool outline_tool;
     MeasureTool measure;
+    BoxSelect box_select;
     OutlineMove outline_move;
     bool show_envelope = false;  // the bodies' swept envelopes around the paths
     bool show_plain = false;     // beside each planned path, the path with no barriers
