@@ -290,12 +290,7 @@ TEST_CASE("a box dragged over empty canvas selects the points inside; the arrows
     h.drag(a, b);
     const std::size_t selected = 1 + h.state.ui.group.size();
     CHECK(selected == 2);
-    CHECK(ui::isInSelection(h.state.ui, [] {
-        ui::Selection s;
-        s.kind = ui::ItemKind::Entry;
-        s.index = 0;
-        return s;
-    }()));
+    CHECK(ui::isInSelection(h.state.ui, ui::pointSelection(ui::ItemKind::Entry, 0)));
     const std::size_t steps = h.state.doc.undoCount();
     h.setShift(true);
     h.tapKey(keys::kUp);

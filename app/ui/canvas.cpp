@@ -39,22 +39,6 @@ constexpr float kTooltipHoldPx = 6.0f;
 bool showsTurntable(VariantShown v) { return v != VariantShown::Reverse; }
 bool showsReverse(VariantShown v) { return v != VariantShown::Turntable; }
 
-Selection pointItem(ItemKind kind, int index) {
-    Selection s;
-    s.kind = kind;
-    s.index = index;
-    return s;
-}
-
-Selection routeItem(ItemKind kind, const RouteKey& route, WaypointList list = WaypointList::Outbound, int waypoint = -1) {
-    Selection s;
-    s.kind = kind;
-    s.route = route;
-    s.list = list;
-    s.waypoint = waypoint;
-    return s;
-}
-
 // A point's name beside it; a name that would overlap one placed this frame
 // (points that coincide, or nearly) goes a line lower, and so on.
 void labelAt(ImDrawList* draw, UiState& ui, const Pose& pose, const std::string& text) {
@@ -102,7 +86,7 @@ HandleEvents pointHandle(AppState& state, const char* id, const Pose& pose, cons
 // movedReversePoint says.
 HandleEvents reversePointHandle(AppState& state, const RouteKey& key, const Pose& pose, bool pinned,
                                 HandleStyle style, bool interactive) {
-    const Selection self = routeItem(ItemKind::ReversePoint, key);
+    const Selection self = routeSelection(ItemKind::ReversePoint, key);
     style.selected = isInSelection(state.ui, self);
     Pose edited = pose;
     const HandleEvents events = directedPointHandle("reverse_point", edited, state.ui.view, style, state.ui.drag);
@@ -127,11 +111,11 @@ void drawPointHandles(AppState& state, ImDrawList* draw, bool interactive) {
         ImGui::PushID(index);
         HandleStyle entry_style;
         entry_style.fill = colours::kEntry;
-        pointHandle(state, "entry", pair.entry, pointItem(ItemKind::Entry, index), entry_style, interactive,
+        pointHandle(state, "entry", pair.entry, pointSelection(ItemKind::Entry, index), entry_style, interactive,
                     [&](const Pose& p) { state.doc.edit(kPairsPart, [&](Scene& s) { s.pairs[i].entry = p; }); });
         HandleStyle exit_style;
         exit_style.fill = colours::kExit;
-        pointHandle(state, "exit", pair.exit, pointItem(ItemKind::Exit, index), exit_style, interactive,
+        pointHandle(state, "exit", pair.exit, pointSelection(ItemKind::Exit, index), exit_style, interactive,
                     [&](const Pose& p) { state.doc.edit(kPairsPart, [&](Scene& s) { s.pairs[i].exit = p; }); });
         ImGui::PopID();
         const EntryExitPair& now = state.doc.scene().pairs[i];
@@ -144,7 +128,7 @@ void drawPointHandles(AppState& state, ImDrawList* draw, bool interactive) {
         HandleStyle style;
         style.fill = colours::kDump;
         style.shape = HandleShape::Square;
-        pointHandle(state, "dump", scene.dumps[i].pose, pointItem(ItemKind::Dump, index), style, interactive,
+        pointHandle(state, "dump", scene.dumps[i].pose, pointSelection(ItemKind::Dump, index), style, interactive,
                     [&](const Pose& p) {
                         // Its pinned reverse points go with it (move_dump).
                         state.doc.edit(kDumpsPart | kRoutesPart, [&](Scene& s) { move_dump(s, index, p); });
@@ -190,7 +174,7 @@ void drawRouteHandles(AppState& state, bool interactive) {
                     style.fill = knob.colour;
                     style.radius_px = 5.5f;
                     style.arm_px = 28.0f;
-                    const Selection self = routeItem(ItemKind::Waypoint, key, list, static_cast<int>(w));
+                    const Selection self = routeSelection(ItemKind::Waypoint, key, list, static_cast<int>(w));
                     const HandleEvents events =
                         pointHandle(state, "waypoint", poses[w], self, style, interactive, [&](const Pose& p) {
                             state.doc.edit(kRoutesPart, [&](Scene& s) {
@@ -463,6 +447,7 @@ void collectSnapTargets(AppState& state) {
     HandleDrag& drag = state.ui.drag;
     drag.grid_step_m = gridStepM(state.ui.view);
     drag.snap_points_m.clear();
+    if (!ImGui::GetIO().KeyCtrl) return;  // only a Ctrl-drag (or Ctrl-measure) reads them
     const Scene& scene = state.doc.scene();
     for (const EntryExitPair& pair : scene.pairs) {
         drag.snap_points_m.push_back(pair.entry.position());

@@ -8,13 +8,6 @@ namespace haulpath::ui {
 
 namespace {
 
-Selection pointItem(ItemKind kind, int index) {
-    Selection s;
-    s.kind = kind;
-    s.index = index;
-    return s;
-}
-
 bool inside(Vec2 p, Vec2 lo, Vec2 hi) { return p.x_m >= lo.x_m && p.x_m <= hi.x_m && p.y_m >= lo.y_m && p.y_m <= hi.y_m; }
 
 }  // namespace
@@ -85,30 +78,21 @@ void selectInBox(AppState& state, Vec2 corner_a_m, Vec2 corner_b_m, bool add) {
     };
     const Scene& scene = state.doc.scene();
     for (std::size_t i = 0; i < scene.pairs.size(); ++i) {
-        if (inside(scene.pairs[i].entry.position(), lo, hi)) take(pointItem(ItemKind::Entry, static_cast<int>(i)));
-        if (inside(scene.pairs[i].exit.position(), lo, hi)) take(pointItem(ItemKind::Exit, static_cast<int>(i)));
+        if (inside(scene.pairs[i].entry.position(), lo, hi)) take(pointSelection(ItemKind::Entry, static_cast<int>(i)));
+        if (inside(scene.pairs[i].exit.position(), lo, hi)) take(pointSelection(ItemKind::Exit, static_cast<int>(i)));
     }
     for (std::size_t i = 0; i < scene.dumps.size(); ++i)
-        if (inside(scene.dumps[i].pose.position(), lo, hi)) take(pointItem(ItemKind::Dump, static_cast<int>(i)));
+        if (inside(scene.dumps[i].pose.position(), lo, hi)) take(pointSelection(ItemKind::Dump, static_cast<int>(i)));
     for (const RouteSettings& route : scene.routes) {
         for (WaypointList list : {WaypointList::InboundTurntable, WaypointList::InboundReverse, WaypointList::Outbound}) {
             const std::vector<Pose>& poses = waypoint_list(route.waypoints, list);
             for (std::size_t w = 0; w < poses.size(); ++w) {
-                if (!inside(poses[w].position(), lo, hi)) continue;
-                Selection s;
-                s.kind = ItemKind::Waypoint;
-                s.route = {route.pair, route.dump};
-                s.list = list;
-                s.waypoint = static_cast<int>(w);
-                take(s);
+                if (inside(poses[w].position(), lo, hi))
+                    take(routeSelection(ItemKind::Waypoint, {route.pair, route.dump}, list, static_cast<int>(w)));
             }
         }
-        if (route.reverse_point && inside(route.reverse_point->position(), lo, hi)) {
-            Selection s;
-            s.kind = ItemKind::ReversePoint;
-            s.route = {route.pair, route.dump};
-            take(s);
-        }
+        if (route.reverse_point && inside(route.reverse_point->position(), lo, hi))
+            take(routeSelection(ItemKind::ReversePoint, {route.pair, route.dump}));
     }
     ui.group.clear();
     if (items.empty()) {

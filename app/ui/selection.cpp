@@ -31,6 +31,22 @@ const Pose* selectedPose(const Scene& scene, const Selection& selection) {
     return nullptr;
 }
 
+Selection pointSelection(ItemKind kind, int index) {
+    Selection s;
+    s.kind = kind;
+    s.index = index;
+    return s;
+}
+
+Selection routeSelection(ItemKind kind, const RouteKey& route, WaypointList list, int waypoint) {
+    Selection s;
+    s.kind = kind;
+    s.route = route;
+    s.list = list;
+    s.waypoint = waypoint;
+    return s;
+}
+
 Selection outlineSelection(int which, int vertex) {
     Selection s;
     s.kind = ItemKind::Outline;

@@ -28,6 +28,10 @@ struct Selection {
 };
 
 Selection outlineSelection(int which, int vertex = -1);
+// An entry, exit or dump by its index; a waypoint or reverse point by its route.
+Selection pointSelection(ItemKind kind, int index);
+Selection routeSelection(ItemKind kind, const RouteKey& route, WaypointList list = WaypointList::Outbound,
+                         int waypoint = -1);
 
 // The pose a selection refers to, or nullptr when it no longer exists (an
 // unpinned reverse point has no pose in the scene).
