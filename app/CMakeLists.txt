@@ -17,7 +17,7 @@ set(HAULPATH_UI_SOURCES
   ui/conflict_markers.cpp
   ui/crossing_actions.cpp
   ui/crossing_markers.cpp
-  ui/delete_action.cpp
+  ui/selection_actions.cpp
   ui/envelope_drawing.cpp
   ui/via_knobs.cpp
   ui/exports.cpp

@@ -96,7 +96,8 @@ haulpath_uses_site_images(test_html_report)
 if(HAULPATH_BUILD_APP)
   foreach(test test_ui_document test_ui_fields test_ui_view test_ui_editing test_ui_barriers test_ui_files test_ui_calibration
                test_ui_exports test_ui_solver test_ui_path_drawing test_ui_monkey test_ui_import test_ui_planning
-               test_ui_crossings test_ui_nudge test_ui_keys test_ui_help test_ui_measure test_ui_layout)
+               test_ui_crossings test_ui_nudge test_ui_keys test_ui_help test_ui_measure test_ui_layout
+               test_ui_multi_select)
     add_executable(${test} ${test}.cpp $<TARGET_OBJECTS:haulpath_test_main>)
     target_include_directories(${test} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(${test} PRIVATE haulpath_ui_sanitized doctest::doctest haulpath_warnings)

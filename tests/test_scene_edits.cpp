@@ -1,5 +1,6 @@
 // Edits that keep a scene whole: unique names, route settings that follow
 // their pair and dump through renames and deletes, waypoints in their lists.
+#include <cmath>
 #include <string>
 
 #include "haulpath/scene/limits.h"
@@ -121,6 +122,22 @@ TEST_CASE("vertices move, come and go only while the outline stays simple") {
     CHECK(move_outline(scene, 0, {1, 2}));
     CHECK(scene.barriers[0].vertices[0] == Vec2{11, 2});
     CHECK_FALSE(move_vertex(scene, 3, 0, {0, 0}));
+}
+
+TEST_CASE("an outline turns about a centre, anticlockwise for a positive angle") {
+    Scene scene;
+    REQUIRE(add_barrier(scene, "B", BarrierKind::Other, {{10, 0}, {20, 0}, {20, 5}}) == 0);
+    // A quarter turn about (10, 0): east becomes north, north becomes west.
+    CHECK(turn_outline(scene, 0, {10, 0}, kHalfPi));
+    const Polygon& v = scene.barriers[0].vertices;
+    CHECK(v[0].x_m == doctest::Approx(10.0));
+    CHECK(v[0].y_m == doctest::Approx(0.0));
+    CHECK(v[1].x_m == doctest::Approx(10.0));
+    CHECK(v[1].y_m == doctest::Approx(10.0));
+    CHECK(v[2].x_m == doctest::Approx(5.0));
+    CHECK(v[2].y_m == doctest::Approx(10.0));
+    CHECK_FALSE(turn_outline(scene, 0, {0, 0}, std::nan("")));
+    CHECK_FALSE(turn_outline(scene, 4, {0, 0}, 1.0));
 }
 
 TEST_CASE("the boundary is set, edited and cleared the same way") {

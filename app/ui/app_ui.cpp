@@ -1,5 +1,5 @@
 #include "crossing_actions.h"
-#include "delete_action.h"
+#include "selection_actions.h"
 #include "app_ui.h"
 
 #include <imgui.h>
@@ -16,6 +16,7 @@
 #include "inspector.h"
 #include "keys.h"
 #include "measure_tool.h"
+#include "multi_select.h"
 #include "nudge.h"
 #include "parameters_panel.h"
 #include "recovery.h"
@@ -38,20 +39,6 @@ void placeNextWindow(float x, float y, float w, float h) {
     ImGui::SetNextWindowSize(ImVec2(w, h), ImGuiCond_Always);
 }
 
-bool canDuplicate(const Selection& selection) {
-    return selection.kind == ItemKind::Entry || selection.kind == ItemKind::Exit || selection.kind == ItemKind::Dump ||
-           (selection.kind == ItemKind::Outline && selection.index != kBoundary);
-}
-
-// The copy goes a little way south-east, where it is seen beside the original.
-constexpr double kDuplicateOffsetPx = 40.0;
-
-void duplicateSelection(AppState& state) {
-    const double by_m = state.ui.view.metresFromPixels(kDuplicateOffsetPx);
-    if (!duplicateSelected(state.doc, state.ui.selection, {by_m, -by_m}))
-        state.ui.status = "Nothing to duplicate: select a pair, a dump or a barrier (the site has the most it can hold?)";
-}
-
 void drawEditMenu(AppState& state) {
     if (!ImGui::BeginMenu("Edit")) return;
     if (ImGui::MenuItem("Undo", "Ctrl+Z", false, state.doc.canUndo())) state.doc.undo();
@@ -59,7 +46,7 @@ void drawEditMenu(AppState& state) {
     ImGui::Separator();
     if (ImGui::MenuItem("Add pair")) state.ui.selection = addPair(state.doc, state.ui.view.centre());
     if (ImGui::MenuItem("Add dump")) state.ui.selection = addDump(state.doc, state.ui.view.centre());
-    if (ImGui::MenuItem("Duplicate", "Ctrl+D", false, canDuplicate(state.ui.selection))) duplicateSelection(state);
+    if (ImGui::MenuItem("Duplicate", "Ctrl+D", false, canDuplicate(state.ui))) duplicateSelection(state);
     if (ImGui::MenuItem("Delete selected", "Del", false, state.ui.selection.kind != ItemKind::None)) {
         deleteSelection(state);
     }

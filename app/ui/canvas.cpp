@@ -426,6 +426,11 @@ void fitSite(AppState& state) {
             expand(lo, hi, pair.exit.position());
         }
         for (const auto& dump : scene.dumps) expand(lo, hi, dump.pose.position());
+        // The barriers and the boundary are the site too.
+        for (const auto& barrier : scene.barriers)
+            for (Vec2 v : barrier.vertices) expand(lo, hi, v);
+        if (scene.site.boundary)
+            for (Vec2 v : *scene.site.boundary) expand(lo, hi, v);
         for (const auto& route : state.doc.solution().routes) {
             for (const VariantResult* variant : {&route.turntable, &route.reverse}) {
                 for (const auto& section : variant->sections) {
@@ -506,7 +511,7 @@ void drawCanvas(AppState& state, const CanvasOptions& options) {
     const bool image_shown = state.site_image.texture != nullptr;
     if (image_shown) drawSiteImage(draw, ui.view, state.site_image, scene.site.calibration);
     if (!image_shown || ui.show_grid) drawGrid(draw, ui.view);
-    drawOutlines(draw, ui.view, scene, ui.selection, ui.outline_fills, state.doc.revision(), state.textures);
+    drawOutlines(draw, ui.view, scene, ui.selection, ui.group, ui.outline_fills, state.doc.revision(), state.textures);
     if (showsTurntable(ui.variant)) {
         for (const auto& dump : scene.dumps) {
             drawTurntable(draw, ui.view, dump, scene.turntable);

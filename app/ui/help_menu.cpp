@@ -9,12 +9,14 @@ const std::vector<Control>& controls() {
         {"move a point (entry, exit, dump, waypoint, reverse point)", "drag its round (square, diamond) knob"},
         {"turn it", "drag the arrow at the end of its arm; hold Shift for 15\xc2\xb0 steps"},
         {"select several",
-         "Shift+click knobs, or drag a box over empty canvas; a drag of one, or the arrows, moves them all"},
+         "Shift+click knobs or barriers, or drag a box over empty canvas; a drag of one, or the arrows, moves "
+         "them all, Alt+arrows turn them, Delete and Ctrl+D act on them all"},
         {"pick a knob under another", "click the same spot again: each click takes the next knob stacked there"},
         {"snap it", "hold Ctrl while dragging: onto another point within 10 px, or else onto the grid"},
         {"nudge the selection",
-         "arrow keys: 0.1 m, Shift 1 m, Ctrl 10 m; Alt+Left/Right turns a point 1\xc2\xb0 (Shift 15\xc2\xb0)"},
-        {"duplicate", "Ctrl+D copies the selected pair, dump or barrier beside it"},
+         "arrow keys: 0.1 m, Shift 1 m, Ctrl 10 m; Alt+Left/Right turns a point 1\xc2\xb0 (Shift 15\xc2\xb0), "
+         "a barrier about its middle"},
+        {"duplicate", "Ctrl+D copies the selected pair, dump or barrier (or all selected) beside it"},
         {"pin a reverse point",
          "drag it; it faces as the rule would until you turn its arrow. Reset to optimal (inspector) unpins it. "
          "It belongs to its dump: moving or turning the dump carries it"},

@@ -1,4 +1,4 @@
-#include "delete_action.h"
+#include "selection_actions.h"
 #include "inspector.h"
 
 #include <imgui.h>
@@ -10,6 +10,7 @@
 #include "canvas.h"
 #include "colours.h"
 #include "conflict_markers.h"
+#include "multi_select.h"
 #include "number_field.h"
 #include "outline_inspector.h"
 #include "haulpath/scene/limits.h"
@@ -87,6 +88,25 @@ void nameField(AppState& state) {
     }
 }
 
+// Several items selected: what acts on them all. The leader's own details
+// follow, unless they were deleted (false).
+bool groupSummary(AppState& state) {
+    const std::size_t count = state.ui.group.size() + 1;
+    ImGui::TextColored(ImVec4(0.55f, 0.75f, 1.0f, 1.0f), "%zu items selected", count);
+    ImGui::TextWrapped("A drag or the arrows move them all; Alt+Left/Right turns them about their middle.");
+    if (ImGui::Button("Delete all")) {
+        deleteSelection(state);
+        return false;
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Duplicate all")) duplicateSelection(state);
+    ImGui::SameLine();
+    if (ImGui::Button("Select only this")) state.ui.group.clear();
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Keep the item below selected, drop the others");
+    ImGui::Separator();
+    return true;
+}
+
 void selectedItem(AppState& state) {
     Selection& sel = state.ui.selection;
     if (sel.kind == ItemKind::None) {
@@ -95,15 +115,13 @@ void selectedItem(AppState& state) {
                            "Double-click a path to add a waypoint. Right- or middle-drag pans, the wheel zooms, Home fits the site.");
         return;
     }
+    validateGroup(state.ui);
+    if (!state.ui.group.empty() && !groupSummary(state)) return;
     if (sel.kind == ItemKind::Outline) {
         drawOutlineInspector(state);
         return;
     }
     ImGui::TextColored(ImVec4(0.55f, 0.75f, 1.0f, 1.0f), "%s", kindName(sel.kind));
-    if (!state.ui.group.empty()) {
-        ImGui::SameLine();
-        ImGui::TextDisabled("and %zu more selected: a drag or the arrows move them all", state.ui.group.size());
-    }
     if (sel.kind == ItemKind::Waypoint || sel.kind == ItemKind::ReversePoint) {
         ImGui::SameLine();
         ImGui::TextDisabled("%s \xe2\x86\x92 %s", sel.route.pair.c_str(), sel.route.dump.c_str());

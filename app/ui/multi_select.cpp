@@ -1,7 +1,10 @@
 #include "multi_select.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
+#include "haulpath/scene/outline_edits.h"
 #include "selection_edits.h"
 
 namespace haulpath::ui {
@@ -9,6 +12,29 @@ namespace haulpath::ui {
 namespace {
 
 bool inside(Vec2 p, Vec2 lo, Vec2 hi) { return p.x_m >= lo.x_m && p.x_m <= hi.x_m && p.y_m >= lo.y_m && p.y_m <= hi.y_m; }
+
+// A whole barrier joins a group; a vertex or the boundary is edited alone.
+bool groupable(const Selection& s) {
+    if (s.kind == ItemKind::Outline) return s.vertex < 0 && s.index != kBoundary;
+    return s.kind != ItemKind::None;
+}
+
+// An entry and an exit name the same pair: one item, so that it is deleted
+// or copied once.
+Selection pairAsOne(Selection s) {
+    if (s.kind == ItemKind::Exit) s.kind = ItemKind::Entry;
+    return s;
+}
+
+std::vector<Selection> distinctItems(std::vector<Selection> items) {
+    std::vector<Selection> out;
+    for (const Selection& item : items) {
+        const Selection one = pairAsOne(item);
+        if (std::none_of(out.begin(), out.end(), [&](const Selection& s) { return sameItem(s, one); }))
+            out.push_back(one);
+    }
+    return out;
+}
 
 }  // namespace
 
@@ -39,7 +65,7 @@ void pickItem(UiState& ui, const Selection& item, bool toggle) {
     validateGroup(ui);
     const bool shift = toggle;
     const auto in_group = std::find_if(ui.group.begin(), ui.group.end(), [&](const Selection& s) { return sameItem(s, item); });
-    if (shift && ui.selection.kind != ItemKind::None && ui.selection.kind != ItemKind::Outline) {
+    if (shift && groupable(ui.selection) && groupable(item)) {
         if (sameItem(ui.selection, item)) {
             // Shift+click on the leader takes it out; the last other one leads.
             if (!ui.group.empty()) {
@@ -69,7 +95,7 @@ void selectInBox(AppState& state, Vec2 corner_a_m, Vec2 corner_b_m, bool add) {
     UiState& ui = state.ui;
     validateGroup(ui);
     std::vector<Selection> items;
-    if (add && ui.selection.kind != ItemKind::None && ui.selection.kind != ItemKind::Outline) {
+    if (add && groupable(ui.selection)) {
         items.push_back(ui.selection);
         items.insert(items.end(), ui.group.begin(), ui.group.end());
     }
@@ -94,6 +120,11 @@ void selectInBox(AppState& state, Vec2 corner_a_m, Vec2 corner_b_m, bool add) {
         if (route.reverse_point && inside(route.reverse_point->position(), lo, hi))
             take(routeSelection(ItemKind::ReversePoint, {route.pair, route.dump}));
     }
+    for (std::size_t i = 0; i < scene.barriers.size(); ++i) {
+        const Polygon& vertices = scene.barriers[i].vertices;
+        if (std::all_of(vertices.begin(), vertices.end(), [&](Vec2 v) { return inside(v, lo, hi); }))
+            take(outlineSelection(static_cast<int>(i)));
+    }
     ui.group.clear();
     if (items.empty()) {
         ui.selection = Selection{};
@@ -112,10 +143,107 @@ void moveOthersBy(AppState& state, const Selection& moved, Vec2 by_m) {
     if (!sameItem(ui.selection, moved)) others.push_back(ui.selection);
     for (const Selection& item : others) {
         if (sameItem(item, moved)) continue;
+        if (item.kind == ItemKind::Outline) {
+            state.doc.edit(kBarriersPart, [&](Scene& s) { move_outline(s, item.index, by_m); });
+            continue;
+        }
         const Pose* now = selectedPose(state.doc.scene(), item);
         if (!now) continue;  // gone since (an undo), or a reverse point the rule places
         setSelectedPose(state.doc, item, Pose{now->x_m + by_m.x_m, now->y_m + by_m.y_m, now->heading_rad});
     }
+}
+
+std::vector<Selection> selectedItems(UiState& ui) {
+    validateGroup(ui);
+    std::vector<Selection> items;
+    if (ui.selection.kind == ItemKind::None) return items;
+    items.push_back(ui.selection);
+    items.insert(items.end(), ui.group.begin(), ui.group.end());
+    return items;
+}
+
+bool deleteSelectedItems(AppState& state) {
+    std::vector<Selection> items = distinctItems(selectedItems(state.ui));
+    if (items.empty()) return false;
+    // Indices shift as items go: the higher go first, and what lives in a
+    // route (its waypoints, its pin) before the pair or dump that makes it.
+    const auto rank = [](const Selection& s) {
+        switch (s.kind) {
+            case ItemKind::Waypoint: return 0;
+            case ItemKind::ReversePoint: return 1;
+            case ItemKind::Outline: return 2;
+            case ItemKind::Dump: return 3;
+            default: return 4;
+        }
+    };
+    std::stable_sort(items.begin(), items.end(), [&](const Selection& a, const Selection& b) {
+        if (rank(a) != rank(b)) return rank(a) < rank(b);
+        if (a.index != b.index) return a.index > b.index;
+        return a.waypoint > b.waypoint;
+    });
+    int deleted = 0;
+    for (Selection item : items) {
+        if (deleteSelected(state.doc, item)) ++deleted;
+    }
+    state.ui.selection = Selection{};
+    state.ui.group.clear();
+    state.ui.group_leader = Selection{};
+    if (items.size() > 1) state.ui.status = "Deleted " + std::to_string(deleted) + " of " + std::to_string(items.size()) + " selected";
+    return deleted > 0;
+}
+
+bool duplicateSelectedItems(AppState& state, Vec2 by_m) {
+    std::vector<Selection> copies;
+    for (Selection item : distinctItems(selectedItems(state.ui))) {
+        if (duplicateSelected(state.doc, item, by_m)) copies.push_back(item);
+    }
+    if (copies.empty()) return false;
+    state.ui.selection = copies.front();
+    state.ui.group.assign(copies.begin() + 1, copies.end());
+    state.ui.group_leader = state.ui.selection;
+    return true;
+}
+
+bool turnSelectedItems(AppState& state, double turn_rad) {
+    const std::vector<Selection> items = selectedItems(state.ui);
+    const Scene& scene = state.doc.scene();
+    // The middle of the box round every position and vertex selected.
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    Vec2 lo{kInf, kInf}, hi{-kInf, -kInf};
+    const auto cover = [&](Vec2 p) {
+        lo = Vec2{std::min(lo.x_m, p.x_m), std::min(lo.y_m, p.y_m)};
+        hi = Vec2{std::max(hi.x_m, p.x_m), std::max(hi.y_m, p.y_m)};
+    };
+    for (const Selection& item : items) {
+        if (item.kind == ItemKind::Outline) {
+            if (const Polygon* vertices = outline(scene, item.index))
+                for (Vec2 v : *vertices) cover(v);
+        } else if (const Pose* pose = selectedPose(scene, item)) {
+            cover(pose->position());
+        }
+    }
+    if (!(lo.x_m <= hi.x_m)) return false;
+    const Vec2 centre{0.5 * (lo.x_m + hi.x_m), 0.5 * (lo.y_m + hi.y_m)};
+    const double c = std::cos(turn_rad), s = std::sin(turn_rad);
+    bool turned = false;
+    for (const Selection& item : items) {
+        if (item.kind == ItemKind::Outline) {
+            state.doc.edit(kBarriersPart, [&](Scene& sc) { turned |= turn_outline(sc, item.index, centre, turn_rad); });
+            continue;
+        }
+        const Pose* now = selectedPose(state.doc.scene(), item);
+        if (!now) continue;  // the rule's reverse point: the rule faces it
+        const Vec2 d = now->position() - centre;
+        const Pose to{centre.x_m + c * d.x_m - s * d.y_m, centre.y_m + s * d.x_m + c * d.y_m,
+                      wrap_two_pi(now->heading_rad + turn_rad)};
+        if (item.kind == ItemKind::ReversePoint) {
+            setReversePoint(state.doc, item.route, to);
+            turned = true;
+        } else {
+            turned |= setSelectedPose(state.doc, item, to);
+        }
+    }
+    return turned;
 }
 
 }  // namespace haulpath::ui

@@ -1,8 +1,10 @@
 #pragma once
-// Several points selected at once, as in a CAD editor: Shift+click adds a
-// knob to the selection (or takes it out), a drag over empty canvas selects
-// every point in its box. A drag of any of them, or the arrow keys, moves
-// them all by the same metres, as one undo step.
+// Several items selected at once, as in a CAD editor: Shift+click adds a
+// knob or a barrier to the selection (or takes it out), a drag over empty
+// canvas selects every point and barrier in its box. A drag of any of them,
+// or the arrow keys, moves them all by the same metres; Alt+arrows turn them
+// about their middle; Delete and Ctrl+D act on them all; each as one undo
+// step (edits of one frame are one step, document.h).
 #include "app_state.h"
 
 namespace haulpath::ui {
@@ -17,8 +19,8 @@ bool isInSelection(const UiState& ui, const Selection& item);
 // selected.
 void pickItem(UiState& ui, const Selection& item, bool toggle);
 
-// Every entry, exit, dump, waypoint and pinned reverse point inside the box,
-// selected; with `add`, together with what was selected.
+// Every entry, exit, dump, waypoint, pinned reverse point and whole barrier
+// inside the box, selected; with `add`, together with what was selected.
 void selectInBox(AppState& state, Vec2 corner_a_m, Vec2 corner_b_m, bool add);
 
 // Moves the others selected with `moved` by `by_m` (the leader was moved by
@@ -27,5 +29,19 @@ void moveOthersBy(AppState& state, const Selection& moved, Vec2 by_m);
 
 // The group is dropped when something else chose the selection since.
 void validateGroup(UiState& ui);
+
+// The selection and the others selected with it, the leader first.
+std::vector<Selection> selectedItems(UiState& ui);
+
+// Deletes every selected item; false when nothing could go.
+bool deleteSelectedItems(AppState& state);
+
+// Copies every selected pair, dump and barrier by `by_m` and selects the
+// copies; false when none could be copied.
+bool duplicateSelectedItems(AppState& state, Vec2 by_m);
+
+// Turns the selected items by `turn_rad` (anticlockwise) about the middle of
+// their positions: each point's place and bearing, a barrier's vertices.
+bool turnSelectedItems(AppState& state, double turn_rad);
 
 }  // namespace haulpath::ui

@@ -71,8 +71,18 @@ void handleNudgeKeys(AppState& state) {
     const int east = (ImGui::IsKeyPressed(keys::kRight) ? 1 : 0) - (ImGui::IsKeyPressed(keys::kLeft) ? 1 : 0);
     const int north = (ImGui::IsKeyPressed(keys::kUp) ? 1 : 0) - (ImGui::IsKeyPressed(keys::kDown) ? 1 : 0);
     if (io.KeyAlt) {
+        if (east == 0) return;
         // Right turns clockwise, as the bearing grows.
-        if (east != 0) nudgeSelection(state, {}, -east * rad_from_deg(io.KeyShift ? kTurnShiftDeg : kTurnDeg));
+        const double turn_rad = -east * rad_from_deg(io.KeyShift ? kTurnShiftDeg : kTurnDeg);
+        validateGroup(state.ui);
+        const Selection& sel = state.ui.selection;
+        // Several items, or a barrier, turn about their middle; a point alone
+        // turns where it stands.
+        if (!state.ui.group.empty() || (sel.kind == ItemKind::Outline && sel.vertex < 0 && sel.index != kBoundary)) {
+            turnSelectedItems(state, turn_rad);
+        } else {
+            nudgeSelection(state, {}, turn_rad);
+        }
         return;
     }
     if (east == 0 && north == 0) return;

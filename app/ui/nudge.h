@@ -1,7 +1,8 @@
 #pragma once
 // The arrow keys on the selection, as in a CAD editor: a move by 0.1 m (Shift
 // 1 m, Ctrl 10 m) north, south, east or west; with Alt, Left and Right turn a
-// directed point by 1 degree (Shift 15) anticlockwise or clockwise. Each press
+// directed point by 1 degree (Shift 15) anticlockwise or clockwise, and a
+// barrier or several items about their middle (multi_select.h). Each press
 // (and each key repeat) is one undo step.
 #include "app_state.h"
 

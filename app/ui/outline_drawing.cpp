@@ -299,8 +299,18 @@ ImU32 barrierColour(BarrierKind kind, int alpha) {
     return IM_COL32(215, 120, 200, alpha);
 }
 
+namespace {
+
+bool inGroup(const std::vector<Selection>& group, std::size_t barrier) {
+    return std::any_of(group.begin(), group.end(), [&](const Selection& s) {
+        return s.kind == ItemKind::Outline && s.index == static_cast<int>(barrier);
+    });
+}
+
+}  // namespace
+
 void drawOutlines(ImDrawList* draw, const View& view, const Scene& scene, const Selection& selection,
-                  OutlineFills& fills, std::uint64_t revision, const TextureUploader& textures) {
+                  const std::vector<Selection>& group, OutlineFills& fills, std::uint64_t revision, const TextureUploader& textures) {
     if (!fills.pattern_tried && textures.create_pattern) {
         fills.pattern_tried = true;
         fills.pattern = textures.create_pattern(kHatchSpacingPx, hatchPattern().data());
@@ -317,7 +327,8 @@ void drawOutlines(ImDrawList* draw, const View& view, const Scene& scene, const 
     long budget = kHatchBudget;
     for (std::size_t i = 0; i < scene.barriers.size(); ++i) {
         drawBarrier(draw, view, scene.barriers[i], fills.barriers[i],
-                    outline_selected && selection.index == static_cast<int>(i), fills.pattern, budget);
+                    (outline_selected && selection.index == static_cast<int>(i)) || inGroup(group, i),
+                    fills.pattern, budget);
     }
 }
 

@@ -27,8 +27,11 @@ struct OutlineFills {
     bool pattern_tried = false;
 };
 
+// The selected outline, and the barriers selected with it (`group`), are
+// drawn as selected.
 void drawOutlines(ImDrawList* draw, const View& view, const Scene& scene, const Selection& selection,
-                  OutlineFills& fills, std::uint64_t revision, const TextureUploader& textures);
+                  const std::vector<Selection>& group, OutlineFills& fills, std::uint64_t revision,
+                  const TextureUploader& textures);
 
 // The pattern's texture, when one was made.
 void releaseOutlineFills(OutlineFills& fills, const TextureUploader& textures);

@@ -9,6 +9,7 @@
 #include "haulpath/scene/limits.h"
 #include "haulpath/scene/outline_edits.h"
 #include "keys.h"
+#include "multi_select.h"
 #include "outline_drawing.h"
 
 namespace haulpath::ui {
@@ -212,9 +213,13 @@ bool outlineClick(AppState& state, Vec2 world_m, bool double_click) {
     // selects it and may drag it.
     for (int i = static_cast<int>(scene.barriers.size()) - 1; i >= 0; --i) {
         if (!point_in_polygon(world_m, scene.barriers[i].vertices)) continue;
-        if (!(selectedOutline(ui) && ui.selection.index == i)) ui.selection = outlineSelection(i);
-        ui.selection.vertex = -1;
-        ui.outline_move = {true, world_m};
+        pickItem(ui, outlineSelection(i), ImGui::GetIO().KeyShift);
+        // Shift+click may have taken it out of the selection: then no drag.
+        if (ui.selection.kind == ItemKind::Outline && ui.selection.index == i) {
+            ui.outline_move = {true, world_m};
+        } else {
+            ui.outline_move = OutlineMove{};
+        }
         return true;
     }
     if (scene.site.boundary) {
@@ -242,7 +247,9 @@ void outlineDrag(AppState& state, bool background_active) {
     const int which = ui.selection.index;
     bool moved = false;
     state.doc.edit(kBarriersPart, [&](Scene& s) { moved = move_outline(s, which, by_m); });
-    if (moved) ui.outline_move.last_m = cursor_m;
+    if (!moved) return;
+    ui.outline_move.last_m = cursor_m;
+    moveOthersBy(state, ui.selection, by_m);
 }
 
 }  // namespace haulpath::ui

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-#include "delete_action.h"
+#include "selection_actions.h"
 #include "haulpath/scene/limits.h"
 #include "haulpath/scene/outline_edits.h"
 #include "number_field.h"

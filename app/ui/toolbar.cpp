@@ -1,4 +1,4 @@
-#include "delete_action.h"
+#include "selection_actions.h"
 #include "toolbar.h"
 
 #include <imgui.h>

@@ -125,4 +125,17 @@ bool move_outline(Scene& scene, int which, Vec2 by_m) {
     return replace(scene, which, moved);
 }
 
+bool turn_outline(Scene& scene, int which, Vec2 centre_m, double turn_rad) {
+    const Polygon* current = outline(scene, which);
+    if (current == nullptr || !std::isfinite(centre_m.x_m) || !std::isfinite(centre_m.y_m) || !std::isfinite(turn_rad))
+        return false;
+    const double c = std::cos(turn_rad), s = std::sin(turn_rad);
+    Polygon turned = *current;
+    for (Vec2& v : turned) {
+        const Vec2 d = v - centre_m;
+        v = Vec2{centre_m.x_m + c * d.x_m - s * d.y_m, centre_m.y_m + s * d.x_m + c * d.y_m};
+    }
+    return replace(scene, which, turned);
+}
+
 }  // namespace haulpath

@@ -37,6 +37,8 @@ bool insert_vertex(Scene& scene, int which, int position, Vec2 at_m);
 bool delete_vertex(Scene& scene, int which, int vertex);
 // The whole outline moved by `by_m`.
 bool move_outline(Scene& scene, int which, Vec2 by_m);
+// The whole outline turned by `turn_rad` (anticlockwise) about `centre_m`.
+bool turn_outline(Scene& scene, int which, Vec2 centre_m, double turn_rad);
 
 // Why `vertices` cannot be an outline of the site, or empty when it can.
 std::optional<std::string> outline_problem(const Polygon& vertices);
