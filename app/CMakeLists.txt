@@ -40,6 +40,7 @@ set(HAULPATH_UI_SOURCES
   ui/outline_inspector.cpp
   ui/solver_panel.cpp
   ui/path_drawing.cpp
+  ui/route_numbers.cpp
   ui/recovery.cpp
   ui/results_table.cpp
   ui/selection_edits.cpp

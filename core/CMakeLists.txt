@@ -75,6 +75,7 @@ set(HAULPATH_CORE_SOURCES
   src/report/crossing_text.cpp
   src/report/reduction_report.cpp
   src/report/report_text.cpp
+  src/report/route_tags.cpp
   src/report/results_csv.cpp
   src/report/results_json.cpp
   src/report/results_table.cpp

@@ -47,6 +47,7 @@ set(HAULPATH_TESTS
   test_crossings
   test_reduce_crossings
   test_crossing_reports
+  test_route_tags
 )
 
 # Suites whose cases read the large generated site images (below).

@@ -320,3 +320,38 @@ TEST_CASE("today's date for the report is the day, the month spelt out and the y
     CHECK(date.find(std::to_string(1900 + local.tm_year)) != std::string::npos);
     CHECK(date.rfind(std::to_string(local.tm_mday) + " ", 0) == 0);
 }
+
+TEST_CASE("with more routes than colours, each route's number is on both maps and beside its name") {
+    Scene scene;
+    for (int p = 0; p < 3; ++p) {
+        EntryExitPair pair;
+        pair.name = "P" + std::to_string(p + 1);
+        pair.entry = {-400.0 + 150.0 * p, -300.0, heading_from_bearing_rad(0.0)};
+        pair.exit = {-420.0 + 150.0 * p, -300.0, heading_from_bearing_rad(180.0)};
+        scene.pairs.push_back(pair);
+    }
+    for (int d = 0; d < 3; ++d) {
+        DumpPoint dump;
+        dump.name = "D" + std::to_string(d + 1);
+        dump.pose = {-300.0 + 200.0 * d, 100.0, heading_from_bearing_rad(180.0)};
+        scene.dumps.push_back(dump);
+    }
+    const Solution solution = solve(scene);
+    REQUIRE(solution.routes.size() == 9);
+    for (const RouteResult& r : solution.routes) REQUIRE(r.error.empty());
+    const std::string html = report_html(scene, solution, {"t", "", {}});
+    // In the table and in the legend beneath the maps.
+    CHECK(count(html, "class=\"swatch numbered\"") == 18);
+    for (int n = 1; n <= 9; ++n) {
+        CAPTURE(n);
+        CHECK(count(html, ">" + std::to_string(n) + "</span>") == 2);
+        // On the map with turntables and on the map without.
+        CHECK(count(html, "fill=\"#10121a\">" + std::to_string(n) + "</text>") == 2);
+    }
+    // Four routes, four colours: plain swatches, no numbers.
+    scene.dumps.pop_back();
+    scene.pairs.pop_back();
+    const std::string few = report_html(scene, solve(scene), {"t", "", {}});
+    CHECK(few.find("class=\"swatch numbered\"") == std::string::npos);
+    CHECK(few.find("fill=\"#10121a\">") == std::string::npos);
+}

@@ -184,3 +184,75 @@ TEST_CASE("moving the layout by 10 m east and 6 m north moves the drawn path 25 
     CHECK(seen >= 12);
     std::filesystem::remove(path);
 }
+
+TEST_CASE("with more routes than colours, each route's number is drawn on its paths in a disc of its colour") {
+    using namespace haulpath;
+    const std::string path = (std::filesystem::temp_directory_path() /
+                             ("haulpath_render_nine_routes_" + std::to_string(getpid()) + ".json")).string();
+    Scene scene;
+    for (int p = 0; p < 3; ++p) {
+        EntryExitPair pair;
+        pair.name = "P" + std::to_string(p + 1);
+        pair.entry = {-400.0 + 150.0 * p, -300.0, heading_from_bearing_rad(0.0)};
+        pair.exit = {-420.0 + 150.0 * p, -300.0, heading_from_bearing_rad(180.0)};
+        scene.pairs.push_back(pair);
+    }
+    for (int d = 0; d < 3; ++d) {
+        DumpPoint dump;
+        dump.name = "D" + std::to_string(d + 1);
+        dump.pose = {-300.0 + 200.0 * d, 100.0, heading_from_bearing_rad(180.0)};
+        scene.dumps.push_back(dump);
+    }
+    save_project(scene, path);
+    shell::OffscreenApp app(1400, 900);
+    app.open(path);
+    for (ui::VariantShown shown : {ui::VariantShown::Turntable, ui::VariantShown::Reverse}) {
+        CAPTURE(static_cast<int>(shown));
+        app.state.ui.variant = shown;
+        app.state.ui.selected_route = {};
+        const Rgba8Image image = app.render(shell::FrameKind::Canvas);
+        const ui::View& view = app.state.ui.view;
+        const Solution& solution = app.state.doc.solution();
+        REQUIRE(solution.routes.size() == 9);
+        const std::vector<ImU32> colours = routeColours(app.state);
+        // Routes 1 and 9 share red: the numbers tell them apart.
+        CHECK(colours[0] == colours[8]);
+        int shown_well = 0;
+        for (std::size_t r = 0; r < solution.routes.size(); ++r) {
+            CAPTURE(r);
+            const RouteResult& route = solution.routes[r];
+            const VariantResult& variant = shown == ui::VariantShown::Turntable ? route.turntable : route.reverse;
+            REQUIRE(variant.solved());
+            // The test's own middle of the inbound leg, by sampling it.
+            const Path& inbound = variant.sections.front().path;
+            const std::vector<Pose> samples = inbound.sample(0.01);
+            double along_m = 0.0;
+            Pose middle = samples.front();
+            for (std::size_t i = 1; i < samples.size(); ++i) {
+                along_m += std::hypot(samples[i].x_m - samples[i - 1].x_m, samples[i].y_m - samples[i - 1].y_m);
+                middle = samples[i];
+                if (along_m >= 0.5 * inbound.length_m()) break;
+            }
+            const ImVec2 centre = view.worldToScreen(middle.position());
+            // The disc's rim, just inside: the route's colour. Its middle: the
+            // dark digits.
+            int rim = 0;
+            for (int i = 0; i < 16; ++i) {
+                const double a = i * 2.0 * 3.14159265358979 / 16.0;
+                const ImVec2 p(centre.x + 7.0f * static_cast<float>(std::cos(a)),
+                               centre.y + 7.0f * static_cast<float>(std::sin(a)));
+                if (haulpath::test::colourDistance(image.pixel(int(p.x), int(p.y)), colours[r]) <= 40) ++rim;
+            }
+            int dark = 0;
+            for (int dy = -4; dy <= 4; ++dy)
+                for (int dx = -3; dx <= 3; ++dx)
+                    if (haulpath::test::colourDistance(image.pixel(int(centre.x) + dx, int(centre.y) + dy),
+                                                       IM_COL32(16, 18, 24, 255)) <= 40)
+                        ++dark;
+            // A later number may cover part of an earlier one.
+            if (rim >= 11 && dark >= 3) ++shown_well;
+        }
+        CHECK(shown_well >= 7);
+    }
+    std::filesystem::remove(path);
+}

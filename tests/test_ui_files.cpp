@@ -68,6 +68,7 @@ TEST_CASE("settings round-trip through the config folder") {
     settings.window_width_px = 1234;
     settings.window_height_px = 777;
     settings.show_grid = false;
+    settings.show_route_numbers = true;
     settings.variant_shown = 1;
     ui::addRecentFile(settings, "/a/one.json");
     ui::addRecentFile(settings, "/b/two.json");
@@ -77,6 +78,7 @@ TEST_CASE("settings round-trip through the config folder") {
     CHECK(loaded.window_width_px == 1234);
     CHECK(loaded.window_height_px == 777);
     CHECK_FALSE(loaded.show_grid);
+    CHECK(loaded.show_route_numbers);
     CHECK(loaded.variant_shown == 1);
     REQUIRE(loaded.recent_files.size() == 2);
     CHECK(loaded.recent_files[0] == "/a/one.json");

@@ -64,6 +64,10 @@ void drawViewMenu(AppState& state) {
     ImGui::Separator();
     ImGui::MenuItem("Grid over the image", nullptr, &ui.show_grid);
     ImGui::MenuItem("Direction arrows", nullptr, &ui.show_arrows);
+    ImGui::MenuItem("Route numbers", nullptr, &ui.show_route_numbers);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Each route's number on its paths, in the legend and the results; always shown when two "
+                          "routes share a colour");
     ImGui::MenuItem("Swept envelopes", nullptr, &ui.show_envelope);
     ImGui::MenuItem("Plain paths beside planned ones", nullptr, &ui.show_plain);
     if (ImGui::MenuItem("Fit site", "Home")) fitSite(state);
@@ -166,6 +170,7 @@ void initApp(AppState& state, const std::string& project_path, const std::string
     state.settings = loadSettings(config_dir);
     state.ui.show_grid = state.settings.show_grid;
     state.ui.show_arrows = state.settings.show_arrows;
+    state.ui.show_route_numbers = state.settings.show_route_numbers;
     state.ui.variant = static_cast<VariantShown>(state.settings.variant_shown);
     const std::string path = project_path.empty() ? state.demo_project_path : project_path;
     if (path.empty() || !openProject(state, path)) newProject(state);
@@ -177,6 +182,7 @@ void shutdownApp(AppState& state, int window_width_px, int window_height_px) {
     state.settings.window_height_px = window_height_px;
     state.settings.show_grid = state.ui.show_grid;
     state.settings.show_arrows = state.ui.show_arrows;
+    state.settings.show_route_numbers = state.ui.show_route_numbers;
     state.settings.variant_shown = static_cast<int>(state.ui.variant);
     // No window is left to show it in: the terminal is the one place to say.
     std::string error;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "colours.h"
+#include "route_numbers.h"
 #include "haulpath/report/chart_axis.h"
 
 namespace haulpath::ui {
@@ -133,7 +134,7 @@ void drawNorthArrow(ImDrawList* draw, const View& view) {
 constexpr float kLegendMaxShare = 0.45f;
 
 void drawLegend(ImDrawList* draw, const View& view, const Solution& solution, const std::vector<int>& colour_of_route,
-                VariantShown shown) {
+                VariantShown shown, bool numbers) {
     const float line_h = ImGui::GetTextLineHeight() + 4.0f;
     // A canvas too small for the legend keeps the map; the results name the routes.
     if (view.size().y * kLegendMaxShare < 2.0f * line_h) return;
@@ -179,6 +180,7 @@ void drawLegend(ImDrawList* draw, const View& view, const Solution& solution, co
         const auto& route = solution.routes[i];
         const ImU32 colour = colours::route(colour_of_route[i]);
         draw->AddLine(ImVec2(at.x, y + 0.5f * line_h), ImVec2(at.x + 32, y + 0.5f * line_h), colour, 3.0f);
+        if (numbers) drawRouteNumber(draw, ImVec2(at.x + 16, y + 0.5f * line_h), colour, i + 1);
         draw->AddText(ImVec2(at.x + 42, y), colours::kText, (route.pair + "  \xe2\x86\x92  " + route.dump).c_str());
         y += line_h;
     }

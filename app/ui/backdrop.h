@@ -17,10 +17,11 @@ void drawGrid(ImDrawList* draw, const View& view);
 double gridStepM(const View& view);
 void drawScaleBar(ImDrawList* draw, const View& view);
 void drawNorthArrow(ImDrawList* draw, const View& view);
-// The routes' colours, the line styles of the variants shown and, when the
-// variants shown have crossings, their rings.
+// The routes' colours (with their numbers when `numbers`), the line styles
+// of the variants shown and, when the variants shown have crossings, their
+// rings.
 void drawLegend(ImDrawList* draw, const View& view, const Solution& solution, const std::vector<int>& colour_of_route,
-                VariantShown shown);
+                VariantShown shown, bool numbers);
 
 // Text with a dark halo, readable on any image.
 void drawLabel(ImDrawList* draw, ImVec2 at_px, ImU32 colour, const char* text);

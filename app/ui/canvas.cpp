@@ -20,6 +20,7 @@
 #include "outline_drawing.h"
 #include "outline_editing.h"
 #include "path_drawing.h"
+#include "route_numbers.h"
 #include "selection_edits.h"
 #include "via_knobs.h"
 
@@ -543,6 +544,8 @@ void drawCanvas(AppState& state, const CanvasOptions& options) {
     }
     drawConflicts(draw, ui.view, scene, solution, ui.variant);
     drawCrossings(draw, ui.view, solution, ui.variant);
+    const bool numbers = routeNumbersShown(ui, colour_of_route);
+    if (numbers) drawRouteNumbers(draw, ui.view, solution, colour_of_route, ui.variant);
 
     bool background_hovered = false, background_active = false;
     if (options.interactive) {
@@ -555,7 +558,7 @@ void drawCanvas(AppState& state, const CanvasOptions& options) {
     }
 
     draw->ChannelsSetCurrent(kOver);
-    drawLegend(draw, ui.view, solution, colour_of_route, ui.variant);
+    drawLegend(draw, ui.view, solution, colour_of_route, ui.variant, numbers);
     drawScaleBar(draw, ui.view);
     if (options.interactive) drawSetScale(state, draw);
     if (options.interactive) drawOutlineTool(state, draw);

@@ -13,6 +13,7 @@
 #include "canvas.h"
 #include "crossing_actions.h"
 #include "colours.h"
+#include "route_numbers.h"
 #include "line_wrap.h"
 
 namespace haulpath::ui {
@@ -177,6 +178,7 @@ constexpr float kFigureColumnW = 78.0f;
 void drawResultsTable(AppState& state) {
     const Solution& solution = state.doc.solution();
     const std::vector<int> colour_of_route = routeColourIndices(state.ui, solution);
+    const bool numbers = routeNumbersShown(state.ui, colour_of_route);
     const AnnualSaving& annual = solution.annual;
     const char* currency = solution.currency.c_str();
 
@@ -268,9 +270,18 @@ void drawResultsTable(AppState& state) {
         ImGui::PushID(r);
         const ImVec2 swatch = ImGui::GetCursorScreenPos();
         const float h = ImGui::GetTextLineHeight();
-        ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(swatch.x, swatch.y + 3), ImVec2(swatch.x + 14, swatch.y + h - 3),
-                                                  colours::route(colour_of_route[r]), 2.0f);
-        ImGui::SetCursorScreenPos(ImVec2(swatch.x + 20, swatch.y));
+        float swatch_w = 14.0f;
+        if (numbers) {
+            const float radius = routeNumberRadiusPx(r + 1);
+            swatch_w = std::max(swatch_w, 2.0f * radius);
+            drawRouteNumber(ImGui::GetWindowDrawList(), ImVec2(swatch.x + 0.5f * swatch_w, swatch.y + 0.5f * h),
+                            colours::route(colour_of_route[r]), r + 1);
+        } else {
+            ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(swatch.x, swatch.y + 3),
+                                                      ImVec2(swatch.x + swatch_w, swatch.y + h - 3),
+                                                      colours::route(colour_of_route[r]), 2.0f);
+        }
+        ImGui::SetCursorScreenPos(ImVec2(swatch.x + swatch_w + 6.0f, swatch.y));
         const std::string label = route.pair + "  \xe2\x86\x92  " + route.dump;
         if (ImGui::Selectable(label.c_str(), selected, ImGuiSelectableFlags_SpanAllColumns)) {
             state.ui.selected_route = key;

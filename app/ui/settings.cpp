@@ -56,6 +56,7 @@ Settings loadSettings(const std::string& config_dir) {
         }
         if (key == "show_grid") settings.show_grid = parseBool(value);
         if (key == "show_arrows") settings.show_arrows = parseBool(value);
+        if (key == "show_route_numbers") settings.show_route_numbers = parseBool(value);
         // Lists from before canonical paths may name one file twice.
         if (key == "recent" && !value.empty() && settings.recent_files.size() < kMaxRecentFiles) {
             const std::string file = canonicalRecentPath(value);
@@ -78,6 +79,7 @@ bool saveSettings(const Settings& settings, const std::string& config_dir, std::
          << "variant_shown=" << settings.variant_shown << "\n"
          << "show_grid=" << (settings.show_grid ? 1 : 0) << "\n"
          << "show_arrows=" << (settings.show_arrows ? 1 : 0) << "\n"
+         << "show_route_numbers=" << (settings.show_route_numbers ? 1 : 0) << "\n"
          << "side_panel_width_px=" << settings.side_panel_width_px << "\n"
          << "bottom_panel_height_px=" << settings.bottom_panel_height_px << "\n"
          << "results_width_px=" << settings.results_width_px << "\n";

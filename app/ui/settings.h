@@ -12,6 +12,7 @@ struct Settings {
     std::vector<std::string> recent_files;  // most recent first
     bool show_grid = true;
     bool show_arrows = true;
+    bool show_route_numbers = false;        // also shown whenever two routes share a colour
     int variant_shown = 2;                  // VariantShown as a number
     // The panels' sizes as the user dragged their borders; 0: the default for
     // the window's size (computeLayout). Each is clamped to the window.

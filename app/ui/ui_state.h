@@ -130,6 +130,7 @@ struct UiState {
     std::string name_buffer;
     bool show_grid = true;
     bool show_arrows = true;
+    bool show_route_numbers = false;  // route_numbers.h: shown anyway when colours repeat
     FileBrowser browser;
     ScaleTool scale_tool;
     OutlineTool outline_tool;

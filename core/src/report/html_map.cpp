@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <string>
 #include <vector>
 
+#include "haulpath/report/route_palette.h"
+#include "haulpath/report/route_tags.h"
 #include "html_util.h"
 
 namespace haulpath::html {
@@ -54,6 +58,14 @@ std::string circle(const Frame& f, Vec2 at, double r_m, const std::string& fill,
     return "<circle cx=\"" + fmt("%.2f", f.svg_x(at.x_m)) + "\" cy=\"" + fmt("%.2f", f.svg_y(at.y_m)) + "\" r=\"" +
            fmt("%.2f", r_m) + "\" fill=\"" + fill + "\" stroke=\"" + stroke + "\" stroke-width=\"" +
            fmt("%.2f", stroke_m) + "\"/>\n";
+}
+
+// A route's number in a disc of its colour (route_tags.h).
+std::string route_number(const Frame& f, Vec2 at, const std::string& colour, double unit, std::size_t number) {
+    const double x = f.svg_x(at.x_m), y = f.svg_y(at.y_m), size = 2.2 * unit;
+    return circle(f, at, 1.6 * unit, colour, "#10121a", 0.3 * unit) + "<text x=\"" + fmt("%.2f", x) + "\" y=\"" +
+           fmt("%.2f", y + 0.36 * size) + "\" font-size=\"" + fmt("%.2f", size) +
+           "\" text-anchor=\"middle\" font-weight=\"600\" fill=\"#10121a\">" + std::to_string(number) + "</text>\n";
 }
 
 // A directed point: a dot and a tick in its bearing.
@@ -274,6 +286,15 @@ std::string map_svg(const Scene& scene, const Solution& solution, bool with_imag
         }
         if (variant == Variant::Reverse && r.reverse.solved())
             out += pose_marker(frame, v.reverse_point, colour, 0.9 * unit);
+    }
+    // Colours repeat past the palette: each route's number on its inbound leg.
+    if (solution.routes.size() > static_cast<std::size_t>(kRoutePaletteSize)) {
+        for (size_t i = 0; i < solution.routes.size(); ++i) {
+            const RouteResult& r = solution.routes[i];
+            const std::optional<Pose> at = route_tag_pose(variant == Variant::Turntable ? r.turntable : r.reverse);
+            if (!at) continue;
+            out += route_number(frame, at->position(), css_colour(route_colour(static_cast<int>(i))), unit, i + 1);
+        }
     }
     for (const EntryExitPair& p : scene.pairs) {
         out += pose_marker(frame, p.entry, "#4fc3f7", 1.1 * unit);

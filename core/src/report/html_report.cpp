@@ -69,6 +69,14 @@ std::string crossings_section(const Solution& s) {
     return out;
 }
 
+// A route's colour; with more routes than colours, its number in it too
+// (route_tags.h), as on the maps.
+std::string swatch(const Solution& s, std::size_t route) {
+    const std::string style = " style=\"background:" + css_colour(route_colour(static_cast<int>(route))) + "\"";
+    if (s.routes.size() <= static_cast<std::size_t>(kRoutePaletteSize)) return "<span class=\"swatch\"" + style + "></span>";
+    return "<span class=\"swatch numbered\"" + style + ">" + std::to_string(route + 1) + "</span>";
+}
+
 std::string results_table(const Solution& s) {
     const std::string cur = escape(s.currency);
     const bool clearance = clearance_checked(s);
@@ -80,9 +88,7 @@ std::string results_table(const Solution& s) {
     const std::string columns = std::to_string(column_count);
     for (size_t i = 0; i < s.routes.size(); ++i) {
         const RouteResult& r = s.routes[i];
-        const std::string swatch = "<span class=\"swatch\" style=\"background:" +
-                                   css_colour(route_colour(static_cast<int>(i))) + "\"></span>";
-        const std::string name = swatch + escape(r.pair) + " &rarr; " + escape(r.dump);
+        const std::string name = swatch(s, i) + escape(r.pair) + " &rarr; " + escape(r.dump);
         auto row = [&](const char* label, const VariantResult& v, bool first) {
             if (!v.solved()) {
                 out += std::string("<tr") + (first ? " class=\"first\"" : "") + "><td>" + (first ? name : "") +
@@ -218,6 +224,9 @@ svg.chart { width: 100%; display: block; }
 .legend span { margin-right: 4mm; white-space: nowrap; }
 .swatch { display: inline-block; width: 3.2mm; height: 3.2mm; border-radius: 0.6mm; margin-right: 1.5mm;
           vertical-align: -0.4mm; }
+.swatch.numbered { width: auto; min-width: 3.6mm; height: 3.6mm; border-radius: 1.8mm; padding: 0 0.5mm;
+                   box-sizing: border-box; font-size: 6.5pt; line-height: 3.6mm; text-align: center;
+                   color: #10121a; font-weight: 600; vertical-align: -0.6mm; }
 table { border-collapse: collapse; width: 100%; }
 table.results th, table.results td { padding: 1mm 1.6mm; text-align: right; font-size: 9pt; }
 table.results th:nth-child(-n+3), table.results td:nth-child(-n+3) { text-align: left; }
@@ -338,8 +347,7 @@ std::string report_html(const Scene& scene, const Solution& solution, const Html
            "<figcaption>Without: driving to the reverse point, then reversing in (dashed).</figcaption></figure>\n";
     out += "</div>\n<p class=\"legend\">";
     for (size_t i = 0; i < solution.routes.size(); ++i)
-        out += "<span><span class=\"swatch\" style=\"background:" + css_colour(route_colour(static_cast<int>(i))) +
-               "\"></span>" + escape(solution.routes[i].pair) + " &rarr; " + escape(solution.routes[i].dump) + "</span>";
+        out += "<span>" + swatch(solution, i) + escape(solution.routes[i].pair) + " &rarr; " + escape(solution.routes[i].dump) + "</span>";
     out += "</p>\n";
 
     out += "<h2>Per trip</h2>\n" + results_table(solution);

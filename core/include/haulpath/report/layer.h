@@ -1,5 +1,5 @@
 // The solution for people and other programs: the results table, JSON and CSV,
-// the client report in HTML, the DXF layout, crossings and their reduction in words, the palette.
+// the client report in HTML, the DXF layout, crossings and their reduction in words, the palette and route numbers.
 #pragma once
 
 #include "haulpath/report/chart_axis.h"
@@ -11,4 +11,5 @@
 #include "haulpath/report/results_json.h"
 #include "haulpath/report/results_table.h"
 #include "haulpath/report/route_palette.h"
+#include "haulpath/report/route_tags.h"
 #include "haulpath/report/sensitivity_report.h"
