@@ -108,7 +108,8 @@ if(HAULPATH_BUILD_APP)
   endforeach()
 endif()
 
-# The report test decodes Chromium's screenshot with stb_image.
+# The report test decodes Chromium's screenshot with stb_image and measures
+# its charts' labels with stb_truetype.
 find_library(HAULPATH_STB_LIBRARY stb REQUIRED)
 target_link_libraries(test_html_report PRIVATE ${HAULPATH_STB_LIBRARY})
 

@@ -12,6 +12,7 @@
 #include <string>
 
 #include <stb/stb_image.h>
+#include <stb/stb_truetype.h>
 
 #include "haulpath/report/html_report.h"
 #include "haulpath/io/image_pixels.h"
@@ -354,4 +355,122 @@ TEST_CASE("with more routes than colours, each route's number is on both maps an
     const std::string few = report_html(scene, solve(scene), {"t", "", {}});
     CHECK(few.find("class=\"swatch numbered\"") == std::string::npos);
     CHECK(few.find("fill=\"#10121a\">") == std::string::npos);
+}
+
+namespace {
+
+// A label of a chart and the box its glyphs cover, measured with DejaVu
+// Sans's own advance widths (the chart's font) by stb_truetype.
+struct TextBox {
+    std::string label;
+    double x0, x1, y0, y1;
+};
+
+class FontWidths {
+public:
+    FontWidths() {
+        data_ = read_file("/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf");
+        REQUIRE_MESSAGE(!data_.empty(), "fonts-dejavu-core is one of Haulpath's packages");
+        REQUIRE(stbtt_InitFont(&font_, reinterpret_cast<const unsigned char*>(data_.data()), 0));
+    }
+    double width_px(const std::string& text, double size_px) const {
+        const float scale = stbtt_ScaleForMappingEmToPixels(&font_, static_cast<float>(size_px));
+        double width = 0.0;
+        for (unsigned char c : text) {
+            int advance = 0, bearing = 0;
+            stbtt_GetCodepointHMetrics(&font_, c, &advance, &bearing);
+            width += advance * scale;
+        }
+        return width;
+    }
+
+private:
+    std::string data_;
+    stbtt_fontinfo font_{};
+};
+
+std::string attribute(const std::string& tag, const std::string& name) {
+    const std::size_t at = tag.find(" " + name + "=\"");
+    if (at == std::string::npos) return "";
+    const std::size_t from = at + name.size() + 3;
+    return tag.substr(from, tag.find('"', from) - from);
+}
+
+// Every <text> of one SVG chart, boxed: ascent 0.76 em above the baseline,
+// descent 0.24 em below it (DejaVu Sans).
+std::vector<TextBox> text_boxes(const std::string& svg, const FontWidths& font, double font_px) {
+    std::vector<TextBox> boxes;
+    for (std::size_t at = svg.find("<text "); at != std::string::npos; at = svg.find("<text ", at + 1)) {
+        const std::size_t close = svg.find('>', at);
+        const std::string tag = svg.substr(at, close - at);
+        const std::string label = svg.substr(close + 1, svg.find("</text>", close) - close - 1);
+        const double x = std::stod(attribute(tag, "x")), y = std::stod(attribute(tag, "y"));
+        const double width = font.width_px(label, font_px);
+        const std::string anchor = attribute(tag, "text-anchor");
+        const double x0 = anchor == "middle" ? x - 0.5 * width : anchor == "end" ? x - width : x;
+        boxes.push_back({label, x0, x0 + width, y - 0.76 * font_px, y + 0.24 * font_px});
+    }
+    return boxes;
+}
+
+// Every chart of a report (the speed profiles, the sensitivity bars),
+// checked: no label overlaps another, and each lies inside the chart.
+void check_charts_read(const std::string& html) {
+    const FontWidths font;
+    int charts = 0;
+    for (std::size_t at = html.find("<svg class=\"chart"); at != std::string::npos;
+         at = html.find("<svg class=\"chart", at + 1)) {
+        ++charts;
+        const std::string svg = html.substr(at, html.find("</svg>", at) - at);
+        std::istringstream box(attribute(svg, "viewBox"));
+        double vx = 0, vy = 0, vw = 0, vh = 0;
+        box >> vx >> vy >> vw >> vh;
+        const std::vector<TextBox> boxes = text_boxes(svg, font, std::stod(attribute(svg, "font-size")));
+        REQUIRE(boxes.size() >= 6);
+        for (std::size_t i = 0; i < boxes.size(); ++i) {
+            const TextBox& a = boxes[i];
+            CAPTURE(a.label);
+            CHECK(a.x0 >= vx);
+            CHECK(a.x1 <= vx + vw);
+            CHECK(a.y0 >= vy);
+            CHECK(a.y1 <= vy + vh);
+            for (std::size_t j = i + 1; j < boxes.size(); ++j) {
+                const TextBox& b = boxes[j];
+                CAPTURE(b.label);
+                const bool apart = a.x1 <= b.x0 || b.x1 <= a.x0 || a.y1 <= b.y0 || b.y1 <= a.y0;
+                CHECK(apart);
+            }
+        }
+    }
+    CHECK(charts >= 1);
+}
+
+}  // namespace
+
+TEST_CASE("the charts' labels never overlap and stay inside the chart, whatever the speeds and times") {
+    SUBCASE("the demo") { check_charts_read(demo_report()); }
+    Scene scene;
+    EntryExitPair pair;
+    pair.name = "West";
+    pair.entry = {-200.0, -120.0, heading_from_bearing_rad(60.0)};
+    pair.exit = {-210.0, -100.0, heading_from_bearing_rad(240.0)};
+    scene.pairs.push_back(pair);
+    DumpPoint dump;
+    dump.name = "Front";
+    dump.pose = {0.0, 0.0, heading_from_bearing_rad(180.0)};
+    scene.dumps.push_back(dump);
+    SUBCASE("a reverse speed small beside the forward one") {
+        scene.truck.max_forward_speed_kmh = 60.0;
+        scene.truck.max_reverse_speed_kmh = 1.0;
+    }
+    SUBCASE("speeds of three figures") {
+        scene.truck.max_forward_speed_kmh = 120.0;
+        scene.truck.max_reverse_speed_kmh = 100.0;
+    }
+    SUBCASE("a dump 60 km away: times of five figures") {
+        scene.dumps[0].pose = {60000.0, 0.0, heading_from_bearing_rad(180.0)};
+    }
+    const Solution solution = solve(scene);
+    REQUIRE(solution.routes.at(0).error.empty());
+    check_charts_read(report_html(scene, solution, {"t", "", {}}));
 }

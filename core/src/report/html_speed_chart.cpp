@@ -11,8 +11,18 @@
 namespace haulpath::html {
 namespace {
 
-// A time axis as wide as the chart has room for this many labels.
-constexpr int kMaxTimeTicks = 12;
+// The chart's text is 10 px DejaVu Sans: its digits and most letters are
+// about 6.4 px wide, and a line is 10 px high. Labels are kept apart by these.
+constexpr double kFontPx = 10.0;
+constexpr double kCharPx = 6.4;
+constexpr double kLabelGapPx = 8.0;
+
+double text_width_px(const std::string& text) { return kCharPx * static_cast<double>(text.size()); }
+
+std::string text(double x, double y, const char* anchor, const char* fill, const std::string& label) {
+    return "<text x=\"" + fmt("%.1f", x) + "\" y=\"" + fmt("%.1f", y) + "\" text-anchor=\"" + anchor + "\" fill=\"" +
+           fill + "\">" + label + "</text>\n";
+}
 
 const char* band_colour(const PhaseBand& band) {
     switch (band.kind) {
@@ -31,7 +41,7 @@ std::string band_label(const PhaseBand& band) { return band_is_reversing(band) ?
 }  // namespace
 
 std::string speed_chart(const RouteResult& r, const TruckParams& truck, Rgb8 colour) {
-    const double w = 640.0, h = 210.0, left = 46.0, right = 12.0, top = 10.0, plot_h = 120.0, band_h = 18.0;
+    const double w = 640.0, h = 212.0, left = 54.0, right = 12.0, top = 22.0, plot_h = 120.0, band_h = 18.0;
     const SpeedTrace tt = speed_trace(r.turntable.phases), rv = speed_trace(r.reverse.phases);
     const double span_s = std::max({tt.total_s, rv.total_s, 1.0});
     const double v_max = truck.max_forward_speed_kmh * 1.15, v_min = -truck.max_reverse_speed_kmh * 1.6;
@@ -39,17 +49,37 @@ std::string speed_chart(const RouteResult& r, const TruckParams& truck, Rgb8 col
     auto sy = [&](double v_kmh) { return top + plot_h * (v_max - v_kmh) / (v_max - v_min); };
     std::string out = "<svg class=\"chart\" xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 " + fmt("%.0f", w) + " " +
                       fmt("%.0f", h) + "\" font-family=\"DejaVu Sans, sans-serif\" font-size=\"10\">\n";
-    // Axes and grid.
-    for (double v : {truck.max_forward_speed_kmh, 0.0, -truck.max_reverse_speed_kmh}) {
-        out += "<line x1=\"" + fmt("%.1f", left) + "\" x2=\"" + fmt("%.1f", w - right) + "\" y1=\"" + fmt("%.1f", sy(v)) +
-               "\" y2=\"" + fmt("%.1f", sy(v)) + "\" stroke=\"#d5d9e0\" stroke-width=\"" + (v == 0.0 ? "1.2" : "0.6") + "\"/>\n";
-        out += "<text x=\"" + fmt("%.1f", left - 5) + "\" y=\"" + fmt("%.1f", sy(v) + 3.5) + "\" text-anchor=\"end\" fill=\"#555\">" +
-               fmt("%.1f", v) + "</text>\n";
+    // Axes and grid. A speed whose label would touch one already placed (a
+    // reverse speed small beside the forward one) keeps its line alone; zero
+    // is placed first.
+    std::vector<double> labelled_y;
+    for (double v : {0.0, truck.max_forward_speed_kmh, -truck.max_reverse_speed_kmh}) {
+        const double y = sy(v);
+        out += "<line x1=\"" + fmt("%.1f", left) + "\" x2=\"" + fmt("%.1f", w - right) + "\" y1=\"" + fmt("%.1f", y) +
+               "\" y2=\"" + fmt("%.1f", y) + "\" stroke=\"#d5d9e0\" stroke-width=\"" + (v == 0.0 ? "1.2" : "0.6") + "\"/>\n";
+        const bool crowded = std::any_of(labelled_y.begin(), labelled_y.end(),
+                                         [&](double other) { return std::abs(other - y) < kFontPx + 1.0; });
+        if (crowded) continue;
+        labelled_y.push_back(y);
+        out += text(left - 5, y + 3.5, "end", "#555", fmt("%.1f", v));
     }
-    for (double t : axis_ticks(span_s, kMaxTimeTicks))
-        out += "<text x=\"" + fmt("%.1f", sx(t)) + "\" y=\"" + fmt("%.1f", h - 4.0) + "\" text-anchor=\"middle\" fill=\"#555\">" +
-               fmt("%.0f", t) + " s</text>\n";
-    out += "<text x=\"8\" y=\"" + fmt("%.1f", top + 10) + "\" fill=\"#555\">km/h</text>\n";
+    // The unit above the axis, clear of the highest label.
+    out += text(left - 5, top - 8.0, "end", "#555", "km/h");
+    // As many time labels as fit side by side, the widest one deciding. One
+    // that would pass the chart's right edge is held inside it, and left out
+    // if it then touches the one before.
+    const std::string widest = fmt("%.0f", span_s) + " s";
+    const double plot_w = w - left - right;
+    const int max_ticks = std::max(2, static_cast<int>(plot_w / (text_width_px(widest) + kLabelGapPx)) + 1);
+    double previous_right = -1e9;
+    for (double t : axis_ticks(span_s, max_ticks)) {
+        const std::string label = fmt("%.0f", t) + " s";
+        const double half = 0.5 * text_width_px(label);
+        const double x = std::min(sx(t), w - 1.0 - half);
+        if (x - half < previous_right + kLabelGapPx) continue;
+        previous_right = x + half;
+        out += text(x, h - 4.0, "middle", "#555", label);
+    }
     // Phase bands: turntable above, reversing below.
     int row = 0;
     for (const SpeedTrace* trace : {&tt, &rv}) {
@@ -60,12 +90,9 @@ std::string speed_chart(const RouteResult& r, const TruckParams& truck, Rgb8 col
                    fmt("%.2f", std::max(x1 - x0, 0.5)) + "\" height=\"" + fmt("%.1f", band_h) + "\" fill=\"" +
                    band_colour(band) + "\"/>\n";
             const std::string label = band_label(band);
-            if (x1 - x0 > 6.2 * static_cast<double>(label.size()))
-                out += "<text x=\"" + fmt("%.1f", 0.5 * (x0 + x1)) + "\" y=\"" + fmt("%.1f", y + 12.5) +
-                       "\" text-anchor=\"middle\" fill=\"white\">" + label + "</text>\n";
+            if (x1 - x0 > text_width_px(label) + 4.0) out += text(0.5 * (x0 + x1), y + 12.5, "middle", "white", label);
         }
-        out += "<text x=\"" + fmt("%.1f", left - 5) + "\" y=\"" + fmt("%.1f", y + 12.5) + "\" text-anchor=\"end\" fill=\"#555\">" +
-               (row == 0 ? "turnt." : "revers.") + "</text>\n";
+        out += text(left - 5, y + 12.5, "end", "#555", row == 0 ? "turnt." : "revers.");
         ++row;
     }
     // The two speed traces.
