@@ -474,3 +474,14 @@ TEST_CASE("the charts' labels never overlap and stay inside the chart, whatever 
     REQUIRE(solution.routes.at(0).error.empty());
     check_charts_read(report_html(scene, solution, {"t", "", {}}));
 }
+
+TEST_CASE("the maps' north arrows point to true north, with the grid's north beside them when they differ") {
+    Scene scene = load_project(kDemoDir + "/demo.json").scene;
+    const std::string plain = report_html(scene, solve(scene), {"t", "", {}});
+    CHECK(count(plain, "<g transform=\"rotate(0.00 ") == 2);
+    CHECK(plain.find(">GN</text>") == std::string::npos);
+    scene.site.north_deg = -30.0;
+    const std::string turned = report_html(scene, solve(scene), {"t", "", {}});
+    CHECK(count(turned, "<g transform=\"rotate(-30.00 ") == 2);
+    CHECK(count(turned, ">GN</text>") == 2);
+}

@@ -160,6 +160,7 @@ void check_same_site(const Site& a, const Site& b) {
     check_same(a.calibration.distance_m, b.calibration.distance_m, "distance_m");
     check_same(a.calibration.origin_x_px, b.calibration.origin_x_px, "origin_x_px");
     check_same(a.calibration.origin_y_px, b.calibration.origin_y_px, "origin_y_px");
+    check_same(a.north_deg, b.north_deg, "north_deg");
 }
 
 void check_same_routes(const std::vector<RouteSettings>& a, const std::vector<RouteSettings>& b) {
@@ -492,6 +493,7 @@ std::vector<RangeCase> range_cases() {
          "greater than 0 and at most 10000000 m"},
         {"/site/calibration/origin/x_px", R"("site": {"calibration": {"origin": {"x_px": VALUE}}})", -1e7, 1e7, false,
          "from -10000000 to 10000000 pixels"},
+        {"/site/north_deg", R"("site": {"north_deg": VALUE})", -180, 180, false, "from -180 to 180 degrees"},
         {"/routes/0/trip_share", R"("routes": [{"pair": "West", "dump": "Front", "trip_share": VALUE}])", 0, 1e6, false,
          "from 0 to 1000000"},
         {"/dumps/0/x_m", R"("dumps": [{"name": "Front", "x_m": VALUE, "y_m": 0, "bearing_deg": 180}])", -1e6, 1e6,
@@ -964,6 +966,16 @@ TEST_CASE("the site's name, client and author are read, kept and written; too lo
     CHECK(error_of(project(R"("site": {"name": 3})")) == "site.json: /site/name: expected a string, got 3");
     CHECK(error_of(project(R"("site": {"author": ")" + std::string(201, 'a') + R"("})"))
               .rfind("site.json: /site/author: ", 0) == 0);
+}
+
+TEST_CASE("true north on the site's grid is read, kept and written; absent is 0, the grid on true north") {
+    const LoadedProject loaded = parse(project(R"("site": {"north_deg": -12.5})"));
+    CHECK(loaded.scene.site.north_deg == -12.5);
+    const Scene back = round_trip(loaded.scene);
+    CHECK(back.site.north_deg == -12.5);
+    CHECK(parse(project()).scene.site.north_deg == 0.0);
+    CHECK(serialize_project(loaded.scene).find("\"north_deg\": -12.5") != std::string::npos);
+    CHECK(error_of(project(R"("site": {"north_deg": "up"})")) == R"(site.json: /site/north_deg: expected a number, got "up")");
 }
 
 TEST_CASE("bearings are written plainly when that is exact") {

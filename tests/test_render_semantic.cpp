@@ -256,3 +256,43 @@ TEST_CASE("with more routes than colours, each route's number is drawn on its pa
     }
     std::filesystem::remove(path);
 }
+
+TEST_CASE("the north arrow points to true north, turned by its bearing on the grid") {
+    // The arrow's direction as drawn: from the middle of its two halves (bright
+    // and grey) to the pixel of them farthest from it, the tip.
+    const auto arrow_bearing_deg = [](double north_deg) {
+        shell::OffscreenApp app(900, 600);
+        app.open(demoPath());
+        app.state.doc.edit(ui::kSitePart, [&](haulpath::Scene& s) { s.site.north_deg = north_deg; });
+        const Rgba8Image image = app.render(shell::FrameKind::Canvas);
+        const ui::View& view = app.state.ui.view;
+        std::vector<ImVec2> arrow;
+        const int x0 = static_cast<int>(view.origin().x + view.size().x) - 90, y0 = static_cast<int>(view.origin().y);
+        for (int y = y0; y < y0 + 110; ++y)
+            for (int x = x0; x < x0 + 90; ++x)
+                if (haulpath::test::colourDistance(image.pixel(x, y), IM_COL32(240, 240, 240, 255)) <= 6 ||
+                    haulpath::test::colourDistance(image.pixel(x, y), IM_COL32(150, 155, 165, 255)) <= 6)
+                    arrow.push_back(ImVec2(float(x), float(y)));
+        REQUIRE(arrow.size() > 40);
+        const auto middle = [](const std::vector<ImVec2>& points) {
+            ImVec2 m(0, 0);
+            for (const ImVec2 p : points) m = ImVec2(m.x + p.x / points.size(), m.y + p.y / points.size());
+            return m;
+        };
+        // Text below the disc (GN) may share the grey at its soft edges:
+        // only what lies within the disc's reach of the first middle counts.
+        const ImVec2 first = middle(arrow);
+        std::vector<ImVec2> inside;
+        for (const ImVec2 p : arrow)
+            if (haulpath::test::distancePx(p, first) <= 22.0f) inside.push_back(p);
+        const ImVec2 mid = middle(inside);
+        ImVec2 tip = mid;
+        for (const ImVec2 p : inside)
+            if (haulpath::test::distancePx(p, mid) > haulpath::test::distancePx(tip, mid)) tip = p;
+        // A bearing on the screen: clockwise from up.
+        return std::atan2(tip.x - mid.x, mid.y - tip.y) * 180.0 / 3.14159265358979;
+    };
+    CHECK(std::fabs(arrow_bearing_deg(0.0)) < 8.0);
+    CHECK(std::fabs(arrow_bearing_deg(90.0) - 90.0) < 8.0);
+    CHECK(std::fabs(arrow_bearing_deg(-45.0) + 45.0) < 8.0);
+}

@@ -6,6 +6,7 @@
 #include "haulpath/scene/limits.h"
 #include "haulpath/scene/outline_edits.h"
 #include "haulpath/scene/scene_edits.h"
+#include "haulpath/scene/solve.h"
 #include "test_support.h"
 
 using namespace haulpath;
@@ -238,4 +239,49 @@ TEST_CASE("a copy's name stem leaves room for its number and never cuts a charac
     const std::string stem = copy_stem(accents);
     CHECK(stem.size() == 187);
     CHECK(static_cast<unsigned char>(stem.back()) == 0xa9);
+}
+
+TEST_CASE("moving the origin moves every coordinate by it, and the image with them: nothing moves on the ground") {
+    Scene scene;
+    scene.site.calibration.distance_m = 50.0;  // 0.5 m a pixel: 100 px between the calibration points
+    scene.site.calibration.origin_x_px = 800.0;
+    scene.site.calibration.origin_y_px = 600.0;
+    scene.pairs.push_back({"West", {-100.0, -80.0, 0.9}, {-110.0, -90.0, 4.0}});
+    scene.dumps.push_back({"Front", {0.0, -18.0, -kHalfPi}});
+    RouteSettings& route = scene.route_settings_for_edit("West", "Front");
+    route.reverse_point = Pose{0.0, -52.0, -kHalfPi};
+    route.waypoints.outbound.push_back({-60.0, -40.0, 2.0});
+    scene.site.boundary = Polygon{{-200, -200}, {200, -200}, {200, 200}, {-200, 200}};
+    REQUIRE(add_barrier(scene, "Bund", BarrierKind::Berm, {{20, 20}, {40, 20}, {40, 30}}) == 0);
+    const Scene before = scene;
+    const Solution solved_before = solve(before);
+
+    REQUIRE(move_origin(scene, {100.0, 50.0}));
+    CHECK(scene.pairs[0].entry == Pose{-200.0, -130.0, 0.9});
+    CHECK(scene.pairs[0].exit == Pose{-210.0, -140.0, 4.0});
+    CHECK(scene.dumps[0].pose == Pose{-100.0, -68.0, -kHalfPi});
+    CHECK(*scene.route_settings("West", "Front")->reverse_point == Pose{-100.0, -102.0, -kHalfPi});
+    CHECK(scene.route_settings("West", "Front")->waypoints.outbound[0] == Pose{-160.0, -90.0, 2.0});
+    CHECK(scene.barriers[0].vertices[0] == Vec2{-80.0, -30.0});
+    CHECK((*scene.site.boundary)[2] == Vec2{100.0, 150.0});
+    // (100, 50) m was 200 px right of and 100 px above the old origin pixel.
+    CHECK(scene.site.calibration.origin_x_px == doctest::Approx(1000.0));
+    CHECK(scene.site.calibration.origin_y_px == doctest::Approx(500.0));
+    // Any pixel of the image lies under the same point of the layout.
+    const Vec2 old_at = world_from_image_pixel(before.site.calibration, 123.0, 456.0);
+    const Vec2 new_at = world_from_image_pixel(scene.site.calibration, 123.0, 456.0);
+    CHECK(new_at.x_m == doctest::Approx(old_at.x_m - 100.0));
+    CHECK(new_at.y_m == doctest::Approx(old_at.y_m - 50.0));
+    // The paths are the same paths, moved: the same lengths and times.
+    const Solution solved_after = solve(scene);
+    REQUIRE(solved_after.routes.size() == 1);
+    CHECK(solved_after.routes[0].turntable.time_s == doctest::Approx(solved_before.routes[0].turntable.time_s));
+    CHECK(solved_after.routes[0].reverse.length_m == doctest::Approx(solved_before.routes[0].reverse.length_m));
+
+    // An origin that would put a point out of range changes nothing.
+    const Scene kept = scene;
+    CHECK_FALSE(move_origin(scene, {999990.0, 0.0}));
+    CHECK(scene.pairs[0].entry == kept.pairs[0].entry);
+    CHECK(scene.site.calibration == kept.site.calibration);
+    CHECK_FALSE(move_origin(scene, {std::nan(""), 0.0}));
 }

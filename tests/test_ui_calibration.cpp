@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "calibration_tools.h"
+#include "measure_tool.h"
 #include "haulpath/io/world_file.h"
 #include "ui_harness.h"
 
@@ -85,4 +86,59 @@ TEST_CASE("set scale: Enter in the distance field applies it, as the button does
     h.typeInto("set_scale.distance", "80");
     CHECK(h.state.ui.scale_tool.stage == ui::ScaleTool::Stage::Off);
     CHECK(h.state.doc.scene().site.calibration.distance_m == doctest::Approx(80.0));
+}
+
+TEST_CASE("set origin: the point clicked becomes (0, 0), the layout keeps its place on the site and in the view") {
+    TempProject project;
+    UiHarness h(project.path);
+    const haulpath::Scene before = h.state.doc.scene();
+    const ImVec2 at(420.0f, 380.0f);
+    const haulpath::Vec2 clicked_m = h.state.ui.view.screenToWorld(at);
+    const ImVec2 dump_on_screen = h.state.ui.view.worldToScreen(before.dumps[0].pose.position());
+    const std::size_t steps = h.state.doc.undoCount();
+    ui::beginSetOrigin(h.state);
+    h.click(at);
+    CHECK(h.state.ui.frame_tool.stage == ui::FrameTool::Stage::Off);
+    const haulpath::Scene& after = h.state.doc.scene();
+    CHECK(after.dumps[0].pose.x_m == doctest::Approx(before.dumps[0].pose.x_m - clicked_m.x_m));
+    CHECK(after.dumps[0].pose.y_m == doctest::Approx(before.dumps[0].pose.y_m - clicked_m.y_m));
+    CHECK(after.pairs[0].entry.x_m == doctest::Approx(before.pairs[0].entry.x_m - clicked_m.x_m));
+    CHECK(after.dumps[0].pose.heading_rad == before.dumps[0].pose.heading_rad);
+    // On the screen nothing moved, and the point clicked reads (0, 0).
+    const ImVec2 dump_now = h.state.ui.view.worldToScreen(after.dumps[0].pose.position());
+    CHECK(dump_now.x == doctest::Approx(dump_on_screen.x).epsilon(1e-4));
+    CHECK(dump_now.y == doctest::Approx(dump_on_screen.y).epsilon(1e-4));
+    const haulpath::Vec2 origin_now = h.state.ui.view.screenToWorld(at);
+    CHECK(std::fabs(origin_now.x_m) < h.state.ui.view.metresFromPixels(1.0));
+    CHECK(std::fabs(origin_now.y_m) < h.state.ui.view.metresFromPixels(1.0));
+    // The dump was not picked or dragged by the click, and it is one step.
+    CHECK(h.state.doc.undoCount() == steps + 1);
+    h.state.doc.undo();
+    CHECK(h.state.doc.scene().dumps[0].pose == before.dumps[0].pose);
+}
+
+TEST_CASE("set north: two clicks along true north give its bearing on the grid, shown in the measure and the inspector") {
+    TempProject project;
+    UiHarness h(project.path);
+    ui::beginSetNorth(h.state);
+    // Due east on the screen (the grid's east): true north lies at 90 degrees.
+    h.click(ImVec2(420.0f, 600.0f));
+    h.click(ImVec2(520.0f, 600.0f));
+    CHECK(h.state.ui.frame_tool.stage == ui::FrameTool::Stage::Off);
+    CHECK(h.state.doc.scene().site.north_deg == doctest::Approx(90.0));
+    // A line at grid bearing 0 runs true west.
+    CHECK(ui::measureText({0.0, 0.0}, {0.0, 10.0}, h.state.doc.scene().site.north_deg) ==
+          "10.00 m, bearing 0.0\xc2\xb0  (east 0.00 m, north 10.00 m), true bearing 270.0\xc2\xb0");
+    CHECK(ui::trueBearingDeg(45.0, -30.0) == doctest::Approx(75.0));
+    CHECK(ui::northFromLineDeg({0, 0}, {-1, -1}) == doctest::Approx(-135.0));
+    CHECK(ui::northFromLineDeg({0, 0}, {0, -1}) == doctest::Approx(180.0));
+    // Typed under Parameters > Project, within its range; beyond it refused.
+    h.click(h.widgetCentre("tab.parameters"));
+    h.frame();
+    h.click(h.widgetCentre("project.header"));
+    h.frame();
+    h.typeInto("project.north", "-12.5");
+    CHECK(h.state.doc.scene().site.north_deg == doctest::Approx(-12.5));
+    h.typeInto("project.north", "200");
+    CHECK(h.state.doc.scene().site.north_deg == doctest::Approx(-12.5));
 }

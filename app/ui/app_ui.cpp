@@ -10,6 +10,7 @@
 #include <cstdio>
 
 #include "haulpath/io/image_path.h"
+#include "calibration_tools.h"
 #include "canvas.h"
 #include "files.h"
 #include "help_menu.h"
@@ -50,6 +51,11 @@ void drawEditMenu(AppState& state) {
     if (ImGui::MenuItem("Delete selected", "Del", false, state.ui.selection.kind != ItemKind::None)) {
         deleteSelection(state);
     }
+    ImGui::Separator();
+    if (ImGui::MenuItem("Set origin...")) beginSetOrigin(state);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Click the point that is (0, 0); the layout stays where it is on the site");
+    if (ImGui::MenuItem("Set true north...")) beginSetNorth(state);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Click a point, then a point due north of it");
     ImGui::Separator();
     if (ImGui::MenuItem("Reduce crossings", nullptr, false, state.doc.solution().routes.size() >= 2)) reduceCrossings(state);
     ImGui::EndMenu();

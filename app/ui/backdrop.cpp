@@ -118,16 +118,25 @@ void drawScaleBar(ImDrawList* draw, const View& view) {
     draw->AddText(ImVec2(base.x + length_px - 8.0f, base.y - 20.0f), colours::kText, label.c_str());
 }
 
-void drawNorthArrow(ImDrawList* draw, const View& view) {
+void drawNorthArrow(ImDrawList* draw, const View& view, double north_deg) {
     const ImVec2 centre(view.origin().x + view.size().x - kMarginPx - 26.0f, view.origin().y + kMarginPx + 40.0f);
     draw->AddCircleFilled(centre, 26.0f, colours::kPanelShade, 32);
-    const ImVec2 tip(centre.x, centre.y - 18.0f), tail(centre.x, centre.y + 14.0f);
-    draw->AddTriangleFilled(tip, ImVec2(centre.x - 8.0f, tail.y), ImVec2(centre.x, centre.y + 6.0f),
-                            IM_COL32(240, 240, 240, 255));
-    draw->AddTriangleFilled(tip, ImVec2(centre.x, centre.y + 6.0f), ImVec2(centre.x + 8.0f, tail.y),
-                            IM_COL32(150, 155, 165, 255));
+    // Offsets from the centre, for an arrow pointing up, turned clockwise on
+    // the screen (y down) by the bearing of true north.
+    const double a = north_deg * kPi / 180.0;
+    const float c = static_cast<float>(std::cos(a)), s = static_cast<float>(std::sin(a));
+    const auto at = [&](float dx, float dy) { return ImVec2(centre.x + dx * c - dy * s, centre.y + dx * s + dy * c); };
+    const bool turned = std::fabs(north_deg) > 0.05;
+    if (turned) {
+        draw->AddLine(centre, ImVec2(centre.x, centre.y - 22.0f), colours::kTextDim, 1.0f);
+        const ImVec2 gn = ImGui::CalcTextSize("GN");
+        draw->AddText(ImVec2(centre.x - 0.5f * gn.x, centre.y + 26.0f), colours::kTextDim, "GN");
+    }
+    draw->AddTriangleFilled(at(0.0f, -18.0f), at(-8.0f, 14.0f), at(0.0f, 6.0f), IM_COL32(240, 240, 240, 255));
+    draw->AddTriangleFilled(at(0.0f, -18.0f), at(0.0f, 6.0f), at(8.0f, 14.0f), IM_COL32(150, 155, 165, 255));
     const ImVec2 text_size = ImGui::CalcTextSize("N");
-    draw->AddText(ImVec2(centre.x - 0.5f * text_size.x, centre.y - 26.0f - text_size.y), colours::kText, "N");
+    const ImVec2 label = at(0.0f, -26.0f - 0.5f * text_size.y);
+    draw->AddText(ImVec2(label.x - 0.5f * text_size.x, label.y - 0.5f * text_size.y), colours::kText, "N");
 }
 
 // The most of the canvas's height the legend may cover.

@@ -16,7 +16,9 @@ void drawGrid(ImDrawList* draw, const View& view);
 // The spacing of the finest grid lines drawn at this zoom.
 double gridStepM(const View& view);
 void drawScaleBar(ImDrawList* draw, const View& view);
-void drawNorthArrow(ImDrawList* draw, const View& view);
+// The arrow points to true north (Site::north_deg); when that is not up, a
+// thin line marks the grid's north (GN).
+void drawNorthArrow(ImDrawList* draw, const View& view, double north_deg);
 // The routes' colours (with their numbers when `numbers`), the line styles
 // of the variants shown and, when the variants shown have crossings, their
 // rings.

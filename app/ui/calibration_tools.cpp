@@ -9,6 +9,7 @@
 #include "colours.h"
 #include "haulpath/io/world_file.h"
 #include "haulpath/scene/limits.h"
+#include "haulpath/scene/scene_edits.h"
 
 namespace haulpath::ui {
 
@@ -127,6 +128,89 @@ void drawSetScale(AppState& state, ImDrawList* draw) {
         ImGui::CloseCurrentPopup();
     }
     ImGui::EndPopup();
+}
+
+void beginSetOrigin(AppState& state) {
+    state.ui.frame_tool = FrameTool{};
+    state.ui.frame_tool.stage = FrameTool::Stage::Origin;
+    state.ui.status = "Set origin: click the point that is (0, 0); the layout stays where it is on the site (Esc cancels)";
+}
+
+void beginSetNorth(AppState& state) {
+    state.ui.frame_tool = FrameTool{};
+    state.ui.frame_tool.stage = FrameTool::Stage::NorthFrom;
+    state.ui.status = "Set north: click a point, then a point due (true) north of it (Esc cancels)";
+}
+
+double northFromLineDeg(Vec2 from_m, Vec2 to_m) {
+    const Vec2 d = to_m - from_m;
+    // A bearing: clockwise from the grid's north (+y), towards east (+x).
+    double deg = std::atan2(d.x_m, d.y_m) * 180.0 / kPi;
+    if (deg <= -180.0) deg += 360.0;
+    return deg;
+}
+
+bool frameToolClick(AppState& state, Vec2 world_m) {
+    FrameTool& tool = state.ui.frame_tool;
+    switch (tool.stage) {
+        case FrameTool::Stage::Off: return false;
+        case FrameTool::Stage::Origin: {
+            bool moved = false;
+            state.doc.edit(kAllParts, [&](Scene& s) { moved = move_origin(s, world_m); });
+            tool = FrameTool{};
+            if (!moved) {
+                state.ui.status = "Set origin: the layout would leave the coordinates a project may hold";
+                return true;
+            }
+            // The view keeps showing the same ground.
+            state.ui.view.setCentre(state.ui.view.centre() - world_m);
+            char text[120];
+            std::snprintf(text, sizeof text, "Origin set: the point clicked is (0, 0); everything moved by %.2f m east, %.2f m north",
+                          -world_m.x_m, -world_m.y_m);
+            state.ui.status = text;
+            return true;
+        }
+        case FrameTool::Stage::NorthFrom:
+            tool.from_m = world_m;
+            tool.stage = FrameTool::Stage::NorthTo;
+            state.ui.status = "Set north: click a point due (true) north of the first";
+            return true;
+        case FrameTool::Stage::NorthTo: {
+            tool.stage = FrameTool::Stage::Off;
+            if (world_m == tool.from_m) {
+                state.ui.status = "Set north: the two points are one; click two points apart";
+                return true;
+            }
+            const double north_deg = northFromLineDeg(tool.from_m, world_m);
+            state.doc.edit(kSitePart, [&](Scene& s) { s.site.north_deg = north_deg; });
+            char text[96];
+            std::snprintf(text, sizeof text, "True north set: %.1f\xc2\xb0 on the grid", north_deg);
+            state.ui.status = text;
+            return true;
+        }
+    }
+    return false;
+}
+
+void drawFrameTool(AppState& state, ImDrawList* draw) {
+    FrameTool& tool = state.ui.frame_tool;
+    if (tool.stage == FrameTool::Stage::Off) return;
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) {
+        tool = FrameTool{};
+        state.ui.status.clear();
+        return;
+    }
+    if (tool.stage != FrameTool::Stage::NorthTo) return;
+    const View& view = state.ui.view;
+    const ImVec2 a = view.worldToScreen(tool.from_m);
+    const ImVec2 b = ImGui::GetIO().MousePos;
+    draw->AddLine(a, b, colours::kHalo, 5.0f);
+    draw->AddLine(a, b, IM_COL32(255, 235, 80, 255), 2.5f);
+    draw->AddCircleFilled(a, 5.0f, IM_COL32(255, 235, 80, 255));
+    char text[64];
+    std::snprintf(text, sizeof text, "north at %.1f\xc2\xb0 on the grid",
+                  northFromLineDeg(tool.from_m, view.screenToWorld(b)));
+    drawLabel(draw, ImVec2(b.x + 12.0f, b.y + 10.0f), IM_COL32(255, 235, 80, 255), text);
 }
 
 }  // namespace haulpath::ui

@@ -253,7 +253,8 @@ bool boxSelectInput(AppState& state, bool background_hovered, bool background_ac
     BoxSelect& box = ui.box_select;
     const ImGuiIO& io = ImGui::GetIO();
     // A drag inside a selected barrier moves it (outlineDrag), not a box.
-    if (ui.outline_tool.active || ui.scale_tool.stage != ScaleTool::Stage::Off || ui.outline_move.active) {
+    if (ui.outline_tool.active || ui.scale_tool.stage != ScaleTool::Stage::Off ||
+        ui.frame_tool.stage != FrameTool::Stage::Off || ui.outline_move.active) {
         box = BoxSelect{};
         return false;
     }
@@ -301,6 +302,10 @@ void handleCanvasInput(AppState& state, const PathHit& hit, bool background_hove
     }
     if (background_hovered && !space_held && ImGui::IsMouseClicked(ImGuiMouseButton_Left) &&
         setScaleClick(state, ui.view.screenToWorld(io.MousePos))) {
+        return;
+    }
+    if (background_hovered && !space_held && ImGui::IsMouseClicked(ImGuiMouseButton_Left) &&
+        frameToolClick(state, ui.view.screenToWorld(io.MousePos))) {
         return;
     }
     if (measureInput(state, background_hovered && !space_held)) return;
@@ -561,9 +566,10 @@ void drawCanvas(AppState& state, const CanvasOptions& options) {
     drawLegend(draw, ui.view, solution, colour_of_route, ui.variant, numbers);
     drawScaleBar(draw, ui.view);
     if (options.interactive) drawSetScale(state, draw);
+    if (options.interactive) drawFrameTool(state, draw);
     if (options.interactive) drawOutlineTool(state, draw);
     if (options.interactive) drawMeasure(state, draw);
-    drawNorthArrow(draw, ui.view);
+    drawNorthArrow(draw, ui.view, scene.site.north_deg);
     if (state.site_image.missing) {
         const std::string text = "Site image not found: " + state.site_image.path + "  (File \xe2\x86\x92 Locate site image)";
         const ImVec2 text_size = ImGui::CalcTextSize(text.c_str());

@@ -10,6 +10,7 @@
 #include "canvas.h"
 #include "colours.h"
 #include "conflict_markers.h"
+#include "measure_tool.h"
 #include "multi_select.h"
 #include "number_field.h"
 #include "outline_inspector.h"
@@ -52,7 +53,7 @@ const char* listName(WaypointList list) {
 
 // x, y and bearing of a pose; the bearing is shown as the UI speaks it.
 // Returns whether the user changed any of them.
-bool poseFields(UiState& ui, Pose& pose) {
+bool poseFields(UiState& ui, Pose& pose, double north_deg) {
     bool changed = numberField(ui, {"x, east", "m", &pose.x_m, limits::kCoordinateM, "%.2f"}, "inspector.x");
     changed |= numberField(ui, {"y, north", "m", &pose.y_m, limits::kCoordinateM, "%.2f"}, "inspector.y");
     double bearing_deg = bearing_deg_from_heading(pose.heading_rad);
@@ -61,6 +62,9 @@ bool poseFields(UiState& ui, Pose& pose) {
         pose.heading_rad = heading_from_bearing_rad(bearing_deg);
         changed = true;
     }
+    if (north_deg != 0.0)
+        ImGui::TextDisabled("true bearing %.2f\xc2\xb0 (true north at %.2f\xc2\xb0 on the grid)",
+                            trueBearingDeg(bearing_deg_from_heading(pose.heading_rad), north_deg), north_deg);
     return changed;
 }
 
@@ -141,7 +145,7 @@ void selectedItem(AppState& state) {
                                     0.0 - deg_from_rad(local.heading_rad));  // 0.0 -: never "-0.0"
             }
             Pose pose = *pinned;
-            if (poseFields(state.ui, pose)) setSelectedPose(state.doc, sel, pose);
+            if (poseFields(state.ui, pose, state.doc.scene().site.north_deg)) setSelectedPose(state.doc, sel, pose);
             if (ImGui::Button("Reset to optimal")) setReversePoint(state.doc, sel.route, std::nullopt);
             recordWidget(state.ui, "inspector.reset_reverse_point");
         } else {
@@ -160,7 +164,7 @@ void selectedItem(AppState& state) {
     }
     if (const Pose* current = selectedPose(state.doc.scene(), sel)) {
         Pose pose = *current;
-        if (poseFields(state.ui, pose)) setSelectedPose(state.doc, sel, pose);
+        if (poseFields(state.ui, pose, state.doc.scene().site.north_deg)) setSelectedPose(state.doc, sel, pose);
     }
     if (ImGui::Button(sel.kind == ItemKind::Waypoint ? "Delete waypoint" : sel.kind == ItemKind::Dump ? "Delete dump" : "Delete pair")) {
         deleteSelection(state);

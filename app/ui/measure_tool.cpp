@@ -26,7 +26,12 @@ Vec2 cursorWorld(const AppState& state) {
 
 }  // namespace
 
-std::string measureText(Vec2 a_m, Vec2 b_m) {
+double trueBearingDeg(double grid_bearing_deg, double north_deg) {
+    const double deg = std::fmod(grid_bearing_deg - north_deg, 360.0);
+    return deg < 0.0 ? deg + 360.0 : deg;
+}
+
+std::string measureText(Vec2 a_m, Vec2 b_m, double north_deg) {
     const Vec2 d = b_m - a_m;
     const double length_m = norm(d);
     char text[128];
@@ -36,6 +41,11 @@ std::string measureText(Vec2 a_m, Vec2 b_m) {
         const double bearing_deg = bearing_deg_from_heading(std::atan2(d.y_m, d.x_m));
         std::snprintf(text, sizeof text, "%.2f m, bearing %.1f\xc2\xb0  (east %.2f m, north %.2f m)", length_m,
                       bearing_deg, d.x_m, d.y_m);
+        if (north_deg != 0.0) {
+            const std::string grid = text;
+            std::snprintf(text, sizeof text, "%s, true bearing %.1f\xc2\xb0", grid.c_str(),
+                          trueBearingDeg(bearing_deg, north_deg));
+        }
     }
     return text;
 }
@@ -103,7 +113,7 @@ void drawMeasure(AppState& state, ImDrawList* draw) {
     const ScreenPoint mid{0.5 * (a.x_px + b.x_px), 0.5 * (a.y_px + b.y_px)};
     const ScreenPoint label = shown(mid) ? mid : shown(b) ? b : a;
     if (!shown(label)) return;
-    const std::string text = measureText(tool.a_m, b_m);
+    const std::string text = measureText(tool.a_m, b_m, state.doc.scene().site.north_deg);
     drawLabel(draw, ImVec2(at(label).x + 10.0f, at(label).y + 8.0f), kTape, text.c_str());
 }
 

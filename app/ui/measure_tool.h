@@ -18,6 +18,10 @@ bool measureInput(AppState& state, bool background_hovered);
 void drawMeasure(AppState& state, ImDrawList* draw);
 
 // "86.60 m, bearing 60.0°": what the tool shows for a line from `a` to `b`.
-std::string measureText(Vec2 a_m, Vec2 b_m);
+// A grid bearing as a true bearing, in [0, 360), true north lying at
+// `north_deg` on the grid.
+double trueBearingDeg(double grid_bearing_deg, double north_deg);
+// With true north off the grid's (Site::north_deg), the true bearing too.
+std::string measureText(Vec2 a_m, Vec2 b_m, double north_deg = 0.0);
 
 }  // namespace haulpath::ui

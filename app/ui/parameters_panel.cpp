@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "calibration_tools.h"
 #include "number_field.h"
 #include "haulpath/trip/operations.h"
 #include "solver_panel.h"
@@ -54,6 +55,23 @@ void siteTextField(AppState& state, const char* label, std::string Site::*member
     state.doc.edit(kSitePart, [&](Scene& s) { s.site.*member = text; });
 }
 
+// Where true north lies on the grid, typed or shown by two clicks, and the
+// origin moved by a click (calibration_tools.h).
+void drawSiteFrame(AppState& state) {
+    double north_deg = state.doc.scene().site.north_deg;
+    const Field field{"true north", "\xc2\xb0 on the grid", &north_deg, limits::kNorthDeg, "%.2f", 0.0,
+                      "ours: 0 is a grid on true north"};
+    if (numberField(state.ui, field, "project.north") && north_deg != state.doc.scene().site.north_deg)
+        state.doc.edit(kSitePart, [&](Scene& s) { s.site.north_deg = north_deg; });
+    if (ImGui::SmallButton("Show north...")) beginSetNorth(state);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Click a point, then a point due north of it");
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Set origin...")) beginSetOrigin(state);
+    recordWidget(state.ui, "project.set_origin");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Click the point that is (0, 0): every coordinate moves with it, the layout stays on the site");
+}
+
 }  // namespace
 
 void drawParametersPanel(AppState& state) {
@@ -66,6 +84,7 @@ void drawParametersPanel(AppState& state) {
         siteTextField(state, "name", &Site::name, "project.name", "the report's title; the file's name if empty");
         siteTextField(state, "client", &Site::client, "project.client", "who the study is for");
         siteTextField(state, "author", &Site::author, "project.author", "who prepared it");
+        drawSiteFrame(state);
     }
     // The rules first: comparing them is what a meeting does most.
     drawSolverSettings(state);

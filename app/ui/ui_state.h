@@ -29,6 +29,14 @@ struct ScaleTool {
     bool open_popup = false;
 };
 
+// The site's frame (calibration_tools.h): a click that says "this is (0, 0)",
+// or two clicks along true north.
+struct FrameTool {
+    enum class Stage { Off, Origin, NorthFrom, NorthTo };
+    Stage stage = Stage::Off;
+    Vec2 from_m;
+};
+
 // The "+ Barrier" and "+ Boundary" tools: each click places a vertex, a
 // double click or Enter closes the outline, Backspace takes back the last
 // vertex, Esc drops it all.
@@ -133,6 +141,7 @@ struct UiState {
     bool show_route_numbers = false;  // route_numbers.h: shown anyway when colours repeat
     FileBrowser browser;
     ScaleTool scale_tool;
+    FrameTool frame_tool;
     OutlineTool outline_tool;
     MeasureTool measure;
     BoxSelect box_select;

@@ -442,6 +442,7 @@ void read_site(ObjectReader& root, const std::string& base_dir, Site& site) {
         read_optional_object(object, "calibration", [&](ObjectReader& calibration) {
             read_calibration(calibration, site.calibration);
         });
+        object.optional_number("north_deg", limits::kNorthDeg, site.north_deg);
         // Absent and null both mean a site with no boundary.
         const Json* boundary = object.optional("boundary");
         if (boundary && !boundary->is_null()) {

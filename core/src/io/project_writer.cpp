@@ -99,6 +99,7 @@ Json site_json(const Site& site) {
     object["author"] = site.author;
     object["image"] = site.image;
     object["calibration"] = std::move(calibration);
+    object["north_deg"] = number_json(site.north_deg);
     // null, not absent, so that the file shows the field exists.
     object["boundary"] = site.boundary ? outline_json(*site.boundary) : Json(nullptr);
     return object;

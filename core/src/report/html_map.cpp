@@ -116,14 +116,22 @@ std::string scale_bar(const Frame& f) {
     return out;
 }
 
-std::string north_arrow(const Frame& f) {
+// Pointing to true north: turned clockwise by its bearing on the grid, with
+// a thin line for the grid's north (GN) when they differ.
+std::string north_arrow(const Frame& f, double north_deg) {
     const double unit = f.width_m() / 100.0;
-    const double cx = f.width_m() - 5.0 * unit, top = 3.0 * unit;
-    return "<polygon points=\"" + fmt("%.2f", cx) + "," + fmt("%.2f", top + 2.5 * unit) + " " +
+    const double cx = f.width_m() - 5.0 * unit, top = 3.0 * unit, cy = top + 5.3 * unit;
+    std::string grid;
+    if (std::fabs(north_deg) > 0.05)
+        grid = "<line x1=\"" + fmt("%.2f", cx) + "\" y1=\"" + fmt("%.2f", cy) + "\" x2=\"" + fmt("%.2f", cx) +
+               "\" y2=\"" + fmt("%.2f", top + 1.0 * unit) + "\" stroke=\"#bbb\" stroke-width=\"" +
+               fmt("%.2f", 0.15 * unit) + "\"/>\n" + svg_text(cx, cy + 5.0 * unit, 1.8 * unit, "GN", "middle");
+    return grid + "<g transform=\"rotate(" + fmt("%.2f", north_deg) + " " + fmt("%.2f", cx) + " " + fmt("%.2f", cy) +
+           ")\"><polygon points=\"" + fmt("%.2f", cx) + "," + fmt("%.2f", top + 2.5 * unit) + " " +
            fmt("%.2f", cx - 1.6 * unit) + "," + fmt("%.2f", top + 8.0 * unit) + " " + fmt("%.2f", cx) + "," +
            fmt("%.2f", top + 6.6 * unit) + " " + fmt("%.2f", cx + 1.6 * unit) + "," + fmt("%.2f", top + 8.0 * unit) +
            "\" fill=\"white\" stroke=\"#222\" stroke-width=\"" + fmt("%.2f", 0.2 * unit) + "\"/>\n" +
-           svg_text(cx, top + 2.0 * unit, 2.6 * unit, "N", "middle");
+           svg_text(cx, top + 2.0 * unit, 2.6 * unit, "N", "middle") + "</g>\n";
 }
 
 }  // namespace
@@ -308,7 +316,7 @@ std::string map_svg(const Scene& scene, const Solution& solution, bool with_imag
     }
     out += conflicts_svg(solution, frame, unit, variant);
     out += crossings_svg(solution, frame, unit, variant);
-    out += scale_bar(frame) + north_arrow(frame) + "</svg>\n";
+    out += scale_bar(frame) + north_arrow(frame, scene.site.north_deg) + "</svg>\n";
     return out;
 }
 

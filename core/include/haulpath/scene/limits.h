@@ -73,6 +73,7 @@ inline constexpr ValueRange kCrossingAngleDeg{0.0, 90.0, false, "degrees"};
 // The site image's calibration.
 inline constexpr ValueRange kPixel{-1e7, 1e7, false, "pixels"};
 inline constexpr ValueRange kCalibrationDistanceM{0.0, 1e7, true, "m"};
+inline constexpr ValueRange kNorthDeg{-180.0, 180.0, false, "degrees"};
 
 // Counts: a site with a thousand entry/exit pairs or dumps is far beyond any
 // crusher pad, and ten thousand routes solve in well under a second.

@@ -38,6 +38,11 @@ struct Site {
     std::string author;
     std::string image;  // path relative to the project file; may be empty
     Calibration calibration;
+    // Where true north lies, as a bearing on the site's grid (clockwise from
+    // the grid's north, which is up on the image and the canvas). Mine grids
+    // are often turned from true north; the paths and their costs do not
+    // depend on it, the north arrows and the true bearings shown do.
+    double north_deg = 0.0;
     // The drivable area (the pad and its roads) the body must stay within; none
     // when the site has no boundary.
     std::optional<Polygon> boundary;
