@@ -169,3 +169,28 @@ TEST_CASE("runProgram runs a program, waits, and gives its exit code and output"
     CHECK(output == "made\n");
     CHECK(ui::runProgram({"/nonexistent/program"}, output) != 0);
 }
+
+TEST_CASE("Print report writes the client report of the scene on screen and hands it to the browser") {
+    UiHarness h(kDemo);
+    h.state.doc.edit(ui::kSitePart, [](haulpath::Scene& s) { s.site.name = "Pad \"7\" study"; });
+    // A stand-in for the desktop's opener: it keeps a copy of the page it is given.
+    const std::string opened = h.tempPath("opened.html");
+    const std::string opener = h.tempPath("opener.sh");
+    {
+        std::ofstream script(opener);
+        script << "#!/bin/sh\ncp \"$1\" '" << opened << "'\n";
+    }
+    std::filesystem::permissions(opener, std::filesystem::perms::owner_all);
+    h.state.browser_opener = opener;
+    REQUIRE(ui::printReport(h.state));
+    const std::string page = slurp(opened);
+    CHECK(page.find("<title>Pad &quot;7&quot; study — turntable savings</title>") != std::string::npos);
+    CHECK(page.find("<svg class=\"map\"") != std::string::npos);
+    CHECK(h.state.ui.status.rfind("The report is open in the browser", 0) == 0);
+
+    // No browser to be had: where the page is, so that it can still be printed.
+    h.state.browser_opener = h.tempPath("no-such-opener");
+    CHECK_FALSE(ui::printReport(h.state));
+    CHECK(h.state.files.error.find(": open it in a browser to print it (no desktop browser could be started)") !=
+          std::string::npos);
+}

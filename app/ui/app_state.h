@@ -23,6 +23,7 @@ struct AppState {
     std::string config_dir;         // settings and recovery copies; "" keeps nothing
     std::string demo_project_path;  // offered in the File menu
     std::string cli_path;           // haulpath-cli, which draws exported images; "" when not found
+    std::string browser_opener = "/usr/bin/xdg-open";  // opens a page for File > Print report
     std::vector<std::string> dropped_paths;  // files dropped on the window, handled next frame
     bool quit_confirmed = false;    // the user quit (and answered any prompt): the shell may exit
 };

@@ -149,7 +149,7 @@ bool printReport(AppState& state) {
         return false;
     }
     std::string output;
-    if (runProgram({"/usr/bin/xdg-open", page.string()}, output) != 0) {
+    if (runProgram({state.browser_opener, page.string()}, output) != 0) {
         state.files.error = "The report is at " + page.string() +
                             ": open it in a browser to print it (no desktop browser could be started)";
         return false;
