@@ -62,9 +62,11 @@ bool poseFields(UiState& ui, Pose& pose, double north_deg) {
         pose.heading_rad = heading_from_bearing_rad(bearing_deg);
         changed = true;
     }
-    if (north_deg != 0.0)
-        ImGui::TextDisabled("true bearing %.2f\xc2\xb0 (true north at %.2f\xc2\xb0 on the grid)",
-                            trueBearingDeg(bearing_deg_from_heading(pose.heading_rad), north_deg), north_deg);
+    if (north_deg != 0.0) {
+        ImGui::TextDisabled("true bearing %.2f\xc2\xb0", trueBearingDeg(bearing_deg_from_heading(pose.heading_rad), north_deg));
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("The bearing above is on the site's grid; true north lies at %.2f\xc2\xb0 on it", north_deg);
+    }
     return changed;
 }
 
