@@ -185,3 +185,50 @@ TEST_CASE("a drag of a barrier in the selection takes the points selected with i
     CHECK(h.state.ui.selection.kind == ui::ItemKind::Dump);
     CHECK(h.state.ui.group.empty());
 }
+
+TEST_CASE("a dump and its pinned reverse point selected together move and turn as one, the pin once") {
+    SmallSite site;
+    UiHarness h(site.path);
+    h.state.doc.edit(ui::kRoutesPart, [](Scene& s) {
+        s.route_settings_for_edit("West", "Front").reverse_point = Pose{0.0, 40.0, heading_from_bearing_rad(180.0)};
+    });
+    h.frame();
+    const auto pin = [&] { return *h.state.doc.scene().route_settings("West", "Front")->reverse_point; };
+    const Pose dump0 = h.state.doc.scene().dumps.at(0).pose, pin0 = pin();
+    h.click(screenOf(h, dump0));
+    pause(h);
+    shiftClick(h, screenOf(h, pin0));
+    REQUIRE(h.state.ui.group.size() == 1);
+    REQUIRE(ui::isInSelection(h.state.ui, ui::routeSelection(ui::ItemKind::ReversePoint, {"West", "Front"})));
+
+    // The arrows: 1 m north, each of them once.
+    h.setShift(true);
+    h.tapKey(keys::kUp);
+    h.setShift(false);
+    CHECK(h.state.doc.scene().dumps.at(0).pose.y_m == doctest::Approx(dump0.y_m + 1.0));
+    CHECK(pin().y_m == doctest::Approx(pin0.y_m + 1.0));
+    CHECK(pin().x_m == doctest::Approx(pin0.x_m));
+
+    // A drag of the pin: the dump follows by as much, the pin goes where it is dragged.
+    pause(h);
+    const Pose pin1 = pin(), dump1 = h.state.doc.scene().dumps.at(0).pose;
+    const ImVec2 from = screenOf(h, pin1);
+    h.drag(from, ImVec2(from.x + 30.0f, from.y));
+    const double dx_m = pin().x_m - pin1.x_m;
+    CHECK(dx_m == doctest::Approx(h.state.ui.view.metresFromPixels(30.0)).epsilon(1e-3));
+    CHECK(h.state.doc.scene().dumps.at(0).pose.x_m - dump1.x_m == doctest::Approx(dx_m).epsilon(1e-9));
+    CHECK(pin().y_m == doctest::Approx(pin1.y_m).epsilon(1e-9));
+
+    // Alt+Right: both turn a degree clockwise about the middle of the two.
+    const Pose dump2 = h.state.doc.scene().dumps.at(0).pose, pin2 = pin();
+    const Vec2 centre{0.5 * (dump2.x_m + pin2.x_m), 0.5 * (dump2.y_m + pin2.y_m)};
+    h.setAlt(true);
+    h.tapKey(keys::kRight);
+    h.setAlt(false);
+    const Vec2 pin_expected = turned(pin2.position(), centre, -1.0);
+    const Vec2 dump_expected = turned(dump2.position(), centre, -1.0);
+    CHECK(pin().x_m == doctest::Approx(pin_expected.x_m).epsilon(1e-9));
+    CHECK(pin().y_m == doctest::Approx(pin_expected.y_m).epsilon(1e-9));
+    CHECK(h.state.doc.scene().dumps.at(0).pose.x_m == doctest::Approx(dump_expected.x_m).epsilon(1e-9));
+    CHECK(pin().heading_rad == doctest::Approx(wrap_two_pi(pin2.heading_rad - 3.14159265358979323846 / 180.0)));
+}

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "haulpath/scene/outline_edits.h"
 #include "selection_edits.h"
@@ -34,6 +35,16 @@ std::vector<Selection> distinctItems(std::vector<Selection> items) {
             out.push_back(one);
     }
     return out;
+}
+
+// A pinned reverse point goes with its dump (move_dump carries it): when the
+// dump is selected too, moving or turning the dump is all it needs.
+bool carriedByDump(const Scene& scene, const std::vector<Selection>& items, const Selection& item) {
+    if (item.kind != ItemKind::ReversePoint) return false;
+    return std::any_of(items.begin(), items.end(), [&](const Selection& s) {
+        return s.kind == ItemKind::Dump && s.index >= 0 && s.index < static_cast<int>(scene.dumps.size()) &&
+               scene.dumps[s.index].name == item.route.dump;
+    });
 }
 
 }  // namespace
@@ -141,8 +152,16 @@ void moveOthersBy(AppState& state, const Selection& moved, Vec2 by_m) {
     if (ui.group.empty() || (by_m.x_m == 0.0 && by_m.y_m == 0.0)) return;
     std::vector<Selection> others = ui.group;
     if (!sameItem(ui.selection, moved)) others.push_back(ui.selection);
+    std::vector<Selection> all = others;
+    all.push_back(moved);
+    // A pin moved by its own edit whose dump moves too: the dump carries it
+    // again, so it is put back where its edit put it.
+    const Scene& scene = state.doc.scene();
+    std::optional<Pose> moved_pin;
+    if (carriedByDump(scene, all, moved))
+        if (const Pose* pin = selectedPose(scene, moved)) moved_pin = *pin;
     for (const Selection& item : others) {
-        if (sameItem(item, moved)) continue;
+        if (sameItem(item, moved) || carriedByDump(state.doc.scene(), all, item)) continue;
         if (item.kind == ItemKind::Outline) {
             state.doc.edit(kBarriersPart, [&](Scene& s) { move_outline(s, item.index, by_m); });
             continue;
@@ -151,6 +170,7 @@ void moveOthersBy(AppState& state, const Selection& moved, Vec2 by_m) {
         if (!now) continue;  // gone since (an undo), or a reverse point the rule places
         setSelectedPose(state.doc, item, Pose{now->x_m + by_m.x_m, now->y_m + by_m.y_m, now->heading_rad});
     }
+    if (moved_pin) setReversePoint(state.doc, moved.route, *moved_pin);
 }
 
 std::vector<Selection> selectedItems(UiState& ui) {
@@ -231,6 +251,7 @@ bool turnSelectedItems(AppState& state, double turn_rad) {
             state.doc.edit(kBarriersPart, [&](Scene& sc) { turned |= turn_outline(sc, item.index, centre, turn_rad); });
             continue;
         }
+        if (carriedByDump(state.doc.scene(), items, item)) continue;
         const Pose* now = selectedPose(state.doc.scene(), item);
         if (!now) continue;  // the rule's reverse point: the rule faces it
         const Vec2 d = now->position() - centre;
