@@ -7,6 +7,8 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <cstddef>
 #include <cstring>
@@ -34,6 +36,7 @@
 #include "haulpath/report/sensitivity_report.h"
 #include "haulpath/scene/barrier_import.h"
 #include "haulpath/scene/ignored_entities.h"
+#include "haulpath/scene/limits.h"
 #include "haulpath/scene/reduce_crossings.h"
 #include "haulpath/scene/sensitivity.h"
 #include "haulpath/scene/solve.h"
@@ -306,6 +309,37 @@ std::string parse_choice(const ParsedArgs& parsed, const std::string& option, co
     throw UsageError(option + ": expected " + list + ", got '" + value + "'");
 }
 
+// A number in full: digits, a sign, a point and an exponent, and nothing after.
+bool parse_number(const std::string& text, double& value) {
+    if (text.empty() || text.size() > 40) return false;
+    char* end = nullptr;
+    value = std::strtod(text.c_str(), &end);
+    return end == text.c_str() + text.size() && std::isfinite(value);
+}
+
+// --centre X,Y in metres, within the coordinates a project may hold; checked
+// here, passed on as given.
+std::string parse_centre(const std::string& text) {
+    const std::string expected =
+        "--centre: expected X,Y in metres, each from -1000000 to 1000000, got '" + text + "'";
+    const std::size_t comma = text.find(',');
+    double x = 0.0, y = 0.0;
+    if (comma == std::string::npos || !parse_number(text.substr(0, comma), x) ||
+        !parse_number(text.substr(comma + 1), y) || !haulpath::limits::kCoordinateM.contains(x) ||
+        !haulpath::limits::kCoordinateM.contains(y))
+        throw UsageError(expected);
+    return text;
+}
+
+// --scale in pixels per metre, as far as the app zooms either way
+// (app/ui/view.h, kMinPixelsPerMetre and kMaxPixelsPerMetre).
+std::string parse_scale(const std::string& text) {
+    double value = 0.0;
+    if (!parse_number(text, value) || value < 0.01 || value > 200.0)
+        throw UsageError("--scale: expected pixels per metre, from 0.01 to 200, got '" + text + "'");
+    return text;
+}
+
 // haulpath-render, built beside this program from app/shell_osmesa/.
 std::string renderer_path() {
     char self[4096];
@@ -317,7 +351,8 @@ std::string renderer_path() {
 
 int run_render(const Args& args, Streams io) {
     const ParsedArgs parsed = parse_args(
-        args, {{"-o", true}, {"--output", true}, {"--size", true}, {"--variant", true}, {"--view", true}, {"--select", true}});
+        args, {{"-o", true}, {"--output", true}, {"--size", true}, {"--variant", true}, {"--view", true}, {"--select", true},
+               {"--centre", true}, {"--scale", true}});
     if (print_command_help(parsed, "render", io)) return kExitOk;
     const std::string& file = single_positional(parsed, "render", "PROJECT");
     const std::string output = parsed.option_or("-o", parsed.option_or("--output", ""));
@@ -326,6 +361,14 @@ int run_render(const Args& args, Streams io) {
     const std::string variant = parse_choice(parsed, "--variant", {"both", "turntable", "reverse"});
     const std::string view = parse_choice(parsed, "--view", {"app", "canvas"});
     const std::string select = parsed.option_or("--select", "");
+    // The view as the user had it: both, or neither (the site fitted).
+    const std::string centre = parsed.option_or("--centre", "");
+    const std::string scale = parsed.option_or("--scale", "");
+    if (centre.empty() != scale.empty()) throw UsageError("render: give --centre and --scale together, or neither");
+    if (!centre.empty()) {
+        parse_centre(centre);
+        parse_scale(scale);
+    }
     check_not_project(output, file);
 
     const std::string renderer = renderer_path();
@@ -333,8 +376,8 @@ int run_render(const Args& args, Streams io) {
         throw std::runtime_error(renderer + " is missing: build haulpath with the app (HAULPATH_BUILD_APP=ON)");
     const std::string width = std::to_string(size.width_px), height = std::to_string(size.height_px);
     // argv[0] is our name, so the renderer's messages read as ours.
-    const char* argv[] = {kProgram,      file.c_str(),    output.c_str(), width.c_str(), height.c_str(),
-                          variant.c_str(), view.c_str(),  select.c_str(), nullptr};
+    const char* argv[] = {kProgram,       file.c_str(), output.c_str(), width.c_str(), height.c_str(), variant.c_str(),
+                          view.c_str(),   select.c_str(), centre.c_str(), scale.c_str(), nullptr};
     io.out.flush();
     io.err.flush();
     // A child, not an exec: if the renderer dies (a bug, or the system's GL),
@@ -509,13 +552,15 @@ const Command kCommands[] = {
      "    each route's speed profile, the parameters and the assumptions. It\n"
      "    prints to A4 from any browser.\n",
      run_report},
-    {"render", "PROJECT -o OUT.png [--size 1600x1000] [--variant both|turntable|reverse] [--view app|canvas] [--select PAIR->DUMP]",
+    {"render", "PROJECT -o OUT.png [--size 1600x1000] [--variant both|turntable|reverse] [--view app|canvas] [--select PAIR->DUMP] [--centre X,Y --scale PX_PER_M]",
      "    Draw the project PROJECT off-screen (no display needed) and write a PNG.\n"
      "    --view app       the whole window as the app shows it (default)\n"
      "    --view canvas    the site and paths alone, with legend and scale bar\n"
      "    --size WxH       pixels, each side 64 to 8192 (default 1600x1000)\n"
      "    --variant V      the paths with a turntable, reversing in, or both\n"
-     "    --select R       highlight the route R, as PAIR->DUMP (e.g. West->Front)\n",
+     "    --select R       highlight the route R, as PAIR->DUMP (e.g. West->Front)\n"
+     "    --centre X,Y     with --scale: the view centred on (X, Y) m at PX_PER_M\n"
+     "    --scale PX_PER_M pixels a metre (0.01 to 200), instead of the site fitted\n",
      run_render},
     {"import-barriers", "PROJECT DRAWING.dxf [--layer NAME] [--boundary-layer NAME] [-o OUT.json]",
      "    Take barriers (and the site's boundary) from a CAD drawing in metres:\n"

@@ -4,7 +4,10 @@
 
 #include <unistd.h>
 
+#include <array>
+#include <cstdint>
 #include <filesystem>
+#include <vector>
 
 #include "cli_runner.h"
 #include "image.h"
@@ -85,6 +88,52 @@ TEST_CASE("a bad size, view, variant or route is a usage error with exit 2") {
     CHECK(no_output.exit_code == 2);
     CHECK(no_output.err.find("give the image file with -o OUT.png") != std::string::npos);
     CHECK(dir.entries() == 0);
+}
+
+TEST_CASE("--centre and --scale draw the view asked for: the point given at the image's middle, at that zoom") {
+    TempDir dir;
+    const std::string out = dir / "view.png";
+    // The demo's Front dump is at (0, -18): its white knob in the middle.
+    const auto centred = run_cli({"render", demo(), "-o", out, "--size", "800x500", "--view", "canvas", "--centre",
+                                  "0,-18", "--scale", "8"});
+    REQUIRE(centred.exit_code == 0);
+    haulpath::shell::Rgba8Image image;
+    REQUIRE(haulpath::shell::readImage(out, image));
+    const auto white_near_middle = [&](const haulpath::shell::Rgba8Image& im) {
+        int white = 0;
+        for (int y = im.height_px / 2 - 2; y <= im.height_px / 2 + 2; ++y)
+            for (int x = im.width_px / 2 - 2; x <= im.width_px / 2 + 2; ++x) {
+                const std::uint8_t* p = im.pixel(x, y);
+                if (p[0] >= 235 && p[1] >= 235 && p[2] >= 235) ++white;
+            }
+        return white;
+    };
+    CHECK(white_near_middle(image) >= 20);
+    // 40 m away, nothing white is there.
+    REQUIRE(run_cli({"render", demo(), "-o", out, "--size", "800x500", "--view", "canvas", "--centre", "40,-18",
+                     "--scale", "8"})
+                .exit_code == 0);
+    REQUIRE(haulpath::shell::readImage(out, image));
+    CHECK(white_near_middle(image) == 0);
+
+    const std::string bad = dir / "bad.png";
+    for (const auto& [centre, scale, message] : std::vector<std::array<std::string, 3>>{
+             {"0", "8", "--centre: expected X,Y in metres, each from -1000000 to 1000000, got '0'"},
+             {"0,2e6", "8", "--centre: expected X,Y in metres, each from -1000000 to 1000000, got '0,2e6'"},
+             {"0,nan", "8", "--centre: expected X,Y in metres"},
+             {"0,0", "0", "--scale: expected pixels per metre, from 0.01 to 200, got '0'"},
+             {"0,0", "8x", "--scale: expected pixels per metre, from 0.01 to 200, got '8x'"},
+             {"0,0", "", "render: give --centre and --scale together, or neither"},
+         }) {
+        CAPTURE(centre);
+        CAPTURE(scale);
+        std::vector<std::string> args = {"render", demo(), "-o", bad, "--centre", centre};
+        if (!scale.empty()) args.insert(args.end(), {"--scale", scale});
+        const auto result = run_cli(args);
+        CHECK(result.exit_code == 2);
+        CHECK(result.err.find(message) != std::string::npos);
+    }
+    CHECK_FALSE(fs::exists(bad));
 }
 
 TEST_CASE("an unwritable output says so, and an existing file is left as it was") {

@@ -153,6 +153,13 @@ TEST_CASE("File > Export image draws the scene as it is now, at the size chosen,
     REQUIRE(ui::exportImage(h.state, h.tempPath("window.png")));
     CHECK(pngSize(slurp(h.tempPath("window.png"))) == std::pair<unsigned, unsigned>{1024, 700});
     CHECK(slurp(h.tempPath("window.png")) != slurp(h.tempPath("canvas.png")));
+    // As on screen: zoomed in on the canvas, the image follows the zoom.
+    h.state.ui.view.zoomAt(ImVec2(h.state.ui.view.origin().x + 100.0f, h.state.ui.view.origin().y + 100.0f), 4.0);
+    h.state.ui.image_export.as_on_screen = true;
+    REQUIRE(ui::exportImage(h.state, h.tempPath("window-zoomed.png")));
+    CHECK(pngSize(slurp(h.tempPath("window-zoomed.png"))) == std::pair<unsigned, unsigned>{1024, 700});
+    CHECK(slurp(h.tempPath("window-zoomed.png")) != slurp(h.tempPath("window.png")));
+    h.state.ui.image_export.as_on_screen = false;
 
     // Onto the project itself: refused. No renderer: said, nothing written.
     CHECK_FALSE(ui::exportImage(h.state, h.state.doc.path));

@@ -3,10 +3,11 @@
 // ImGui, no Mesa to load for a solve) and runs this one for images.
 //
 // haulpath-cli has already checked the command line; it runs
-//   haulpath-render PROJECT OUTPUT WIDTH HEIGHT VARIANT VIEW SELECT
+//   haulpath-render PROJECT OUTPUT WIDTH HEIGHT VARIANT VIEW SELECT CENTRE SCALE
 // with argv[0] set to its own name, which prefixes every message, so users see
 // one program. VARIANT is turntable|reverse|both, VIEW app|canvas, SELECT
-// "PAIR->DUMP" or "".
+// "PAIR->DUMP" or "", CENTRE "X,Y" in metres and SCALE pixels a metre, or
+// both "" for the site fitted.
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -75,7 +76,19 @@ int render(char** argv) {
     for (const std::string& warning : app.open(project_path)) std::fprintf(stderr, "warning: %s\n", warning.c_str());
     app.state.ui.variant = parseVariant(argv[5]);
     if (argv[7][0] != '\0') app.state.ui.selected_route = parseSelect(argv[7], app.state.doc.scene());
-    const shell::Rgba8Image image = app.render(view == "canvas" ? shell::FrameKind::Canvas : shell::FrameKind::App);
+    const shell::FrameKind kind = view == "canvas" ? shell::FrameKind::Canvas : shell::FrameKind::App;
+    if (argv[8][0] != '\0') {
+        // The frame that lays the panels out fits the site; the view then
+        // moves to the one asked for, and stays (view_moved).
+        app.render(kind, 1);
+        const std::string centre = argv[8];
+        const std::size_t comma = centre.find(',');
+        app.state.ui.view.setCentre({std::strtod(centre.substr(0, comma).c_str(), nullptr),
+                                     std::strtod(centre.substr(comma + 1).c_str(), nullptr)});
+        app.state.ui.view.setPixelsPerMetre(std::strtod(argv[9], nullptr));
+        app.state.ui.view_moved = true;
+    }
+    const shell::Rgba8Image image = app.render(kind);
     // What core's check finds the loader has said already; this is the rest.
     const ui::SiteImage& site_image = app.state.site_image;
     if (!site_image.error.empty() && !site_image.rejected) {
@@ -91,7 +104,7 @@ int render(char** argv) {
 
 int main(int argc, char** argv) {
     const std::string program = argc > 0 && argv[0][0] != '\0' ? argv[0] : "haulpath-render";
-    if (argc != 8) {
+    if (argc != 10) {
         std::fprintf(stderr, "%s: run me through 'haulpath-cli render' (see 'haulpath-cli help render')\n",
                      program.c_str());
         return kExitBadInput;

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -88,6 +89,10 @@ void drawImageExportItems(AppState& state, const std::string& stem) {
         for (int& side : options.size_px) side = std::clamp(side, kMinImagePx, kMaxImagePx);
     }
     recordWidget(state.ui, "export.image_size");
+    ImGui::Checkbox("As on screen", &options.as_on_screen);
+    recordWidget(state.ui, "export.as_on_screen");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("The canvas's centre and zoom as they are now; unticked, the whole site fitted to the image");
     if (ImGui::MenuItem("Canvas as PNG...")) {
         options.whole_window = false;
         openFileBrowser(state.ui.browser, BrowsePurpose::ExportImage, projectDirectory(state), stem + "-canvas.png");
@@ -128,6 +133,14 @@ bool exportImage(AppState& state, const std::string& path) {
                                      "--variant", variantWord(state.ui.variant)};
     if (!state.ui.selected_route.empty())
         argv.insert(argv.end(), {"--select", state.ui.selected_route.pair + "->" + state.ui.selected_route.dump});
+    if (options.as_on_screen) {
+        // Exact decimal forms, so the image shows just what the canvas does.
+        char centre[64], scale[32];
+        const Vec2 c = state.ui.view.centre();
+        std::snprintf(centre, sizeof centre, "%.17g,%.17g", c.x_m, c.y_m);
+        std::snprintf(scale, sizeof scale, "%.17g", state.ui.view.pixelsPerMetre());
+        argv.insert(argv.end(), {"--centre", centre, "--scale", scale});
+    }
     std::string output;
     const int code = runProgram(argv, output);
     if (code != 0) {

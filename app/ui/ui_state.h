@@ -118,6 +118,7 @@ constexpr std::size_t kMaxRouteColoursKept = 100000;
 struct ImageExport {
     int size_px[2] = {1600, 1000};
     bool whole_window = false;  // the whole window, or the canvas alone
+    bool as_on_screen = false;  // the view's centre and zoom, or the site fitted
 };
 
 struct UiState {
