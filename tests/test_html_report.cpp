@@ -21,6 +21,7 @@
 #include "haulpath/report/route_palette.h"
 #include "haulpath/scene/solve.h"
 #include "test_images.h"
+#include "test_scenes.h"
 
 using namespace haulpath;
 namespace fs = std::filesystem;
@@ -323,20 +324,7 @@ TEST_CASE("today's date for the report is the day, the month spelt out and the y
 }
 
 TEST_CASE("with more routes than colours, each route's number is on both maps and beside its name") {
-    Scene scene;
-    for (int p = 0; p < 3; ++p) {
-        EntryExitPair pair;
-        pair.name = "P" + std::to_string(p + 1);
-        pair.entry = {-400.0 + 150.0 * p, -300.0, heading_from_bearing_rad(0.0)};
-        pair.exit = {-420.0 + 150.0 * p, -300.0, heading_from_bearing_rad(180.0)};
-        scene.pairs.push_back(pair);
-    }
-    for (int d = 0; d < 3; ++d) {
-        DumpPoint dump;
-        dump.name = "D" + std::to_string(d + 1);
-        dump.pose = {-300.0 + 200.0 * d, 100.0, heading_from_bearing_rad(180.0)};
-        scene.dumps.push_back(dump);
-    }
+    Scene scene = test::nine_route_scene();
     const Solution solution = solve(scene);
     REQUIRE(solution.routes.size() == 9);
     for (const RouteResult& r : solution.routes) REQUIRE(r.error.empty());
@@ -449,16 +437,7 @@ void check_charts_read(const std::string& html) {
 
 TEST_CASE("the charts' labels never overlap and stay inside the chart, whatever the speeds and times") {
     SUBCASE("the demo") { check_charts_read(demo_report()); }
-    Scene scene;
-    EntryExitPair pair;
-    pair.name = "West";
-    pair.entry = {-200.0, -120.0, heading_from_bearing_rad(60.0)};
-    pair.exit = {-210.0, -100.0, heading_from_bearing_rad(240.0)};
-    scene.pairs.push_back(pair);
-    DumpPoint dump;
-    dump.name = "Front";
-    dump.pose = {0.0, 0.0, heading_from_bearing_rad(180.0)};
-    scene.dumps.push_back(dump);
+    Scene scene = test::small_site_scene();
     SUBCASE("a reverse speed small beside the forward one") {
         scene.truck.max_forward_speed_kmh = 60.0;
         scene.truck.max_reverse_speed_kmh = 1.0;

@@ -10,6 +10,7 @@
 #include "colours.h"
 #include "offscreen_app.h"
 #include "render_support.h"
+#include "test_scenes.h"
 
 namespace {
 
@@ -189,21 +190,7 @@ TEST_CASE("with more routes than colours, each route's number is drawn on its pa
     using namespace haulpath;
     const std::string path = (std::filesystem::temp_directory_path() /
                              ("haulpath_render_nine_routes_" + std::to_string(getpid()) + ".json")).string();
-    Scene scene;
-    for (int p = 0; p < 3; ++p) {
-        EntryExitPair pair;
-        pair.name = "P" + std::to_string(p + 1);
-        pair.entry = {-400.0 + 150.0 * p, -300.0, heading_from_bearing_rad(0.0)};
-        pair.exit = {-420.0 + 150.0 * p, -300.0, heading_from_bearing_rad(180.0)};
-        scene.pairs.push_back(pair);
-    }
-    for (int d = 0; d < 3; ++d) {
-        DumpPoint dump;
-        dump.name = "D" + std::to_string(d + 1);
-        dump.pose = {-300.0 + 200.0 * d, 100.0, heading_from_bearing_rad(180.0)};
-        scene.dumps.push_back(dump);
-    }
-    save_project(scene, path);
+    save_project(haulpath::test::nine_route_scene(), path);
     shell::OffscreenApp app(1400, 900);
     app.open(path);
     for (ui::VariantShown shown : {ui::VariantShown::Turntable, ui::VariantShown::Reverse}) {

@@ -17,6 +17,7 @@
 #include "files.h"
 #include "handles.h"
 #include "keys.h"
+#include "test_scenes.h"
 #include "theme.h"
 
 namespace haulpath::test {
@@ -147,19 +148,9 @@ inline ImVec2 bearingKnobOf(const UiHarness& h, const Pose& pose, float arm_px =
     return ImVec2(centre.x + arm_px * dir.x, centre.y + arm_px * dir.y);
 }
 
-// A small site: one pair in the south-west, one dump at the origin exiting south.
+// The small site (test_scenes.h) written to `path`.
 inline std::string writeSmallProject(const std::string& path) {
-    Scene scene;
-    EntryExitPair pair;
-    pair.name = "West";
-    pair.entry = {-200.0, -120.0, heading_from_bearing_rad(60.0)};
-    pair.exit = {-210.0, -100.0, heading_from_bearing_rad(240.0)};
-    scene.pairs.push_back(pair);
-    DumpPoint dump;
-    dump.name = "Front";
-    dump.pose = {0.0, 0.0, heading_from_bearing_rad(180.0)};
-    scene.dumps.push_back(dump);
-    save_project(scene, path);
+    save_project(small_site_scene(), path);
     return path;
 }
 
