@@ -9,51 +9,56 @@ endif()
 # which each shell backs with the GL it links). Built twice, like the core:
 # optimised for the shells, with the sanitizers for the tests.
 set(HAULPATH_UI_SOURCES
-  ui/app_ui.cpp
-  ui/backdrop.cpp
-  ui/calibration_tools.cpp
-  ui/canvas.cpp
-  ui/colours.cpp
-  ui/conflict_markers.cpp
-  ui/crossing_actions.cpp
-  ui/crossing_markers.cpp
-  ui/selection_actions.cpp
-  ui/envelope_drawing.cpp
-  ui/via_knobs.cpp
-  ui/exports.cpp
-  ui/file_browser.cpp
-  ui/files.cpp
-  ui/handles.cpp
-  ui/help_menu.cpp
-  ui/image_export.cpp
-  ui/inspector.cpp
-  ui/key_taps.cpp
-  ui/keys.cpp
-  ui/parameters_panel.cpp
-  ui/line_wrap.cpp
-  ui/measure_tool.cpp
-  ui/multi_select.cpp
-  ui/nudge.cpp
-  ui/number_field.cpp
-  ui/outline_drawing.cpp
-  ui/outline_editing.cpp
-  ui/outline_inspector.cpp
-  ui/solver_panel.cpp
-  ui/path_drawing.cpp
-  ui/route_numbers.cpp
-  ui/recovery.cpp
-  ui/results_table.cpp
-  ui/selection_edits.cpp
-  ui/selection.cpp
-  ui/sensitivity_panel.cpp
-  ui/settings.cpp
-  ui/site_image.cpp
-  ui/speed_profile.cpp
-  ui/theme.cpp
-  ui/toolbar.cpp
-  ui/ui_state.cpp
-  ui/document.cpp
-  ui/view.cpp
+  ui/widgets/colours.cpp
+  ui/widgets/file_browser.cpp
+  ui/widgets/key_taps.cpp
+  ui/widgets/keys.cpp
+  ui/widgets/line_wrap.cpp
+  ui/widgets/number_field.cpp
+  ui/widgets/theme.cpp
+  ui/widgets/widget_state.cpp
+  ui/document/derived.cpp
+  ui/document/document.cpp
+  ui/document/selection.cpp
+  ui/document/selection_edits.cpp
+  ui/document/route_colours.cpp
+  ui/document/settings.cpp
+  ui/canvas/backdrop.cpp
+  ui/canvas/conflict_markers.cpp
+  ui/canvas/crossing_markers.cpp
+  ui/canvas/envelope_drawing.cpp
+  ui/canvas/handles.cpp
+  ui/canvas/outline_drawing.cpp
+  ui/canvas/path_drawing.cpp
+  ui/canvas/route_numbers.cpp
+  ui/canvas/site_image.cpp
+  ui/canvas/view.cpp
+  ui/canvas/tools/calibration_tools.cpp
+  ui/canvas/tools/measure_tool.cpp
+  ui/canvas/tools/multi_select.cpp
+  ui/canvas/tools/nudge.cpp
+  ui/canvas/tools/outline_editing.cpp
+  ui/canvas/tools/selection_actions.cpp
+  ui/canvas/tools/via_knobs.cpp
+  ui/files/barrier_import_dialog.cpp
+  ui/files/exports.cpp
+  ui/files/file_dialogs.cpp
+  ui/files/image_export.cpp
+  ui/files/project_files.cpp
+  ui/files/recovery.cpp
+  ui/panels/crossing_actions.cpp
+  ui/panels/help.cpp
+  ui/panels/inspector.cpp
+  ui/panels/outline_inspector.cpp
+  ui/panels/parameters_panel.cpp
+  ui/panels/results_table.cpp
+  ui/panels/sensitivity_panel.cpp
+  ui/panels/site_canvas.cpp
+  ui/panels/solver_panel.cpp
+  ui/panels/speed_profile.cpp
+  ui/panels/toolbar.cpp
+  ui/menus/menus.cpp
+  ui/window/app_ui.cpp
 )
 
 function(haulpath_ui_library name core)
@@ -65,7 +70,8 @@ endfunction()
 
 haulpath_ui_library(haulpath_ui haulpath::core)
 if(HAULPATH_BUILD_TESTS)
-  haulpath_ui_library(haulpath_ui_sanitized haulpath::core_sanitized haulpath_sanitizers)
+  haulpath_ui_library(haulpath_ui_sanitized haulpath::core_sanitized haulpath_sanitizers
+    haulpath_sanitized_library_optimisation)
 endif()
 
 add_library(haulpath_shell_common STATIC shell_common/assets.cpp)

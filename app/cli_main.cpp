@@ -381,7 +381,7 @@ int run_render(const Args& args, Streams io) {
     io.out.flush();
     io.err.flush();
     // A child, not an exec: if the renderer dies (a bug, or the system's GL),
-    // this program still ends with an exit status the README lists.
+    // this program still ends with an exit status docs/command-line.md lists.
     const pid_t child = fork();
     if (child < 0) throw std::runtime_error(std::string("cannot start the renderer: ") + std::strerror(errno));
     if (child == 0) {

@@ -108,7 +108,7 @@ if(HAULPATH_BUILD_FUZZ)
 endif()
 
 if(HAULPATH_BUILD_TESTS)
-  haulpath_core_library(haulpath_core_sanitized haulpath_sanitizers)
+  haulpath_core_library(haulpath_core_sanitized haulpath_sanitizers haulpath_sanitized_library_optimisation)
   target_link_libraries(haulpath_core_sanitized PUBLIC haulpath_sanitizers)
   add_library(haulpath::core_sanitized ALIAS haulpath_core_sanitized)
 endif()

@@ -1,7 +1,7 @@
 #pragma once
 // The UI's TextureUploader backed by OpenGL 1.1 calls, which both libGL and
 // libOSMesa provide: each shell compiles this file against the GL it links.
-#include "texture.h"
+#include "widgets/texture.h"
 
 namespace haulpath::shell {
 

@@ -18,16 +18,16 @@
 #include <string>
 #include <vector>
 
-#include "app_ui.h"
+#include "window/app_ui.h"
 #include "assets.h"
-#include "colours.h"
-#include "files.h"
+#include "widgets/colours.h"
+#include "files/project_files.h"
 #include "gl_renderer.h"
 #include "gl_textures.h"
-#include "key_taps.h"
-#include "keys.h"
-#include "settings.h"
-#include "theme.h"
+#include "widgets/key_taps.h"
+#include "widgets/keys.h"
+#include "document/settings.h"
+#include "widgets/theme.h"
 
 namespace {
 

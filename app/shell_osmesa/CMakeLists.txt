@@ -26,7 +26,8 @@ endfunction()
 
 haulpath_offscreen_library(haulpath_offscreen haulpath_ui)
 if(HAULPATH_BUILD_TESTS)
-  haulpath_offscreen_library(haulpath_offscreen_sanitized haulpath_ui_sanitized haulpath_sanitizers)
+  haulpath_offscreen_library(haulpath_offscreen_sanitized haulpath_ui_sanitized haulpath_sanitizers
+    haulpath_sanitized_library_optimisation)
 endif()
 
 add_executable(haulpath-render render_main.cpp)

@@ -2,7 +2,7 @@
 
 #include <imgui.h>
 
-#include "canvas.h"
+#include "panels/site_canvas.h"
 #include "haulpath/io/image_path.h"
 
 namespace haulpath::shell {

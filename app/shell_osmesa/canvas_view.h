@@ -1,7 +1,7 @@
 #pragma once
 // The canvas view for reports and slides: the app's canvas (ui::drawCanvas)
 // alone, filling the image, with its input switched off.
-#include "app_state.h"
+#include "state/app_state.h"
 
 namespace haulpath::shell {
 

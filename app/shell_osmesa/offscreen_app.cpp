@@ -2,11 +2,11 @@
 
 #include <imgui.h>
 
-#include "app_ui.h"
+#include "window/app_ui.h"
 #include "canvas_view.h"
 #include "haulpath/io/project_file.h"
-#include "keys.h"
-#include "theme.h"
+#include "widgets/keys.h"
+#include "widgets/theme.h"
 
 namespace haulpath::shell {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "app_state.h"
+#include "state/app_state.h"
 #include "image.h"
 #include "offscreen_renderer.h"
 

@@ -3,7 +3,7 @@
 #include <GL/osmesa.h>
 #include <imgui.h>
 
-#include "colours.h"
+#include "widgets/colours.h"
 #include "gl_textures.h"
 
 namespace haulpath::shell {

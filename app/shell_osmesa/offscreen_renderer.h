@@ -4,7 +4,7 @@
 #include "gl_renderer.h"
 #include "image.h"
 #include "osmesa_context.h"
-#include "texture.h"
+#include "widgets/texture.h"
 
 namespace haulpath::shell {
 

@@ -1,0 +1,91 @@
+#include "canvas/crossing_markers.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "canvas/backdrop.h"
+#include "widgets/colours.h"
+
+namespace haulpath::ui {
+
+namespace {
+
+constexpr ImU32 kSharedBand = IM_COL32(255, 70, 60, 110);
+constexpr float kRingPx = 7.0f;
+// Marks further off screen than this are not drawn; points nearer are, so a
+// band that leaves the screen is not cut short at its edge.
+constexpr float kMarginPx = 60.0f;
+
+bool nearScreen(const View& view, ImVec2 p) {
+    const ImVec2 lo = view.origin();
+    return p.x > lo.x - kMarginPx && p.y > lo.y - kMarginPx && p.x < lo.x + view.size().x + kMarginPx &&
+           p.y < lo.y + view.size().y + kMarginPx;
+}
+
+Vec2 tripPoint(const VariantResult& v, double along_m) {
+    for (const Section& s : v.sections) {
+        if (along_m <= s.path.length_m()) return s.path.pose_at(along_m).position();
+        along_m -= s.path.length_m();
+    }
+    return v.sections.empty() ? Vec2{} : v.sections.back().path.end_pose().position();
+}
+
+// A stretch along route a's trip, in steps of four pixels (at most a
+// thousand over the stretch), the parts far off screen left out.
+void drawBand(ImDrawList* draw, const View& view, const VariantResult& v, const SharedStretch& s) {
+    const double length_m = s.length_m();
+    if (!(length_m > 0.0)) return;
+    const double step_m = std::max({view.metresFromPixels(4.0), length_m / 1000.0, 1e-3});
+    const int steps = std::max(1, static_cast<int>(std::ceil(length_m / step_m)));
+    const float width_px = std::max(6.0f, static_cast<float>(view.pixelsFromMetres(2.0)));
+    std::vector<ImVec2> run;
+    const auto flush = [&]() {
+        if (run.size() >= 2) draw->AddPolyline(run.data(), static_cast<int>(run.size()), kSharedBand, 0, std::min(width_px, 40.0f));
+        run.clear();
+    };
+    for (int k = 0; k <= steps; ++k) {
+        const ImVec2 p = view.worldToScreen(tripPoint(v, s.from_a_m + length_m * k / steps));
+        if (nearScreen(view, p)) {
+            run.push_back(p);
+        } else {
+            flush();
+        }
+    }
+    flush();
+}
+
+void drawVariant(ImDrawList* draw, const View& view, const Solution& solution, CrossingVariant variant, bool label_variant) {
+    const RouteCrossings& c = solution.crossings(variant);
+    for (const SharedStretch& s : c.shared) {
+        const RouteResult& r = solution.routes[s.route_a];
+        drawBand(draw, view, variant == CrossingVariant::Turntable ? r.turntable : r.reverse, s);
+    }
+    const char* suffix = !label_variant ? "" : variant == CrossingVariant::Turntable ? " T" : " R";
+    for (const RouteCrossing& x : c.crossings) {
+        const ImVec2 at = view.worldToScreen(x.at);
+        if (!nearScreen(view, at)) continue;
+        const ImU32 colour = x.flagged ? colours::kCrossingFlagged : colours::kCrossingAccepted;
+        draw->AddCircleFilled(at, kRingPx, IM_COL32(0, 0, 0, 110), 16);
+        draw->AddCircle(at, kRingPx, colours::kHalo, 16, 4.0f);
+        draw->AddCircle(at, kRingPx, colour, 16, 2.0f);
+        char text[48];
+        if (x.touching) {
+            std::snprintf(text, sizeof text, "touch%s", suffix);
+        } else {
+            std::snprintf(text, sizeof text, "%.0f\xc2\xb0%s", x.angle_deg, suffix);
+        }
+        drawLabel(draw, ImVec2(at.x + kRingPx + 3.0f, at.y + 2.0f), colour, text);
+    }
+}
+
+}  // namespace
+
+void drawCrossings(ImDrawList* draw, const View& view, const Solution& solution, VariantShown shown) {
+    const bool both = shown == VariantShown::Both;
+    if (shown != VariantShown::Reverse) drawVariant(draw, view, solution, CrossingVariant::Turntable, both);
+    if (shown != VariantShown::Turntable) drawVariant(draw, view, solution, CrossingVariant::Reverse, both);
+}
+
+}  // namespace haulpath::ui

@@ -1,0 +1,16 @@
+#pragma once
+// Where the routes shown cross: on the canvas, a ring at each crossing with
+// its angle beside it, red when below the rule and amber otherwise; a shared
+// stretch drawn as a broad red band along it. With both variants shown, each
+// label says which.
+#include <imgui.h>
+
+#include "haulpath/scene/solution.h"
+#include "canvas/variant_shown.h"
+#include "canvas/view.h"
+
+namespace haulpath::ui {
+
+void drawCrossings(ImDrawList* draw, const View& view, const Solution& solution, VariantShown shown);
+
+}  // namespace haulpath::ui

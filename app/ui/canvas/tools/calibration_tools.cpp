@@ -1,0 +1,212 @@
+#include "canvas/tools/calibration_tools.h"
+
+#include <imgui.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "canvas/backdrop.h"
+#include "widgets/colours.h"
+#include "haulpath/io/world_file.h"
+#include "haulpath/scene/limits.h"
+#include "haulpath/scene/scene_edits.h"
+
+namespace haulpath::ui {
+
+namespace {
+
+constexpr const char* kDistancePopup = "Set scale###set_scale";
+
+}  // namespace
+
+void setSiteImage(Document& doc, CanvasState& ui, const std::string& stored_path, const std::string& resolved_path) {
+    const WorldFileResult world = read_world_file(resolved_path);
+    doc.edit(kSitePart, [&](Scene& s) {
+        s.site.image = stored_path;
+        if (world.calibration) s.site.calibration = *world.calibration;
+    });
+    if (world.calibration) {
+        ui.status = "Scale and placement from the image's world file";
+    } else if (!world.error.empty()) {
+        ui.status = world.error;
+    }
+    ui.view_fitted = false;
+}
+
+void beginSetScale(CanvasState& ui, ScaleTool& tool) {
+    tool = ScaleTool{};
+    tool.stage = ScaleTool::Stage::FirstPoint;
+    ui.status = "Set scale: click the first of two points a known distance apart";
+}
+
+bool setScaleClick(CanvasState& ui, ScaleTool& tool, Vec2 world_m) {
+    switch (tool.stage) {
+        case ScaleTool::Stage::FirstPoint:
+            tool.a_m = world_m;
+            tool.stage = ScaleTool::Stage::SecondPoint;
+            ui.status = "Set scale: click the second point";
+            return true;
+        case ScaleTool::Stage::SecondPoint:
+            tool.b_m = world_m;
+            tool.stage = ScaleTool::Stage::Distance;
+            tool.distance_m = norm(tool.b_m - tool.a_m);
+            tool.open_popup = true;
+            return true;
+        case ScaleTool::Stage::Off:
+        case ScaleTool::Stage::Distance: break;
+    }
+    return false;
+}
+
+void drawSetScale(ImDrawList* draw, Document& doc, CanvasState& ui, ScaleTool& tool) {
+    if (tool.stage == ScaleTool::Stage::Off) return;
+    const View& view = ui.view;
+    const ImVec2 a = view.worldToScreen(tool.a_m);
+    const ImVec2 b = tool.stage == ScaleTool::Stage::SecondPoint ? ImGui::GetIO().MousePos : view.worldToScreen(tool.b_m);
+    if (tool.stage != ScaleTool::Stage::FirstPoint) {
+        draw->AddLine(a, b, colours::kHalo, 5.0f);
+        draw->AddLine(a, b, IM_COL32(255, 235, 80, 255), 2.5f);
+        draw->AddCircleFilled(a, 5.0f, IM_COL32(255, 235, 80, 255));
+        draw->AddCircleFilled(b, 5.0f, IM_COL32(255, 235, 80, 255));
+        // The line's length, live, in image pixels and under the scale as it is.
+        const Calibration& c = doc.scene().site.calibration;
+        const Vec2 b_m = view.screenToWorld(b);
+        const Vec2 a_px = image_pixel_from_world(c, tool.a_m), b_px = image_pixel_from_world(c, b_m);
+        char text[96];
+        std::snprintf(text, sizeof text, "%.1f px on the image, %.2f m at the present scale", norm(b_px - a_px),
+                      norm(b_m - tool.a_m));
+        drawLabel(draw, ImVec2(b.x + 12.0f, b.y + 10.0f), IM_COL32(255, 235, 80, 255), text);
+    }
+    if (tool.open_popup) {
+        ImGui::OpenPopup(kDistancePopup);
+        tool.open_popup = false;
+    }
+    if (!ImGui::BeginPopupModal(kDistancePopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+    ImGui::TextUnformatted("Distance on the ground between the two points:");
+    ImGui::SetNextItemWidth(160.0f);
+    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+    ImGui::InputDouble("m", &tool.distance_m, 0.0, 0.0, "%.2f");
+    recordWidget(ui, "set_scale.distance");
+    const bool valid = limits::kCalibrationDistanceM.contains(tool.distance_m);
+    if (!valid) {
+        ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "must be %s",
+                           limits::kCalibrationDistanceM.text().c_str());
+    }
+    // Enter applies, as the button does.
+    const bool enter = ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter), false);
+    const bool apply = ImGui::Button("Apply", ImVec2(110, 0)) || enter;
+    recordWidget(ui, "set_scale.apply");
+    ImGui::SameLine();
+    const bool cancel = ImGui::Button("Cancel", ImVec2(110, 0));
+    if ((apply && valid) || cancel) {
+        if (apply) {
+            Calibration c = doc.scene().site.calibration;
+            // The two clicks as image pixels under the old calibration; the
+            // origin pixel stays where it was.
+            const Vec2 a_px = image_pixel_from_world(c, tool.a_m);
+            const Vec2 b_px = image_pixel_from_world(c, tool.b_m);
+            const bool on_image = limits::kPixel.contains(a_px.x_m) && limits::kPixel.contains(a_px.y_m) &&
+                                  limits::kPixel.contains(b_px.x_m) && limits::kPixel.contains(b_px.y_m);
+            if (!on_image) {
+                ui.status = "Set scale: click two points on or near the image";
+            } else if (a_px.x_m != b_px.x_m || a_px.y_m != b_px.y_m) {
+                c.ax_px = a_px.x_m;
+                c.ay_px = a_px.y_m;
+                c.bx_px = b_px.x_m;
+                c.by_px = b_px.y_m;
+                c.distance_m = tool.distance_m;
+                doc.edit(kSitePart, [&](Scene& s) { s.site.calibration = c; });
+                ui.status = "Scale set: " + std::to_string(c.metres_per_pixel()) + " m per image pixel";
+                ui.view_fitted = false;  // the image's extent changed: show it whole
+            }
+        } else {
+            ui.status.clear();
+        }
+        tool = ScaleTool{};
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+}
+
+void beginSetOrigin(CanvasState& ui, FrameTool& tool) {
+    tool = FrameTool{};
+    tool.stage = FrameTool::Stage::Origin;
+    ui.status = "Set origin: click the point that is (0, 0); the layout stays where it is on the site (Esc cancels)";
+}
+
+void beginSetNorth(CanvasState& ui, FrameTool& tool) {
+    tool = FrameTool{};
+    tool.stage = FrameTool::Stage::NorthFrom;
+    ui.status = "Set north: click a point, then a point due (true) north of it (Esc cancels)";
+}
+
+double northFromLineDeg(Vec2 from_m, Vec2 to_m) {
+    const Vec2 d = to_m - from_m;
+    // A bearing: clockwise from the grid's north (+y), towards east (+x).
+    double deg = std::atan2(d.x_m, d.y_m) * 180.0 / kPi;
+    if (deg <= -180.0) deg += 360.0;
+    return deg;
+}
+
+bool frameToolClick(Document& doc, CanvasState& ui, FrameTool& tool, Vec2 world_m) {
+    switch (tool.stage) {
+        case FrameTool::Stage::Off: return false;
+        case FrameTool::Stage::Origin: {
+            bool moved = false;
+            doc.edit(kAllParts, [&](Scene& s) { moved = move_origin(s, world_m); });
+            tool = FrameTool{};
+            if (!moved) {
+                ui.status = "Set origin: the layout would leave the coordinates a project may hold";
+                return true;
+            }
+            // The view keeps showing the same ground.
+            ui.view.setCentre(ui.view.centre() - world_m);
+            char text[120];
+            std::snprintf(text, sizeof text, "Origin set: the point clicked is (0, 0); everything moved by %.2f m east, %.2f m north",
+                          -world_m.x_m, -world_m.y_m);
+            ui.status = text;
+            return true;
+        }
+        case FrameTool::Stage::NorthFrom:
+            tool.from_m = world_m;
+            tool.stage = FrameTool::Stage::NorthTo;
+            ui.status = "Set north: click a point due (true) north of the first";
+            return true;
+        case FrameTool::Stage::NorthTo: {
+            tool.stage = FrameTool::Stage::Off;
+            if (world_m == tool.from_m) {
+                ui.status = "Set north: the two points are one; click two points apart";
+                return true;
+            }
+            const double north_deg = northFromLineDeg(tool.from_m, world_m);
+            doc.edit(kSitePart, [&](Scene& s) { s.site.north_deg = north_deg; });
+            char text[96];
+            std::snprintf(text, sizeof text, "True north set: %.1f\xc2\xb0 on the grid", north_deg);
+            ui.status = text;
+            return true;
+        }
+    }
+    return false;
+}
+
+void drawFrameTool(ImDrawList* draw, CanvasState& ui, FrameTool& tool) {
+    if (tool.stage == FrameTool::Stage::Off) return;
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) {
+        tool = FrameTool{};
+        ui.status.clear();
+        return;
+    }
+    if (tool.stage != FrameTool::Stage::NorthTo) return;
+    const View& view = ui.view;
+    const ImVec2 a = view.worldToScreen(tool.from_m);
+    const ImVec2 b = ImGui::GetIO().MousePos;
+    draw->AddLine(a, b, colours::kHalo, 5.0f);
+    draw->AddLine(a, b, IM_COL32(255, 235, 80, 255), 2.5f);
+    draw->AddCircleFilled(a, 5.0f, IM_COL32(255, 235, 80, 255));
+    char text[64];
+    std::snprintf(text, sizeof text, "north at %.1f\xc2\xb0 on the grid",
+                  northFromLineDeg(tool.from_m, view.screenToWorld(b)));
+    drawLabel(draw, ImVec2(b.x + 12.0f, b.y + 10.0f), IM_COL32(255, 235, 80, 255), text);
+}
+
+}  // namespace haulpath::ui

@@ -1,0 +1,51 @@
+#pragma once
+// What is worked out from the document and kept until it changes, in one home
+// beside it, keyed by the document's revision: the routes' swept envelopes and
+// their fills, each barrier's fill, and the sensitivity cases. Panels and the
+// canvas ask here; none works these out on its own, and nothing compares
+// scenes to tell whether they are fresh.
+#include <cstdint>
+#include <vector>
+
+#include "document/document.h"
+#include "haulpath/geom/trapezoids.h"
+#include "haulpath/scene/envelopes.h"
+#include "haulpath/scene/sensitivity.h"
+
+namespace haulpath::ui {
+
+// The envelopes of one solution, with their fills as convex pieces.
+struct EnvelopeSet {
+    std::vector<RouteEnvelopes> routes;
+    std::vector<std::vector<Trapezoid>> turntable_fill;  // per route
+    std::vector<std::vector<Trapezoid>> reverse_fill;
+};
+
+// The sensitivity cases and whether the document has changed since.
+struct SensitivityCases {
+    std::vector<SensitivityGroup> groups;
+    bool worked_out = false;  // false before the first time
+    bool stale = false;       // the document changed since they were worked out
+};
+
+class Derived {
+public:
+    const EnvelopeSet& envelopes(Document& doc);
+    // Each barrier of the scene as convex pieces, in the scene's order.
+    const std::vector<std::vector<Trapezoid>>& barrierFills(const Document& doc);
+    // The sensitivity solves the whole site some twenty times: it is worked
+    // out again only when `may_work` (the user is not mid-drag); until then
+    // the last cases are given, marked stale.
+    const SensitivityCases& sensitivity(const Document& doc, bool may_work);
+
+private:
+    static constexpr std::uint64_t kNever = ~std::uint64_t{0};
+    EnvelopeSet envelopes_;
+    std::uint64_t envelopes_revision_ = kNever;
+    std::vector<std::vector<Trapezoid>> barrier_fills_;
+    std::uint64_t barrier_fills_revision_ = kNever;
+    SensitivityCases sensitivity_;
+    std::uint64_t sensitivity_revision_ = kNever;
+};
+
+}  // namespace haulpath::ui

@@ -1,0 +1,163 @@
+#include "files/barrier_import_dialog.h"
+
+#include <imgui.h>
+
+#include <filesystem>
+
+#include "haulpath/io/dxf_outlines.h"
+#include "haulpath/scene/ignored_entities.h"
+
+namespace haulpath::ui {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kImportName = "Import barriers###barrier_import";
+
+// The layers a drawing's outlines and problems lie on, each once (any case), in
+// the order the drawing first uses them.
+std::vector<std::string> drawingLayers(const CadOutlines& outlines) {
+    std::vector<std::string> layers;
+    const auto add = [&](const std::string& layer) {
+        for (const std::string& known : layers)
+            if (same_layer(known, layer)) return;
+        layers.push_back(layer);
+    };
+    for (const CadOutline& outline : outlines.outlines) add(outline.source.layer);
+    for (const CadProblem& problem : outlines.problems) add(problem.source.layer);
+    return layers;
+}
+
+// The entities a drawing holds that are not outlines, on every layer.
+std::size_t otherEntities(const CadOutlines& outlines) {
+    std::size_t count = outlines.ignored_unsorted;
+    for (const CadIgnored& group : outlines.ignored) count += group.count;
+    return count;
+}
+
+// What the Messages say of an import, whether it was done or refused: a
+// refusal ("no closed outline to import") is often explained by them.
+void warnOfImport(AppState& state, const std::string& name, const std::vector<CadProblem>& problems,
+                  const std::vector<std::string>& notes) {
+    for (const CadProblem& problem : problems) state.files.warnings.push_back(name + ": " + problem.text());
+    for (const std::string& note : notes) state.files.warnings.push_back(name + ": " + note);
+}
+
+}  // namespace
+
+bool beginBarrierImport(AppState& state, const std::string& path) {
+    try {
+        CadOutlines outlines = read_dxf_outlines(path);
+        BarrierImportChoice& choice = state.files.barrier_import;
+        choice = BarrierImportChoice{};
+        choice.layers = drawingLayers(outlines);
+        if (choice.layers.empty()) {
+            warnOfImport(state, fs::path(path).filename().string(), {}, ignored_entity_notes(outlines, {}).lines);
+            state.files.error = path + ": no closed outline to import";
+            return false;
+        }
+        choice.path = path;
+        choice.outlines = std::move(outlines);
+        choice.open = true;
+        return true;
+    } catch (const std::exception& error) {
+        state.files.error = error.what();
+    }
+    return false;
+}
+
+bool applyBarrierImport(AppState& state, const std::string& path, const CadOutlines& outlines,
+                        const BarrierImportOptions& options) {
+    // Worked on a copy, so a refused import leaves the scene and the history alone.
+    Scene imported = state.doc.scene();
+    BarrierImportSummary summary;
+    const std::string name = fs::path(path).filename().string();
+    try {
+        summary = import_barriers(imported, outlines, options);
+    } catch (const BarrierImportError& error) {
+        std::vector<CadProblem> problems;
+        for (const CadProblem& problem : outlines.problems)
+            if (import_reads_layer(options, problem.source.layer)) problems.push_back(problem);
+        warnOfImport(state, name, problems, ignored_entity_notes(outlines, options).lines);
+        state.files.error = path + ": " + error.what();
+        return false;
+    }
+    state.doc.edit(kBarriersPart | kSitePart, [&](Scene& scene) {
+        scene.barriers = imported.barriers;
+        scene.site.boundary = imported.site.boundary;
+    });
+    warnOfImport(state, name, summary.problems, summary.notes);
+    std::string said = "Imported " + std::to_string(summary.barriers_added) +
+                       (summary.barriers_added == 1 ? " barrier" : " barriers");
+    if (summary.barriers_replaced > 0) said += " (replacing " + std::to_string(summary.barriers_replaced) + ")";
+    if (summary.boundary_set) said += " and the boundary";
+    said += " from " + name;
+    std::vector<std::string> told;
+    if (!summary.problems.empty()) told.push_back(std::to_string(summary.problems.size()) + " left out");
+    if (summary.entities_not_read > 0)
+        told.push_back(std::to_string(summary.entities_not_read) +
+                       (summary.entities_not_read == 1 ? " other entity not read" : " other entities not read"));
+    if (!told.empty()) said += "; " + told[0] + (told.size() > 1 ? ", " + told[1] : "") + ", see Messages";
+    state.ui.status = said;
+    return true;
+}
+
+bool importBarriers(AppState& state, const std::string& path, const BarrierImportOptions& options) {
+    try {
+        return applyBarrierImport(state, path, read_dxf_outlines(path), options);
+    } catch (const DxfError& error) {
+        state.files.error = error.what();
+    }
+    return false;
+}
+
+// The chooser after File > Import barriers: which layer gives the barriers
+// (all but the boundary's by default) and which the boundary (none by default).
+void drawBarrierImportChoice(AppState& state) {
+    const ImVec2 centre(0.5f * ImGui::GetIO().DisplaySize.x, 0.5f * ImGui::GetIO().DisplaySize.y);
+    BarrierImportChoice& choice = state.files.barrier_import;
+    if (choice.open && !ImGui::IsPopupOpen(kImportName)) ImGui::OpenPopup(kImportName);
+    ImGui::SetNextWindowPos(centre, ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+    if (!ImGui::BeginPopupModal(kImportName, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+    ImGui::Text("%s: %zu closed outlines, %zu with problems, %zu other entities",
+                fs::path(choice.path).filename().string().c_str(), choice.outlines.outlines.size(),
+                choice.outlines.problems.size(), otherEntities(choice.outlines));
+    const auto layerCombo = [&](const char* label, const char* none, int& chosen) {
+        const std::string shown = chosen == 0 ? none : choice.layers[static_cast<std::size_t>(chosen - 1)];
+        ImGui::SetNextItemWidth(ImGui::GetFontSize() * 18.0f);
+        if (!ImGui::BeginCombo(label, shown.c_str())) return;
+        if (ImGui::Selectable(none, chosen == 0)) chosen = 0;
+        for (std::size_t i = 0; i < choice.layers.size(); ++i) {
+            const int index = static_cast<int>(i) + 1;
+            if (ImGui::Selectable(choice.layers[i].c_str(), chosen == index)) chosen = index;
+        }
+        ImGui::EndCombo();
+    };
+    layerCombo("Barriers from", "every layer but the boundary's", choice.barrier_layer);
+    layerCombo("Boundary from", "no layer (keep the boundary)", choice.boundary_layer);
+    const bool same = choice.barrier_layer != 0 && choice.barrier_layer == choice.boundary_layer;
+    if (same) ImGui::TextColored(ImVec4(1.0f, 0.5f, 0.45f, 1.0f), "One layer cannot give both.");
+    ImGui::Spacing();
+    const auto close = [&] {
+        choice = BarrierImportChoice{};
+        ImGui::CloseCurrentPopup();
+    };
+    ImGui::BeginDisabled(same);
+    if (ImGui::Button("Import", ImVec2(110, 0))) {
+        BarrierImportOptions options;
+        if (choice.barrier_layer != 0) options.barrier_layer = choice.layers[static_cast<std::size_t>(choice.barrier_layer - 1)];
+        if (choice.boundary_layer != 0)
+            options.boundary_layer = choice.layers[static_cast<std::size_t>(choice.boundary_layer - 1)];
+        const std::string path = choice.path;
+        const CadOutlines outlines = std::move(choice.outlines);
+        close();
+        applyBarrierImport(state, path, outlines, options);
+    }
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel", ImVec2(110, 0))) close();
+    ImGui::EndPopup();
+}
+
+}  // namespace haulpath::ui

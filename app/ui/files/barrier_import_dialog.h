@@ -1,0 +1,24 @@
+#pragma once
+// File > Import barriers: the drawing read, the layers chosen in a dialog, and
+// its outlines taken into the scene as one undo step.
+#include <string>
+
+#include "haulpath/scene/barrier_import.h"
+#include "state/app_state.h"
+
+namespace haulpath::ui {
+
+// Reads the drawing and asks which layers give the barriers and the boundary;
+// on an unreadable drawing shows its error.
+bool beginBarrierImport(AppState& state, const std::string& path);
+// Reads the drawing at `path` and takes its outlines into the scene as one
+// undo step; on an error shows it and changes nothing. Problems with single
+// outlines go to the messages.
+bool importBarriers(AppState& state, const std::string& path, const BarrierImportOptions& options);
+bool applyBarrierImport(AppState& state, const std::string& path, const CadOutlines& outlines,
+                        const BarrierImportOptions& options);
+
+// The layer chooser while it is open; call once a frame.
+void drawBarrierImportChoice(AppState& state);
+
+}  // namespace haulpath::ui

@@ -1,0 +1,148 @@
+#include "files/image_export.h"
+
+#include <fcntl.h>
+#include <imgui.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "files/exports.h"
+#include "files/project_files.h"
+#include "haulpath/io/atomic_file.h"
+#include "haulpath/io/image_path.h"
+#include "haulpath/io/project_file.h"
+#include "haulpath/report/html_report.h"
+
+extern char** environ;
+
+namespace haulpath::ui {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// A file of its own in the temporary folder, removed when it goes.
+struct TempFile {
+    std::string path;
+    explicit TempFile(const std::string& suffix) {
+        std::string pattern = (fs::temp_directory_path() / ("haulpath_XXXXXX" + suffix)).string();
+        const int fd = ::mkstemps(pattern.data(), static_cast<int>(suffix.size()));
+        if (fd >= 0) {
+            ::close(fd);
+            path = pattern;
+        }
+    }
+    ~TempFile() {
+        std::error_code ignored;
+        if (!path.empty()) fs::remove(path, ignored);
+    }
+    TempFile(const TempFile&) = delete;
+    TempFile& operator=(const TempFile&) = delete;
+};
+
+std::string variantWord(VariantShown shown) {
+    return shown == VariantShown::Both ? "both" : shown == VariantShown::Turntable ? "turntable" : "reverse";
+}
+
+}  // namespace
+
+int runProgram(const std::vector<std::string>& argv, std::string& output) {
+    TempFile log(".log");
+    if (log.path.empty()) return -1;
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.path.c_str(), O_WRONLY | O_TRUNC, 0);
+    posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+    std::vector<char*> args;
+    for (const std::string& arg : argv) args.push_back(const_cast<char*>(arg.c_str()));
+    args.push_back(nullptr);
+    pid_t pid = 0;
+    const int started = posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (started != 0) return -1;
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0) {
+        if (errno != EINTR) return -1;
+    }
+    std::ifstream in(log.path);
+    output.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+bool exportImage(AppState& state, const std::string& path) {
+    if (!state.doc.path.empty() && same_file(path, state.doc.path)) {
+        state.files.error = path + ": cannot write: it is the project file";
+        return false;
+    }
+    if (state.cli_path.empty()) {
+        state.files.error = path + ": cannot draw it: haulpath-cli was not found beside the app";
+        return false;
+    }
+    // The scene as it is now, with its image found from wherever the copy lies.
+    Scene scene = state.doc.scene();
+    scene.site.image = resolve_image_path(scene.site.image, projectDirectory(state));
+    TempFile project(".json");
+    if (project.path.empty()) {
+        state.files.error = path + ": cannot write: no temporary file for the scene";
+        return false;
+    }
+    try {
+        save_project(scene, project.path);
+    } catch (const std::exception& error) {
+        state.files.error = path + ": cannot write: " + error.what();
+        return false;
+    }
+    const ImageExport& options = state.ui.image_export;
+    const std::string size = std::to_string(options.size_px[0]) + "x" + std::to_string(options.size_px[1]);
+    std::vector<std::string> argv = {state.cli_path, "render", project.path, "-o", path, "--size", size,
+                                     "--view", options.whole_window ? "app" : "canvas",
+                                     "--variant", variantWord(state.ui.variant)};
+    if (!state.ui.selected_route.empty())
+        argv.insert(argv.end(), {"--select", state.ui.selected_route.pair + "->" + state.ui.selected_route.dump});
+    if (options.as_on_screen) {
+        // Exact decimal forms, so the image shows just what the canvas does.
+        char centre[64], scale[32];
+        const Vec2 c = state.ui.view.centre();
+        std::snprintf(centre, sizeof centre, "%.17g,%.17g", c.x_m, c.y_m);
+        std::snprintf(scale, sizeof scale, "%.17g", state.ui.view.pixelsPerMetre());
+        argv.insert(argv.end(), {"--centre", centre, "--scale", scale});
+    }
+    std::string output;
+    const int code = runProgram(argv, output);
+    if (code != 0) {
+        while (!output.empty() && (output.back() == '\n' || output.back() == '\r')) output.pop_back();
+        state.files.error = path + ": the image was not drawn" + (output.empty() ? "" : ": " + output);
+        return false;
+    }
+    state.ui.status = "Exported " + path + " (" + size + ")";
+    return true;
+}
+
+bool printReport(AppState& state) {
+    // Kept after the app closes: the browser reads it when it gets to it.
+    const fs::path page = fs::temp_directory_path() / ("haulpath-report-" + std::to_string(::getpid()) + ".html");
+    try {
+        write_file_atomically(page.string(), exportedReport(state), "write");
+    } catch (const std::exception& error) {
+        state.files.error = error.what();
+        return false;
+    }
+    std::string output;
+    if (runProgram({state.browser_opener, page.string()}, output) != 0) {
+        state.files.error = "The report is at " + page.string() +
+                            ": open it in a browser to print it (no desktop browser could be started)";
+        return false;
+    }
+    state.ui.status = "The report is open in the browser: print it from there (" + page.string() + ")";
+    return true;
+}
+
+}  // namespace haulpath::ui

@@ -1,0 +1,30 @@
+#pragma once
+// File > Export > image, and File > Print report: pictures and pages the app
+// hands to programs outside it. The image is drawn by `haulpath-cli render`
+// (the off-screen shell, the same UI code) from the scene as it is now, at the
+// size the user chose; the report opens in the desktop's browser, which
+// prints it.
+#include <string>
+#include <vector>
+
+#include "state/app_state.h"
+
+namespace haulpath::ui {
+
+// The sides an exported image may have, in pixels: what `haulpath-cli render
+// --size` accepts.
+constexpr int kMinImagePx = 64;
+constexpr int kMaxImagePx = 8192;
+
+// Writes the image the user asked for (state.ui.image_export) to `path`: true
+// when the renderer wrote it; the reason goes to the error dialog otherwise.
+bool exportImage(AppState& state, const std::string& path);
+
+// Writes the client report to a temporary file and opens it in the browser.
+bool printReport(AppState& state);
+
+// Runs `argv` (argv[0] a path) and waits for it: its exit code, or -1 when
+// it cannot be started. Standard output and error go to `output`.
+int runProgram(const std::vector<std::string>& argv, std::string& output);
+
+}  // namespace haulpath::ui

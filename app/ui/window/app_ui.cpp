@@ -1,0 +1,250 @@
+#include "window/app_ui.h"
+
+#include <imgui.h>
+#include <imgui_internal.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "canvas/tools/measure_tool.h"
+#include "canvas/tools/nudge.h"
+#include "canvas/tools/selection_actions.h"
+#include "files/file_dialogs.h"
+#include "files/project_files.h"
+#include "files/recovery.h"
+#include "haulpath/io/image_path.h"
+#include "menus/menus.h"
+#include "panels/crossing_actions.h"
+#include "panels/help.h"
+#include "panels/inspector.h"
+#include "panels/parameters_panel.h"
+#include "panels/results_table.h"
+#include "panels/sensitivity_panel.h"
+#include "panels/site_canvas.h"
+#include "panels/speed_profile.h"
+#include "panels/toolbar.h"
+#include "widgets/keys.h"
+
+namespace haulpath::ui {
+
+namespace {
+
+constexpr ImGuiWindowFlags kPanelFlags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                         ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
+                                         ImGuiWindowFlags_NoBringToFrontOnFocus;
+
+void placeNextWindow(float x, float y, float w, float h) {
+    ImGui::SetNextWindowPos(ImVec2(x, y), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(w, h), ImGuiCond_Always);
+}
+
+void handleEditShortcuts(AppState& state) {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (io.WantTextInput || ImGui::IsAnyItemActive()) return;
+    if (io.KeyCtrl && ImGui::IsKeyPressed(keys::kZ)) {
+        if (io.KeyShift) {
+            state.doc.redo();
+        } else {
+            state.doc.undo();
+        }
+    }
+    if (io.KeyCtrl && ImGui::IsKeyPressed(keys::kY)) state.doc.redo();
+    if (ImGui::IsKeyPressed(keys::kDelete, false) && state.ui.selection.kind != ItemKind::None) {
+        deleteSelection(state.doc, state.ui);
+    }
+    if (io.KeyCtrl && ImGui::IsKeyPressed(keys::kD, false)) duplicateSelection(state.doc, state.ui);
+    if (ImGui::IsKeyPressed(keys::kHome, false)) fitSite(state);
+    if (!io.KeyCtrl && ImGui::IsKeyPressed(keys::kM, false)) toggleMeasure(state.ui, state.ui.measure);
+    if (!io.KeyCtrl && ImGui::IsKeyPressed(keys::kF, false) && !zoomToSelection(state))
+        state.ui.status = "Select something to zoom to (F); Home fits the whole site.";
+}
+
+void drawWarnings(AppState& state) {
+    if (state.files.warnings.empty() && state.site_image.notice.empty()) return;
+    if (ImGui::CollapsingHeader("Messages", ImGuiTreeNodeFlags_DefaultOpen)) {
+        for (const auto& warning : state.files.warnings) ImGui::TextWrapped("warning: %s", warning.c_str());
+        if (!state.site_image.notice.empty()) ImGui::TextWrapped("%s", state.site_image.notice.c_str());
+        if (ImGui::SmallButton("Dismiss")) {
+            state.files.warnings.clear();
+            state.site_image.notice.clear();
+        }
+    }
+}
+
+}  // namespace
+
+Layout computeLayout(ImVec2 display_px, float menu_h, const Settings& settings) {
+    Layout layout;
+    layout.menu_h = menu_h;
+    // Bounds that always hold (max never below min) however small the window.
+    const auto fit = [](float value, float lo, float hi) { return std::clamp(value, lo, std::max(lo, hi)); };
+    const float side_w = settings.side_panel_width_px > 0 ? static_cast<float>(settings.side_panel_width_px)
+                                                          : std::clamp(display_px.x * 0.25f, 260.0f, 440.0f);
+    layout.side_w = std::floor(fit(side_w, kMinSideW, display_px.x - kMinCanvasW));
+    const float bottom_h = settings.bottom_panel_height_px > 0 ? static_cast<float>(settings.bottom_panel_height_px)
+                                                               : std::clamp(display_px.y * 0.28f, 150.0f, 320.0f);
+    layout.bottom_h = std::floor(fit(bottom_h, kMinBottomH, display_px.y - menu_h - kMinCanvasH));
+    const float results_w =
+        settings.results_width_px > 0 ? static_cast<float>(settings.results_width_px) : display_px.x * 0.62f;
+    layout.results_w = std::floor(fit(results_w, kMinResultsW, display_px.x - kMinSpeedW));
+    return layout;
+}
+
+namespace {
+
+// A border between panels the user drags to resize them: a thin window over
+// the border, so that the panels under it do not take the drag. `horizontal`:
+// the border runs left to right and moves up and down.
+void splitter(const char* id, ImVec2 min, ImVec2 size, bool horizontal, int& setting_px, float current_px,
+              float direction, UiState& ui) {
+    constexpr ImGuiWindowFlags kFlags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoBackground |
+                                        ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
+                                        ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove;
+    ImGui::SetNextWindowPos(min, ImGuiCond_Always);
+    ImGui::SetNextWindowSize(size, ImGuiCond_Always);
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0.0f, 0.0f));
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowMinSize, ImVec2(1.0f, 1.0f));
+    if (ImGui::Begin(id, nullptr, kFlags)) {
+        ImGui::SetCursorScreenPos(min);
+        ImGui::InvisibleButton("border", size);
+        recordWidget(ui, id);
+        const bool hot = ImGui::IsItemHovered() || ImGui::IsItemActive();
+        if (hot) ImGui::SetMouseCursor(horizontal ? ImGuiMouseCursor_ResizeNS : ImGuiMouseCursor_ResizeEW);
+        if (ImGui::IsItemActive()) {
+            const ImVec2 delta = ImGui::GetIO().MouseDelta;
+            const float moved_px = horizontal ? delta.y : delta.x;
+            if (moved_px != 0.0f) setting_px = std::max(1, static_cast<int>(std::lround(current_px + direction * moved_px)));
+        }
+        if (hot) {
+            ImGui::GetWindowDrawList()->AddRectFilled(min, ImVec2(min.x + size.x, min.y + size.y),
+                                                      ImGui::GetColorU32(ImGuiCol_SeparatorHovered));
+        }
+    }
+    ImGui::End();
+    ImGui::PopStyleVar(2);
+}
+
+}  // namespace
+
+void initApp(AppState& state, const std::string& project_path, const std::string& config_dir) {
+    state.config_dir = config_dir;
+    state.settings = loadSettings(config_dir);
+    state.ui.show_grid = state.settings.show_grid;
+    state.ui.show_arrows = state.settings.show_arrows;
+    state.ui.show_route_numbers = state.settings.show_route_numbers;
+    state.ui.variant = static_cast<VariantShown>(state.settings.variant_shown);
+    const std::string path = project_path.empty() ? state.demo_project_path : project_path;
+    if (path.empty() || !openProject(state, path)) newProject(state);
+    state.ui.recovery_offered = recoveryAvailable(state);
+}
+
+void shutdownApp(AppState& state, int window_width_px, int window_height_px) {
+    state.settings.window_width_px = window_width_px;
+    state.settings.window_height_px = window_height_px;
+    state.settings.show_grid = state.ui.show_grid;
+    state.settings.show_arrows = state.ui.show_arrows;
+    state.settings.show_route_numbers = state.ui.show_route_numbers;
+    state.settings.variant_shown = static_cast<int>(state.ui.variant);
+    // No window is left to show it in: the terminal is the one place to say.
+    std::string error;
+    if (!state.config_dir.empty() && !saveSettings(state.settings, state.config_dir, &error))
+        std::fprintf(stderr, "haulpath: settings not saved: %s\n", error.c_str());
+    if (!state.doc.dirty()) clearRecovery(state);
+    releaseTextures(state);
+}
+
+void releaseTextures(AppState& state) {
+    releaseSiteImage(state.site_image, state.textures);
+    releaseTexture(state.hatch_pattern, state.textures);
+}
+
+void drawApp(AppState& state) {
+    handleDroppedFiles(state);
+    syncSiteImage(state.site_image, resolve_image_path(state.doc.scene().site.image, project_directory(state.doc.path)),
+                  state.textures);
+    handleEditShortcuts(state);
+    handleNudgeKeys(state.doc, state.ui);
+    handleFileShortcuts(state);
+
+    float menu_h = 0.0f;
+    if (ImGui::BeginMainMenuBar()) {
+        drawMenus(state);
+        menu_h = ImGui::GetWindowSize().y;
+        ImGui::EndMainMenuBar();
+    }
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    const Layout layout = computeLayout(display, menu_h, state.settings);
+    const float canvas_w = display.x - layout.side_w;
+    const float top_h = display.y - menu_h - layout.bottom_h;
+
+    placeNextWindow(0.0f, menu_h, canvas_w, top_h);
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0.0f, 0.0f));
+    // No background: the shell's clear colour is the canvas's (colours::kClearRgba).
+    if (ImGui::Begin("Site", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar |
+                                          ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoBackground)) {
+        ImGui::SetCursorPos(ImVec2(8.0f, 6.0f));
+        ImGui::BeginGroup();
+        drawToolbar(state);
+        ImGui::EndGroup();
+        ImGui::SetCursorPos(ImVec2(0.0f, ImGui::GetCursorPosY() + 4.0f));
+        drawCanvas(state);
+    }
+    ImGui::End();
+    ImGui::PopStyleVar();
+
+    placeNextWindow(canvas_w, menu_h, layout.side_w, top_h);
+    if (ImGui::Begin("Details", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar)) {
+        drawWarnings(state);
+        if (ImGui::BeginTabBar("side")) {
+            if (ImGui::BeginTabItem("Inspector")) {
+                drawInspector(state);
+                ImGui::EndTabItem();
+            }
+            const bool parameters = ImGui::BeginTabItem("Parameters");
+            recordWidget(state.ui, "tab.parameters");
+            if (parameters) {
+                drawParametersPanel(state);
+                ImGui::EndTabItem();
+            }
+            const bool sensitivity = ImGui::BeginTabItem("Sensitivity");
+            recordWidget(state.ui, "tab.sensitivity");
+            if (sensitivity) {
+                drawSensitivityPanel(state);
+                ImGui::EndTabItem();
+            }
+            ImGui::EndTabBar();
+        }
+    }
+    ImGui::End();
+
+    placeNextWindow(0.0f, menu_h + top_h, layout.results_w, layout.bottom_h);
+    if (ImGui::Begin("Results per trip  (saving = reversing - turntable)", nullptr, kPanelFlags)) {
+        drawResultsTable(state);
+    }
+    ImGui::End();
+
+    placeNextWindow(layout.results_w, menu_h + top_h, display.x - layout.results_w, layout.bottom_h);
+    if (ImGui::Begin("Speed against time", nullptr, kPanelFlags | ImGuiWindowFlags_NoScrollbar)) drawSpeedProfile(state);
+    ImGui::End();
+
+    // The borders, over the panels; drawn after them so they take the drag.
+    constexpr float kGripPx = 6.0f;
+    splitter("##border.side", ImVec2(canvas_w - 0.5f * kGripPx, menu_h), ImVec2(kGripPx, top_h), false,
+             state.settings.side_panel_width_px, layout.side_w, -1.0f, state.ui);
+    splitter("##border.bottom", ImVec2(0.0f, menu_h + top_h - 0.5f * kGripPx), ImVec2(display.x, kGripPx), true,
+             state.settings.bottom_panel_height_px, layout.bottom_h, -1.0f, state.ui);
+    splitter("##border.results", ImVec2(layout.results_w - 0.5f * kGripPx, menu_h + top_h + kGripPx),
+             ImVec2(kGripPx, layout.bottom_h - kGripPx), false, state.settings.results_width_px, layout.results_w,
+             1.0f, state.ui);
+
+    drawReductionWindow(state);
+    drawHelpWindows(state);
+    drawFileDialogs(state);
+    drawRecoveryOffer(state);
+
+    state.doc.endFrame(ImGui::GetActiveID());
+    updateRecovery(state, ImGui::GetTime());
+}
+
+}  // namespace haulpath::ui
