@@ -332,7 +332,7 @@ std::string parse_centre(const std::string& text) {
 }
 
 // --scale in pixels per metre, as far as the app zooms either way
-// (app/ui/view.h, kMinPixelsPerMetre and kMaxPixelsPerMetre).
+// (app/ui/canvas/view.h, kMinPixelsPerMetre and kMaxPixelsPerMetre).
 std::string parse_scale(const std::string& text) {
     double value = 0.0;
     if (!parse_number(text, value) || value < 0.01 || value > 200.0)

@@ -2,8 +2,8 @@ add_executable(haulpath_bench bench_dubins.cpp bench_solve.cpp bench_approach.cp
 target_link_libraries(haulpath_bench PRIVATE haulpath::core benchmark::benchmark_main haulpath_warnings)
 target_compile_definitions(haulpath_bench PRIVATE HAULPATH_DEMO_PROJECT="${PROJECT_SOURCE_DIR}/assets/demo/demo.json"
   HAULPATH_PLANNING_SCENE="${PROJECT_SOURCE_DIR}/tests/data/planning/crusher_pad.json")
-# tests/planning_scene.h loads the planning scenes for bench_planner.cpp.
-target_include_directories(haulpath_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+# tests/support/planning_scene.h loads the planning scenes for bench_planner.cpp.
+target_include_directories(haulpath_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 if(TARGET haulpath_ompl)
   target_link_libraries(haulpath_bench PRIVATE haulpath_ompl)
   target_compile_definitions(haulpath_bench PRIVATE HAULPATH_HAVE_OMPL=1)

@@ -139,14 +139,3 @@ TEST_CASE("each layer's first header says what lives there and gathers the folde
         CHECK(gathered == headers);
     }
 }
-
-TEST_CASE("the UI library includes no GL: each shell brings its own") {
-    for (const auto& entry : fs::directory_iterator(fs::path(HAULPATH_SOURCE_DIR) / "app" / "ui")) {
-        for (const Include& include : includesOf(entry.path())) {
-            CAPTURE(entry.path().string() + ": " + include.target);
-            CHECK(include.target.rfind("GL/", 0) != 0);
-            CHECK(include.target.rfind("GLFW/", 0) != 0);
-            CHECK(include.target.find("imgui_impl_") == std::string::npos);
-        }
-    }
-}

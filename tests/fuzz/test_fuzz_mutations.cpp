@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "fuzz/project_pipeline.h"
+#include "project_pipeline.h"
 
 namespace fs = std::filesystem;
 using haulpath::fuzz::PipelineOptions;
@@ -189,24 +189,33 @@ void shard(int index, long inputs) {
     CHECK(run.loaded > inputs / 20);  // the mutations reach past the loader too
 }
 
-}  // namespace
-
-TEST_CASE("every corpus file, and each of its numbers replaced by each extreme value") {
+// Every corpus file, and each of its numbers replaced by each extreme value:
+// the inputs numbered from 0 in that order, those of one residue mod 4 a shard.
+void extremesShard(int index) {
     Run run;
-    long index = 0;
+    long input = 0;
+    const auto mine = [&] { return input++ % 4 == index - 1; };
     for (const std::string& text : corpus()) {
-        feed(run, text, index++);
+        if (mine()) feed(run, text, input - 1);
         const auto spans = number_spans(text);
         for (std::size_t s = 0; s < spans.size(); ++s) {
             for (const std::string& extreme : kExtremes) {
-                const std::string mutated =
-                    text.substr(0, spans[s].first) + extreme + text.substr(spans[s].second);
-                feed(run, mutated, index++);
+                if (!mine()) continue;
+                feed(run, text.substr(0, spans[s].first) + extreme + text.substr(spans[s].second), input - 1);
             }
         }
     }
     report(run);
+    CHECK(run.inputs > 0);
 }
+
+}  // namespace
+
+// The sweep in four shards, which ctest runs side by side.
+TEST_CASE("every corpus file, and each of its numbers replaced by each extreme value, shard 1 of 4") { extremesShard(1); }
+TEST_CASE("every corpus file, and each of its numbers replaced by each extreme value, shard 2 of 4") { extremesShard(2); }
+TEST_CASE("every corpus file, and each of its numbers replaced by each extreme value, shard 3 of 4") { extremesShard(3); }
+TEST_CASE("every corpus file, and each of its numbers replaced by each extreme value, shard 4 of 4") { extremesShard(4); }
 
 // 100,000 mutations in four shards, which ctest runs side by side.
 TEST_CASE("mutations, shard 1 of 4") { shard(1, 25000); }

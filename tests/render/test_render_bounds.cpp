@@ -8,10 +8,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "colours.h"
+#include "widgets/colours.h"
 #include "offscreen_app.h"
 #include "render_support.h"
-#include "view.h"
+#include "canvas/view.h"
 
 namespace {
 

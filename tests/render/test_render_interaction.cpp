@@ -6,9 +6,10 @@
 
 #include <cmath>
 
-#include "calibration_tools.h"
-#include "canvas.h"
-#include "colours.h"
+#include "canvas/tools/calibration_tools.h"
+#include "document/route_colours.h"
+#include "panels/site_canvas.h"
+#include "widgets/colours.h"
 #include "render_support.h"
 
 namespace {
@@ -33,7 +34,7 @@ void checkFrameShowsSolution(UiHarness& h, const Rgba8Image& image) {
     const auto overlay = haulpath::test::canvasOverlayMarks(view, state.doc.solution().routes.size());
     marks.insert(marks.end(), overlay.begin(), overlay.end());
     std::vector<ImU32> colours;
-    for (int index : ui::routeColourIndices(state.ui, state.doc.solution())) colours.push_back(ui::colours::route(index));
+    for (int index : ui::routeColourIndices(state.ui.route_colours, state.doc.solution())) colours.push_back(ui::colours::route(index));
     const ImVec2 end(view.origin().x + view.size().x, view.origin().y + view.size().y);
     const auto checks = haulpath::test::checkRouteColours(image, view, state.doc.solution(), colours, state.ui.variant, marks,
                                                           view.origin(), end);
@@ -147,7 +148,7 @@ TEST_CASE("setting the scale with two clicks redraws the site image at its new s
     REQUIRE(h.state.site_image.texture != nullptr);
     const haulpath::Calibration before = h.state.doc.scene().site.calibration;
     const haulpath::Solution solution_before = h.state.doc.solution();
-    ui::beginSetScale(h.state);
+    ui::beginSetScale(h.state.ui, h.state.ui.scale_tool);
     // Two clicks on open ground in the image, clear of every handle and path.
     // On whole pixels, as ImGui floors the cursor position.
     const ImVec2 a_px = h.state.ui.view.worldToScreen({40.0, 95.0});

@@ -13,7 +13,7 @@
 #include <string>
 
 #include "cli_runner.h"
-#include "document.h"
+#include "document/document.h"
 #include "haulpath/io/project_file.h"
 #include "offscreen_app.h"
 #include "render_support.h"

@@ -6,8 +6,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "canvas.h"
-#include "colours.h"
+#include "document/route_colours.h"
+#include "panels/site_canvas.h"
+#include "widgets/colours.h"
 #include "offscreen_app.h"
 #include "render_support.h"
 #include "test_scenes.h"
@@ -23,7 +24,7 @@ std::string demoPath() { return std::string(HAULPATH_ASSETS_DIR) + "/demo/demo.j
 
 std::vector<ImU32> routeColours(ui::AppState& state) {
     std::vector<ImU32> colours;
-    for (int index : ui::routeColourIndices(state.ui, state.doc.solution())) colours.push_back(ui::colours::route(index));
+    for (int index : ui::routeColourIndices(state.ui.route_colours, state.doc.solution())) colours.push_back(ui::colours::route(index));
     return colours;
 }
 

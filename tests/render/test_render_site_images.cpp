@@ -16,11 +16,11 @@
 #include <string>
 
 #include "cli_runner.h"
-#include "colours.h"
+#include "widgets/colours.h"
 #include "haulpath/io/image_pixels.h"
 #include "haulpath/io/project_file.h"
 #include "render_support.h"
-#include "site_image.h"
+#include "canvas/site_image.h"
 #include "test_images.h"
 
 namespace {
@@ -65,7 +65,7 @@ std::string writeProject(const TempDir& dir, const std::string& image, int width
 
 ImU32 rgb(int r, int g, int b) { return IM_COL32(r, g, b, 255); }
 
-// The colours of tests/test_images.h's quadrants.
+// The colours of tests/support/test_images.h's quadrants.
 const ImU32 kTopLeft = rgb(200, 60, 50), kTopRight = rgb(60, 170, 70), kBottomLeft = rgb(50, 80, 190),
             kBottomRight = rgb(230, 200, 40);
 

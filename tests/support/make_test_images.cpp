@@ -1,4 +1,4 @@
-// Writes the large site images the tests share (tests/test_images.h), once a
+// Writes the large site images the tests share (tests/support/test_images.h), once a
 // run: CTest's fixture runs this before the suites that read them.
 #include <cstdio>
 #include <exception>

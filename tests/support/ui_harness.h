@@ -13,12 +13,12 @@
 #include <vector>
 
 #include "haulpath/io/project_file.h"
-#include "app_ui.h"
-#include "files.h"
-#include "handles.h"
-#include "keys.h"
+#include "window/app_ui.h"
+#include "files/project_files.h"
+#include "canvas/handles.h"
+#include "widgets/keys.h"
 #include "test_scenes.h"
-#include "theme.h"
+#include "widgets/theme.h"
 
 namespace haulpath::test {
 

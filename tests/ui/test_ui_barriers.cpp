@@ -4,7 +4,7 @@
 #include <doctest/doctest.h>
 
 #include "haulpath/scene/outline_edits.h"
-#include "outline_editing.h"
+#include "canvas/tools/outline_editing.h"
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -67,7 +67,7 @@ void doubleClick(UiHarness& h, ImVec2 p) {
 // A square barrier drawn with the tool, 2 x 40 px wide.
 std::vector<ImVec2> drawSquare(UiHarness& h, Vec2 centre_m) {
     const double half_m = h.state.ui.view.metresFromPixels(40.0);
-    ui::beginOutline(h.state, false);
+    ui::beginOutline(h.state.ui, h.state.ui.outline_tool, false);
     h.frame();
     std::vector<ImVec2> corners;
     for (Vec2 c : {Vec2{-1, -1}, Vec2{1, -1}, Vec2{1, 1}, Vec2{-1, 1}}) {
@@ -106,7 +106,7 @@ TEST_CASE("+ Barrier: each click a vertex, a double click closes it, one undo st
 TEST_CASE("the tool: Esc drops the outline, Backspace takes a vertex back, a crossing outline is refused") {
     SmallSite site;
     UiHarness h(site.path);
-    ui::beginOutline(h.state, false);
+    ui::beginOutline(h.state.ui, h.state.ui.outline_tool, false);
     h.frame();
     const Vec2 c = freeSpot(h);
     const double d = h.state.ui.view.metresFromPixels(40.0);
@@ -119,7 +119,7 @@ TEST_CASE("the tool: Esc drops the outline, Backspace takes a vertex back, a cro
     CHECK(h.state.doc.scene().barriers.empty());
 
     // A bow tie: Enter does not close it, and says why.
-    ui::beginOutline(h.state, false);
+    ui::beginOutline(h.state.ui, h.state.ui.outline_tool, false);
     h.frame();
     for (Vec2 p : {Vec2{0, 0}, Vec2{d, d}, Vec2{d, 0}, Vec2{0, d}}) h.click(screen(h, {c.x_m + p.x_m, c.y_m + p.y_m}));
     h.tapKey(keys::kEnter);

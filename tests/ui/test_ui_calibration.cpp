@@ -3,8 +3,8 @@
 
 #include <fstream>
 
-#include "calibration_tools.h"
-#include "measure_tool.h"
+#include "canvas/tools/calibration_tools.h"
+#include "canvas/tools/measure_tool.h"
 #include "haulpath/io/world_file.h"
 #include "ui_harness.h"
 
@@ -52,7 +52,7 @@ TEST_CASE("a world file beside the image sets scale and placement") {
 TEST_CASE("set scale: two clicks and a typed distance calibrate the image") {
     TempProject project;
     UiHarness h(project.path);
-    ui::beginSetScale(h.state);
+    ui::beginSetScale(h.state.ui, h.state.ui.scale_tool);
     const ImVec2 a(400.0f, 400.0f), b(600.0f, 400.0f);
     const haulpath::Vec2 a_m = h.state.ui.view.screenToWorld(a);
     const haulpath::Vec2 b_m = h.state.ui.view.screenToWorld(b);
@@ -79,7 +79,7 @@ TEST_CASE("set scale: two clicks and a typed distance calibrate the image") {
 TEST_CASE("set scale: Enter in the distance field applies it, as the button does") {
     TempProject project;
     UiHarness h(project.path);
-    ui::beginSetScale(h.state);
+    ui::beginSetScale(h.state.ui, h.state.ui.scale_tool);
     h.click(ImVec2(400.0f, 400.0f));
     h.click(ImVec2(500.0f, 450.0f));
     h.frame();
@@ -96,7 +96,7 @@ TEST_CASE("set origin: the point clicked becomes (0, 0), the layout keeps its pl
     const haulpath::Vec2 clicked_m = h.state.ui.view.screenToWorld(at);
     const ImVec2 dump_on_screen = h.state.ui.view.worldToScreen(before.dumps[0].pose.position());
     const std::size_t steps = h.state.doc.undoCount();
-    ui::beginSetOrigin(h.state);
+    ui::beginSetOrigin(h.state.ui, h.state.ui.frame_tool);
     h.click(at);
     CHECK(h.state.ui.frame_tool.stage == ui::FrameTool::Stage::Off);
     const haulpath::Scene& after = h.state.doc.scene();
@@ -120,7 +120,7 @@ TEST_CASE("set origin: the point clicked becomes (0, 0), the layout keeps its pl
 TEST_CASE("set north: two clicks along true north give its bearing on the grid, shown in the measure and the inspector") {
     TempProject project;
     UiHarness h(project.path);
-    ui::beginSetNorth(h.state);
+    ui::beginSetNorth(h.state.ui, h.state.ui.frame_tool);
     // Due east on the screen (the grid's east): true north lies at 90 degrees.
     h.click(ImVec2(420.0f, 600.0f));
     h.click(ImVec2(520.0f, 600.0f));

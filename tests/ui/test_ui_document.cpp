@@ -6,7 +6,7 @@
 #include <random>
 #include <string>
 
-#include "document.h"
+#include "document/document.h"
 #include "haulpath/scene/scene_edits.h"
 #include "haulpath/scene/solve.h"
 

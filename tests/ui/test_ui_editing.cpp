@@ -180,10 +180,11 @@ TEST_CASE("double-clicking a path section inserts a waypoint that the path then 
     CHECK(std::hypot(waypoint.x_m - on_path.x_m, waypoint.y_m - on_path.y_m) < tolerance_m);
     CHECK(h.state.ui.selection.kind == ui::ItemKind::Waypoint);
     // The waypoint sits on the old path with its heading, so the path is unchanged in shape
-    // and its form gains a '+'.
+    // (the two parts of a shortest path are each the shortest between their ends) and its
+    // form gains a '+'.
     const auto& new_inbound = h.state.doc.solution().routes.at(0).turntable.sections.at(0);
     CHECK(new_inbound.form.find('+') != std::string::npos);
-    CHECK(new_inbound.path.length_m() == doctest::Approx(inbound.path.length_m()).epsilon(0.02));
+    CHECK(new_inbound.path.length_m() == doctest::Approx(inbound.path.length_m()).epsilon(1e-6));
     CHECK(h.state.doc.scene().route_settings("West", "Front")->waypoints.inbound_reverse.empty());
 }
 

@@ -5,8 +5,8 @@
 #include <fstream>
 #include <iterator>
 
-#include "exports.h"
-#include "image_export.h"
+#include "files/exports.h"
+#include "files/image_export.h"
 #include "haulpath/report/dxf_export.h"
 #include "haulpath/report/html_report.h"
 #include "haulpath/report/results_csv.h"

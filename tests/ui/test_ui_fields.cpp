@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "selection.h"
+#include "document/selection.h"
 #include "ui_harness.h"
 
 using haulpath::test::SmallSite;

@@ -5,8 +5,8 @@
 #include <fstream>
 #include <iterator>
 
-#include "recovery.h"
-#include "settings.h"
+#include "files/recovery.h"
+#include "document/settings.h"
 #include "ui_harness.h"
 
 namespace {

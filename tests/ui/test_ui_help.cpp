@@ -1,10 +1,10 @@
-// The Help menu: its controls are the README's, row for row, and it opens.
+// The Help menu: its controls are docs/app.md's, row for row, and it opens.
 #include <doctest/doctest.h>
 
 #include <fstream>
 #include <sstream>
 
-#include "help_menu.h"
+#include "panels/help.h"
 #include "ui_harness.h"
 
 namespace {
@@ -12,8 +12,8 @@ namespace {
 using haulpath::test::SmallSite;
 using haulpath::test::UiHarness;
 
-std::string readme() {
-    std::ifstream in(std::string(HAULPATH_ASSETS_DIR) + "/../README.md");
+std::string appDoc() {
+    std::ifstream in(std::string(HAULPATH_ASSETS_DIR) + "/../docs/app.md");
     std::stringstream text;
     text << in.rdbuf();
     return text.str();
@@ -21,8 +21,8 @@ std::string readme() {
 
 }  // namespace
 
-TEST_CASE("every control in Help > Controls is a row of the README's controls table, and none is missing") {
-    const std::string text = readme();
+TEST_CASE("every control in Help > Controls is a row of docs/app.md's controls table, and none is missing") {
+    const std::string text = appDoc();
     REQUIRE_FALSE(text.empty());
     const std::string start = "| To | Do |\n|---|---|\n";
     const std::size_t table = text.find(start);

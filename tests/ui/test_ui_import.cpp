@@ -7,6 +7,7 @@
 #include <string>
 
 #include "dxf_writer.h"
+#include "files/barrier_import_dialog.h"
 #include "ui_harness.h"
 
 namespace {

@@ -2,7 +2,7 @@
 // frames the UI draws, as the GLFW shell does.
 #include <doctest/doctest.h>
 
-#include "key_taps.h"
+#include "widgets/key_taps.h"
 #include "ui_harness.h"
 
 namespace {

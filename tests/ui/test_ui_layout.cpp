@@ -2,8 +2,8 @@
 // kept in the settings, every tool on screen at the sizes a laptop has.
 #include <doctest/doctest.h>
 
-#include "app_ui.h"
-#include "settings.h"
+#include "window/app_ui.h"
+#include "document/settings.h"
 #include "ui_harness.h"
 
 namespace {

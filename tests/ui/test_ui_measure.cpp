@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "measure_tool.h"
+#include "canvas/tools/measure_tool.h"
 #include "ui_harness.h"
 
 namespace {

@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "haulpath/scene/outline_edits.h"
-#include "multi_select.h"
+#include "canvas/tools/multi_select.h"
 #include "ui_harness.h"
 
 namespace {

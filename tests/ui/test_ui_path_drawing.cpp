@@ -8,10 +8,10 @@
 #include <functional>
 #include <vector>
 
-#include "backdrop.h"
+#include "canvas/backdrop.h"
 #include "haulpath/scene/solve.h"
-#include "path_drawing.h"
-#include "theme.h"
+#include "canvas/path_drawing.h"
+#include "widgets/theme.h"
 
 namespace {
 

@@ -1,7 +1,7 @@
 // The view transform: the one place pixels become metres.
 #include <doctest/doctest.h>
 
-#include "view.h"
+#include "canvas/view.h"
 
 using haulpath::Vec2;
 using haulpath::ui::View;

@@ -56,7 +56,7 @@ void siteTextField(AppState& state, const char* label, std::string Site::*member
 }
 
 // Where true north lies on the grid, typed or shown by two clicks, and the
-// origin moved by a click (calibration_tools.h).
+// origin moved by a click (canvas/tools/calibration_tools.h).
 void drawSiteFrame(AppState& state) {
     double north_deg = state.doc.scene().site.north_deg;
     const Field field{"true north", "\xc2\xb0 on the grid", &north_deg, limits::kNorthDeg, "%.2f", 0.0,

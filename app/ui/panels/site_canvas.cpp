@@ -65,7 +65,7 @@ Pose withinCoordinates(Pose pose) {
 // A directed point's handle on a copy of its pose, the item `self`; a move or
 // turn (when the canvas takes input) goes to the document by the selection's
 // own edit (setSelectedPose, as the inspector and the nudge edit it), and a
-// move takes the others selected with it along (multi_select.h).
+// move takes the others selected with it along (canvas/tools/multi_select.h).
 HandleEvents pointHandle(AppState& state, const char* id, const Pose& pose, const Selection& self, HandleStyle style,
                          bool interactive) {
     style.selected = isInSelection(state.ui, self);

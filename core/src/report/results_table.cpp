@@ -15,7 +15,7 @@ namespace {
 
 using namespace report_text;
 
-// Table precision: per trip, then per year (see the README's "Command line").
+// Table precision: per trip, then per year (see docs/command-line.md).
 constexpr int kLengthDecimals = 1;
 constexpr int kTimeDecimals = 1;
 constexpr int kFuelDecimals = 2;

@@ -68,9 +68,11 @@ TEST_CASE("arc to segment by hand: tangent, crossing, the near side out of the a
     CHECK(c.distance_m == 0.0);
     CHECK(c.t == doctest::Approx(0.5));
     // A segment below the x axis, square under the arc's start: the circle
-    // comes nearest at the bottom, which the quarter does not reach.
+    // comes nearest at the bottom, which the quarter does not reach, so the
+    // arc's start (10, 0) is nearest, 13 m from the segment's end (5, -12).
     c = arc_segment(quarter, {-5.0, -12.0}, {5.0, -12.0});
-    CHECK(c.distance_m == doctest::Approx(std::hypot(5.0, 12.0 - 0.0) - 0.0).epsilon(0.2));
+    CHECK(c.distance_m == doctest::Approx(13.0).epsilon(1e-12));
+    CHECK(c.t == doctest::Approx(0.0).scale(1.0));
     CHECK(c.distance_m == doctest::Approx(ref_point_segment({10.0, 0.0}, {-5.0, -12.0}, {5.0, -12.0})));
     // Clockwise sweep: from north back to east.
     const Arc back{{0.0, 0.0}, 10.0, kHalfPi, -kHalfPi};

@@ -448,7 +448,7 @@ TEST_CASE("numbers beyond the range of a double are rejected where they are") {
     CHECK(error_of("1e400") == "site.json: /: expected a finite number");
 }
 
-// The plausible range of every number, as the README's parameter tables state
+// The plausible range of every number, as docs/project-file.md's parameter tables state
 // them: (lowest, highest, whether the lowest itself is excluded, unit).
 struct RangeCase {
     std::string pointer;

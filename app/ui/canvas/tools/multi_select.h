@@ -4,7 +4,7 @@
 // canvas selects every point and barrier in its box. A drag of any of them,
 // or the arrow keys, moves them all by the same metres; Alt+arrows turn them
 // about their middle; Delete and Ctrl+D act on them all; each as one undo
-// step (edits of one frame are one step, document.h).
+// step (edits of one frame are one step, document/document.h).
 #include <imgui.h>
 
 #include "canvas/canvas_state.h"

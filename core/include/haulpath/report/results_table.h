@@ -1,6 +1,6 @@
 #pragma once
 // The results as a table for a terminal: per route the two variants and the saving,
-// then the annual saving; figures rounded as the README states.
+// then the annual saving; figures rounded as docs/command-line.md states.
 #include <string>
 
 #include "haulpath/scene/solution.h"

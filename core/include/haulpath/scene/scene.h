@@ -26,7 +26,7 @@ struct SolverSettings : ApproachRules {
     std::optional<bool> avoid_barriers;
     // Routes should cross at least this square (degrees between their
     // tangents); crossings below it are flagged. 70: road-design practice for
-    // intersections, 70-90 degrees preferred and below 60 realigned (README).
+    // intersections, 70-90 degrees preferred and below 60 realigned (docs/model.md).
     double min_crossing_angle_deg = 70.0;
 };
 
