@@ -14,20 +14,10 @@ namespace {
 constexpr ImU32 kConflict = IM_COL32(255, 70, 60, 255);
 constexpr ImU32 kConflictFill = IM_COL32(255, 70, 60, 60);
 
-bool onScreen(const View& view, ImVec2 p, float margin_px) {
-    const ImVec2 lo = view.origin();
-    return p.x > lo.x - margin_px && p.y > lo.y - margin_px && p.x < lo.x + view.size().x + margin_px &&
-           p.y < lo.y + view.size().y + margin_px;
-}
-
 // The rear axle's pose `along_m` into the trip.
 Pose poseInTrip(const VariantResult& variant, const Conflict& conflict) {
-    double before_m = 0.0;
-    for (int s = 0; s < conflict.section && s < static_cast<int>(variant.sections.size()); ++s) {
-        before_m += variant.sections[s].path.length_m();
-    }
     if (conflict.section < 0 || conflict.section >= static_cast<int>(variant.sections.size())) return {};
-    return variant.sections[conflict.section].path.pose_at(conflict.along_m - before_m);
+    return variant.sections[conflict.section].path.pose_at(conflict.along_m - variant.section_start_m(conflict.section));
 }
 
 void drawConflict(ImDrawList* draw, const View& view, const BodyShape& body, const VariantResult& variant,
@@ -37,14 +27,14 @@ void drawConflict(ImDrawList* draw, const View& view, const BodyShape& body, con
     bool any = false;
     for (int i = 0; i < 4; ++i) {
         screen[i] = view.worldToScreen(corners[i]);
-        any = any || onScreen(view, screen[i], 50.0f);
+        any = any || view.visible(50.0).contains(screen[i]);
     }
     const ImVec2 at = view.worldToScreen(conflict.at);
-    if (!any && !onScreen(view, at, 50.0f)) return;
+    if (!any && !view.visible(50.0).contains(at)) return;
     // A rectangle is convex, so ImGui's convex fill serves.
     draw->AddConvexPolyFilled(screen, 4, kConflictFill);
     draw->AddPolyline(screen, 4, kConflict, ImDrawFlags_Closed, 2.0f);
-    if (!onScreen(view, at, 50.0f)) return;
+    if (!view.visible(50.0).contains(at)) return;
     draw->AddCircle(at, 9.0f, colours::kHalo, 20, 4.0f);
     draw->AddCircle(at, 9.0f, kConflict, 20, 2.5f);
     drawLabel(draw, ImVec2(at.x + 12.0f, at.y - 20.0f), kConflict, conflictText(conflict).c_str());
@@ -56,7 +46,7 @@ void drawTurntableMisfit(ImDrawList* draw, const View& view, const DumpPoint& du
     if (fit.fits()) return;
     const ImVec2 at = view.worldToScreen(dump.pose.position());
     const float r_px = static_cast<float>(view.pixelsFromMetres(fit.body_reach_m));
-    if (!onScreen(view, at, r_px + 60.0f) || r_px > 4.0f * (view.size().x + view.size().y)) return;
+    if (!view.visible(r_px + 60.0).contains(at) || r_px > 4.0f * (view.size().x + view.size().y)) return;
     draw->AddCircle(at, r_px, kConflict, 0, 1.5f);
     drawLabel(draw, ImVec2(at.x + r_px + 4.0f, at.y + 6.0f), kConflict, "truck does not fit the turntable");
 }

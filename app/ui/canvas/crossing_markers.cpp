@@ -18,20 +18,6 @@ constexpr float kRingPx = 7.0f;
 // band that leaves the screen is not cut short at its edge.
 constexpr float kMarginPx = 60.0f;
 
-bool nearScreen(const View& view, ImVec2 p) {
-    const ImVec2 lo = view.origin();
-    return p.x > lo.x - kMarginPx && p.y > lo.y - kMarginPx && p.x < lo.x + view.size().x + kMarginPx &&
-           p.y < lo.y + view.size().y + kMarginPx;
-}
-
-Vec2 tripPoint(const VariantResult& v, double along_m) {
-    for (const Section& s : v.sections) {
-        if (along_m <= s.path.length_m()) return s.path.pose_at(along_m).position();
-        along_m -= s.path.length_m();
-    }
-    return v.sections.empty() ? Vec2{} : v.sections.back().path.end_pose().position();
-}
-
 // A stretch along route a's trip, in steps of four pixels (at most a
 // thousand over the stretch), the parts far off screen left out.
 void drawBand(ImDrawList* draw, const View& view, const VariantResult& v, const SharedStretch& s) {
@@ -46,8 +32,8 @@ void drawBand(ImDrawList* draw, const View& view, const VariantResult& v, const 
         run.clear();
     };
     for (int k = 0; k <= steps; ++k) {
-        const ImVec2 p = view.worldToScreen(tripPoint(v, s.from_a_m + length_m * k / steps));
-        if (nearScreen(view, p)) {
+        const ImVec2 p = view.worldToScreen(v.pose_at(s.from_a_m + length_m * k / steps).position());
+        if (view.visible(kMarginPx).contains(p)) {
             run.push_back(p);
         } else {
             flush();
@@ -60,12 +46,12 @@ void drawVariant(ImDrawList* draw, const View& view, const Solution& solution, C
     const RouteCrossings& c = solution.crossings(variant);
     for (const SharedStretch& s : c.shared) {
         const RouteResult& r = solution.routes[s.route_a];
-        drawBand(draw, view, variant == CrossingVariant::Turntable ? r.turntable : r.reverse, s);
+        drawBand(draw, view, r.variant(variant), s);
     }
     const char* suffix = !label_variant ? "" : variant == CrossingVariant::Turntable ? " T" : " R";
     for (const RouteCrossing& x : c.crossings) {
         const ImVec2 at = view.worldToScreen(x.at);
-        if (!nearScreen(view, at)) continue;
+        if (!view.visible(kMarginPx).contains(at)) continue;
         const ImU32 colour = x.flagged ? colours::kCrossingFlagged : colours::kCrossingAccepted;
         draw->AddCircleFilled(at, kRingPx, IM_COL32(0, 0, 0, 110), 16);
         draw->AddCircle(at, kRingPx, colours::kHalo, 16, 4.0f);

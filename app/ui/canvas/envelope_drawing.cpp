@@ -11,18 +11,9 @@ namespace {
 constexpr int kFillAlpha = 46;
 constexpr int kEdgeAlpha = 170;
 
-struct ScreenRect {
-    float x0, y0, x1, y1;
-};
-
-ScreenRect viewport(const View& view) {
-    const ImVec2 o = view.origin(), s = view.size();
-    return {o.x - 2.0f, o.y - 2.0f, o.x + s.x + 2.0f, o.y + s.y + 2.0f};
-}
-
 // Whether the world box of `points` can show in the viewport.
 template <class Points>
-bool visible(const View& view, const ScreenRect& r, const Points& points) {
+bool visible(const View& view, const ScreenBox& r, const Points& points) {
     double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
     for (const Vec2& p : points) {
         const ScreenPoint s = view.worldToScreenExact(p);
@@ -31,12 +22,12 @@ bool visible(const View& view, const ScreenRect& r, const Points& points) {
         x1 = std::max(x1, s.x_px);
         y1 = std::max(y1, s.y_px);
     }
-    return x0 <= r.x1 && x1 >= r.x0 && y0 <= r.y1 && y1 >= r.y0;
+    return x0 <= r.x1_px && x1 >= r.x0_px && y0 <= r.y1_px && y1 >= r.y0_px;
 }
 
 void drawOne(ImDrawList* draw, const View& view, const Envelope& envelope, const std::vector<Trapezoid>& fill,
              ImU32 fill_colour, ImU32 edge_colour) {
-    const ScreenRect r = viewport(view);
+    const ScreenBox r = view.visible(2.0);
     // The pieces abut: without feathering their shared edges leave no seams.
     const ImDrawListFlags flags = draw->Flags;
     draw->Flags &= ~ImDrawListFlags_AntiAliasedFill;

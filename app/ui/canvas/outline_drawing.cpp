@@ -21,14 +21,6 @@ constexpr double kBoundaryDashPx = 14.0;
 constexpr long kHatchBudget = 4000000;
 
 // The viewport in screen pixels (double), grown by a margin for line caps.
-struct ScreenBox {
-    double x0, y0, x1, y1;
-};
-
-ScreenBox viewportBox(const View& view, double margin_px) {
-    return {view.origin().x - margin_px, view.origin().y - margin_px, view.origin().x + view.size().x + margin_px,
-            view.origin().y + view.size().y + margin_px};
-}
 
 std::vector<ScreenPoint> toScreen(const View& view, const Polygon& outline) {
     std::vector<ScreenPoint> points;
@@ -40,15 +32,15 @@ std::vector<ScreenPoint> toScreen(const View& view, const Polygon& outline) {
 ScreenBox boundsOf(const std::vector<ScreenPoint>& points) {
     ScreenBox b{INFINITY, INFINITY, -INFINITY, -INFINITY};
     for (const ScreenPoint& p : points) {
-        b.x0 = std::min(b.x0, p.x_px);
-        b.y0 = std::min(b.y0, p.y_px);
-        b.x1 = std::max(b.x1, p.x_px);
-        b.y1 = std::max(b.y1, p.y_px);
+        b.x0_px = std::min(b.x0_px, p.x_px);
+        b.y0_px = std::min(b.y0_px, p.y_px);
+        b.x1_px = std::max(b.x1_px, p.x_px);
+        b.y1_px = std::max(b.y1_px, p.y_px);
     }
     return b;
 }
 
-bool overlaps(const ScreenBox& a, const ScreenBox& b) { return a.x0 <= b.x1 && b.x0 <= a.x1 && a.y0 <= b.y1 && b.y0 <= a.y1; }
+bool overlaps(const ScreenBox& a, const ScreenBox& b) { return a.x0_px <= b.x1_px && b.x0_px <= a.x1_px && a.y0_px <= b.y1_px && b.y0_px <= a.y1_px; }
 
 // The part [t0, t1] of a -> b inside `box` (Liang-Barsky); false when none is.
 bool clip(ScreenPoint a, ScreenPoint b, const ScreenBox& box, double& t0, double& t1) {
@@ -56,7 +48,7 @@ bool clip(ScreenPoint a, ScreenPoint b, const ScreenBox& box, double& t0, double
     t1 = 1.0;
     const double dx = b.x_px - a.x_px, dy = b.y_px - a.y_px;
     const double p[4] = {-dx, dx, -dy, dy};
-    const double q[4] = {a.x_px - box.x0, box.x1 - a.x_px, a.y_px - box.y0, box.y1 - a.y_px};
+    const double q[4] = {a.x_px - box.x0_px, box.x1_px - a.x_px, a.y_px - box.y0_px, box.y1_px - a.y_px};
     for (int i = 0; i < 4; ++i) {
         if (p[i] == 0.0) {
             if (q[i] < 0.0) return false;
@@ -105,10 +97,10 @@ void dashEdge(ImDrawList* draw, ScreenPoint a, ScreenPoint b, double start_px, c
 void hatch(ImDrawList* draw, const std::vector<ScreenPoint>& points, const ScreenBox& bounds, const ScreenBox& view_box,
            ImU32 colour, long& budget) {
     // Lines x - y = c, for c over what both boxes cover.
-    const ScreenBox b{std::max(bounds.x0, view_box.x0), std::max(bounds.y0, view_box.y0), std::min(bounds.x1, view_box.x1),
-                      std::min(bounds.y1, view_box.y1)};
-    if (b.x0 > b.x1 || b.y0 > b.y1) return;
-    const double c0 = std::ceil((b.x0 - b.y1) / kHatchSpacingPx) * kHatchSpacingPx, c1 = b.x1 - b.y0;
+    const ScreenBox b{std::max(bounds.x0_px, view_box.x0_px), std::max(bounds.y0_px, view_box.y0_px), std::min(bounds.x1_px, view_box.x1_px),
+                      std::min(bounds.y1_px, view_box.y1_px)};
+    if (b.x0_px > b.x1_px || b.y0_px > b.y1_px) return;
+    const double c0 = std::ceil((b.x0_px - b.y1_px) / kHatchSpacingPx) * kHatchSpacingPx, c1 = b.x1_px - b.y0_px;
     const std::size_t n = points.size();
     std::vector<double> crossings;
     for (double c = c0; c <= c1; c += kHatchSpacingPx) {
@@ -176,10 +168,10 @@ std::vector<ScreenPoint> clipConvex(const std::vector<ScreenPoint>& in, const Sc
             return ScreenPoint{a.x_px + (y - a.y_px) / (b.y_px - a.y_px) * (b.x_px - a.x_px), y};
         };
     };
-    cut([&](ScreenPoint p) { return p.x_px >= box.x0; }, at_x(box.x0));
-    if (!points.empty()) cut([&](ScreenPoint p) { return p.x_px <= box.x1; }, at_x(box.x1));
-    if (!points.empty()) cut([&](ScreenPoint p) { return p.y_px >= box.y0; }, at_y(box.y0));
-    if (!points.empty()) cut([&](ScreenPoint p) { return p.y_px <= box.y1; }, at_y(box.y1));
+    cut([&](ScreenPoint p) { return p.x_px >= box.x0_px; }, at_x(box.x0_px));
+    if (!points.empty()) cut([&](ScreenPoint p) { return p.x_px <= box.x1_px; }, at_x(box.x1_px));
+    if (!points.empty()) cut([&](ScreenPoint p) { return p.y_px >= box.y0_px; }, at_y(box.y0_px));
+    if (!points.empty()) cut([&](ScreenPoint p) { return p.y_px <= box.y1_px; }, at_y(box.y1_px));
     return points;
 }
 
@@ -249,7 +241,7 @@ void drawBarrier(ImDrawList* draw, const View& view, const Barrier& barrier, con
                  bool selected, ImTextureID pattern, long& budget) {
     const std::vector<ScreenPoint> points = toScreen(view, barrier.vertices);
     const ScreenBox bounds = boundsOf(points);
-    const ScreenBox view_box = viewportBox(view, 4.0);
+    const ScreenBox view_box = view.visible(4.0);
     if (points.size() < 3 || !overlaps(bounds, view_box)) return;
     if (pattern) {
         fillPatterned(draw, view, pieces, view_box, pattern, barrierColour(barrier.kind, selected ? 220 : 150));
@@ -263,10 +255,10 @@ void drawBarrier(ImDrawList* draw, const View& view, const Barrier& barrier, con
         strokeEdge(draw, points[j], points[i], view_box, edge, kEdgePx);
     }
     // Named where there is room for it.
-    if (bounds.x1 - bounds.x0 > 40.0 || bounds.y1 - bounds.y0 > 24.0) {
+    if (bounds.x1_px - bounds.x0_px > 40.0 || bounds.y1_px - bounds.y0_px > 24.0) {
         const ImVec2 at = labelPlace(barrier.vertices, view);
         const ImVec2 size = ImGui::CalcTextSize(barrier.name.c_str());
-        if (at.x > view_box.x0 && at.x < view_box.x1 && at.y > view_box.y0 && at.y < view_box.y1) {
+        if (at.x > view_box.x0_px && at.x < view_box.x1_px && at.y > view_box.y0_px && at.y < view_box.y1_px) {
             drawLabel(draw, ImVec2(at.x - 0.5f * size.x, at.y - 0.5f * size.y), colours::kText, barrier.name.c_str());
         }
     }
@@ -274,7 +266,7 @@ void drawBarrier(ImDrawList* draw, const View& view, const Barrier& barrier, con
 
 void drawBoundary(ImDrawList* draw, const View& view, const Polygon& boundary, bool selected) {
     const std::vector<ScreenPoint> points = toScreen(view, boundary);
-    const ScreenBox view_box = viewportBox(view, 4.0);
+    const ScreenBox view_box = view.visible(4.0);
     if (points.size() < 3) return;
     const ImU32 colour = selected ? IM_COL32(255, 255, 255, 255) : IM_COL32(255, 214, 90, 255);
     double along_px = 0.0;
@@ -331,7 +323,7 @@ void drawOutlines(ImDrawList* draw, const View& view, const Scene& scene, const 
 
 void drawOutlineInProgress(ImDrawList* draw, const View& view, const Polygon& vertices, Vec2 cursor_m, bool boundary) {
     const ImU32 colour = boundary ? IM_COL32(255, 214, 90, 255) : IM_COL32(255, 255, 255, 255);
-    const ScreenBox view_box = viewportBox(view, 4.0);
+    const ScreenBox view_box = view.visible(4.0);
     std::vector<ScreenPoint> points = toScreen(view, vertices);
     points.push_back(view.worldToScreenExact(cursor_m));
     for (std::size_t i = 1; i < points.size(); ++i) {
@@ -342,14 +334,14 @@ void drawOutlineInProgress(ImDrawList* draw, const View& view, const Polygon& ve
     if (points.size() >= 3) strokeEdge(draw, points.back(), points.front(), view_box, IM_COL32(255, 255, 255, 90), 1.0f);
     for (std::size_t i = 0; i + 1 < points.size(); ++i) {
         const ImVec2 p(static_cast<float>(points[i].x_px), static_cast<float>(points[i].y_px));
-        if (p.x < view_box.x0 || p.x > view_box.x1 || p.y < view_box.y0 || p.y > view_box.y1) continue;
+        if (p.x < view_box.x0_px || p.x > view_box.x1_px || p.y < view_box.y0_px || p.y > view_box.y1_px) continue;
         draw->AddRectFilled(ImVec2(p.x - 4, p.y - 4), ImVec2(p.x + 4, p.y + 4), colours::kHalo);
         draw->AddRectFilled(ImVec2(p.x - 3, p.y - 3), ImVec2(p.x + 3, p.y + 3), colour);
     }
 }
 
 void strokeWorldSegment(ImDrawList* draw, const View& view, Vec2 a_m, Vec2 b_m, ImU32 colour, float px) {
-    strokeEdge(draw, view.worldToScreenExact(a_m), view.worldToScreenExact(b_m), viewportBox(view, 4.0), colour, px);
+    strokeEdge(draw, view.worldToScreenExact(a_m), view.worldToScreenExact(b_m), view.visible(4.0), colour, px);
 }
 
 }  // namespace haulpath::ui

@@ -13,11 +13,6 @@ namespace {
 // Text on a palette colour: dark reads on every one of them.
 constexpr ImU32 kNumberText = IM_COL32(16, 18, 24, 255);
 
-bool onScreen(const View& view, ImVec2 p, float margin_px) {
-    return p.x >= view.origin().x - margin_px && p.y >= view.origin().y - margin_px &&
-           p.x <= view.origin().x + view.size().x + margin_px && p.y <= view.origin().y + view.size().y + margin_px;
-}
-
 }  // namespace
 
 bool routeNumbersShown(bool asked, const std::vector<int>& colour_of_route) {
@@ -53,7 +48,7 @@ void drawRouteNumbers(ImDrawList* draw, const View& view, const Solution& soluti
             const std::optional<Pose> at = route_tag_pose(*variant);
             if (!at) continue;
             const ImVec2 p = view.worldToScreen(at->position());
-            if (onScreen(view, p, 20.0f)) drawRouteNumber(draw, p, colour, number);
+            if (view.visible(20.0).contains(p)) drawRouteNumber(draw, p, colour, number);
         }
     }
 }

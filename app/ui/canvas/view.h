@@ -16,12 +16,24 @@ struct ScreenPoint {
     double y_px = 0.0;
 };
 
+// A box on the screen, in double precision.
+struct ScreenBox {
+    double x0_px = 0.0, y0_px = 0.0, x1_px = 0.0, y1_px = 0.0;
+    bool contains(ImVec2 p) const { return p.x >= x0_px && p.y >= y0_px && p.x <= x1_px && p.y <= y1_px; }
+};
+
 class View {
 public:
     // Where the canvas sits on the screen this frame.
     void setViewport(ImVec2 origin_px, ImVec2 size_px);
     ImVec2 origin() const { return origin_px_; }
     ImVec2 size() const { return size_px_; }
+    // The viewport grown by `margin_px` on every side: what drawing keeps,
+    // so that what crosses the edge is not cut short there.
+    ScreenBox visible(double margin_px = 0.0) const {
+        return {origin_px_.x - margin_px, origin_px_.y - margin_px, origin_px_.x + size_px_.x + margin_px,
+                origin_px_.y + size_px_.y + margin_px};
+    }
 
     ImVec2 worldToScreen(Vec2 world) const;
     ScreenPoint worldToScreenExact(Vec2 world) const;

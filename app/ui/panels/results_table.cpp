@@ -218,8 +218,7 @@ void drawResultsTable(AppState& state) {
                            fit.body_reach_m, fit.radius_m);
     }
 
-    const bool clearance = std::any_of(solution.routes.begin(), solution.routes.end(),
-                                       [](const RouteResult& r) { return r.turntable.clearance.checked; });
+    const bool clearance = solution.clearance_checked();
     const bool crossings = solution.routes.size() >= 2;
     const int columns = kCostSaving + 1 + (clearance ? 2 : 0) + (crossings ? 2 : 0);
     // Where the columns would squeeze their headers ("tur..."), they keep a

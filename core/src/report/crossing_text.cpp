@@ -11,14 +11,10 @@ constexpr int kAngleDecimals = 1;
 constexpr int kLengthDecimals = 1;
 constexpr int kGapDecimals = 2;
 
-const VariantResult& variant_of(const RouteResult& route, CrossingVariant variant) {
-    return variant == CrossingVariant::Turntable ? route.turntable : route.reverse;
-}
-
 // "West -> Front outbound", with ", reversing" when its truck reverses there.
 std::string route_section(const Solution& solution, CrossingVariant variant, int route, int section) {
     const RouteResult& r = solution.routes[route];
-    const VariantResult& v = variant_of(r, variant);
+    const VariantResult& v = r.variant(variant);
     std::string text = route_label(r);
     if (section >= 0 && section < static_cast<int>(v.sections.size())) {
         text += std::string(" ") + section_name(v.sections[section].kind);

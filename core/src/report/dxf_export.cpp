@@ -168,15 +168,8 @@ void closed_polyline(DxfWriter& w, const std::string& layer, const Polygon& outl
 std::vector<Vec2> trip_stretch(const VariantResult& v, double from_m, double to_m) {
     constexpr double kStepM = 1.0;
     std::vector<Vec2> points;
-    const auto at = [&](double along_m) {
-        for (const Section& s : v.sections) {
-            if (along_m <= s.path.length_m()) return s.path.pose_at(along_m).position();
-            along_m -= s.path.length_m();
-        }
-        return v.sections.back().path.end_pose().position();
-    };
     const int steps = std::max(1, static_cast<int>(std::ceil((to_m - from_m) / kStepM)));
-    for (int k = 0; k <= steps; ++k) points.push_back(at(from_m + (to_m - from_m) * k / steps));
+    for (int k = 0; k <= steps; ++k) points.push_back(v.pose_at(from_m + (to_m - from_m) * k / steps).position());
     return points;
 }
 
@@ -195,7 +188,7 @@ void crossing_entities(DxfWriter& w, const Solution& solution) {
         }
         for (const SharedStretch& st : c.shared) {
             const RouteResult& r = solution.routes[st.route_a];
-            const VariantResult& v = variant == CrossingVariant::Turntable ? r.turntable : r.reverse;
+            const VariantResult& v = r.variant(variant);
             const std::vector<Vec2> points = trip_stretch(v, st.from_a_m, st.to_a_m);
             polyline(w, kCrossingsLayer, points, false);
             label(w, kCrossingsLayer, points[points.size() / 2], kTextM,

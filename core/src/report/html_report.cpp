@@ -22,12 +22,6 @@ using html::escape;
 using html::fmt;
 using html::grouped;
 
-bool clearance_checked(const Solution& s) {
-    for (const RouteResult& r : s.routes)
-        if (r.turntable.clearance.checked) return true;
-    return false;
-}
-
 // The least clearance of a variant, marked when below the margin.
 std::string clearance_cell(const VariantClearance& c) {
     if (c.min_m == INFINITY) return "<td>&ndash;</td>";
@@ -79,7 +73,7 @@ std::string swatch(const Solution& s, std::size_t route) {
 
 std::string results_table(const Solution& s) {
     const std::string cur = escape(s.currency);
-    const bool clearance = clearance_checked(s);
+    const bool clearance = s.clearance_checked();
     std::string out =
         "<table class=\"results\"><thead><tr><th>Route</th><th></th><th>Form</th><th>Length m</th><th>Time s</th>"
         "<th>Fuel L</th><th>Tyre mm</th><th>Cost " + cur + "</th>" + (clearance ? "<th>Clearance m</th>" : "") +
@@ -357,7 +351,7 @@ std::string report_html(const Scene& scene, const Solution& solution, const Html
                fmt("%.2f", fit.body_reach_m) + " m from the centre, beyond the disc's " + fmt("%.2f", fit.radius_m) +
                " m radius.</p>\n";
     }
-    if (clearance_checked(solution)) out += "<h2>Clearance</h2>\n" + clearance_section(scene, solution);
+    if (solution.clearance_checked()) out += "<h2>Clearance</h2>\n" + clearance_section(scene, solution);
     if (with_crossings(solution)) out += "<h2>Crossings between routes</h2>\n" + crossings_section(solution);
     out += "<h2>Speed profiles</h2>\n";
     for (size_t i = 0; i < solution.routes.size(); ++i) {

@@ -134,8 +134,7 @@ std::string csv_crossings(const RouteCrossings& c, const char* variant, Columns 
 
 std::string report_csv(const Solution& solution) {
     Columns columns;
-    columns.clearance = std::any_of(solution.routes.begin(), solution.routes.end(),
-                                    [](const RouteResult& r) { return r.turntable.clearance.checked; });
+    columns.clearance = solution.clearance_checked();
     columns.crossings = solution.shows_crossings();
     std::string out = row({"pair", "dump", "variant", "form", "rule", "length_m", "time_s", "fuel_l", "tyre_mm",
                            cost_label(solution.currency, '_')},

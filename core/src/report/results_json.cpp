@@ -165,7 +165,7 @@ Json route_crossings_json(const RouteCrossings& c, std::size_t route) {
 
 Json route_ref_json(const Solution& solution, CrossingVariant variant, int route, int section) {
     const RouteResult& r = solution.routes[route];
-    const VariantResult& v = variant == CrossingVariant::Turntable ? r.turntable : r.reverse;
+    const VariantResult& v = r.variant(variant);
     const Section& s = v.sections[section];
     return {{"pair", r.pair}, {"dump", r.dump}, {"section", section_name(s.kind)}, {"direction", gear_name(s.gear)}};
 }

@@ -108,11 +108,6 @@ constexpr int kClearanceDecimals = 2;
 // Conflicts listed under a route, per variant; the rest are counted.
 constexpr std::size_t kConflictsShown = 3;
 
-bool clearance_checked(const Solution& solution) {
-    return std::any_of(solution.routes.begin(), solution.routes.end(),
-                       [](const RouteResult& r) { return r.turntable.clearance.checked; });
-}
-
 // The least clearance, marked "!" when the body comes nearer than the margin.
 std::string clearance_cell(const VariantClearance& c) {
     if (!c.checked) return "";
@@ -196,7 +191,7 @@ std::string routes_table(const Solution& solution) {
                                    {"tyre mm", Align::Right},
                                    {cost_label(solution.currency, ' '), Align::Right}};
     // Only a site with barriers or a boundary has clearances to show.
-    const bool with_clearance = clearance_checked(solution);
+    const bool with_clearance = solution.clearance_checked();
     if (with_clearance) columns.push_back({"clearance m", Align::Right});
     const bool with_crossings = crossings_shown(solution);
     if (with_crossings) columns.push_back({"crossings", Align::Right});

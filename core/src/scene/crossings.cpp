@@ -146,7 +146,7 @@ RouteCrossings route_crossings(const Scene& scene, const Solution& solution, Cro
     double total_m = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
         const RouteResult& r = solution.routes[i];
-        const VariantResult& v = variant == CrossingVariant::Turntable ? r.turntable : r.reverse;
+        const VariantResult& v = r.variant(variant);
         if (!v.solved()) continue;
         trips[i] = trip_of(v);
         total_m += trips[i].offset_m.empty() ? 0.0 : trips[i].offset_m.back() + v.sections.back().path.length_m();

@@ -24,10 +24,6 @@ constexpr double kWaypointStepM = 0.25;
 // The angle of a square crossing, the most a crossing is raised to.
 constexpr double kSquareDeg = 90.0;
 
-const VariantResult& variant_of(const RouteResult& r, CrossingVariant v) {
-    return v == CrossingVariant::Turntable ? r.turntable : r.reverse;
-}
-
 std::string label(const RouteResult& r) { return r.pair + " -> " + r.dump; }
 
 std::string number(double v, int decimals) {
@@ -113,21 +109,6 @@ double along_section_m(const Path& path, Vec2 at) {
     return best_m;
 }
 
-// Where on a trip a distance along it falls: the section and how far into it.
-struct TripPlace {
-    int section = -1;
-    double along_m = 0.0;
-};
-
-TripPlace place_on_trip(const VariantResult& v, double along_m) {
-    for (std::size_t s = 0; s < v.sections.size(); ++s) {
-        const double length_m = v.sections[s].path.length_m();
-        if (along_m <= length_m || s + 1 == v.sections.size()) return {static_cast<int>(s), std::min(along_m, length_m)};
-        along_m -= length_m;
-    }
-    return {};
-}
-
 // The angles a crossing is raised to: just past the rule, half way to
 // square, square.
 std::vector<double> crossing_angles_deg(const Scene& scene) {
@@ -153,7 +134,7 @@ double turned_to_cross(double own_rad, double other_rad, double angle_deg) {
 void choices_at(const Scene& scene, const Solution& solution, CrossingVariant variant, int route, TripPlace place,
                 std::optional<double> square_to_rad, double aside_m, Vec2 away, std::vector<Choice>& out) {
     const RouteResult& r = solution.routes[route];
-    const VariantResult& v = variant_of(r, variant);
+    const VariantResult& v = r.variant(variant);
     if (place.section < 0 || place.section >= static_cast<int>(v.sections.size())) return;
     const Section& s = v.sections[place.section];
     const double radius_m = s.path.turning_radius_m;
@@ -252,9 +233,9 @@ void choices_at(const Scene& scene, const Solution& solution, CrossingVariant va
 std::vector<Choice> choices_for_crossing(const Scene& scene, const Solution& s, CrossingVariant variant,
                                          const RouteCrossing& x) {
     std::vector<Choice> out;
-    const VariantResult& va = variant_of(s.routes[x.route_a], variant);
-    const VariantResult& vb = variant_of(s.routes[x.route_b], variant);
-    const TripPlace pa = place_on_trip(va, x.along_a_m), pb = place_on_trip(vb, x.along_b_m);
+    const VariantResult& va = s.routes[x.route_a].variant(variant);
+    const VariantResult& vb = s.routes[x.route_b].variant(variant);
+    const TripPlace pa = va.place_at(x.along_a_m), pb = vb.place_at(x.along_b_m);
     const double ha = va.sections[pa.section].path.pose_at(pa.along_m).heading_rad;
     const double hb = vb.sections[pb.section].path.pose_at(pb.along_m).heading_rad;
     choices_at(scene, s, variant, x.route_a, pa, hb, 0.0, {}, out);
@@ -289,10 +270,10 @@ std::vector<Choice> choices_for_crossing(const Scene& scene, const Solution& s, 
 std::vector<Choice> choices_for_stretch(const Scene& scene, const Solution& s, CrossingVariant variant,
                                         const SharedStretch& st) {
     std::vector<Choice> out;
-    const VariantResult& va = variant_of(s.routes[st.route_a], variant);
-    const VariantResult& vb = variant_of(s.routes[st.route_b], variant);
+    const VariantResult& va = s.routes[st.route_a].variant(variant);
+    const VariantResult& vb = s.routes[st.route_b].variant(variant);
     const double mid_m = 0.5 * (st.from_a_m + st.to_a_m);
-    const TripPlace pa = place_on_trip(va, mid_m);
+    const TripPlace pa = va.place_at(mid_m);
     const Vec2 mid = va.sections[pa.section].path.pose_at(pa.along_m).position();
     // Route b's nearest point to the middle, on its section there.
     TripPlace pb{st.section_b, 0.0};
@@ -351,8 +332,8 @@ ReductionCost reduction_cost(const Scene& scene, const Solution& before, const S
     ReductionCost out;
     double share_sum = 0.0, dt = 0.0, dc = 0.0;
     for (std::size_t i = 0; i < before.routes.size() && i < after.routes.size(); ++i) {
-        const VariantResult& b = variant_of(before.routes[i], variant);
-        const VariantResult& a = variant_of(after.routes[i], variant);
+        const VariantResult& b = before.routes[i].variant(variant);
+        const VariantResult& a = after.routes[i].variant(variant);
         const double share = before.routes[i].trip_share;
         share_sum += share;
         if (!a.solved() || !b.solved()) continue;

@@ -1,5 +1,6 @@
 #include "haulpath/scene/solution.h"
 
+#include <algorithm>
 #include <string>
 
 #include "haulpath/site/body.h"
@@ -13,6 +14,29 @@ const char* section_name(SectionKind kind) {
         case SectionKind::Outbound: break;
     }
     return "outbound";
+}
+
+TripPlace VariantResult::place_at(double along_m) const {
+    for (std::size_t s = 0; s < sections.size(); ++s) {
+        const double length_m = sections[s].path.length_m();
+        if (along_m <= length_m || s + 1 == sections.size()) return {static_cast<int>(s), std::min(along_m, length_m)};
+        along_m -= length_m;
+    }
+    return {};
+}
+
+Pose VariantResult::pose_at(double along_m) const {
+    for (const Section& s : sections) {
+        if (along_m <= s.path.length_m()) return s.path.pose_at(along_m);
+        along_m -= s.path.length_m();
+    }
+    return sections.empty() ? Pose{} : sections.back().path.end_pose();
+}
+
+double VariantResult::section_start_m(int section) const {
+    double start_m = 0.0;
+    for (int s = 0; s < section && s < static_cast<int>(sections.size()); ++s) start_m += sections[s].path.length_m();
+    return start_m;
 }
 
 const char* crossing_variant_words(CrossingVariant variant) {

@@ -82,6 +82,12 @@ struct VariantPlanning {
 // "direct", "planned, 3 via-points", "planned, reverse point moved", "no clear path".
 std::string planning_text(const VariantPlanning& planning);
 
+// Where on a trip a distance along it falls: the section and how far into it.
+struct TripPlace {
+    int section = -1;  // -1 on a trip of no sections
+    double along_m = 0.0;
+};
+
 struct VariantResult {
     std::vector<Section> sections;
     std::vector<Phase> phases;
@@ -104,6 +110,15 @@ struct VariantResult {
     std::string error;
 
     bool solved() const { return error.empty(); }
+
+    // The first section reaching `along_m` from the trip's start, and how far
+    // into it; past the trip's end, the end of the last section.
+    TripPlace place_at(double along_m) const;
+    // The rear axle's pose `along_m` from the trip's start; past its end, the
+    // last section's end pose (a trip of no sections: the origin).
+    Pose pose_at(double along_m) const;
+    // Where section `section` starts, from the trip's start.
+    double section_start_m(int section) const;
 };
 
 struct Saving {
@@ -112,6 +127,9 @@ struct Saving {
     double tyre_mm = 0.0;
     double cost = 0.0;
 };
+
+// A route's two variants: with a turntable, and reversing in.
+enum class CrossingVariant { Turntable, Reverse };
 
 struct RouteResult {
     std::string pair;
@@ -124,6 +142,9 @@ struct RouteResult {
     // (it says why in its own `error`; the other keeps its figures), or the
     // route's geometry has none.
     std::string error;
+
+    const VariantResult& variant(CrossingVariant v) const { return v == CrossingVariant::Turntable ? turntable : reverse; }
+    VariantResult& variant(CrossingVariant v) { return v == CrossingVariant::Turntable ? turntable : reverse; }
 };
 
 struct AnnualSaving {
@@ -154,8 +175,6 @@ struct TurntableFit {
 };
 
 TurntableFit turntable_fit(const TruckParams& truck, const TurntableParams& turntable);
-
-enum class CrossingVariant { Turntable, Reverse };
 
 struct RouteCrossing {
     int route_a = 0, route_b = 0;      // indices into Solution::routes, a < b
@@ -213,6 +232,13 @@ struct Solution {
     // may not), or it was said why not.
     bool shows_crossings() const {
         return routes.size() >= 2 && (turntable_crossings.per_route.size() == routes.size() || !turntable_crossings.found());
+    }
+    // Whether the bodies' clearance was checked: the site has barriers or a
+    // boundary to check against (the same for every route and variant).
+    bool clearance_checked() const {
+        for (const RouteResult& route : routes)
+            if (route.turntable.clearance.checked) return true;
+        return false;
     }
 };
 
