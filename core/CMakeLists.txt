@@ -54,6 +54,7 @@ set(HAULPATH_CORE_SOURCES
   src/scene/solve.cpp
   src/scene/solve_cache.cpp
   src/io/atomic_file.cpp
+  src/io/bounded_file.cpp
   src/io/box_filter.cpp
   src/io/dxf_ignored.cpp
   src/io/dxf_outlines.cpp
@@ -62,6 +63,7 @@ set(HAULPATH_CORE_SOURCES
   src/io/image_path.cpp
   src/io/image_size.cpp
   src/io/exact_bearing.cpp
+  src/io/json_reading.cpp
   src/io/project_reader.cpp
   src/io/project_writer.cpp
   src/io/world_file.cpp

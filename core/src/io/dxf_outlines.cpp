@@ -17,6 +17,7 @@
 #include <variant>
 
 #include "dxf_ignored.h"
+#include "haulpath/io/bounded_file.h"
 #include "haulpath/geom/geometry.h"
 #include "haulpath/scene/limits.h"
 
@@ -619,12 +620,6 @@ private:
     dxf::IgnoredTally ignored_;
 };
 
-std::string system_message(int error) { return std::strerror(error); }
-
-struct FileCloser {
-    void operator()(std::FILE* file) const { std::fclose(file); }
-};
-
 }  // namespace
 
 std::size_t arc_chord_count(double radius_m, double sweep_rad, std::size_t most) {
@@ -649,26 +644,15 @@ std::size_t arc_chord_count(double radius_m, double sweep_rad, std::size_t most)
 }
 
 CadOutlines parse_dxf_outlines(const std::string& text, const std::string& file_label, const DxfReadOptions& options) {
-    if (text.size() > kMaxDxfFileBytes)
-        throw DxfError(file_label + ": larger than " + std::to_string(kMaxDxfFileBytes >> 20) +
-                       " MiB, the most a drawing may be");
+    if (text.size() > kMaxDxfFileBytes) throw DxfError(too_large_message(file_label, kMaxDxfFileBytes, "a drawing"));
     return OutlineReader(file_label, options).read(text);
 }
 
 CadOutlines read_dxf_outlines(const std::string& path, const DxfReadOptions& options) {
-    const std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path.c_str(), "rb"));
-    if (!file) throw DxfError(path + ": cannot open file: " + system_message(errno));
-    std::string text;
-    char buffer[1 << 16];
-    std::size_t count = 0;
-    while ((count = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) {
-        text.append(buffer, count);
-        if (text.size() > kMaxDxfFileBytes)
-            throw DxfError(path + ": larger than " + std::to_string(kMaxDxfFileBytes >> 20) +
-                           " MiB, the most a drawing may be");
-    }
-    if (std::ferror(file.get())) throw DxfError(path + ": cannot read file: " + system_message(errno));
-    return parse_dxf_outlines(text, path, options);
+    std::string error;
+    const std::optional<std::string> text = read_bounded_file(path, kMaxDxfFileBytes, "a drawing", error);
+    if (!text) throw DxfError(error);
+    return parse_dxf_outlines(*text, path, options);
 }
 
 }  // namespace haulpath

@@ -1,20 +1,17 @@
-// Reading a project: the JSON parsed, every value checked against the format,
-// errors as "FILE: /json/pointer: problem", unknown keys kept.
+// Reading a project: the schema, section by section, every value checked
+// against the format (project_format.h) with the JSON machinery of
+// json_reading.h; errors as "FILE: /json/pointer: problem", unknown keys kept.
 #include "haulpath/io/project_file.h"
 
-
 #include <algorithm>
-#include <cerrno>
-#include <cstdint>
-#include <cstdio>
 #include <filesystem>
-#include <memory>
 #include <optional>
 #include <set>
-#include <system_error>
 #include <utility>
 
+#include "haulpath/io/bounded_file.h"
 #include "haulpath/io/image_size.h"
+#include "json_reading.h"
 #include "project_format.h"
 
 namespace haulpath {
@@ -22,352 +19,8 @@ namespace haulpath {
 namespace {
 
 using namespace project_format;
+using namespace json_reading;
 
-// ---------------------------------------------------------------------------
-// Message parts
-
-// JSON pointer tokens escape "~" and "/" (RFC 6901).
-std::string pointer_token(const std::string& key) {
-    std::string token;
-    for (char c : key) {
-        if (c == '~') {
-            token += "~0";
-        } else if (c == '/') {
-            token += "~1";
-        } else {
-            token += c;
-        }
-    }
-    return token;
-}
-
-std::string child_pointer(const std::string& parent, const std::string& key) {
-    return parent + "/" + pointer_token(key);
-}
-
-std::string child_pointer(const std::string& parent, std::size_t index) {
-    return parent + "/" + std::to_string(index);
-}
-
-// The root's pointer is "", which would vanish from a message.
-std::string shown_pointer(const std::string& pointer) { return pointer.empty() ? "/" : pointer; }
-
-bool is_utf8_continuation(char c) { return (static_cast<unsigned char>(c) & 0xC0) == 0x80; }
-
-// A value as JSON text, cut short so a wrong 5000-element array cannot flood
-// the message.
-std::string shown_value(const Json& value) {
-    constexpr std::size_t kMaxChars = 60;
-    const std::string text = value.dump();
-    if (text.size() <= kMaxChars) return text;
-    std::size_t cut = kMaxChars - 3;
-    while (cut > 0 && is_utf8_continuation(text[cut])) --cut;  // keep the message valid UTF-8
-    return text.substr(0, cut) + "...";
-}
-
-std::string json_quoted(const std::string& text) { return Json(text).dump(); }
-
-
-std::string system_message(int error_number) { return std::generic_category().message(error_number); }
-
-// ---------------------------------------------------------------------------
-// JSON syntax errors
-
-// "line L, column C" of the byte at `offset`, both 1-based; columns count UTF-8
-// characters, as editors do.
-std::string describe_position(const std::string& text, std::size_t offset) {
-    offset = std::min(offset, text.size());
-    std::size_t line = 1;
-    std::size_t column = 1;
-    for (std::size_t i = 0; i < offset; ++i) {
-        if (text[i] == '\n') {
-            ++line;
-            column = 1;
-        } else if (!is_utf8_continuation(text[i])) {
-            ++column;
-        }
-    }
-    return "line " + std::to_string(line) + ", column " + std::to_string(column);
-}
-
-// nlohmann's message, e.g. "[json.exception.parse_error.101] parse error at line
-// 1, column 9: syntax error while parsing object key - unexpected '}'; expected
-// string literal", shortened to "unexpected '}'; expected string literal": we
-// report the position ourselves, and its echo of the last token read can be long
-// and span lines.
-std::string short_parse_reason(const std::string& what) {
-    std::string reason = without_exception_id(what);
-    const auto erase_through = [&reason](const std::string& marker) {
-        const std::size_t at = reason.find(marker);
-        if (at != std::string::npos) reason.erase(0, at + marker.size());
-    };
-    erase_through(": ");
-    if (reason.rfind("syntax error while parsing ", 0) == 0) erase_through(" - ");
-
-    const std::size_t last_read = reason.find("; last read: '");
-    if (last_read != std::string::npos) {
-        const std::size_t expected = reason.rfind("'; expected ");
-        const std::string tail =
-            expected != std::string::npos && expected > last_read ? reason.substr(expected + 1) : "";
-        reason = reason.substr(0, last_read) + tail;
-    }
-    return reason.empty() ? "not valid JSON" : reason;
-}
-
-// nlohmann rejects a number beyond the range of a double (1e400) while parsing,
-// without saying where it was. This walks the text again, tracking the JSON
-// pointer of the value being read, and is left there when the parser stops.
-class NumberOverflowLocator : public nlohmann::json_sax<Json> {
-public:
-    std::string pointer() const {
-        std::string pointer;
-        for (const Frame& frame : frames_) {
-            pointer =
-                frame.in_array ? child_pointer(pointer, frame.index) : child_pointer(pointer, frame.key);
-        }
-        return pointer;
-    }
-
-    bool null() override { return value_done(); }
-    bool boolean(bool) override { return value_done(); }
-    bool number_integer(number_integer_t) override { return value_done(); }
-    bool number_unsigned(number_unsigned_t) override { return value_done(); }
-    bool number_float(number_float_t, const string_t&) override { return value_done(); }
-    bool string(string_t&) override { return value_done(); }
-    bool binary(binary_t&) override { return value_done(); }
-    bool start_object(std::size_t) override {
-        frames_.push_back({false, 0, {}});
-        return true;
-    }
-    bool key(string_t& key) override {
-        frames_.back().key = key;
-        return true;
-    }
-    bool end_object() override {
-        frames_.pop_back();
-        return value_done();
-    }
-    bool start_array(std::size_t) override {
-        frames_.push_back({true, 0, {}});
-        return true;
-    }
-    bool end_array() override {
-        frames_.pop_back();
-        return value_done();
-    }
-    bool parse_error(std::size_t, const std::string&, const Json::exception&) override { return false; }
-
-private:
-    struct Frame {
-        bool in_array;
-        std::size_t index;  // of the next element, in an array
-        std::string key;    // of the current member, in an object
-    };
-
-    bool value_done() {
-        if (!frames_.empty() && frames_.back().in_array) ++frames_.back().index;
-        return true;
-    }
-
-    std::vector<Frame> frames_;
-};
-
-// Refuses text nested deeper than kMaxJsonDepth before the parser sees it: a
-// deep value would otherwise cost a stack frame a level wherever it is
-// printed. Counts brackets outside strings.
-void check_depth(const std::string& text, const std::string& file_label) {
-    int depth = 0;
-    bool in_string = false;
-    for (std::size_t i = 0; i < text.size(); ++i) {
-        const char c = text[i];
-        if (in_string) {
-            if (c == '\\') {
-                ++i;
-            } else if (c == '"') {
-                in_string = false;
-            }
-        } else if (c == '"') {
-            in_string = true;
-        } else if (c == '[' || c == '{') {
-            if (++depth > kMaxJsonDepth) {
-                throw ProjectError(file_label + ": " + describe_position(text, i) + ": nested more than " +
-                                   std::to_string(kMaxJsonDepth) + " levels deep");
-            }
-        } else if (c == ']' || c == '}') {
-            --depth;
-        }
-    }
-}
-
-Json parse_json(const std::string& text, const std::string& file_label) {
-    check_depth(text, file_label);
-    try {
-        return Json::parse(text);
-    } catch (const Json::parse_error& error) {
-        // `byte` counts the characters read, so the offending one is just before.
-        const std::size_t offset = error.byte == 0 ? 0 : error.byte - 1;
-        throw ProjectError(file_label + ": " + describe_position(text, offset) + ": " +
-                           short_parse_reason(error.what()));
-    } catch (const Json::out_of_range&) {
-        // The parser's only out_of_range error: a number too large for a double.
-        NumberOverflowLocator locator;
-        Json::sax_parse(text, &locator);
-        throw ProjectError(file_label + ": " + shown_pointer(locator.pointer()) +
-                           ": expected a finite number");
-    }
-}
-// ---------------------------------------------------------------------------
-// Reading values
-
-// What a load has found so far: the messages carry the file label, and unknown
-// fields go straight into the scene being built.
-class LoadContext {
-public:
-    LoadContext(std::string file_label, LoadedProject& project)
-        : file_label_(std::move(file_label)), project_(project) {}
-
-    [[noreturn]] void fail(const std::string& pointer, const std::string& problem) const {
-        throw ProjectError(message(pointer, problem));
-    }
-
-    void warn(const std::string& pointer, const std::string& problem) {
-        project_.warnings.push_back(message(pointer, problem));
-    }
-
-    void keep_unknown(const std::string& pointer, const Json& value) {
-        project_.scene.unknown_fields[pointer] = value.dump();
-        warn(pointer, "unknown field, kept as is");
-    }
-
-private:
-    std::string message(const std::string& pointer, const std::string& problem) const {
-        return file_label_ + ": " + shown_pointer(pointer) + ": " + problem;
-    }
-
-    std::string file_label_;
-    LoadedProject& project_;
-};
-
-
-double read_number(const LoadContext& context, const Json& value, const std::string& pointer, const ValueRange& range) {
-    if (!value.is_number()) context.fail(pointer, "expected a number, got " + shown_value(value));
-    const double number = value.get<double>();
-    if (!range.contains(number)) context.fail(pointer, range.problem(shown_value(value)));
-    return number;
-}
-
-// Names and other text: at most `max_bytes` of UTF-8.
-std::string read_string(const LoadContext& context, const Json& value, const std::string& pointer,
-                        std::size_t max_bytes) {
-    if (!value.is_string()) context.fail(pointer, "expected a string, got " + shown_value(value));
-    const std::string& text = value.get_ref<const std::string&>();
-    if (text.size() > max_bytes) {
-        context.fail(pointer, "must be at most " + std::to_string(max_bytes) + " bytes long, got " +
-                                  std::to_string(text.size()));
-    }
-    return text;
-}
-
-// One JSON object being read. It hands out fields by name and remembers which
-// were asked for, so that the rest can be kept as unknown fields.
-class ObjectReader {
-public:
-    ObjectReader(LoadContext& context, const Json& value, std::string pointer)
-        : context_(context), object_(value), pointer_(std::move(pointer)) {
-        if (!object_.is_object()) {
-            context_.fail(pointer_, "expected an object, got " + shown_value(object_));
-        }
-    }
-
-    LoadContext& context() const { return context_; }
-    const std::string& pointer() const { return pointer_; }
-    std::string pointer_to(const std::string& key) const { return child_pointer(pointer_, key); }
-
-    // The field, or nullptr when the object lacks it.
-    const Json* optional(const std::string& key) {
-        asked_.insert(key);
-        const auto found = object_.find(key);
-        return found == object_.end() ? nullptr : &*found;
-    }
-
-    const Json& required(const std::string& key) {
-        if (const Json* value = optional(key)) return *value;
-        context_.fail(pointer_, "missing required field " + json_quoted(key));
-    }
-
-    // Leaves `number` (the default) as it is when the field is absent.
-    void optional_number(const std::string& key, const ValueRange& range, double& number) {
-        if (const Json* value = optional(key)) number = read_number(context_, *value, pointer_to(key), range);
-    }
-
-    double required_number(const std::string& key, const ValueRange& range) {
-        return read_number(context_, required(key), pointer_to(key), range);
-    }
-
-    void optional_string(const std::string& key, std::size_t max_bytes, std::string& text) {
-        if (const Json* value = optional(key)) text = read_string(context_, *value, pointer_to(key), max_bytes);
-    }
-
-    std::string required_string(const std::string& key, std::size_t max_bytes) {
-        return read_string(context_, required(key), pointer_to(key), max_bytes);
-    }
-
-    // Call once every known field has been read.
-    void keep_unknown_fields() {
-        for (const auto& item : object_.items()) {
-            if (asked_.count(item.key()) == 0) context_.keep_unknown(pointer_to(item.key()), item.value());
-        }
-    }
-
-private:
-    LoadContext& context_;
-    const Json& object_;
-    std::string pointer_;
-    std::set<std::string> asked_;
-};
-
-// Every object is read through here, so none can forget its unknown fields.
-template <class Read>
-void read_object(LoadContext& context, const Json& value, const std::string& pointer, Read&& read) {
-    ObjectReader object(context, value, pointer);
-    read(object);
-    object.keep_unknown_fields();
-}
-
-template <class Read>
-void read_optional_object(ObjectReader& parent, const std::string& key, Read&& read) {
-    if (const Json* value = parent.optional(key)) {
-        read_object(parent.context(), *value, parent.pointer_to(key), read);
-    }
-}
-
-// Reads each element of an array of objects, of which there may be at most
-// `max_count` (`what` names them in the message).
-template <class Read>
-void read_object_array(LoadContext& context, const Json& value, const std::string& pointer, std::size_t max_count,
-                       const char* what, Read&& read) {
-    if (!value.is_array()) context.fail(pointer, "expected an array, got " + shown_value(value));
-    if (value.size() > max_count) {
-        context.fail(pointer, "at most " + std::to_string(max_count) + " " + what + ", got " +
-                                  std::to_string(value.size()));
-    }
-    for (std::size_t i = 0; i < value.size(); ++i) {
-        read_object(context, value[i], child_pointer(pointer, i), read);
-    }
-}
-template <class Params, std::size_t N>
-void read_numbers(ObjectReader& object, const NumberField<Params> (&fields)[N], Params& params) {
-    for (const NumberField<Params>& field : fields) {
-        object.optional_number(field.key, field.range, params.*field.member);
-    }
-}
-
-// A section of numbers only, such as "truck".
-template <class Params, std::size_t N>
-void read_number_section(ObjectReader& root, const std::string& key, const NumberField<Params> (&fields)[N],
-                         Params& params) {
-    read_optional_object(root, key, [&](ObjectReader& object) { read_numbers(object, fields, params); });
-}
 // ---------------------------------------------------------------------------
 // Reading the project
 
@@ -713,36 +366,18 @@ void read_scene(ObjectReader& root, const std::string& base_dir, Scene& scene) {
     scene.barriers = read_barriers(root);
 }
 
-struct FileCloser {
-    void operator()(std::FILE* file) const { std::fclose(file); }
-};
-
-std::string size_text(std::size_t bytes) { return std::to_string(bytes >> 20) + " MiB"; }
-
 std::string read_file(const std::string& path) {
-    const std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path.c_str(), "rb"));
-    if (!file) throw ProjectError(path + ": cannot open file: " + system_message(errno));
-    std::string text;
-    char buffer[1 << 16];
-    std::size_t count = 0;
-    while ((count = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) {
-        text.append(buffer, count);
-        if (text.size() > kMaxProjectFileBytes) {
-            throw ProjectError(path + ": larger than " + size_text(kMaxProjectFileBytes) +
-                               ", the most a project file may be");
-        }
-    }
-    if (std::ferror(file.get())) throw ProjectError(path + ": cannot read file: " + system_message(errno));
-    return text;
+    std::string error;
+    std::optional<std::string> text = read_bounded_file(path, kMaxProjectFileBytes, "a project file", error);
+    if (!text) throw ProjectError(error);
+    return std::move(*text);
 }
 }  // namespace
 
 LoadedProject parse_project(const std::string& json_text, const std::string& file_label,
                             const std::string& base_dir) {
-    if (json_text.size() > kMaxProjectFileBytes) {
-        throw ProjectError(file_label + ": larger than " + size_text(kMaxProjectFileBytes) +
-                           ", the most a project file may be");
-    }
+    if (json_text.size() > kMaxProjectFileBytes)
+        throw ProjectError(too_large_message(file_label, kMaxProjectFileBytes, "a project file"));
     const Json root = parse_json(json_text, file_label);
     LoadedProject project;
     LoadContext context(file_label, project);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "haulpath/io/atomic_file.h"
+#include "haulpath/io/bounded_file.h"
 #include "haulpath/io/dxf_outlines.h"
 #include "haulpath/io/image_path.h"
 #include "haulpath/io/image_pixels.h"
