@@ -1,4 +1,7 @@
-add_executable(haulpath-cli cli_main.cpp)
+# haulpath-cli: a file per command (cli/commands.h).
+add_executable(haulpath-cli cli/main.cpp cli/command_line.cpp cli/solve_command.cpp cli/export_command.cpp
+  cli/report_command.cpp cli/render_command.cpp cli/import_barriers_command.cpp cli/reduce_crossings_command.cpp)
+target_include_directories(haulpath-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(haulpath-cli PRIVATE haulpath::core haulpath_warnings)
 
 if(NOT HAULPATH_BUILD_APP)
