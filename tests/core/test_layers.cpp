@@ -12,7 +12,11 @@
 #include <string>
 #include <vector>
 
+#include "include_lines.h"
+
 namespace fs = std::filesystem;
+using haulpath::test::Include;
+using haulpath::test::includesOf;
 
 namespace {
 
@@ -25,32 +29,6 @@ int layerIndex(const std::string& layer) {
 }
 
 const fs::path kCore = fs::path(HAULPATH_SOURCE_DIR) / "core";
-
-struct Include {
-    std::string target;
-    bool quoted = false;
-    int line = 0;
-};
-
-// The #include lines of a file: `#include "x"` or `#include <x>`, spaces allowed.
-std::vector<Include> includesOf(const fs::path& file) {
-    std::vector<Include> found;
-    std::ifstream in(file);
-    std::string line;
-    for (int number = 1; std::getline(in, line); ++number) {
-        std::size_t at = line.find_first_not_of(" \t");
-        if (at == std::string::npos || line[at] != '#') continue;
-        at = line.find_first_not_of(" \t", at + 1);
-        if (at == std::string::npos || line.compare(at, 7, "include") != 0) continue;
-        at = line.find_first_of("<\"", at + 7);
-        if (at == std::string::npos) continue;
-        const char close = line[at] == '<' ? '>' : '"';
-        const std::size_t end = line.find(close, at + 1);
-        if (end == std::string::npos) continue;
-        found.push_back({line.substr(at + 1, end - at - 1), close == '"', number});
-    }
-    return found;
-}
 
 // Every header and source of the core, with the layer its folder names.
 std::vector<std::pair<fs::path, std::string>> coreFiles() {

@@ -7,13 +7,14 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <set>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "include_lines.h"
 
 namespace fs = std::filesystem;
 
@@ -30,24 +31,12 @@ int layerIndex(const std::string& layer) {
 
 const fs::path kUi = fs::path(HAULPATH_SOURCE_DIR) / "app" / "ui";
 
-// The quoted #include targets of a file, with their line numbers.
+// The #include targets of a file with their line numbers, a system header's
+// as "<x>".
 std::vector<std::pair<std::string, int>> quotedIncludes(const fs::path& file) {
     std::vector<std::pair<std::string, int>> found;
-    std::ifstream in(file);
-    std::string line;
-    for (int number = 1; std::getline(in, line); ++number) {
-        std::size_t at = line.find_first_not_of(" \t");
-        if (at == std::string::npos || line[at] != '#') continue;
-        at = line.find_first_not_of(" \t", at + 1);
-        if (at == std::string::npos || line.compare(at, 7, "include") != 0) continue;
-        at = line.find_first_of("<\"", at + 7);
-        if (at == std::string::npos) continue;
-        const char close = line[at] == '<' ? '>' : '"';
-        const std::size_t end = line.find(close, at + 1);
-        if (end == std::string::npos) continue;
-        const std::string target = line.substr(at + 1, end - at - 1);
-        found.emplace_back(close == '"' ? target : "<" + target + ">", number);
-    }
+    for (const haulpath::test::Include& include : haulpath::test::includesOf(file))
+        found.emplace_back(include.quoted ? include.target : "<" + include.target + ">", include.line);
     return found;
 }
 
