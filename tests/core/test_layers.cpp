@@ -8,7 +8,6 @@
 #include <fstream>
 #include <map>
 #include <set>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -82,14 +81,7 @@ TEST_CASE("core includes point down the layers, never up, and never at a window 
         }
     }
     // The structure the includes draw: each layer and those it builds on.
-    std::ostringstream drawn;
-    for (const std::string& layer : kLayers) {
-        drawn << "  " << layer << " ->";
-        for (const std::string& to : uses[layer])
-            if (to != layer) drawn << ' ' << to;
-        drawn << '\n';
-    }
-    MESSAGE("layers, each with those it includes:\n" << drawn.str());
+    MESSAGE("layers, each with those it includes:\n" << haulpath::test::drawnStructure(kLayers, uses));
 }
 
 TEST_CASE("each layer's first header says what lives there and gathers the folder") {

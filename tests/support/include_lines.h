@@ -1,8 +1,11 @@
 #pragma once
-// The #include lines of a source file, for the tests that check the layers of
-// the core and of the app.
+// The #include lines of a source file, and the structure they draw, for the
+// tests that check the layers of the core and of the app.
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -32,6 +35,21 @@ inline std::vector<Include> includesOf(const std::filesystem::path& file) {
         found.push_back({line.substr(at + 1, end - at - 1), close == '"', number});
     }
     return found;
+}
+
+// "  layer -> those it includes", a line for each layer, bottom to top.
+inline std::string drawnStructure(const std::vector<std::string>& layers,
+                                  const std::map<std::string, std::set<std::string>>& uses) {
+    std::ostringstream drawn;
+    for (const std::string& layer : layers) {
+        drawn << "  " << layer << " ->";
+        const auto found = uses.find(layer);
+        if (found != uses.end())
+            for (const std::string& to : found->second)
+                if (to != layer) drawn << ' ' << to;
+        drawn << '\n';
+    }
+    return drawn.str();
 }
 
 }  // namespace haulpath::test

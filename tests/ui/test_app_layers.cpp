@@ -104,14 +104,7 @@ TEST_CASE("UI includes name a file of the UI by its folder and point down the or
             uses[own].insert(to);
         }
     }
-    std::ostringstream drawn;
-    for (const std::string& layer : kLayers) {
-        drawn << "  " << layer << " ->";
-        for (const std::string& to : uses[layer])
-            if (to != layer) drawn << ' ' << to;
-        drawn << '\n';
-    }
-    MESSAGE("the app's folders, each with those it includes:\n" << drawn.str());
+    MESSAGE("the app's folders, each with those it includes:\n" << haulpath::test::drawnStructure(kLayers, uses));
 }
 
 TEST_CASE("no UI module reaches itself through a chain of includes") {
