@@ -74,11 +74,19 @@ std::string Path::form() const {
 }
 
 std::vector<Pose> Path::sample(double step_m) const {
-    std::vector<Pose> points{start};
+    const auto pieces_of = [step_m](const Segment& seg) {
+        return std::max(1, static_cast<int>(std::ceil(seg.length_m / step_m)));
+    };
+    std::size_t count = 1;
+    for (const Segment& seg : segments)
+        if (seg.length_m > kLengthEpsM) count += static_cast<std::size_t>(pieces_of(seg));
+    std::vector<Pose> points;
+    points.reserve(count);
+    points.push_back(start);
     Pose pose = start;
     for (const Segment& seg : segments) {
         if (seg.length_m <= kLengthEpsM) continue;
-        const int pieces = std::max(1, static_cast<int>(std::ceil(seg.length_m / step_m)));
+        const int pieces = pieces_of(seg);
         for (int i = 1; i <= pieces; ++i) {
             Segment part = seg;
             part.length_m = seg.length_m * i / pieces;

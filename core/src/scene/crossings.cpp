@@ -14,20 +14,6 @@ struct Box {
     bool meets(const Box& o) const { return x0 <= o.x1 && o.x0 <= x1 && y0 <= o.y1 && o.y0 <= y1; }
 };
 
-// A section's extent, from its points a metre apart: a chord of the turning
-// circle that long strays from the arc by far less than the pad added.
-Box box_of(const Path& path) {
-    constexpr double kStepM = 1.0, kPadM = 0.1;
-    Box b;
-    for (const Pose& p : path.sample(kStepM)) {
-        b.x0 = std::min(b.x0, p.x_m - kPadM);
-        b.y0 = std::min(b.y0, p.y_m - kPadM);
-        b.x1 = std::max(b.x1, p.x_m + kPadM);
-        b.y1 = std::max(b.y1, p.y_m + kPadM);
-    }
-    return b;
-}
-
 struct Trip {
     const VariantResult* variant = nullptr;
     std::vector<double> offset_m;  // where each section starts along the trip
@@ -36,18 +22,34 @@ struct Trip {
     Trace trace;
 };
 
-Trip trip_of(const VariantResult& variant) {
+Box box_of(const Extent& e) { return {e.x0_m, e.y0_m, e.x1_m, e.y1_m}; }
+
+void add(Box& to, const Box& b) {
+    to.x0 = std::min(to.x0, b.x0);
+    to.y0 = std::min(to.y0, b.y0);
+    to.x1 = std::max(to.x1, b.x1);
+    to.y1 = std::max(to.y1, b.y1);
+}
+
+Box grown(Box b, double by_m) { return {b.x0 - by_m, b.y0 - by_m, b.x1 + by_m, b.y1 + by_m}; }
+
+// A section's box is the exact extent of its straights and arcs (the trace
+// has it: their ends and the circles' extremes they pass), padded so that
+// paths that only touch still have boxes that meet.
+Trip trip_of(const VariantResult& variant, double step_m) {
+    constexpr double kPadM = 0.1;
     Trip t;
     t.variant = &variant;
+    t.trace = trace_of(variant, step_m);
+    t.boxes.assign(variant.sections.size(), Box{});
+    for (const TracePiece& piece : t.trace.pieces) add(t.boxes[static_cast<std::size_t>(piece.section)], box_of(piece.extent));
     double along_m = 0.0;
-    for (const Section& s : variant.sections) {
+    t.offset_m.reserve(variant.sections.size());
+    for (std::size_t s = 0; s < variant.sections.size(); ++s) {
         t.offset_m.push_back(along_m);
-        t.boxes.push_back(box_of(s.path));
-        t.box.x0 = std::min(t.box.x0, t.boxes.back().x0);
-        t.box.y0 = std::min(t.box.y0, t.boxes.back().y0);
-        t.box.x1 = std::max(t.box.x1, t.boxes.back().x1);
-        t.box.y1 = std::max(t.box.y1, t.boxes.back().y1);
-        along_m += s.path.length_m();
+        if (t.boxes[s].x0 <= t.boxes[s].x1) t.boxes[s] = grown(t.boxes[s], kPadM);
+        add(t.box, t.boxes[s]);
+        along_m += variant.sections[s].path.length_m();
     }
     return t;
 }
@@ -72,8 +74,6 @@ std::vector<Vec2> shared_points(const Scene& scene, const RouteResult& a, const 
 bool near_any(Vec2 at, const std::vector<Vec2>& points, double within_m) {
     return std::any_of(points.begin(), points.end(), [&](Vec2 p) { return norm(at - p) <= within_m; });
 }
-
-Box grown(Box b, double by_m) { return {b.x0 - by_m, b.y0 - by_m, b.x1 + by_m, b.y1 + by_m}; }
 
 struct Span {
     double from_a_m, to_a_m, lo_b_m, hi_b_m;  // along each route's trip
@@ -142,19 +142,19 @@ RouteCrossings route_crossings(const Scene& scene, const Solution& solution, Cro
     out.per_route.assign(n, 0);
     out.per_route_flagged.assign(n, 0);
     out.per_route_shared.assign(n, 0);
-    std::vector<Trip> trips(n);
     double total_m = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-        const RouteResult& r = solution.routes[i];
+    for (const RouteResult& r : solution.routes) {
         const VariantResult& v = r.variant(variant);
         if (!v.solved()) continue;
-        trips[i] = trip_of(v);
-        total_m += trips[i].offset_m.empty() ? 0.0 : trips[i].offset_m.back() + v.sections.back().path.length_m();
+        for (const Section& s : v.sections) total_m += s.path.length_m();
     }
     const double width_m = scene.truck.body_width_m;
     const double step_m = std::max(kAlongsideStepM, total_m / kAlongsideMaxPoints);
-    for (Trip& t : trips)
-        if (t.variant) t.trace = trace_of(*t.variant, step_m);
+    std::vector<Trip> trips(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const VariantResult& v = solution.routes[i].variant(variant);
+        if (v.solved()) trips[i] = trip_of(v, step_m);
+    }
     const double queue_m = scene.truck.body_length_m;
     const double min_angle_deg = scene.solver.min_crossing_angle_deg;
     for (std::size_t i = 0; i < n; ++i) {

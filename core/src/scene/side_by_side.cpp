@@ -63,6 +63,20 @@ Trace trace_of(const VariantResult& variant, double step_m) {
         t.section.push_back(section);
         t.extent.add(p);
     };
+    // The points and pieces counted first, so that the trace is allocated once.
+    std::size_t points = 1, pieces = 0;
+    for (const Section& section : variant.sections) {
+        for (const Segment& seg : section.path.segments) {
+            if (!(seg.length_m > 0.0)) continue;
+            points += static_cast<std::size_t>(std::max(1.0, std::ceil(seg.length_m / step_m)));
+            ++pieces;
+        }
+    }
+    t.at.reserve(points);
+    t.travel.reserve(points);
+    t.along_m.reserve(points);
+    t.section.reserve(points);
+    t.pieces.reserve(pieces);
     for (std::size_t s = 0; s < variant.sections.size(); ++s) {
         const Path& path = variant.sections[s].path;
         const int section = static_cast<int>(s);
