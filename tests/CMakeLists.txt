@@ -19,6 +19,12 @@ target_link_libraries(haulpath_test_main PUBLIC doctest::doctest haulpath_saniti
 set(HAULPATH_SITE_IMAGE_TESTS test_html_report test_render_site_images)
 # Randomized sweeps that run for minutes: left out of the quick loop.
 set(HAULPATH_SWEEP_TESTS test_fuzz_mutations test_ui_monkey)
+# Suites whose oracles do heavy work in the test's own code, compiled to run
+# fast (third_party/HaulpathWarnings.cmake); the rest compile fast.
+set(HAULPATH_ORACLE_TESTS test_clearance test_leg_planner test_envelope test_dxf test_path_crossings
+  test_crossings test_demo test_dubins test_render_bounds test_point_approach test_reverse_approach
+  test_distance test_trapezoids test_solve_planning test_reverse_rules test_reduce_crossings test_fuzz_mutations
+  test_ui_monkey)
 set(HAULPATH_GENERATED_IMAGE_DIR "${CMAKE_CURRENT_BINARY_DIR}/generated_images")
 
 # haulpath_tests(FOLDER LIBRARY LABEL TEST...): each TEST is FOLDER/TEST.cpp,
@@ -27,8 +33,11 @@ function(haulpath_tests folder library label)
   foreach(test ${ARGN})
     add_executable(${test} ${folder}/${test}.cpp $<TARGET_OBJECTS:haulpath_test_main>)
     target_include_directories(${test} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
-    target_link_libraries(${test} PRIVATE ${library} doctest::doctest haulpath_warnings
-      haulpath_sanitized_test_optimisation)
+    set(optimisation haulpath_sanitized_test_optimisation)
+    if(test IN_LIST HAULPATH_ORACLE_TESTS)
+      set(optimisation haulpath_sanitized_oracle_optimisation)
+    endif()
+    target_link_libraries(${test} PRIVATE ${library} doctest::doctest haulpath_warnings ${optimisation})
     target_compile_definitions(${test} PRIVATE
       HAULPATH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
       HAULPATH_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"

@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer target with clang (tests/fuzz/fuzz_project.cpp) in
 # build-fuzz/ and runs it on the project corpus for RUNS inputs (default
-# 200000), in a scratch copy of the corpus so the sources stay as they are.
-#   tools/fuzz.sh [RUNS]          (HAULPATH_FUZZ_SEED=N fixes libFuzzer's seed)
+# 200000), shared among one fuzzing process per core (libFuzzer's own loop is
+# single-threaded), each in a scratch copy of the corpus so the sources stay
+# as they are.
+#   tools/fuzz.sh [RUNS]          (HAULPATH_FUZZ_SEED=N fixes libFuzzer's
+#                                  seeds: N for the first process, N+1 ...)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 runs="${1:-200000}"
@@ -13,23 +16,41 @@ fi
 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ -DHAULPATH_BUILD_FUZZ=ON \
   -DHAULPATH_BUILD_APP=OFF -DHAULPATH_BUILD_TESTS=OFF -DHAULPATH_BUILD_BENCH=OFF >/dev/null
 cmake --build build-fuzz -j "$(nproc)" --target fuzz_project
-corpus="$(mktemp -d)"
-trap 'rm -rf "$corpus"' EXIT
-cp tests/data/project/*.json tests/data/cli/*.json assets/demo/demo.json "$corpus"/
-seed=()
-[ -n "${HAULPATH_FUZZ_SEED:-}" ] && seed=(-seed="$HAULPATH_FUZZ_SEED")
+jobs="$(nproc)"
+[ "$jobs" -gt "$runs" ] && jobs="$runs"
+[ "$jobs" -lt 1 ] && jobs=1
+scratch="$(mktemp -d)"
+trap 'rm -rf "$scratch"' EXIT
 # Each input within 20 s and 2 GB, or the run fails. The work an input may
 # cost is bounded by counted budgets (the planner's steps and checks), not by
 # time; the timeout only tells a hang from that bounded work, which for a
 # site with barriers, solved again for each case of the client report's
-# sensitivity under the sanitizers, takes seconds. The fuzzer's log is long:
-# it goes to build-fuzz/fuzz.log, shown in full only when the run fails.
-log=build-fuzz/fuzz.log
-echo "Fuzzing the project pipeline with $runs inputs (log: $log)"
-if ! ./build-fuzz/tests/fuzz/fuzz_project -runs="$runs" -timeout=20 -rss_limit_mb=2048 -max_len=65536 \
-     -print_final_stats=1 "${seed[@]}" "$corpus" >"$log" 2>&1; then
-  tail -n 80 "$log"
-  echo "tools/fuzz.sh: the fuzzer found a failing input (above; the input is saved in the working folder)" >&2
-  exit 1
-fi
-grep -E '^(Done|stat::(number_of_executed_units|slowest_unit_time_sec|peak_rss_mb))' "$log"
+# sensitivity under the sanitizers, takes seconds. The fuzzers' logs are long:
+# they go to build-fuzz/fuzz-K.log, shown only when a run fails.
+echo "Fuzzing the project pipeline with $runs inputs in $jobs processes (logs: build-fuzz/fuzz-K.log)"
+pids=()
+for ((k = 1; k <= jobs; k++)); do
+  corpus="$scratch/corpus-$k"
+  mkdir -p "$corpus"
+  cp tests/data/project/*.json tests/data/cli/*.json assets/demo/demo.json "$corpus"/
+  share=$((runs / jobs + (k <= runs % jobs ? 1 : 0)))
+  seed=()
+  [ -n "${HAULPATH_FUZZ_SEED:-}" ] && seed=(-seed="$((HAULPATH_FUZZ_SEED + k - 1))")
+  ./build-fuzz/tests/fuzz/fuzz_project -runs="$share" -timeout=20 -rss_limit_mb=2048 -max_len=65536 \
+    -print_final_stats=1 -artifact_prefix="$PWD/build-fuzz/fuzz-$k-" "${seed[@]}" "$corpus" \
+    >"build-fuzz/fuzz-$k.log" 2>&1 &
+  pids+=("$!")
+done
+failed=0
+for ((k = 1; k <= jobs; k++)); do
+  if ! wait "${pids[$((k - 1))]}"; then
+    tail -n 80 "build-fuzz/fuzz-$k.log"
+    echo "tools/fuzz.sh: fuzzing process $k found a failing input (above; saved as build-fuzz/fuzz-$k-*)" >&2
+    failed=1
+  fi
+done
+[ "$failed" -eq 0 ] || exit 1
+for ((k = 1; k <= jobs; k++)); do
+  echo "process $k:"
+  grep -E '^(Done|stat::(number_of_executed_units|slowest_unit_time_sec|peak_rss_mb))' "build-fuzz/fuzz-$k.log"
+done
