@@ -45,6 +45,7 @@ set(HAULPATH_UI_SOURCES
   ui/canvas/tools/via_knobs.cpp
   ui/files/barrier_import_dialog.cpp
   ui/files/exports.cpp
+  ui/files/project_inputs.cpp
   ui/files/file_dialogs.cpp
   ui/files/image_export.cpp
   ui/files/project_files.cpp

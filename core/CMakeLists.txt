@@ -40,6 +40,7 @@ set(HAULPATH_CORE_SOURCES
   src/scene/crossings.cpp
   src/scene/envelopes.cpp
   src/scene/ignored_entities.cpp
+  src/scene/layout_layers.cpp
   src/scene/limits.cpp
   src/scene/model_notes.cpp
   src/scene/no_path_words.cpp

@@ -73,6 +73,8 @@ int run_import_barriers(const Args& args, Streams io) {
     std::string said = "imported " + std::to_string(added) + (added == 1 ? " barrier" : " barriers");
     if (summary.barriers_replaced > 0)
         said += " (replacing " + std::to_string(summary.barriers_replaced) + " from an earlier import)";
+    if (summary.barriers_already_there > 0)
+        said += " (" + std::to_string(summary.barriers_already_there) + " more already in the project)";
     if (summary.boundary_set) said += " and the boundary";
     said += " from " + drawing;
     if (!summary.problems.empty())

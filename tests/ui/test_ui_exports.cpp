@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "files/barrier_import_dialog.h"
 #include "files/exports.h"
 #include "files/image_export.h"
 #include "haulpath/report/dxf_export.h"
@@ -12,6 +13,7 @@
 #include "haulpath/report/results_csv.h"
 #include "haulpath/report/results_json.h"
 #include "haulpath/report/results_table.h"
+#include "temp_dir.h"
 #include "ui_harness.h"
 
 using namespace haulpath;
@@ -94,6 +96,165 @@ TEST_CASE("an export onto the open project is refused, however it is named, and 
     REQUIRE(ui::saveProjectTo(h.state, other));
     CHECK(load_project(other).scene.dumps[0].pose.x_m == 7.0);
     CHECK(slurp(site.path) == bytes);
+}
+
+namespace {
+
+// The demo copied into a folder of its own, so that a write that should have
+// been refused cannot harm the bundled files.
+struct DemoCopy {
+    TempDir dir{"haulpath-demo-copy"};
+    std::string project = dir / "demo.json";
+    std::string image = dir / "site.png";
+    DemoCopy() {
+        std::filesystem::copy_file(kDemo, project);
+        std::filesystem::copy_file(std::string(HAULPATH_ASSETS_DIR) + "/demo/site.png", image);
+    }
+};
+
+// Opens the browser for `purpose` in `folder`, types `name` and presses Enter.
+void chooseInBrowser(UiHarness& h, ui::BrowsePurpose purpose, const std::string& folder, const std::string& name) {
+    ui::openFileBrowser(h.state.ui.browser, purpose, folder, "");
+    h.frame();
+    h.frame();  // a popup settles its place over its first frames
+    h.typeInto("browser.name", name);
+}
+
+bool shown(UiHarness& h, const std::string& widget) {
+    h.state.ui.widget_rects.erase(widget);
+    h.frame();
+    return h.state.ui.widget_rects.count(widget) == 1;
+}
+
+}  // namespace
+
+TEST_CASE("no dialog writes over the project's own inputs: the project file, its site image, a drawing imported") {
+    DemoCopy demo;
+    UiHarness h(demo.project);
+    const std::string project_bytes = slurp(demo.project), image_bytes = slurp(demo.image);
+    const std::string folder = demo.dir.path().string();
+
+    // File > Export > Canvas as PNG, onto the site image: refused in the
+    // browser, which stays open to take another name.
+    chooseInBrowser(h, ui::BrowsePurpose::ExportImage, folder, "site.png");
+    CHECK(h.state.ui.browser.open);
+    CHECK(h.state.ui.browser.error == "site.png is the project's site image: choose another name.");
+    CHECK_FALSE(shown(h, "browser.replace"));
+    h.tapKey(ui::keys::kEscape);
+    CHECK_FALSE(h.state.ui.browser.open);
+    // However it is spelled, and by whichever way it is asked for.
+    const std::string dotted = folder + "/./site.png";
+    CHECK_FALSE(ui::exportImage(h.state, dotted));
+    CHECK(h.state.files.error == dotted + ": cannot write: it is the project's site image");
+    h.state.files.error.clear();
+    const std::string linked = demo.dir / "link.png";
+    std::filesystem::create_symlink(demo.image, linked);
+    CHECK_FALSE(ui::exportTo(h.state, ui::BrowsePurpose::ExportReport, linked));
+    CHECK(h.state.files.error == linked + ": cannot write: it is the project's site image");
+    h.state.files.error.clear();
+    CHECK_FALSE(ui::saveProjectTo(h.state, demo.image));
+    CHECK(h.state.files.error == demo.image + ": cannot save: it is the project's site image");
+    h.state.files.error.clear();
+    h.frame();
+
+    // The project file under an export's name.
+    chooseInBrowser(h, ui::BrowsePurpose::ExportCsv, folder, "demo.json");
+    CHECK(h.state.ui.browser.error == "demo.json is the project file: choose another name.");
+    h.tapKey(ui::keys::kEscape);
+
+    // A drawing imported into the project is one of its inputs from then on.
+    const std::string drawing = demo.dir / "barriers.dxf";
+    REQUIRE(ui::exportTo(h.state, ui::BrowsePurpose::ExportDxf, drawing));
+    const std::string drawing_bytes = slurp(drawing);
+    REQUIRE(ui::importBarriers(h.state, drawing, BarrierImportOptions{}));
+    CHECK_FALSE(ui::exportTo(h.state, ui::BrowsePurpose::ExportDxf, drawing));
+    CHECK(h.state.files.error == drawing + ": cannot write: it is a drawing imported into the project");
+    h.state.files.error.clear();
+    h.frame();
+    chooseInBrowser(h, ui::BrowsePurpose::ExportDxf, folder, "barriers");
+    CHECK(h.state.ui.browser.error == "barriers.dxf is a drawing imported into the project: choose another name.");
+    h.tapKey(ui::keys::kEscape);
+
+    CHECK(slurp(demo.project) == project_bytes);
+    CHECK(slurp(demo.image) == image_bytes);
+    CHECK(slurp(drawing) == drawing_bytes);
+}
+
+TEST_CASE("a file that exists is replaced only once the user says so, for an export and for Save As") {
+    DemoCopy demo;
+    UiHarness h(demo.project);
+    const std::string folder = demo.dir.path().string();
+    const std::string results = demo.dir / "results.csv";
+    {
+        std::ofstream(results) << "the user's own\n";
+    }
+    chooseInBrowser(h, ui::BrowsePurpose::ExportCsv, folder, "results");
+    CHECK(h.state.ui.browser.open);
+    REQUIRE(shown(h, "browser.replace"));
+    CHECK(slurp(results) == "the user's own\n");
+    // Enter again does not answer the question; Keep it leaves the file.
+    h.click(h.widgetCentre("browser.name"));
+    h.tapKey(ui::keys::kEnter);
+    CHECK(slurp(results) == "the user's own\n");
+    h.click(h.widgetCentre("browser.keep"));
+    CHECK_FALSE(shown(h, "browser.replace"));
+    CHECK(h.state.ui.browser.open);
+    CHECK(slurp(results) == "the user's own\n");
+    // Asked again, and answered Replace.
+    h.click(h.widgetCentre("browser.name"));
+    h.tapKey(ui::keys::kEnter);
+    REQUIRE(shown(h, "browser.replace"));
+    h.click(h.widgetCentre("browser.replace"));
+    h.frame();
+    CHECK_FALSE(h.state.ui.browser.open);
+    CHECK(slurp(results) == report_csv(h.state.doc.solution()));
+
+    // Save As onto another project: asked, kept, then replaced.
+    const std::string other = demo.dir / "other.json";
+    writeSmallProject(other);
+    const std::string other_bytes = slurp(other);
+    chooseInBrowser(h, ui::BrowsePurpose::SaveProject, folder, "other.json");
+    REQUIRE(shown(h, "browser.replace"));
+    h.click(h.widgetCentre("browser.keep"));
+    h.tapKey(ui::keys::kEscape);
+    CHECK(slurp(other) == other_bytes);
+    CHECK(h.state.doc.path == demo.project);
+    chooseInBrowser(h, ui::BrowsePurpose::SaveProject, folder, "other.json");
+    REQUIRE(shown(h, "browser.replace"));
+    h.click(h.widgetCentre("browser.replace"));
+    h.frame();
+    CHECK(h.state.doc.path == other);
+    CHECK(load_project(other).scene.dumps.size() == load_project(demo.project).scene.dumps.size());
+
+    // A new name is written at once.
+    chooseInBrowser(h, ui::BrowsePurpose::ExportJson, folder, "fresh");
+    CHECK_FALSE(h.state.ui.browser.open);
+    CHECK(slurp(demo.dir / "fresh.json") == report_json(h.state.doc.solution()));
+}
+
+TEST_CASE("a canvas image of a project opened by a relative path shows its site image") {
+    DemoCopy demo;
+    UiHarness h(kDemo);
+    h.state.cli_path = HAULPATH_CLI_PATH;
+    h.state.ui.image_export.size_px[0] = 320;
+    h.state.ui.image_export.size_px[1] = 200;
+    const std::filesystem::path before = std::filesystem::current_path();
+    std::filesystem::current_path(demo.dir.path());
+    const bool opened = ui::openProject(h.state, "demo.json");
+    h.frame();
+    const bool drawn = opened && ui::exportImage(h.state, demo.dir / "relative.png");
+    std::filesystem::current_path(before);
+    REQUIRE(drawn);
+    CHECK(h.state.doc.path == demo.project);
+
+    // The same as when opened by its full path, and not as without the image.
+    REQUIRE(ui::openProject(h.state, demo.project));
+    h.frame();
+    REQUIRE(ui::exportImage(h.state, demo.dir / "absolute.png"));
+    CHECK(slurp(demo.dir / "relative.png") == slurp(demo.dir / "absolute.png"));
+    std::filesystem::rename(demo.image, demo.dir / "moved.png");
+    REQUIRE(ui::exportImage(h.state, demo.dir / "no-image.png"));
+    CHECK(slurp(demo.dir / "no-image.png") != slurp(demo.dir / "absolute.png"));
 }
 
 TEST_CASE("the project's name, client and author typed under Parameters head the report, one undo step each") {

@@ -174,23 +174,23 @@ TEST_CASE("a save that fails after a change of folder shows why and changes noth
     h.state.files.error.clear();
     h.frame();
 
-    // A project opened by a relative name, whose working folder has since gone:
-    // the image path cannot be moved, which is an error, not a throw.
+    // A project opened by a relative name is held by its full path, so that
+    // the working folder going away later changes nothing it does.
     const std::filesystem::path gone = h.tempPath("gone");
     std::filesystem::create_directories(gone);
     {
         WorkingFolder in(gone);
         writeSmallProject("relative.json");
         REQUIRE(ui::openProject(h.state, "relative.json"));
+        CHECK(h.state.doc.path == (gone / "relative.json").string());
         h.state.doc.edit(ui::kSitePart, [](haulpath::Scene& s) { s.site.image = "site.png"; });
         std::filesystem::remove_all(gone);
         const std::string elsewhere = h.tempPath("elsewhere.json");
         CHECK_NOTHROW(saved = ui::saveProjectTo(h.state, elsewhere));
-        CHECK_FALSE(saved);
-        CHECK(h.state.files.error == elsewhere + ": cannot save: No such file or directory");
-        CHECK_FALSE(std::filesystem::exists(elsewhere));
-        CHECK(h.state.doc.path == "relative.json");
-        CHECK(h.state.doc.scene().site.image == "site.png");
+        CHECK(saved);
+        CHECK(h.state.doc.path == elsewhere);
+        // The image where it was, as the new folder reaches it.
+        CHECK(h.state.doc.scene().site.image == "gone/site.png");
     }
 }
 

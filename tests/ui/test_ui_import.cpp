@@ -3,11 +3,13 @@
 // changing nothing.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <fstream>
 #include <string>
 
 #include "dxf_writer.h"
 #include "files/barrier_import_dialog.h"
+#include "files/exports.h"
 #include "ui_harness.h"
 
 namespace {
@@ -144,4 +146,63 @@ TEST_CASE("entities that are not outlines reach the messages and the status, als
     CHECK(h.state.files.warnings ==
           std::vector<std::string>{
               "only-lines.dxf: layer Barriers, LINE 3A: not an outline; draw barriers as closed polylines"});
+}
+
+TEST_CASE("the demo's exported layout, imported with the dialog's own choice, gives back its barriers and boundary") {
+    const std::string demo = std::string(HAULPATH_ASSETS_DIR) + "/demo/demo.json";
+    UiHarness h(demo);
+    const haulpath::Scene original = h.state.doc.scene();
+    std::vector<double> times_s;
+    for (const haulpath::RouteResult& r : h.state.doc.solution().routes) {
+        REQUIRE(r.error.empty());
+        times_s.push_back(r.turntable.time_s + r.reverse.time_s);
+    }
+    const std::string layout = h.tempPath("layout.dxf");
+    REQUIRE(ui::exportTo(h.state, ui::BrowsePurpose::ExportDxf, layout));
+
+    // Into the demo itself: the dialog offers BOUNDARY for the boundary and
+    // leaves Haulpath's own layers out; nothing is added twice.
+    const auto importWithDialog = [&] {
+        REQUIRE(ui::beginBarrierImport(h.state, layout));
+        const ui::BarrierImportChoice& choice = h.state.files.barrier_import;
+        REQUIRE(choice.boundary_layer > 0);
+        CHECK(choice.layers[static_cast<std::size_t>(choice.boundary_layer - 1)] == "BOUNDARY");
+        CHECK(choice.barrier_layer == 0);
+        h.frame();
+        h.frame();
+        h.click(h.widgetCentre("import.do"));
+        h.frame();
+        CHECK_FALSE(h.state.files.barrier_import.open);
+        CHECK(h.state.files.error.empty());
+    };
+    importWithDialog();
+    CHECK(h.state.doc.scene().barriers == original.barriers);
+    CHECK(h.state.doc.scene().site.boundary == original.site.boundary);
+    CHECK(h.state.ui.status == "Imported 0 barriers (4 more already in the project) and the boundary from layout.dxf");
+
+    // Into the demo with its barriers and boundary gone: the same outlines
+    // again, and every route solved to the same figures.
+    h.state.doc.edit(ui::kBarriersPart | ui::kSitePart, [](haulpath::Scene& s) {
+        s.barriers.clear();
+        s.site.boundary.reset();
+    });
+    h.frame();
+    importWithDialog();
+    const haulpath::Scene& back = h.state.doc.scene();
+    REQUIRE(back.barriers.size() == original.barriers.size());
+    for (std::size_t i = 0; i < back.barriers.size(); ++i) {
+        REQUIRE(back.barriers[i].vertices.size() == original.barriers[i].vertices.size());
+        for (std::size_t k = 0; k < back.barriers[i].vertices.size(); ++k) {
+            CHECK(std::fabs(back.barriers[i].vertices[k].x_m - original.barriers[i].vertices[k].x_m) <= 1e-6);
+            CHECK(std::fabs(back.barriers[i].vertices[k].y_m - original.barriers[i].vertices[k].y_m) <= 1e-6);
+        }
+    }
+    REQUIRE(back.site.boundary);
+    CHECK(back.site.boundary->size() == original.site.boundary->size());
+    const auto& routes = h.state.doc.solution().routes;
+    REQUIRE(routes.size() == times_s.size());
+    for (std::size_t i = 0; i < routes.size(); ++i) {
+        CHECK(routes[i].error.empty());
+        CHECK(routes[i].turntable.time_s + routes[i].reverse.time_s == doctest::Approx(times_s[i]).epsilon(1e-6));
+    }
 }

@@ -2,10 +2,12 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "haulpath/io/dxf_outlines.h"
 #include "haulpath/scene/ignored_entities.h"
+#include "haulpath/scene/layout_layers.h"
 
 namespace haulpath::ui {
 
@@ -57,6 +59,15 @@ bool beginBarrierImport(AppState& state, const std::string& path) {
             state.files.error = path + ": no closed outline to import";
             return false;
         }
+        // A layer named as the layout drawing names the boundary, holding one
+        // closed outline and no problem, is offered as the boundary.
+        for (std::size_t i = 0; i < choice.layers.size(); ++i) {
+            if (!same_layer(choice.layers[i], kLayoutBoundaryLayer)) continue;
+            const auto on = [&](const auto& item) { return same_layer(item.source.layer, choice.layers[i]); };
+            const auto outlines_on = std::count_if(outlines.outlines.begin(), outlines.outlines.end(), on);
+            const auto problems_on = std::count_if(outlines.problems.begin(), outlines.problems.end(), on);
+            if (outlines_on == 1 && problems_on == 0) choice.boundary_layer = static_cast<int>(i) + 1;
+        }
         choice.path = path;
         choice.outlines = std::move(outlines);
         choice.open = true;
@@ -87,10 +98,13 @@ bool applyBarrierImport(AppState& state, const std::string& path, const CadOutli
         scene.barriers = imported.barriers;
         scene.site.boundary = imported.site.boundary;
     });
+    state.files.imported_drawings.push_back(path);
     warnOfImport(state, name, summary.problems, summary.notes);
     std::string said = "Imported " + std::to_string(summary.barriers_added) +
                        (summary.barriers_added == 1 ? " barrier" : " barriers");
     if (summary.barriers_replaced > 0) said += " (replacing " + std::to_string(summary.barriers_replaced) + ")";
+    if (summary.barriers_already_there > 0)
+        said += " (" + std::to_string(summary.barriers_already_there) + " more already in the project)";
     if (summary.boundary_set) said += " and the boundary";
     said += " from " + name;
     std::vector<std::string> told;
@@ -134,8 +148,15 @@ void drawBarrierImportChoice(AppState& state) {
         }
         ImGui::EndCombo();
     };
-    layerCombo("Barriers from", "every layer but the boundary's", choice.barrier_layer);
+    layerCombo("Barriers from", "every layer but the boundary's and Haulpath's own", choice.barrier_layer);
     layerCombo("Boundary from", "no layer (keep the boundary)", choice.boundary_layer);
+    if (choice.barrier_layer == 0) {
+        std::size_t own = 0;
+        for (const std::string& layer : choice.layers) own += is_layout_output_layer(layer) ? 1 : 0;
+        if (own > 0)
+            ImGui::TextDisabled("Left out: %zu %s Haulpath's layout writes its paths, envelopes, points and crossings on.",
+                                own, own == 1 ? "layer" : "layers");
+    }
     const bool same = choice.barrier_layer != 0 && choice.barrier_layer == choice.boundary_layer;
     if (same) ImGui::TextColored(ImVec4(1.0f, 0.5f, 0.45f, 1.0f), "One layer cannot give both.");
     ImGui::Spacing();
@@ -144,7 +165,9 @@ void drawBarrierImportChoice(AppState& state) {
         ImGui::CloseCurrentPopup();
     };
     ImGui::BeginDisabled(same);
-    if (ImGui::Button("Import", ImVec2(110, 0))) {
+    const bool import_clicked = ImGui::Button("Import", ImVec2(110, 0));
+    recordWidget(state.ui, "import.do");
+    if (import_clicked) {
         BarrierImportOptions options;
         if (choice.barrier_layer != 0) options.barrier_layer = choice.layers[static_cast<std::size_t>(choice.barrier_layer - 1)];
         if (choice.boundary_layer != 0)

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "files/project_files.h"
+#include "files/project_inputs.h"
 #include "haulpath/io/atomic_file.h"
 #include "haulpath/io/image_path.h"
 #include "haulpath/report/dxf_export.h"
@@ -64,10 +65,10 @@ bool isExport(BrowsePurpose purpose) {
 
 bool exportTo(AppState& state, BrowsePurpose purpose, const std::string& path) {
     try {
-        // Save As is the way to write the project; an export there would
-        // replace it with a report of it.
-        if (!state.doc.path.empty() && same_file(path, state.doc.path)) {
-            state.files.error = path + ": cannot write: it is the project file";
+        // Save As is the way to write the project; an export over it, its
+        // image or a drawing it was made from would replace it with a report.
+        if (const std::string input = inputAt(state, purpose, path); !input.empty()) {
+            state.files.error = path + ": cannot write: it is " + input;
             return false;
         }
         write_file_atomically(path, exportText(state, purpose), "write");

@@ -9,6 +9,7 @@
 #include "files/exports.h"
 #include "files/image_export.h"
 #include "files/project_files.h"
+#include "files/project_inputs.h"
 #include "haulpath/io/image_path.h"
 #include "widgets/keys.h"
 
@@ -112,6 +113,7 @@ void drawFileDialogs(AppState& state) {
     drawBarrierImportChoice(state);
 
     std::string chosen;
+    if (state.ui.browser.open) state.ui.browser.kept = projectInputs(state, state.ui.browser.purpose);
     const BrowsePurpose purpose = state.ui.browser.purpose;
     const bool browsing = state.ui.browser.open;
     if (drawFileBrowser(state.ui.browser, state.ui, chosen)) {

@@ -16,6 +16,7 @@
 
 #include "files/exports.h"
 #include "files/project_files.h"
+#include "files/project_inputs.h"
 #include "haulpath/io/atomic_file.h"
 #include "haulpath/io/image_path.h"
 #include "haulpath/io/project_file.h"
@@ -78,8 +79,8 @@ int runProgram(const std::vector<std::string>& argv, std::string& output) {
 }
 
 bool exportImage(AppState& state, const std::string& path) {
-    if (!state.doc.path.empty() && same_file(path, state.doc.path)) {
-        state.files.error = path + ": cannot write: it is the project file";
+    if (const std::string input = inputAt(state, BrowsePurpose::ExportImage, path); !input.empty()) {
+        state.files.error = path + ": cannot write: it is " + input;
         return false;
     }
     if (state.cli_path.empty()) {
@@ -88,7 +89,14 @@ bool exportImage(AppState& state, const std::string& path) {
     }
     // The scene as it is now, with its image found from wherever the copy lies.
     Scene scene = state.doc.scene();
+    // Absolute: the copy lies in the temporary folder, where a path relative
+    // to the project's folder would lead nowhere.
     scene.site.image = resolve_image_path(scene.site.image, projectDirectory(state));
+    if (!scene.site.image.empty()) {
+        std::error_code ignored;
+        const fs::path absolute = fs::absolute(scene.site.image, ignored);
+        if (!absolute.empty()) scene.site.image = absolute.lexically_normal().string();
+    }
     TempFile project(".json");
     if (project.path.empty()) {
         state.files.error = path + ": cannot write: no temporary file for the scene";

@@ -7,6 +7,7 @@
 #include "haulpath/io/image_path.h"
 #include "haulpath/io/project_file.h"
 #include "canvas/tools/calibration_tools.h"
+#include "files/project_inputs.h"
 #include "files/recovery.h"
 
 namespace haulpath::ui {
@@ -23,6 +24,7 @@ void adoptScene(AppState& state, Scene scene, const std::string& path) {
     state.ui.selected_route =
         solution.routes.empty() ? RouteKey{} : RouteKey{solution.routes[0].pair, solution.routes[0].dump};
     state.ui.view_fitted = false;
+    state.files.imported_drawings.clear();
     releaseSiteImage(state.site_image, state.textures);
 }
 
@@ -63,7 +65,12 @@ void runAction(AppState& state, PendingAction action, const std::string& path) {
 
 std::string projectDirectory(const AppState& state) { return project_directory(state.doc.path); }
 
-bool openProject(AppState& state, const std::string& path) {
+bool openProject(AppState& state, const std::string& given_path) {
+    // Absolute from here on: the project's folder then means the same however
+    // the working folder changes, and whatever reads a copy of the scene.
+    std::error_code ignored;
+    const fs::path absolute = fs::absolute(given_path, ignored);
+    const std::string path = absolute.empty() ? given_path : absolute.lexically_normal().string();
     try {
         LoadedProject loaded = load_project(path);
         adoptScene(state, std::move(loaded.scene), path);
@@ -80,6 +87,10 @@ bool openProject(AppState& state, const std::string& path) {
 }
 
 bool saveProjectTo(AppState& state, const std::string& path) {
+    if (const std::string input = inputAt(state, BrowsePurpose::SaveProject, path); !input.empty()) {
+        state.files.error = path + ": cannot save: it is " + input;
+        return false;
+    }
     try {
         // A relative image path follows the project to its new folder: the
         // scene is saved with the path as the new folder sees it, and takes it

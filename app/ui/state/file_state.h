@@ -33,6 +33,9 @@ struct FileState {
     std::string after_save_path;
     double last_recovery_s = 0.0;  // ImGui time of the last recovery copy
     BarrierImportChoice barrier_import;
+    // The drawings imported into the open project since it was opened: its
+    // inputs, which no dialog writes over (files/project_inputs.h).
+    std::vector<std::string> imported_drawings;
 };
 
 }  // namespace haulpath::ui

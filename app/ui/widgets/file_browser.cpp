@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "haulpath/io/atomic_file.h"
 #include "widgets/widget_state.h"
 
 namespace haulpath::ui {
@@ -79,6 +80,28 @@ Listing list(const std::string& directory, BrowsePurpose purpose) {
     return listing;
 }
 
+// The file the name field gives: in the folder shown unless absolute, with
+// the purpose's extension when a name to write has none.
+std::string pathOf(const FileBrowser& browser) {
+    if (browser.file_name.empty()) return "";
+    fs::path path = fs::path(browser.file_name).is_absolute() ? fs::path(browser.file_name)
+                                                              : fs::path(browser.directory) / browser.file_name;
+    if (writes(browser.purpose) && path.extension().empty()) path += extension(browser.purpose);
+    return path.lexically_normal().string();
+}
+
+const KeptFile* keptAt(const FileBrowser& browser, const std::string& path) {
+    for (const KeptFile& kept : browser.kept)
+        if (same_file(path, kept.path)) return &kept;
+    return nullptr;
+}
+
+// Anything there, a dangling link included: writing would replace it.
+bool exists(const std::string& path) {
+    std::error_code error;
+    return fs::symlink_status(path, error).type() != fs::file_type::not_found && !error;
+}
+
 }  // namespace
 
 void openFileBrowser(FileBrowser& browser, BrowsePurpose purpose, const std::string& start_directory,
@@ -90,6 +113,7 @@ void openFileBrowser(FileBrowser& browser, BrowsePurpose purpose, const std::str
     browser.directory = start_directory.empty() ? fs::current_path(error).string() : start_directory;
     browser.file_name = file_name;
     browser.error.clear();
+    browser.replace_path.clear();
 }
 
 bool drawFileBrowser(FileBrowser& browser, WidgetState& ui, std::string& chosen_path) {
@@ -126,29 +150,55 @@ bool drawFileBrowser(FileBrowser& browser, WidgetState& ui, std::string& chosen_
         }
     }
     ImGui::EndChild();
+    const std::string path = pathOf(browser);
+    // The question stands while the name still gives the file it asked about.
+    const bool asking = !browser.replace_path.empty() && browser.replace_path == path;
+    bool replace = false;
     ImGui::SetNextItemWidth(-220.0f);
-    if (ImGui::InputText("##name", &browser.file_name, ImGuiInputTextFlags_EnterReturnsTrue)) chosen = true;
+    if (ImGui::InputText("##name", &browser.file_name, ImGuiInputTextFlags_EnterReturnsTrue) && !asking) chosen = true;
     recordWidget(ui, "browser.name");
     ImGui::SameLine();
+    ImGui::BeginDisabled(asking);
     if (ImGui::Button(writes(browser.purpose) ? "Save" : "Open", ImVec2(100, 0))) chosen = true;
+    ImGui::EndDisabled();
     ImGui::SameLine();
     if (ImGui::Button("Cancel", ImVec2(100, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
         browser.open = false;
         ImGui::CloseCurrentPopup();
     }
-    if (!browser.error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", browser.error.c_str());
+    if (asking) {
+        ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.4f, 1.0f), "%s already exists. Replace it?",
+                           fs::path(path).filename().string().c_str());
+        ImGui::SameLine();
+        if (ImGui::Button("Replace", ImVec2(100, 0))) replace = true;
+        recordWidget(ui, "browser.replace");
+        ImGui::SameLine();
+        if (ImGui::Button("Keep it", ImVec2(100, 0))) browser.replace_path.clear();
+        recordWidget(ui, "browser.keep");
+    } else if (!browser.error.empty()) {
+        ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", browser.error.c_str());
+    }
     if (chosen) {
+        chosen = false;
+        browser.error.clear();
         if (browser.file_name.empty()) {
             browser.error = "Type or pick a file name.";
-            chosen = false;
+        } else if (!writes(browser.purpose)) {
+            chosen = true;
+        } else if (const KeptFile* kept = keptAt(browser, path)) {
+            browser.error = fs::path(path).filename().string() + " is " + kept->what + ": choose another name.";
+        } else if (exists(path)) {
+            browser.replace_path = path;
         } else {
-            fs::path path = fs::path(browser.file_name).is_absolute() ? fs::path(browser.file_name)
-                                                                      : fs::path(browser.directory) / browser.file_name;
-            if (writes(browser.purpose) && path.extension().empty()) path += extension(browser.purpose);
-            chosen_path = path.lexically_normal().string();
-            browser.open = false;
-            ImGui::CloseCurrentPopup();
+            chosen = true;
         }
+    }
+    if (replace) chosen = true;
+    if (chosen) {
+        chosen_path = path;
+        browser.replace_path.clear();
+        browser.open = false;
+        ImGui::CloseCurrentPopup();
     }
     ImGui::EndPopup();
     return chosen;

@@ -1,12 +1,12 @@
 #include "haulpath/report/dxf_export.h"
 
-#include <cctype>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
 
 #include "haulpath/scene/envelopes.h"
+#include "haulpath/scene/layout_layers.h"
 #include "report_text.h"
 
 namespace haulpath {
@@ -43,7 +43,7 @@ struct Layer {
 // reversing variant takes the next index so the two read apart in CAD.
 constexpr int kRouteColours[] = {1, 3, 2, 6, 4, 5, 30, 140};
 // Where the routes cross, both variants: each text says which.
-constexpr const char* kCrossingsLayer = "CROSSINGS";
+constexpr const char* kCrossingsLayer = kLayoutCrossingsLayer;
 
 void header(DxfWriter& w) {
     w.pair(0, "SECTION");
@@ -205,31 +205,20 @@ void marker(DxfWriter& w, const std::string& layer, const Pose& p, const std::st
     label(w, layer, p.position() + Vec2{size_m * 1.3, size_m * 1.3}, 2.5, name);
 }
 
-// Layer names: letters and digits upper-cased, anything else (one UTF-8
-// character at a time) an underscore.
-std::string upper_ascii(const std::string& s) {
-    std::string out;
-    for (unsigned char c : s) {
-        if ((c & 0xC0) == 0x80) continue;  // UTF-8 continuation byte
-        out += c < 0x80 && std::isalnum(c) ? static_cast<char>(std::toupper(c)) : '_';
-    }
-    return out;
-}
-
 }  // namespace
 
 std::string dxf_layer_name(const std::string& pair, const std::string& dump, const std::string& variant) {
-    return upper_ascii(pair) + "-" + upper_ascii(dump) + "-" + upper_ascii(variant);
+    return layout_route_layer(pair, dump, variant);
 }
 
 std::string dxf_envelope_layer_name(const std::string& pair, const std::string& dump, const std::string& variant) {
-    return dxf_layer_name(pair, dump, variant) + "-ENVELOPE";
+    return layout_envelope_layer(pair, dump, variant);
 }
 
 std::string export_dxf(const Scene& scene, const Solution& solution) {
-    std::vector<Layer> layers{{"POINTS", 7}};
-    if (!scene.barriers.empty()) layers.push_back({"BARRIERS", 8});
-    if (scene.site.boundary) layers.push_back({"BOUNDARY", 9});
+    std::vector<Layer> layers{{kLayoutPointsLayer, 7}};
+    if (!scene.barriers.empty()) layers.push_back({kLayoutBarriersLayer, 8});
+    if (scene.site.boundary) layers.push_back({kLayoutBoundaryLayer, 9});
     for (size_t i = 0; i < solution.routes.size(); ++i) {
         const RouteResult& r = solution.routes[i];
         const int colour = kRouteColours[i % (sizeof kRouteColours / sizeof kRouteColours[0])];
@@ -247,8 +236,8 @@ std::string export_dxf(const Scene& scene, const Solution& solution) {
     layer_table(w, layers);
     w.pair(0, "SECTION");
     w.pair(2, "ENTITIES");
-    for (const Barrier& b : scene.barriers) closed_polyline(w, "BARRIERS", b.vertices);
-    if (scene.site.boundary) closed_polyline(w, "BOUNDARY", *scene.site.boundary);
+    for (const Barrier& b : scene.barriers) closed_polyline(w, kLayoutBarriersLayer, b.vertices);
+    if (scene.site.boundary) closed_polyline(w, kLayoutBoundaryLayer, *scene.site.boundary);
     for (std::size_t i = 0; i < solution.routes.size(); ++i) {
         const RouteResult& r = solution.routes[i];
         for (const auto& [variant, result] : {std::pair{"turntable", &r.turntable}, std::pair{"reverse", &r.reverse}}) {
@@ -261,22 +250,22 @@ std::string export_dxf(const Scene& scene, const Solution& solution) {
             const std::string layer = dxf_envelope_layer_name(r.pair, r.dump, variant);
             for (const Polygon& outline : envelope->outlines) closed_polyline(w, layer, outline);
         }
-        if (r.reverse.solved()) marker(w, "POINTS", r.reverse.reverse_point, r.pair + " > " + r.dump + " reverse point");
+        if (r.reverse.solved()) marker(w, kLayoutPointsLayer, r.reverse.reverse_point, r.pair + " > " + r.dump + " reverse point");
     }
     if (with_crossings) crossing_entities(w, solution);
     for (const EntryExitPair& p : scene.pairs) {
-        marker(w, "POINTS", p.entry, p.name + " entry");
-        marker(w, "POINTS", p.exit, p.name + " exit");
+        marker(w, kLayoutPointsLayer, p.entry, p.name + " entry");
+        marker(w, kLayoutPointsLayer, p.exit, p.name + " exit");
     }
     for (const DumpPoint& d : scene.dumps) {
-        marker(w, "POINTS", d.pose, d.name + " dump");
-        circle(w, "POINTS", d.pose.position(), 0.5 * scene.turntable.diameter_m);
+        marker(w, kLayoutPointsLayer, d.pose, d.name + " dump");
+        circle(w, kLayoutPointsLayer, d.pose.position(), 0.5 * scene.turntable.diameter_m);
     }
     for (const RouteSettings& rs : scene.routes) {
         int n = 1;
         for (const std::vector<Pose>* list :
              {&rs.waypoints.inbound_turntable, &rs.waypoints.inbound_reverse, &rs.waypoints.outbound})
-            for (const Pose& wp : *list) marker(w, "POINTS", wp, rs.pair + " > " + rs.dump + " waypoint " + std::to_string(n++));
+            for (const Pose& wp : *list) marker(w, kLayoutPointsLayer, wp, rs.pair + " > " + rs.dump + " waypoint " + std::to_string(n++));
     }
     w.pair(0, "ENDSEC");
     w.pair(0, "EOF");

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <map>
 #include <set>
 
 #include "haulpath/scene/ignored_entities.h"
+#include "haulpath/scene/layout_layers.h"
 #include "haulpath/scene/limits.h"
 
 namespace haulpath {
@@ -56,6 +58,16 @@ bool any_ignored_on(const std::vector<CadIgnored>& ignored, const std::string& l
     return std::any_of(ignored.begin(), ignored.end(), [&](const CadIgnored& i) { return same_layer(i.layer, layer); });
 }
 
+// The same outline: its vertices in the same order from the same first one,
+// each within what a drawing's six decimals keep of a coordinate.
+bool same_outline(const Polygon& a, const Polygon& b) {
+    constexpr double kWithinM = 1e-6;
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (std::fabs(a[i].x_m - b[i].x_m) > kWithinM || std::fabs(a[i].y_m - b[i].y_m) > kWithinM) return false;
+    return true;
+}
+
 }  // namespace
 
 std::string CadSource::text() const {
@@ -76,7 +88,7 @@ BarrierKind barrier_kind_for_layer(const std::string& layer) {
 
 bool import_reads_layer(const BarrierImportOptions& options, const std::string& layer) {
     const bool boundary = options.boundary_layer && same_layer(layer, *options.boundary_layer);
-    return boundary || (options.barrier_layer ? same_layer(layer, *options.barrier_layer) : true);
+    return boundary || (options.barrier_layer ? same_layer(layer, *options.barrier_layer) : !is_layout_output_layer(layer));
 }
 
 BarrierImportSummary import_barriers(Scene& scene, const CadOutlines& drawing, const BarrierImportOptions& options) {
@@ -86,8 +98,11 @@ BarrierImportSummary import_barriers(Scene& scene, const CadOutlines& drawing, c
         throw BarrierImportError("layer " + *barrier_layer + " cannot give both the barriers and the boundary");
 
     const auto is_boundary = [&](const std::string& layer) { return boundary_layer && same_layer(layer, *boundary_layer); };
+    // By default every layer but the boundary's and those Haulpath's own
+    // layout drawing writes what it worked out on, so that the drawing it
+    // exported gives back its barriers, not its paths and envelopes.
     const auto is_barrier = [&](const std::string& layer) {
-        return barrier_layer ? same_layer(layer, *barrier_layer) : !is_boundary(layer);
+        return barrier_layer ? same_layer(layer, *barrier_layer) : !is_boundary(layer) && !is_layout_output_layer(layer);
     };
 
     BarrierImportSummary summary;
@@ -150,7 +165,18 @@ BarrierImportSummary import_barriers(Scene& scene, const CadOutlines& drawing, c
 
     std::vector<Barrier> added;
     for (const std::string& layer : layers) {
-        const std::vector<const CadOutline*>& outlines = by_layer[lower(layer)];
+        // An outline a barrier the import keeps already has is that barrier,
+        // drawn back (the layout drawing Haulpath exported, imported again).
+        std::vector<const CadOutline*> outlines;
+        for (const CadOutline* outline : by_layer[lower(layer)]) {
+            const bool there = std::any_of(kept.begin(), kept.end(),
+                                           [&](const Barrier& b) { return same_outline(b.vertices, outline->vertices); });
+            if (there) {
+                ++summary.barriers_already_there;
+            } else {
+                outlines.push_back(outline);
+            }
+        }
         const std::string base = name_base(layer);
         std::size_t number = outlines.size() == 1 ? 0 : 1;  // a layer's only outline takes the layer's name
         for (const CadOutline* outline : outlines) {

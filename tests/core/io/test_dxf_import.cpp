@@ -10,7 +10,11 @@
 
 #include "dxf_writer.h"
 #include "haulpath/io/dxf_outlines.h"
+#include "haulpath/io/project_file.h"
+#include "haulpath/report/dxf_export.h"
 #include "haulpath/scene/barrier_import.h"
+#include "haulpath/scene/layout_layers.h"
+#include "haulpath/scene/solve.h"
 #include "haulpath/scene/ignored_entities.h"
 #include "haulpath/scene/limits.h"
 
@@ -539,4 +543,63 @@ TEST_CASE("an import that would pass the barrier limit is refused whole") {
     CHECK(scene.barriers.empty());
     drawing.outlines.pop_back();
     CHECK(import_barriers(scene, drawing, {}).barriers_added == limits::kMaxBarriers);
+}
+
+TEST_CASE("the layout drawing Haulpath exports gives back its barriers and boundary, not its paths") {
+    const Scene demo = load_project(std::string(HAULPATH_ASSETS_DIR) + "/demo/demo.json").scene;
+    REQUIRE(demo.barriers.size() == 4);
+    REQUIRE(demo.site.boundary);
+    const CadOutlines drawing = parse_dxf_outlines(export_dxf(demo, solve(demo)), "layout.dxf", {});
+    // The drawing holds far more closed outlines than barriers: envelopes, the
+    // turntable circles, the crossing markers.
+    REQUIRE(drawing.outlines.size() > 10);
+
+    // Into the site with its barriers and boundary taken away: exactly them again.
+    Scene bare = demo;
+    bare.barriers.clear();
+    bare.site.boundary.reset();
+    BarrierImportOptions options;
+    options.boundary_layer = "BOUNDARY";
+    const BarrierImportSummary summary = import_barriers(bare, drawing, options);
+    CHECK(summary.barriers_added == 4);
+    CHECK(summary.boundary_set);
+    REQUIRE(bare.barriers.size() == 4);
+    const auto near = [](const Polygon& a, const Polygon& b) {
+        if (a.size() != b.size()) return false;
+        for (std::size_t i = 0; i < a.size(); ++i)
+            if (std::fabs(a[i].x_m - b[i].x_m) > 1e-6 || std::fabs(a[i].y_m - b[i].y_m) > 1e-6) return false;
+        return true;
+    };
+    for (std::size_t i = 0; i < 4; ++i) CHECK(near(bare.barriers[i].vertices, demo.barriers[i].vertices));
+    CHECK(near(*bare.site.boundary, *demo.site.boundary));
+
+    // Into the site itself: nothing added twice.
+    Scene again = demo;
+    const BarrierImportSummary second = import_barriers(again, drawing, options);
+    CHECK(second.barriers_added == 0);
+    CHECK(second.barriers_already_there == 4);
+    CHECK(again.barriers == demo.barriers);
+}
+
+TEST_CASE("the layers the layout drawing writes worked-out geometry on are known in any case") {
+    CHECK(is_layout_output_layer("POINTS"));
+    CHECK(is_layout_output_layer("crossings"));
+    CHECK(is_layout_output_layer(dxf_layer_name("West pit", "Front", "turntable")));
+    CHECK(is_layout_output_layer(dxf_envelope_layer_name("W", "R2", "reverse")));
+    CHECK(is_layout_output_layer("west-front-Reverse-envelope"));
+    CHECK_FALSE(is_layout_output_layer("BARRIERS"));
+    CHECK_FALSE(is_layout_output_layer("BOUNDARY"));
+    CHECK_FALSE(is_layout_output_layer("STOCKPILE"));
+    CHECK_FALSE(is_layout_output_layer("BERM-REVERSE"));   // one name, not a pair and a dump
+    CHECK_FALSE(is_layout_output_layer("-X-TURNTABLE"));
+    CHECK_FALSE(is_layout_output_layer("TURNTABLE"));
+    CHECK_FALSE(is_layout_output_layer("ENVELOPE"));
+    // Named on purpose, such a layer is read like any other.
+    DxfDrawing drawing;
+    drawing.lwpolyline("A-B-TURNTABLE", "2A", {{0, 0}, {4, 0}, {4, 3}, {0, 3}}, true);
+    Scene scene;
+    CHECK_THROWS_WITH_AS(import_barriers(scene, parse(drawing), {}), "no closed outline to import", BarrierImportError);
+    BarrierImportOptions named;
+    named.barrier_layer = "A-B-TURNTABLE";
+    CHECK(import_barriers(scene, parse(drawing), named).barriers_added == 1);
 }

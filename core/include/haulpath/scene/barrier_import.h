@@ -66,7 +66,9 @@ struct CadOutlines {
 };
 
 struct BarrierImportOptions {
-    // Barriers from this layer only; none: from every layer but the boundary's.
+    // Barriers from this layer only; none: from every layer but the boundary's
+    // and those on which Haulpath's layout drawing writes its paths, envelopes,
+    // points and crossings (scene/layout_layers.h).
     std::optional<std::string> barrier_layer;
     // The layer holding the site's boundary; none: the boundary stays as it is.
     std::optional<std::string> boundary_layer;
@@ -75,6 +77,7 @@ struct BarrierImportOptions {
 struct BarrierImportSummary {
     std::size_t barriers_added = 0;
     std::size_t barriers_replaced = 0;  // earlier imports of the same layers, removed
+    std::size_t barriers_already_there = 0;  // outlines a barrier kept already has, not added again
     bool boundary_set = false;
     // The problems on the layers this import read (the others are not its business).
     std::vector<CadProblem> problems;

@@ -1,5 +1,5 @@
 // A project as the solver sees it: the scene (site, pairs, dumps, routes, rules), each route solved
-// and costed, the whole solution and where its routes cross, edits that keep it whole, barriers from CAD.
+// and costed, the whole solution and where its routes cross, edits that keep it whole, barriers from CAD, the layout drawing's layers.
 #pragma once
 
 #include "haulpath/scene/barrier_import.h"
@@ -7,6 +7,7 @@
 #include "haulpath/scene/crossings.h"
 #include "haulpath/scene/envelopes.h"
 #include "haulpath/scene/ignored_entities.h"
+#include "haulpath/scene/layout_layers.h"
 #include "haulpath/scene/limits.h"
 #include "haulpath/scene/model_notes.h"
 #include "haulpath/scene/no_path_words.h"
