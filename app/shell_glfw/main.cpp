@@ -35,7 +35,9 @@ namespace ui = haulpath::ui;
 
 static_assert(ui::keys::kDelete == GLFW_KEY_DELETE && ui::keys::kHome == GLFW_KEY_HOME &&
                   ui::keys::kSpace == GLFW_KEY_SPACE && ui::keys::kZ == GLFW_KEY_Z && ui::keys::kN == GLFW_KEY_N &&
-                  ui::keys::kEscape == GLFW_KEY_ESCAPE && ui::keys::kEnter == GLFW_KEY_ENTER,
+                  ui::keys::kEscape == GLFW_KEY_ESCAPE && ui::keys::kEnter == GLFW_KEY_ENTER &&
+                  ui::keys::kLeftShift == GLFW_KEY_LEFT_SHIFT && ui::keys::kRightSuper == GLFW_KEY_RIGHT_SUPER &&
+                  ui::keys::kRightControl == GLFW_KEY_RIGHT_CONTROL && ui::keys::kLeftAlt == GLFW_KEY_LEFT_ALT,
               "the UI's key codes must be GLFW's");
 
 // Frames to draw after the last input before waiting: hover effects and
@@ -67,18 +69,22 @@ void installEventCounters(GLFWwindow* window) {
     });
 }
 
-// Installed over ImGui's key callback (which it then calls): a key tapped
-// within one frame reaches the UI as a press on one frame, a release on the next.
+// Installed over ImGui's key callback (which it then calls): key events reach
+// the UI sorted into frames (widgets/key_taps.h), so that a chord tapped
+// faster than a frame is seen whole, with its modifiers.
 void installKeyTaps(GLFWwindow* window) {
     glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int scancode, int action, int mods) {
-        if (action == GLFW_REPEAT || shellOf(w).taps.pass({key, scancode, mods}, action == GLFW_PRESS))
+        if (action == GLFW_REPEAT || shellOf(w).taps.pass({key, scancode, mods, action == GLFW_PRESS}))
             ImGui_ImplGlfw_KeyCallback(w, key, scancode, action, mods);
     });
 }
 
-void releaseHeldKeys(GLFWwindow* window) {
-    for (const ui::KeyTaps::Event& e : shellOf(window).taps.takeHeld())
-        ImGui_ImplGlfw_KeyCallback(window, e.key, e.scancode, GLFW_RELEASE, e.mods);
+// True when keys were passed: the next frame must be drawn to see them.
+bool passDueKeys(GLFWwindow* window) {
+    const std::vector<ui::KeyTaps::Event> due = shellOf(window).taps.takeDue();
+    for (const ui::KeyTaps::Event& e : due)
+        ImGui_ImplGlfw_KeyCallback(window, e.key, e.scancode, e.down ? GLFW_PRESS : GLFW_RELEASE, e.mods);
+    return !due.empty();
 }
 
 void usage(std::FILE* out) {
@@ -212,7 +218,7 @@ int main(int argc, char** argv) {
         if (bench_frames > 0 && frame >= bench_frames) break;
         const auto start = std::chrono::steady_clock::now();
         const int events_before = shell.events;
-        if (bench_frames > 0 || idle_frames < kSettleFrames || ImGui::IsAnyMouseDown()) {
+        if (bench_frames > 0 || idle_frames < kSettleFrames || ImGui::IsAnyMouseDown() || shell.taps.waiting()) {
             glfwPollEvents();
         } else {
             glfwWaitEventsTimeout(kIdleWaitS);
@@ -232,7 +238,7 @@ int main(int argc, char** argv) {
         ImGui::EndFrame();
         ui_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - ui_start).count());
         renderFrame(window, *renderer);
-        releaseHeldKeys(window);
+        if (passDueKeys(window)) idle_frames = 0;
 
         const std::string new_title = ui::windowTitle(app);
         if (new_title != title) {

@@ -30,6 +30,15 @@ constexpr int kHome = 268;
 constexpr int kEnd = 269;
 constexpr int kLeftShift = 340;
 constexpr int kLeftControl = 341;
+constexpr int kLeftAlt = 342;
+constexpr int kLeftSuper = 343;
+constexpr int kRightShift = 344;
+constexpr int kRightControl = 345;
+constexpr int kRightAlt = 346;
+constexpr int kRightSuper = 347;
+
+// Shift, Control, Alt or Super, either side.
+constexpr bool isModifier(int key) { return key >= kLeftShift && key <= kRightSuper; }
 
 // Fills io.KeyMap with the codes above, for shells without an ImGui backend.
 void mapImGuiKeys();
