@@ -18,6 +18,7 @@ set(HAULPATH_UI_SOURCES
   ui/widgets/keys.cpp
   ui/widgets/line_wrap.cpp
   ui/widgets/number_field.cpp
+  ui/widgets/typed_number.cpp
   ui/widgets/theme.cpp
   ui/widgets/widget_state.cpp
   ui/document/derived.cpp

@@ -83,9 +83,12 @@ TEST_CASE("set scale: Enter in the distance field applies it, as the button does
     h.click(ImVec2(400.0f, 400.0f));
     h.click(ImVec2(500.0f, 450.0f));
     h.frame();
-    h.typeInto("set_scale.distance", "80");
+    // A number it cannot read keeps the dialog open and says so.
+    h.typeInto("set_scale.distance", "1.234,5");
+    CHECK(h.state.ui.scale_tool.stage == ui::ScaleTool::Stage::Distance);
+    h.typeInto("set_scale.distance", "80,5");
     CHECK(h.state.ui.scale_tool.stage == ui::ScaleTool::Stage::Off);
-    CHECK(h.state.doc.scene().site.calibration.distance_m == doctest::Approx(80.0));
+    CHECK(h.state.doc.scene().site.calibration.distance_m == 80.5);
 }
 
 TEST_CASE("set origin: the point clicked becomes (0, 0), the layout keeps its place on the site and in the view") {

@@ -126,3 +126,52 @@ TEST_CASE("a value refused in one vertex row is said under that row alone") {
     CHECK(h.state.ui.field_error.message.empty());
     CHECK(shownUnder().empty());
 }
+
+TEST_CASE("a decimal comma reads as the decimal point; a number it cannot read is refused, never filtered") {
+    SmallSite site;
+    UiHarness h(site.path);
+    h.click(haulpath::test::screenOf(h, h.state.doc.scene().dumps[0].pose));
+    h.frame();
+    h.typeInto("inspector.x", "12,5");
+    CHECK(h.state.doc.scene().dumps[0].pose.x_m == 12.5);
+    CHECK(h.state.ui.field_error.message.empty());
+    h.typeInto("inspector.y", " -7,25 ");
+    CHECK(h.state.doc.scene().dumps[0].pose.y_m == -7.25);
+    // Thousands separators, letters, two signs: said, and the value kept.
+    const std::vector<std::pair<std::string, std::string>> refused = {
+        {"1,234.5", "not a number: \"1,234.5\" (the decimals after one point or one comma, no thousands separators)"},
+        {"1.234,5", "not a number: \"1.234,5\" (the decimals after one point or one comma, no thousands separators)"},
+        {"12a", "not a number: \"12a\""},
+        {"--3", "not a number: \"--3\""},
+        {"nan", "not a number: \"nan\""},
+        {"", "nothing typed"},
+    };
+    for (const auto& [typed, message] : refused) {
+        CAPTURE(typed);
+        h.typeInto("inspector.x", typed);
+        CHECK(h.state.doc.scene().dumps[0].pose.x_m == 12.5);
+        CHECK(h.state.ui.field_error.message == message);
+    }
+    h.typeInto("inspector.x", "1e400");
+    CHECK(h.state.ui.field_error.message == "\"1e400\" is beyond the range of numbers");
+    h.typeInto("inspector.x", "+4e1");
+    CHECK(h.state.doc.scene().dumps[0].pose.x_m == 40.0);
+    CHECK(h.state.ui.field_error.message.empty());
+}
+
+TEST_CASE("a field left as it shows the value keeps the value exact, not as rounded for showing") {
+    SmallSite site;
+    UiHarness h(site.path);
+    h.state.doc.edit(ui::kAllParts, [](haulpath::Scene& s) { s.dumps[0].pose.x_m = 12.3456789; });
+    h.click(haulpath::test::screenOf(h, h.state.doc.scene().dumps[0].pose));
+    h.frame();
+    const std::size_t steps = h.state.doc.undoCount();
+    h.click(h.widgetCentre("inspector.x"));
+    h.tapKey(ui::keys::kEnter);
+    h.click(h.widgetCentre("inspector.x"));
+    h.type("9");
+    h.tapKey(ui::keys::kEscape);
+    h.frame();
+    CHECK(h.state.doc.scene().dumps[0].pose.x_m == 12.3456789);
+    CHECK(h.state.doc.undoCount() == steps);
+}

@@ -1,10 +1,13 @@
 #include "widgets/number_field.h"
 
 #include <imgui.h>
+#include <imgui_stdlib.h>
 
 #include <cmath>
 #include <cstdio>
 #include <string>
+
+#include "widgets/typed_number.h"
 
 namespace haulpath::ui {
 
@@ -15,6 +18,13 @@ constexpr float kBoxWidth = 120.0f;
 std::string shown(double value) {
     char text[32];
     std::snprintf(text, sizeof text, "%g", value);
+    return text;
+}
+
+// The value as the field shows it, in its printf format.
+std::string formatted(const char* format, double value) {
+    char text[64];
+    std::snprintf(text, sizeof text, format, value);
     return text;
 }
 
@@ -34,10 +44,13 @@ bool numberField(WidgetState& ui, const Field& field, const char* widget) {
     const std::string label = std::string(field.label) + " (" + field.unit + ")";
     const ImGuiID id = ImGui::GetID(label.c_str());
     NumberEdit& edit = ui.number_edit;
-    // While the user types, the field holds what is typed, not the scene's value.
-    double typed = edit.id == id ? edit.value : *field.value;
+    // While the user types, the field holds what is typed, not the scene's
+    // value. The text is read only when applied: a comma or any other
+    // character is never filtered out of it.
+    const std::string value_text = formatted(field.format, *field.value);
+    std::string text = edit.id == id ? edit.text : value_text;
     ImGui::SetNextItemWidth(kBoxWidth);
-    ImGui::InputDouble(label.c_str(), &typed, 0.0, 0.0, field.format);
+    ImGui::InputText(label.c_str(), &text, ImGuiInputTextFlags_AutoSelectAll);
     // The box alone, not its label: a click there starts typing.
     if (widget && ui.record_widgets) {
         const ImVec2 min = ImGui::GetItemRectMin();
@@ -45,20 +58,27 @@ bool numberField(WidgetState& ui, const Field& field, const char* widget) {
     }
     tooltip(field);
     if (ImGui::IsItemActive()) {
+        if (edit.id != id) edit.shown = value_text;
         edit.id = id;
-        edit.value = typed;
+        edit.text = text;
     }
     bool applied = false;
     if (ImGui::IsItemDeactivated() && edit.id == id) {
         edit.id = 0;
-        if (ImGui::IsItemDeactivatedAfterEdit()) {
-            if (field.range.contains(typed)) {
-                applied = *field.value != typed;
-                *field.value = typed;
+        // Left as it was shown (Esc, or nothing typed): the value stands as it
+        // is, not as rounded for showing.
+        if (ImGui::IsItemDeactivatedAfterEdit() && text != edit.shown) {
+            const TypedNumber typed = parseTypedNumber(text);
+            if (!typed.ok) {
+                ui.field_error.field = id;
+                ui.field_error.message = typed.problem;
+            } else if (field.range.contains(typed.value)) {
+                applied = *field.value != typed.value;
+                *field.value = typed.value;
                 if (ui.field_error.field == id) ui.field_error = FieldError{};
             } else {
                 ui.field_error.field = id;
-                ui.field_error.message = field.range.problem(std::isfinite(typed) ? shown(typed) : "not a number");
+                ui.field_error.message = field.range.problem(shown(typed.value));
             }
         }
     }

@@ -18,7 +18,8 @@ struct WidgetRect {
 // The number field being typed into, and what it holds so far.
 struct NumberEdit {
     ImGuiID id = 0;
-    double value = 0.0;
+    std::string text;   // as typed so far
+    std::string shown;  // as the field showed the value when typing began
 };
 
 // A typed value outside its range: shown under the field, not applied. Kept

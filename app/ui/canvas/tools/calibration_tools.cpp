@@ -1,12 +1,14 @@
 #include "canvas/tools/calibration_tools.h"
 
 #include <imgui.h>
+#include <imgui_stdlib.h>
 
 #include <cmath>
 #include <cstdio>
 
 #include "canvas/backdrop.h"
 #include "widgets/colours.h"
+#include "widgets/typed_number.h"
 #include "haulpath/io/world_file.h"
 #include "haulpath/scene/limits.h"
 #include "haulpath/scene/scene_edits.h"
@@ -49,7 +51,9 @@ bool setScaleClick(CanvasState& ui, ScaleTool& tool, Vec2 world_m) {
         case ScaleTool::Stage::SecondPoint:
             tool.b_m = world_m;
             tool.stage = ScaleTool::Stage::Distance;
-            tool.distance_m = norm(tool.b_m - tool.a_m);
+            char text[32];
+            std::snprintf(text, sizeof text, "%.2f", norm(tool.b_m - tool.a_m));
+            tool.distance_text = text;
             tool.open_popup = true;
             return true;
         case ScaleTool::Stage::Off:
@@ -85,10 +89,13 @@ void drawSetScale(ImDrawList* draw, Document& doc, CanvasState& ui, ScaleTool& t
     ImGui::TextUnformatted("Distance on the ground between the two points:");
     ImGui::SetNextItemWidth(160.0f);
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-    ImGui::InputDouble("m", &tool.distance_m, 0.0, 0.0, "%.2f");
+    ImGui::InputText("m", &tool.distance_text, ImGuiInputTextFlags_AutoSelectAll);
     recordWidget(ui, "set_scale.distance");
-    const bool valid = limits::kCalibrationDistanceM.contains(tool.distance_m);
-    if (!valid) {
+    const TypedNumber typed = parseTypedNumber(tool.distance_text);
+    const bool valid = typed.ok && limits::kCalibrationDistanceM.contains(typed.value);
+    if (!typed.ok) {
+        ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", typed.problem.c_str());
+    } else if (!valid) {
         ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "must be %s",
                            limits::kCalibrationDistanceM.text().c_str());
     }
@@ -114,7 +121,7 @@ void drawSetScale(ImDrawList* draw, Document& doc, CanvasState& ui, ScaleTool& t
                 c.ay_px = a_px.y_m;
                 c.bx_px = b_px.x_m;
                 c.by_px = b_px.y_m;
-                c.distance_m = tool.distance_m;
+                c.distance_m = typed.value;
                 doc.edit(kSitePart, [&](Scene& s) { s.site.calibration = c; });
                 ui.status = "Scale set: " + std::to_string(c.metres_per_pixel()) + " m per image pixel";
                 ui.view_fitted = false;  // the image's extent changed: show it whole

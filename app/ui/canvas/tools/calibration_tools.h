@@ -22,7 +22,7 @@ struct ScaleTool {
     enum class Stage { Off, FirstPoint, SecondPoint, Distance };
     Stage stage = Stage::Off;
     Vec2 a_m, b_m;          // the clicks, in world metres under the old calibration
-    double distance_m = 0.0;
+    std::string distance_text;  // as typed, read by widgets/typed_number.h
     bool open_popup = false;
 };
 
