@@ -208,6 +208,8 @@ Json variant_crossings_json(const Solution& solution, CrossingVariant variant) {
 
 Json annual_json(const AnnualSaving& annual) {
     return {{"trips", annual.trips},
+            {"trips_counted", annual.trips_counted},
+            {"trips_not_counted", annual.trips_not_counted},
             {"time_h", annual.time_h},
             {"fuel_l", annual.fuel_l},
             {"tyre_mm", annual.tyre_mm},

@@ -1,6 +1,7 @@
 #include "haulpath/scene/solution.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <string>
 
 #include "haulpath/site/body.h"
@@ -68,8 +69,11 @@ std::string annual_coverage(const AnnualSaving& annual) {
     if (annual.routes_counted == annual.routes_total)
         return annual.routes_total == 1 ? "over its one route" : "over all " + routes(annual.routes_total);
     const int left = annual.routes_total - annual.routes_counted;
+    char trips[32];
+    std::snprintf(trips, sizeof trips, "%.0f", annual.trips_not_counted);
     return "over " + std::to_string(annual.routes_counted) + " of " + routes(annual.routes_total) + " (" +
-           std::to_string(left) + " left out, with no saving)";
+           std::to_string(left) + " left out: " + (left == 1 ? "its " : "their ") + trips +
+           " trips a year are not counted)";
 }
 
 }  // namespace haulpath

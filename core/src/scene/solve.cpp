@@ -9,22 +9,28 @@ AnnualSaving annual_saving(const std::vector<RouteResult>& routes, const Operati
                            const CostRates& rates) {
     AnnualSaving annual;
     annual.trips = trips_per_year(ops);
-    double share_sum = 0.0, time_s = 0.0, fuel_l = 0.0, tyre_mm = 0.0;
+    double share_total = 0.0, share_counted = 0.0, time_s = 0.0, fuel_l = 0.0, tyre_mm = 0.0;
     annual.routes_total = static_cast<int>(routes.size());
     for (const RouteResult& route : routes) {
+        share_total += route.trip_share;
         if (!route.error.empty()) {
             annual.left_out.push_back(route.pair + " -> " + route.dump + ": " + route.error);
             continue;
         }
         ++annual.routes_counted;
-        share_sum += route.trip_share;
+        share_counted += route.trip_share;
         time_s += route.trip_share * route.saving.time_s;
         fuel_l += route.trip_share * route.saving.fuel_l;
         tyre_mm += route.trip_share * route.saving.tyre_mm;
     }
-    if (share_sum <= 0.0) return annual;
-    // The mean saving per trip over the route mix, times the trips in a year.
-    const double trips_per_share = annual.trips / share_sum;
+    if (share_total <= 0.0) return annual;
+    // Each route takes the trips its share of the whole mix gives it, solved
+    // or not: a route with no saving keeps its trips, which are not counted,
+    // rather than handing them to the others (which would make the year's
+    // saving grow as routes fail).
+    const double trips_per_share = annual.trips / share_total;
+    annual.trips_counted = share_counted * trips_per_share;
+    annual.trips_not_counted = annual.trips - annual.trips_counted;
     annual.time_h = time_s * trips_per_share / 3600.0;
     annual.fuel_l = fuel_l * trips_per_share;
     annual.tyre_mm = tyre_mm * trips_per_share;

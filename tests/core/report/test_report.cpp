@@ -106,7 +106,8 @@ Solution sample_solution() {
     Solution solution;
     solution.currency = "AUD";
     solution.routes = {west_front(), failed_route(), west_rear()};
-    solution.annual = {119355.0, 1234.5625, 12345.6, 1.234, 98765.4, 2, 3,
+    // Shares 1, 0.5 and 1: the failed route's 0.5 of 2.5 is 23871 of the trips.
+    solution.annual = {119355.0, 95484.0, 23871.0, 1234.5625, 12345.6, 1.234, 98765.4, 2, 3,
                        {"North, \"old\" -> Rear: waypoint 2 unreachable, too close"}};
     return solution;
 }
@@ -145,7 +146,7 @@ TEST_CASE("the table aligns its columns and rounds to the stated precision") {
         "  fuel   12346  L",
         "  tyre     1.2  mm",
         "  cost   98765  AUD",
-        "  over 2 of 3 routes (1 left out, with no saving)",
+        "  over 2 of 3 routes (1 left out: its 23871 trips a year are not counted)",
         "    left out: North, \"old\" -> Rear: waypoint 2 unreachable, too close",
     };
     const std::vector<std::string> actual = lines_of(table);
@@ -247,6 +248,8 @@ TEST_CASE("JSON carries every field, with poses as bearings") {
 
     CHECK(doc["routes"][2]["saving"]["cost"] == -0.004);
     CHECK(doc["annual"] == nlohmann::json({{"trips", 119355.0},
+                                           {"trips_counted", 95484.0},
+                                           {"trips_not_counted", 23871.0},
                                            {"time_h", 1234.5625},
                                            {"fuel_l", 12345.6},
                                            {"tyre_mm", 1.234},

@@ -1,3 +1,4 @@
+#include "haulpath/io/project_file.h"
 #include "haulpath/scene/solve.h"
 
 #include <algorithm>
@@ -231,4 +232,43 @@ TEST_CASE("a gear change at the reverse point: so many seconds standing, at idle
     }
     // None by default: the paper's case has no stop.
     for (const Phase& p : without.routes[0].reverse.phases) CHECK(p.kind != PhaseKind::GearChange);
+}
+
+TEST_CASE("routes failing one by one never raise the year's saving: their trips are not counted, not handed on") {
+    const Scene demo = load_project(std::string(HAULPATH_ASSETS_DIR) + "/demo/demo.json").scene;
+    const Solution solved = solve(demo);
+    REQUIRE(solved.routes.size() >= 3);
+    std::vector<RouteResult> routes = solved.routes;
+    // Shares as a site might give them, uneven.
+    double share_total = 0.0;
+    for (std::size_t i = 0; i < routes.size(); ++i) {
+        REQUIRE(routes[i].error.empty());
+        REQUIRE(routes[i].saving.time_s > 0.0);
+        routes[i].trip_share = 1.0 + 0.5 * static_cast<double>(i);
+        share_total += routes[i].trip_share;
+    }
+    const double trips = trips_per_year(demo.operations);
+    AnnualSaving before = annual_saving(routes, demo.operations, demo.costs);
+    CHECK(before.trips_not_counted == 0.0);
+    double share_failed = 0.0;
+    for (std::size_t i = 0; i < routes.size(); ++i) {
+        CAPTURE(i);
+        routes[i].error = "broken for the test";
+        share_failed += routes[i].trip_share;
+        const AnnualSaving after = annual_saving(routes, demo.operations, demo.costs);
+        CHECK(after.time_h < before.time_h);
+        CHECK(after.fuel_l < before.fuel_l);
+        CHECK(after.cost < before.cost);
+        CHECK(after.trips == trips);
+        CHECK(after.trips_not_counted == doctest::Approx(trips * share_failed / share_total).epsilon(1e-12));
+        // By hand: what is left is the sum over the routes still solved of
+        // their trips times their saving.
+        double time_h = 0.0;
+        for (const RouteResult& r : routes)
+            if (r.error.empty()) time_h += trips * r.trip_share / share_total * r.saving.time_s / 3600.0;
+        CHECK(after.time_h == doctest::Approx(time_h).epsilon(1e-12));
+        before = after;
+    }
+    CHECK(before.time_h == 0.0);
+    CHECK(before.routes_counted == 0);
 }

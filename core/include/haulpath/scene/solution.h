@@ -148,7 +148,11 @@ struct RouteResult {
 };
 
 struct AnnualSaving {
-    double trips = 0.0;
+    double trips = 0.0;  // the site's trips a year, over every route
+    // Of them, those of the routes with a saving, and those of the routes left
+    // out, whose saving is not known and is not counted (trip shares as given).
+    double trips_counted = 0.0;
+    double trips_not_counted = 0.0;
     double time_h = 0.0;
     double fuel_l = 0.0;
     double tyre_mm = 0.0;
@@ -160,8 +164,8 @@ struct AnnualSaving {
     std::vector<std::string> left_out;
 };
 
-// "over all 4 routes", "over 3 of 4 routes (1 left out, with no saving)", or
-// "over no route: none has a saving".
+// "over all 4 routes", "over 3 of 4 routes (1 left out: its 29839 trips a
+// year are not counted)", or "over no route: none has a saving".
 std::string annual_coverage(const AnnualSaving& annual);
 
 // The truck stopped centred on a turntable: its corners reach body_reach_m
