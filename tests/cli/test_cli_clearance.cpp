@@ -106,6 +106,26 @@ TEST_CASE("a barrier 4.5 m east: 0.7 m, inside the 1 m margin, is a conflict and
     CHECK(table.out.find("Stockpile") != std::string::npos);
 }
 
+TEST_CASE("a barrier across the run's line: the body drives into it part-way, overlapping from where it enters") {
+    // West edge at x = 2 m, inside the body's side at x = 3.8 m: the body
+    // meets the barrier where its front corner, 9.9 m ahead of the rear axle,
+    // comes level with the barrier's near edge, 200 - 150 - 9.9 = 40.1 m in
+    // (as in the case above), and drives on into it.
+    StraightRunWithBarrier across(2.0);
+    const CliResult result = run_cli({"solve", across.path.string(), "--format", "json"});
+    REQUIRE(result.exit_code == 0);
+    const nlohmann::json doc = nlohmann::json::parse(result.out);
+    const nlohmann::json& c = turntable_of(doc)["clearance"];
+    CHECK(c["min_m"].get<double>() == 0.0);
+    REQUIRE(c["conflicts"].size() >= 1);
+    const nlohmann::json& first = c["conflicts"][0];
+    CHECK(first["barrier"] == "Stockpile");
+    CHECK(first["overlapping"] == true);
+    CHECK(first["section"] == "inbound");
+    CHECK(first["at_m"].get<double>() == doctest::Approx(200.0 - 150.0 - 9.9).epsilon(1e-9));
+    CHECK(run_cli({"solve", across.path.string()}).out.find("into Stockpile") != std::string::npos);
+}
+
 TEST_CASE("a 12 m turntable is too small for the body: the table and JSON flag it, the figures stand") {
     // Half the body's diagonal: 0.5 * hypot(12.9, 7.6) = 7.486 m, beyond the 6 m radius.
     StraightRunWithBarrier run(10.0, 12.0);

@@ -237,6 +237,40 @@ std::vector<Box> chunk_boxes(const Polygon& outline) {
     return chunks;
 }
 
+// A body that meets an obstacle part-way along a segment: where it first
+// does, by halving the stretch of the segment from its start that holds the
+// meeting, and the meeting marked as an overlap (the body goes on into the
+// barrier, or out of the boundary). `met`: the approach over the whole
+// segment, which meets it somewhere; its fraction along is the segment's.
+Approach first_contact(const Pose& start, const Segment& segment, double r, const std::array<Vec2, 4>& corners,
+                       const Obstacles::Item& item, Approach met) {
+    met.overlapping = true;
+    // Halving to a micrometre of the segment, or to the last bit of a double.
+    constexpr double kWithinM = 1e-6;
+    constexpr int kMaxHalvings = 60;
+    double clear = 0.0, meets = 1.0;  // fractions: [0, clear] keeps off it, [0, meets] meets it
+    for (int k = 0; k < kMaxHalvings && (meets - clear) * segment.length_m > kWithinM; ++k) {
+        const double mid = 0.5 * (clear + meets);
+        if (!(mid > clear && mid < meets)) break;
+        Segment part = segment;
+        part.length_m = segment.length_m * mid;
+        const Motion motion = motion_of(start, part, r);
+        Box swept_box;
+        for (Vec2 corner : corners) swept_box.add(trace_of(corner, motion, false).box);
+        // Only whether it meets matters: anything farther than a hair is culled.
+        const Approach a = segment_approach(corners, motion, item, swept_box, kWithinM);
+        if (a.clearance_m == 0.0) {
+            meets = mid;
+            met.along_m = a.along_m * mid;
+            met.body_point = a.body_point;
+            met.obstacle_point = a.obstacle_point;
+        } else {
+            clear = mid;
+        }
+    }
+    return met;
+}
+
 }  // namespace
 
 Obstacles::Obstacles(const std::vector<Barrier>& barriers, const Polygon* boundary) {
@@ -296,6 +330,7 @@ PathClearance path_clearance(const Path& path, const BodyShape& body, const Obst
     std::vector<Segment> segments = path.segments;
     if (segments.empty()) segments.push_back({Steer::Straight, Gear::Forward, 0.0});
     struct Placed {
+        Pose pose;
         std::array<Vec2, 4> corners;
         Motion motion;
         Box body_box, swept_box;
@@ -303,7 +338,7 @@ PathClearance path_clearance(const Path& path, const BodyShape& body, const Obst
     std::vector<Placed> placed;
     placed.reserve(segments.size());
     for (const Segment& segment : segments) {
-        Placed p{body_corners(body, pose), motion_of(pose, segment, r), {}, {}};
+        Placed p{pose, body_corners(body, pose), motion_of(pose, segment, r), {}, {}};
         for (Vec2 corner : p.corners) {
             p.body_box.add(corner);
             p.swept_box.add(trace_of(corner, p.motion, false).box);
@@ -353,7 +388,8 @@ PathClearance path_clearance(const Path& path, const BodyShape& body, const Obst
                 note(a, along_m, 0.0);
                 continue;
             }
-            const Approach a = segment_approach(corners, motion, item, swept_box, bound);
+            Approach a = segment_approach(corners, motion, item, swept_box, bound);
+            if (a.clearance_m == 0.0) a = first_contact(placed[s].pose, segment, r, corners, item, a);
             if (a.clearance_m < INFINITY) note(a, along_m, segment.length_m);
         }
         along_m += segment.length_m;

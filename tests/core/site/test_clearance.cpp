@@ -47,7 +47,7 @@ Path random_path(test::Rng& rng, double r) {
 // barrier to stay out of or a boundary to stay within.
 void random_layouts(unsigned seed, int count) {
     test::Rng rng(seed);
-    int touching = 0;
+    int touching = 0, met_between_samples = 0;
     for (int i = 0; i < count; ++i) {
         const double r = rng.uniform(8.0, 35.0);
         TruckParams truck;
@@ -69,6 +69,15 @@ void random_layouts(unsigned seed, int count) {
         if (brute.clearance_m == 0.0) {
             ++touching;
             CHECK(exact.closest.clearance_m == 0.0);  // never a touch missed
+            // An overlap, said where it begins: never after the first sample
+            // that meets it, and where the body does meet it.
+            CHECK(exact.closest.overlapping);
+            CHECK(exact.closest.along_m <= brute.along_m + 1e-6);
+            const std::vector<Vec2> there_body =
+                body_at(pose_along(path, exact.closest.along_m), body.front_m, body.rear_m, body.half_width_m);
+            const double there = boundary ? static_inside_distance(there_body, outline) : static_distance(there_body, outline);
+            CHECK(there <= 1e-5);
+            if (exact.closest.along_m < brute.along_m - 0.002 - 1e-6) ++met_between_samples;
         } else if (exact.closest.clearance_m == 0.0) {
             CHECK(brute.clearance_m < 1e-3);  // a touch too brief for the samples, never an invented one
         } else {
@@ -83,6 +92,7 @@ void random_layouts(unsigned seed, int count) {
         }
     }
     CHECK(touching > count / 10);  // the layouts include plenty of collisions
+    CHECK(met_between_samples <= touching / 50);  // touches too brief for the samples are rare
     CHECK(touching < count * 9 / 10);
 }
 
@@ -124,6 +134,34 @@ TEST_CASE("a barrier swallowed whole by the body, though no corner of the body e
     CHECK(c.closest.obstacle == 0);
     CHECK(c.closest.along_m == doctest::Approx(7.0));
     REQUIRE(c.conflicts.size() == 1);
+    CHECK(c.conflicts[0].overlapping);
+}
+
+TEST_CASE("a body that drives into a barrier part-way along a segment overlaps it from where it enters") {
+    // The front, 8 m ahead of the axle, reaches the box's west face at x = 30
+    // after 22 m; the body then drives on through it.
+    const std::vector<Barrier> barriers = {{"Box", BarrierKind::Other, {{30, -1}, {34, -1}, {34, 1}, {30, 1}}}};
+    for (double length_m : {25.0, 40.0, 60.0}) {
+        CAPTURE(length_m);
+        const PathClearance c = path_clearance(one_segment({0, 0, 0}, Steer::Straight, Gear::Forward, length_m, 28.4),
+                                               body_shape(small_truck()), Obstacles(barriers, nullptr), 1.0);
+        REQUIRE(c.conflicts.size() == 1);
+        CHECK(c.conflicts[0].overlapping);
+        CHECK(c.conflicts[0].clearance_m == 0.0);
+        CHECK(c.conflicts[0].along_m == doctest::Approx(22.0).epsilon(1e-7));
+    }
+    // Reversing on an arc into it: the first meeting the brute force sees.
+    const Path arc = one_segment({20, 0, 0}, Steer::Left, Gear::Reverse, 30.0, 20.0);
+    const std::vector<Vec2> box = {{-2, 2}, {6, 2}, {6, 9}, {-2, 9}};
+    const std::vector<Barrier> under = {{"Box", BarrierKind::Other, box}};
+    const BodyShape shape = body_shape(small_truck());
+    const PathClearance c = path_clearance(arc, shape, Obstacles(under, nullptr), 0.5);
+    const Brute brute = brute_clearance(arc, shape, box, 0.001);
+    REQUIRE(brute.clearance_m == 0.0);
+    REQUIRE(c.conflicts.size() == 1);
+    CHECK(c.conflicts[0].overlapping);
+    CHECK(c.conflicts[0].along_m <= brute.along_m + 1e-9);
+    CHECK(c.conflicts[0].along_m >= brute.along_m - 0.001 - 1e-9);
 }
 
 TEST_CASE("a body on an arc grazing a barrier's vertex with its outer front corner") {
@@ -200,4 +238,5 @@ TEST_CASE("the boundary: the body must stay within it") {
                                                  body_shape(small_truck()), Obstacles({}, &pad), 1.0);
     CHECK(leaving.closest.clearance_m == 0.0);
     CHECK(leaving.closest.along_m == doctest::Approx(32.0));  // the front at x = 40
+    CHECK(leaving.closest.overlapping);
 }
