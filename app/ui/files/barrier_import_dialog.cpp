@@ -139,7 +139,13 @@ void drawBarrierImportChoice(AppState& state) {
                 choice.outlines.problems.size(), otherEntities(choice.outlines));
     const auto layerCombo = [&](const char* label, const char* none, int& chosen) {
         const std::string shown = chosen == 0 ? none : choice.layers[static_cast<std::size_t>(chosen - 1)];
-        ImGui::SetNextItemWidth(ImGui::GetFontSize() * 18.0f);
+        // Wide enough for the longest choice, so that none reads cut off.
+        float widest = ImGui::CalcTextSize(none).x;
+        for (const std::string& layer : choice.layers) widest = std::max(widest, ImGui::CalcTextSize(layer.c_str()).x);
+        const float limit = ImGui::GetIO().DisplaySize.x * 0.6f;
+        ImGui::SetNextItemWidth(std::min(limit, std::max(ImGui::GetFontSize() * 18.0f,
+                                                         widest + ImGui::GetFrameHeight() +
+                                                             2.0f * ImGui::GetStyle().FramePadding.x)));
         if (!ImGui::BeginCombo(label, shown.c_str())) return;
         if (ImGui::Selectable(none, chosen == 0)) chosen = 0;
         for (std::size_t i = 0; i < choice.layers.size(); ++i) {
