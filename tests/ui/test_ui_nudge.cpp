@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "haulpath/scene/calibration.h"
 #include "haulpath/scene/outline_edits.h"
 #include "haulpath/scene/scene_edits.h"
 #include "canvas/tools/multi_select.h"
@@ -299,4 +300,26 @@ TEST_CASE("a box dragged over empty canvas selects the points inside; the arrows
     CHECK(h.state.doc.scene().pairs.at(0).exit.y_m == exit.y_m + 1.0);
     CHECK(dumpPose(h).y_m == 0.0);
     CHECK(h.state.doc.undoCount() == steps + 1);
+}
+
+TEST_CASE("Home fits the layout as well as the site image: a dump placed far off the image is in view") {
+    UiHarness h(std::string(HAULPATH_ASSETS_DIR) + "/demo/demo.json");
+    REQUIRE(h.state.site_image.width_px > 0);
+    h.state.doc.edit(ui::kAllParts, [](Scene& s) { s.dumps[0].pose.x_m = 900.0; s.dumps[0].pose.y_m = -700.0; });
+    h.frame();
+    h.tapKey(keys::kHome);
+    const ui::View& view = h.state.ui.view;
+    const auto inView = [&](Vec2 p) {
+        const ImVec2 at = view.worldToScreen(p);
+        return at.x >= view.origin().x && at.x <= view.origin().x + view.size().x && at.y >= view.origin().y &&
+               at.y <= view.origin().y + view.size().y;
+    };
+    CHECK(inView(dumpPose(h).position()));
+    // The image's four corners too.
+    const Calibration& c = h.state.doc.scene().site.calibration;
+    const double w = h.state.site_image.width_px, ih = h.state.site_image.height_px;
+    for (const auto& [x, y] : {std::pair{0.0, 0.0}, std::pair{w, 0.0}, std::pair{w, ih}, std::pair{0.0, ih}})
+        CHECK(inView(world_from_image_pixel(c, x, y)));
+    for (const RouteResult& r : h.state.doc.solution().routes)
+        for (const Section& s : r.turntable.sections) CHECK(inView(s.path.end_pose().position()));
 }

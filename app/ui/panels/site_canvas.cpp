@@ -371,32 +371,34 @@ bool zoomToSelection(AppState& state) {
 void fitSite(AppState& state) {
     Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
     const Scene& scene = state.doc.scene();
+    // The image (its four corners: it may be turned) and the layout on it,
+    // or off it: a point placed beyond the image is still found by Home.
     if (state.site_image.width_px > 0) {
         const Calibration& c = scene.site.calibration;
-        expand(lo, hi, world_from_image_pixel(c, 0.0, 0.0));
-        expand(lo, hi, world_from_image_pixel(c, state.site_image.width_px, state.site_image.height_px));
-    } else {
-        for (const auto& pair : scene.pairs) {
-            expand(lo, hi, pair.entry.position());
-            expand(lo, hi, pair.exit.position());
-        }
-        for (const auto& dump : scene.dumps) expand(lo, hi, dump.pose.position());
-        // The barriers and the boundary are the site too.
-        for (const auto& barrier : scene.barriers)
-            for (Vec2 v : barrier.vertices) expand(lo, hi, v);
-        if (scene.site.boundary)
-            for (Vec2 v : *scene.site.boundary) expand(lo, hi, v);
-        for (const auto& route : state.doc.solution().routes) {
-            for (const VariantResult* variant : {&route.turntable, &route.reverse}) {
-                for (const auto& section : variant->sections) {
-                    for (const Pose& p : section.path.sample(kFitSampleStepM)) expand(lo, hi, p.position());
-                }
+        const double w = state.site_image.width_px, h = state.site_image.height_px;
+        for (const auto& [x, y] : {std::pair{0.0, 0.0}, std::pair{w, 0.0}, std::pair{w, h}, std::pair{0.0, h}})
+            expand(lo, hi, world_from_image_pixel(c, x, y));
+    }
+    for (const auto& pair : scene.pairs) {
+        expand(lo, hi, pair.entry.position());
+        expand(lo, hi, pair.exit.position());
+    }
+    for (const auto& dump : scene.dumps) expand(lo, hi, dump.pose.position());
+    // The barriers and the boundary are the site too.
+    for (const auto& barrier : scene.barriers)
+        for (Vec2 v : barrier.vertices) expand(lo, hi, v);
+    if (scene.site.boundary)
+        for (Vec2 v : *scene.site.boundary) expand(lo, hi, v);
+    for (const auto& route : state.doc.solution().routes) {
+        for (const VariantResult* variant : {&route.turntable, &route.reverse}) {
+            for (const auto& section : variant->sections) {
+                for (const Pose& p : section.path.sample(kFitSampleStepM)) expand(lo, hi, p.position());
             }
         }
-        if (lo.x_m > hi.x_m) {
-            lo = {-100.0, -100.0};
-            hi = {100.0, 100.0};
-        }
+    }
+    if (lo.x_m > hi.x_m) {
+        lo = {-100.0, -100.0};
+        hi = {100.0, 100.0};
     }
     state.ui.view.fit(lo, hi, kFitMarginPx);
     state.ui.view_moved = false;
