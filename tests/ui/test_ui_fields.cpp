@@ -175,3 +175,28 @@ TEST_CASE("a field left as it shows the value keeps the value exact, not as roun
     CHECK(h.state.doc.scene().dumps[0].pose.x_m == 12.3456789);
     CHECK(h.state.doc.undoCount() == steps);
 }
+
+TEST_CASE("a knob clicked while Parameters or Sensitivity shows brings the Inspector forward") {
+    SmallSite site;
+    UiHarness h(site.path);
+    const auto inspectorShown = [&] {
+        h.state.ui.widget_rects.erase("inspector.x");
+        h.frame();
+        return h.state.ui.widget_rects.count("inspector.x") == 1;
+    };
+    for (const char* tab : {"tab.parameters", "tab.sensitivity"}) {
+        CAPTURE(tab);
+        h.click(h.widgetCentre(tab));
+        h.frame();
+        REQUIRE_FALSE(inspectorShown());
+        // The same selection kept: the tab chosen stays.
+        REQUIRE_FALSE(inspectorShown());
+        h.click(haulpath::test::screenOf(h, h.state.doc.scene().pairs[0].entry));
+        CHECK(inspectorShown());
+        h.click(h.widgetCentre(tab));
+        h.frame();
+        CHECK_FALSE(inspectorShown());
+        h.click(haulpath::test::screenOf(h, h.state.doc.scene().dumps[0].pose));
+        CHECK(inspectorShown());
+    }
+}

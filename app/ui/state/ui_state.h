@@ -38,6 +38,9 @@ struct UiState : CanvasState {
     std::string reduction_report;
     bool show_reduction = false;
     ImageExport image_export;
+    // The selection as the side panel last saw it: a new one brings the
+    // Inspector forward over Parameters or Sensitivity.
+    Selection inspected;
     bool show_controls = false;  // Help > Controls
     bool show_about = false;     // Help > About
 };

@@ -197,7 +197,17 @@ void drawApp(AppState& state) {
     if (ImGui::Begin("Details", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar)) {
         drawWarnings(state);
         if (ImGui::BeginTabBar("side")) {
-            if (ImGui::BeginTabItem("Inspector")) {
+            const Selection& selected = state.ui.selection;
+            const Selection& seen = state.ui.inspected;
+            const bool newly_selected =
+                selected.kind != ItemKind::None &&
+                (selected.kind != seen.kind || selected.index != seen.index || !(selected.route == seen.route) ||
+                 selected.list != seen.list || selected.waypoint != seen.waypoint || selected.vertex != seen.vertex);
+            state.ui.inspected = selected;
+            const bool inspector =
+                ImGui::BeginTabItem("Inspector", nullptr, newly_selected ? ImGuiTabItemFlags_SetSelected : 0);
+            recordWidget(state.ui, "tab.inspector");
+            if (inspector) {
                 drawInspector(state);
                 ImGui::EndTabItem();
             }
