@@ -37,6 +37,7 @@ set(HAULPATH_UI_SOURCES
   ui/canvas/route_numbers.cpp
   ui/canvas/site_image.cpp
   ui/canvas/view.cpp
+  ui/canvas/history_steps.cpp
   ui/canvas/tools/calibration_tools.cpp
   ui/canvas/tools/measure_tool.cpp
   ui/canvas/tools/multi_select.cpp

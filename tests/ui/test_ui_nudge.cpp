@@ -323,3 +323,30 @@ TEST_CASE("Home fits the layout as well as the site image: a dump placed far off
     for (const RouteResult& r : h.state.doc.solution().routes)
         for (const Section& s : r.turntable.sections) CHECK(inView(s.path.end_pose().position()));
 }
+
+TEST_CASE("the status line no longer speaks of an edit once it is undone, and says what is left") {
+    SmallSite site;
+    UiHarness h(site.path);
+    h.click(screenOf(h, dumpPose(h)));
+    h.setCtrl(true);
+    h.tapKey(keys::kD);
+    h.setCtrl(false);
+    REQUIRE(h.state.doc.scene().dumps.size() == 2);
+    const std::string said = h.state.ui.status;
+    REQUIRE_FALSE(said.empty());
+    const std::size_t steps = h.state.doc.undoCount();
+    h.setCtrl(true);
+    h.tapKey(keys::kZ);
+    h.setCtrl(false);
+    CHECK(h.state.doc.scene().dumps.size() == 1);
+    REQUIRE(steps == 1);  // the duplicate was the site's only edit
+    CHECK(h.state.ui.status == "Undone; nothing more to undo");
+    CHECK(h.state.ui.status.find(said) == std::string::npos);
+    h.setCtrl(true);
+    h.setShift(true);
+    h.tapKey(keys::kZ);
+    h.setShift(false);
+    h.setCtrl(false);
+    CHECK(h.state.doc.scene().dumps.size() == 2);
+    CHECK(h.state.ui.status == "Redone; nothing more to redo");
+}

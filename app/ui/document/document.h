@@ -79,6 +79,7 @@ public:
     void undo();
     void redo();
     std::size_t undoCount() const { return undo_.size() + (open_ ? 1 : 0); }
+    std::size_t redoCount() const { return redo_.size(); }
 
     // Whether the scene differs from what the project file holds.
     bool dirty() const;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "canvas/history_steps.h"
 #include "canvas/tools/calibration_tools.h"
 #include "canvas/tools/selection_actions.h"
 #include "document/selection_edits.h"
@@ -105,8 +106,8 @@ void drawFileMenu(AppState& state) {
 
 void drawEditMenu(AppState& state) {
     if (!ImGui::BeginMenu("Edit")) return;
-    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, state.doc.canUndo())) state.doc.undo();
-    if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, state.doc.canRedo())) state.doc.redo();
+    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, state.doc.canUndo())) undoStep(state.doc, state.ui);
+    if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, state.doc.canRedo())) redoStep(state.doc, state.ui);
     ImGui::Separator();
     if (ImGui::MenuItem("Add pair")) state.ui.selection = addPair(state.doc, state.ui.view.centre());
     if (ImGui::MenuItem("Add dump")) state.ui.selection = addDump(state.doc, state.ui.view.centre());

@@ -9,6 +9,7 @@
 
 #include "canvas/tools/measure_tool.h"
 #include "canvas/tools/nudge.h"
+#include "canvas/history_steps.h"
 #include "canvas/tools/selection_actions.h"
 #include "files/file_dialogs.h"
 #include "files/project_files.h"
@@ -44,12 +45,12 @@ void handleEditShortcuts(AppState& state) {
     if (io.WantTextInput || ImGui::IsAnyItemActive()) return;
     if (io.KeyCtrl && ImGui::IsKeyPressed(keys::kZ)) {
         if (io.KeyShift) {
-            state.doc.redo();
+            redoStep(state.doc, state.ui);
         } else {
-            state.doc.undo();
+            undoStep(state.doc, state.ui);
         }
     }
-    if (io.KeyCtrl && ImGui::IsKeyPressed(keys::kY)) state.doc.redo();
+    if (io.KeyCtrl && ImGui::IsKeyPressed(keys::kY)) redoStep(state.doc, state.ui);
     if (ImGui::IsKeyPressed(keys::kDelete, false) && state.ui.selection.kind != ItemKind::None) {
         deleteSelection(state.doc, state.ui);
     }
