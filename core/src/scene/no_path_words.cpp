@@ -94,6 +94,36 @@ NarrowGap narrow_gap_near(const Obstacles& obstacles, const Path& path, double n
     return best;
 }
 
+namespace {
+
+// How the body placed at a point stands to the obstacle it is not clear of:
+// "is outside the boundary, 12.5 m beyond it" when the point itself is out,
+// "reaches outside the boundary", "overlaps Stockpile", or "" when it is only
+// nearer than the margin.
+std::string placed_words(const Scene& scene, int obstacle, const Pose& at, const std::string& what) {
+    const std::array<Vec2, 4> corners = body_corners(body_shape(scene.truck), at);
+    const Polygon body(corners.begin(), corners.end());
+    if (obstacle == kBoundary && scene.site.boundary) {
+        const Polygon& boundary = *scene.site.boundary;
+        if (!point_in_polygon(at.position(), boundary)) {
+            double beyond_m = INFINITY;
+            for (std::size_t j = 0; j < boundary.size(); ++j)
+                beyond_m = std::min(beyond_m,
+                                    point_segment(at.position(), boundary[j], boundary[(j + 1) % boundary.size()]).distance_m);
+            return "is outside the boundary, " + one_decimal(beyond_m) + " m beyond it";
+        }
+        for (Vec2 corner : body)
+            if (!point_in_polygon(corner, boundary)) return "reaches outside the boundary";
+        return "";
+    }
+    if (obstacle >= 0 && static_cast<std::size_t>(obstacle) < scene.barriers.size() &&
+        polygons_overlap(body, scene.barriers[static_cast<std::size_t>(obstacle)].vertices))
+        return "overlaps " + what;
+    return "";
+}
+
+}  // namespace
+
 std::string no_path_words(const Scene& scene, const Obstacles& obstacles, const LegPlan& plan,
                           const std::string& from_name, const std::string& to_name) {
     const std::string head = "no clear path from " + from_name + " to " + to_name + ": ";
@@ -102,9 +132,13 @@ std::string no_path_words(const Scene& scene, const Obstacles& obstacles, const 
     const std::string what = obstacle_words(scene, plan.obstacle);
     switch (plan.cause) {
         case NoPathCause::StartNotClear:
-            return head + "the body at " + from_name + " is within " + margin + " of " + what;
-        case NoPathCause::GoalNotClear:
-            return head + "the body at " + to_name + " is within " + margin + " of " + what;
+        case NoPathCause::GoalNotClear: {
+            const bool start = plan.cause == NoPathCause::StartNotClear;
+            const std::string placed =
+                placed_words(scene, plan.obstacle, start ? plan.plain.start : plan.plain.end_pose(), what);
+            return head + "the body at " + (start ? from_name : to_name) + " " +
+                   (placed.empty() ? "is within " + margin + " of " + what : placed);
+        }
         case NoPathCause::StartCornered:
             return head + "every way out of " + from_name + " runs within " + margin + " of " + what + " in its first " +
                    one_decimal(plan.within_m) + " m (turning radius " + one_decimal(scene.truck.turning_radius_m) + " m)";

@@ -129,3 +129,38 @@ TEST_CASE("avoid_barriers reads true, false and null, and refuses anything else"
     scene.solver.avoid_barriers = false;
     CHECK(parse_project(serialize_project(scene), "p.json", ".").scene.solver.avoid_barriers == std::optional<bool>(false));
 }
+
+TEST_CASE("a point placed far outside the boundary, or on a barrier, is said to be so, not to be near it") {
+    Scene scene = load_project(std::string(HAULPATH_ASSETS_DIR) + "/demo/demo.json").scene;
+    REQUIRE(scene.site.boundary);
+    // 1,000 km east of the pad: beyond the boundary's east edge by the entry's
+    // distance from it, worked here from the boundary's vertices.
+    scene.pairs[0].entry.x_m = 1.0e6;
+    double east_m = -INFINITY;
+    for (Vec2 v : *scene.site.boundary) east_m = std::max(east_m, v.x_m);
+    const Solution far = solve(scene);
+    const RouteResult& route = far.routes[0];
+    REQUIRE_FALSE(route.error.empty());
+    const std::string beyond = "the body at " + scene.pairs[0].name + " entry is outside the boundary, ";
+    CHECK(route.turntable.error.find(beyond) != std::string::npos);
+    CHECK(route.turntable.error.find(" m beyond it") != std::string::npos);
+    CHECK(route.turntable.error.find("within") == std::string::npos);
+    // The distance it gives, to the decimal shown: no nearer than the east
+    // edge's farthest reach, no farther than the nearest vertex.
+    const std::size_t at = route.turntable.error.find(beyond) + beyond.size();
+    const double said_m = std::stod(route.turntable.error.substr(at));
+    double vertex_m = INFINITY;
+    for (Vec2 v : *scene.site.boundary) vertex_m = std::min(vertex_m, norm(scene.pairs[0].entry.position() - v));
+    CHECK(said_m >= 1.0e6 - east_m - 0.05);
+    CHECK(said_m <= vertex_m + 0.05);
+
+    // On a barrier: the body overlaps it.
+    Scene on = load_project(std::string(HAULPATH_ASSETS_DIR) + "/demo/demo.json").scene;
+    Vec2 middle{0.0, 0.0};
+    for (Vec2 v : on.barriers[0].vertices) middle = middle + (1.0 / on.barriers[0].vertices.size()) * v;
+    on.pairs[0].entry.x_m = middle.x_m;
+    on.pairs[0].entry.y_m = middle.y_m;
+    const Solution inside = solve(on);
+    CHECK(inside.routes[0].turntable.error.find("the body at " + on.pairs[0].name + " entry overlaps " +
+                                                on.barriers[0].name) != std::string::npos);
+}
