@@ -22,6 +22,7 @@
 #include "assets.h"
 #include "widgets/colours.h"
 #include "files/project_files.h"
+#include "files/recovery.h"
 #include "gl_renderer.h"
 #include "gl_textures.h"
 #include "widgets/key_taps.h"
@@ -43,8 +44,6 @@ static_assert(ui::keys::kDelete == GLFW_KEY_DELETE && ui::keys::kHome == GLFW_KE
 // Frames to draw after the last input before waiting: hover effects and
 // tables settle over a frame or two.
 constexpr int kSettleFrames = 3;
-// While idle, wake up now and then for the recovery timer.
-constexpr double kIdleWaitS = 1.0;
 
 struct Shell {
     ui::AppState app;
@@ -221,7 +220,13 @@ int main(int argc, char** argv) {
         if (bench_frames > 0 || idle_frames < kSettleFrames || ImGui::IsAnyMouseDown() || shell.taps.waiting()) {
             glfwPollEvents();
         } else {
-            glfwWaitEventsTimeout(kIdleWaitS);
+            // Idle: asleep until an event, or until the recovery copy is due.
+            const double wait_s = ui::secondsUntilRecovery(app, ImGui::GetTime());
+            if (std::isfinite(wait_s)) {
+                glfwWaitEventsTimeout(wait_s + 0.05);
+            } else {
+                glfwWaitEvents();
+            }
         }
         idle_frames = shell.events != events_before ? 0 : idle_frames + 1;
         if (glfwWindowShouldClose(window)) {

@@ -2,6 +2,8 @@
 
 #include <imgui.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -44,6 +46,11 @@ void updateRecovery(AppState& state, double now_s) {
     } catch (const std::exception& error) {
         state.ui.status = std::string("Recovery copy not written: ") + error.what();
     }
+}
+
+double secondsUntilRecovery(const AppState& state, double now_s) {
+    if (state.config_dir.empty() || !state.doc.dirty()) return INFINITY;
+    return std::max(0.0, state.files.last_recovery_s + kRecoveryIntervalS - now_s);
 }
 
 void clearRecovery(const AppState& state) {

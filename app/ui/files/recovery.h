@@ -10,6 +10,9 @@ constexpr double kRecoveryIntervalS = 30.0;
 
 // Writes the copy when due; `now_s` is ImGui's clock.
 void updateRecovery(AppState& state, double now_s);
+// How long until the copy is next due (infinite while nothing is unsaved):
+// an idle window sleeps until then, not on a timer.
+double secondsUntilRecovery(const AppState& state, double now_s);
 void clearRecovery(const AppState& state);
 
 // True when a copy from an earlier session exists; call once at start-up.
