@@ -7,10 +7,12 @@
 #include <cmath>
 
 #include "document/route_colours.h"
+#include "haulpath/io/project_file.h"
 #include "panels/site_canvas.h"
 #include "widgets/colours.h"
 #include "offscreen_app.h"
 #include "render_support.h"
+#include "temp_dir.h"
 #include "test_scenes.h"
 
 namespace {
@@ -283,4 +285,28 @@ TEST_CASE("the north arrow points to true north, turned by its bearing on the gr
     CHECK(std::fabs(arrow_bearing_deg(0.0)) < 8.0);
     CHECK(std::fabs(arrow_bearing_deg(90.0) - 90.0) < 8.0);
     CHECK(std::fabs(arrow_bearing_deg(-45.0) + 45.0) < 8.0);
+}
+
+TEST_CASE("a route with no clear path still shows where it would run, as Plain shows it, with Plain off") {
+    // The demo with West's entry on the Crusher: West's routes have no clear
+    // path; the others are direct, so Plain adds nothing of theirs.
+    haulpath::Scene scene = haulpath::load_project(demoPath()).scene;
+    haulpath::Vec2 middle{0.0, 0.0};
+    for (haulpath::Vec2 v : scene.barriers[0].vertices) middle = middle + (1.0 / scene.barriers[0].vertices.size()) * v;
+    scene.pairs[0].entry.x_m = middle.x_m;
+    scene.pairs[0].entry.y_m = middle.y_m;
+    haulpath::test::TempDir dir;
+    const std::string project = dir / "blocked.json";
+    scene.site.image.clear();
+    haulpath::save_project(scene, project);
+    shell::OffscreenApp app(1000, 700);
+    app.open(project);
+    REQUIRE_FALSE(app.state.doc.solution().routes[0].error.empty());
+    for (const haulpath::RouteResult& r : app.state.doc.solution().routes)
+        if (r.pair != scene.pairs[0].name) REQUIRE(r.turntable.planning.status == haulpath::PlanStatus::Direct);
+    app.state.ui.show_plain = false;
+    const Rgba8Image off = app.render(shell::FrameKind::Canvas);
+    app.state.ui.show_plain = true;
+    const Rgba8Image on = app.render(shell::FrameKind::Canvas);
+    CHECK(off.rgba == on.rgba);
 }

@@ -391,13 +391,15 @@ void drawRoute(ImDrawList* draw, const View& view, const RouteResult& route, int
     }
 }
 
-void drawPlainRoute(ImDrawList* draw, const View& view, const RouteResult& route, VariantShown shown, ImU32 colour) {
+void drawPlainRoute(ImDrawList* draw, const View& view, const RouteResult& route, VariantShown shown, ImU32 colour,
+                    bool unsolved_only) {
     const Box box = visibleBox(view, kClipMarginPx);
     const ImU32 faint = (colour & 0x00FFFFFFu) | (170u << 24);
     for (const bool reverse : {false, true}) {
         if (reverse ? shown == VariantShown::Turntable : shown == VariantShown::Reverse) continue;
         const VariantPlanning& planning = reverse ? route.reverse.planning : route.turntable.planning;
         if (planning.status == PlanStatus::Direct) continue;
+        if (unsolved_only && planning.status != PlanStatus::NoPath) continue;
         for (const Path& path : planning.plain)
             for (const Run& run : visibleRuns(view, path, box)) strokeDashed(draw, run, faint, 1.5f, kPlainDash);
     }

@@ -38,11 +38,14 @@ struct RouteDrawStyle {
 void drawRoute(ImDrawList* draw, const View& view, const RouteResult& route, int route_index,
                VariantShown shown, const RouteDrawStyle& style, ImVec2 cursor_px, PathHit& hit);
 
-// The turntable at a dump, to scale, with its exit direction.
 // Beside a planned route, the path it would take with no barriers: thin and
-// dashed, under the planned one.
-void drawPlainRoute(ImDrawList* draw, const View& view, const RouteResult& route, VariantShown shown, ImU32 colour);
+// dashed, under the planned one. With `unsolved_only`, of the variants with no
+// clear path alone, which would otherwise leave nothing of the route on the
+// canvas.
+void drawPlainRoute(ImDrawList* draw, const View& view, const RouteResult& route, VariantShown shown, ImU32 colour,
+                    bool unsolved_only = false);
 
+// The turntable at a dump, to scale, with its exit direction.
 void drawTurntable(ImDrawList* draw, const View& view, const DumpPoint& dump, const TurntableParams& turntable);
 
 // Distance along `path` of the sample nearest `point`, samples `step_m` apart.

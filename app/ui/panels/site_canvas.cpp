@@ -479,9 +479,10 @@ void drawCanvas(AppState& state, const CanvasOptions& options) {
 
     const std::vector<int> colour_of_route = routeColourIndices(state.ui.route_colours, solution);
     if (ui.show_envelope) drawEnvelopes(draw, ui.view, state.derived.envelopes(state.doc), ui.variant, colour_of_route);
-    if (ui.show_plain)
-        for (std::size_t r = 0; r < solution.routes.size(); ++r)
-            drawPlainRoute(draw, ui.view, solution.routes[r], ui.variant, colours::route(colour_of_route[r]));
+    // With Plain off, a variant with no clear path still shows where it
+    // would run, so that the route does not vanish from the canvas.
+    for (std::size_t r = 0; r < solution.routes.size(); ++r)
+        drawPlainRoute(draw, ui.view, solution.routes[r], ui.variant, colours::route(colour_of_route[r]), !ui.show_plain);
     const int selected_route = findRoute(solution, ui.selected_route);
     PathHit hit;
     // Off-screen the cursor is nowhere, so no path is picked.
