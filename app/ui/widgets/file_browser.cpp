@@ -150,9 +150,8 @@ bool drawFileBrowser(FileBrowser& browser, WidgetState& ui, std::string& chosen_
         }
     }
     ImGui::EndChild();
-    const std::string path = pathOf(browser);
     // The question stands while the name still gives the file it asked about.
-    const bool asking = !browser.replace_path.empty() && browser.replace_path == path;
+    const bool asking = !browser.replace_path.empty() && browser.replace_path == pathOf(browser);
     bool replace = false;
     ImGui::SetNextItemWidth(-220.0f);
     if (ImGui::InputText("##name", &browser.file_name, ImGuiInputTextFlags_EnterReturnsTrue) && !asking) chosen = true;
@@ -166,9 +165,11 @@ bool drawFileBrowser(FileBrowser& browser, WidgetState& ui, std::string& chosen_
         browser.open = false;
         ImGui::CloseCurrentPopup();
     }
+    // As the name now reads, what was typed this frame included.
+    const std::string path = pathOf(browser);
     if (asking) {
         ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.4f, 1.0f), "%s already exists. Replace it?",
-                           fs::path(path).filename().string().c_str());
+                           fs::path(browser.replace_path).filename().string().c_str());
         ImGui::SameLine();
         if (ImGui::Button("Replace", ImVec2(100, 0))) replace = true;
         recordWidget(ui, "browser.replace");
@@ -195,7 +196,7 @@ bool drawFileBrowser(FileBrowser& browser, WidgetState& ui, std::string& chosen_
     }
     if (replace) chosen = true;
     if (chosen) {
-        chosen_path = path;
+        chosen_path = replace ? browser.replace_path : path;
         browser.replace_path.clear();
         browser.open = false;
         ImGui::CloseCurrentPopup();
