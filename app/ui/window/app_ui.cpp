@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "canvas/tools/measure_tool.h"
+#include "canvas/tools/multi_select.h"
 #include "canvas/tools/nudge.h"
 #include "canvas/history_steps.h"
 #include "canvas/tools/selection_actions.h"
@@ -198,13 +199,9 @@ void drawApp(AppState& state) {
     if (ImGui::Begin("Details", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar)) {
         drawWarnings(state);
         if (ImGui::BeginTabBar("side")) {
-            const Selection& selected = state.ui.selection;
-            const Selection& seen = state.ui.inspected;
             const bool newly_selected =
-                selected.kind != ItemKind::None &&
-                (selected.kind != seen.kind || selected.index != seen.index || !(selected.route == seen.route) ||
-                 selected.list != seen.list || selected.waypoint != seen.waypoint || selected.vertex != seen.vertex);
-            state.ui.inspected = selected;
+                state.ui.selection.kind != ItemKind::None && !sameItem(state.ui.selection, state.ui.inspected);
+            state.ui.inspected = state.ui.selection;
             const bool inspector =
                 ImGui::BeginTabItem("Inspector", nullptr, newly_selected ? ImGuiTabItemFlags_SetSelected : 0);
             recordWidget(state.ui, "tab.inspector");
