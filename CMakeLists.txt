@@ -15,6 +15,7 @@ option(HAULPATH_BUILD_FUZZ "Build the libFuzzer target (needs clang)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/third_party)
 include(HaulpathWarnings)
+include(HaulpathUnity)
 include(HaulpathDependencies)
 include(HaulpathGui)
 

@@ -72,6 +72,7 @@ function(haulpath_ui_library name core)
   target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/ui)
   target_link_libraries(${name} PUBLIC ${core} haulpath_imgui PRIVATE haulpath_warnings ${ARGN})
   target_compile_definitions(${name} PRIVATE HAULPATH_VERSION="${PROJECT_VERSION}")
+  haulpath_unity_build(${name})
 endfunction()
 
 haulpath_ui_library(haulpath_ui haulpath::core)

@@ -100,6 +100,7 @@ function(haulpath_core_library name)
   target_link_libraries(${name} PRIVATE $<TARGET_FILE:haulpath::dxflib>)
   # errno is never read, so sqrt can stay a single instruction.
   target_compile_options(${name} PRIVATE -fno-math-errno)
+  haulpath_unity_build(${name})
 endfunction()
 
 haulpath_core_library(haulpath_core)

@@ -4,12 +4,11 @@
 
 #include <cmath>
 
+#include "widgets/screen_vector.h"
+
 namespace haulpath::ui {
 
 namespace {
-
-ImVec2 add(ImVec2 a, ImVec2 b) { return ImVec2(a.x + b.x, a.y + b.y); }
-ImVec2 scale(ImVec2 a, float s) { return ImVec2(a.x * s, a.y * s); }
 
 constexpr ImU32 kOutline = IM_COL32(20, 22, 28, 255);
 constexpr ImU32 kSelectedRing = IM_COL32(255, 255, 255, 255);

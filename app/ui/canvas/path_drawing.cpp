@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "widgets/colours.h"
+#include "widgets/screen_vector.h"
 
 namespace haulpath::ui {
 
@@ -33,11 +34,6 @@ constexpr double kMaxChordTurnRad = kPi / 8.0;
 // A circle has at least, and at most, this many sides.
 constexpr int kMinCircleSegments = 24;
 constexpr int kMaxCircleSegments = 512;
-
-float length(ImVec2 a) { return std::sqrt(a.x * a.x + a.y * a.y); }
-ImVec2 sub(ImVec2 a, ImVec2 b) { return ImVec2(a.x - b.x, a.y - b.y); }
-ImVec2 add(ImVec2 a, ImVec2 b) { return ImVec2(a.x + b.x, a.y + b.y); }
-ImVec2 scale(ImVec2 a, float s) { return ImVec2(a.x * s, a.y * s); }
 
 // An axis-aligned box in world metres.
 struct Box {

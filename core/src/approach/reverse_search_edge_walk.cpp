@@ -16,7 +16,7 @@ constexpr double kStepRad = kTwoPi / kSteps;
 constexpr double kTolRad = 1e-8;
 // Bisections halve an arc of at most a turn: 30 steps reach kTolRad; the cap
 // only guards against a comparison that never settles.
-constexpr int kMaxBisectionSteps = 100;
+constexpr int kMaxArcBisectionSteps = 100;
 // How far above the two-arc path's value the true one may come (rounding).
 constexpr double kMatchTol = 1e-9;
 
@@ -116,7 +116,7 @@ private:
     void jump(Sample a, Sample b) {
         const Sample a_side = a, b_side = b;
         const bool first = wrapped(a.arcs.first_rad, b.arcs.first_rad);
-        for (int step = 0; step < kMaxBisectionSteps && std::abs(b.arc_rad - a.arc_rad) > kTolRad; ++step) {
+        for (int step = 0; step < kMaxArcBisectionSteps && std::abs(b.arc_rad - a.arc_rad) > kTolRad; ++step) {
             const Sample mid = sample(0.5 * (a.arc_rad + b.arc_rad));
             if (!mid.usable) return;  // a stretch's end lies between as well: not a plain jump
             (jumps(a, mid) ? b : a) = mid;
@@ -128,7 +128,7 @@ private:
 
     // The last usable point between a usable sample and an unusable one.
     Sample stretch_end(Sample usable, Sample unusable) const {
-        for (int step = 0; step < kMaxBisectionSteps && std::abs(unusable.arc_rad - usable.arc_rad) > kTolRad;
+        for (int step = 0; step < kMaxArcBisectionSteps && std::abs(unusable.arc_rad - usable.arc_rad) > kTolRad;
              ++step) {
             const Sample mid = sample(0.5 * (usable.arc_rad + unusable.arc_rad));
             (mid.usable ? usable : unusable) = mid;
@@ -146,7 +146,7 @@ private:
             if ((a.margins[m] >= 0.0) == (b.margins[m] >= 0.0)) continue;  // false for NaN: no crossing to find
             Sample held = a.margins[m] >= 0.0 ? a : b;
             Sample broken = a.margins[m] >= 0.0 ? b : a;
-            for (int step = 0; step < kMaxBisectionSteps && std::abs(held.arc_rad - broken.arc_rad) > kTolRad;
+            for (int step = 0; step < kMaxArcBisectionSteps && std::abs(held.arc_rad - broken.arc_rad) > kTolRad;
                  ++step) {
                 const Sample mid = sample(0.5 * (held.arc_rad + broken.arc_rad));
                 (mid.margins[m] >= 0.0 ? held : broken) = mid;
