@@ -74,6 +74,7 @@ set(HAULPATH_CORE_SOURCES
   src/report/html_report.cpp
   src/report/html_sensitivity.cpp
   src/report/html_speed_chart.cpp
+  src/report/json_writer.cpp
   src/report/report_image.cpp
   src/report/crossing_text.cpp
   src/report/reduction_report.cpp

@@ -77,7 +77,7 @@ haulpath_tests(core/scene haulpath::core_sanitized core.scene
 haulpath_tests(core/io haulpath::core_sanitized core.io
   test_project_file test_atomic_file test_atomic_kill test_image_files test_dxf_import)
 haulpath_tests(core/report haulpath::core_sanitized core.report
-  test_report test_dxf test_html_report test_crossing_reports test_route_tags)
+  test_report test_dxf test_html_report test_crossing_reports test_route_tags test_json_writer)
 haulpath_tests(core haulpath::core_sanitized core test_layers)
 
 # haulpath-cli, run as a user runs it.

@@ -1,8 +1,10 @@
 #include "haulpath/report/dxf_export.h"
 
 #include <algorithm>
+#include <array>
+#include <charconv>
 #include <cmath>
-#include <cstdio>
+#include <string_view>
 #include <vector>
 
 #include "haulpath/scene/envelopes.h"
@@ -15,22 +17,35 @@ namespace {
 // DXF is a list of (group code, value) lines.
 class DxfWriter {
 public:
-    void pair(int code, const std::string& value) {
-        text_ += std::to_string(code);
-        text_ += '\n';
+    void pair(int code, std::string_view value) {
+        integer_line(code);
         text_ += value;
         text_ += '\n';
     }
     void number(int code, double value) {
-        char buf[64];
-        // Fixed to 1e-6 m: CAD readers differ on exponents.
-        std::snprintf(buf, sizeof buf, "%.6f", std::fabs(value) < 5e-7 ? 0.0 : value);
-        pair(code, buf);
+        integer_line(code);
+        // Fixed to 1e-6 m: CAD readers differ on exponents. std::to_chars
+        // writes what printf's "%.6f" does, without its locale or its cost.
+        std::array<char, 400> digits;
+        const auto end = std::to_chars(digits.data(), digits.data() + digits.size(),
+                                       std::fabs(value) < 5e-7 ? 0.0 : value, std::chars_format::fixed, 6);
+        text_.append(digits.data(), static_cast<std::size_t>(end.ptr - digits.data()));
+        text_ += '\n';
     }
-    void integer(int code, int value) { pair(code, std::to_string(value)); }
-    const std::string& text() const { return text_; }
+    void integer(int code, int value) {
+        integer_line(code);
+        integer_line(value);
+    }
+    std::string take() { return std::move(text_); }
 
 private:
+    void integer_line(int value) {
+        std::array<char, 16> digits;
+        const auto end = std::to_chars(digits.data(), digits.data() + digits.size(), value);
+        text_.append(digits.data(), static_cast<std::size_t>(end.ptr - digits.data()));
+        text_ += '\n';
+    }
+
     std::string text_;
 };
 
@@ -269,7 +284,7 @@ std::string export_dxf(const Scene& scene, const Solution& solution) {
     }
     w.pair(0, "ENDSEC");
     w.pair(0, "EOF");
-    return w.text();
+    return w.take();
 }
 
 }  // namespace haulpath

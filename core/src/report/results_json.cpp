@@ -3,8 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include <nlohmann/json.hpp>
-
+#include "haulpath/report/json_writer.h"
 #include "report_text.h"
 
 namespace haulpath {
@@ -12,235 +11,318 @@ namespace {
 
 using namespace report_text;
 
-// Ordered, so keys come out in the documented reading order.
-using Json = nlohmann::ordered_json;
+// Written in the documented reading order, member by member.
 
-Json pose_json(const Pose& pose) {
-    return {{"x_m", pose.x_m}, {"y_m", pose.y_m}, {"bearing_deg", bearing_deg_from_heading(pose.heading_rad)}};
+void pose_json(JsonWriter& w, const Pose& pose) {
+    w.begin_object();
+    w.key("x_m").value(pose.x_m);
+    w.key("y_m").value(pose.y_m);
+    w.key("bearing_deg").value(bearing_deg_from_heading(pose.heading_rad));
+    w.end_object();
 }
 
 // The segments in order, so that any tool can trace the section again from
 // its start: L and R arcs of the turning radius, S straights.
-Json segments_json(const Path& path) {
-    Json list = Json::array();
+void segments_json(JsonWriter& w, const Path& path) {
+    w.begin_array();
     for (const Segment& segment : path.segments) {
-        list.push_back({{"kind", std::string(1, steer_letter(segment.steer))},
-                        {"length_m", segment.length_m},
-                        {"gear", gear_name(segment.gear)}});
+        w.begin_object();
+        w.key("kind").value(std::string(1, steer_letter(segment.steer)));
+        w.key("length_m").value(segment.length_m);
+        w.key("gear").value(gear_name(segment.gear));
+        w.end_object();
     }
-    return list;
+    w.end_array();
 }
 
-Json section_json(const Section& section) {
-    return {{"name", section_name(section.kind)},
-            {"form", section.form},
-            {"length_m", section.path.length_m()},
-            {"direction", gear_name(section.gear)},
-            {"start", pose_json(section.path.start)},
-            {"end", pose_json(section.path.end_pose())},
-            {"turning_radius_m", section.path.turning_radius_m},
-            {"segments", segments_json(section.path)}};
+void section_json(JsonWriter& w, const Section& section) {
+    w.begin_object();
+    w.key("name").value(section_name(section.kind));
+    w.key("form").value(section.form);
+    w.key("length_m").value(section.path.length_m());
+    w.key("direction").value(gear_name(section.gear));
+    w.key("start");
+    pose_json(w, section.path.start);
+    w.key("end");
+    pose_json(w, section.path.end_pose());
+    w.key("turning_radius_m").value(section.path.turning_radius_m);
+    w.key("segments");
+    segments_json(w, section.path);
+    w.end_object();
 }
 
 // null when the site has no barriers or boundary to check against.
-Json clearance_json(const VariantResult& v) {
+void clearance_json(JsonWriter& w, const VariantResult& v) {
     const VariantClearance& c = v.clearance;
-    if (!c.checked) return nullptr;
-    Json conflicts = Json::array();
-    for (const Conflict& conflict : c.conflicts) {
-        conflicts.push_back({{"barrier", conflict.obstacle_name},
-                             {"section", section_name(v.sections[conflict.section].kind)},
-                             {"clearance_m", conflict.clearance_m},
-                             {"at_m", conflict.along_m},
-                             {"overlapping", conflict.overlapping},
-                             {"x_m", conflict.at.x_m},
-                             {"y_m", conflict.at.y_m}});
-    }
+    if (!c.checked) return w.null();
     const bool none = c.min_m == INFINITY;
-    return {{"min_m", none ? Json(nullptr) : Json(c.min_m)},
-            {"barrier", none ? Json(nullptr) : Json(c.obstacle_name)},
-            {"at_m", none ? Json(nullptr) : Json(c.along_m)},
-            {"ok", c.ok()},
-            {"conflicts", std::move(conflicts)}};
+    w.begin_object();
+    if (none) w.key("min_m").null();
+    else w.key("min_m").value(c.min_m);
+    if (none) w.key("barrier").null();
+    else w.key("barrier").value(c.obstacle_name);
+    if (none) w.key("at_m").null();
+    else w.key("at_m").value(c.along_m);
+    w.key("ok").value(c.ok());
+    w.key("conflicts").begin_array();
+    for (const Conflict& conflict : c.conflicts) {
+        w.begin_object();
+        w.key("barrier").value(conflict.obstacle_name);
+        w.key("section").value(section_name(v.sections[conflict.section].kind));
+        w.key("clearance_m").value(conflict.clearance_m);
+        w.key("at_m").value(conflict.along_m);
+        w.key("overlapping").value(conflict.overlapping);
+        w.key("x_m").value(conflict.at.x_m);
+        w.key("y_m").value(conflict.at.y_m);
+        w.end_object();
+    }
+    w.end_array();
+    w.end_object();
 }
 
 // null when the solver did not plan round barriers (none, or avoid_barriers off).
-Json planning_json(const VariantPlanning& p) {
-    if (!p.active) return nullptr;
+void planning_json(JsonWriter& w, const VariantPlanning& p) {
+    if (!p.active) return w.null();
     const char* status = p.status == PlanStatus::Direct ? "direct" : p.status == PlanStatus::Planned ? "planned" : "no_path";
-    Json via = Json::array();
+    w.begin_object();
+    w.key("status").value(status);
+    w.key("via_points").begin_array();
     for (const PlannedVia& v : p.via) {
-        Json point = pose_json(v.pose);
-        point["section"] = section_name(v.section);
-        via.push_back(std::move(point));
+        w.begin_object();
+        w.key("x_m").value(v.pose.x_m);
+        w.key("y_m").value(v.pose.y_m);
+        w.key("bearing_deg").value(bearing_deg_from_heading(v.pose.heading_rad));
+        w.key("section").value(section_name(v.section));
+        w.end_object();
     }
-    return {{"status", status}, {"via_points", std::move(via)}, {"clearance_checks", p.checks}};
+    w.end_array();
+    w.key("clearance_checks").value(p.checks);
+    w.end_object();
 }
 
-Json phase_json(const Phase& phase) {
-    return {{"kind", phase_name(phase.kind)},
-            {"gear", gear_name(phase.gear)},
-            {"loaded", phase.loaded},
-            {"duration_s", phase.duration_s},
-            {"distance_m", phase.distance_m},
-            {"start_speed_mps", phase.start_speed_mps},
-            {"end_speed_mps", phase.end_speed_mps},
-            {"fuel_l", phase.fuel_l},
-            {"tyre_mm", phase.tyre_mm}};
+void phase_json(JsonWriter& w, const Phase& phase) {
+    w.begin_object();
+    w.key("kind").value(phase_name(phase.kind));
+    w.key("gear").value(gear_name(phase.gear));
+    w.key("loaded").value(phase.loaded);
+    w.key("duration_s").value(phase.duration_s);
+    w.key("distance_m").value(phase.distance_m);
+    w.key("start_speed_mps").value(phase.start_speed_mps);
+    w.key("end_speed_mps").value(phase.end_speed_mps);
+    w.key("fuel_l").value(phase.fuel_l);
+    w.key("tyre_mm").value(phase.tyre_mm);
+    w.end_object();
 }
 
-// The fields both variants share; each caller adds its own before the lists.
-Json variant_summary_json(const VariantResult& variant) {
-    return {{"time_s", variant.time_s},
-            {"fuel_l", variant.fuel_l},
-            {"tyre_mm", variant.tyre_mm},
-            {"cost", variant.cost},
-            {"length_m", variant.length_m},
-            {"form", variant.form},
-            {"rule", variant.rule},
-            {"clearance", clearance_json(variant)},
-            {"planning", planning_json(variant.planning)}};
+// The members both variants share; each caller adds its own before the lists.
+void variant_summary_json(JsonWriter& w, const VariantResult& variant) {
+    w.key("time_s").value(variant.time_s);
+    w.key("fuel_l").value(variant.fuel_l);
+    w.key("tyre_mm").value(variant.tyre_mm);
+    w.key("cost").value(variant.cost);
+    w.key("length_m").value(variant.length_m);
+    w.key("form").value(variant.form);
+    w.key("rule").value(variant.rule);
+    w.key("clearance");
+    clearance_json(w, variant);
+    w.key("planning");
+    planning_json(w, variant.planning);
 }
 
-void add_lists(Json& out, const VariantResult& variant) {
-    out["sections"] = Json::array();
-    for (const Section& section : variant.sections) out["sections"].push_back(section_json(section));
-    out["phases"] = Json::array();
-    for (const Phase& phase : variant.phases) out["phases"].push_back(phase_json(phase));
-}
-
-Json turntable_json(const VariantResult& variant) {
-    Json out = variant_summary_json(variant);
-    out["rotation_s"] = variant.rotation_s;
-    out["rotation_deg"] = deg_from_rad(variant.rotation_rad);
-    add_lists(out, variant);
-    return out;
-}
-
-Json reverse_json(const VariantResult& variant) {
-    Json out = variant_summary_json(variant);
-    out["reverse_point"] = pose_json(variant.reverse_point);
-    out["reverse_point_pinned"] = variant.reverse_point_pinned;
-    add_lists(out, variant);
-    return out;
-}
-
-Json saving_json(const Saving& saving) {
-    return {{"time_s", saving.time_s},
-            {"fuel_l", saving.fuel_l},
-            {"tyre_mm", saving.tyre_mm},
-            {"cost", saving.cost}};
-}
-
-// A route with no saving carries its error and no saving; each variant its
-// figures, or only its own error when it has none: zeros would read as real
-// results.
-Json route_json(const RouteResult& route) {
-    Json out = {{"pair", route.pair}, {"dump", route.dump}, {"trip_share", route.trip_share}};
-    const auto variant = [](const VariantResult& v, Json (*figures)(const VariantResult&)) {
-        return v.solved() ? figures(v) : Json{{"error", v.error}};
-    };
-    if (!route.error.empty()) {
-        out["error"] = route.error;
-        if (!route.turntable.error.empty() || !route.reverse.error.empty()) {
-            out["turntable"] = variant(route.turntable, turntable_json);
-            out["reverse"] = variant(route.reverse, reverse_json);
-        }
-        return out;
-    }
-    out["turntable"] = turntable_json(route.turntable);
-    out["reverse"] = reverse_json(route.reverse);
-    out["saving"] = saving_json(route.saving);
-    return out;
+void lists_json(JsonWriter& w, const VariantResult& variant) {
+    w.key("sections").begin_array();
+    for (const Section& section : variant.sections) section_json(w, section);
+    w.end_array();
+    w.key("phases").begin_array();
+    for (const Phase& phase : variant.phases) phase_json(w, phase);
+    w.end_array();
 }
 
 // What a route's variant crosses: counts, for the tables; the crossings
 // themselves are listed once, in the solution's "crossings".
-Json route_crossings_json(const RouteCrossings& c, std::size_t route) {
-    if (route >= c.per_route.size()) return nullptr;
-    return {{"crossings", c.per_route[route]},
-            {"flagged", c.per_route_flagged[route]},
-            {"shared_stretches", c.per_route_shared[route]}};
+void route_crossings_json(JsonWriter& w, const RouteCrossings& c, std::size_t route) {
+    if (route >= c.per_route.size()) return w.null();
+    w.begin_object();
+    w.key("crossings").value(c.per_route[route]);
+    w.key("flagged").value(c.per_route_flagged[route]);
+    w.key("shared_stretches").value(c.per_route_shared[route]);
+    w.end_object();
 }
 
-Json route_ref_json(const Solution& solution, CrossingVariant variant, int route, int section) {
+void turntable_json(JsonWriter& w, const VariantResult& variant) {
+    variant_summary_json(w, variant);
+    w.key("rotation_s").value(variant.rotation_s);
+    w.key("rotation_deg").value(deg_from_rad(variant.rotation_rad));
+    lists_json(w, variant);
+}
+
+void reverse_json(JsonWriter& w, const VariantResult& variant) {
+    variant_summary_json(w, variant);
+    w.key("reverse_point");
+    pose_json(w, variant.reverse_point);
+    w.key("reverse_point_pinned").value(variant.reverse_point_pinned);
+    lists_json(w, variant);
+}
+
+// A variant's figures and what it crosses, or (`figures_shown` false) only
+// its own error: zeros would read as real results.
+void variant_json(JsonWriter& w, const VariantResult& v, bool figures_shown,
+                  void (*figures)(JsonWriter&, const VariantResult&), const RouteCrossings& crossings,
+                  std::size_t route) {
+    w.begin_object();
+    if (figures_shown) {
+        figures(w, v);
+        w.key("crossings");
+        route_crossings_json(w, crossings, route);
+    } else {
+        w.key("error").value(v.error);
+    }
+    w.end_object();
+}
+
+// A route with no saving carries its error and no saving.
+void route_json(JsonWriter& w, const Solution& solution, std::size_t i) {
+    const RouteResult& route = solution.routes[i];
+    w.begin_object();
+    w.key("pair").value(route.pair);
+    w.key("dump").value(route.dump);
+    w.key("trip_share").value(route.trip_share);
+    const bool failed = !route.error.empty();
+    if (failed) w.key("error").value(route.error);
+    if (!failed || !route.turntable.error.empty() || !route.reverse.error.empty()) {
+        // A solved route shows both variants' figures; a failed one, those of
+        // each variant that was solved.
+        w.key("turntable");
+        variant_json(w, route.turntable, !failed || route.turntable.solved(), turntable_json,
+                     solution.turntable_crossings, i);
+        w.key("reverse");
+        variant_json(w, route.reverse, !failed || route.reverse.solved(), reverse_json, solution.reverse_crossings, i);
+    }
+    if (!failed) {
+        w.key("saving").begin_object();
+        w.key("time_s").value(route.saving.time_s);
+        w.key("fuel_l").value(route.saving.fuel_l);
+        w.key("tyre_mm").value(route.saving.tyre_mm);
+        w.key("cost").value(route.saving.cost);
+        w.end_object();
+    }
+    w.end_object();
+}
+
+void route_ref_json(JsonWriter& w, const Solution& solution, CrossingVariant variant, int route, int section) {
     const RouteResult& r = solution.routes[route];
-    const VariantResult& v = r.variant(variant);
-    const Section& s = v.sections[section];
-    return {{"pair", r.pair}, {"dump", r.dump}, {"section", section_name(s.kind)}, {"direction", gear_name(s.gear)}};
+    const Section& s = r.variant(variant).sections[section];
+    w.begin_object();
+    w.key("pair").value(r.pair);
+    w.key("dump").value(r.dump);
+    w.key("section").value(section_name(s.kind));
+    w.key("direction").value(gear_name(s.gear));
+    w.end_object();
 }
 
-Json variant_crossings_json(const Solution& solution, CrossingVariant variant) {
+void point_json(JsonWriter& w, Vec2 p) {
+    w.begin_object();
+    w.key("x_m").value(p.x_m);
+    w.key("y_m").value(p.y_m);
+    w.end_object();
+}
+
+void variant_crossings_json(JsonWriter& w, const Solution& solution, CrossingVariant variant) {
     const RouteCrossings& c = solution.crossings(variant);
-    Json crossings = Json::array();
+    w.begin_object();
+    if (!c.found()) {
+        w.key("not_found").value(c.not_found);
+        return w.end_object();
+    }
+    w.key("count").value(c.crossings.size());
+    w.key("flagged").value(c.flagged);
+    w.key("shared_stretches").value(c.shared.size());
+    w.key("side_by_side").value(c.side_by_side);
+    w.key("crossings").begin_array();
     for (const RouteCrossing& x : c.crossings) {
-        crossings.push_back({{"a", route_ref_json(solution, variant, x.route_a, x.section_a)},
-                             {"b", route_ref_json(solution, variant, x.route_b, x.section_b)},
-                             {"x_m", x.at.x_m},
-                             {"y_m", x.at.y_m},
-                             {"at_a_m", x.along_a_m},
-                             {"at_b_m", x.along_b_m},
-                             {"angle_deg", x.angle_deg},
-                             {"touching", x.touching},
-                             {"flagged", x.flagged}});
+        w.begin_object();
+        w.key("a");
+        route_ref_json(w, solution, variant, x.route_a, x.section_a);
+        w.key("b");
+        route_ref_json(w, solution, variant, x.route_b, x.section_b);
+        w.key("x_m").value(x.at.x_m);
+        w.key("y_m").value(x.at.y_m);
+        w.key("at_a_m").value(x.along_a_m);
+        w.key("at_b_m").value(x.along_b_m);
+        w.key("angle_deg").value(x.angle_deg);
+        w.key("touching").value(x.touching);
+        w.key("flagged").value(x.flagged);
+        w.end_object();
     }
-    Json shared = Json::array();
+    w.end_array();
+    w.key("shared").begin_array();
     for (const SharedStretch& s : c.shared) {
-        shared.push_back({{"a", route_ref_json(solution, variant, s.route_a, s.section_a)},
-                          {"b", route_ref_json(solution, variant, s.route_b, s.section_b)},
-                          {"kind", s.side_by_side ? "side_by_side" : "one_path"},
-                          {"length_m", s.length_m()},
-                          {"gap_m", s.gap_m},
-                          {"same_direction", s.same_direction},
-                          {"from_a_m", s.from_a_m},
-                          {"to_a_m", s.to_a_m},
-                          {"from", {{"x_m", s.from.x_m}, {"y_m", s.from.y_m}}},
-                          {"to", {{"x_m", s.to.x_m}, {"y_m", s.to.y_m}}}});
+        w.begin_object();
+        w.key("a");
+        route_ref_json(w, solution, variant, s.route_a, s.section_a);
+        w.key("b");
+        route_ref_json(w, solution, variant, s.route_b, s.section_b);
+        w.key("kind").value(s.side_by_side ? "side_by_side" : "one_path");
+        w.key("length_m").value(s.length_m());
+        w.key("gap_m").value(s.gap_m);
+        w.key("same_direction").value(s.same_direction);
+        w.key("from_a_m").value(s.from_a_m);
+        w.key("to_a_m").value(s.to_a_m);
+        w.key("from");
+        point_json(w, s.from);
+        w.key("to");
+        point_json(w, s.to);
+        w.end_object();
     }
-    if (!c.found()) return {{"not_found", c.not_found}};
-    return {{"count", c.crossings.size()},
-            {"flagged", c.flagged},
-            {"shared_stretches", c.shared.size()},
-            {"side_by_side", c.side_by_side},
-            {"crossings", std::move(crossings)},
-            {"shared", std::move(shared)}};
+    w.end_array();
+    w.end_object();
 }
 
-Json annual_json(const AnnualSaving& annual) {
-    return {{"trips", annual.trips},
-            {"trips_counted", annual.trips_counted},
-            {"trips_not_counted", annual.trips_not_counted},
-            {"time_h", annual.time_h},
-            {"fuel_l", annual.fuel_l},
-            {"tyre_mm", annual.tyre_mm},
-            {"cost", annual.cost},
-            {"routes_counted", annual.routes_counted},
-            {"routes_total", annual.routes_total},
-            {"left_out", annual.left_out}};
+void annual_json(JsonWriter& w, const AnnualSaving& annual) {
+    w.begin_object();
+    w.key("trips").value(annual.trips);
+    w.key("trips_counted").value(annual.trips_counted);
+    w.key("trips_not_counted").value(annual.trips_not_counted);
+    w.key("time_h").value(annual.time_h);
+    w.key("fuel_l").value(annual.fuel_l);
+    w.key("tyre_mm").value(annual.tyre_mm);
+    w.key("cost").value(annual.cost);
+    w.key("routes_counted").value(annual.routes_counted);
+    w.key("routes_total").value(annual.routes_total);
+    w.key("left_out").begin_array();
+    for (const std::string& route : annual.left_out) w.value(route);
+    w.end_array();
+    w.end_object();
 }
 
 }  // namespace
 
 std::string report_json(const Solution& solution) {
-    Json out = {{"currency", solution.currency}, {"routes", Json::array()}};
-    for (std::size_t i = 0; i < solution.routes.size(); ++i) {
-        Json route = route_json(solution.routes[i]);
-        if (route.contains("turntable") && !route["turntable"].contains("error"))
-            route["turntable"]["crossings"] = route_crossings_json(solution.turntable_crossings, i);
-        if (route.contains("reverse") && !route["reverse"].contains("error"))
-            route["reverse"]["crossings"] = route_crossings_json(solution.reverse_crossings, i);
-        out["routes"].push_back(std::move(route));
+    JsonWriter w;
+    w.begin_object();
+    w.key("currency").value(solution.currency);
+    w.key("routes").begin_array();
+    for (std::size_t i = 0; i < solution.routes.size(); ++i) route_json(w, solution, i);
+    w.end_array();
+    w.key("annual");
+    annual_json(w, solution.annual);
+    if (solution.shows_crossings()) {
+        w.key("crossings").begin_object();
+        w.key("min_angle_deg").value(solution.turntable_crossings.min_angle_deg);
+        w.key("turntable");
+        variant_crossings_json(w, solution, CrossingVariant::Turntable);
+        w.key("reverse");
+        variant_crossings_json(w, solution, CrossingVariant::Reverse);
+        w.end_object();
     }
-    out["annual"] = annual_json(solution.annual);
-    if (solution.shows_crossings())
-        out["crossings"] = {{"min_angle_deg", solution.turntable_crossings.min_angle_deg},
-                        {"turntable", variant_crossings_json(solution, CrossingVariant::Turntable)},
-                        {"reverse", variant_crossings_json(solution, CrossingVariant::Reverse)}};
     const TurntableFit& fit = solution.turntable_fit;
-    out["turntable_fit"] = {{"body_reach_m", fit.body_reach_m}, {"radius_m", fit.radius_m}, {"fits", fit.fits()}};
-    // Replace, not throw, on a stray invalid UTF-8 byte: a report must not fail
-    // over a name.
-    return out.dump(2, ' ', false, Json::error_handler_t::replace) + '\n';
+    w.key("turntable_fit").begin_object();
+    w.key("body_reach_m").value(fit.body_reach_m);
+    w.key("radius_m").value(fit.radius_m);
+    w.key("fits").value(fit.fits());
+    w.end_object();
+    w.end_object();
+    return w.text() + '\n';
 }
 
 }  // namespace haulpath
