@@ -9,7 +9,7 @@
 namespace haulpath {
 namespace {
 
-constexpr double kArcStepRad = 15.0 * kPi / 180.0;
+constexpr double kShapeArcStepRad = 15.0 * kPi / 180.0;
 constexpr int kArcSteps = 12;  // to a half turn
 constexpr double kExtraStraightsM[] = {0.0, 5.0, 10.0, 20.0, 40.0};
 // Forward paths planned at most, best bound first.
@@ -53,7 +53,7 @@ ClearReverse choose_clear_reverse(const Pose& from, const Pose& dump, const Plan
         const double straight_m = limits.min_straight_m + extra_m;
         shapes.push_back({Steer::Left, 0.0, straight_m});
         for (int k = 1; k <= kArcSteps; ++k)
-            for (Steer side : {Steer::Left, Steer::Right}) shapes.push_back({side, k * kArcStepRad, straight_m});
+            for (Steer side : {Steer::Left, Steer::Right}) shapes.push_back({side, k * kShapeArcStepRad, straight_m});
     }
     ClearReverse result;
     std::vector<Ranked> ranked;
