@@ -15,7 +15,8 @@ add_library(haulpath_test_main OBJECT support/test_main.cpp)
 target_link_libraries(haulpath_test_main PUBLIC doctest::doctest haulpath_sanitizers
   PRIVATE haulpath_sanitized_test_optimisation)
 
-# Suites whose cases read the large generated site images (below).
+# Suites whose cases read the large generated site images (below): every
+# case of their programs waits for them.
 set(HAULPATH_SITE_IMAGE_TESTS test_html_report test_render_site_images)
 # Randomized sweeps that run for minutes: left out of the quick loop.
 set(HAULPATH_SWEEP_TESTS test_fuzz_mutations test_ui_monkey)
@@ -27,36 +28,74 @@ set(HAULPATH_ORACLE_TESTS test_clearance test_leg_planner test_envelope test_dxf
   test_ui_monkey)
 set(HAULPATH_GENERATED_IMAGE_DIR "${CMAKE_CURRENT_BINARY_DIR}/generated_images")
 
-# haulpath_tests(FOLDER LIBRARY LABEL TEST...): each TEST is FOLDER/TEST.cpp,
-# linked against LIBRARY (the sanitized core, UI or off-screen shell).
+# haulpath_tests(FOLDER LIBRARY LABEL TEST...): the tests FOLDER/TEST.cpp,
+# linked against LIBRARY (the sanitized core, UI or off-screen shell), built
+# as one program per folder, test_FOLDER ("test_core_site"), of its plain
+# suites and one more, test_FOLDER_oracles, of its oracle-heavy suites (at
+# their own optimisation); the sweeps are programs of their own. A program of
+# several files compiles as a unity build, which parses doctest, the core's
+# headers and the support folder once a batch, and instantiates their
+# templates once, not once a file; its ctest names start with the program's.
 function(haulpath_tests folder library label)
+  string(REPLACE "/" "_" program "test_${folder}")
+  set(plain)
+  set(oracles)
   foreach(test ${ARGN})
-    add_executable(${test} ${folder}/${test}.cpp $<TARGET_OBJECTS:haulpath_test_main>)
-    target_include_directories(${test} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
-    set(optimisation haulpath_sanitized_test_optimisation)
-    if(test IN_LIST HAULPATH_ORACLE_TESTS)
-      set(optimisation haulpath_sanitized_oracle_optimisation)
-    endif()
-    target_link_libraries(${test} PRIVATE ${library} doctest::doctest haulpath_warnings ${optimisation})
-    target_compile_definitions(${test} PRIVATE
-      HAULPATH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-      HAULPATH_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
-      HAULPATH_CLI_PATH="$<TARGET_FILE:haulpath-cli>"
-      HAULPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-      HAULPATH_RENDER_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/render_output")
-    set(properties LABELS ${label})
     if(test IN_LIST HAULPATH_SWEEP_TESTS)
-      set(properties LABELS ${label}.sweep COST 1000)
+      haulpath_test_program(${test} ${library} ${label}.sweep haulpath_sanitized_oracle_optimisation ${folder}/${test}.cpp)
+      set_property(GLOBAL PROPERTY haulpath_program_of_${test} ${test})
+    elseif(test IN_LIST HAULPATH_ORACLE_TESTS)
+      list(APPEND oracles ${folder}/${test}.cpp)
+      set_property(GLOBAL PROPERTY haulpath_program_of_${test} ${program}_oracles)
+    else()
+      list(APPEND plain ${folder}/${test}.cpp)
+      set_property(GLOBAL PROPERTY haulpath_program_of_${test} ${program})
     endif()
+  endforeach()
+  if(plain)
+    haulpath_test_program(${program} ${library} ${label} haulpath_sanitized_test_optimisation ${plain})
+  endif()
+  if(oracles)
+    haulpath_test_program(${program}_oracles ${library} ${label} haulpath_sanitized_oracle_optimisation ${oracles})
+  endif()
+endfunction()
+
+# The program that holds the suite TEST (its file's name), in VAR.
+function(haulpath_program_of test var)
+  get_property(program GLOBAL PROPERTY haulpath_program_of_${test})
+  if(NOT program)
+    message(FATAL_ERROR "no test program holds ${test}")
+  endif()
+  set(${var} ${program} PARENT_SCOPE)
+endfunction()
+
+function(haulpath_test_program program library label optimisation)
+  add_executable(${program} ${ARGN} $<TARGET_OBJECTS:haulpath_test_main>)
+  haulpath_unity_build(${program})
+  target_include_directories(${program} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_link_libraries(${program} PRIVATE ${library} doctest::doctest haulpath_warnings ${optimisation})
+  target_compile_definitions(${program} PRIVATE
+    HAULPATH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    HAULPATH_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
+    HAULPATH_CLI_PATH="$<TARGET_FILE:haulpath-cli>"
+    HAULPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    HAULPATH_RENDER_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/render_output")
+  set(properties LABELS ${label})
+  if(label MATCHES "sweep$")
+    list(APPEND properties COST 1000)
+  endif()
+  foreach(source ${ARGN})
+    get_filename_component(test ${source} NAME_WE)
     if(test IN_LIST HAULPATH_SITE_IMAGE_TESTS)
       list(APPEND properties FIXTURES_REQUIRED site_images)
+      break()
     endif()
-    if(library STREQUAL "haulpath_offscreen_sanitized")
-      # libOSMesa leaks a little at exit; the suppressions name that library alone.
-      list(APPEND properties ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/support/lsan_osmesa.supp")
-    endif()
-    doctest_discover_tests(${test} TEST_PREFIX "${test}: " PROPERTIES ${properties})
   endforeach()
+  if(library STREQUAL "haulpath_offscreen_sanitized")
+    # libOSMesa leaks a little at exit; the suppressions name that library alone.
+    list(APPEND properties ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/support/lsan_osmesa.supp")
+  endif()
+  doctest_discover_tests(${program} TEST_PREFIX "${program}: " PROPERTIES ${properties})
 endfunction()
 
 # The core, layer by layer (bottom to top), and the layering itself.
@@ -84,7 +123,8 @@ haulpath_tests(core haulpath::core_sanitized core test_layers)
 haulpath_tests(cli haulpath::core_sanitized cli
   test_cli test_cli_export test_cli_import test_cli_clearance)
 foreach(test test_cli test_cli_clearance test_cli_export test_cli_import test_reduce_crossings)
-  add_dependencies(${test} haulpath-cli)
+  haulpath_program_of(${test} program)
+  add_dependencies(${program} haulpath-cli)
 endforeach()
 
 # The loader, solver, reports and writer fed mutated project files
@@ -102,9 +142,12 @@ add_test(NAME generate_site_images COMMAND make_test_images)
 set_tests_properties(generate_site_images PROPERTIES FIXTURES_SETUP site_images)
 add_test(NAME remove_site_images COMMAND ${CMAKE_COMMAND} -E rm -rf ${HAULPATH_GENERATED_IMAGE_DIR})
 set_tests_properties(remove_site_images PROPERTIES FIXTURES_CLEANUP site_images)
+# The program of suite TEST reads the generated images (its every case waits
+# for them: HAULPATH_SITE_IMAGE_TESTS).
 function(haulpath_uses_site_images test)
-  target_link_libraries(${test} PRIVATE PNG::PNG)
-  target_compile_definitions(${test} PRIVATE HAULPATH_GENERATED_IMAGE_DIR="${HAULPATH_GENERATED_IMAGE_DIR}")
+  haulpath_program_of(${test} program)
+  target_link_libraries(${program} PRIVATE PNG::PNG)
+  target_compile_definitions(${program} PRIVATE HAULPATH_GENERATED_IMAGE_DIR="${HAULPATH_GENERATED_IMAGE_DIR}")
 endfunction()
 haulpath_uses_site_images(test_image_files)
 haulpath_uses_site_images(test_html_report)
@@ -112,7 +155,8 @@ haulpath_uses_site_images(test_html_report)
 # The report test decodes Chromium's screenshot with stb_image and measures
 # its charts' labels with stb_truetype.
 find_library(HAULPATH_STB_LIBRARY stb REQUIRED)
-target_link_libraries(test_html_report PRIVATE ${HAULPATH_STB_LIBRARY})
+haulpath_program_of(test_html_report program)
+target_link_libraries(${program} PRIVATE ${HAULPATH_STB_LIBRARY})
 
 if(NOT HAULPATH_BUILD_APP)
   return()
@@ -131,14 +175,15 @@ if(TARGET haulpath_offscreen_sanitized)
     test_render_golden test_render_semantic test_render_interaction test_render_cli test_render_renderer
     test_render_bounds test_render_large_site test_render_site_images)
   foreach(test test_render_cli test_render_large_site test_render_site_images)
-    add_dependencies(${test} haulpath-cli)
+    haulpath_program_of(${test} program)
+    add_dependencies(${program} haulpath-cli)
   endforeach()
   haulpath_uses_site_images(test_render_site_images)
   # Never run by ctest: rewrites tests/data/golden/*.png from this build.
   add_custom_target(update-goldens
     COMMAND ${CMAKE_COMMAND} -E env HAULPATH_UPDATE_GOLDENS=1
             "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/support/lsan_osmesa.supp"
-            $<TARGET_FILE:test_render_golden> --test-case=*golden*
-    DEPENDS test_render_golden
+            $<TARGET_FILE:test_render> --source-file=*test_render_golden.cpp
+    DEPENDS test_render
     COMMENT "Rewriting tests/data/golden/*.png; look at each before committing")
 endif()

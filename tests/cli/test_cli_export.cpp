@@ -10,12 +10,13 @@
 #include "haulpath/report/results_json.h"
 #include "haulpath/report/results_table.h"
 #include "haulpath/scene/solve.h"
+#include "test_files.h"
+
+using haulpath::test::kDemo;
 
 using namespace haulpath::test;
 
 namespace {
-
-const std::string kDemo = std::string(HAULPATH_ASSETS_DIR) + "/demo/demo.json";
 
 fs::path scratch_dir() {
     const fs::path dir = fs::temp_directory_path() / ("haulpath_test_export_" + std::to_string(getpid()));

@@ -8,6 +8,7 @@
 
 #include "cli_runner.h"
 #include "dxf_writer.h"
+#include "temp_dir.h"
 #include "haulpath/io/project_file.h"
 
 using namespace haulpath::test;

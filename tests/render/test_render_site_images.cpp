@@ -21,6 +21,7 @@
 #include "haulpath/io/project_file.h"
 #include "render_support.h"
 #include "canvas/site_image.h"
+#include "temp_dir.h"
 #include "test_images.h"
 
 namespace {
@@ -33,18 +34,9 @@ using haulpath::test::HarnessRenderer;
 using haulpath::test::read_file;
 using haulpath::test::Rgba8Image;
 using haulpath::test::run_cli;
+using haulpath::test::TempDir;
 using haulpath::test::UiHarness;
 
-struct TempDir {
-    fs::path path;
-    TempDir() {
-        std::string pattern = (fs::temp_directory_path() / "haulpath_site_images_XXXXXX").string();
-        REQUIRE(::mkdtemp(pattern.data()) != nullptr);
-        path = pattern;
-    }
-    ~TempDir() { fs::remove_all(path); }
-    std::string operator/(const std::string& name) const { return (path / name).string(); }
-};
 
 // The demo's routes over `image`, the image 600 m square centred on the origin.
 std::string writeProject(const TempDir& dir, const std::string& image, int width_px = 20000, int height_px = 20000) {

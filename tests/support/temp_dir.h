@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 namespace haulpath::test {
@@ -23,6 +24,12 @@ public:
         std::filesystem::remove_all(path_, error);
     }
     std::string operator/(const std::string& name) const { return (path_ / name).string(); }
+    std::string file(const std::string& name) const { return (path_ / name).string(); }
+    // Writes `bytes` to the file `name` in the folder, and gives its path.
+    std::string write(const std::string& name, const std::string& bytes) const {
+        std::ofstream(path_ / name, std::ios::binary) << bytes;
+        return file(name);
+    }
     const std::filesystem::path& path() const { return path_; }
 
 private:

@@ -148,6 +148,14 @@ inline ImVec2 bearingKnobOf(const UiHarness& h, const Pose& pose, float arm_px =
     return ImVec2(centre.x + arm_px * dir.x, centre.y + arm_px * dir.y);
 }
 
+// The Parameters tab opened: the tab bar shows a newly chosen tab a frame
+// later, and its widgets settle the frame after.
+inline void openParameters(UiHarness& h) {
+    h.click(h.widgetCentre("tab.parameters"));
+    h.frame();
+    h.frame();
+}
+
 // The small site (test_scenes.h) written to `path`.
 inline std::string writeSmallProject(const std::string& path) {
     save_project(small_site_scene(), path);

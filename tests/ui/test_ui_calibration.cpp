@@ -11,15 +11,10 @@
 namespace {
 
 using haulpath::test::UiHarness;
+using haulpath::test::SmallSite;
 using haulpath::test::writeSmallProject;
 namespace ui = haulpath::ui;
 
-struct TempProject {
-    std::string path = (std::filesystem::temp_directory_path() /
-                        ("haulpath_ui_calibration_site_" + std::to_string(getpid()) + ".json")).string();
-    TempProject() { writeSmallProject(path); }
-    ~TempProject() { std::filesystem::remove(path); }
-};
 
 }  // namespace
 
@@ -50,7 +45,7 @@ TEST_CASE("a world file beside the image sets scale and placement") {
 }
 
 TEST_CASE("set scale: two clicks and a typed distance calibrate the image") {
-    TempProject project;
+    SmallSite project;
     UiHarness h(project.path);
     ui::beginSetScale(h.state.ui, h.state.ui.scale_tool);
     const ImVec2 a(400.0f, 400.0f), b(600.0f, 400.0f);
@@ -77,7 +72,7 @@ TEST_CASE("set scale: two clicks and a typed distance calibrate the image") {
 }
 
 TEST_CASE("set scale: Enter in the distance field applies it, as the button does") {
-    TempProject project;
+    SmallSite project;
     UiHarness h(project.path);
     ui::beginSetScale(h.state.ui, h.state.ui.scale_tool);
     h.click(ImVec2(400.0f, 400.0f));
@@ -92,7 +87,7 @@ TEST_CASE("set scale: Enter in the distance field applies it, as the button does
 }
 
 TEST_CASE("set origin: the point clicked becomes (0, 0), the layout keeps its place on the site and in the view") {
-    TempProject project;
+    SmallSite project;
     UiHarness h(project.path);
     const haulpath::Scene before = h.state.doc.scene();
     const ImVec2 at(420.0f, 380.0f);
@@ -121,7 +116,7 @@ TEST_CASE("set origin: the point clicked becomes (0, 0), the layout keeps its pl
 }
 
 TEST_CASE("set north: two clicks along true north give its bearing on the grid, shown in the measure and the inspector") {
-    TempProject project;
+    SmallSite project;
     UiHarness h(project.path);
     ui::beginSetNorth(h.state.ui, h.state.ui.frame_tool);
     // Due east on the screen (the grid's east): true north lies at 90 degrees.

@@ -8,13 +8,14 @@
 #include "haulpath/scene/reduce_crossings.h"
 #include "haulpath/scene/solve.h"
 #include "ui_harness.h"
+#include "test_files.h"
+
+using haulpath::test::kDemo;
 
 namespace {
 
 using haulpath::test::UiHarness;
 namespace ui = haulpath::ui;
-
-const std::string kDemo = std::string(HAULPATH_ASSETS_DIR) + "/demo/demo.json";
 
 }  // namespace
 

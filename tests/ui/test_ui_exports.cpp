@@ -15,18 +15,15 @@
 #include "haulpath/report/results_table.h"
 #include "temp_dir.h"
 #include "ui_harness.h"
+#include "test_files.h"
+
+using haulpath::test::kDemo;
+using haulpath::test::read_file;
 
 using namespace haulpath;
 using namespace haulpath::test;
 
 namespace {
-
-const std::string kDemo = std::string(HAULPATH_ASSETS_DIR) + "/demo/demo.json";
-
-std::string slurp(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
 
 }  // namespace
 
@@ -36,13 +33,13 @@ TEST_CASE("each export writes what the command line writes, of the scene on scre
     h.state.doc.edit(ui::kAllParts, [](Scene& s) { s.dumps[0].pose.x_m += 5.0; });
     h.frame();
     REQUIRE(ui::exportTo(h.state, ui::BrowsePurpose::ExportCsv, h.tempPath("r.csv")));
-    CHECK(slurp(h.tempPath("r.csv")) == report_csv(h.state.doc.solution()));
+    CHECK(read_file(h.tempPath("r.csv")) == report_csv(h.state.doc.solution()));
     REQUIRE(ui::exportTo(h.state, ui::BrowsePurpose::ExportJson, h.tempPath("r.json")));
-    CHECK(slurp(h.tempPath("r.json")) == report_json(h.state.doc.solution()));
+    CHECK(read_file(h.tempPath("r.json")) == report_json(h.state.doc.solution()));
     REQUIRE(ui::exportTo(h.state, ui::BrowsePurpose::ExportDxf, h.tempPath("r.dxf")));
-    CHECK(slurp(h.tempPath("r.dxf")) == export_dxf(h.state.doc.scene(), h.state.doc.solution()));
+    CHECK(read_file(h.tempPath("r.dxf")) == export_dxf(h.state.doc.scene(), h.state.doc.solution()));
     REQUIRE(ui::exportTo(h.state, ui::BrowsePurpose::ExportReport, h.tempPath("r.html")));
-    const std::string html = slurp(h.tempPath("r.html"));
+    const std::string html = read_file(h.tempPath("r.html"));
     // The site image, found beside the project, as JPEG: smaller than its PNG.
     CHECK(html.find("href=\"data:image/jpeg;base64,") != std::string::npos);
     CHECK(h.state.ui.status == "Exported " + h.tempPath("r.html"));
@@ -65,13 +62,13 @@ TEST_CASE("the file browser's choice for an export writes it, adding the extensi
     h.click(h.widgetCentre("browser.name"));
     h.tapKey(ui::keys::kEnter);
     h.frame();
-    CHECK(slurp(h.tempPath("results.csv")) == report_csv(h.state.doc.solution()));
+    CHECK(read_file(h.tempPath("results.csv")) == report_csv(h.state.doc.solution()));
 }
 
 TEST_CASE("an export onto the open project is refused, however it is named, and Save As onto another is not") {
     SmallSite site;
     UiHarness h(site.path);
-    const std::string bytes = slurp(site.path);
+    const std::string bytes = read_file(site.path);
     const std::filesystem::path dir = std::filesystem::path(site.path).parent_path();
     const std::string name = std::filesystem::path(site.path).filename().string();
     const std::string soft = h.tempPath("soft.json"), hard = h.tempPath("hard.json");
@@ -84,7 +81,7 @@ TEST_CASE("an export onto the open project is refused, however it is named, and 
             h.state.files.error.clear();
             CHECK_FALSE(ui::exportTo(h.state, purpose, path));
             CHECK(h.state.files.error == path + ": cannot write: it is the project file");
-            CHECK(slurp(site.path) == bytes);
+            CHECK(read_file(site.path) == bytes);
         }
     }
     h.frame();  // the refusal shows in the error dialog
@@ -95,7 +92,7 @@ TEST_CASE("an export onto the open project is refused, however it is named, and 
     h.state.doc.edit(ui::kAllParts, [](Scene& s) { s.dumps[0].pose.x_m = 7.0; });
     REQUIRE(ui::saveProjectTo(h.state, other));
     CHECK(load_project(other).scene.dumps[0].pose.x_m == 7.0);
-    CHECK(slurp(site.path) == bytes);
+    CHECK(read_file(site.path) == bytes);
 }
 
 namespace {
@@ -131,7 +128,7 @@ bool shown(UiHarness& h, const std::string& widget) {
 TEST_CASE("no dialog writes over the project's own inputs: the project file, its site image, a drawing imported") {
     DemoCopy demo;
     UiHarness h(demo.project);
-    const std::string project_bytes = slurp(demo.project), image_bytes = slurp(demo.image);
+    const std::string project_bytes = read_file(demo.project), image_bytes = read_file(demo.image);
     const std::string folder = demo.dir.path().string();
 
     // File > Export > Canvas as PNG, onto the site image: refused in the
@@ -165,7 +162,7 @@ TEST_CASE("no dialog writes over the project's own inputs: the project file, its
     // A drawing imported into the project is one of its inputs from then on.
     const std::string drawing = demo.dir / "barriers.dxf";
     REQUIRE(ui::exportTo(h.state, ui::BrowsePurpose::ExportDxf, drawing));
-    const std::string drawing_bytes = slurp(drawing);
+    const std::string drawing_bytes = read_file(drawing);
     REQUIRE(ui::importBarriers(h.state, drawing, BarrierImportOptions{}));
     CHECK_FALSE(ui::exportTo(h.state, ui::BrowsePurpose::ExportDxf, drawing));
     CHECK(h.state.files.error == drawing + ": cannot write: it is a drawing imported into the project");
@@ -175,9 +172,9 @@ TEST_CASE("no dialog writes over the project's own inputs: the project file, its
     CHECK(h.state.ui.browser.error == "barriers.dxf is a drawing imported into the project: choose another name.");
     h.tapKey(ui::keys::kEscape);
 
-    CHECK(slurp(demo.project) == project_bytes);
-    CHECK(slurp(demo.image) == image_bytes);
-    CHECK(slurp(drawing) == drawing_bytes);
+    CHECK(read_file(demo.project) == project_bytes);
+    CHECK(read_file(demo.image) == image_bytes);
+    CHECK(read_file(drawing) == drawing_bytes);
 }
 
 TEST_CASE("a file that exists is replaced only once the user says so, for an export and for Save As") {
@@ -191,15 +188,15 @@ TEST_CASE("a file that exists is replaced only once the user says so, for an exp
     chooseInBrowser(h, ui::BrowsePurpose::ExportCsv, folder, "results");
     CHECK(h.state.ui.browser.open);
     REQUIRE(shown(h, "browser.replace"));
-    CHECK(slurp(results) == "the user's own\n");
+    CHECK(read_file(results) == "the user's own\n");
     // Enter again does not answer the question; Keep it leaves the file.
     h.click(h.widgetCentre("browser.name"));
     h.tapKey(ui::keys::kEnter);
-    CHECK(slurp(results) == "the user's own\n");
+    CHECK(read_file(results) == "the user's own\n");
     h.click(h.widgetCentre("browser.keep"));
     CHECK_FALSE(shown(h, "browser.replace"));
     CHECK(h.state.ui.browser.open);
-    CHECK(slurp(results) == "the user's own\n");
+    CHECK(read_file(results) == "the user's own\n");
     // Asked again, and answered Replace.
     h.click(h.widgetCentre("browser.name"));
     h.tapKey(ui::keys::kEnter);
@@ -207,17 +204,17 @@ TEST_CASE("a file that exists is replaced only once the user says so, for an exp
     h.click(h.widgetCentre("browser.replace"));
     h.frame();
     CHECK_FALSE(h.state.ui.browser.open);
-    CHECK(slurp(results) == report_csv(h.state.doc.solution()));
+    CHECK(read_file(results) == report_csv(h.state.doc.solution()));
 
     // Save As onto another project: asked, kept, then replaced.
     const std::string other = demo.dir / "other.json";
     writeSmallProject(other);
-    const std::string other_bytes = slurp(other);
+    const std::string other_bytes = read_file(other);
     chooseInBrowser(h, ui::BrowsePurpose::SaveProject, folder, "other.json");
     REQUIRE(shown(h, "browser.replace"));
     h.click(h.widgetCentre("browser.keep"));
     h.tapKey(ui::keys::kEscape);
-    CHECK(slurp(other) == other_bytes);
+    CHECK(read_file(other) == other_bytes);
     CHECK(h.state.doc.path == demo.project);
     chooseInBrowser(h, ui::BrowsePurpose::SaveProject, folder, "other.json");
     REQUIRE(shown(h, "browser.replace"));
@@ -229,7 +226,7 @@ TEST_CASE("a file that exists is replaced only once the user says so, for an exp
     // A new name is written at once.
     chooseInBrowser(h, ui::BrowsePurpose::ExportJson, folder, "fresh");
     CHECK_FALSE(h.state.ui.browser.open);
-    CHECK(slurp(demo.dir / "fresh.json") == report_json(h.state.doc.solution()));
+    CHECK(read_file(demo.dir / "fresh.json") == report_json(h.state.doc.solution()));
 }
 
 TEST_CASE("a canvas image of a project opened by a relative path shows its site image") {
@@ -251,10 +248,10 @@ TEST_CASE("a canvas image of a project opened by a relative path shows its site 
     REQUIRE(ui::openProject(h.state, demo.project));
     h.frame();
     REQUIRE(ui::exportImage(h.state, demo.dir / "absolute.png"));
-    CHECK(slurp(demo.dir / "relative.png") == slurp(demo.dir / "absolute.png"));
+    CHECK(read_file(demo.dir / "relative.png") == read_file(demo.dir / "absolute.png"));
     std::filesystem::rename(demo.image, demo.dir / "moved.png");
     REQUIRE(ui::exportImage(h.state, demo.dir / "no-image.png"));
-    CHECK(slurp(demo.dir / "no-image.png") != slurp(demo.dir / "absolute.png"));
+    CHECK(read_file(demo.dir / "no-image.png") != read_file(demo.dir / "absolute.png"));
 }
 
 TEST_CASE("the project's name, client and author typed under Parameters head the report, one undo step each") {
@@ -273,7 +270,7 @@ TEST_CASE("the project's name, client and author typed under Parameters head the
     CHECK(h.state.doc.undoCount() == steps + 3);
 
     REQUIRE(ui::exportTo(h.state, ui::BrowsePurpose::ExportReport, h.tempPath("named.html")));
-    const std::string html = slurp(h.tempPath("named.html"));
+    const std::string html = read_file(h.tempPath("named.html"));
     CHECK(html.find("<h1>What a turntable saves: North pad</h1>") != std::string::npos);
     CHECK(html.find("For Iron &amp; Co · Prepared by J. Planner · " + report_date_today()) != std::string::npos);
     h.state.doc.undo();
@@ -306,20 +303,20 @@ TEST_CASE("File > Export image draws the scene as it is now, at the size chosen,
     h.state.doc.edit(ui::kAllParts, [](Scene& s) { s.dumps[0].pose.x_m += 30.0; });
     h.frame();
     REQUIRE(ui::exportImage(h.state, h.tempPath("canvas.png")));
-    CHECK(pngSize(slurp(h.tempPath("canvas.png"))) == std::pair<unsigned, unsigned>{640, 400});
+    CHECK(pngSize(read_file(h.tempPath("canvas.png"))) == std::pair<unsigned, unsigned>{640, 400});
     CHECK(h.state.ui.status == "Exported " + h.tempPath("canvas.png") + " (640x400)");
     h.state.ui.image_export.whole_window = true;
     h.state.ui.image_export.size_px[0] = 1024;
     h.state.ui.image_export.size_px[1] = 700;
     REQUIRE(ui::exportImage(h.state, h.tempPath("window.png")));
-    CHECK(pngSize(slurp(h.tempPath("window.png"))) == std::pair<unsigned, unsigned>{1024, 700});
-    CHECK(slurp(h.tempPath("window.png")) != slurp(h.tempPath("canvas.png")));
+    CHECK(pngSize(read_file(h.tempPath("window.png"))) == std::pair<unsigned, unsigned>{1024, 700});
+    CHECK(read_file(h.tempPath("window.png")) != read_file(h.tempPath("canvas.png")));
     // As on screen: zoomed in on the canvas, the image follows the zoom.
     h.state.ui.view.zoomAt(ImVec2(h.state.ui.view.origin().x + 100.0f, h.state.ui.view.origin().y + 100.0f), 4.0);
     h.state.ui.image_export.as_on_screen = true;
     REQUIRE(ui::exportImage(h.state, h.tempPath("window-zoomed.png")));
-    CHECK(pngSize(slurp(h.tempPath("window-zoomed.png"))) == std::pair<unsigned, unsigned>{1024, 700});
-    CHECK(slurp(h.tempPath("window-zoomed.png")) != slurp(h.tempPath("window.png")));
+    CHECK(pngSize(read_file(h.tempPath("window-zoomed.png"))) == std::pair<unsigned, unsigned>{1024, 700});
+    CHECK(read_file(h.tempPath("window-zoomed.png")) != read_file(h.tempPath("window.png")));
     h.state.ui.image_export.as_on_screen = false;
 
     // Onto the project itself: refused. No renderer: said, nothing written.
@@ -351,7 +348,7 @@ TEST_CASE("Print report writes the client report of the scene on screen and hand
     std::filesystem::permissions(opener, std::filesystem::perms::owner_all);
     h.state.browser_opener = opener;
     REQUIRE(ui::printReport(h.state));
-    const std::string page = slurp(opened);
+    const std::string page = read_file(opened);
     CHECK(page.find("<title>Pad &quot;7&quot; study — turntable savings</title>") != std::string::npos);
     CHECK(page.find("<svg class=\"map\"") != std::string::npos);
     CHECK(h.state.ui.status.rfind("The report is open in the browser", 0) == 0);

@@ -9,18 +9,9 @@
 #include "ui_harness.h"
 
 using haulpath::test::SmallSite;
+using haulpath::test::openParameters;
 using haulpath::test::UiHarness;
 namespace ui = haulpath::ui;
-
-namespace {
-
-void openParameters(UiHarness& h) {
-    h.click(h.widgetCentre("tab.parameters"));
-    h.frame();
-    h.frame();
-}
-
-}  // namespace
 
 TEST_CASE("a turning radius applies on Enter, not on each keystroke, and one step of undo takes it back") {
     SmallSite site;

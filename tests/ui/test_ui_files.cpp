@@ -8,6 +8,9 @@
 #include "files/recovery.h"
 #include "document/settings.h"
 #include "ui_harness.h"
+#include "test_files.h"
+
+using haulpath::test::read_file;
 
 namespace {
 
@@ -16,17 +19,11 @@ using haulpath::test::UiHarness;
 using haulpath::test::writeSmallProject;
 namespace ui = haulpath::ui;
 
-struct TempProject {
-    std::string path = (std::filesystem::temp_directory_path() /
-                        ("haulpath_ui_files_site_" + std::to_string(getpid()) + ".json")).string();
-    TempProject() { writeSmallProject(path); }
-    ~TempProject() { std::filesystem::remove(path); }
-};
 
 }  // namespace
 
 TEST_CASE("an invalid project shows its error and keeps the current scene") {
-    TempProject project;
+    SmallSite project;
     UiHarness h(project.path);
     const std::string bad = h.tempPath("bad.json");
     std::ofstream(bad) << R"({"haulpath_project": 1, "pairs": [], "dumps": [{"name": "A", "x_m": 0, "y_m": 0, "bearing_deg": "north"}]})";
@@ -40,7 +37,7 @@ TEST_CASE("an invalid project shows its error and keeps the current scene") {
 }
 
 TEST_CASE("edits mark the title unsaved; New asks first; Discard starts a new project") {
-    TempProject project;
+    SmallSite project;
     UiHarness h(project.path);
     CHECK(ui::windowTitle(h.state).find("unsaved") == std::string::npos);
     h.state.doc.edit(ui::kAllParts, [](haulpath::Scene& s) { s.dumps[0].pose.x_m += 5.0; });
@@ -87,7 +84,7 @@ TEST_CASE("settings round-trip through the config folder") {
 }
 
 TEST_CASE("unsaved work is copied every 30 s and offered back after a crash") {
-    TempProject project;
+    SmallSite project;
     UiHarness h(project.path);
     h.state.doc.edit(ui::kAllParts, [](haulpath::Scene& s) { s.dumps[0].pose.x_m = 42.0; });
     h.frame();
@@ -111,7 +108,7 @@ TEST_CASE("unsaved work is copied every 30 s and offered back after a crash") {
 }
 
 TEST_CASE("Save in the prompt of an untitled project asks for a file, then carries out the action") {
-    TempProject project;
+    SmallSite project;
     UiHarness h(project.path);
     ui::newProject(h.state);
     h.frame();
@@ -136,11 +133,6 @@ TEST_CASE("Save in the prompt of an untitled project asks for a file, then carri
 
 namespace {
 
-std::string slurp(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
 // Runs in `dir` as the working folder, and back.
 struct WorkingFolder {
     std::filesystem::path previous = std::filesystem::current_path();
@@ -157,7 +149,7 @@ TEST_CASE("a save that fails after a change of folder shows why and changes noth
     UiHarness h(project.path);
     h.state.doc.edit(ui::kSitePart, [](haulpath::Scene& s) { s.site.image = "site.png"; });
     h.frame();
-    const std::string bytes = slurp(project.path);
+    const std::string bytes = read_file(project.path);
 
     // Save As into a folder that does not exist: the image path would move with it.
     const std::string missing = h.tempPath("no/such/folder/site.json");
@@ -168,7 +160,7 @@ TEST_CASE("a save that fails after a change of folder shows why and changes noth
     CHECK(h.state.doc.path == project.path);
     CHECK(h.state.doc.scene().site.image == "site.png");
     CHECK(h.state.doc.dirty());
-    CHECK(slurp(project.path) == bytes);
+    CHECK(read_file(project.path) == bytes);
     h.frame();  // the error dialog, drawn without a throw
     CHECK(ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel));
     h.state.files.error.clear();
@@ -230,7 +222,7 @@ TEST_CASE("the recovery copy records the project's absolute path, and is found f
     }
     REQUIRE(ui::recoveryAvailable(h.state));
     const std::string absolute = (std::filesystem::absolute(folder) / name).lexically_normal().string();
-    CHECK(slurp(h.state.config_dir + "/recovery-source.txt") == absolute + "\n");
+    CHECK(read_file(h.state.config_dir + "/recovery-source.txt") == absolute + "\n");
     // Nothing else in the config folder: no temporaries left.
     for (const auto& entry : std::filesystem::directory_iterator(h.state.config_dir)) {
         const std::string file = entry.path().filename().string();

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "dxf_writer.h"
+#include "temp_dir.h"
 #include "files/barrier_import_dialog.h"
 #include "files/exports.h"
 #include "ui_harness.h"

@@ -5,14 +5,15 @@
 #include "window/app_ui.h"
 #include "document/settings.h"
 #include "ui_harness.h"
+#include "test_files.h"
+
+using haulpath::test::kDemo;
 
 namespace {
 
 using namespace haulpath;
 using haulpath::test::SmallSite;
 using haulpath::test::UiHarness;
-
-const std::string kDemo = std::string(HAULPATH_ASSETS_DIR) + "/demo/demo.json";
 
 }  // namespace
 

@@ -13,6 +13,7 @@ using haulpath::ReversePointRule;
 using haulpath::Steer;
 using haulpath::TurntableEntryRule;
 using haulpath::test::SmallSite;
+using haulpath::test::openParameters;
 using haulpath::test::UiHarness;
 namespace ui = haulpath::ui;
 
@@ -26,12 +27,6 @@ double reversedStraightM(UiHarness& h) {
     return -1.0;
 }
 
-// The tab bar shows a newly chosen tab a frame later; its widgets settle the frame after.
-void openParameters(UiHarness& h) {
-    h.click(h.widgetCentre("tab.parameters"));
-    h.frame();
-    h.frame();
-}
 
 void undo(UiHarness& h) {
     h.moveTo(ImVec2(5.0f, 500.0f));

@@ -17,6 +17,10 @@
 
 #include "temp_dir.h"
 #include "haulpath/io/atomic_file.h"
+#include "test_files.h"
+
+using haulpath::test::entries;
+using haulpath::test::read_file;
 
 namespace {
 
@@ -26,19 +30,6 @@ using haulpath::FileWriteError;
 using haulpath::same_file;
 using haulpath::write_file_atomically;
 using haulpath::write_files_atomically;
-
-
-std::vector<std::string> entries(const fs::path& directory) {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(directory)) names.push_back(entry.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
-}
-
-std::string read_text(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
 
 void write_plain(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
@@ -81,7 +72,7 @@ TEST_CASE("a write keeps the file's mode, or follows the umask for a new file") 
     REQUIRE(::chmod(path.c_str(), 0604) == 0);
     write_file_atomically(path, "two", "write");
     CHECK(mode_of(path) == 0604);
-    CHECK(read_text(path) == "two");
+    CHECK(read_file(path) == "two");
     CHECK(entries(dir.path()) == std::vector<std::string>{"out.csv"});
 }
 
@@ -97,7 +88,7 @@ TEST_CASE("a symbolic link is followed: the link stays and the file it names cha
     write_file_atomically(dir / "chain.json", "new", "save");
     CHECK(fs::is_symlink(dir / "chain.json"));
     CHECK(fs::is_symlink(dir / "link.json"));
-    CHECK(read_text(dir / "real/site.json") == "new");
+    CHECK(read_file(dir / "real/site.json") == "new");
     CHECK(mode_of(dir / "real/site.json") == 0640);
     // The temporary file went beside the target, and away again.
     CHECK(entries(dir.path() / "real") == std::vector<std::string>{"site.json"});
@@ -106,7 +97,7 @@ TEST_CASE("a symbolic link is followed: the link stays and the file it names cha
     fs::create_symlink("real/later.csv", dir / "dangling.csv");
     write_file_atomically(dir / "dangling.csv", "made", "write");
     CHECK(fs::is_symlink(dir / "dangling.csv"));
-    CHECK(read_text(dir / "real/later.csv") == "made");
+    CHECK(read_file(dir / "real/later.csv") == "made");
 
     // A loop of links is an error naming the path given.
     fs::create_symlink("loop-b", dir / "loop-a");
@@ -148,12 +139,12 @@ TEST_CASE("several files are written all or none") {
         message = error.what();
     }
     CHECK(message == bad + ": cannot write: No such file or directory");
-    CHECK(read_text(dir / "good.csv") == "old csv");
+    CHECK(read_file(dir / "good.csv") == "old csv");
     CHECK(entries(dir.path()) == std::vector<std::string>{"good.csv"});
 
     write_files_atomically({{dir / "good.csv", "new csv"}, {dir / "new.dxf", "dxf"}}, "write");
-    CHECK(read_text(dir / "good.csv") == "new csv");
-    CHECK(read_text(dir / "new.dxf") == "dxf");
+    CHECK(read_file(dir / "good.csv") == "new csv");
+    CHECK(read_file(dir / "new.dxf") == "dxf");
     CHECK(entries(dir.path()) == std::vector<std::string>{"good.csv", "new.dxf"});
 
     // Two names of one file are the caller's mistake, found before anything is written.
@@ -212,7 +203,7 @@ TEST_CASE("temporaries of dead writers are removed on the next write, and nothin
     fs::create_directory(dir / folder);
 
     write_file_atomically(target, "new", "save");
-    CHECK(read_text(target) == "new");
+    CHECK(read_file(target) == "new");
     std::vector<std::string> expected = kept;
     expected.push_back(folder);
     expected.push_back("site.json");

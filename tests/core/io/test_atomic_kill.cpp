@@ -20,6 +20,9 @@
 
 #include "temp_dir.h"
 #include "haulpath/io/atomic_file.h"
+#include "test_files.h"
+
+using haulpath::test::read_file;
 
 namespace {
 
@@ -32,17 +35,6 @@ constexpr double kTimeBudgetS = 14.0;  // stop early on a slow machine, well ins
 constexpr int kMinKills = 60;
 constexpr unsigned kSeed = 20261216;
 constexpr const char* kTempPrefix = ".site.json.tmp-";
-
-
-// In one read: a byte at a time is slow under the sanitizers, at megabytes a kill.
-std::string read_text(const std::string& path) {
-    std::ifstream in(path, std::ios::binary | std::ios::ate);
-    std::string text(static_cast<std::size_t>(std::max<std::streamoff>(0, in.tellg())), '\0');
-    in.seekg(0);
-    in.read(text.data(), static_cast<std::streamsize>(text.size()));
-    text.resize(static_cast<std::size_t>(in.gcount()));
-    return text;
-}
 
 // `size` bytes that differ from any other seed's at every kilobyte, so a mix of
 // two contents, or a short one, never equals either.
@@ -103,7 +95,7 @@ TEST_CASE("a writer killed at any moment leaves the whole old file or the whole 
 
     int kills = 0, torn = 0, missing = 0, switches = 0, kills_leaving_temporaries = 0, child_errors = 0;
     std::size_t most_temporaries = 0;
-    std::string last = read_text(target);
+    std::string last = read_file(target);
     const Clock::time_point start = Clock::now();
     while (kills < kKills && std::chrono::duration<double>(Clock::now() - start).count() < kTimeBudgetS) {
         const pid_t child = ::fork();
@@ -126,7 +118,7 @@ TEST_CASE("a writer killed at any moment leaves the whole old file or the whole 
             ++missing;
             continue;
         }
-        const std::string now = read_text(target);
+        const std::string now = read_file(target);
         if (now != first && now != second) ++torn;
         if (now != last) ++switches;
         last = now;
@@ -158,6 +150,6 @@ TEST_CASE("a writer killed at any moment leaves the whole old file or the whole 
     const std::size_t before = temporaries(dir.path()).size();
     CHECK(in_child([&] { haulpath::write_file_atomically(target, first, "save"); }) == 0);
     MESSAGE("the fresh write removed " << before - 1 << " temporaries of dead writers");
-    CHECK(read_text(target) == first);
+    CHECK(read_file(target) == first);
     CHECK(temporaries(dir.path()) == std::vector<std::string>{live});
 }

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "dxf_writer.h"
+#include "temp_dir.h"
 #include "haulpath/io/dxf_outlines.h"
 #include "haulpath/io/project_file.h"
 #include "haulpath/report/dxf_export.h"

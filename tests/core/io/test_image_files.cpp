@@ -14,22 +14,15 @@
 #include "haulpath/io/image_pixels.h"
 #include "haulpath/io/image_size.h"
 #include "haulpath/io/project_file.h"
+#include "temp_dir.h"
 #include "test_images.h"
 
 using namespace haulpath;
 namespace fs = std::filesystem;
 
-namespace {
+using haulpath::test::TempDir;
 
-struct TempDir {
-    fs::path path = fs::temp_directory_path() / ("haulpath_image_files_" + std::to_string(getpid()));
-    TempDir() { fs::create_directories(path); }
-    ~TempDir() { fs::remove_all(path); }
-    std::string write(const std::string& name, const std::string& bytes) const {
-        std::ofstream(path / name, std::ios::binary) << bytes;
-        return (path / name).string();
-    }
-};
+namespace {
 
 // An image whose pixel (x, y) is `colour(x, y)`, opaque.
 template <class Colour>
@@ -135,8 +128,8 @@ TEST_CASE("the check reads files in pieces and names what cannot be read") {
     CHECK(png.ok());
     CHECK(png.size.width_px == 40);
     CHECK(check_image_file(dir.write("cut.png", small_png().substr(0, 50))).problem == "is truncated");
-    CHECK(check_image_file((dir.path / "absent.png").string()).problem == "cannot be read: No such file or directory");
-    CHECK(check_image_file(dir.path.string()).problem == "cannot be read: Is a directory");
+    CHECK(check_image_file((dir.path() / "absent.png").string()).problem == "cannot be read: No such file or directory");
+    CHECK(check_image_file(dir.path().string()).problem == "cannot be read: Is a directory");
     CHECK(image_problem_message("x.png", "is truncated") == "\"x.png\" is truncated");
 }
 
@@ -147,14 +140,14 @@ TEST_CASE("the project loads beside an unusable image, the warning naming the fi
         dir.write(file.name, file.bytes);
         const std::string json = std::string("{\"haulpath_project\": 1, \"site\": {\"image\": \"") + file.name +
                                  "\"}, \"pairs\": [], \"dumps\": []}";
-        const LoadedProject project = parse_project(json, "site.json", dir.path.string());
+        const LoadedProject project = parse_project(json, "site.json", dir.path().string());
         REQUIRE(project.warnings.size() == 1);
         CHECK(project.warnings[0] == std::string("site.json: /site/image: \"") + file.name + "\" " + file.problem);
         CHECK(project.scene.site.image == file.name);
     }
     dir.write("good.png", small_png());
     CHECK(parse_project("{\"haulpath_project\": 1, \"site\": {\"image\": \"good.png\"}, \"pairs\": [], \"dumps\": []}",
-                        "site.json", dir.path.string())
+                        "site.json", dir.path().string())
               .warnings.empty());
 }
 
@@ -233,7 +226,7 @@ TEST_CASE("interlaced PNGs and scaled JPEGs come out as the same picture") {
         rgb[1] = static_cast<std::uint8_t>(255 * y / height);
         rgb[2] = 60;
     };
-    const std::string plain = (dir.path / "plain.png").string(), adam7 = (dir.path / "adam7.png").string();
+    const std::string plain = (dir.path() / "plain.png").string(), adam7 = (dir.path() / "adam7.png").string();
     test::write_png(plain, 301, 203, gradient);
     test::write_png(adam7, 301, 203, gradient, {6, true});
     const DecodedImage a = decode_image_file(plain, 50), b = decode_image_file(adam7, 50);

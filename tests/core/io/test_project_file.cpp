@@ -20,6 +20,10 @@
 
 #include "temp_dir.h"
 #include "haulpath/io/project_file.h"
+#include "test_files.h"
+
+using haulpath::test::entries;
+using haulpath::test::read_file;
 
 namespace fs = std::filesystem;
 using haulpath::test::TempDir;
@@ -86,13 +90,6 @@ std::string save_error_of(const Scene& scene, const std::string& path) {
         return error.what();
     }
     return "";
-}
-
-std::string read_text(const fs::path& path) {
-    std::ifstream file(path, std::ios::binary);
-    std::ostringstream text;
-    text << file.rdbuf();
-    return text.str();
 }
 
 const nlohmann::json& at(const nlohmann::json& json, const std::string& pointer) {
@@ -229,17 +226,6 @@ Scene round_trip(const Scene& scene) { return parse(serialize_project(scene)).sc
 // ---------------------------------------------------------------------------
 // Files
 
-// A fresh directory, removed with everything in it.
-
-std::vector<std::string> entries(const fs::path& directory) {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(directory)) {
-        names.push_back(entry.path().filename().string());
-    }
-    std::sort(names.begin(), names.end());
-    return names;
-}
-
 mode_t mode_of(const fs::path& path) {
     struct stat status {};
     REQUIRE(::stat(path.c_str(), &status) == 0);
@@ -367,7 +353,7 @@ TEST_CASE("the demo project loads") {
     CHECK(demo.scene.dumps[1].name == "Rear");
     CHECK(demo.scene.truck.turning_radius_m == 28.4);
     // It is written as Haulpath writes it, so it shows every field.
-    CHECK(serialize_project(demo.scene) == read_text(path));
+    CHECK(serialize_project(demo.scene) == read_file(path));
 }
 
 // ---------------------------------------------------------------------------
@@ -1078,7 +1064,7 @@ TEST_CASE("save writes the project and leaves no temporary file") {
     const Scene scene = load_project(kProjectData + "/complete.json").scene;
     save_project(scene, path.string());
     CHECK(entries(dir.path()) == std::vector<std::string>{"site.json"});
-    CHECK(read_text(path) == serialize_project(scene));
+    CHECK(read_file(path) == serialize_project(scene));
     check_same_scene(load_project(path.string()).scene, scene);
 
     // Saving again replaces the file.

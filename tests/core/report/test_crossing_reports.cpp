@@ -19,19 +19,15 @@
 #include "haulpath/report/results_table.h"
 #include "haulpath/scene/crossings.h"
 #include "haulpath/scene/solve.h"
+#include "test_files.h"
+
+using haulpath::test::kDemo;
+
+using haulpath::test::lines_of;
 
 using namespace haulpath;
 
 namespace {
-
-const std::string kDemo = std::string(HAULPATH_ASSETS_DIR) + "/demo/demo.json";
-
-std::vector<std::string> lines_of(const std::string& text) {
-    std::vector<std::string> lines;
-    std::istringstream in(text);
-    for (std::string line; std::getline(in, line);) lines.push_back(line);
-    return lines;
-}
 
 }  // namespace
 

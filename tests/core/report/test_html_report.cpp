@@ -22,6 +22,9 @@
 #include "haulpath/scene/solve.h"
 #include "test_images.h"
 #include "test_scenes.h"
+#include "test_files.h"
+
+using haulpath::test::read_file;
 
 using namespace haulpath;
 namespace fs = std::filesystem;
@@ -29,11 +32,6 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::string kDemoDir = std::string(HAULPATH_ASSETS_DIR) + "/demo";
-
-std::string read_file(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
 
 size_t count(const std::string& text, const std::string& what) {
     size_t n = 0;

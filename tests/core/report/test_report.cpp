@@ -14,6 +14,9 @@
 #include "haulpath/report/results_json.h"
 #include "haulpath/report/results_table.h"
 #include "haulpath/scene/solve.h"
+#include "test_files.h"
+
+using haulpath::test::lines_of;
 
 using namespace haulpath;
 
@@ -110,13 +113,6 @@ Solution sample_solution() {
     solution.annual = {119355.0, 95484.0, 23871.0, 1234.5625, 12345.6, 1.234, 98765.4, 2, 3,
                        {"North, \"old\" -> Rear: waypoint 2 unreachable, too close"}};
     return solution;
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-    std::vector<std::string> lines;
-    std::istringstream in(text);
-    for (std::string line; std::getline(in, line);) lines.push_back(line);
-    return lines;
 }
 
 }  // namespace

@@ -11,12 +11,14 @@
 #include "haulpath/scene/crossings.h"
 #include "haulpath/scene/solve.h"
 #include "test_support.h"
+#include "test_files.h"
+
+using haulpath::test::kDemo;
 
 using namespace haulpath;
 
 namespace {
 
-const std::string kDemo = std::string(HAULPATH_ASSETS_DIR) + "/demo/demo.json";
 constexpr double kStepM = 0.1;  // the polylines' chords
 
 struct Expected {

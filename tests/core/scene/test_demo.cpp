@@ -12,12 +12,13 @@
 #include "clearance_oracle.h"
 #include "test_support.h"
 #include "trip_oracle.h"
+#include "test_files.h"
+
+using haulpath::test::kDemo;
 
 using namespace haulpath;
 
 namespace {
-
-const std::string kDemo = std::string(HAULPATH_ASSETS_DIR) + "/demo/demo.json";
 
 }  // namespace
 

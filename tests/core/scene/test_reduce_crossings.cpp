@@ -16,12 +16,13 @@
 #include "haulpath/scene/reduce_crossings.h"
 #include "haulpath/scene/solve.h"
 #include "test_support.h"
+#include "test_files.h"
+
+using haulpath::test::kDemo;
 
 using namespace haulpath;
 
 namespace {
-
-const std::string kDemo = std::string(HAULPATH_ASSETS_DIR) + "/demo/demo.json";
 
 int flagged(const Solution& s) { return s.turntable_crossings.flagged + s.reverse_crossings.flagged; }
 

@@ -13,7 +13,7 @@ using namespace haulpath;
 
 namespace {
 
-Scene two_by_two() {
+Scene two_by_two_with_settings() {
     Scene s;
     add_pair(s, {0.0, 0.0});
     add_pair(s, {100.0, 0.0});
@@ -27,7 +27,7 @@ Scene two_by_two() {
 }  // namespace
 
 TEST_CASE("new pairs and dumps get names no other has, around the point given") {
-    Scene s = two_by_two();
+    Scene s = two_by_two_with_settings();
     CHECK(s.pairs[0].name == "Pair 1");
     CHECK(s.pairs[1].name == "Pair 2");
     CHECK(s.dumps[1].name == "Dump 2");
@@ -38,7 +38,7 @@ TEST_CASE("new pairs and dumps get names no other has, around the point given") 
 }
 
 TEST_CASE("renames carry the routes' settings; an empty, taken or too long name is refused") {
-    Scene s = two_by_two();
+    Scene s = two_by_two_with_settings();
     REQUIRE(rename_dump(s, 1, "Front"));
     REQUIRE(s.route_settings("Pair 1", "Front") != nullptr);
     CHECK(s.route_settings("Pair 1", "Front")->waypoints.outbound.size() == 1);
@@ -53,7 +53,7 @@ TEST_CASE("renames carry the routes' settings; an empty, taken or too long name 
 }
 
 TEST_CASE("deleting a pair or a dump deletes the settings of its routes, and nothing else") {
-    Scene s = two_by_two();
+    Scene s = two_by_two_with_settings();
     REQUIRE(delete_dump(s, 1));
     CHECK(s.dumps.size() == 1);
     CHECK(s.route_settings("Pair 1", "Dump 2") == nullptr);
@@ -65,7 +65,7 @@ TEST_CASE("deleting a pair or a dump deletes the settings of its routes, and not
 }
 
 TEST_CASE("waypoints go into their list at the place asked, and come out of it") {
-    Scene s = two_by_two();
+    Scene s = two_by_two_with_settings();
     CHECK(insert_waypoint(s, "Pair 1", "Dump 2", WaypointList::Outbound, 99, {5.0, 5.0, 0.0}) == 1);
     CHECK(insert_waypoint(s, "Pair 1", "Dump 2", WaypointList::Outbound, -3, {6.0, 6.0, 0.0}) == 0);
     const auto& list = s.route_settings("Pair 1", "Dump 2")->waypoints.outbound;
@@ -154,7 +154,7 @@ TEST_CASE("the boundary is set, edited and cleared the same way") {
 }
 
 TEST_CASE("moving a dump carries its routes' pinned reverse points, rigidly, and no other") {
-    Scene s = two_by_two();
+    Scene s = two_by_two_with_settings();
     s.route_settings_for_edit("Pair 1", "Dump 1").reverse_point = Pose{10.0, 20.0, 0.5};
     const Pose other_before = *s.route_settings("Pair 2", "Dump 1")->reverse_point;
     const Pose dump_before = s.dumps[0].pose;
@@ -178,7 +178,7 @@ TEST_CASE("moving a dump carries its routes' pinned reverse points, rigidly, and
 }
 
 TEST_CASE("a duplicated pair, dump or barrier is a moved copy, named after it, with its routes' shares") {
-    Scene s = two_by_two();
+    Scene s = two_by_two_with_settings();
     s.route_settings_for_edit("Pair 2", "Dump 1").trip_share = 2.5;
     const Vec2 by{20.0, -20.0};
 

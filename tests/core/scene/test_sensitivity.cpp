@@ -9,12 +9,13 @@
 #include "haulpath/scene/sensitivity.h"
 #include "haulpath/scene/solve.h"
 #include "test_support.h"
+#include "test_files.h"
+
+using haulpath::test::kDemo;
 
 using namespace haulpath;
 
 namespace {
-
-const std::string kDemo = std::string(HAULPATH_ASSETS_DIR) + "/demo/demo.json";
 
 const SensitivityGroup& group_named(const std::vector<SensitivityGroup>& groups, const std::string& name) {
     for (const SensitivityGroup& g : groups)

@@ -9,12 +9,13 @@
 #include "haulpath/report/results_json.h"
 #include "haulpath/report/results_table.h"
 #include "haulpath/scene/solve.h"
+#include "test_files.h"
+
+using haulpath::test::kDemo;
 
 using namespace haulpath;
 
 namespace {
-
-const std::string kDemo = std::string(HAULPATH_ASSETS_DIR) + "/demo/demo.json";
 
 Barrier box(const std::string& name, double x0, double y0, double x1, double y1) {
     return {name, BarrierKind::Other, {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}};

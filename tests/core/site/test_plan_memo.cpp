@@ -9,12 +9,13 @@
 #include "haulpath/scene/solve.h"
 #include "haulpath/site/plan_memo.h"
 #include "test_support.h"
+#include "test_files.h"
+
+using haulpath::test::kDemo;
 
 using namespace haulpath;
 
 namespace {
-
-const std::string kDemo = std::string(HAULPATH_ASSETS_DIR) + "/demo/demo.json";
 
 // Every figure and every path of a solution, bit for bit: the JSON results
 // (rounded for people) and the exact ends and lengths of every section, via
