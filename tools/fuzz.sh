@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer target with clang (tests/fuzz/fuzz_project.cpp) in
 # build-fuzz/ and runs it on the project corpus for RUNS inputs (default
-# 200000), shared among one fuzzing process per core (libFuzzer's own loop is
-# single-threaded), each in a scratch copy of the corpus so the sources stay
-# as they are.
+# 200000), shared among two fuzzing processes per core (libFuzzer's own loop
+# is single-threaded; inputs differ in cost, and with two a core one that
+# finishes early leaves its core to the others), each in a scratch copy of the
+# corpus so the sources stay as they are.
 #   tools/fuzz.sh [RUNS]          (HAULPATH_FUZZ_SEED=N fixes libFuzzer's
 #                                  seeds: N for the first process, N+1 ...)
 set -euo pipefail
@@ -16,7 +17,7 @@ fi
 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ -DHAULPATH_BUILD_FUZZ=ON \
   -DHAULPATH_BUILD_APP=OFF -DHAULPATH_BUILD_TESTS=OFF -DHAULPATH_BUILD_BENCH=OFF >/dev/null
 cmake --build build-fuzz -j "$(nproc)" --target fuzz_project
-jobs="$(nproc)"
+jobs=$((2 * $(nproc)))
 [ "$jobs" -gt "$runs" ] && jobs="$runs"
 [ "$jobs" -lt 1 ] && jobs=1
 scratch="$(mktemp -d)"
