@@ -96,6 +96,20 @@ function(haulpath_test_program program library label optimisation)
     list(APPEND properties ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/support/lsan_osmesa.supp")
   endif()
   doctest_discover_tests(${program} TEST_PREFIX "${program}: " PROPERTIES ${properties})
+  if(NOT label MATCHES "sweep$")
+    # A suite's own long sweeps are its cases in doctest's test suite "sweep"
+    # (support/sweep.h), labelled and costed as the sweep programs are once
+    # the program is built (support/label_sweeps.cmake).
+    set(sweeps "${CMAKE_CURRENT_BINARY_DIR}/${program}_sweeps.cmake")
+    add_custom_command(TARGET ${program} POST_BUILD
+      BYPRODUCTS "${sweeps}"
+      COMMAND "${CMAKE_COMMAND}" -D "PROGRAM=$<TARGET_FILE:${program}>" -D "PREFIX=${program}:"
+              -D "LABEL=${label}.sweep" -D "OUT=${sweeps}" -P "${CMAKE_CURRENT_SOURCE_DIR}/support/label_sweeps.cmake"
+      VERBATIM)
+    set(include "${CMAKE_CURRENT_BINARY_DIR}/${program}_sweeps_include.cmake")
+    file(WRITE "${include}" "if(EXISTS \"${sweeps}\")\n  include(\"${sweeps}\")\nendif()\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${include}")
+  endif()
 endfunction()
 
 # The core, layer by layer (bottom to top), and the layering itself.

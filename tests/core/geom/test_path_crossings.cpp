@@ -10,6 +10,7 @@
 #include "haulpath/geom/path_crossings.h"
 #include "crossing_oracle.h"
 #include "test_support.h"
+#include "sweep.h"
 
 using namespace haulpath;
 using haulpath::test::brute_crossings;
@@ -125,7 +126,7 @@ TEST_CASE("a crossing at the joint of two pieces is one meeting") {
     CHECK(found.meetings[0].angle_deg == doctest::Approx(90.0));
 }
 
-TEST_CASE("random Dubins paths: every crossing the dense polylines show is found, and none invented") {
+TEST_CASE("random Dubins paths: every crossing the dense polylines show is found, and none invented" * kSweep) {
     test::Rng rng(20261222);
     int crossings = 0, compared = 0;
     for (int trial = 0; trial < 1000; ++trial) {

@@ -12,6 +12,7 @@
 #include "haulpath/scene/solve.h"
 #include "test_support.h"
 #include "test_files.h"
+#include "sweep.h"
 
 using haulpath::test::kDemo;
 
@@ -164,7 +165,7 @@ TEST_CASE("the demo's crossings in both variants, as brute force finds them") {
     check_against_brute_force(open, CrossingVariant::Reverse);
 }
 
-TEST_CASE("random sites: many routes, every crossing found, none invented") {
+TEST_CASE("random sites: many routes, every crossing found, none invented" * kSweep) {
     test::Rng rng(1222);
     for (int site = 0; site < 10; ++site) {
         CAPTURE(site);

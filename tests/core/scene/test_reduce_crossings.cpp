@@ -17,6 +17,7 @@
 #include "haulpath/scene/solve.h"
 #include "test_support.h"
 #include "test_files.h"
+#include "sweep.h"
 
 using haulpath::test::kDemo;
 
@@ -103,7 +104,7 @@ TEST_CASE("the demo: fewer flagged crossings, at a cost the re-solved layout con
     MESSAGE(text);
 }
 
-TEST_CASE("random sites, reverse points left to the rule: never more flagged crossings, nothing fixed moves") {
+TEST_CASE("random sites, reverse points left to the rule: never more flagged crossings, nothing fixed moves" * kSweep) {
     test::Rng rng(2212);
     for (int site = 0; site < 3; ++site) {
         CAPTURE(site);

@@ -9,6 +9,7 @@
 #include "haulpath/site/clearance.h"
 #include "clearance_oracle.h"
 #include "test_support.h"
+#include "sweep.h"
 
 using namespace haulpath;
 using namespace haulpath::test;
@@ -98,10 +99,10 @@ void random_layouts(unsigned seed, int count) {
 
 }  // namespace
 
-TEST_CASE("exact clearance against the brute force: random layouts, part 1 of 4") { random_layouts(12, 500); }
-TEST_CASE("exact clearance against the brute force: random layouts, part 2 of 4") { random_layouts(13, 500); }
-TEST_CASE("exact clearance against the brute force: random layouts, part 3 of 4") { random_layouts(14, 500); }
-TEST_CASE("exact clearance against the brute force: random layouts, part 4 of 4") { random_layouts(15, 500); }
+TEST_CASE("exact clearance against the brute force: random layouts, part 1 of 4" * kSweep) { random_layouts(12, 500); }
+TEST_CASE("exact clearance against the brute force: random layouts, part 2 of 4" * kSweep) { random_layouts(13, 500); }
+TEST_CASE("exact clearance against the brute force: random layouts, part 3 of 4" * kSweep) { random_layouts(14, 500); }
+TEST_CASE("exact clearance against the brute force: random layouts, part 4 of 4" * kSweep) { random_layouts(15, 500); }
 
 namespace {
 

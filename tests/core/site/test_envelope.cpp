@@ -13,6 +13,7 @@
 #include "haulpath/scene/solve.h"
 #include "haulpath/site/envelope.h"
 #include "test_support.h"
+#include "sweep.h"
 
 using namespace haulpath;
 using namespace haulpath::test;
@@ -156,7 +157,7 @@ TEST_CASE("a segment driven in reverse sweeps what the same segment forward swee
     }
 }
 
-TEST_CASE("random words of arcs and straights, forward and reverse, against the brute force") {
+TEST_CASE("random words of arcs and straights, forward and reverse, against the brute force" * kSweep) {
     Rng rng(2024);
     for (int i = 0; i < 16; ++i) {
         CAPTURE(i);

@@ -8,6 +8,7 @@
 #include "clearance_oracle.h"
 #include "planning_scene.h"
 #include "haulpath/site/leg_planner.h"
+#include "sweep.h"
 
 using namespace haulpath;
 
@@ -172,7 +173,7 @@ void check_random_sites(unsigned seed, int queries) {
 // all), so that ctest runs them side by side.
 #define RANDOM_SITES_SHARD(n)                                                                                      \
     TEST_CASE("on random sites every planned path keeps the body clear by dense sampling, and plans alike twice: " \
-              #n) {                                                                                                \
+              #n * kSweep) {                                                                                       \
         check_random_sites(20261221u + 7919u * (n), 300);                                                          \
     }
 RANDOM_SITES_SHARD(1)
