@@ -156,8 +156,8 @@ add_test(NAME generate_site_images COMMAND make_test_images)
 set_tests_properties(generate_site_images PROPERTIES FIXTURES_SETUP site_images)
 add_test(NAME remove_site_images COMMAND ${CMAKE_COMMAND} -E rm -rf ${HAULPATH_GENERATED_IMAGE_DIR})
 set_tests_properties(remove_site_images PROPERTIES FIXTURES_CLEANUP site_images)
-# The program of suite TEST reads the generated images (its every case waits
-# for them: HAULPATH_SITE_IMAGE_TESTS).
+# The program of suite TEST reads the generated images; the cases of those in
+# HAULPATH_SITE_IMAGE_TESTS wait for them, the others make what they read.
 function(haulpath_uses_site_images test)
   haulpath_program_of(${test} program)
   target_link_libraries(${program} PRIVATE PNG::PNG)
