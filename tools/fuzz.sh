@@ -14,7 +14,9 @@ if ! command -v clang++ >/dev/null; then
   echo "tools/fuzz.sh: clang++ is not installed (Debian: clang); nothing to do" >&2
   exit 0
 fi
-cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ -DHAULPATH_BUILD_FUZZ=ON \
+generator=()
+[ -f build-fuzz/CMakeCache.txt ] || ! command -v ninja >/dev/null || generator=(-GNinja)
+cmake "${generator[@]}" -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ -DHAULPATH_BUILD_FUZZ=ON \
   -DHAULPATH_BUILD_APP=OFF -DHAULPATH_BUILD_TESTS=OFF -DHAULPATH_BUILD_BENCH=OFF >/dev/null
 cmake --build build-fuzz -j "$(nproc)" --target fuzz_project
 jobs=$((2 * $(nproc)))

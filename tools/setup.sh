@@ -1,7 +1,7 @@
 # Shared by ./run and ./test: install missing Debian packages, configure, build.
 # Sourced, not executed.
 
-haulpath_packages=(cmake g++ make nlohmann-json3-dev doctest-dev libbenchmark-dev
+haulpath_packages=(cmake g++ make ninja-build nlohmann-json3-dev doctest-dev libbenchmark-dev
   libimgui-dev libglfw3-dev libgl-dev libosmesa6-dev libstb-dev fonts-dejavu-core
   libpng-dev libjpeg62-turbo-dev libdxflib-dev libpolyclipping-dev)
 
@@ -23,9 +23,16 @@ haulpath_install() {
   apt-get install -y -qq --no-install-recommends "${missing[@]}"
 }
 
+# A new build folder is configured for Ninja, which schedules the whole build
+# as one graph (CMake's Makefiles walk it target by target); one made before
+# keeps the generator it was made with.
+haulpath_generator() {
+  [ -f "$1/CMakeCache.txt" ] || echo "-GNinja"
+}
+
 haulpath_build() {
   local root
   root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-  cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake $(haulpath_generator "$root/build") -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release >/dev/null
   cmake --build "$root/build" -j "$(nproc)" "$@"
 }
