@@ -23,8 +23,6 @@ using haulpath::test::TempDir;
 using haulpath::test::read_file;
 using haulpath::test::run_cli;
 
-
-
 }  // namespace
 
 TEST_CASE("render writes a PNG of the requested size, the same bytes every run") {
@@ -55,7 +53,7 @@ TEST_CASE("an invalid project gives the core's message and exit 2, and writes no
     CHECK(result.exit_code == 2);
     CHECK(result.err.rfind("haulpath-cli: " + fixture("bad_bearing.json") + ": /", 0) == 0);
     CHECK(result.err.find("expected a number") != std::string::npos);
-    CHECK(entries(dir.path()).size() == 0);
+    CHECK(entries(dir.path()).empty());
     const auto missing = run_cli({"render", dir / "nope.json", "-o", out});
     CHECK(missing.exit_code == 2);
     CHECK(missing.err.find("cannot open file") != std::string::npos);
@@ -83,7 +81,7 @@ TEST_CASE("a bad size, view, variant or route is a usage error with exit 2") {
     const auto no_output = run_cli({"render", kDemo});
     CHECK(no_output.exit_code == 2);
     CHECK(no_output.err.find("give the image file with -o OUT.png") != std::string::npos);
-    CHECK(entries(dir.path()).size() == 0);
+    CHECK(entries(dir.path()).empty());
 }
 
 TEST_CASE("--centre and --scale draw the view asked for: the point given at the image's middle, at that zoom") {

@@ -37,7 +37,6 @@ using haulpath::test::run_cli;
 using haulpath::test::TempDir;
 using haulpath::test::UiHarness;
 
-
 // The demo's routes over `image`, the image 600 m square centred on the origin.
 std::string writeProject(const TempDir& dir, const std::string& image, int width_px = 20000, int height_px = 20000) {
     haulpath::Scene scene = haulpath::load_project(std::string(HAULPATH_ASSETS_DIR) + "/demo/demo.json").scene;

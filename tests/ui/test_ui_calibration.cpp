@@ -15,7 +15,6 @@ using haulpath::test::SmallSite;
 using haulpath::test::writeSmallProject;
 namespace ui = haulpath::ui;
 
-
 }  // namespace
 
 TEST_CASE("a world file beside the image sets scale and placement") {

@@ -19,7 +19,6 @@ using haulpath::test::UiHarness;
 using haulpath::test::writeSmallProject;
 namespace ui = haulpath::ui;
 
-
 }  // namespace
 
 TEST_CASE("an invalid project shows its error and keeps the current scene") {

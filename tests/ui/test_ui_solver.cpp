@@ -27,7 +27,6 @@ double reversedStraightM(UiHarness& h) {
     return -1.0;
 }
 
-
 void undo(UiHarness& h) {
     h.moveTo(ImVec2(5.0f, 500.0f));
     h.setCtrl(true);
