@@ -4,8 +4,11 @@
 #include <random>
 #include <string>
 
+#include "busy_site.h"
 #include "haulpath/io/project_file.h"
+#include "haulpath/scene/parallel_for.h"
 #include "haulpath/scene/solve.h"
+#include "haulpath/scene/solve_cache.h"
 
 using namespace haulpath;
 
@@ -42,3 +45,36 @@ void BM_SolveGenerated20x10x3(benchmark::State& state) {
 BENCHMARK(BM_SolveGenerated20x10x3)->Unit(benchmark::kMillisecond);
 
 }  // namespace
+
+// The thousand-route site (tests/support/busy_site.h): 50 pairs through the
+// demo's gaps to 20 dumps round its crusher. Every route and both variants'
+// crossings, on every core and on one.
+void BM_SolveBusyPad50x20(benchmark::State& state) {
+    const Scene scene = haulpath::test::busy_site(HAULPATH_DEMO_PROJECT, 50, 20);
+    set_worker_threads(static_cast<int>(state.range(0)));
+    for (auto _ : state) benchmark::DoNotOptimize(solve(scene).turntable_crossings.crossings.size());
+    set_worker_threads(0);
+}
+BENCHMARK(BM_SolveBusyPad50x20)->Arg(0)->Arg(1)->ArgName("threads")->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The routes alone, without crossings.
+void BM_SolveFiguresBusyPad50x20(benchmark::State& state) {
+    const Scene scene = haulpath::test::busy_site(HAULPATH_DEMO_PROJECT, 50, 20);
+    for (auto _ : state) benchmark::DoNotOptimize(solve_figures(scene).annual.cost);
+}
+BENCHMARK(BM_SolveFiguresBusyPad50x20)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A drag of one dump as the editor solves it (SolveCache): that dump's 50
+// routes again, and the crossings of the pairs they are in.
+void BM_DragDumpBusyPad50x20(benchmark::State& state) {
+    Scene scene = haulpath::test::busy_site(HAULPATH_DEMO_PROJECT, 50, 20);
+    SolveCache cache;
+    cache.solve(scene);
+    double step_m = 0.25;
+    for (auto _ : state) {
+        scene.dumps[3].pose.x_m += step_m;
+        step_m = -step_m;
+        benchmark::DoNotOptimize(cache.solve(scene).annual.cost);
+    }
+}
+BENCHMARK(BM_DragDumpBusyPad50x20)->Unit(benchmark::kMillisecond)->UseRealTime();

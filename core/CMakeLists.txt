@@ -45,6 +45,7 @@ set(HAULPATH_CORE_SOURCES
   src/scene/model_notes.cpp
   src/scene/no_path_words.cpp
   src/scene/outline_edits.cpp
+  src/scene/parallel_for.cpp
   src/scene/reduce_crossings.cpp
   src/scene/route.cpp
   src/scene/scene.cpp
@@ -94,10 +95,12 @@ set_source_files_properties(src/io/dxf_outlines.cpp PROPERTIES COMPILE_OPTIONS "
 
 # The core is built twice: optimised for the programs and benchmarks, and with
 # the sanitizers for the tests.
+find_package(Threads REQUIRED)
+
 function(haulpath_core_library name)
   add_library(${name} STATIC ${HAULPATH_CORE_SOURCES})
   target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-  target_link_libraries(${name} PUBLIC nlohmann_json::nlohmann_json PRIVATE PNG::PNG JPEG::JPEG haulpath::clipper haulpath_warnings ${ARGN})
+  target_link_libraries(${name} PUBLIC nlohmann_json::nlohmann_json Threads::Threads PRIVATE PNG::PNG JPEG::JPEG haulpath::clipper haulpath_warnings ${ARGN})
   target_link_libraries(${name} PRIVATE $<TARGET_FILE:haulpath::dxflib>)
   # errno is never read, so sqrt can stay a single instruction.
   target_compile_options(${name} PRIVATE -fno-math-errno)

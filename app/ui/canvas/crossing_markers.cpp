@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <set>
+#include <unordered_set>
+#include <utility>
 #include <vector>
 
 #include "canvas/backdrop.h"
@@ -14,6 +17,8 @@ namespace {
 
 constexpr ImU32 kSharedBand = IM_COL32(255, 70, 60, 110);
 constexpr float kRingPx = 7.0f;
+constexpr float kLabelCellPx = 36.0f;
+constexpr float kBandCellPx = 6.0f;
 // Marks further off screen than this are not drawn; points nearer are, so a
 // band that leaves the screen is not cut short at its edge.
 constexpr float kMarginPx = 60.0f;
@@ -42,16 +47,44 @@ void drawBand(ImDrawList* draw, const View& view, const VariantResult& v, const 
     flush();
 }
 
-void drawVariant(ImDrawList* draw, const View& view, const Solution& solution, CrossingVariant variant, bool label_variant) {
+// Screen cells already drawn in, so that marks which would land on one
+// another are drawn once: on a site of a thousand routes, hundreds of
+// thousands of crossings would otherwise bury the paths (and the frame).
+class Occupied {
+public:
+    explicit Occupied(float cell_px) : cell_px_(cell_px) {}
+    // True, and the cell taken, when the cell of `at` was free.
+    bool take(ImVec2 at) { return cells_.insert(key(at)).second; }
+    // The same for a pair of points, each in its cell.
+    bool take(ImVec2 from, ImVec2 to) { return pairs_.insert({key(from), key(to)}).second; }
+
+private:
+    long long key(ImVec2 at) const {
+        const long long cx = static_cast<long long>(std::floor(at.x / cell_px_));
+        const long long cy = static_cast<long long>(std::floor(at.y / cell_px_));
+        return (cx << 32) ^ (cy & 0xffffffffLL);
+    }
+    float cell_px_;
+    std::unordered_set<long long> cells_;
+    std::set<std::pair<long long, long long>> pairs_;
+};
+
+void drawVariant(ImDrawList* draw, const View& view, const Solution& solution, CrossingVariant variant, bool label_variant,
+                 Occupied& rings, Occupied& labels, Occupied& bands) {
     const RouteCrossings& c = solution.crossings(variant);
     for (const SharedStretch& s : c.shared) {
+        // A band between the same two places as one drawn already adds nothing.
+        if (!bands.take(view.worldToScreen(s.from), view.worldToScreen(s.to))) continue;
         const RouteResult& r = solution.routes[s.route_a];
         drawBand(draw, view, r.variant(variant), s);
     }
     const char* suffix = !label_variant ? "" : variant == CrossingVariant::Turntable ? " T" : " R";
+    // Flagged crossings first, so that where marks crowd those are the ones shown.
+    for (const bool flagged : {true, false})
     for (const RouteCrossing& x : c.crossings) {
+        if (x.flagged != flagged) continue;
         const ImVec2 at = view.worldToScreen(x.at);
-        if (!view.visible(kMarginPx).contains(at)) continue;
+        if (!view.visible(kMarginPx).contains(at) || !rings.take(at)) continue;
         const ImU32 colour = x.flagged ? colours::kCrossingFlagged : colours::kCrossingAccepted;
         draw->AddCircleFilled(at, kRingPx, IM_COL32(0, 0, 0, 110), 16);
         draw->AddCircle(at, kRingPx, colours::kHalo, 16, 4.0f);
@@ -62,7 +95,8 @@ void drawVariant(ImDrawList* draw, const View& view, const Solution& solution, C
         } else {
             std::snprintf(text, sizeof text, "%.0f\xc2\xb0%s", x.angle_deg, suffix);
         }
-        drawLabel(draw, ImVec2(at.x + kRingPx + 3.0f, at.y + 2.0f), colour, text);
+        const ImVec2 label_at(at.x + kRingPx + 3.0f, at.y + 2.0f);
+        if (labels.take(label_at)) drawLabel(draw, label_at, colour, text);
     }
 }
 
@@ -70,8 +104,12 @@ void drawVariant(ImDrawList* draw, const View& view, const Solution& solution, C
 
 void drawCrossings(ImDrawList* draw, const View& view, const Solution& solution, VariantShown shown) {
     const bool both = shown == VariantShown::Both;
-    if (shown != VariantShown::Reverse) drawVariant(draw, view, solution, CrossingVariant::Turntable, both);
-    if (shown != VariantShown::Turntable) drawVariant(draw, view, solution, CrossingVariant::Reverse, both);
+    // A ring's cell is about its width; a label's about its own size.
+    Occupied rings(kRingPx * 1.5f), labels(kLabelCellPx), bands(kBandCellPx);
+    if (shown != VariantShown::Reverse)
+        drawVariant(draw, view, solution, CrossingVariant::Turntable, both, rings, labels, bands);
+    if (shown != VariantShown::Turntable)
+        drawVariant(draw, view, solution, CrossingVariant::Reverse, both, rings, labels, bands);
 }
 
 }  // namespace haulpath::ui

@@ -2,12 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <string>
 
 #include "haulpath/geom/path_crossings.h"
+#include "haulpath/scene/parallel_for.h"
 #include "side_by_side.h"
 
 namespace haulpath {
-namespace {
+// Named, not anonymous: the memo's state (declared in the header) holds these.
+namespace crossing_parts {
 
 struct Box {
     double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
@@ -36,11 +40,13 @@ Box grown(Box b, double by_m) { return {b.x0 - by_m, b.y0 - by_m, b.x1 + by_m, b
 // A section's box is the exact extent of its straights and arcs (the trace
 // has it: their ends and the circles' extremes they pass), padded so that
 // paths that only touch still have boxes that meet.
-Trip trip_of(const VariantResult& variant, double step_m) {
+Trip trip_of(const VariantResult& variant) {
     constexpr double kPadM = 0.1;
+    double length_m = 0.0;
+    for (const Section& s : variant.sections) length_m += s.path.length_m();
     Trip t;
     t.variant = &variant;
-    t.trace = trace_of(variant, step_m);
+    t.trace = trace_of(variant, std::max(kAlongsideStepM, length_m / kAlongsideMaxTripPoints));
     t.boxes.assign(variant.sections.size(), Box{});
     for (const TracePiece& piece : t.trace.pieces) add(t.boxes[static_cast<std::size_t>(piece.section)], box_of(piece.extent));
     double along_m = 0.0;
@@ -128,114 +134,290 @@ void add_side_by_side(const Trip& a, const Trip& b, int i, int j, double width_m
     }
 }
 
-}  // namespace
+// What one pair of routes gives: its crossings and shared stretches, in the
+// order they are listed.
+struct PairFindings {
+    std::vector<RouteCrossing> crossings;
+    std::vector<SharedStretch> shared;
+    bool empty() const { return crossings.empty() && shared.empty(); }
+};
 
-RouteCrossings route_crossings(const Scene& scene, const Solution& solution, CrossingVariant variant) {
+// The numbers every pair's findings depend on besides the two routes.
+struct CrossingRules {
+    double width_m = 0.0, queue_m = 0.0, min_angle_deg = 0.0;
+    bool operator==(const CrossingRules& o) const {
+        return width_m == o.width_m && queue_m == o.queue_m && min_angle_deg == o.min_angle_deg;
+    }
+};
+
+PairFindings pair_findings(const Scene& scene, const Solution& solution, const std::vector<Trip>& trips,
+                           std::size_t i, std::size_t j, const CrossingRules& rules) {
+    PairFindings out;
+    const std::vector<Vec2> shared = shared_points(scene, solution.routes[i], solution.routes[j]);
+    const std::vector<Section>& sa = trips[i].variant->sections;
+    const std::vector<Section>& sb = trips[j].variant->sections;
+    const double queue_m = rules.queue_m;
+    // The pair's meetings and every stretch its paths share, kept or not: a
+    // meeting at a shared stretch's end is where the two paths join or leave
+    // it, not a crossing.
+    std::vector<RouteCrossing> meetings;
+    std::vector<double> met_along_a_m;  // every meeting, near a shared point or not
+    std::vector<Span> stretches;
+    for (std::size_t p = 0; p < sa.size(); ++p) {
+        for (std::size_t q = 0; q < sb.size(); ++q) {
+            if (!trips[i].boxes[p].meets(trips[j].boxes[q])) continue;
+            const PathCrossings found = path_crossings(sa[p].path, sb[q].path);
+            for (const PathMeeting& m : found.meetings) {
+                met_along_a_m.push_back(trips[i].offset_m[p] + m.along_a_m);
+                if (near_any(m.at, shared, queue_m)) continue;
+                RouteCrossing c;
+                c.route_a = static_cast<int>(i);
+                c.route_b = static_cast<int>(j);
+                c.section_a = static_cast<int>(p);
+                c.section_b = static_cast<int>(q);
+                c.at = m.at;
+                c.along_a_m = trips[i].offset_m[p] + m.along_a_m;
+                c.along_b_m = trips[j].offset_m[q] + m.along_b_m;
+                c.angle_deg = m.angle_deg;
+                c.touching = m.touching;
+                c.reversing_a = sa[p].gear == Gear::Reverse;
+                c.reversing_b = sb[q].gear == Gear::Reverse;
+                c.flagged = c.angle_deg < rules.min_angle_deg;
+                meetings.push_back(c);
+            }
+            for (const PathOverlap& o : found.overlaps) {
+                SharedStretch s;
+                s.route_a = static_cast<int>(i);
+                s.route_b = static_cast<int>(j);
+                s.section_a = static_cast<int>(p);
+                s.section_b = static_cast<int>(q);
+                s.from_a_m = trips[i].offset_m[p] + o.from_a_m;
+                s.to_a_m = trips[i].offset_m[p] + o.to_a_m;
+                s.from = sa[p].path.pose_at(o.from_a_m).position();
+                s.to = sa[p].path.pose_at(o.to_a_m).position();
+                s.same_direction = o.to_b_m > o.from_b_m;
+                const double b0_m = trips[j].offset_m[q] + o.from_b_m, b1_m = trips[j].offset_m[q] + o.to_b_m;
+                stretches.push_back({s.from_a_m, s.to_a_m, std::min(b0_m, b1_m), std::max(b0_m, b1_m)});
+                // One lane into or out of a point both pass, driven the same
+                // way: the trucks follow one another there.
+                if (s.same_direction && (near_any(s.from, shared, queue_m) || near_any(s.to, shared, queue_m)))
+                    continue;
+                out.shared.push_back(s);
+            }
+        }
+    }
+    // A crossing at the joint of two sections is found from both.
+    for (const RouteCrossing& c : meetings) {
+        const bool on_stretch = std::any_of(stretches.begin(), stretches.end(), [&](const Span& st) {
+            return c.along_a_m >= st.from_a_m - kSameMeetingM && c.along_a_m <= st.to_a_m + kSameMeetingM &&
+                   c.along_b_m >= st.lo_b_m - kSameMeetingM && c.along_b_m <= st.hi_b_m + kSameMeetingM;
+        });
+        const bool again = std::any_of(out.crossings.begin(), out.crossings.end(), [&](const RouteCrossing& k) {
+            return std::fabs(k.along_a_m - c.along_a_m) <= kSameMeetingM &&
+                   std::fabs(k.along_b_m - c.along_b_m) <= kSameMeetingM;
+        });
+        if (!on_stretch && !again) out.crossings.push_back(c);
+    }
+    std::stable_sort(out.crossings.begin(), out.crossings.end(),
+                     [](const RouteCrossing& x, const RouteCrossing& y) { return x.along_a_m < y.along_a_m; });
+    add_side_by_side(trips[i], trips[j], static_cast<int>(i), static_cast<int>(j), rules.width_m, shared, queue_m,
+                     met_along_a_m, stretches, out.shared);
+    return out;
+}
+
+// Whether two routes' trips may meet at all: their boxes, one grown by the
+// width that side-by-side runs are looked for within.
+bool may_meet(const Trip& a, const Trip& b, double width_m) {
+    return a.variant && b.variant && grown(a.box, width_m).meets(b.box);
+}
+
+bool same_paths(const std::vector<Section>& a, const std::vector<Section>& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t k = 0; k < a.size(); ++k) {
+        const Path& p = a[k].path;
+        const Path& q = b[k].path;
+        if (a[k].gear != b[k].gear || !(p.start == q.start) || p.turning_radius_m != q.turning_radius_m ||
+            p.segments.size() != q.segments.size())
+            return false;
+        for (std::size_t s = 0; s < p.segments.size(); ++s) {
+            const Segment& x = p.segments[s];
+            const Segment& y = q.segments[s];
+            if (x.steer != y.steer || x.gear != y.gear || x.length_m != y.length_m) return false;
+        }
+    }
+    return true;
+}
+
+bool same_point(Vec2 a, Vec2 b) { return a.x_m == b.x_m && a.y_m == b.y_m; }
+
+// A route as its pairs' findings depend on it: its name (which decides the
+// points it shares with another route), those points, and its paths.
+struct RouteKey {
+    bool solved = false;
+    std::vector<Section> sections;
+    Vec2 entry, exit, dump_at;
+
+    bool operator==(const RouteKey& o) const {
+        return solved == o.solved && same_point(entry, o.entry) && same_point(exit, o.exit) &&
+               same_point(dump_at, o.dump_at) && same_paths(sections, o.sections);
+    }
+};
+
+RouteKey key_of(const Scene& scene, const RouteResult& route, CrossingVariant variant) {
+    RouteKey key;
+    for (const EntryExitPair& p : scene.pairs)
+        if (p.name == route.pair) {
+            key.entry = p.entry.position();
+            key.exit = p.exit.position();
+            break;
+        }
+    for (const DumpPoint& d : scene.dumps)
+        if (d.name == route.dump) {
+            key.dump_at = d.pose.position();
+            break;
+        }
+    const VariantResult& v = route.variant(variant);
+    key.solved = v.solved();
+    if (key.solved) key.sections = v.sections;
+    return key;
+}
+
+}  // namespace crossing_parts
+
+using namespace crossing_parts;
+
+struct CrossingMemo::State {
+    using Row = std::vector<std::pair<std::size_t, PairFindings>>;  // pairs (i, j), j > i, that found anything, by j
+    std::optional<CrossingRules> rules;
+    // The routes of the last call, in order: their names, keys and trips
+    // (whose variants are set again when used), and every pair's findings.
+    std::vector<std::pair<std::string, std::string>> names;
+    std::vector<RouteKey> keys;
+    std::vector<Trip> trips;
+    std::vector<Row> rows;
+    std::size_t looked_at = 0;
+    // The lists of the solution before, emptied, so that a large site's
+    // lists are written into memory already in use rather than new pages
+    // on every solve of a drag.
+    RouteCrossings spare;
+};
+
+CrossingMemo::CrossingMemo() : state_(std::make_unique<State>()) {}
+CrossingMemo::~CrossingMemo() = default;
+CrossingMemo::CrossingMemo(CrossingMemo&&) noexcept = default;
+CrossingMemo& CrossingMemo::operator=(CrossingMemo&&) noexcept = default;
+void CrossingMemo::clear() { *state_ = State{}; }
+std::size_t CrossingMemo::last_pairs_looked_at() const { return state_->looked_at; }
+void CrossingMemo::recycle(RouteCrossings&& old) { state_->spare = std::move(old); }
+
+RouteCrossings route_crossings(const Scene& scene, const Solution& solution, CrossingVariant variant,
+                               CrossingMemo* memo) {
     RouteCrossings out;
+    if (memo) {
+        RouteCrossings& spare = memo->state().spare;
+        out.crossings = std::move(spare.crossings);
+        out.shared = std::move(spare.shared);
+        out.crossings.clear();
+        out.shared.clear();
+        spare = RouteCrossings{};
+    }
     const std::size_t n = solution.routes.size();
     out.min_angle_deg = scene.solver.min_crossing_angle_deg;
     if (n > kCrossingsMaxRoutes) {
+        if (memo) memo->clear();
         out.not_found = "not looked for: " + std::to_string(n) + " routes, more than the " +
-                        std::to_string(kCrossingsMaxRoutes) + " whose crossings are found on every solve";
+                        std::to_string(kCrossingsMaxRoutes) + " whose crossings are found";
         return out;
     }
     out.per_route.assign(n, 0);
     out.per_route_flagged.assign(n, 0);
     out.per_route_shared.assign(n, 0);
-    double total_m = 0.0;
-    for (const RouteResult& r : solution.routes) {
-        const VariantResult& v = r.variant(variant);
-        if (!v.solved()) continue;
-        for (const Section& s : v.sections) total_m += s.path.length_m();
+    const CrossingRules rules{scene.truck.body_width_m, scene.truck.body_length_m, scene.solver.min_crossing_angle_deg};
+    CrossingMemo::State local;
+    CrossingMemo::State& was = memo ? memo->state() : local;
+
+    // What the last call found holds for the same routes in the same order
+    // and under the same rules; then a route whose key is unchanged keeps
+    // its trip, and a pair of two such routes its findings.
+    std::vector<std::pair<std::string, std::string>> names(n);
+    for (std::size_t i = 0; i < n; ++i) names[i] = {solution.routes[i].pair, solution.routes[i].dump};
+    const bool same_order = was.rules && *was.rules == rules && was.names == names;
+    std::vector<RouteKey> keys(n);
+    parallel_for(n, [&](std::size_t i) { keys[i] = key_of(scene, solution.routes[i], variant); });
+    std::vector<char> changed(n, 1);
+    std::vector<std::size_t> changed_list;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (same_order && was.keys[i] == keys[i]) changed[i] = 0;
+        else changed_list.push_back(i);
     }
-    const double width_m = scene.truck.body_width_m;
-    const double step_m = std::max(kAlongsideStepM, total_m / kAlongsideMaxPoints);
     std::vector<Trip> trips(n);
-    for (std::size_t i = 0; i < n; ++i) {
+    parallel_for(n, [&](std::size_t i) {
         const VariantResult& v = solution.routes[i].variant(variant);
-        if (v.solved()) trips[i] = trip_of(v, step_m);
-    }
-    const double queue_m = scene.truck.body_length_m;
-    const double min_angle_deg = scene.solver.min_crossing_angle_deg;
-    for (std::size_t i = 0; i < n; ++i) {
-        if (!trips[i].variant) continue;
-        for (std::size_t j = i + 1; j < n; ++j) {
-            if (!trips[j].variant) continue;
-            const std::vector<Vec2> shared = shared_points(scene, solution.routes[i], solution.routes[j]);
-            const std::vector<Section>& sa = trips[i].variant->sections;
-            const std::vector<Section>& sb = trips[j].variant->sections;
-            // The pair's meetings and every stretch its paths share, kept or
-            // not: a meeting at a shared stretch's end is where the two paths
-            // join or leave it, not a crossing.
-            std::vector<RouteCrossing> meetings;
-            std::vector<double> met_along_a_m;  // every meeting, near a shared point or not
-            std::vector<Span> stretches;
-            for (std::size_t p = 0; p < sa.size(); ++p) {
-                for (std::size_t q = 0; q < sb.size(); ++q) {
-                    if (!trips[i].boxes[p].meets(trips[j].boxes[q])) continue;
-                    const PathCrossings found = path_crossings(sa[p].path, sb[q].path);
-                    for (const PathMeeting& m : found.meetings) {
-                        met_along_a_m.push_back(trips[i].offset_m[p] + m.along_a_m);
-                        if (near_any(m.at, shared, queue_m)) continue;
-                        RouteCrossing c;
-                        c.route_a = static_cast<int>(i);
-                        c.route_b = static_cast<int>(j);
-                        c.section_a = static_cast<int>(p);
-                        c.section_b = static_cast<int>(q);
-                        c.at = m.at;
-                        c.along_a_m = trips[i].offset_m[p] + m.along_a_m;
-                        c.along_b_m = trips[j].offset_m[q] + m.along_b_m;
-                        c.angle_deg = m.angle_deg;
-                        c.touching = m.touching;
-                        c.reversing_a = sa[p].gear == Gear::Reverse;
-                        c.reversing_b = sb[q].gear == Gear::Reverse;
-                        c.flagged = c.angle_deg < min_angle_deg;
-                        meetings.push_back(c);
-                    }
-                    for (const PathOverlap& o : found.overlaps) {
-                        SharedStretch s;
-                        s.route_a = static_cast<int>(i);
-                        s.route_b = static_cast<int>(j);
-                        s.section_a = static_cast<int>(p);
-                        s.section_b = static_cast<int>(q);
-                        s.from_a_m = trips[i].offset_m[p] + o.from_a_m;
-                        s.to_a_m = trips[i].offset_m[p] + o.to_a_m;
-                        s.from = sa[p].path.pose_at(o.from_a_m).position();
-                        s.to = sa[p].path.pose_at(o.to_a_m).position();
-                        s.same_direction = o.to_b_m > o.from_b_m;
-                        const double b0_m = trips[j].offset_m[q] + o.from_b_m, b1_m = trips[j].offset_m[q] + o.to_b_m;
-                        stretches.push_back({s.from_a_m, s.to_a_m, std::min(b0_m, b1_m), std::max(b0_m, b1_m)});
-                        // One lane into or out of a point both pass, driven the
-                        // same way: the trucks follow one another there.
-                        if (s.same_direction && (near_any(s.from, shared, queue_m) || near_any(s.to, shared, queue_m)))
-                            continue;
-                        out.shared.push_back(s);
-                    }
-                }
-            }
-            // A crossing at the joint of two sections is found from both.
-            std::vector<RouteCrossing> kept;
-            for (const RouteCrossing& c : meetings) {
-                const bool on_stretch = std::any_of(stretches.begin(), stretches.end(), [&](const Span& st) {
-                    return c.along_a_m >= st.from_a_m - kSameMeetingM && c.along_a_m <= st.to_a_m + kSameMeetingM &&
-                           c.along_b_m >= st.lo_b_m - kSameMeetingM && c.along_b_m <= st.hi_b_m + kSameMeetingM;
-                });
-                const bool again = std::any_of(kept.begin(), kept.end(), [&](const RouteCrossing& k) {
-                    return std::fabs(k.along_a_m - c.along_a_m) <= kSameMeetingM &&
-                           std::fabs(k.along_b_m - c.along_b_m) <= kSameMeetingM;
-                });
-                if (!on_stretch && !again) kept.push_back(c);
-            }
-            out.crossings.insert(out.crossings.end(), kept.begin(), kept.end());
-            add_side_by_side(trips[i], trips[j], static_cast<int>(i), static_cast<int>(j), width_m, shared, queue_m,
-                             met_along_a_m, stretches, out.shared);
-        }
-    }
-    std::stable_sort(out.crossings.begin(), out.crossings.end(), [](const RouteCrossing& x, const RouteCrossing& y) {
-        if (x.route_a != y.route_a) return x.route_a < y.route_a;
-        if (x.route_b != y.route_b) return x.route_b < y.route_b;
-        return x.along_a_m < y.along_a_m;
+        if (!v.solved()) return;
+        trips[i] = changed[i] ? trip_of(v) : std::move(was.trips[i]);
+        trips[i].variant = &v;
     });
+
+    // Row by row: an unchanged route keeps its row's findings with the other
+    // unchanged routes and looks again at the changed ones; a changed route
+    // looks at every route after it.
+    std::vector<CrossingMemo::State::Row> rows(n);
+    std::vector<std::size_t> looked(n, 0);
+    parallel_for(n, [&](std::size_t i) {
+        if (!trips[i].variant) return;
+        CrossingMemo::State::Row& row = rows[i];
+        const auto look = [&](std::size_t j) {
+            if (!may_meet(trips[i], trips[j], rules.width_m)) return;
+            ++looked[i];
+            PairFindings f = pair_findings(scene, solution, trips, i, j, rules);
+            if (!f.empty()) row.emplace_back(j, std::move(f));
+        };
+        if (changed[i]) {
+            for (std::size_t j = i + 1; j < n; ++j) look(j);
+            return;
+        }
+        CrossingMemo::State::Row& old = was.rows[i];
+        auto next_old = old.begin();
+        auto next_changed = std::upper_bound(changed_list.begin(), changed_list.end(), i);
+        // The kept pairs and the changed routes after i, merged in order of j.
+        while (next_old != old.end() || next_changed != changed_list.end()) {
+            if (next_old != old.end() && changed[next_old->first]) {
+                ++next_old;
+                continue;
+            }
+            if (next_changed == changed_list.end() || (next_old != old.end() && next_old->first < *next_changed)) {
+                row.push_back(std::move(*next_old++));
+            } else {
+                look(*next_changed++);
+            }
+        }
+    });
+
+    std::size_t crossings = 0, shared = 0;
+    for (const CrossingMemo::State::Row& row : rows)
+        for (const auto& [j, f] : row) {
+            crossings += f.crossings.size();
+            shared += f.shared.size();
+        }
+    out.crossings.reserve(crossings);
+    out.shared.reserve(shared);
+    // Rows in order, and each pair's crossings along route a (pair_findings):
+    // by route pair, then along route a.
+    for (std::size_t i = 0; i < n; ++i)
+        for (const auto& [j, f] : rows[i]) {
+            out.crossings.insert(out.crossings.end(), f.crossings.begin(), f.crossings.end());
+            out.shared.insert(out.shared.end(), f.shared.begin(), f.shared.end());
+        }
+    if (memo) {
+        for (Trip& t : trips) t.variant = nullptr;
+        was.rules = rules;
+        was.names = std::move(names);
+        was.keys = std::move(keys);
+        was.trips = std::move(trips);
+        was.rows = std::move(rows);
+        was.looked_at = 0;
+        for (std::size_t l : looked) was.looked_at += l;
+    }
     for (const RouteCrossing& c : out.crossings) {
         ++out.per_route[c.route_a];
         ++out.per_route[c.route_b];

@@ -16,7 +16,8 @@ Vec2 unit(Vec2 v) {
     return n > 0.0 ? (1.0 / n) * v : Vec2{};
 }
 
-// Exact distance from a point to a straight or an arc.
+// Exact distance from a point to a straight or an arc, kept in `best` when
+// nearer than what it holds.
 void measure(const TracePiece& piece, Vec2 p, Nearest& best) {
     double d_m;
     Vec2 travel;
@@ -25,9 +26,12 @@ void measure(const TracePiece& piece, Vec2 p, Nearest& best) {
         const double len2 = dot(ab, ab);
         const double u = len2 > 0.0 ? std::clamp(dot(p - piece.from, ab) / len2, 0.0, 1.0) : 0.0;
         d_m = norm(p - (piece.from + u * ab));
+        if (!(d_m < best.distance_m)) return;
         travel = unit(ab);
     } else {
         const Vec2 r = p - piece.centre;
+        // No point of the arc is nearer than its whole circle.
+        if (!(std::fabs(norm(r) - piece.radius_m) < best.distance_m)) return;
         const double phi = std::atan2(r.y_m, r.x_m);
         const double rel = piece.sweep_rad >= 0.0 ? wrap_two_pi(phi - piece.start_rad) : wrap_two_pi(piece.start_rad - phi);
         const double sign = piece.sweep_rad >= 0.0 ? 1.0 : -1.0;
@@ -96,6 +100,7 @@ Trace trace_of(const VariantResult& variant, double step_m) {
             const int steps = std::max(1, static_cast<int>(std::ceil(seg.length_m / step_m)));
             const Vec2 facing = direction(at.heading_rad);
             if (t.at.empty()) add_point(piece.from, forward * facing, offset_m, section);
+            piece.first_point = static_cast<int>(t.at.size()) - 1;
             if (seg.steer == Steer::Straight) {
                 for (int k = 1; k <= steps; ++k)
                     add_point(piece.from + (static_cast<double>(k) / steps) * (piece.to - piece.from), forward * facing,
@@ -129,6 +134,7 @@ Trace trace_of(const VariantResult& variant, double step_m) {
                         piece.extent.add(piece.centre + piece.radius_m * direction(a));
                 }
             }
+            piece.last_point = static_cast<int>(t.at.size()) - 1;
             t.pieces.push_back(piece);
             offset_m += seg.length_m;
             at = next;
@@ -142,12 +148,26 @@ std::vector<Alongside> alongside_runs(const Trace& a, const Trace& b, double wid
     if (a.empty() || b.empty() || !(width_m > 0.0)) return runs;
     const std::size_t n = a.at.size();
     std::vector<Nearest> near(n);
-    for (std::size_t k = 0; k < n; ++k) {
-        const Vec2 p = a.at[k];
-        // Only points within the width of b's extent can be near it.
-        if (!b.extent.holds(p, width_m)) continue;
+    // Only points within the width of b's extent can be near it: a piece of
+    // a's that is not is passed over whole.
+    // Of b's pieces, only those within the width of the piece's own extent
+    // can be near its points.
+    std::size_t measured = 0;  // the points before this one are done
+    std::vector<const TracePiece*> nearby;
+    nearby.reserve(b.pieces.size());
+    for (const TracePiece& own : a.pieces) {
+        if (!own.extent.meets(b.extent, width_m)) continue;
+        nearby.clear();
         for (const TracePiece& piece : b.pieces)
-            if (piece.extent.holds(p, width_m)) measure(piece, p, near[k]);
+            if (piece.extent.meets(own.extent, width_m)) nearby.push_back(&piece);
+        const std::size_t from = std::max(measured, static_cast<std::size_t>(own.first_point));
+        measured = static_cast<std::size_t>(own.last_point) + 1;
+        if (nearby.empty()) continue;
+        for (std::size_t k = from; k < measured; ++k) {
+            const Vec2 p = a.at[k];
+            for (const TracePiece* piece : nearby)
+                if (piece->extent.holds(p, width_m)) measure(*piece, p, near[k]);
+        }
     }
     const auto inside = [&](std::size_t k) { return near[k].distance_m < width_m; };
     // Along the chord from point `out` (outside the width) to point `in`

@@ -13,14 +13,18 @@ namespace haulpath {
 // A trip sampled this finely keeps a run's ends, interpolated between the
 // points either side, within centimetres.
 constexpr double kAlongsideStepM = 1.0;
-// All the traces of one variant together have at most this many points: the
-// step grows on sites whose paths run to hundreds of kilometres, so that the
-// work stays bounded.
-constexpr double kAlongsideMaxPoints = 200000.0;
+// A trip's trace has at most this many points: the step grows on trips of
+// kilometres, so that the work stays bounded. Each trip's step is its own, so
+// that what two routes share does not depend on the other routes.
+constexpr double kAlongsideMaxTripPoints = 2000.0;
 
 struct Extent {
     double x0_m = INFINITY, y0_m = INFINITY, x1_m = -INFINITY, y1_m = -INFINITY;
     void add(Vec2 p);
+    bool meets(const Extent& o, double within_m) const {
+        return x0_m - within_m <= o.x1_m && o.x0_m <= x1_m + within_m && y0_m - within_m <= o.y1_m &&
+               o.y0_m <= y1_m + within_m;
+    }
     bool holds(Vec2 p, double within_m) const {
         return p.x_m >= x0_m - within_m && p.x_m <= x1_m + within_m && p.y_m >= y0_m - within_m &&
                p.y_m <= y1_m + within_m;
@@ -36,6 +40,7 @@ struct TracePiece {
     double radius_m = 0.0, start_rad = 0.0, sweep_rad = 0.0;  // the arc's, signed as driven
     int section = 0;
     Extent extent;
+    int first_point = 0, last_point = 0;  // of the trace's points, inclusive
 };
 
 // A trip as points a step apart (for runs along it) and as its pieces (to

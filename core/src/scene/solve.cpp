@@ -1,6 +1,7 @@
 #include "haulpath/scene/solve.h"
 
 #include "haulpath/scene/crossings.h"
+#include "haulpath/scene/parallel_for.h"
 #include "haulpath/scene/route.h"
 
 namespace haulpath {
@@ -38,13 +39,16 @@ AnnualSaving annual_saving(const std::vector<RouteResult>& routes, const Operati
     return annual;
 }
 
-void complete_solution(const Scene& scene, Solution& solution, bool with_crossings) {
+void complete_solution(const Scene& scene, Solution& solution, bool with_crossings, CrossingMemo* turntable_memo,
+                       CrossingMemo* reverse_memo) {
     solution.currency = scene.costs.currency;
     solution.annual = annual_saving(solution.routes, scene.operations, scene.costs);
     solution.turntable_fit = turntable_fit(scene.truck, scene.turntable);
     if (with_crossings) {
-        solution.turntable_crossings = route_crossings(scene, solution, CrossingVariant::Turntable);
-        solution.reverse_crossings = route_crossings(scene, solution, CrossingVariant::Reverse);
+        if (turntable_memo) turntable_memo->recycle(std::move(solution.turntable_crossings));
+        if (reverse_memo) reverse_memo->recycle(std::move(solution.reverse_crossings));
+        solution.turntable_crossings = route_crossings(scene, solution, CrossingVariant::Turntable, turntable_memo);
+        solution.reverse_crossings = route_crossings(scene, solution, CrossingVariant::Reverse, reverse_memo);
     } else {
         solution.turntable_crossings = {};
         solution.reverse_crossings = {};
@@ -56,10 +60,13 @@ namespace {
 
 Solution solve_with(const Scene& scene, PlanMemo* memo, bool with_crossings) {
     Solution solution;
-    solution.routes.reserve(scene.pairs.size() * scene.dumps.size());
-    for (const EntryExitPair& pair : scene.pairs)
-        for (const DumpPoint& dump : scene.dumps)
-            solution.routes.push_back(solve_route(scene, pair, dump, scene.route_settings(pair.name, dump.name), memo));
+    const std::size_t dumps = scene.dumps.size();
+    solution.routes.resize(scene.pairs.size() * dumps);
+    parallel_for(solution.routes.size(), [&](std::size_t i) {
+        const EntryExitPair& pair = scene.pairs[i / dumps];
+        const DumpPoint& dump = scene.dumps[i % dumps];
+        solution.routes[i] = solve_route(scene, pair, dump, scene.route_settings(pair.name, dump.name), memo);
+    });
     complete_solution(scene, solution, with_crossings);
     return solution;
 }

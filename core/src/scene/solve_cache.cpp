@@ -1,5 +1,9 @@
 #include "haulpath/scene/solve_cache.h"
 
+#include <set>
+#include <vector>
+
+#include "haulpath/scene/parallel_for.h"
 #include "haulpath/scene/route.h"
 #include "haulpath/scene/solve.h"
 
@@ -19,6 +23,8 @@ void SolveCache::clear() {
     entries_.clear();
     solution_ = Solution{};
     last_solved_ = 0;
+    turntable_crossings_.clear();
+    reverse_crossings_.clear();
 }
 
 const Solution& SolveCache::solve(const Scene& scene) {
@@ -30,10 +36,15 @@ const Solution& SolveCache::solve(const Scene& scene) {
         shared_ = Shared{scene.truck, scene.turntable, scene.costs, scene.solver, scene.barriers, scene.site.boundary};
     }
 
+    // Which routes the cache holds, in the scene's order; the rest are solved
+    // together, on every core, and only then kept.
     std::map<std::pair<std::string, std::string>, Entry> kept;
-    solution_.routes.clear();
-    solution_.routes.reserve(scene.pairs.size() * scene.dumps.size());
-    last_solved_ = 0;
+    std::vector<Entry> fresh;
+    std::vector<std::pair<std::string, std::string>> order;
+    std::set<std::pair<std::string, std::string>> seen;
+    std::vector<const EntryExitPair*> fresh_pairs;
+    std::vector<const DumpPoint*> fresh_dumps;
+    std::vector<int> slot;  // each route's: >= 0 kept, else -1 - its index in `fresh`
     for (const EntryExitPair& pair : scene.pairs) {
         for (const DumpPoint& dump : scene.dumps) {
             const RouteSettings* settings = scene.route_settings(pair.name, dump.name);
@@ -41,24 +52,43 @@ const Solution& SolveCache::solve(const Scene& scene) {
             auto found = entries_.find(key);
             // A name that appears twice (a file allows none, an edit in progress
             // may) gives two routes with one key: the second is solved afresh.
-            const bool reuse = found != entries_.end() && kept.count(key) == 0 && found->second.pair == pair &&
+            const bool taken = !seen.insert(key).second;
+            const bool reuse = found != entries_.end() && !taken && found->second.pair == pair &&
                                found->second.dump == dump && same_settings(found->second.settings, settings);
-            Entry entry;
             if (reuse) {
-                entry = std::move(found->second);
+                kept.emplace(key, std::move(found->second));
+                slot.push_back(0);
             } else {
+                Entry entry;
                 entry.pair = pair;
                 entry.dump = dump;
                 if (settings) entry.settings = *settings;
-                entry.result = solve_route(scene, pair, dump, settings);
-                ++last_solved_;
+                slot.push_back(-1 - static_cast<int>(fresh.size()));
+                fresh.push_back(std::move(entry));
+                fresh_pairs.push_back(&pair);
+                fresh_dumps.push_back(&dump);
             }
+            order.push_back(std::move(key));
+        }
+    }
+    solution_.routes.clear();
+    solution_.routes.reserve(order.size());
+    parallel_for(fresh.size(), [&](std::size_t i) {
+        Entry& entry = fresh[i];
+        entry.result = solve_route(scene, *fresh_pairs[i], *fresh_dumps[i], entry.settings ? &*entry.settings : nullptr);
+    });
+    last_solved_ = fresh.size();
+    for (std::size_t r = 0; r < order.size(); ++r) {
+        if (slot[r] < 0) {
+            Entry& entry = fresh[static_cast<std::size_t>(-1 - slot[r])];
             solution_.routes.push_back(entry.result);
-            kept.emplace(std::move(key), std::move(entry));
+            kept.emplace(order[r], std::move(entry));  // the first of a repeated name is kept
+        } else {
+            solution_.routes.push_back(kept.at(order[r]).result);
         }
     }
     entries_ = std::move(kept);
-    complete_solution(scene, solution_);
+    complete_solution(scene, solution_, true, &turntable_crossings_, &reverse_crossings_);
     return solution_;
 }
 

@@ -32,13 +32,8 @@ std::vector<double> site_key_of(const PlanningSite& site) {
 
 }  // namespace
 
-const LegPlan& PlanMemo::plan(const Pose& from, const LegGoal& goal, const PlanningSite& site,
-                              const PlanBudget& budget) {
+LegPlan PlanMemo::plan(const Pose& from, const LegGoal& goal, const PlanningSite& site, const PlanBudget& budget) {
     std::vector<double> site_key = site_key_of(site);
-    if (site_key != site_key_) {
-        plans_.clear();
-        site_key_ = std::move(site_key);
-    }
     // The leg: its start, its budget and its goal, the rule's numbers after
     // the poses (a goal without a rule has none).
     std::vector<double> key;
@@ -52,15 +47,32 @@ const LegPlan& PlanMemo::plan(const Pose& from, const LegGoal& goal, const Plann
     for (const Pose& pose : goal.poses) add_pose(key, pose);
     key.push_back(goal.special ? 1.0 : 0.0);
     key.insert(key.end(), goal.special_key.begin(), goal.special_key.end());
-    if (const auto it = plans_.find(key); it != plans_.end()) {
-        ++hits_;
-        return it->second;
+    {
+        const std::lock_guard<std::mutex> lock(mutex_);
+        if (site_key != site_key_) {
+            plans_.clear();
+            site_key_ = site_key;
+        }
+        if (const auto it = plans_.find(key); it != plans_.end()) {
+            ++hits_;
+            return it->second;
+        }
     }
-    if (plans_.size() >= kMaxPlans) {
-        unkept_ = plan_leg(from, goal, site, budget);
-        return unkept_;
-    }
-    return plans_.emplace(std::move(key), plan_leg(from, goal, site, budget)).first->second;
+    // Planned outside the lock, so that the other threads' legs go on.
+    LegPlan planned = plan_leg(from, goal, site, budget);
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (site_key == site_key_ && plans_.size() < kMaxPlans) plans_.emplace(std::move(key), planned);
+    return planned;
+}
+
+std::size_t PlanMemo::size() const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return plans_.size();
+}
+
+long long PlanMemo::hits() const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return hits_;
 }
 
 LegPlan plan_leg_memo(PlanMemo* memo, const Pose& from, const LegGoal& goal, const PlanningSite& site,

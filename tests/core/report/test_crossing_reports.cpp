@@ -103,16 +103,16 @@ TEST_CASE("the demo's crossings in the table, JSON, CSV, report and DXF") {
 
 TEST_CASE("more routes than the limit: no crossings looked for, and every output says so") {
     Scene scene;
-    for (int p = 0; p < 11; ++p)
+    for (int p = 0; p < 41; ++p)
         scene.pairs.push_back({"P" + std::to_string(p), {-300.0, 20.0 * p, 0.0}, {-300.0, 20.0 * p - 5.0, kPi}});
-    for (int d = 0; d < 10; ++d) scene.dumps.push_back({"D" + std::to_string(d), {0.0, 30.0 * d, kPi}});
+    for (int d = 0; d < 49; ++d) scene.dumps.push_back({"D" + std::to_string(d), {0.0, 30.0 * d, kPi}});
     const Solution solution = solve(scene);
-    REQUIRE(solution.routes.size() == 110);
+    REQUIRE(solution.routes.size() == 2009);
     CHECK_FALSE(solution.turntable_crossings.found());
     CHECK(solution.turntable_crossings.not_found ==
-          "not looked for: 110 routes, more than the 100 whose crossings are found on every solve");
-    CHECK(report_table(solution).find("with a turntable: not looked for: 110 routes") != std::string::npos);
+          "not looked for: 2009 routes, more than the 2000 whose crossings are found");
+    CHECK(report_table(solution).find("with a turntable: not looked for: 2009 routes") != std::string::npos);
     CHECK(nlohmann::json::parse(report_json(solution)).at("crossings").at("turntable").at("not_found") ==
           solution.turntable_crossings.not_found);
-    CHECK(report_csv(solution).find(",,crossings turntable,\"not looked for: 110 routes, more than the 100") != std::string::npos);
+    CHECK(report_csv(solution).find(",,crossings turntable,\"not looked for: 2009 routes, more than the 2000") != std::string::npos);
 }

@@ -13,17 +13,47 @@
 // meeting within one truck length of it (truck.body_length_m) is left out,
 // as is a stretch both drive the same way from or to such a point (one lane),
 // and a meeting where two paths join or leave a stretch they share.
+#include <cstddef>
+#include <memory>
+
 #include "haulpath/scene/scene.h"
 #include "haulpath/scene/solution.h"
 
 namespace haulpath {
 
-// The work grows with the square of the routes, and it is done on every
-// solve (every frame of a drag): a site with more routes than this gets no
-// crossings, and says why. A hundred routes is more than any one crusher or
-// dump's approaches; a site-wide network is planned in parts.
-constexpr std::size_t kCrossingsMaxRoutes = 100;
+// The work grows with the square of the routes: a site with more routes
+// than this gets no crossings, and says why. An editor's memo (below) keeps
+// a drag's work to the routes it moves.
+constexpr std::size_t kCrossingsMaxRoutes = 2000;
 
-RouteCrossings route_crossings(const Scene& scene, const Solution& solution, CrossingVariant variant);
+// What one solve's crossings leave for the next solve of the same site: each
+// route's trip and the findings of every pair of routes. A route whose paths
+// (and the points it passes) are unchanged keeps its trip, and a pair of
+// such routes, still in the same order, keeps its findings; only pairs with
+// a route an edit moved are looked at again. The result is the same as with
+// no memo.
+class CrossingMemo {
+public:
+    CrossingMemo();
+    ~CrossingMemo();
+    CrossingMemo(CrossingMemo&&) noexcept;
+    CrossingMemo& operator=(CrossingMemo&&) noexcept;
+
+    void clear();
+    // Route pairs the last call looked at afresh (the rest came from the memo).
+    std::size_t last_pairs_looked_at() const;
+    // The crossings a solution is about to replace: their memory is used for
+    // the next ones.
+    void recycle(RouteCrossings&& old);
+
+    struct State;
+    State& state() { return *state_; }
+
+private:
+    std::unique_ptr<State> state_;
+};
+
+RouteCrossings route_crossings(const Scene& scene, const Solution& solution, CrossingVariant variant,
+                               CrossingMemo* memo = nullptr);
 
 }  // namespace haulpath

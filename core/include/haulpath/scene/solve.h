@@ -1,5 +1,6 @@
 #pragma once
 // solve(scene): a pure function, fast enough to run on every frame.
+#include "haulpath/scene/crossings.h"
 #include "haulpath/scene/scene.h"
 #include "haulpath/scene/solution.h"
 #include "haulpath/site/plan_memo.h"
@@ -16,8 +17,10 @@ Solution solve(const Scene& scene, PlanMemo* memo = nullptr);
 Solution solve_figures(const Scene& scene, PlanMemo* memo = nullptr);
 
 // Fills in what follows from the solution's routes: the annual saving, the
-// turntable's fit and, `with_crossings`, where the routes cross in each variant.
-void complete_solution(const Scene& scene, Solution& solution, bool with_crossings = true);
+// turntable's fit and, `with_crossings`, where the routes cross in each
+// variant (through `memos`, one a variant, when the caller keeps them).
+void complete_solution(const Scene& scene, Solution& solution, bool with_crossings = true,
+                       CrossingMemo* turntable_memo = nullptr, CrossingMemo* reverse_memo = nullptr);
 
 // Per-trip savings weighted by each route's share of trips, times the trips a year.
 AnnualSaving annual_saving(const std::vector<RouteResult>& routes, const OperationsParams& ops,

@@ -8,6 +8,7 @@
 #include <string>
 #include <utility>
 
+#include "haulpath/scene/crossings.h"
 #include "haulpath/scene/scene.h"
 #include "haulpath/scene/solution.h"
 
@@ -21,6 +22,11 @@ public:
 
     // How many routes the last call solved afresh (the rest came from the cache).
     std::size_t last_solved_count() const { return last_solved_; }
+    // How many pairs of routes the last call looked at for crossings afresh,
+    // in each variant together.
+    std::size_t last_crossing_pairs_count() const {
+        return turntable_crossings_.last_pairs_looked_at() + reverse_crossings_.last_pairs_looked_at();
+    }
     void clear();
 
 private:
@@ -45,6 +51,7 @@ private:
     std::map<std::pair<std::string, std::string>, Entry> entries_;  // by pair and dump name
     Solution solution_;
     std::size_t last_solved_ = 0;
+    CrossingMemo turntable_crossings_, reverse_crossings_;
 };
 
 }  // namespace haulpath

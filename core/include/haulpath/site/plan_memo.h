@@ -8,6 +8,7 @@
 // results never depend on whether a memo was used.
 #include <cstddef>
 #include <map>
+#include <mutex>
 #include <vector>
 
 #include "haulpath/site/leg_planner.h"
@@ -20,16 +21,18 @@ public:
     static constexpr std::size_t kMaxPlans = 20000;
 
     // The plan of the leg from `from` to `goal` on `site` within `budget`.
-    const LegPlan& plan(const Pose& from, const LegGoal& goal, const PlanningSite& site, const PlanBudget& budget);
+    // Safe to call from several threads at once (parallel_for's routes): a
+    // leg two threads plan together is planned twice, to the same plan.
+    LegPlan plan(const Pose& from, const LegGoal& goal, const PlanningSite& site, const PlanBudget& budget);
 
-    std::size_t size() const { return plans_.size(); }
-    long long hits() const { return hits_; }
+    std::size_t size() const;
+    long long hits() const;
 
 private:
     std::vector<double> site_key_;
     std::map<std::vector<double>, LegPlan> plans_;
-    LegPlan unkept_;
     long long hits_ = 0;
+    mutable std::mutex mutex_;
 };
 
 // A leg's plan: through `memo` when there is one.

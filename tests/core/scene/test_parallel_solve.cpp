@@ -1,0 +1,135 @@
+// Routes solved on every core, and their crossings found pair by pair on
+// every core, give exactly what one thread gives: the reports are compared
+// byte for byte. And an editor's solves (SolveCache, with its memo of
+// crossings) give what a fresh solve gives, crossings included, while
+// looking again only at the pairs of routes an edit moved.
+#include <atomic>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "busy_site.h"
+#include "haulpath/report/results_json.h"
+#include "haulpath/scene/parallel_for.h"
+#include "haulpath/scene/scene_edits.h"
+#include "haulpath/scene/solve.h"
+#include "haulpath/scene/solve_cache.h"
+#include "sweep.h"
+#include "test_files.h"
+#include "test_support.h"
+
+using namespace haulpath;
+using namespace haulpath::test;
+
+namespace {
+
+// Restores the default thread count when a case ends, however it ends.
+struct ThreadCount {
+    explicit ThreadCount(int threads) { set_worker_threads(threads); }
+    ~ThreadCount() { set_worker_threads(0); }
+};
+
+std::string json_with_threads(const Scene& scene, int threads) {
+    const ThreadCount count(threads);
+    return report_json(solve(scene));
+}
+
+}  // namespace
+
+TEST_CASE("parallel_for does every item once, on as many threads as asked, and hands on an item's exception") {
+    for (int threads : {1, 2, 7}) {
+        const ThreadCount count(threads);
+        CHECK(worker_threads() == threads);
+        std::vector<std::atomic<int>> done(1000);
+        parallel_for(done.size(), [&](std::size_t i) { ++done[i]; });
+        for (const std::atomic<int>& d : done) CHECK(d.load() == 1);
+        CHECK_THROWS_WITH(parallel_for(100,
+                                       [](std::size_t i) {
+                                           if (i == 37) throw std::runtime_error("item 37 failed");
+                                       }),
+                          "item 37 failed");
+    }
+    parallel_for(0, [](std::size_t) { FAIL("no items, no calls"); });
+    set_worker_threads(100000);
+    CHECK(worker_threads() == kMaxWorkerThreads);
+    set_worker_threads(0);
+    CHECK(worker_threads() >= 1);
+}
+
+TEST_CASE("the demo and a busy pad solve to the same bytes on 1, 2 and 5 threads") {
+    const Scene demo = load_project(kDemo).scene;
+    const std::string one = json_with_threads(demo, 1);
+    CHECK(json_with_threads(demo, 2) == one);
+    CHECK(json_with_threads(demo, 5) == one);
+
+    // 12 pairs x 5 dumps through the demo's berms: planned paths, crossings
+    // and side-by-side stretches in numbers.
+    const Scene busy = busy_site(kDemo, 12, 5);
+    const Solution solution = solve(busy);
+    REQUIRE(solution.routes.size() == 60);
+    for (const RouteResult& r : solution.routes) {
+        CAPTURE(r.pair);
+        CAPTURE(r.dump);
+        CHECK(r.error == "");
+    }
+    CHECK(solution.turntable_crossings.crossings.size() > 100);
+    CHECK(solution.reverse_crossings.side_by_side > 10);
+    const std::string busy_one = json_with_threads(busy, 1);
+    CHECK(json_with_threads(busy, 2) == busy_one);
+    CHECK(json_with_threads(busy, 5) == busy_one);
+}
+
+TEST_CASE("an editor's solves keep the crossings of a fresh solve, looking again only at the pairs an edit moved") {
+    Scene scene = busy_site(kDemo, 8, 4);
+    const std::size_t routes = scene.pairs.size() * scene.dumps.size();
+    const std::size_t all_pairs = routes * (routes - 1) / 2;
+    SolveCache cache;
+    CHECK(report_json(cache.solve(scene)) == report_json(solve(scene)));
+
+    // A dump moved: its 8 routes are solved again, and only pairs with one of
+    // them (at most 8 x 31 - 28 of the 496, per variant) are looked at.
+    scene.dumps[1].pose.x_m += 0.5;
+    CHECK(report_json(cache.solve(scene)) == report_json(solve(scene)));
+    CHECK(cache.last_solved_count() == 8);
+    CHECK(cache.last_crossing_pairs_count() > 0);
+    CHECK(cache.last_crossing_pairs_count() <= 2 * (8 * (routes - 1) - 28));
+
+    // Nothing changed: nothing looked at again.
+    CHECK(report_json(cache.solve(scene)) == report_json(solve(scene)));
+    CHECK(cache.last_crossing_pairs_count() == 0);
+
+    // A change to the rules crossings are found by: every pair again.
+    scene.solver.min_crossing_angle_deg = 45.0;
+    CHECK(report_json(cache.solve(scene)) == report_json(solve(scene)));
+    CHECK(cache.last_crossing_pairs_count() > 0);
+    CHECK(cache.last_crossing_pairs_count() <= 2 * all_pairs);
+
+    // Renamed, deleted, added, reordered: the routes' order changes, and the
+    // memo must not hand a pair's findings to two other routes.
+    REQUIRE(rename_pair(scene, 2, "North"));
+    CHECK(report_json(cache.solve(scene)) == report_json(solve(scene)));
+    REQUIRE(delete_dump(scene, 0));
+    CHECK(report_json(cache.solve(scene)) == report_json(solve(scene)));
+    add_dump(scene, {20.0, 70.0});
+    CHECK(report_json(cache.solve(scene)) == report_json(solve(scene)));
+    std::swap(scene.pairs[0], scene.pairs[3]);
+    CHECK(report_json(cache.solve(scene)) == report_json(solve(scene)));
+    // Two routes of one name (an edit in progress can make them).
+    scene.pairs[4].name = scene.pairs[5].name;
+    CHECK(report_json(cache.solve(scene)) == report_json(solve(scene)));
+}
+
+TEST_CASE("random drags on a busy pad: the editor's crossings never drift from a fresh solve" * kSweep) {
+    Rng rng(11);
+    Scene scene = busy_site(kDemo, 6, 4);
+    SolveCache cache;
+    for (int step = 0; step < 40; ++step) {
+        const int what = static_cast<int>(rng.uniform(0.0, 3.0));
+        const int d = static_cast<int>(rng.uniform(0.0, 4.0)), p = static_cast<int>(rng.uniform(0.0, 6.0));
+        if (what == 0) scene.dumps[d].pose.x_m += rng.uniform(-3.0, 3.0);
+        if (what == 1) scene.dumps[d].pose.heading_rad += rng.uniform(-0.2, 0.2);
+        if (what == 2) scene.pairs[p].entry.y_m += rng.uniform(-1.0, 1.0);
+        CAPTURE(step);
+        CHECK(report_json(cache.solve(scene)) == report_json(solve(scene)));
+    }
+}
