@@ -202,6 +202,7 @@ int main(int argc, char** argv) {
     app.textures = haulpath::shell::glTextureUploader();
     app.demo_project_path = haulpath::shell::demoProjectPath();
     app.cli_path = haulpath::shell::cliPath();
+    app.announce_first_solve = bench_frames == 0;
     ui::initApp(app, project_path, config_dir);
     if (!app.files.error.empty() && bench_frames > 0) {
         std::fprintf(stderr, "haulpath: %s\n", app.files.error.c_str());

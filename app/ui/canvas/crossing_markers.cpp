@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
-#include <set>
 #include <unordered_set>
 #include <utility>
 #include <vector>
@@ -50,27 +50,55 @@ void drawBand(ImDrawList* draw, const View& view, const VariantResult& v, const 
 // Screen cells already drawn in, so that marks which would land on one
 // another are drawn once: on a site of a thousand routes, hundreds of
 // thousands of crossings would otherwise bury the paths (and the frame).
+// A grid over `box`; a point outside it counts as taken (it is not drawn).
 class Occupied {
 public:
-    explicit Occupied(float cell_px) : cell_px_(cell_px) {}
+    Occupied(const ScreenBox& box, float cell_px)
+        : box_(box), cell_px_(cell_px),
+          columns_(cells(box.x1_px - box.x0_px)), rows_(cells(box.y1_px - box.y0_px)),
+          taken_(columns_ * rows_, 0) {}
     // True, and the cell taken, when the cell of `at` was free.
-    bool take(ImVec2 at) { return cells_.insert(key(at)).second; }
-    // The same for a pair of points, each in its cell.
-    bool take(ImVec2 from, ImVec2 to) { return pairs_.insert({key(from), key(to)}).second; }
+    bool take(ImVec2 at) {
+        if (!box_.contains(at)) return false;
+        const std::size_t cx = std::min(columns_ - 1, static_cast<std::size_t>((at.x - box_.x0_px) / cell_px_));
+        const std::size_t cy = std::min(rows_ - 1, static_cast<std::size_t>((at.y - box_.y0_px) / cell_px_));
+        char& cell = taken_[cy * columns_ + cx];
+        if (cell) return false;
+        cell = 1;
+        return true;
+    }
 
 private:
-    long long key(ImVec2 at) const {
-        const long long cx = static_cast<long long>(std::floor(at.x / cell_px_));
-        const long long cy = static_cast<long long>(std::floor(at.y / cell_px_));
-        return (cx << 32) ^ (cy & 0xffffffffLL);
+    std::size_t cells(double extent_px) const {
+        return static_cast<std::size_t>(std::clamp(std::ceil(extent_px / cell_px_), 1.0, 100000.0));
+    }
+    ScreenBox box_;
+    float cell_px_;
+    std::size_t columns_, rows_;
+    std::vector<char> taken_;
+};
+
+// The bands already drawn, by the screen cells of their two ends.
+class DrawnBands {
+public:
+    explicit DrawnBands(float cell_px) : cell_px_(cell_px) {}
+    bool take(ImVec2 from, ImVec2 to) { return seen_.insert(key(from) * 0x9e3779b97f4a7c15ULL ^ key(to)).second; }
+
+private:
+    // Far off screen (or not a number) is one cell.
+    std::uint64_t key(ImVec2 at) const {
+        const auto cell = [&](float v) {
+            const float c = std::floor(v / cell_px_);
+            return static_cast<std::uint32_t>(static_cast<std::int32_t>(c >= -1e6f && c <= 1e6f ? c : -1e6f - 1.0f));
+        };
+        return (static_cast<std::uint64_t>(cell(at.x)) << 32) | cell(at.y);
     }
     float cell_px_;
-    std::unordered_set<long long> cells_;
-    std::set<std::pair<long long, long long>> pairs_;
+    std::unordered_set<std::uint64_t> seen_;
 };
 
 void drawVariant(ImDrawList* draw, const View& view, const Solution& solution, CrossingVariant variant, bool label_variant,
-                 Occupied& rings, Occupied& labels, Occupied& bands) {
+                 Occupied& rings, Occupied& labels, DrawnBands& bands) {
     const RouteCrossings& c = solution.crossings(variant);
     for (const SharedStretch& s : c.shared) {
         // A band between the same two places as one drawn already adds nothing.
@@ -105,7 +133,9 @@ void drawVariant(ImDrawList* draw, const View& view, const Solution& solution, C
 void drawCrossings(ImDrawList* draw, const View& view, const Solution& solution, VariantShown shown) {
     const bool both = shown == VariantShown::Both;
     // A ring's cell is about its width; a label's about its own size.
-    Occupied rings(kRingPx * 1.5f), labels(kLabelCellPx), bands(kBandCellPx);
+    const ScreenBox box = view.visible(kMarginPx);
+    Occupied rings(box, kRingPx * 1.5f), labels(box, kLabelCellPx);
+    DrawnBands bands(kBandCellPx);
     if (shown != VariantShown::Reverse)
         drawVariant(draw, view, solution, CrossingVariant::Turntable, both, rings, labels, bands);
     if (shown != VariantShown::Turntable)

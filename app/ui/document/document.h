@@ -92,6 +92,10 @@ public:
     // is worked out from the scene can be kept until it changes.
     std::uint64_t revision() const { return revision_; }
 
+    // Whether the next read of the solution solves every route afresh (a new
+    // scene, or a change every route depends on).
+    bool solvingAfresh() const { return !solution_; }
+
     // Routes solved since the document was made (for tests and benchmarks).
     std::size_t routesSolved() const { return routes_solved_; }
 

@@ -20,9 +20,12 @@ void adoptScene(AppState& state, Scene scene, const std::string& path) {
     state.doc.reset(std::move(scene));
     state.doc.path = path;
     state.ui.selection = Selection{};
-    const Solution& solution = state.doc.solution();
-    state.ui.selected_route =
-        solution.routes.empty() ? RouteKey{} : RouteKey{solution.routes[0].pair, solution.routes[0].dump};
+    // The first route, as the solution lists them (pairs in order, dumps in
+    // order within each), named without solving: a large site's first solve
+    // waits for the window's first frame (announceFirstSolve).
+    const Scene& now = state.doc.scene();
+    state.ui.selected_route = now.pairs.empty() || now.dumps.empty() ? RouteKey{}
+                                                                     : RouteKey{now.pairs[0].name, now.dumps[0].name};
     state.ui.view_fitted = false;
     state.files.imported_drawings.clear();
     releaseSiteImage(state.site_image, state.textures);

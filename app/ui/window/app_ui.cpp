@@ -161,7 +161,36 @@ void releaseTextures(AppState& state) {
     releaseTexture(state.hatch_pattern, state.textures);
 }
 
+namespace {
+
+// Routes from which a first solve is announced: below this, it takes no
+// longer than a frame or two.
+constexpr std::size_t kAnnouncedRoutes = 200;
+
+// A frame of its own, saying what is being solved, before a first solve that
+// takes a while: the next frame solves, and shows the result.
+bool announceFirstSolve(AppState& state) {
+    const Scene& scene = state.doc.scene();
+    const std::size_t routes = scene.pairs.size() * scene.dumps.size();
+    if (!state.doc.solvingAfresh()) state.first_solve_announced = false;
+    if (!state.announce_first_solve || state.first_solve_announced || !state.doc.solvingAfresh() ||
+        routes < kAnnouncedRoutes)
+        return false;
+    state.first_solve_announced = true;
+    char text[160];
+    std::snprintf(text, sizeof text, "Solving %zu routes (%zu pairs \xc3\x97 %zu dumps) and where they cross...",
+                  routes, scene.pairs.size(), scene.dumps.size());
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    const ImVec2 size = ImGui::CalcTextSize(text);
+    ImGui::GetForegroundDrawList()->AddText(ImVec2(0.5f * (display.x - size.x), 0.5f * (display.y - size.y)),
+                                            IM_COL32(230, 230, 230, 255), text);
+    return true;
+}
+
+}  // namespace
+
 void drawApp(AppState& state) {
+    if (announceFirstSolve(state)) return;
     handleDroppedFiles(state);
     syncSiteImage(state.site_image, resolve_image_path(state.doc.scene().site.image, project_directory(state.doc.path)),
                   state.textures);

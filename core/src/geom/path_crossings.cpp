@@ -9,70 +9,7 @@ namespace {
 // Lengths below this are one point; distances below it, a touch.
 constexpr double kEpsM = 1e-9;
 
-
-// One piece of a path's trace: a line from p0 to p1, or an arc of `radius_m`
-// about `centre` from angle phi0 through `sweep_rad` (signed), `length_m`
-// long and starting `along_m` from the path's start.
-struct Piece {
-    bool arc = false;
-    Vec2 p0, p1;
-    Vec2 centre;
-    double radius_m = 0.0, phi0_rad = 0.0, sweep_rad = 0.0;
-    double along_m = 0.0, length_m = 0.0;
-
-    Vec2 at(double s) const {
-        if (!arc) return p0 + s * (p1 - p0);
-        const double phi = phi0_rad + s * sweep_rad;
-        return {centre.x_m + radius_m * std::cos(phi), centre.y_m + radius_m * std::sin(phi)};
-    }
-    // The direction of the trace at s (either way along it: only its line matters).
-    Vec2 tangent(double s) const {
-        if (!arc) return p1 - p0;
-        const double phi = phi0_rad + s * sweep_rad;
-        return {-std::sin(phi), std::cos(phi)};
-    }
-    // Where angle `phi` falls along the arc, from 0 to 1; negative when off it.
-    double param_of_angle(double phi_rad) const {
-        const double span = std::fabs(sweep_rad);
-        double t = sweep_rad >= 0.0 ? wrap_two_pi(phi_rad - phi0_rad) : wrap_two_pi(phi0_rad - phi_rad);
-        const double tol_rad = kEpsM / radius_m;
-        if (t > kTwoPi - tol_rad) t = 0.0;
-        if (t > span + tol_rad) return -1.0;
-        return span > 0.0 ? std::min(t / span, 1.0) : 0.0;
-    }
-};
-
-// The pieces of a path, by driving it: a straight's trace is a line, an arc's
-// a circle's arc about the centre on the side it steers (Path's convention).
-std::vector<Piece> pieces_of(const Path& path) {
-    std::vector<Piece> pieces;
-    Pose at = path.start;
-    double along_m = 0.0;
-    const double r = path.turning_radius_m;
-    for (const Segment& seg : path.segments) {
-        const Pose next = advance(at, seg, r);
-        if (seg.length_m > 0.0) {
-            Piece p;
-            p.along_m = along_m;
-            p.length_m = seg.length_m;
-            p.p0 = at.position();
-            p.p1 = next.position();
-            if (seg.steer != Steer::Straight) {
-                const double k = seg.steer == Steer::Left ? 1.0 : -1.0;
-                const double signed_m = seg.gear == Gear::Forward ? seg.length_m : -seg.length_m;
-                p.arc = true;
-                p.radius_m = r;
-                p.centre = {at.x_m - k * r * std::sin(at.heading_rad), at.y_m + k * r * std::cos(at.heading_rad)};
-                p.phi0_rad = std::atan2(at.y_m - p.centre.y_m, at.x_m - p.centre.x_m);
-                p.sweep_rad = k * signed_m / r;
-            }
-            pieces.push_back(p);
-        }
-        along_m += seg.length_m;
-        at = next;
-    }
-    return pieces;
-}
+using Piece = PathPiece;
 
 struct Found {
     double s_a = 0.0, s_b = 0.0;
@@ -113,16 +50,18 @@ void line_arc(const Piece& line, const Piece& arc, bool swap, std::vector<Found>
     const double foot = -dot(f, d) / (len * len);
     const double r = arc.radius_m;
     if (std::fabs(h) > r + kEpsM) return;
-    std::vector<std::pair<double, bool>> on_line;
+    std::pair<double, bool> on_line[2];
+    int count = 0;
     if (std::fabs(std::fabs(h) - r) <= kEpsM) {
-        on_line.push_back({foot, true});
+        on_line[count++] = {foot, true};
     } else {
         const double half = std::sqrt(std::max(0.0, r * r - h * h)) / len;
-        on_line.push_back({foot - half, false});
-        on_line.push_back({foot + half, false});
+        on_line[count++] = {foot - half, false};
+        on_line[count++] = {foot + half, false};
     }
     const double e = kEpsM / len;
-    for (const auto& [s, touching] : on_line) {
+    for (int k = 0; k < count; ++k) {
+        const auto [s, touching] = on_line[k];
         if (s < -e || s > 1.0 + e) continue;
         const double sc = std::clamp(s, 0.0, 1.0);
         const Vec2 p = line.at(sc);
@@ -169,20 +108,22 @@ void arc_arc(const Piece& a, const Piece& b, std::vector<Found>& found, std::vec
         return;
     }
     if (d > r1 + r2 + kEpsM || d < std::fabs(r1 - r2) - kEpsM || d <= kEpsM) return;
-    std::vector<std::pair<Vec2, bool>> points;
+    std::pair<Vec2, bool> points[2];
+    int count = 0;
     const Vec2 unit = (1.0 / d) * dv;
     if (std::fabs(d - (r1 + r2)) <= kEpsM) {
-        points.push_back({a.centre + r1 * unit, true});
+        points[count++] = {a.centre + r1 * unit, true};
     } else if (std::fabs(d - std::fabs(r1 - r2)) <= kEpsM) {
-        points.push_back({r1 >= r2 ? a.centre + r1 * unit : a.centre - r1 * unit, true});
+        points[count++] = {r1 >= r2 ? a.centre + r1 * unit : a.centre - r1 * unit, true};
     } else {
         const double along = (r1 * r1 - r2 * r2 + d * d) / (2.0 * d);
         const double h = std::sqrt(std::max(0.0, r1 * r1 - along * along));
         const Vec2 base = a.centre + along * unit, side = perp(unit);
-        points.push_back({base + h * side, false});
-        points.push_back({base - h * side, false});
+        points[count++] = {base + h * side, false};
+        points[count++] = {base - h * side, false};
     }
-    for (const auto& [p, touching] : points) {
+    for (int k = 0; k < count; ++k) {
+        const auto& [p, touching] = points[k];
         const double sa = a.param_of_angle(std::atan2(p.y_m - a.centre.y_m, p.x_m - a.centre.x_m));
         const double sb = b.param_of_angle(std::atan2(p.y_m - b.centre.y_m, p.x_m - b.centre.x_m));
         if (sa >= 0.0 && sb >= 0.0) found.push_back({sa, sb, touching});
@@ -195,13 +136,77 @@ double angle_between_deg(Vec2 u, Vec2 v) {
 
 }  // namespace
 
-PathCrossings path_crossings(const Path& a, const Path& b) {
-    const std::vector<Piece> pa = pieces_of(a), pb = pieces_of(b);
+double PathPiece::param_of_angle(double phi_rad) const {
+    const double span = std::fabs(sweep_rad);
+    double t = sweep_rad >= 0.0 ? wrap_two_pi(phi_rad - phi0_rad) : wrap_two_pi(phi0_rad - phi_rad);
+    const double tol_rad = kEpsM / radius_m;
+    if (t > kTwoPi - tol_rad) t = 0.0;
+    if (t > span + tol_rad) return -1.0;
+    return span > 0.0 ? std::min(t / span, 1.0) : 0.0;
+}
+
+// The pieces of a path, by driving it: a straight's trace is a line, an arc's
+// a circle's arc about the centre on the side it steers (Path's convention).
+std::vector<PathPiece> path_pieces(const Path& path) {
+    std::vector<PathPiece> pieces;
+    pieces.reserve(path.segments.size());
+    Pose at = path.start;
+    double along_m = 0.0;
+    const double r = path.turning_radius_m;
+    for (const Segment& seg : path.segments) {
+        const Pose next = advance(at, seg, r);
+        if (seg.length_m > 0.0) {
+            PathPiece p;
+            p.along_m = along_m;
+            p.length_m = seg.length_m;
+            p.p0 = at.position();
+            p.p1 = next.position();
+            p.x0_m = std::min(p.p0.x_m, p.p1.x_m);
+            p.x1_m = std::max(p.p0.x_m, p.p1.x_m);
+            p.y0_m = std::min(p.p0.y_m, p.p1.y_m);
+            p.y1_m = std::max(p.p0.y_m, p.p1.y_m);
+            if (seg.steer != Steer::Straight) {
+                const double k = seg.steer == Steer::Left ? 1.0 : -1.0;
+                const double signed_m = seg.gear == Gear::Forward ? seg.length_m : -seg.length_m;
+                p.arc = true;
+                p.radius_m = r;
+                p.centre = {at.x_m - k * r * std::sin(at.heading_rad), at.y_m + k * r * std::cos(at.heading_rad)};
+                p.phi0_rad = std::atan2(at.y_m - p.centre.y_m, at.x_m - p.centre.x_m);
+                p.sweep_rad = k * signed_m / r;
+                // The circle's extremes the arc passes widen its box.
+                for (int q = 0; q < 4; ++q) {
+                    const double phi = q * kHalfPi;
+                    if (p.param_of_angle(phi) < 0.0) continue;
+                    const Vec2 e = p.centre + r * direction(phi);
+                    p.x0_m = std::min(p.x0_m, e.x_m);
+                    p.x1_m = std::max(p.x1_m, e.x_m);
+                    p.y0_m = std::min(p.y0_m, e.y_m);
+                    p.y1_m = std::max(p.y1_m, e.y_m);
+                }
+            }
+            pieces.push_back(p);
+        }
+        along_m += seg.length_m;
+        at = next;
+    }
+    return pieces;
+}
+
+PathCrossings path_crossings(const Path& a, const Path& b) { return path_crossings(path_pieces(a), path_pieces(b)); }
+
+PathCrossings path_crossings(const std::vector<PathPiece>& pa, const std::vector<PathPiece>& pb) {
+    // Pieces whose boxes (padded well past the touching tolerance) are apart
+    // cannot meet.
+    constexpr double kBoxPadM = 1e-6;
     PathCrossings out;
     std::vector<PathMeeting> meetings;
+    std::vector<Found> found;
     for (const Piece& x : pa) {
         for (const Piece& y : pb) {
-            std::vector<Found> found;
+            if (x.x0_m > y.x1_m + kBoxPadM || y.x0_m > x.x1_m + kBoxPadM || x.y0_m > y.y1_m + kBoxPadM ||
+                y.y0_m > x.y1_m + kBoxPadM)
+                continue;
+            found.clear();
             if (!x.arc && !y.arc) {
                 line_line(x, y, found, out.overlaps);
             } else if (!x.arc) {

@@ -22,6 +22,7 @@ struct Trip {
     const VariantResult* variant = nullptr;
     std::vector<double> offset_m;  // where each section starts along the trip
     std::vector<Box> boxes;
+    std::vector<std::vector<PathPiece>> pieces;  // each section's, for path_crossings
     Box box;
     Trace trace;
 };
@@ -48,6 +49,8 @@ Trip trip_of(const VariantResult& variant) {
     t.variant = &variant;
     t.trace = trace_of(variant, std::max(kAlongsideStepM, length_m / kAlongsideMaxTripPoints));
     t.boxes.assign(variant.sections.size(), Box{});
+    t.pieces.reserve(variant.sections.size());
+    for (const Section& s : variant.sections) t.pieces.push_back(path_pieces(s.path));
     for (const TracePiece& piece : t.trace.pieces) add(t.boxes[static_cast<std::size_t>(piece.section)], box_of(piece.extent));
     double along_m = 0.0;
     t.offset_m.reserve(variant.sections.size());
@@ -166,7 +169,7 @@ PairFindings pair_findings(const Scene& scene, const Solution& solution, const s
     for (std::size_t p = 0; p < sa.size(); ++p) {
         for (std::size_t q = 0; q < sb.size(); ++q) {
             if (!trips[i].boxes[p].meets(trips[j].boxes[q])) continue;
-            const PathCrossings found = path_crossings(sa[p].path, sb[q].path);
+            const PathCrossings found = path_crossings(trips[i].pieces[p], trips[j].pieces[q]);
             for (const PathMeeting& m : found.meetings) {
                 met_along_a_m.push_back(trips[i].offset_m[p] + m.along_a_m);
                 if (near_any(m.at, shared, queue_m)) continue;
@@ -343,7 +346,9 @@ RouteCrossings route_crossings(const Scene& scene, const Solution& solution, Cro
     for (std::size_t i = 0; i < n; ++i) names[i] = {solution.routes[i].pair, solution.routes[i].dump};
     const bool same_order = was.rules && *was.rules == rules && was.names == names;
     std::vector<RouteKey> keys(n);
-    parallel_for(n, [&](std::size_t i) { keys[i] = key_of(scene, solution.routes[i], variant); });
+    // Keys and trips are quick to make: threads only for many of them.
+    constexpr std::size_t kRoutesPerThread = 64;
+    parallel_for(n, [&](std::size_t i) { keys[i] = key_of(scene, solution.routes[i], variant); }, kRoutesPerThread);
     std::vector<char> changed(n, 1);
     std::vector<std::size_t> changed_list;
     for (std::size_t i = 0; i < n; ++i) {
@@ -356,11 +361,13 @@ RouteCrossings route_crossings(const Scene& scene, const Solution& solution, Cro
         if (!v.solved()) return;
         trips[i] = changed[i] ? trip_of(v) : std::move(was.trips[i]);
         trips[i].variant = &v;
-    });
+    }, kRoutesPerThread);
 
     // Row by row: an unchanged route keeps its row's findings with the other
     // unchanged routes and looks again at the changed ones; a changed route
     // looks at every route after it.
+    // A row of a few routes is a few pairs: a thread for a handful of rows.
+    constexpr std::size_t kRowsPerThread = 8;
     std::vector<CrossingMemo::State::Row> rows(n);
     std::vector<std::size_t> looked(n, 0);
     parallel_for(n, [&](std::size_t i) {
@@ -391,7 +398,7 @@ RouteCrossings route_crossings(const Scene& scene, const Solution& solution, Cro
                 look(*next_changed++);
             }
         }
-    });
+    }, kRowsPerThread);
 
     std::size_t crossings = 0, shared = 0;
     for (const CrossingMemo::State::Row& row : rows)

@@ -24,8 +24,9 @@ int worker_threads() {
     return cores == 0 ? 1 : static_cast<int>(std::min<unsigned>(cores, kMaxWorkerThreads));
 }
 
-void parallel_for(std::size_t count, const std::function<void(std::size_t)>& work) {
-    const std::size_t threads = std::min<std::size_t>(static_cast<std::size_t>(worker_threads()), count);
+void parallel_for(std::size_t count, const std::function<void(std::size_t)>& work, std::size_t items_per_thread) {
+    const std::size_t threads =
+        std::min<std::size_t>(static_cast<std::size_t>(worker_threads()), count / std::max<std::size_t>(1, items_per_thread));
     if (threads <= 1) {
         for (std::size_t i = 0; i < count; ++i) work(i);
         return;

@@ -7,8 +7,7 @@ namespace {
 
 struct Nearest {
     double distance_m = INFINITY;
-    Vec2 travel;  // trace b's direction driven at its nearest point
-    int section = 0;
+    const TracePiece* piece = nullptr;  // trace b's piece it is nearest
 };
 
 Vec2 unit(Vec2 v) {
@@ -16,36 +15,66 @@ Vec2 unit(Vec2 v) {
     return n > 0.0 ? (1.0 / n) * v : Vec2{};
 }
 
+// Where on an arc the nearest point to `p` lies: within its sweep (then the
+// circle's nearest point), else at an end.
+bool within_sweep(const TracePiece& arc, Vec2 r) {
+    const double phi = std::atan2(r.y_m, r.x_m);
+    const double rel = arc.sweep_rad >= 0.0 ? wrap_two_pi(phi - arc.start_rad) : wrap_two_pi(arc.start_rad - phi);
+    return rel <= std::fabs(arc.sweep_rad);
+}
+
 // Exact distance from a point to a straight or an arc, kept in `best` when
 // nearer than what it holds.
 void measure(const TracePiece& piece, Vec2 p, Nearest& best) {
     double d_m;
-    Vec2 travel;
     if (!piece.arc) {
         const Vec2 ab = piece.to - piece.from;
         const double len2 = dot(ab, ab);
         const double u = len2 > 0.0 ? std::clamp(dot(p - piece.from, ab) / len2, 0.0, 1.0) : 0.0;
         d_m = norm(p - (piece.from + u * ab));
-        if (!(d_m < best.distance_m)) return;
-        travel = unit(ab);
     } else {
         const Vec2 r = p - piece.centre;
         // No point of the arc is nearer than its whole circle.
         if (!(std::fabs(norm(r) - piece.radius_m) < best.distance_m)) return;
-        const double phi = std::atan2(r.y_m, r.x_m);
-        const double rel = piece.sweep_rad >= 0.0 ? wrap_two_pi(phi - piece.start_rad) : wrap_two_pi(piece.start_rad - phi);
-        const double sign = piece.sweep_rad >= 0.0 ? 1.0 : -1.0;
-        if (rel <= std::fabs(piece.sweep_rad)) {
-            d_m = std::fabs(norm(r) - piece.radius_m);
-            travel = sign * perp(unit(r));
-        } else {
-            const double d0 = norm(p - piece.from), d1 = norm(p - piece.to);
-            const Vec2 end = d0 <= d1 ? piece.from : piece.to;
-            d_m = std::min(d0, d1);
-            travel = sign * perp(unit(end - piece.centre));
-        }
+        d_m = within_sweep(piece, r) ? std::fabs(norm(r) - piece.radius_m)
+                                     : std::min(norm(p - piece.from), norm(p - piece.to));
     }
-    if (d_m < best.distance_m) best = {d_m, travel, piece.section};
+    if (d_m < best.distance_m) best = {d_m, &piece};
+}
+
+// The direction trace b is driven at its point nearest `p` on `piece`:
+// worked out only for the points a run is made of.
+Vec2 travel_at(const TracePiece& piece, Vec2 p) {
+    if (!piece.arc) return unit(piece.to - piece.from);
+    const Vec2 r = p - piece.centre;
+    const double sign = piece.sweep_rad >= 0.0 ? 1.0 : -1.0;
+    if (within_sweep(piece, r)) return sign * perp(unit(r));
+    const Vec2 end = norm(p - piece.from) <= norm(p - piece.to) ? piece.from : piece.to;
+    return sign * perp(unit(end - piece.centre));
+}
+
+// The points of straight `own` inside `box` grown by `by_m`, found by
+// clipping the straight to the box (Liang and Barsky's parametric clip):
+// false when it misses the box.
+bool clip_to_points(const TracePiece& own, const Extent& box, double by_m, std::size_t& first, std::size_t& last) {
+    const Vec2 d = own.to - own.from;
+    double t0 = 0.0, t1 = 1.0;
+    const auto clip = [&](double denom, double num) {
+        // The part where denom * t <= num.
+        if (denom == 0.0) return num >= 0.0;
+        const double t = num / denom;
+        if (denom > 0.0) t1 = std::min(t1, t);
+        else t0 = std::max(t0, t);
+        return t0 <= t1;
+    };
+    if (!clip(-d.x_m, own.from.x_m - (box.x0_m - by_m)) || !clip(d.x_m, (box.x1_m + by_m) - own.from.x_m) ||
+        !clip(-d.y_m, own.from.y_m - (box.y0_m - by_m)) || !clip(d.y_m, (box.y1_m + by_m) - own.from.y_m))
+        return false;
+    const double steps = static_cast<double>(own.last_point - own.first_point);
+    const double lo = std::floor(t0 * steps) - 1.0, hi = std::ceil(t1 * steps) + 1.0;
+    first = static_cast<std::size_t>(own.first_point + static_cast<int>(std::max(0.0, lo)));
+    last = static_cast<std::size_t>(own.first_point + static_cast<int>(std::min(steps, hi)));
+    return true;
 }
 
 }  // namespace
@@ -149,25 +178,37 @@ std::vector<Alongside> alongside_runs(const Trace& a, const Trace& b, double wid
     const std::size_t n = a.at.size();
     std::vector<Nearest> near(n);
     // Only points within the width of b's extent can be near it: a piece of
-    // a's that is not is passed over whole.
-    // Of b's pieces, only those within the width of the piece's own extent
-    // can be near its points.
+    // a's that is not is passed over whole, and of b's pieces only those
+    // within the width of the piece's own extent are measured against.
     std::size_t measured = 0;  // the points before this one are done
-    std::vector<const TracePiece*> nearby;
+    struct Nearby {
+        const TracePiece* piece;
+        std::size_t first, last;  // the points of own that may lie within its width
+    };
+    std::vector<Nearby> nearby;
     nearby.reserve(b.pieces.size());
     for (const TracePiece& own : a.pieces) {
         if (!own.extent.meets(b.extent, width_m)) continue;
-        nearby.clear();
-        for (const TracePiece& piece : b.pieces)
-            if (piece.extent.meets(own.extent, width_m)) nearby.push_back(&piece);
         const std::size_t from = std::max(measured, static_cast<std::size_t>(own.first_point));
-        measured = static_cast<std::size_t>(own.last_point) + 1;
-        if (nearby.empty()) continue;
-        for (std::size_t k = from; k < measured; ++k) {
-            const Vec2 p = a.at[k];
-            for (const TracePiece* piece : nearby)
-                if (piece->extent.holds(p, width_m)) measure(*piece, p, near[k]);
+        const std::size_t to = static_cast<std::size_t>(own.last_point);
+        measured = to + 1;
+        nearby.clear();
+        for (const TracePiece& piece : b.pieces) {
+            if (!piece.extent.meets(own.extent, width_m)) continue;
+            Nearby n{&piece, from, to};
+            // A straight's points are evenly spaced: only those where it
+            // passes through the piece's box grown by the width can be held
+            // by it (a point more either side, for rounding).
+            if (!own.arc && !clip_to_points(own, piece.extent, width_m, n.first, n.last)) continue;
+            n.first = std::max(n.first, from);
+            if (n.first > n.last) continue;
+            nearby.push_back(n);
         }
+        for (const Nearby& n : nearby)
+            for (std::size_t k = n.first; k <= n.last; ++k) {
+                const Vec2 p = a.at[k];
+                if (n.piece->extent.holds(p, width_m)) measure(*n.piece, p, near[k]);
+            }
     }
     const auto inside = [&](std::size_t k) { return near[k].distance_m < width_m; };
     // Along the chord from point `out` (outside the width) to point `in`
@@ -187,12 +228,12 @@ std::vector<Alongside> alongside_runs(const Trace& a, const Trace& b, double wid
         Alongside run;
         run.first = static_cast<int>(k);
         run.gap_m = near[k].distance_m;
-        run.section_b = near[k].section;
+        run.section_b = near[k].piece->section;
         double dot_sum = 0.0;
         for (; k < n && inside(k); ++k) {
             run.last = static_cast<int>(k);
             run.gap_m = std::min(run.gap_m, near[k].distance_m);
-            dot_sum += dot(a.travel[k], near[k].travel);
+            dot_sum += dot(a.travel[k], travel_at(*near[k].piece, a.at[k]));
         }
         if (run.last == run.first) continue;
         const std::size_t first = run.first, last = run.last;

@@ -18,9 +18,10 @@ int worker_threads();
 constexpr int kMaxWorkerThreads = 256;
 
 // work(i) for every i below `count`, on up to worker_threads() threads, with
-// the calling thread one of them; returns when every item is done. An item
-// that throws stops the items not yet started, and its exception is thrown
-// here once the rest have finished.
-void parallel_for(std::size_t count, const std::function<void(std::size_t)>& work);
+// the calling thread one of them, and at least `items_per_thread` items a
+// thread (for items too small to be worth a thread's start); returns when
+// every item is done. An item that throws stops the items not yet started,
+// and its exception is thrown here once the rest have finished.
+void parallel_for(std::size_t count, const std::function<void(std::size_t)>& work, std::size_t items_per_thread = 1);
 
 }  // namespace haulpath
