@@ -98,7 +98,7 @@ private:
 };
 
 void drawVariant(ImDrawList* draw, const View& view, const Solution& solution, CrossingVariant variant, bool label_variant,
-                 Occupied& rings, Occupied& labels, DrawnBands& bands) {
+                 Occupied& rings, Occupied& labels, DrawnBands& bands, const std::vector<WidgetRect>& names) {
     const RouteCrossings& c = solution.crossings(variant);
     for (const SharedStretch& s : c.shared) {
         // A band between the same two places as one drawn already adds nothing.
@@ -124,22 +124,28 @@ void drawVariant(ImDrawList* draw, const View& view, const Solution& solution, C
             std::snprintf(text, sizeof text, "%.0f\xc2\xb0%s", x.angle_deg, suffix);
         }
         const ImVec2 label_at(at.x + kRingPx + 3.0f, at.y + 2.0f);
-        if (labels.take(label_at)) drawLabel(draw, label_at, colour, text);
+        const ImVec2 size = ImGui::CalcTextSize(text);
+        const bool on_a_name = std::any_of(names.begin(), names.end(), [&](const WidgetRect& r) {
+            return label_at.x < r.max.x && r.min.x < label_at.x + size.x && label_at.y < r.max.y &&
+                   r.min.y < label_at.y + size.y;
+        });
+        if (!on_a_name && labels.take(label_at)) drawLabel(draw, label_at, colour, text);
     }
 }
 
 }  // namespace
 
-void drawCrossings(ImDrawList* draw, const View& view, const Solution& solution, VariantShown shown) {
+void drawCrossings(ImDrawList* draw, const View& view, const Solution& solution, VariantShown shown,
+                   const std::vector<WidgetRect>& names) {
     const bool both = shown == VariantShown::Both;
     // A ring's cell is about its width; a label's about its own size.
     const ScreenBox box = view.visible(kMarginPx);
     Occupied rings(box, kRingPx * 1.5f), labels(box, kLabelCellPx);
     DrawnBands bands(kBandCellPx);
     if (shown != VariantShown::Reverse)
-        drawVariant(draw, view, solution, CrossingVariant::Turntable, both, rings, labels, bands);
+        drawVariant(draw, view, solution, CrossingVariant::Turntable, both, rings, labels, bands, names);
     if (shown != VariantShown::Turntable)
-        drawVariant(draw, view, solution, CrossingVariant::Reverse, both, rings, labels, bands);
+        drawVariant(draw, view, solution, CrossingVariant::Reverse, both, rings, labels, bands, names);
 }
 
 }  // namespace haulpath::ui

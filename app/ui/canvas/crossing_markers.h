@@ -5,12 +5,18 @@
 // label says which.
 #include <imgui.h>
 
+#include <vector>
+
 #include "haulpath/scene/solution.h"
 #include "canvas/variant_shown.h"
 #include "canvas/view.h"
+#include "widgets/widget_state.h"
 
 namespace haulpath::ui {
 
-void drawCrossings(ImDrawList* draw, const View& view, const Solution& solution, VariantShown shown);
+// `names`: the points' names placed on the canvas this frame, which a
+// crossing's angle is not written over.
+void drawCrossings(ImDrawList* draw, const View& view, const Solution& solution, VariantShown shown,
+                   const std::vector<WidgetRect>& names = {});
 
 }  // namespace haulpath::ui

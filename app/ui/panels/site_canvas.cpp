@@ -41,16 +41,30 @@ constexpr float kTooltipHoldPx = 6.0f;
 
 // A point's name beside it; a name that would overlap one placed this frame
 // (points that coincide, or nearly) goes a line lower, and so on.
-void labelAt(ImDrawList* draw, UiState& ui, const Pose& pose, const std::string& text) {
-    constexpr int kMaxStack = 8;
+// A point's name beside it, where it overlaps no name placed before: below
+// and right of the point, else above, else to the left, else stacked below;
+// a name that finds no free place is left out (thinned), unless its point is
+// the one selected.
+void labelAt(ImDrawList* draw, UiState& ui, const Pose& pose, const std::string& text, bool always) {
+    // Stacked further than this, a name reads as another point's.
+    constexpr int kMaxStack = 2;
+    constexpr float kOffsetPx = 12.0f, kDropPx = 8.0f;
     const ImVec2 p = ui.view.worldToScreen(pose.position());
+    if (!ui.view.visible(200.0).contains(p)) return;
     const ImVec2 size = ImGui::CalcTextSize(text.c_str());
-    ImVec2 at(p.x + 12.0f, p.y + 8.0f);
-    const auto overlaps = [&](const WidgetRect& r) {
-        return at.x < r.max.x && r.min.x < at.x + size.x && at.y < r.max.y && r.min.y < at.y + size.y;
+    const auto overlaps_any = [&](ImVec2 at) {
+        return std::any_of(ui.labels_placed.begin(), ui.labels_placed.end(), [&](const WidgetRect& r) {
+            return at.x < r.max.x && r.min.x < at.x + size.x && at.y < r.max.y && r.min.y < at.y + size.y;
+        });
     };
-    for (int i = 0; i < kMaxStack && std::any_of(ui.labels_placed.begin(), ui.labels_placed.end(), overlaps); ++i)
-        at.y += size.y + 1.0f;
+    std::vector<ImVec2> places = {ImVec2(p.x + kOffsetPx, p.y + kDropPx),
+                                  ImVec2(p.x + kOffsetPx, p.y - kDropPx - size.y),
+                                  ImVec2(p.x - kOffsetPx - size.x, p.y + kDropPx),
+                                  ImVec2(p.x - kOffsetPx - size.x, p.y - kDropPx - size.y)};
+    for (int i = 1; i <= kMaxStack; ++i) places.push_back(ImVec2(p.x + kOffsetPx, p.y + kDropPx + i * (size.y + 1.0f)));
+    const auto free = std::find_if(places.begin(), places.end(), [&](ImVec2 at) { return !overlaps_any(at); });
+    if (free == places.end() && !always) return;
+    const ImVec2 at = free == places.end() ? places.front() : *free;
     ui.labels_placed.push_back({at, ImVec2(at.x + size.x, at.y + size.y)});
     drawLabel(draw, at, colours::kText, text.c_str());
 }
@@ -117,8 +131,8 @@ void drawPointHandles(AppState& state, ImDrawList* draw, bool interactive) {
         pointHandle(state, "exit", pair.exit, pointSelection(ItemKind::Exit, index), exit_style, interactive);
         ImGui::PopID();
         const EntryExitPair& now = state.doc.scene().pairs[i];
-        labelAt(draw, ui, now.entry, now.name + " in");
-        labelAt(draw, ui, now.exit, now.name + " out");
+        labelAt(draw, ui, now.entry, now.name + " in", ui.selection.kind == ItemKind::Entry && ui.selection.index == index);
+        labelAt(draw, ui, now.exit, now.name + " out", ui.selection.kind == ItemKind::Exit && ui.selection.index == index);
     }
     for (std::size_t i = 0; i < scene.dumps.size(); ++i) {
         const int index = static_cast<int>(i);
@@ -130,7 +144,7 @@ void drawPointHandles(AppState& state, ImDrawList* draw, bool interactive) {
         pointHandle(state, "dump", scene.dumps[i].pose, pointSelection(ItemKind::Dump, index), style, interactive);
         ImGui::PopID();
         const DumpPoint& now = state.doc.scene().dumps[i];
-        labelAt(draw, ui, now.pose, now.name);
+        labelAt(draw, ui, now.pose, now.name, ui.selection.kind == ItemKind::Dump && ui.selection.index == index);
     }
 }
 
@@ -501,7 +515,7 @@ void drawCanvas(AppState& state, const CanvasOptions& options) {
         }
     }
     drawConflicts(draw, ui.view, scene, solution, ui.variant);
-    drawCrossings(draw, ui.view, solution, ui.variant);
+    drawCrossings(draw, ui.view, solution, ui.variant, ui.labels_placed);
     const bool numbers = routeNumbersShown(ui.show_route_numbers, colour_of_route);
     if (numbers) drawRouteNumbers(draw, ui.view, solution, colour_of_route, ui.variant);
 
