@@ -288,13 +288,21 @@ TEST_CASE("the north arrow points to true north, turned by its bearing on the gr
 }
 
 TEST_CASE("a route with no clear path still shows where it would run, as Plain shows it, with Plain off") {
-    // The demo with West's entry on the Crusher: West's routes have no clear
-    // path; the others are direct, so Plain adds nothing of theirs.
+    // The demo with West's entry walled in, closer than the turning radius on
+    // every side: West's routes have no clear path; the others are direct,
+    // so Plain adds nothing of theirs.
     haulpath::Scene scene = haulpath::load_project(demoPath()).scene;
-    haulpath::Vec2 middle{0.0, 0.0};
-    for (haulpath::Vec2 v : scene.barriers[0].vertices) middle = middle + (1.0 / scene.barriers[0].vertices.size()) * v;
-    scene.pairs[0].entry.x_m = middle.x_m;
-    scene.pairs[0].entry.y_m = middle.y_m;
+    const haulpath::Vec2 at = scene.pairs[0].entry.position();
+    constexpr double kRoomM = 14.0, kWallM = 1.0;
+    const auto wall = [&](const std::string& name, double x0, double y0, double x1, double y1) {
+        scene.barriers.push_back({name, haulpath::BarrierKind::Other,
+                                  {{at.x_m + x0, at.y_m + y0}, {at.x_m + x1, at.y_m + y0},
+                                   {at.x_m + x1, at.y_m + y1}, {at.x_m + x0, at.y_m + y1}}});
+    };
+    wall("North wall", -kRoomM, kRoomM, kRoomM, kRoomM + kWallM);
+    wall("South wall", -kRoomM, -kRoomM - kWallM, kRoomM, -kRoomM);
+    wall("West wall", -kRoomM - kWallM, -kRoomM, -kRoomM, kRoomM);
+    wall("East wall", kRoomM, -kRoomM, kRoomM + kWallM, kRoomM);
     haulpath::test::TempDir dir;
     const std::string project = dir / "blocked.json";
     scene.site.image.clear();

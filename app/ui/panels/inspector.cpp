@@ -223,6 +223,11 @@ void variantSummary(UiState& ui, const char* title, const VariantResult& v, bool
     if (v.planning.active) {
         const std::string text = "path " + planning_text(v.planning) + " round the barriers";
         ImGui::TextDisabled("%s", text.c_str());
+        for (const std::string& words : v.planning.placed_not_clear) {
+            ImGui::PushStyleColor(ImGuiCol_Text, colours::kCrossingAccepted);
+            ImGui::TextWrapped("Placed where not clear: %s; that leg is not planned round the barriers.", words.c_str());
+            ImGui::PopStyleColor();
+        }
     }
     clearanceSummary(ui, v);
     ImGui::TreePop();

@@ -96,6 +96,11 @@ void planning_json(JsonWriter& w, const VariantPlanning& p) {
         w.end_object();
     }
     w.end_array();
+    if (!p.placed_not_clear.empty()) {
+        w.key("placed_not_clear").begin_array();
+        for (const std::string& words : p.placed_not_clear) w.value(words);
+        w.end_array();
+    }
     w.key("clearance_checks").value(p.checks);
     w.end_object();
 }

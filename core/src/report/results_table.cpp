@@ -178,8 +178,15 @@ std::string rules_line(const RouteResult& route) {
 // How the paths were found round the barriers, when the solver planned them.
 std::string planning_line(const RouteResult& route) {
     if (!route.turntable.planning.active) return "";
-    return "  paths: turntable " + planning_text(route.turntable.planning) + "; reverse " +
-           planning_text(route.reverse.planning);
+    std::string line = "  paths: turntable " + planning_text(route.turntable.planning) + "; reverse " +
+                       planning_text(route.reverse.planning);
+    // Each end placed where the body is not clear, once for both variants.
+    std::vector<std::string> placed;
+    for (const VariantResult* v : {&route.turntable, &route.reverse})
+        for (const std::string& words : v->planning.placed_not_clear)
+            if (std::find(placed.begin(), placed.end(), words) == placed.end()) placed.push_back(words);
+    for (const std::string& words : placed) line += "\n  placed where not clear: " + words;
+    return line;
 }
 
 std::string routes_table(const Solution& solution) {

@@ -124,6 +124,15 @@ std::string placed_words(const Scene& scene, int obstacle, const Pose& at, const
 
 }  // namespace
 
+std::string end_not_clear_words(const Scene& scene, const LegPlan& plan, const std::string& from_name,
+                                const std::string& to_name) {
+    const bool start = plan.cause == NoPathCause::StartNotClear;
+    const std::string what = obstacle_words(scene, plan.obstacle);
+    const std::string placed = placed_words(scene, plan.obstacle, start ? plan.plain.start : plan.plain.end_pose(), what);
+    return "the body at " + (start ? from_name : to_name) + " " +
+           (placed.empty() ? "is within " + one_decimal(scene.truck.clearance_m) + " m of " + what : placed);
+}
+
 std::string no_path_words(const Scene& scene, const Obstacles& obstacles, const LegPlan& plan,
                           const std::string& from_name, const std::string& to_name) {
     const std::string head = "no clear path from " + from_name + " to " + to_name + ": ";
@@ -132,13 +141,7 @@ std::string no_path_words(const Scene& scene, const Obstacles& obstacles, const 
     const std::string what = obstacle_words(scene, plan.obstacle);
     switch (plan.cause) {
         case NoPathCause::StartNotClear:
-        case NoPathCause::GoalNotClear: {
-            const bool start = plan.cause == NoPathCause::StartNotClear;
-            const std::string placed =
-                placed_words(scene, plan.obstacle, start ? plan.plain.start : plan.plain.end_pose(), what);
-            return head + "the body at " + (start ? from_name : to_name) + " " +
-                   (placed.empty() ? "is within " + margin + " of " + what : placed);
-        }
+        case NoPathCause::GoalNotClear: return head + end_not_clear_words(scene, plan, from_name, to_name);
         case NoPathCause::StartCornered:
             return head + "every way out of " + from_name + " runs within " + margin + " of " + what + " in its first " +
                    one_decimal(plan.within_m) + " m (turning radius " + one_decimal(scene.truck.turning_radius_m) + " m)";

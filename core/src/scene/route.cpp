@@ -70,6 +70,16 @@ bool plan_into(Section& section, const Pose& from, const LegGoal& goal, const st
     site.obstacles = &planning->obstacles;
     const LegPlan plan = plan_leg_memo(planning->memo, from, goal, site);
     record.checks += plan.checks;
+    if (plan.status == PlanStatus::NoPath &&
+        (plan.cause == NoPathCause::StartNotClear || plan.cause == NoPathCause::GoalNotClear)) {
+        // The user put this end where the body is not clear: what they placed
+        // stands, the leg is its plain path, and the clearance check reports
+        // the conflict (docs/model.md).
+        record.placed_not_clear.push_back(end_not_clear_words(scene, plan, from_name, to_name));
+        section.form = join_form(section.form, "+", plan.plain.form());
+        section.path.append(plan.plain);
+        return true;
+    }
     if (plan.status == PlanStatus::NoPath) {
         record.status = PlanStatus::NoPath;
         record.no_path = no_path_words(scene, planning->obstacles, plan, from_name, to_name);
@@ -422,6 +432,8 @@ RouteResult solve_route(const Scene& scene, const EntryExitPair& pair, const Dum
             VariantPlanning& p = v->planning;
             p.checks += outbound_planning.checks;
             p.via.insert(p.via.end(), outbound_planning.via.begin(), outbound_planning.via.end());
+            p.placed_not_clear.insert(p.placed_not_clear.end(), outbound_planning.placed_not_clear.begin(),
+                                      outbound_planning.placed_not_clear.end());
             if (p.status != PlanStatus::NoPath && outbound_planning.status != PlanStatus::Direct) {
                 p.status = outbound_planning.status;
                 if (!outbound_ok) p.no_path = outbound_planning.no_path;

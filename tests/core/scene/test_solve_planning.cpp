@@ -3,6 +3,8 @@
 // narrower than the body, and the switch that turns planning off.
 #include <doctest/doctest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "clearance_oracle.h"
 #include "haulpath/io/project_file.h"
 #include "haulpath/report/results_csv.h"
@@ -131,7 +133,7 @@ TEST_CASE("avoid_barriers reads true, false and null, and refuses anything else"
     CHECK(parse_project(serialize_project(scene), "p.json", ".").scene.solver.avoid_barriers == std::optional<bool>(false));
 }
 
-TEST_CASE("a point placed far outside the boundary, or on a barrier, is said to be so, not to be near it") {
+TEST_CASE("a point placed far outside the boundary, or on a barrier, is said to be so, and the route keeps its figures") {
     Scene scene = load_project(std::string(HAULPATH_ASSETS_DIR) + "/demo/demo.json").scene;
     REQUIRE(scene.site.boundary);
     // 1,000 km east of the pad: beyond the boundary's east edge by the entry's
@@ -140,28 +142,52 @@ TEST_CASE("a point placed far outside the boundary, or on a barrier, is said to 
     double east_m = -INFINITY;
     for (Vec2 v : *scene.site.boundary) east_m = std::max(east_m, v.x_m);
     const Solution far = solve(scene);
-    const RouteResult& route = far.routes[0];
-    REQUIRE_FALSE(route.error.empty());
+    // What the user placed stands: a finding, not a route with no path.
+    for (const RouteResult& route : far.routes) {
+        if (route.pair != scene.pairs[0].name) continue;
+        CAPTURE(route.dump);
+        CHECK(route.error == "");
+        for (const VariantResult* v : {&route.turntable, &route.reverse}) {
+            CHECK(v->solved());
+            CHECK(v->time_s > 0.0);
+            REQUIRE(v->planning.placed_not_clear.size() == 1);
+            // Its conflict: out of the boundary from the trip's start.
+            REQUIRE_FALSE(v->clearance.conflicts.empty());
+            CHECK(v->clearance.conflicts.front().obstacle == kBoundary);
+            CHECK(v->clearance.conflicts.front().overlapping);
+            CHECK(v->clearance.conflicts.front().along_m == doctest::Approx(0.0).epsilon(1e-9));
+        }
+    }
+    const std::string words = far.routes[0].turntable.planning.placed_not_clear[0];
     const std::string beyond = "the body at " + scene.pairs[0].name + " entry is outside the boundary, ";
-    CHECK(route.turntable.error.find(beyond) != std::string::npos);
-    CHECK(route.turntable.error.find(" m beyond it") != std::string::npos);
-    CHECK(route.turntable.error.find("within") == std::string::npos);
+    REQUIRE(words.rfind(beyond, 0) == 0);
+    CHECK(words.find(" m beyond it") != std::string::npos);
+    CHECK(words.find("within") == std::string::npos);
     // The distance it gives, to the decimal shown: no nearer than the east
     // edge's farthest reach, no farther than the nearest vertex.
-    const std::size_t at = route.turntable.error.find(beyond) + beyond.size();
-    const double said_m = std::stod(route.turntable.error.substr(at));
+    const double said_m = std::stod(words.substr(beyond.size()));
     double vertex_m = INFINITY;
     for (Vec2 v : *scene.site.boundary) vertex_m = std::min(vertex_m, norm(scene.pairs[0].entry.position() - v));
     CHECK(said_m >= 1.0e6 - east_m - 0.05);
     CHECK(said_m <= vertex_m + 0.05);
+    // Said in the table, and in the JSON.
+    CHECK(report_table(far).find("placed where not clear: " + words) != std::string::npos);
+    CHECK(nlohmann::json::parse(report_json(far)).at("routes").at(0).at("turntable").at("planning").at(
+              "placed_not_clear") == nlohmann::json::array({words}));
 
-    // On a barrier: the body overlaps it.
+    // On a barrier: the body overlaps it, and the route's time is its own.
     Scene on = load_project(std::string(HAULPATH_ASSETS_DIR) + "/demo/demo.json").scene;
     Vec2 middle{0.0, 0.0};
     for (Vec2 v : on.barriers[0].vertices) middle = middle + (1.0 / on.barriers[0].vertices.size()) * v;
     on.pairs[0].entry.x_m = middle.x_m;
     on.pairs[0].entry.y_m = middle.y_m;
     const Solution inside = solve(on);
-    CHECK(inside.routes[0].turntable.error.find("the body at " + on.pairs[0].name + " entry overlaps " +
-                                                on.barriers[0].name) != std::string::npos);
+    const RouteResult& route = inside.routes[0];
+    CHECK(route.error == "");
+    REQUIRE(route.turntable.planning.placed_not_clear.size() == 1);
+    CHECK(route.turntable.planning.placed_not_clear[0] ==
+          "the body at " + on.pairs[0].name + " entry overlaps " + on.barriers[0].name);
+    REQUIRE_FALSE(route.turntable.clearance.conflicts.empty());
+    CHECK(route.turntable.clearance.conflicts.front().obstacle == 0);
+    CHECK(route.turntable.clearance.conflicts.front().overlapping);
 }

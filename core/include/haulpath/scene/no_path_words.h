@@ -16,6 +16,12 @@ std::string obstacle_words(const Scene& scene, int obstacle);
 std::string no_path_words(const Scene& scene, const Obstacles& obstacles, const LegPlan& plan,
                           const std::string& from_name, const std::string& to_name);
 
+// A leg whose start or goal the user placed where the body is not clear
+// (`plan` is NoPath with cause StartNotClear or GoalNotClear): "the body at
+// West entry overlaps Crusher", "... is within 1.0 m of South berm".
+std::string end_not_clear_words(const Scene& scene, const LegPlan& plan, const std::string& from_name,
+                                const std::string& to_name);
+
 // No reverse into the dump keeps clear (`candidates_clear` is 0, and
 // `blocked_by` is what the first runs into), or none of those that do is
 // reached clear.

@@ -74,6 +74,10 @@ struct VariantPlanning {
     std::vector<Path> plain;   // the unplanned sections, for comparison
     std::string no_path;       // plain words, e.g. "no clear path from West entry to Front dump: ..."
     bool reverse_point_moved = false;  // the rule's reverse point was not clear; a clear one was chosen
+    // Ends the user placed where the body is not clear, e.g. "the body at
+    // West entry overlaps Crusher": a finding (the variant keeps its figures,
+    // and its conflicts say where), each such leg left as its plain path.
+    std::vector<std::string> placed_not_clear;
     int checks = 0;            // clearance checks the planner spent
 
     int via_count() const { return static_cast<int>(via.size()); }
