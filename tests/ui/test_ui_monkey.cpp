@@ -178,6 +178,8 @@ TEST_CASE("a monkey on the demo, another seed") {
 
 TEST_CASE("a monkey on a generated site of 20 pairs and 10 dumps") {
     const std::string folder = (fs::temp_directory_path() / ("haulpath_monkey_large_" + std::to_string(getpid()))).string();
-    runMonkey(generatedSite(folder, 20, 10), 3, 1500);
+    // Its 200 routes' crossings are found on every solve, so each step costs
+    // what a step on the demo costs fifty times over: fewer steps than there.
+    runMonkey(generatedSite(folder, 20, 10), 3, 800);
     fs::remove_all(folder);
 }

@@ -107,12 +107,8 @@ void drawVariant(ImDrawList* draw, const View& view, const Solution& solution, C
         drawBand(draw, view, r.variant(variant), s);
     }
     const char* suffix = !label_variant ? "" : variant == CrossingVariant::Turntable ? " T" : " R";
-    // Flagged crossings first, so that where marks crowd those are the ones shown.
-    for (const bool flagged : {true, false})
-    for (const RouteCrossing& x : c.crossings) {
-        if (x.flagged != flagged) continue;
-        const ImVec2 at = view.worldToScreen(x.at);
-        if (!view.visible(kMarginPx).contains(at) || !rings.take(at)) continue;
+    const auto mark = [&](const RouteCrossing& x, ImVec2 at) {
+        if (!rings.take(at)) return;
         const ImU32 colour = x.flagged ? colours::kCrossingFlagged : colours::kCrossingAccepted;
         draw->AddCircleFilled(at, kRingPx, IM_COL32(0, 0, 0, 110), 16);
         draw->AddCircle(at, kRingPx, colours::kHalo, 16, 4.0f);
@@ -130,7 +126,21 @@ void drawVariant(ImDrawList* draw, const View& view, const Solution& solution, C
                    r.min.y < label_at.y + size.y;
         });
         if (!on_a_name && labels.take(label_at)) drawLabel(draw, label_at, colour, text);
+    };
+    // Flagged crossings first, so that where marks crowd those are the ones
+    // shown; the others wait for a second pass over those on screen alone.
+    const ScreenBox box = view.visible(kMarginPx);
+    std::vector<std::pair<const RouteCrossing*, ImVec2>> accepted;
+    for (const RouteCrossing& x : c.crossings) {
+        const ImVec2 at = view.worldToScreen(x.at);
+        if (!box.contains(at)) continue;
+        if (x.flagged) {
+            mark(x, at);
+        } else {
+            accepted.emplace_back(&x, at);
+        }
     }
+    for (const auto& [x, at] : accepted) mark(*x, at);
 }
 
 }  // namespace

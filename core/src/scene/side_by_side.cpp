@@ -176,7 +176,11 @@ std::vector<Alongside> alongside_runs(const Trace& a, const Trace& b, double wid
     std::vector<Alongside> runs;
     if (a.empty() || b.empty() || !(width_m > 0.0)) return runs;
     const std::size_t n = a.at.size();
-    std::vector<Nearest> near(n);
+    // Each thread's own, kept from one pair to the next: a site of a
+    // thousand routes has half a million pairs, and this is most of their
+    // allocation.
+    thread_local std::vector<Nearest> near;
+    near.assign(n, Nearest{});
     // Only points within the width of b's extent can be near it: a piece of
     // a's that is not is passed over whole, and of b's pieces only those
     // within the width of the piece's own extent are measured against.
@@ -185,8 +189,7 @@ std::vector<Alongside> alongside_runs(const Trace& a, const Trace& b, double wid
         const TracePiece* piece;
         std::size_t first, last;  // the points of own that may lie within its width
     };
-    std::vector<Nearby> nearby;
-    nearby.reserve(b.pieces.size());
+    thread_local std::vector<Nearby> nearby;
     for (const TracePiece& own : a.pieces) {
         if (!own.extent.meets(b.extent, width_m)) continue;
         const std::size_t from = std::max(measured, static_cast<std::size_t>(own.first_point));
