@@ -7,7 +7,15 @@
 #include <cstdlib>
 #include <string>
 
+#include "haulpath/scene/parallel_for.h"
 #include "project_pipeline.h"
+
+// tools/fuzz.sh runs two processes a core already: a solve's own threads
+// would only contend with them (each solve starting and joining its own).
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+    haulpath::set_worker_threads(1);
+    return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string text(reinterpret_cast<const char*>(data), size);

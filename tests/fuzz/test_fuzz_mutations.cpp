@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "haulpath/scene/parallel_for.h"
 #include "project_pipeline.h"
 
 namespace fs = std::filesystem;
@@ -155,6 +156,9 @@ struct Run {
 };
 
 void feed(Run& run, const std::string& text, long index) {
+    // ctest runs the shards side by side, one a core: a solve's own threads
+    // would only contend with them.
+    haulpath::set_worker_threads(1);
     PipelineOptions options;
     options.html = index % 250 == 0;
     options.sensitivity = index % 1000 == 0;
