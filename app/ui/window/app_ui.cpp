@@ -16,6 +16,7 @@
 #include "files/project_files.h"
 #include "files/recovery.h"
 #include "haulpath/io/image_path.h"
+#include "haulpath/scene/crossings.h"
 #include "menus/menus.h"
 #include "panels/crossing_actions.h"
 #include "panels/help.h"
@@ -178,8 +179,10 @@ bool announceFirstSolve(AppState& state) {
         return false;
     state.first_solve_announced = true;
     char text[160];
-    std::snprintf(text, sizeof text, "Solving %zu routes (%zu pairs \xc3\x97 %zu dumps) and where they cross...",
-                  routes, scene.pairs.size(), scene.dumps.size());
+    // Past the crossings' limit they are not looked for, so not announced.
+    std::snprintf(text, sizeof text, "Solving %zu routes (%zu pairs \xc3\x97 %zu dumps)%s...", routes,
+                  scene.pairs.size(), scene.dumps.size(),
+                  routes <= kCrossingsMaxRoutes ? " and where they cross" : "");
     const ImVec2 display = ImGui::GetIO().DisplaySize;
     const ImVec2 size = ImGui::CalcTextSize(text);
     ImGui::GetForegroundDrawList()->AddText(ImVec2(0.5f * (display.x - size.x), 0.5f * (display.y - size.y)),
