@@ -35,6 +35,7 @@ set(HAULPATH_UI_SOURCES
   ui/canvas/outline_drawing.cpp
   ui/canvas/path_drawing.cpp
   ui/canvas/route_numbers.cpp
+  ui/canvas/screen_cells.cpp
   ui/canvas/site_image.cpp
   ui/canvas/view.cpp
   ui/canvas/history_steps.cpp

@@ -6,6 +6,7 @@
 
 #include "busy_site.h"
 #include "haulpath/io/project_file.h"
+#include "haulpath/scene/deadline.h"
 #include "haulpath/scene/parallel_for.h"
 #include "haulpath/scene/solve.h"
 #include "haulpath/scene/solve_cache.h"
@@ -66,15 +67,30 @@ BENCHMARK(BM_SolveFiguresBusyPad50x20)->Unit(benchmark::kMillisecond)->UseRealTi
 
 // A drag of one dump as the editor solves it (SolveCache): that dump's 50
 // routes again, and the crossings of the pairs they are in.
+// With a deadline (in ms; 0 for none), as the app's frames solve: what the
+// deadline leaves is left pending, as on a drag's frames.
 void BM_DragDumpBusyPad50x20(benchmark::State& state) {
     Scene scene = haulpath::test::busy_site(HAULPATH_DEMO_PROJECT, 50, 20);
     SolveCache cache;
     cache.solve(scene);
+    const double deadline_s = 1e-3 * static_cast<double>(state.range(0));
     double step_m = 0.25;
     for (auto _ : state) {
         scene.dumps[3].pose.x_m += step_m;
         step_m = -step_m;
-        benchmark::DoNotOptimize(cache.solve(scene).annual.cost);
+        const Deadline deadline = Deadline::after_s(deadline_s);
+        benchmark::DoNotOptimize(cache.solve(scene, deadline_s > 0.0 ? &deadline : nullptr).annual.cost);
     }
 }
-BENCHMARK(BM_DragDumpBusyPad50x20)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_DragDumpBusyPad50x20)->Arg(0)->Arg(25)->ArgName("deadline_ms")->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// What an editor's solve costs when nothing changed since the last one: the
+// routes' comparison and the crossings' lists put together again. A frame
+// that goes on with a spread solve pays it before any new work.
+void BM_SolveUnchangedBusyPad50x20(benchmark::State& state) {
+    const Scene scene = haulpath::test::busy_site(HAULPATH_DEMO_PROJECT, 50, 20);
+    SolveCache cache;
+    cache.solve(scene);
+    for (auto _ : state) benchmark::DoNotOptimize(cache.solve(scene).annual.cost);
+}
+BENCHMARK(BM_SolveUnchangedBusyPad50x20)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -45,6 +45,15 @@ static_assert(ui::keys::kDelete == GLFW_KEY_DELETE && ui::keys::kHome == GLFW_KE
 // tables settle over a frame or two.
 constexpr int kSettleFrames = 3;
 
+// What a frame may spend solving: a large site's solve goes on over the
+// frames after it, and the window keeps drawing (Document::setFrameBudget).
+// As long as the rest of the last frame took, within these bounds: half of
+// the time goes to the solve however slow the drawing (a software renderer
+// on a crowded site), so a spread solve is never many times slower than one
+// that holds the window.
+constexpr double kFrameSolveBudgetS = 0.025;
+constexpr double kFrameSolveBudgetMaxS = 0.25;
+
 struct Shell {
     ui::AppState app;
     int events = 0;  // counts GLFW input events, to know when to stop waiting
@@ -106,8 +115,9 @@ void renderFrame(GLFWwindow* window, const haulpath::shell::GlRenderer& renderer
     glfwSwapBuffers(window);
 }
 
-// The scripted drag of --bench-frames: press on the first dump's knob, move it
-// round a circle, release at the end.
+// The scripted drag of --bench-frames, `frame` frames after the project's
+// first whole solve: press on the first dump's knob, move it round a circle,
+// release at the end.
 void scriptBenchInput(const ui::AppState& app, int frame, int frames, ImVec2& press_at) {
     ImGuiIO& io = ImGui::GetIO();
     if (app.doc.scene().dumps.empty()) return;
@@ -123,6 +133,23 @@ void scriptBenchInput(const ui::AppState& app, int frame, int frames, ImVec2& pr
     io.MouseDown[0] = frame < frames - 1;
 }
 
+constexpr std::size_t kStillFrames = 20;
+
+// What --bench-frames measures: how a project opens (its first frame, the
+// frame its routes are all drawn, the frame its crossings are all found),
+// frames with nothing to solve, a dump dragged for N frames, and how long
+// after the release the solve is whole again.
+struct BenchFrames {
+    int frames = 0;             // the drag's
+    double opened_at_s = 0.0;   // the clock's start
+    double first_frame_s = -1.0, routes_drawn_s = -1.0, whole_s = -1.0;
+    int drag_frame = -1;        // frames into the drag; -1 before it
+    std::vector<double> still_ms;         // frames with nothing to solve, before the drag
+    std::vector<double> frame_ms, ui_ms;  // the drag's frames, and drawApp's own share of them
+    int working_frames = 0;     // drag frames that ended with the solve not yet whole
+    double released_s = -1.0, whole_again_s = -1.0;
+};
+
 double percentile(std::vector<double> values, double fraction) {
     std::sort(values.begin(), values.end());
     const auto index = static_cast<std::size_t>(std::lround(fraction * (values.size() - 1)));
@@ -132,6 +159,7 @@ double percentile(std::vector<double> values, double fraction) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    const auto launched = std::chrono::steady_clock::now();
     std::string project_path;
     int bench_frames = 0;
     for (int i = 1; i < argc; ++i) {
@@ -202,23 +230,27 @@ int main(int argc, char** argv) {
     app.textures = haulpath::shell::glTextureUploader();
     app.demo_project_path = haulpath::shell::demoProjectPath();
     app.cli_path = haulpath::shell::cliPath();
-    app.announce_first_solve = bench_frames == 0;
+    app.doc.setFrameBudget(kFrameSolveBudgetS);
     ui::initApp(app, project_path, config_dir);
     if (!app.files.error.empty() && bench_frames > 0) {
         std::fprintf(stderr, "haulpath: %s\n", app.files.error.c_str());
         return 2;
     }
 
-    std::vector<double> frame_ms;
-    std::vector<double> ui_ms;  // drawApp alone, to tell our work from the renderer's
+    BenchFrames bench;
+    bench.frames = bench_frames;
     ImVec2 press_at;
     std::string title;
     int idle_frames = 0;
+    // A bench gives up on a project that never solves whole.
+    constexpr double kBenchGiveUpS = 120.0;
+    const auto since_s = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - launched).count(); };
     for (int frame = 0; !app.quit_confirmed; ++frame) {
-        if (bench_frames > 0 && frame >= bench_frames) break;
+        if (bench_frames > 0 && (bench.drag_frame >= bench_frames + 2 || since_s() > kBenchGiveUpS)) break;
         const auto start = std::chrono::steady_clock::now();
         const int events_before = shell.events;
-        if (bench_frames > 0 || idle_frames < kSettleFrames || ImGui::IsAnyMouseDown() || shell.taps.waiting()) {
+        if (bench_frames > 0 || idle_frames < kSettleFrames || ImGui::IsAnyMouseDown() || shell.taps.waiting() ||
+            app.doc.working()) {
             glfwPollEvents();
         } else {
             // Idle: asleep until an event, or until the recovery copy is due.
@@ -237,12 +269,16 @@ int main(int argc, char** argv) {
         }
 
         ImGui_ImplGlfw_NewFrame();
-        if (bench_frames > 0) scriptBenchInput(app, frame, bench_frames, press_at);
+        const bool dragging = bench.drag_frame >= 0 && bench.drag_frame < bench_frames;
+        if (dragging) scriptBenchInput(app, bench.drag_frame, bench_frames, press_at);
         ImGui::NewFrame();
         const auto ui_start = std::chrono::steady_clock::now();
+        const double solving_before_s = app.doc.solvingSeconds();
         ui::drawApp(app);
         ImGui::EndFrame();
-        ui_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - ui_start).count());
+        const double ui_own_ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - ui_start).count() -
+            1000.0 * (app.doc.solvingSeconds() - solving_before_s);
         renderFrame(window, *renderer);
         if (passDueKeys(window)) idle_frames = 0;
 
@@ -251,17 +287,55 @@ int main(int argc, char** argv) {
             title = new_title;
             glfwSetWindowTitle(window, title.c_str());
         }
-        frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+        const double frame_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const double solve_s = app.doc.solvingSeconds() - solving_before_s;
+        app.doc.setFrameBudget(std::clamp(frame_s - solve_s, kFrameSolveBudgetS, kFrameSolveBudgetMaxS));
+        if (bench_frames == 0) continue;
+        const double now_s = since_s();
+        if (bench.first_frame_s < 0.0) bench.first_frame_s = now_s;
+        if (bench.routes_drawn_s < 0.0 && app.doc.routesPending() == 0 && !app.doc.solution().routes.empty())
+            bench.routes_drawn_s = now_s;
+        if (bench.drag_frame < 0) {
+            if (bench.whole_s < 0.0 && !app.doc.working()) bench.whole_s = now_s;
+            // Still frames once it is whole: what drawing the site costs.
+            if (bench.whole_s >= 0.0 && bench.still_ms.size() < kStillFrames) {
+                bench.still_ms.push_back(
+                    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+                if (bench.still_ms.size() == kStillFrames) bench.drag_frame = 0;
+            }
+            continue;
+        }
+        if (dragging) {
+            bench.frame_ms.push_back(
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+            bench.ui_ms.push_back(ui_own_ms);
+            if (app.doc.working()) ++bench.working_frames;
+            if (++bench.drag_frame == bench_frames) bench.released_s = now_s;
+        } else if (bench.whole_again_s < 0.0 && !app.doc.working()) {
+            bench.whole_again_s = now_s;
+            bench.drag_frame = bench_frames + 2;
+        }
     }
 
     if (bench_frames > 0) {
-        // The first frames build the font texture and settle the tables.
-        const std::size_t skip = std::min<std::size_t>(2, frame_ms.size() - 1);
-        const std::vector<double> measured(frame_ms.begin() + skip, frame_ms.end());
-        const std::vector<double> ui_measured(ui_ms.begin() + skip, ui_ms.end());
-        std::printf("frames %zu  median %.2f ms  p95 %.2f ms  max %.2f ms  (UI alone: median %.2f ms, p95 %.2f ms)\n",
+        std::printf("opened: first frame after %.2f s, every route drawn after %.2f s, whole (crossings too) after %.2f s\n",
+                    bench.first_frame_s, bench.routes_drawn_s, bench.whole_s);
+        if (!bench.still_ms.empty())
+            std::printf("still: frames %zu  median %.2f ms (drawing the site, nothing to solve)\n", bench.still_ms.size(),
+                        percentile(bench.still_ms, 0.5));
+        if (bench.frame_ms.size() < 3) {
+            std::fputs("haulpath: the project was not solved whole in time to drag it\n", stderr);
+            return 1;
+        }
+        // The drag's first frames build the font texture and settle the tables.
+        const std::vector<double> measured(bench.frame_ms.begin() + 2, bench.frame_ms.end());
+        const std::vector<double> ui_measured(bench.ui_ms.begin() + 2, bench.ui_ms.end());
+        std::printf("drag: frames %zu  median %.2f ms  p95 %.2f ms  max %.2f ms  (UI's own, less solving: median %.2f ms, "
+                    "p95 %.2f ms)\n",
                     measured.size(), percentile(measured, 0.5), percentile(measured, 0.95), percentile(measured, 1.0),
                     percentile(ui_measured, 0.5), percentile(ui_measured, 0.95));
+        std::printf("drag frames that ended with the solve not yet whole: %d; whole again %.2f s after the release\n",
+                    bench.working_frames, bench.whole_again_s < 0.0 ? -1.0 : bench.whole_again_s - bench.released_s);
         if (!app.doc.scene().dumps.empty()) {
             std::printf("dump '%s' dragged to x %.1f m, y %.1f m\n", app.doc.scene().dumps[0].name.c_str(),
                         app.doc.scene().dumps[0].pose.x_m, app.doc.scene().dumps[0].pose.y_m);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "canvas/backdrop.h"
+#include "canvas/screen_cells.h"
 #include "widgets/colours.h"
 
 namespace haulpath::ui {
@@ -47,37 +48,6 @@ void drawBand(ImDrawList* draw, const View& view, const VariantResult& v, const 
     flush();
 }
 
-// Screen cells already drawn in, so that marks which would land on one
-// another are drawn once: on a site of a thousand routes, hundreds of
-// thousands of crossings would otherwise bury the paths (and the frame).
-// A grid over `box`; a point outside it counts as taken (it is not drawn).
-class Occupied {
-public:
-    Occupied(const ScreenBox& box, float cell_px)
-        : box_(box), cell_px_(cell_px),
-          columns_(cells(box.x1_px - box.x0_px)), rows_(cells(box.y1_px - box.y0_px)),
-          taken_(columns_ * rows_, 0) {}
-    // True, and the cell taken, when the cell of `at` was free.
-    bool take(ImVec2 at) {
-        if (!box_.contains(at)) return false;
-        const std::size_t cx = std::min(columns_ - 1, static_cast<std::size_t>((at.x - box_.x0_px) / cell_px_));
-        const std::size_t cy = std::min(rows_ - 1, static_cast<std::size_t>((at.y - box_.y0_px) / cell_px_));
-        char& cell = taken_[cy * columns_ + cx];
-        if (cell) return false;
-        cell = 1;
-        return true;
-    }
-
-private:
-    std::size_t cells(double extent_px) const {
-        return static_cast<std::size_t>(std::clamp(std::ceil(extent_px / cell_px_), 1.0, 100000.0));
-    }
-    ScreenBox box_;
-    float cell_px_;
-    std::size_t columns_, rows_;
-    std::vector<char> taken_;
-};
-
 // The bands already drawn, by the screen cells of their two ends.
 class DrawnBands {
 public:
@@ -97,10 +67,20 @@ private:
     std::unordered_set<std::uint64_t> seen_;
 };
 
-void drawVariant(ImDrawList* draw, const View& view, const Solution& solution, CrossingVariant variant, bool label_variant,
-                 Occupied& rings, Occupied& labels, DrawnBands& bands, const std::vector<WidgetRect>& names) {
+// Whether a variant's marks are too many to draw them all: then only the
+// selected route's are drawn.
+bool crowded(const RouteCrossings& c) { return c.crossings.size() + c.shared.size() > kMarksDrawnAll; }
+
+// Draws the variant's marks, or the selected route's alone when crowded;
+// true when some were left out so.
+bool drawVariant(ImDrawList* draw, const View& view, const Solution& solution, CrossingVariant variant, bool label_variant,
+                 int selected_route, ScreenCells& rings, ScreenCells& labels, DrawnBands& bands,
+                 const std::vector<WidgetRect>& names) {
     const RouteCrossings& c = solution.crossings(variant);
+    const bool only_selected = crowded(c);
+    const auto shown = [&](int a, int b) { return !only_selected || a == selected_route || b == selected_route; };
     for (const SharedStretch& s : c.shared) {
+        if (!shown(s.route_a, s.route_b)) continue;
         // A band between the same two places as one drawn already adds nothing.
         if (!bands.take(view.worldToScreen(s.from), view.worldToScreen(s.to))) continue;
         const RouteResult& r = solution.routes[s.route_a];
@@ -132,6 +112,7 @@ void drawVariant(ImDrawList* draw, const View& view, const Solution& solution, C
     const ScreenBox box = view.visible(kMarginPx);
     std::vector<std::pair<const RouteCrossing*, ImVec2>> accepted;
     for (const RouteCrossing& x : c.crossings) {
+        if (!shown(x.route_a, x.route_b)) continue;
         const ImVec2 at = view.worldToScreen(x.at);
         if (!box.contains(at)) continue;
         if (x.flagged) {
@@ -141,21 +122,35 @@ void drawVariant(ImDrawList* draw, const View& view, const Solution& solution, C
         }
     }
     for (const auto& [x, at] : accepted) mark(*x, at);
+    return only_selected;
 }
 
 }  // namespace
 
-void drawCrossings(ImDrawList* draw, const View& view, const Solution& solution, VariantShown shown,
-                   const std::vector<WidgetRect>& names) {
+bool drawCrossings(ImDrawList* draw, const View& view, const Solution& solution, VariantShown shown,
+                   int selected_route, const std::vector<WidgetRect>& names) {
     const bool both = shown == VariantShown::Both;
     // A ring's cell is about its width; a label's about its own size.
     const ScreenBox box = view.visible(kMarginPx);
-    Occupied rings(box, kRingPx * 1.5f), labels(box, kLabelCellPx);
+    ScreenCells rings(box, kRingPx * 1.5f), labels(box, kLabelCellPx);
     DrawnBands bands(kBandCellPx);
+    bool left_out = false;
     if (shown != VariantShown::Reverse)
-        drawVariant(draw, view, solution, CrossingVariant::Turntable, both, rings, labels, bands, names);
+        left_out |= drawVariant(draw, view, solution, CrossingVariant::Turntable, both, selected_route, rings, labels,
+                                bands, names);
     if (shown != VariantShown::Turntable)
-        drawVariant(draw, view, solution, CrossingVariant::Reverse, both, rings, labels, bands, names);
+        left_out |= drawVariant(draw, view, solution, CrossingVariant::Reverse, both, selected_route, rings, labels,
+                                bands, names);
+    return left_out;
+}
+
+void drawCrowdedNote(ImDrawList* draw, const View& view) {
+    const char* text = "Too many crossings to mark them all: those of the selected route are marked";
+    const ImVec2 size = ImGui::CalcTextSize(text);
+    const ImVec2 at(view.origin().x + 16.0f, view.origin().y + view.size().y - 110.0f - size.y);
+    draw->AddRectFilled(ImVec2(at.x - 6.0f, at.y - 4.0f), ImVec2(at.x + size.x + 6.0f, at.y + size.y + 4.0f),
+                        colours::kPanelShade, 4.0f);
+    draw->AddText(at, colours::kTextDim, text);
 }
 
 }  // namespace haulpath::ui

@@ -5,6 +5,7 @@
 // label says which.
 #include <imgui.h>
 
+#include <cstddef>
 #include <vector>
 
 #include "haulpath/scene/solution.h"
@@ -14,9 +15,20 @@
 
 namespace haulpath::ui {
 
-// `names`: the points' names placed on the canvas this frame, which a
-// crossing's angle is not written over.
-void drawCrossings(ImDrawList* draw, const View& view, const Solution& solution, VariantShown shown,
-                   const std::vector<WidgetRect>& names = {});
+// A variant with more marks than this (crossings and shared stretches) has
+// only the selected route's drawn: past it they hide the paths, and no one
+// reads them one by one (the results list them all).
+constexpr std::size_t kMarksDrawnAll = 2000;
+
+// `selected_route`: an index into the solution's routes, or -1. `names`: the
+// points' names placed on the canvas this frame, which a crossing's angle is
+// not written over. True when a variant was crowded, so that only the
+// selected route's marks were drawn.
+bool drawCrossings(ImDrawList* draw, const View& view, const Solution& solution, VariantShown shown,
+                   int selected_route = -1, const std::vector<WidgetRect>& names = {});
+
+// Says, at the canvas's foot above the scale bar, that the crossings are
+// marked for the selected route alone.
+void drawCrowdedNote(ImDrawList* draw, const View& view);
 
 }  // namespace haulpath::ui

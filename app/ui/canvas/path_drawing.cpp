@@ -320,7 +320,7 @@ Nearest nearestOnPath(const Path& path, Vec2 point) {
 void drawVariant(ImDrawList* draw, const View& view, const VariantResult& variant, bool reverse_variant,
                  bool skip_outbound, Dash forward_dash, const RouteDrawStyle& style, int route_index,
                  ImVec2 cursor_px, PathHit& hit) {
-    const float thickness = style.selected ? 4.0f : 2.6f;
+    const float thickness = style.selected ? 4.0f : style.thin ? 1.5f : 2.6f;
     const ImU32 colour = style.dimmed ? (style.colour & 0x00FFFFFFu) | (150u << 24) : style.colour;
     const Box box = visibleBox(view, kClipMarginPx);
     const Vec2 cursor_m = view.screenToWorld(cursor_px);
@@ -338,9 +338,11 @@ void drawVariant(ImDrawList* draw, const View& view, const VariantResult& varian
             hit.along_m = nearest.along_m;
             hit.pose = nearest.pose;
         }
-        const Dash dash = section.gear == Gear::Reverse ? kReverseDots : forward_dash;
+        // A thin line is solid: a thousand routes' dashes would be most of
+        // what is drawn, and the selected route keeps them.
+        const Dash dash = style.thin ? kSolid : section.gear == Gear::Reverse ? kReverseDots : forward_dash;
         for (const Run& run : visibleRuns(view, section.path, box)) {
-            strokeDashed(draw, run, colours::kHalo, thickness + 2.5f, dash);
+            if (!style.thin) strokeDashed(draw, run, colours::kHalo, thickness + 2.5f, dash);
             strokeDashed(draw, run, colour, thickness, dash);
             if (style.arrows) drawArrows(draw, run, colour);
         }

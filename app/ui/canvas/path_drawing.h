@@ -33,6 +33,9 @@ struct RouteDrawStyle {
     bool selected = false;
     bool dimmed = false;  // another route is selected
     bool arrows = true;
+    // One of many routes (a crowded site): a thin line with no halo, so that
+    // the paths of a thousand routes stay readable, and quick to draw.
+    bool thin = false;
 };
 
 void drawRoute(ImDrawList* draw, const View& view, const RouteResult& route, int route_index,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "canvas/screen_cells.h"
 #include "haulpath/report/route_tags.h"
 #include "widgets/colours.h"
 
@@ -12,6 +13,8 @@ namespace {
 
 // Text on a palette colour: dark reads on every one of them.
 constexpr ImU32 kNumberText = IM_COL32(16, 18, 24, 255);
+// About a three-digit disc across.
+constexpr float kNumberCellPx = 24.0f;
 
 }  // namespace
 
@@ -37,8 +40,11 @@ void drawRouteNumber(ImDrawList* draw, ImVec2 centre, ImU32 colour, int number) 
 }
 
 void drawRouteNumbers(ImDrawList* draw, const View& view, const Solution& solution,
-                      const std::vector<int>& colour_of_route, VariantShown shown) {
-    for (std::size_t r = 0; r < solution.routes.size(); ++r) {
+                      const std::vector<int>& colour_of_route, VariantShown shown, int selected_route) {
+    // A disc whose cell is taken would cover one drawn already: the selected
+    // route's go first, so that it always has its own.
+    ScreenCells cells(view.visible(20.0), kNumberCellPx);
+    const auto draw_route = [&](std::size_t r) {
         const RouteResult& route = solution.routes[r];
         const int number = static_cast<int>(r) + 1;
         const ImU32 colour = colours::route(colour_of_route[r]);
@@ -48,9 +54,13 @@ void drawRouteNumbers(ImDrawList* draw, const View& view, const Solution& soluti
             const std::optional<Pose> at = route_tag_pose(*variant);
             if (!at) continue;
             const ImVec2 p = view.worldToScreen(at->position());
-            if (view.visible(20.0).contains(p)) drawRouteNumber(draw, p, colour, number);
+            if (cells.take(p) || static_cast<int>(r) == selected_route) drawRouteNumber(draw, p, colour, number);
         }
-    }
+    };
+    if (selected_route >= 0 && static_cast<std::size_t>(selected_route) < solution.routes.size())
+        draw_route(static_cast<std::size_t>(selected_route));
+    for (std::size_t r = 0; r < solution.routes.size(); ++r)
+        if (static_cast<int>(r) != selected_route) draw_route(r);
 }
 
 }  // namespace haulpath::ui

@@ -21,8 +21,10 @@ void drawRouteNumber(ImDrawList* draw, ImVec2 centre, ImU32 colour, int number);
 // The disc's radius for `number`, so that rows can make room for it.
 float routeNumberRadiusPx(int number);
 
-// Every route's number on each of its variants shown that is on screen.
+// Every route's number on each of its variants shown that is on screen,
+// but for those that would cover one drawn before them; the selected route's
+// (an index into the solution's routes, or -1) are drawn first, and always.
 void drawRouteNumbers(ImDrawList* draw, const View& view, const Solution& solution,
-                      const std::vector<int>& colour_of_route, VariantShown shown);
+                      const std::vector<int>& colour_of_route, VariantShown shown, int selected_route = -1);
 
 }  // namespace haulpath::ui

@@ -1,5 +1,7 @@
 #include "document/document.h"
 
+#include <algorithm>
+#include <chrono>
 #include <utility>
 
 namespace haulpath::ui {
@@ -38,12 +40,32 @@ bool sameParts(const Scene& a, const Scene& b, PartMask parts) {
 
 Document::Document() { reset(Scene{}); }
 
+void Document::solveNow(const Deadline* deadline) {
+    const auto start = std::chrono::steady_clock::now();
+    solution_ = &cache_.solve(scene_, deadline);
+    routes_solved_ += cache_.last_solved_count();
+    stale_ = false;
+    solving_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 const Solution& Document::solution() {
-    if (stale_ || !solution_) {
-        solution_ = &cache_.solve(scene_);
-        routes_solved_ += cache_.last_solved_count();
-        stale_ = false;
+    // A frame goes on with a spread solve once, at its first read; an edit
+    // later in the frame is solved within what is left of its budget.
+    const bool go_on = cache_.pending() && !frame_deadline_;
+    if (stale_ || !solution_ || go_on) {
+        // A frame with an edit, or in a drag (an item held), solves what the
+        // edit moved and leaves the rest for frames after the drag: the next
+        // step of the drag would undo it.
+        const bool editing = (stale_ && solution_) || item_held_;
+        const double budget_s = editing ? std::min(frame_budget_s_, kEditFrameBudgetS) : frame_budget_s_;
+        if (frame_budget_s_ > 0.0 && !frame_deadline_) frame_deadline_ = Deadline::after_s(budget_s);
+        solveNow(frame_deadline_ ? &*frame_deadline_ : nullptr);
     }
+    return *solution_;
+}
+
+const Solution& Document::completeSolution() {
+    if (stale_ || !solution_ || cache_.pending()) solveNow(nullptr);
     return *solution_;
 }
 
@@ -86,6 +108,8 @@ void Document::closeStep() {
 }
 
 void Document::endFrame(unsigned active_item) {
+    frame_deadline_.reset();
+    item_held_ = active_item != 0;
     if (!open_) return;
     if (!open_item_) open_item_ = active_item;
     if (active_item == 0 || active_item != *open_item_) closeStep();

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "haulpath/scene/deadline.h"
 #include "haulpath/scene/scene.h"
 #include "haulpath/scene/solution.h"
 #include "haulpath/scene/solve_cache.h"
@@ -38,7 +39,25 @@ public:
 
     const Scene& scene() const { return scene_; }
     // The solution of scene(), solved now if an edit came since the last read.
+    // With a frame budget, a large site's solve is spread over frames (the
+    // reads of one frame spend about the budget between them), and until it
+    // is done the solution has no routes, or not all its crossings: working()
+    // says so, and the progress counts below say how far it is.
     const Solution& solution();
+    // The whole solution of scene(), however long it takes: for what is
+    // written out, which never holds a part of an answer.
+    const Solution& completeSolution();
+
+    // The time a frame's reads of the solution may spend solving, in seconds;
+    // 0 (the default) for none: every read gives the whole solution.
+    void setFrameBudget(double seconds) { frame_budget_s_ = seconds > 0.0 ? seconds : 0.0; }
+    // Whether the solution is not yet whole: the next frame goes on with it.
+    bool working() const { return cache_.pending() || (frame_budget_s_ > 0.0 && (stale_ || !solution_)); }
+    // How far a spread solve has got: the routes still to solve, of how many,
+    // and the pairs of routes whose crossings are still to find.
+    std::size_t routesPending() const { return cache_.routes_pending(); }
+    std::size_t routesTotal() const { return cache_.routes_total(); }
+    std::size_t crossingPairsPending() const { return cache_.crossing_pairs_pending(); }
 
     // Applies `change` to the scene. `parts` must name every part it may touch:
     // only those are kept for undo.
@@ -96,8 +115,10 @@ public:
     // scene, or a change every route depends on).
     bool solvingAfresh() const { return !solution_; }
 
-    // Routes solved since the document was made (for tests and benchmarks).
+    // Routes solved since the document was made, and the time spent solving
+    // (for tests and benchmarks).
     std::size_t routesSolved() const { return routes_solved_; }
+    double solvingSeconds() const { return solving_s_; }
 
     std::string path;  // the project file; empty: untitled
 
@@ -114,6 +135,7 @@ private:
         stale_ = true;
         ++revision_;
     }
+    void solveNow(const Deadline* deadline);
     void capture(PartMask parts);
     void closeStep();
     void restore(const Scene& from, PartMask parts);
@@ -122,8 +144,12 @@ private:
     SolveCache cache_;
     const Solution* solution_ = nullptr;
     bool stale_ = true;
+    double frame_budget_s_ = 0.0;
+    std::optional<Deadline> frame_deadline_;  // this frame's, from its first read
+    bool item_held_ = false;                  // at the last frame's end (a drag goes on)
     std::uint64_t revision_ = 0;
     std::size_t routes_solved_ = 0;
+    double solving_s_ = 0.0;
 
     std::vector<Step> undo_;
     std::vector<Step> redo_;
@@ -136,6 +162,9 @@ private:
     std::uint64_t next_id_ = 0;
     std::uint64_t saved_id_ = 0;
 };
+
+// The most a frame with an edit spends solving, whatever the frame budget.
+constexpr double kEditFrameBudgetS = 0.025;
 
 // Bounds the history a long session keeps.
 constexpr std::size_t kMaxUndoSteps = 1000;

@@ -28,7 +28,7 @@ ReportImage siteImage(const AppState& state) {
 
 std::string exportText(AppState& state, BrowsePurpose purpose) {
     const Scene& scene = state.doc.scene();
-    const Solution& solution = state.doc.solution();
+    const Solution& solution = state.doc.completeSolution();
     switch (purpose) {
         case BrowsePurpose::ExportCsv: return report_csv(solution);
         case BrowsePurpose::ExportJson: return report_json(solution);

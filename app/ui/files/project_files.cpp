@@ -22,7 +22,7 @@ void adoptScene(AppState& state, Scene scene, const std::string& path) {
     state.ui.selection = Selection{};
     // The first route, as the solution lists them (pairs in order, dumps in
     // order within each), named without solving: a large site's first solve
-    // waits for the window's first frame (announceFirstSolve).
+    // is spread over the window's first frames.
     const Scene& now = state.doc.scene();
     state.ui.selected_route = now.pairs.empty() || now.dumps.empty() ? RouteKey{}
                                                                      : RouteKey{now.pairs[0].name, now.dumps[0].name};

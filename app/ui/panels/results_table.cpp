@@ -100,6 +100,11 @@ void clearanceCell(const VariantClearance& c) {
 void crossingsCell(const Solution& solution, CrossingVariant variant, int route) {
     const RouteCrossings& c = solution.crossings(variant);
     if (route >= static_cast<int>(c.per_route.size())) return;
+    if (!c.complete()) {
+        // Counts of a part of the pairs would read as the route's.
+        ImGui::TextDisabled("...");
+        return;
+    }
     if (c.per_route_flagged[route] > 0) {
         ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%d", c.per_route[route]);
     } else {
@@ -122,6 +127,14 @@ void crossingsLine(AppState& state) {
     if (solution.routes.size() < 2) return;
     std::string line = "Crossings";
     bool alarm = false;
+    if (!solution.turntable_crossings.complete() && solution.turntable_crossings.found()) {
+        ImGui::TextDisabled("Crossings: still being found, %zu pairs of routes to go", state.doc.crossingPairsPending());
+        return;
+    }
+    if (!solution.reverse_crossings.complete() && solution.reverse_crossings.found()) {
+        ImGui::TextDisabled("Crossings: still being found, %zu pairs of routes to go", state.doc.crossingPairsPending());
+        return;
+    }
     for (const CrossingVariant variant : {CrossingVariant::Turntable, CrossingVariant::Reverse}) {
         const RouteCrossings& c = solution.crossings(variant);
         if (!c.found()) {
@@ -160,11 +173,23 @@ void crossingsLine(AppState& state) {
     }
     if (!ImGui::IsItemHovered()) return;
     ImGui::BeginTooltip();
+    // A tooltip of a few screens at most: the CLI and the reports list them all.
+    constexpr std::size_t kLinesShown = 40;
     for (const CrossingVariant variant : {CrossingVariant::Turntable, CrossingVariant::Reverse}) {
         const RouteCrossings& c = solution.crossings(variant);
         ImGui::TextDisabled("%s:", crossing_variant_words(variant));
-        for (const RouteCrossing& x : c.crossings) ImGui::BulletText("%s", crossing_line(solution, variant, x).c_str());
-        for (const SharedStretch& s : c.shared) ImGui::BulletText("%s", shared_line(solution, variant, s).c_str());
+        std::size_t shown = 0;
+        for (const RouteCrossing& x : c.crossings) {
+            if (shown++ == kLinesShown) break;
+            ImGui::BulletText("%s", crossing_line(solution, variant, x).c_str());
+        }
+        for (const SharedStretch& s : c.shared) {
+            if (shown++ >= kLinesShown) break;
+            ImGui::BulletText("%s", shared_line(solution, variant, s).c_str());
+        }
+        const std::size_t all = c.crossings.size() + c.shared.size();
+        if (all > kLinesShown)
+            ImGui::TextDisabled("... and %zu more (File > Export lists them all)", all - kLinesShown);
     }
     ImGui::EndTooltip();
 }
@@ -177,6 +202,13 @@ constexpr float kFigureColumnW = 78.0f;
 
 void drawResultsTable(AppState& state) {
     const Solution& solution = state.doc.solution();
+    if (state.doc.routesPending() > 0) {
+        // No figures until every route has them: a part of the routes would
+        // give a part of the year's saving.
+        ImGui::TextDisabled("Solving %zu routes: %zu solved so far; the figures follow when all are.",
+                            state.doc.routesTotal(), state.doc.routesTotal() - state.doc.routesPending());
+        return;
+    }
     const std::vector<int> colour_of_route = routeColourIndices(state.ui.route_colours, solution);
     const bool numbers = routeNumbersShown(state.ui.show_route_numbers, colour_of_route);
     const AnnualSaving& annual = solution.annual;
@@ -260,7 +292,14 @@ void drawResultsTable(AppState& state) {
     }
     ImGui::TableHeadersRow();
 
-    for (int r : sortedOrder(solution, ImGui::TableGetSortSpecs())) {
+    // Only the rows in view are drawn: a site of a thousand routes has a
+    // thousand rows, every one a line high.
+    const std::vector<int> order = sortedOrder(solution, ImGui::TableGetSortSpecs());
+    ImGuiListClipper clipper;
+    clipper.Begin(static_cast<int>(order.size()));
+    while (clipper.Step())
+    for (int row = clipper.DisplayStart; row < clipper.DisplayEnd; ++row) {
+        const int r = order[static_cast<std::size_t>(row)];
         const RouteResult& route = solution.routes[r];
         const RouteKey key{route.pair, route.dump};
         const bool selected = state.ui.selected_route == key;

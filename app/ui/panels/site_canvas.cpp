@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "canvas/backdrop.h"
+#include "canvas/crowded.h"
 #include "canvas/tools/calibration_tools.h"
 #include "widgets/colours.h"
 #include "canvas/conflict_markers.h"
@@ -161,6 +162,7 @@ void drawRouteHandles(AppState& state, bool interactive) {
         bool pinned;
     };
     std::vector<Knob> knobs;
+    const bool few = !crowded(solution);
     for (std::size_t r = 0; r < solution.routes.size(); ++r) {
         const RouteResult& result = solution.routes[r];
         if (!result.reverse.solved()) continue;
@@ -191,7 +193,7 @@ void drawRouteHandles(AppState& state, bool interactive) {
             }
         }
 
-        if (showsReverse(ui.variant)) {
+        if (showsReverse(ui.variant) && (few || knob.pinned || key == ui.selected_route)) {
             HandleStyle style;
             style.fill = knob.colour;
             style.shape = HandleShape::Diamond;
@@ -501,8 +503,12 @@ void drawCanvas(AppState& state, const CanvasOptions& options) {
     PathHit hit;
     // Off-screen the cursor is nowhere, so no path is picked.
     const ImVec2 cursor = options.interactive ? ImGui::GetIO().MousePos : ImVec2(-1e9f, -1e9f);
-    // The selected route last, so it lies on top.
+    // The selected route last, so it lies on top. Thin lines are drawn
+    // without anti-aliasing: they are a quarter of the vertices.
+    const ImDrawListFlags draw_flags = draw->Flags;
     for (int pass = 0; pass < 2; ++pass) {
+        if (pass == 0 && crowded(solution)) draw->Flags &= ~ImDrawListFlags_AntiAliasedLines;
+        if (pass == 1) draw->Flags = draw_flags;
         for (std::size_t r = 0; r < solution.routes.size(); ++r) {
             const bool selected = static_cast<int>(r) == selected_route;
             if (selected != (pass == 1)) continue;
@@ -510,14 +516,17 @@ void drawCanvas(AppState& state, const CanvasOptions& options) {
             style.colour = colours::route(colour_of_route[r]);
             style.selected = selected;
             style.dimmed = selected_route >= 0 && !selected;
-            style.arrows = ui.show_arrows;
+            // On a crowded site the others are thin lines, with arrows on the
+            // selected route alone.
+            style.thin = !selected && crowded(solution);
+            style.arrows = ui.show_arrows && !style.thin;
             drawRoute(draw, ui.view, solution.routes[r], static_cast<int>(r), ui.variant, style, cursor, hit);
         }
     }
     drawConflicts(draw, ui.view, scene, solution, ui.variant);
-    drawCrossings(draw, ui.view, solution, ui.variant, ui.labels_placed);
+    const bool crossings_crowded = drawCrossings(draw, ui.view, solution, ui.variant, selected_route, ui.labels_placed);
     const bool numbers = routeNumbersShown(ui.show_route_numbers, colour_of_route);
-    if (numbers) drawRouteNumbers(draw, ui.view, solution, colour_of_route, ui.variant);
+    if (numbers) drawRouteNumbers(draw, ui.view, solution, colour_of_route, ui.variant, selected_route);
 
     bool background_hovered = false, background_active = false;
     if (options.interactive) {
@@ -532,6 +541,7 @@ void drawCanvas(AppState& state, const CanvasOptions& options) {
     draw->ChannelsSetCurrent(kOver);
     drawLegend(draw, ui.view, solution, colour_of_route, ui.variant, numbers);
     drawScaleBar(draw, ui.view);
+    if (crossings_crowded) drawCrowdedNote(draw, ui.view);
     if (options.interactive) drawSetScale(draw, state.doc, state.ui, state.ui.scale_tool);
     if (options.interactive) drawFrameTool(draw, state.ui, state.ui.frame_tool);
     if (options.interactive) drawOutlineTool(draw, state.ui, state.ui.outline_tool);

@@ -29,11 +29,6 @@ struct AppState {
     std::string browser_opener = "/usr/bin/xdg-open";  // opens a page for File > Print report
     std::vector<std::string> dropped_paths;  // files dropped on the window, handled next frame
     bool quit_confirmed = false;    // the user quit (and answered any prompt): the shell may exit
-    // A window shows a frame saying what is being solved before a project's
-    // first solve, when that takes a while (a site of hundreds of routes),
-    // rather than staying black; an image drawn off-screen waits for it.
-    bool announce_first_solve = false;
-    bool first_solve_announced = false;
 };
 
 }  // namespace haulpath::ui

@@ -164,36 +164,33 @@ void releaseTextures(AppState& state) {
 
 namespace {
 
-// Routes from which a first solve is announced: below this, it takes no
-// longer than a frame or two.
-constexpr std::size_t kAnnouncedRoutes = 200;
-
-// A frame of its own, saying what is being solved, before a first solve that
-// takes a while: the next frame solves, and shows the result.
-bool announceFirstSolve(AppState& state) {
-    const Scene& scene = state.doc.scene();
-    const std::size_t routes = scene.pairs.size() * scene.dumps.size();
-    if (!state.doc.solvingAfresh()) state.first_solve_announced = false;
-    if (!state.announce_first_solve || state.first_solve_announced || !state.doc.solvingAfresh() ||
-        routes < kAnnouncedRoutes)
-        return false;
-    state.first_solve_announced = true;
+// What a spread solve has still to do, over the canvas's top, while the
+// window goes on drawing: the routes, then the crossings.
+void drawSolveProgress(AppState& state) {
+    Document& doc = state.doc;
+    if (!doc.working()) return;
     char text[160];
-    // Past the crossings' limit they are not looked for, so not announced.
-    std::snprintf(text, sizeof text, "Solving %zu routes (%zu pairs \xc3\x97 %zu dumps)%s...", routes,
-                  scene.pairs.size(), scene.dumps.size(),
-                  routes <= kCrossingsMaxRoutes ? " and where they cross" : "");
+    if (doc.routesPending() > 0) {
+        std::snprintf(text, sizeof text, "Solving %zu routes: %zu solved so far...", doc.routesTotal(),
+                      doc.routesTotal() - doc.routesPending());
+    } else if (doc.crossingPairsPending() > 0) {
+        std::snprintf(text, sizeof text, "Finding where routes cross: %zu pairs of routes to go...",
+                      doc.crossingPairsPending());
+    } else {
+        return;
+    }
     const ImVec2 display = ImGui::GetIO().DisplaySize;
     const ImVec2 size = ImGui::CalcTextSize(text);
-    ImGui::GetForegroundDrawList()->AddText(ImVec2(0.5f * (display.x - size.x), 0.5f * (display.y - size.y)),
-                                            IM_COL32(230, 230, 230, 255), text);
-    return true;
+    const ImVec2 at(0.5f * (display.x - size.x), ImGui::GetFrameHeight() + 48.0f);
+    ImDrawList* draw = ImGui::GetForegroundDrawList();
+    draw->AddRectFilled(ImVec2(at.x - 10.0f, at.y - 6.0f), ImVec2(at.x + size.x + 10.0f, at.y + size.y + 6.0f),
+                        IM_COL32(30, 30, 34, 230), 4.0f);
+    draw->AddText(at, IM_COL32(235, 235, 235, 255), text);
 }
 
 }  // namespace
 
 void drawApp(AppState& state) {
-    if (announceFirstSolve(state)) return;
     handleDroppedFiles(state);
     syncSiteImage(state.site_image, resolve_image_path(state.doc.scene().site.image, project_directory(state.doc.path)),
                   state.textures);
@@ -282,6 +279,7 @@ void drawApp(AppState& state) {
     drawHelpWindows(state);
     drawFileDialogs(state);
     drawRecoveryOffer(state);
+    drawSolveProgress(state);
 
     state.doc.endFrame(ImGui::GetActiveID());
     updateRecovery(state, ImGui::GetTime());

@@ -1,6 +1,7 @@
 #include "haulpath/scene/crossings.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -266,7 +267,8 @@ struct RouteKey {
     }
 };
 
-RouteKey key_of(const Scene& scene, const RouteResult& route, CrossingVariant variant) {
+// The key's points, and whether the variant is solved, without its paths.
+RouteKey places_of(const Scene& scene, const RouteResult& route, CrossingVariant variant) {
     RouteKey key;
     for (const EntryExitPair& p : scene.pairs)
         if (p.name == route.pair) {
@@ -279,10 +281,22 @@ RouteKey key_of(const Scene& scene, const RouteResult& route, CrossingVariant va
             key.dump_at = d.pose.position();
             break;
         }
-    const VariantResult& v = route.variant(variant);
-    key.solved = v.solved();
-    if (key.solved) key.sections = v.sections;
+    key.solved = route.variant(variant).solved();
     return key;
+}
+
+RouteKey key_of(const Scene& scene, const RouteResult& route, CrossingVariant variant) {
+    RouteKey key = places_of(scene, route, variant);
+    if (key.solved) key.sections = route.variant(variant).sections;
+    return key;
+}
+
+// Whether `route` is still what `key` was made from (key_of's, compared
+// without copying its paths).
+bool still(const RouteKey& key, const Scene& scene, const RouteResult& route, CrossingVariant variant) {
+    const RouteKey now = places_of(scene, route, variant);
+    return now.solved == key.solved && same_point(now.entry, key.entry) && same_point(now.exit, key.exit) &&
+           same_point(now.dump_at, key.dump_at) && (!now.solved || same_paths(key.sections, route.variant(variant).sections));
 }
 
 }  // namespace crossing_parts
@@ -298,11 +312,19 @@ struct CrossingMemo::State {
     std::vector<RouteKey> keys;
     std::vector<Trip> trips;
     std::vector<Row> rows;
+    // Each row's pairs (i, j), by j, not yet looked at: a deadline came first.
+    std::vector<std::vector<std::size_t>> pending;
     std::size_t looked_at = 0;
-    // The lists of the solution before, emptied, so that a large site's
-    // lists are written into memory already in use rather than new pages
-    // on every solve of a drag.
+    std::size_t pending_count = 0;
+    // Pairs looked at since the lists were last put together: their findings
+    // are in the rows, not yet in the lists.
+    std::size_t unlisted = 0;
+    // The lists of the solution before (recycle): put together again in the
+    // same memory, so that a large site's lists do not fault in new pages on
+    // every solve of a drag; or handed back whole when nothing they list has
+    // changed.
     RouteCrossings spare;
+    bool spare_is_last = false;
 };
 
 CrossingMemo::CrossingMemo() : state_(std::make_unique<State>()) {}
@@ -311,95 +333,29 @@ CrossingMemo::CrossingMemo(CrossingMemo&&) noexcept = default;
 CrossingMemo& CrossingMemo::operator=(CrossingMemo&&) noexcept = default;
 void CrossingMemo::clear() { *state_ = State{}; }
 std::size_t CrossingMemo::last_pairs_looked_at() const { return state_->looked_at; }
-void CrossingMemo::recycle(RouteCrossings&& old) { state_->spare = std::move(old); }
+std::size_t CrossingMemo::pairs_pending() const { return state_->pending_count; }
+void CrossingMemo::recycle(RouteCrossings&& old) {
+    state_->spare = std::move(old);
+    state_->spare_is_last = true;
+}
 
-RouteCrossings route_crossings(const Scene& scene, const Solution& solution, CrossingVariant variant,
-                               CrossingMemo* memo) {
-    RouteCrossings out;
-    if (memo) {
-        RouteCrossings& spare = memo->state().spare;
-        out.crossings = std::move(spare.crossings);
-        out.shared = std::move(spare.shared);
-        out.crossings.clear();
-        out.shared.clear();
-        spare = RouteCrossings{};
-    }
-    const std::size_t n = solution.routes.size();
-    out.min_angle_deg = scene.solver.min_crossing_angle_deg;
-    if (n > kCrossingsMaxRoutes) {
-        if (memo) memo->clear();
-        out.not_found = "not looked for: " + std::to_string(n) + " routes, more than the " +
-                        std::to_string(kCrossingsMaxRoutes) + " whose crossings are found";
-        return out;
-    }
-    out.per_route.assign(n, 0);
-    out.per_route_flagged.assign(n, 0);
-    out.per_route_shared.assign(n, 0);
-    const CrossingRules rules{scene.truck.body_width_m, scene.truck.body_length_m, scene.solver.min_crossing_angle_deg};
-    CrossingMemo::State local;
-    CrossingMemo::State& was = memo ? memo->state() : local;
+namespace {
 
-    // What the last call found holds for the same routes in the same order
-    // and under the same rules; then a route whose key is unchanged keeps
-    // its trip, and a pair of two such routes its findings.
-    std::vector<std::pair<std::string, std::string>> names(n);
-    for (std::size_t i = 0; i < n; ++i) names[i] = {solution.routes[i].pair, solution.routes[i].dump};
-    const bool same_order = was.rules && *was.rules == rules && was.names == names;
-    std::vector<RouteKey> keys(n);
-    // Keys and trips are quick to make: threads only for many of them.
-    constexpr std::size_t kRoutesPerThread = 64;
-    parallel_for(n, [&](std::size_t i) { keys[i] = key_of(scene, solution.routes[i], variant); }, kRoutesPerThread);
-    std::vector<char> changed(n, 1);
-    std::vector<std::size_t> changed_list;
-    for (std::size_t i = 0; i < n; ++i) {
-        if (same_order && was.keys[i] == keys[i]) changed[i] = 0;
-        else changed_list.push_back(i);
-    }
-    std::vector<Trip> trips(n);
-    parallel_for(n, [&](std::size_t i) {
-        const VariantResult& v = solution.routes[i].variant(variant);
-        if (!v.solved()) return;
-        trips[i] = changed[i] ? trip_of(v) : std::move(was.trips[i]);
-        trips[i].variant = &v;
-    }, kRoutesPerThread);
+// Each call looks at some pairs whatever the deadline, so that calls one
+// after another always finish.
+constexpr std::size_t kPairsLookedAtLeast = 256;
+// Keys and trips are quick to make: threads only for many of them.
+constexpr std::size_t kRoutesPerThread = 64;
+// A row of a few routes is a few pairs: a thread for a handful of rows.
+constexpr std::size_t kRowsPerThread = 8;
 
-    // Row by row: an unchanged route keeps its row's findings with the other
-    // unchanged routes and looks again at the changed ones; a changed route
-    // looks at every route after it.
-    // A row of a few routes is a few pairs: a thread for a handful of rows.
-    constexpr std::size_t kRowsPerThread = 8;
-    std::vector<CrossingMemo::State::Row> rows(n);
-    std::vector<std::size_t> looked(n, 0);
-    parallel_for(n, [&](std::size_t i) {
-        if (!trips[i].variant) return;
-        CrossingMemo::State::Row& row = rows[i];
-        const auto look = [&](std::size_t j) {
-            if (!may_meet(trips[i], trips[j], rules.width_m)) return;
-            ++looked[i];
-            PairFindings f = pair_findings(scene, solution, trips, i, j, rules);
-            if (!f.empty()) row.emplace_back(j, std::move(f));
-        };
-        if (changed[i]) {
-            for (std::size_t j = i + 1; j < n; ++j) look(j);
-            return;
-        }
-        CrossingMemo::State::Row& old = was.rows[i];
-        auto next_old = old.begin();
-        auto next_changed = std::upper_bound(changed_list.begin(), changed_list.end(), i);
-        // The kept pairs and the changed routes after i, merged in order of j.
-        while (next_old != old.end() || next_changed != changed_list.end()) {
-            if (next_old != old.end() && changed[next_old->first]) {
-                ++next_old;
-                continue;
-            }
-            if (next_changed == changed_list.end() || (next_old != old.end() && next_old->first < *next_changed)) {
-                row.push_back(std::move(*next_old++));
-            } else {
-                look(*next_changed++);
-            }
-        }
-    }, kRowsPerThread);
-
+// The rows' findings as the lists (rows in order, and each pair's crossings
+// along route a, as pair_findings gives them: by route pair, then along
+// route a), with each route's counts.
+void list_rows(const std::vector<CrossingMemo::State::Row>& rows, std::size_t n, RouteCrossings& out) {
+    out.crossings.clear();
+    out.shared.clear();
+    out.flagged = out.side_by_side = 0;
     std::size_t crossings = 0, shared = 0;
     for (const CrossingMemo::State::Row& row : rows)
         for (const auto& [j, f] : row) {
@@ -408,23 +364,14 @@ RouteCrossings route_crossings(const Scene& scene, const Solution& solution, Cro
         }
     out.crossings.reserve(crossings);
     out.shared.reserve(shared);
-    // Rows in order, and each pair's crossings along route a (pair_findings):
-    // by route pair, then along route a.
-    for (std::size_t i = 0; i < n; ++i)
-        for (const auto& [j, f] : rows[i]) {
+    for (const CrossingMemo::State::Row& row : rows)
+        for (const auto& [j, f] : row) {
             out.crossings.insert(out.crossings.end(), f.crossings.begin(), f.crossings.end());
             out.shared.insert(out.shared.end(), f.shared.begin(), f.shared.end());
         }
-    if (memo) {
-        for (Trip& t : trips) t.variant = nullptr;
-        was.rules = rules;
-        was.names = std::move(names);
-        was.keys = std::move(keys);
-        was.trips = std::move(trips);
-        was.rows = std::move(rows);
-        was.looked_at = 0;
-        for (std::size_t l : looked) was.looked_at += l;
-    }
+    out.per_route.assign(n, 0);
+    out.per_route_flagged.assign(n, 0);
+    out.per_route_shared.assign(n, 0);
     for (const RouteCrossing& c : out.crossings) {
         ++out.per_route[c.route_a];
         ++out.per_route[c.route_b];
@@ -437,6 +384,186 @@ RouteCrossings route_crossings(const Scene& scene, const Solution& solution, Cro
         ++out.per_route_shared[s.route_a];
         ++out.per_route_shared[s.route_b];
         if (s.side_by_side) ++out.side_by_side;
+    }
+}
+
+}  // namespace
+
+RouteCrossings route_crossings(const Scene& scene, const Solution& solution, CrossingVariant variant,
+                               CrossingMemo* memo, const Deadline* deadline) {
+    // Pairs left for later need a memo to be kept in.
+    if (!memo) deadline = nullptr;
+    CrossingMemo::State local;
+    CrossingMemo::State& was = memo ? memo->state() : local;
+    RouteCrossings out;
+    const std::size_t n = solution.routes.size();
+    // The lists handed back are the last call's, for these routes (a solution
+    // that had no routes yet, or did not look for crossings, has none).
+    const bool have_last = was.spare_is_last && was.spare.found() && was.spare.per_route.size() == n;
+    if (memo) {
+        out = std::move(was.spare);
+        was.spare = RouteCrossings{};
+        was.spare_is_last = false;
+    }
+    const auto listed_afresh = [&]() {
+        out.not_found.clear();
+        out.min_angle_deg = scene.solver.min_crossing_angle_deg;
+        out.pairs_pending = 0;
+    };
+    if (n > kCrossingsMaxRoutes) {
+        if (memo) memo->clear();
+        out = RouteCrossings{};
+        out.min_angle_deg = scene.solver.min_crossing_angle_deg;
+        out.not_found = "not looked for: " + std::to_string(n) + " routes, more than the " +
+                        std::to_string(kCrossingsMaxRoutes) + " whose crossings are found";
+        return out;
+    }
+    const CrossingRules rules{scene.truck.body_width_m, scene.truck.body_length_m, scene.solver.min_crossing_angle_deg};
+
+    // What the last call found holds for the same routes in the same order
+    // and under the same rules; then a route whose key is unchanged keeps
+    // its trip, and a pair of two such routes its findings.
+    std::vector<std::pair<std::string, std::string>> names(n);
+    for (std::size_t i = 0; i < n; ++i) names[i] = {solution.routes[i].pair, solution.routes[i].dump};
+    const bool same_order = was.rules && *was.rules == rules && was.names == names;
+    std::vector<char> changed(n, 1);
+    if (same_order)
+        parallel_for(n, [&](std::size_t i) { changed[i] = !still(was.keys[i], scene, solution.routes[i], variant); },
+                     kRoutesPerThread);
+    std::vector<std::size_t> changed_list;
+    for (std::size_t i = 0; i < n; ++i)
+        if (changed[i]) changed_list.push_back(i);
+
+    // A pair that may meet is looked at, or past the deadline left pending.
+    std::atomic<std::size_t> looked_now{0};
+    std::vector<std::size_t> looked(n, 0);
+    const auto look = [&](const std::vector<Trip>& trips, std::size_t i, std::size_t j, CrossingMemo::State::Row& row,
+                          std::vector<std::size_t>& pend) {
+        if (!may_meet(trips[i], trips[j], rules.width_m)) return;
+        if (deadline && looked_now.fetch_add(1, std::memory_order_relaxed) >= kPairsLookedAtLeast &&
+            deadline->passed()) {
+            pend.push_back(j);
+            return;
+        }
+        ++looked[i];
+        PairFindings f = pair_findings(scene, solution, trips, i, j, rules);
+        if (!f.empty()) row.emplace_back(j, std::move(f));
+    };
+
+    if (memo && same_order && changed_list.empty()) {
+        // Nothing moved: the memo's rows stand, and only the pairs left
+        // pending are looked at, each row's findings merged in order of j.
+        was.looked_at = 0;
+        if (was.pending_count > 0) {
+            // An unsolved route has no trip (and stays unsolved: unchanged).
+            for (std::size_t i = 0; i < n; ++i)
+                if (solution.routes[i].variant(variant).solved()) was.trips[i].variant = &solution.routes[i].variant(variant);
+            std::vector<std::vector<std::size_t>> still_pending(n);
+            parallel_for(n, [&](std::size_t i) {
+                if (was.pending[i].empty()) return;
+                CrossingMemo::State::Row found;
+                for (std::size_t j : was.pending[i]) look(was.trips, i, j, found, still_pending[i]);
+                if (found.empty()) return;
+                CrossingMemo::State::Row& row = was.rows[i];
+                const std::size_t kept = row.size();
+                for (auto& f : found) row.push_back(std::move(f));
+                std::inplace_merge(row.begin(), row.begin() + static_cast<std::ptrdiff_t>(kept), row.end(),
+                                   [](const auto& x, const auto& y) { return x.first < y.first; });
+            }, kRowsPerThread);
+            for (Trip& t : was.trips) t.variant = nullptr;
+            was.pending = std::move(still_pending);
+            was.pending_count = 0;
+            for (const std::vector<std::size_t>& p : was.pending) was.pending_count += p.size();
+            for (std::size_t l : looked) {
+                was.looked_at += l;
+                was.unlisted += l;
+            }
+        }
+        // The lists are put together again only once the last pair is found,
+        // or when there are none to hand back; until then they stand as they
+        // were, and the pairs found since count as pending.
+        if (was.pending_count > 0 && have_last) {
+            out.pairs_pending = was.pending_count + was.unlisted;
+            return out;
+        }
+        if (was.unlisted > 0 || !have_last) {
+            list_rows(was.rows, n, out);
+            was.unlisted = 0;
+        }
+        listed_afresh();
+        out.pairs_pending = was.pending_count;
+        return out;
+    }
+
+    std::vector<RouteKey> keys(n);
+    parallel_for(n, [&](std::size_t i) {
+        keys[i] = changed[i] ? key_of(scene, solution.routes[i], variant) : std::move(was.keys[i]);
+    }, kRoutesPerThread);
+    std::vector<Trip> trips(n);
+    parallel_for(n, [&](std::size_t i) {
+        const VariantResult& v = solution.routes[i].variant(variant);
+        if (!v.solved()) return;
+        trips[i] = changed[i] ? trip_of(v) : std::move(was.trips[i]);
+        trips[i].variant = &v;
+    }, kRoutesPerThread);
+
+    // Row by row: an unchanged route keeps its row's findings with the other
+    // unchanged routes and looks again at the changed ones, and at those the
+    // last call left pending; a changed route looks at every route after it.
+    std::vector<CrossingMemo::State::Row> rows(n);
+    std::vector<std::vector<std::size_t>> pending(n);
+    parallel_for(n, [&](std::size_t i) {
+        if (!trips[i].variant) return;
+        CrossingMemo::State::Row& row = rows[i];
+        if (changed[i]) {
+            for (std::size_t j = i + 1; j < n; ++j) look(trips, i, j, row, pending[i]);
+            return;
+        }
+        // What to look at, by j: the changed routes after i and the unchanged
+        // ones left pending (a pending pair has no findings kept).
+        std::vector<std::size_t> todo;
+        if (was.pending.size() == n)
+            for (std::size_t j : was.pending[i])
+                if (!changed[j]) todo.push_back(j);
+        const std::size_t left_over = todo.size();
+        todo.insert(todo.end(), std::upper_bound(changed_list.begin(), changed_list.end(), i), changed_list.end());
+        std::inplace_merge(todo.begin(), todo.begin() + static_cast<std::ptrdiff_t>(left_over), todo.end());
+        CrossingMemo::State::Row& old = was.rows[i];
+        auto next_old = old.begin();
+        auto next_todo = todo.begin();
+        // The kept pairs and those to look at, merged in order of j.
+        while (next_old != old.end() || next_todo != todo.end()) {
+            if (next_old != old.end() && changed[next_old->first]) {
+                ++next_old;
+                continue;
+            }
+            if (next_todo == todo.end() || (next_old != old.end() && next_old->first < *next_todo)) {
+                row.push_back(std::move(*next_old++));
+            } else {
+                look(trips, i, *next_todo++, row, pending[i]);
+            }
+        }
+    }, kRowsPerThread);
+    std::size_t pending_count = 0;
+    for (const std::vector<std::size_t>& p : pending) pending_count += p.size();
+
+    // The lists hold every pair's findings but those pending: the changed
+    // routes' old ones are gone from them.
+    list_rows(rows, n, out);
+    listed_afresh();
+    out.pairs_pending = pending_count;
+    if (memo) {
+        for (Trip& t : trips) t.variant = nullptr;
+        was.rules = rules;
+        was.names = std::move(names);
+        was.keys = std::move(keys);
+        was.trips = std::move(trips);
+        was.rows = std::move(rows);
+        was.pending = std::move(pending);
+        was.pending_count = pending_count;
+        was.unlisted = 0;
+        was.looked_at = 0;
+        for (std::size_t l : looked) was.looked_at += l;
     }
     return out;
 }

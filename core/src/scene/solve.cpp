@@ -40,15 +40,16 @@ AnnualSaving annual_saving(const std::vector<RouteResult>& routes, const Operati
 }
 
 void complete_solution(const Scene& scene, Solution& solution, bool with_crossings, CrossingMemo* turntable_memo,
-                       CrossingMemo* reverse_memo) {
+                       CrossingMemo* reverse_memo, const Deadline* deadline) {
     solution.currency = scene.costs.currency;
     solution.annual = annual_saving(solution.routes, scene.operations, scene.costs);
     solution.turntable_fit = turntable_fit(scene.truck, scene.turntable);
     if (with_crossings) {
         if (turntable_memo) turntable_memo->recycle(std::move(solution.turntable_crossings));
         if (reverse_memo) reverse_memo->recycle(std::move(solution.reverse_crossings));
-        solution.turntable_crossings = route_crossings(scene, solution, CrossingVariant::Turntable, turntable_memo);
-        solution.reverse_crossings = route_crossings(scene, solution, CrossingVariant::Reverse, reverse_memo);
+        solution.turntable_crossings =
+            route_crossings(scene, solution, CrossingVariant::Turntable, turntable_memo, deadline);
+        solution.reverse_crossings = route_crossings(scene, solution, CrossingVariant::Reverse, reverse_memo, deadline);
     } else {
         solution.turntable_crossings = {};
         solution.reverse_crossings = {};

@@ -22,12 +22,14 @@ void SolveCache::clear() {
     shared_.reset();
     entries_.clear();
     solution_ = Solution{};
+    order_.clear();
     last_solved_ = 0;
+    routes_pending_ = routes_total_ = 0;
     turntable_crossings_.clear();
     reverse_crossings_.clear();
 }
 
-const Solution& SolveCache::solve(const Scene& scene) {
+const Solution& SolveCache::solve(const Scene& scene, const Deadline* deadline) {
     const bool shared_same = shared_ && shared_->truck == scene.truck && shared_->turntable == scene.turntable &&
                              shared_->costs == scene.costs && shared_->solver == scene.solver &&
                              shared_->barriers == scene.barriers && shared_->boundary == scene.site.boundary;
@@ -71,24 +73,51 @@ const Solution& SolveCache::solve(const Scene& scene) {
             order.push_back(std::move(key));
         }
     }
-    solution_.routes.clear();
-    solution_.routes.reserve(order.size());
+    // Spread over calls, each call still solves a route a thread, so that
+    // every call gets on.
+    const bool spread = deadline && fresh.size() > kRoutesSolvedWhole;
+    const std::size_t at_least = static_cast<std::size_t>(worker_threads());
+    std::vector<char> done(fresh.size(), 0);
     parallel_for(fresh.size(), [&](std::size_t i) {
+        if (spread && i >= at_least && deadline->passed()) return;
         Entry& entry = fresh[i];
         entry.result = solve_route(scene, *fresh_pairs[i], *fresh_dumps[i], entry.settings ? &*entry.settings : nullptr);
+        done[i] = 1;
     });
-    last_solved_ = fresh.size();
+    last_solved_ = 0;
+    for (char d : done) last_solved_ += d ? 1 : 0;
+    routes_total_ = order.size();
+    routes_pending_ = fresh.size() - last_solved_;
+    // The routes kept are where they were when the order is the same: only
+    // the fresh ones are written (a drag's, out of a site's thousand).
+    const bool in_place = routes_pending_ == 0 && order == order_ && solution_.routes.size() == order.size();
+    if (!in_place) {
+        solution_.routes.clear();
+        solution_.routes.reserve(order.size());
+    }
     for (std::size_t r = 0; r < order.size(); ++r) {
         if (slot[r] < 0) {
-            Entry& entry = fresh[static_cast<std::size_t>(-1 - slot[r])];
-            solution_.routes.push_back(entry.result);
+            const std::size_t f = static_cast<std::size_t>(-1 - slot[r]);
+            if (!done[f]) continue;
+            Entry& entry = fresh[f];
+            if (in_place) solution_.routes[r] = entry.result;
+            else if (routes_pending_ == 0) solution_.routes.push_back(entry.result);
             kept.emplace(order[r], std::move(entry));  // the first of a repeated name is kept
-        } else {
+        } else if (!in_place && routes_pending_ == 0) {
             solution_.routes.push_back(kept.at(order[r]).result);
         }
     }
     entries_ = std::move(kept);
-    complete_solution(scene, solution_, true, &turntable_crossings_, &reverse_crossings_);
+    if (routes_pending_ > 0) {
+        // No route is shown until all are: a part of a site's routes would
+        // give a part of its totals.
+        solution_ = Solution{};
+        order_.clear();
+        complete_solution(scene, solution_, false);
+        return solution_;
+    }
+    order_ = std::move(order);
+    complete_solution(scene, solution_, true, &turntable_crossings_, &reverse_crossings_, deadline);
     return solution_;
 }
 

@@ -10,6 +10,7 @@
 
 #include "busy_site.h"
 #include "haulpath/report/results_json.h"
+#include "haulpath/scene/deadline.h"
 #include "haulpath/scene/parallel_for.h"
 #include "haulpath/scene/scene_edits.h"
 #include "haulpath/scene/solve.h"
@@ -132,4 +133,67 @@ TEST_CASE("random drags on a busy pad: the editor's crossings never drift from a
         CAPTURE(step);
         CHECK(report_json(cache.solve(scene)) == report_json(solve(scene)));
     }
+}
+
+TEST_CASE("a solve spread over calls by a deadline shows no route until all are solved, and ends as a fresh solve") {
+    // 15 pairs x 15 dumps: more routes than an editor solves on one frame.
+    Scene scene = busy_site(kDemo, 15, 15);
+    const std::size_t routes = scene.pairs.size() * scene.dumps.size();
+    REQUIRE(routes > kRoutesSolvedWhole);
+    SolveCache cache;
+    const Deadline gone{};  // long passed: each call does the least it may
+    int calls = 0;
+    std::size_t pending_before = routes + 1;
+    while (cache.solve(scene, &gone).routes.empty()) {
+        ++calls;
+        REQUIRE(calls < 10000);
+        CHECK(cache.routes_total() == routes);
+        CHECK(cache.routes_pending() > 0);
+        CHECK(cache.routes_pending() < pending_before);  // every call gets on
+        pending_before = cache.routes_pending();
+        if (calls == 20) scene.dumps[2].pose.x_m += 1.0;  // an edit half-way
+    }
+    CHECK(calls > 1);
+    CHECK(cache.routes_pending() == 0);
+    // Then the crossings, what 5 ms allow a call; the lists in between hold
+    // only pairs a fresh solve has too.
+    const Solution fresh = solve(scene);
+    std::size_t pairs_before = ~std::size_t{0};
+    bool partial_seen = false;
+    while (cache.pending()) {
+        REQUIRE(++calls < 10000);
+        const Deadline soon = Deadline::after_s(0.005);
+        const Solution& now = cache.solve(scene, &soon);
+        if (!cache.pending()) break;
+        partial_seen = true;
+        const bool whole = now.turntable_crossings.complete() && now.reverse_crossings.complete();
+        CHECK_FALSE(whole);
+        CHECK(now.turntable_crossings.crossings.size() <= fresh.turntable_crossings.crossings.size());
+        CHECK(cache.crossing_pairs_pending() < pairs_before);
+        pairs_before = cache.crossing_pairs_pending();
+    }
+    CHECK(partial_seen);
+    CHECK(cache.solve(scene, &gone).turntable_crossings.complete());
+    CHECK(report_json(cache.solve(scene, &gone)) == report_json(fresh));
+
+    // A drag's routes are solved whole on its call, and its crossings then
+    // follow over the calls after it.
+    scene.dumps[4].pose.heading_rad += 0.1;
+    const Solution& dragged = cache.solve(scene, &gone);
+    CHECK(dragged.routes.size() == routes);
+    CHECK(cache.last_solved_count() == scene.pairs.size());
+    CHECK(cache.routes_pending() == 0);
+    while (cache.pending()) {
+        REQUIRE(++calls < 20000);
+        const Deadline soon = Deadline::after_s(0.005);
+        cache.solve(scene, &soon);
+    }
+    CHECK(report_json(cache.solve(scene)) == report_json(solve(scene)));
+
+    // A change every route depends on but no path does (a cost rate): all
+    // routes solved again over calls, then the crossings kept whole.
+    scene.costs.per_litre_fuel *= 1.1;
+    while (cache.solve(scene, &gone).routes.empty()) REQUIRE(++calls < 30000);
+    CHECK_FALSE(cache.pending());
+    CHECK(report_json(cache.solve(scene, &gone)) == report_json(solve(scene)));
 }

@@ -6,6 +6,7 @@
 #include "widgets/colours.h"
 #include "haulpath/scene/limits.h"
 #include "haulpath/scene/scene_edits.h"
+#include "canvas/crowded.h"
 #include "canvas/handles.h"
 
 namespace haulpath::ui {
@@ -62,8 +63,10 @@ void drawViaKnobs(Document& doc, CanvasState& ui, ViaDrag& drag, bool interactiv
     const std::vector<int> colour_of_route = routeColourIndices(ui.route_colours, solution);
     ImGui::PushID("planned-via");
     bool grabbed_now = false;
+    const bool few = !crowded(solution);
     for (std::size_t r = 0; r < solution.routes.size(); ++r) {
         const RouteResult& route = solution.routes[r];
+        if (!few && !(RouteKey{route.pair, route.dump} == ui.selected_route)) continue;
         const ImU32 colour = colours::route(colour_of_route[r]);
         for (const bool reverse : {false, true}) {
             if (reverse ? ui.variant == VariantShown::Turntable : ui.variant == VariantShown::Reverse) continue;

@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <memory>
 
+#include "haulpath/scene/deadline.h"
 #include "haulpath/scene/scene.h"
 #include "haulpath/scene/solution.h"
 
@@ -42,6 +43,9 @@ public:
     void clear();
     // Route pairs the last call looked at afresh (the rest came from the memo).
     std::size_t last_pairs_looked_at() const;
+    // Route pairs the last call left for the next to look at (its deadline
+    // passed); 0 once the lists are whole.
+    std::size_t pairs_pending() const;
     // The crossings a solution is about to replace: their memory is used for
     // the next ones.
     void recycle(RouteCrossings&& old);
@@ -53,7 +57,10 @@ private:
     std::unique_ptr<State> state_;
 };
 
+// With a memo and a deadline, the pairs not looked at by the deadline are
+// left pending (RouteCrossings::pairs_pending) and the next call with the
+// same memo looks at them first; without a deadline the answer is whole.
 RouteCrossings route_crossings(const Scene& scene, const Solution& solution, CrossingVariant variant,
-                               CrossingMemo* memo = nullptr);
+                               CrossingMemo* memo = nullptr, const Deadline* deadline = nullptr);
 
 }  // namespace haulpath

@@ -5,6 +5,7 @@
 #include "haulpath/scene/barrier_import.h"
 #include "haulpath/scene/calibration.h"
 #include "haulpath/scene/crossings.h"
+#include "haulpath/scene/deadline.h"
 #include "haulpath/scene/envelopes.h"
 #include "haulpath/scene/ignored_entities.h"
 #include "haulpath/scene/layout_layers.h"

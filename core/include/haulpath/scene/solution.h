@@ -1,6 +1,7 @@
 #pragma once
 // What solving a scene returns: for every pair x dump, the path with a turntable
 // and the path reversing in, timed and costed, and the savings.
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -220,9 +221,15 @@ struct RouteCrossings {
     int side_by_side = 0;        // of the shared stretches
     double min_angle_deg = 0.0;  // the rule they were flagged by
     // Why the crossings were not looked for (too many routes); empty when
-    // they were, and then the lists are complete.
+    // they were.
     std::string not_found;
+    // Pairs of routes whose findings an editor's solve has not yet listed (it
+    // spreads a large site's over frames: scene/deadline.h), found or still
+    // to find; the lists hold every other pair's. Always 0 from solve().
+    std::size_t pairs_pending = 0;
     bool found() const { return not_found.empty(); }
+    // Looked for, and every pair's found: the lists are the whole answer.
+    bool complete() const { return found() && pairs_pending == 0; }
 };
 
 struct Solution {

@@ -18,9 +18,11 @@ Solution solve_figures(const Scene& scene, PlanMemo* memo = nullptr);
 
 // Fills in what follows from the solution's routes: the annual saving, the
 // turntable's fit and, `with_crossings`, where the routes cross in each
-// variant (through `memos`, one a variant, when the caller keeps them).
+// variant (through `memos`, one a variant, when the caller keeps them; then
+// a deadline may leave pairs for the next call, as route_crossings says).
 void complete_solution(const Scene& scene, Solution& solution, bool with_crossings = true,
-                       CrossingMemo* turntable_memo = nullptr, CrossingMemo* reverse_memo = nullptr);
+                       CrossingMemo* turntable_memo = nullptr, CrossingMemo* reverse_memo = nullptr,
+                       const Deadline* deadline = nullptr);
 
 // Per-trip savings weighted by each route's share of trips, times the trips a year.
 AnnualSaving annual_saving(const std::vector<RouteResult>& routes, const OperationsParams& ops,

@@ -7,18 +7,44 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "haulpath/scene/crossings.h"
+#include "haulpath/scene/deadline.h"
 #include "haulpath/scene/scene.h"
 #include "haulpath/scene/solution.h"
 
 namespace haulpath {
 
+// Up to this many routes to solve, a call with a deadline solves them all:
+// a drag's routes (one dump's, one pair's) are solved on the frame that
+// moved them, so the canvas never shows a route missing.
+constexpr std::size_t kRoutesSolvedWhole = 200;
+
 class SolveCache {
 public:
     // The same solution as solve(scene), re-solving only what changed since the
     // last call.
-    const Solution& solve(const Scene& scene);
+    //
+    // With a deadline (scene/deadline.h), the work is spread over calls: when
+    // more than kRoutesSolvedWhole routes are to be solved, those not started
+    // by the deadline are left for the next call, and until every route is
+    // solved the solution has none (routes_pending() says how many are left);
+    // then the crossings not found by the deadline are left pending
+    // (RouteCrossings::pairs_pending). Call again, with the same scene or an
+    // edited one, to go on; a call with no deadline finishes.
+    const Solution& solve(const Scene& scene, const Deadline* deadline = nullptr);
+
+    // Routes the last call left unsolved, of how many the scene has.
+    std::size_t routes_pending() const { return routes_pending_; }
+    std::size_t routes_total() const { return routes_total_; }
+    // Pairs of routes whose crossings the last call left to find, in each
+    // variant together.
+    std::size_t crossing_pairs_pending() const {
+        return turntable_crossings_.pairs_pending() + reverse_crossings_.pairs_pending();
+    }
+    // Whether the last solution is not yet the whole answer.
+    bool pending() const { return routes_pending_ > 0 || crossing_pairs_pending() > 0; }
 
     // How many routes the last call solved afresh (the rest came from the cache).
     std::size_t last_solved_count() const { return last_solved_; }
@@ -50,7 +76,10 @@ private:
     std::optional<Shared> shared_;
     std::map<std::pair<std::string, std::string>, Entry> entries_;  // by pair and dump name
     Solution solution_;
+    std::vector<std::pair<std::string, std::string>> order_;  // solution_'s routes, by pair and dump name
     std::size_t last_solved_ = 0;
+    std::size_t routes_pending_ = 0;
+    std::size_t routes_total_ = 0;
     CrossingMemo turntable_crossings_, reverse_crossings_;
 };
 
