@@ -195,8 +195,18 @@ int main(int argc, char** argv) {
     }
     const std::string config_dir = bench_frames > 0 ? std::string() : ui::configDirectory();
     const ui::Settings settings = ui::loadSettings(config_dir);
-    const int width_px = bench_frames > 0 ? 1600 : settings.window_width_px;
-    const int height_px = bench_frames > 0 ? 1000 : settings.window_height_px;
+    int width_px = bench_frames > 0 ? 1600 : settings.window_width_px;
+    int height_px = bench_frames > 0 ? 1000 : settings.window_height_px;
+    // The first start's size (or one saved on a larger screen) fits the
+    // monitor's work area, so that no panel opens off the screen.
+    if (GLFWmonitor* monitor = glfwGetPrimaryMonitor(); monitor && bench_frames == 0) {
+        int x = 0, y = 0, w = 0, h = 0;
+        glfwGetMonitorWorkarea(monitor, &x, &y, &w, &h);
+        if (w > 0 && h > 0) {
+            width_px = std::min(width_px, w);
+            height_px = std::min(height_px, h);
+        }
+    }
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 2);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 1);
     GLFWwindow* window = glfwCreateWindow(width_px, height_px, "Haulpath", nullptr, nullptr);

@@ -75,3 +75,36 @@ TEST_CASE("at 1024 x 700 the toolbar wraps and keeps every tool inside the canva
     // Wrapped: the last tool is on a lower line than the first ones.
     CHECK(plain.min.y > measure.min.y);
 }
+
+TEST_CASE("at 1024 x 700 the side panel's tabs read in full, the results have room for four rows, and many messages leave the tabs in view") {
+    SmallSite site;
+    UiHarness h(site.path);
+    ImGui::GetIO().DisplaySize = ImVec2(1024.0f, 700.0f);
+    h.frame();
+    h.frame();
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const auto tabs_read = [&] {
+        for (const auto& [id, label] : {std::pair<const char*, const char*>{"tab.inspector", "Inspector"},
+                                        {"tab.parameters", "Parameters"},
+                                        {"tab.sensitivity", "Sensitivity"}}) {
+            CAPTURE(label);
+            const ui::WidgetRect& tab = h.state.ui.widget_rects.at(id);
+            // A tab cut short is narrower than its label and padding.
+            CHECK(tab.max.x - tab.min.x >= ImGui::CalcTextSize(label).x + 2.0f * style.FramePadding.x - 0.5f);
+            CHECK(tab.max.x <= 1024.0f);
+        }
+    };
+    tabs_read();
+    const ui::Layout layout = ui::computeLayout(ImGui::GetIO().DisplaySize, ImGui::GetFrameHeight(), h.state.settings);
+    // The results' title, totals, crossings line and two header rows, then
+    // four rows of a line each.
+    CHECK(layout.bottom_h >= 11.0f * ImGui::GetTextLineHeightWithSpacing());
+
+    // An import's pile of warnings scrolls in its own box.
+    for (int k = 0; k < 40; ++k)
+        h.state.files.warnings.push_back("drawing.dxf: entity " + std::to_string(k) + " on layer WALLS is not closed");
+    h.frame();
+    h.frame();
+    tabs_read();
+    CHECK(h.state.ui.widget_rects.at("tab.inspector").min.y < 0.5f * 700.0f);
+}

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "canvas/tools/measure_tool.h"
 #include "canvas/tools/multi_select.h"
@@ -66,8 +68,20 @@ void handleEditShortcuts(AppState& state) {
 void drawWarnings(AppState& state) {
     if (state.files.warnings.empty() && state.site_image.notice.empty()) return;
     if (ImGui::CollapsingHeader("Messages", ImGuiTreeNodeFlags_DefaultOpen)) {
-        for (const auto& warning : state.files.warnings) ImGui::TextWrapped("warning: %s", warning.c_str());
-        if (!state.site_image.notice.empty()) ImGui::TextWrapped("%s", state.site_image.notice.c_str());
+        std::vector<std::string> lines;
+        for (const auto& warning : state.files.warnings) lines.push_back("warning: " + warning);
+        if (!state.site_image.notice.empty()) lines.push_back(state.site_image.notice);
+        // However many there are (an import can give dozens), they take at
+        // most a third of the panel and scroll, so the tabs stay in view.
+        const float wrap_w = ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ScrollbarSize;
+        float text_h = 0.0f;
+        for (const std::string& line : lines)
+            text_h += ImGui::CalcTextSize(line.c_str(), nullptr, false, wrap_w).y + ImGui::GetStyle().ItemSpacing.y;
+        const float most_h = std::max(3.0f * ImGui::GetTextLineHeightWithSpacing(),
+                                      ImGui::GetContentRegionAvail().y / 3.0f);
+        ImGui::BeginChild("messages", ImVec2(0.0f, std::min(text_h, most_h)));
+        for (const std::string& line : lines) ImGui::TextWrapped("%s", line.c_str());
+        ImGui::EndChild();
         if (ImGui::SmallButton("Dismiss")) {
             state.files.warnings.clear();
             state.site_image.notice.clear();
@@ -83,10 +97,10 @@ Layout computeLayout(ImVec2 display_px, float menu_h, const Settings& settings) 
     // Bounds that always hold (max never below min) however small the window.
     const auto fit = [](float value, float lo, float hi) { return std::clamp(value, lo, std::max(lo, hi)); };
     const float side_w = settings.side_panel_width_px > 0 ? static_cast<float>(settings.side_panel_width_px)
-                                                          : std::clamp(display_px.x * 0.25f, 260.0f, 440.0f);
+                                                          : std::clamp(display_px.x * 0.25f, std::min(kTabsSideW, display_px.x * 0.32f), 440.0f);
     layout.side_w = std::floor(fit(side_w, kMinSideW, display_px.x - kMinCanvasW));
     const float bottom_h = settings.bottom_panel_height_px > 0 ? static_cast<float>(settings.bottom_panel_height_px)
-                                                               : std::clamp(display_px.y * 0.28f, 150.0f, 320.0f);
+                                                               : std::clamp(display_px.y * 0.28f, std::min(kFourRowsBottomH, display_px.y * 0.36f), 320.0f);
     layout.bottom_h = std::floor(fit(bottom_h, kMinBottomH, display_px.y - menu_h - kMinCanvasH));
     const float results_w =
         settings.results_width_px > 0 ? static_cast<float>(settings.results_width_px) : display_px.x * 0.62f;
