@@ -17,6 +17,7 @@ set(HAULPATH_UI_SOURCES
   ui/widgets/key_taps.cpp
   ui/widgets/keys.cpp
   ui/widgets/line_wrap.cpp
+  ui/widgets/wrapped_text.cpp
   ui/widgets/number_field.cpp
   ui/widgets/typed_number.cpp
   ui/widgets/theme.cpp

@@ -22,7 +22,7 @@ constexpr float kLabelCellPx = 36.0f;
 constexpr float kBandCellPx = 6.0f;
 // Marks further off screen than this are not drawn; points nearer are, so a
 // band that leaves the screen is not cut short at its edge.
-constexpr float kMarginPx = 60.0f;
+constexpr float kMarkMarginPx = 60.0f;
 
 // A stretch along route a's trip, in steps of four pixels (at most a
 // thousand over the stretch), the parts far off screen left out.
@@ -39,7 +39,7 @@ void drawBand(ImDrawList* draw, const View& view, const VariantResult& v, const 
     };
     for (int k = 0; k <= steps; ++k) {
         const ImVec2 p = view.worldToScreen(v.pose_at(s.from_a_m + length_m * k / steps).position());
-        if (view.visible(kMarginPx).contains(p)) {
+        if (view.visible(kMarkMarginPx).contains(p)) {
             run.push_back(p);
         } else {
             flush();
@@ -109,7 +109,7 @@ bool drawVariant(ImDrawList* draw, const View& view, const Solution& solution, C
     };
     // Flagged crossings first, so that where marks crowd those are the ones
     // shown; the others wait for a second pass over those on screen alone.
-    const ScreenBox box = view.visible(kMarginPx);
+    const ScreenBox box = view.visible(kMarkMarginPx);
     std::vector<std::pair<const RouteCrossing*, ImVec2>> accepted;
     for (const RouteCrossing& x : c.crossings) {
         if (!shown(x.route_a, x.route_b)) continue;
@@ -131,7 +131,7 @@ bool drawCrossings(ImDrawList* draw, const View& view, const Solution& solution,
                    int selected_route, const std::vector<WidgetRect>& names) {
     const bool both = shown == VariantShown::Both;
     // A ring's cell is about its width; a label's about its own size.
-    const ScreenBox box = view.visible(kMarginPx);
+    const ScreenBox box = view.visible(kMarkMarginPx);
     ScreenCells rings(box, kRingPx * 1.5f), labels(box, kLabelCellPx);
     DrawnBands bands(kBandCellPx);
     bool left_out = false;

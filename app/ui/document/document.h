@@ -33,6 +33,9 @@ enum ScenePart : unsigned {
 using PartMask = unsigned;
 constexpr PartMask kAllParts = (1u << 10) - 1;
 
+// The part an outline is in: the site's boundary (kBoundary) or a barrier.
+inline PartMask outlinePart(int which) { return which == kBoundary ? kSitePart : kBarriersPart; }
+
 class Document {
 public:
     Document();

@@ -12,6 +12,7 @@
 #include "files/project_inputs.h"
 #include "haulpath/io/image_path.h"
 #include "widgets/keys.h"
+#include "widgets/wrapped_text.h"
 
 namespace haulpath::ui {
 
@@ -100,9 +101,7 @@ void drawFileDialogs(AppState& state) {
     ImGui::SetNextWindowPos(centre, ImGuiCond_Always, ImVec2(0.5f, 0.5f));
     if (ImGui::BeginPopupModal(kErrorName, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
         ImGui::TextColored(ImVec4(1.0f, 0.5f, 0.45f, 1.0f), "That did not work; the project in the window is unchanged.");
-        ImGui::PushTextWrapPos(ImGui::GetFontSize() * 40.0f);
-        ImGui::TextUnformatted(doc.error.c_str());
-        ImGui::PopTextWrapPos();
+        textWrapped(doc.error, 0, ImGui::GetCursorPosX() + ImGui::GetFontSize() * 40.0f);
         if (ImGui::Button("OK", ImVec2(110, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter))) {
             doc.error.clear();
             ImGui::CloseCurrentPopup();

@@ -4,6 +4,7 @@
 
 #include "haulpath/report/reduction_report.h"
 #include "haulpath/scene/reduce_crossings.h"
+#include "widgets/wrapped_text.h"
 
 namespace haulpath::ui {
 
@@ -30,7 +31,7 @@ void drawReductionWindow(AppState& state) {
     ImGui::SetNextWindowSize(ImVec2(display.x * 0.6f, display.y * 0.45f), ImGuiCond_Appearing);
     ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.4f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
     if (ImGui::Begin("Reduce crossings", &state.ui.show_reduction)) {
-        ImGui::TextWrapped("%s", state.ui.reduction_report.c_str());
+        textWrapped(state.ui.reduction_report);
     }
     ImGui::End();
 }

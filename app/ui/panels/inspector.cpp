@@ -17,6 +17,7 @@
 #include "haulpath/scene/limits.h"
 #include "haulpath/scene/scene_edits.h"
 #include "document/selection_edits.h"
+#include "widgets/wrapped_text.h"
 
 namespace haulpath::ui {
 
@@ -24,9 +25,7 @@ namespace {
 
 // A route's error, wrapped to the panel: the messages name the field and the limit.
 void routeError(const std::string& message) {
-    ImGui::PushTextWrapPos(0.0f);
-    ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", message.c_str());
-    ImGui::PopTextWrapPos();
+    textWrapped(message, ImGui::GetColorU32(ImVec4(1.0f, 0.45f, 0.4f, 1.0f)));
 }
 
 const char* kindName(ItemKind kind) {
@@ -225,7 +224,7 @@ void variantSummary(UiState& ui, const char* title, const VariantResult& v, bool
         ImGui::TextDisabled("%s", text.c_str());
         for (const std::string& words : v.planning.placed_not_clear) {
             ImGui::PushStyleColor(ImGuiCol_Text, colours::kCrossingAccepted);
-            ImGui::TextWrapped("Placed where not clear: %s; that leg is not planned round the barriers.", words.c_str());
+            textWrapped("Placed where not clear: " + words + "; that leg is not planned round the barriers.");
             ImGui::PopStyleColor();
         }
     }

@@ -19,8 +19,6 @@ namespace {
 constexpr BarrierKind kKinds[] = {BarrierKind::Building, BarrierKind::Stockpile, BarrierKind::Berm, BarrierKind::Other};
 constexpr float kVertexListHeightPx = 220.0f;
 
-PartMask partOf(int which) { return which == kBoundary ? kSitePart : kBarriersPart; }
-
 double perimeterM(const Polygon& p) {
     double total_m = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i) total_m += norm(p[(i + 1) % p.size()] - p[i]);
@@ -77,7 +75,7 @@ void vertexRow(AppState& state, int which, int vertex, Vec2 at) {
     const bool y_changed = numberField(state.ui, {"y", "m", &edited.y_m, limits::kCoordinateM, "%.2f"}, nameOf(y_name));
     if (x_changed || y_changed) {
         bool moved = false;
-        state.doc.edit(partOf(which), [&](Scene& s) { moved = move_vertex(s, which, vertex, edited); });
+        state.doc.edit(outlinePart(which), [&](Scene& s) { moved = move_vertex(s, which, vertex, edited); });
         if (!moved) state.ui.status = "Vertex " + std::to_string(vertex) + " not moved: the outline would cross itself";
     }
     ImGui::SameLine();

@@ -7,6 +7,7 @@
 
 #include "widgets/colours.h"
 #include "haulpath/scene/sensitivity.h"
+#include "widgets/wrapped_text.h"
 
 namespace haulpath::ui {
 
@@ -78,9 +79,7 @@ void drawSensitivityPanel(AppState& state) {
     for (const SensitivityGroup& group : view.groups) {
         ImGui::Spacing();
         ImGui::TextUnformatted(group.assumption.c_str());
-        ImGui::PushTextWrapPos(0.0f);
-        ImGui::TextDisabled("%s", group.note.c_str());
-        ImGui::PopTextWrapPos();
+        textWrapped(group.note, ImGui::GetColorU32(ImGuiCol_TextDisabled));
         ImGui::PushID(group.assumption.c_str());
         for (const SensitivityCase& c : group.cases) {
             ImGui::PushID(c.label.c_str());

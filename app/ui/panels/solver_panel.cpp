@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "widgets/number_field.h"
+#include "widgets/wrapped_text.h"
 
 namespace haulpath::ui {
 
@@ -38,9 +39,7 @@ void choiceRow(UiState& ui, const char* title, Value& current, const Choice<Valu
     }
     ImGui::PopID();
     ImGui::Indent();
-    ImGui::PushTextWrapPos(0.0f);
-    ImGui::TextDisabled("%s", hint);
-    ImGui::PopTextWrapPos();
+    textWrapped(hint, ImGui::GetColorU32(ImGuiCol_TextDisabled));
     ImGui::Unindent();
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "widgets/typed_number.h"
+#include "widgets/wrapped_text.h"
 
 namespace haulpath::ui {
 
@@ -83,10 +84,8 @@ bool numberField(WidgetState& ui, const Field& field, const char* widget) {
         }
     }
     if (ui.field_error.field == id && id != 0) {
-        ImGui::PushTextWrapPos(0.0f);
-        ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "  %s; kept %s", ui.field_error.message.c_str(),
-                           shown(*field.value).c_str());
-        ImGui::PopTextWrapPos();
+        textWrapped("  " + ui.field_error.message + "; kept " + shown(*field.value),
+                    ImGui::GetColorU32(ImVec4(1.0f, 0.45f, 0.4f, 1.0f)));
         // So that a test can tell under which field the message stands.
         if (widget) recordWidget(ui, std::string(widget) + ".error");
     }

@@ -30,6 +30,7 @@
 #include "panels/speed_profile.h"
 #include "panels/toolbar.h"
 #include "widgets/keys.h"
+#include "widgets/wrapped_text.h"
 
 namespace haulpath::ui {
 
@@ -74,13 +75,14 @@ void drawWarnings(AppState& state) {
         // However many there are (an import can give dozens), they take at
         // most a third of the panel and scroll, so the tabs stay in view.
         const float wrap_w = ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ScrollbarSize;
+        const auto width_of = [](std::string_view s) { return ImGui::CalcTextSize(s.data(), s.data() + s.size()).x; };
         float text_h = 0.0f;
         for (const std::string& line : lines)
-            text_h += ImGui::CalcTextSize(line.c_str(), nullptr, false, wrap_w).y + ImGui::GetStyle().ItemSpacing.y;
+            text_h += static_cast<float>(wrapAtSpaces(line, wrap_w, width_of).size()) * ImGui::GetTextLineHeightWithSpacing();
         const float most_h = std::max(3.0f * ImGui::GetTextLineHeightWithSpacing(),
                                       ImGui::GetContentRegionAvail().y / 3.0f);
         ImGui::BeginChild("messages", ImVec2(0.0f, std::min(text_h, most_h)));
-        for (const std::string& line : lines) ImGui::TextWrapped("%s", line.c_str());
+        for (const std::string& line : lines) textWrapped(line);
         ImGui::EndChild();
         if (ImGui::SmallButton("Dismiss")) {
             state.files.warnings.clear();

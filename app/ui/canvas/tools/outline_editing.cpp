@@ -20,7 +20,6 @@ namespace {
 constexpr double kPickPx = 7.0;
 constexpr float kKnobPx = 4.5f;
 
-PartMask partOf(int which) { return which == kBoundary ? kSitePart : kBarriersPart; }
 
 std::string outlineName(const Scene& scene, int which) {
     if (which == kBoundary) return "the boundary";
@@ -159,7 +158,7 @@ void outlineVertexHandles(ImDrawList* draw, Document& doc, CanvasState& ui, bool
                 const Polygon* now = outline(doc.scene(), which);
                 if (now && !((*now)[i] == target)) {
                     bool moved = false;
-                    doc.edit(partOf(which), [&](Scene& s) { moved = move_vertex(s, which, vertex, target); });
+                    doc.edit(outlinePart(which), [&](Scene& s) { moved = move_vertex(s, which, vertex, target); });
                     if (!moved) {
                         ui.status =
                             "A vertex cannot go there: " + outlineName(doc.scene(), which) + " would cross itself";
@@ -195,7 +194,7 @@ bool outlineClick(Document& doc, CanvasState& ui, OutlineMove& move, Vec2 world_
         const int edge = nearestEdge(*vertices, world_m, distance_m, on_edge);
         if (edge < 0 || distance_m > pick_m) return false;
         bool inserted = false;
-        doc.edit(partOf(which), [&](Scene& s) { inserted = insert_vertex(s, which, edge + 1, on_edge); });
+        doc.edit(outlinePart(which), [&](Scene& s) { inserted = insert_vertex(s, which, edge + 1, on_edge); });
         if (inserted) {
             ui.selection.vertex = edge + 1;
         } else {
