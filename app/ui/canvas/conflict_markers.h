@@ -1,7 +1,9 @@
 #pragma once
 // Where a route's body comes nearer a barrier than the margin, or leaves the
 // boundary: on the canvas, the body drawn in red where the approach is closest
-// and a ring on the obstacle, named with the clearance.
+// and a ring on the obstacle, named with the clearance. A variant with no
+// clear path has the first such place on its plain path marked, on the faint
+// path drawn for it: what stopped it.
 #include <imgui.h>
 
 #include "haulpath/scene/scene.h"

@@ -446,10 +446,14 @@ RouteResult solve_route(const Scene& scene, const EntryExitPair& pair, const Dum
     // paths) and says why, not figures; the other variant keeps its own.
     for (VariantResult* v : {&result.turntable, &result.reverse}) {
         if (v->planning.status != PlanStatus::NoPath) continue;
-        VariantPlanning planning = std::move(v->planning);
+        VariantPlanning kept = std::move(v->planning);
         *v = {};
-        v->planning = std::move(planning);
+        v->planning = std::move(kept);
         v->error = v->planning.no_path;
+        VariantResult plain;
+        for (const Path& path : v->planning.plain) plain.sections.push_back({SectionKind::Inbound, "", path, Gear::Forward});
+        check_clearance(plain, scene, planning.obstacles);
+        v->planning.plain_conflicts = std::move(plain.clearance.conflicts);
     }
     // No reverse point within the solver's limits: the reverse variant is empty.
     if (!result.error.empty() && result.reverse.error.empty()) result.reverse.error = result.error;

@@ -11,6 +11,7 @@
 #include "haulpath/report/results_json.h"
 #include "haulpath/report/results_table.h"
 #include "haulpath/scene/solve.h"
+#include "haulpath/site/body.h"
 #include "test_files.h"
 
 using haulpath::test::kDemo;
@@ -113,6 +114,25 @@ TEST_CASE("a dump in a room whose door is narrower than the body: no clear path,
     CHECK(table.find("  turntable: " + route.turntable.error) != std::string::npos);
     CHECK(table.find("  reverse: " + route.reverse.error) != std::string::npos);
     CHECK(table.find("over no route: none has a saving") != std::string::npos);
+
+    // Where the plain path is stopped, for the canvas to mark: its first
+    // conflict names a wall, and the body there (placed along the plain
+    // trip by the oracle's own stepping, measured by its own geometry) is
+    // within the margin of that wall.
+    const BodyShape body = body_shape(scene.truck);
+    for (const VariantResult* v : {&route.turntable, &route.reverse}) {
+        REQUIRE_FALSE(v->planning.plain_conflicts.empty());
+        const Conflict& first = v->planning.plain_conflicts.front();
+        CAPTURE(first.obstacle_name);
+        REQUIRE(first.obstacle >= 0);
+        CHECK(first.obstacle_name.find("wall") != std::string::npos);
+        double start_m = 0.0;
+        for (int k = 0; k < first.section; ++k) start_m += v->planning.plain[static_cast<std::size_t>(k)].length_m();
+        const Pose at = test::pose_along(v->planning.plain[static_cast<std::size_t>(first.section)], first.along_m - start_m);
+        const double gap_m = test::static_distance(test::body_at(at, body.front_m, body.rear_m, body.half_width_m),
+                                                   scene.barriers[static_cast<std::size_t>(first.obstacle)].vertices);
+        CHECK(gap_m <= scene.truck.clearance_m + 1e-6);
+    }
 }
 
 TEST_CASE("avoid_barriers reads true, false and null, and refuses anything else") {

@@ -74,6 +74,11 @@ struct VariantPlanning {
     std::vector<PlannedVia> via;  // the planner's own via poses, in trip order
     std::vector<Path> plain;   // the unplanned sections, for comparison
     std::string no_path;       // plain words, e.g. "no clear path from West entry to Front dump: ..."
+    // With no clear path: where the plain path's body comes nearer a barrier
+    // than the margin, overlaps one or leaves the boundary (each conflict's
+    // section indexes `plain`, its along_m is along the plain trip), so that
+    // what stopped the route can be marked where it would run.
+    std::vector<Conflict> plain_conflicts;
     bool reverse_point_moved = false;  // the rule's reverse point was not clear; a clear one was chosen
     // Ends the user placed where the body is not clear, e.g. "the body at
     // West entry overlaps Crusher": a finding (the variant keeps its figures,
