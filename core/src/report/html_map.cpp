@@ -97,41 +97,49 @@ std::string length_label(double length_m) {
     return length_m >= 1000.0 ? fmt("%g km", length_m / 1000.0) : fmt("%g m", length_m);
 }
 
-// A scale bar of a round length about a fifth of the frame, bottom left.
+// The band under a map that holds its scale bar and north arrow, so that
+// neither covers the site: its height, in the map's units.
+constexpr double kBandUnits = 10.0;
+
+// Dark text on the band's white.
+std::string band_text(double x, double y, double size, const std::string& text, const std::string& anchor = "start") {
+    return "<text x=\"" + fmt("%.2f", x) + "\" y=\"" + fmt("%.2f", y) + "\" font-size=\"" + fmt("%.2f", size) +
+           "\" text-anchor=\"" + anchor + "\" fill=\"#222\">" + escape(text) + "</text>\n";
+}
+
+// A scale bar of a round length about a fifth of the frame, at the band's
+// left.
 std::string scale_bar(const Frame& f) {
     const double bar_m = round_length_m(0.22 * f.width_m());
     const double unit = f.width_m() / 100.0;
-    const double x0 = 3.0 * unit, y0 = f.height_m() - 4.0 * unit;
-    std::string out = "<rect x=\"" + fmt("%.2f", x0 - unit) + "\" y=\"" + fmt("%.2f", y0 - 4.2 * unit) +
-                      "\" width=\"" + fmt("%.2f", bar_m + 2.0 * unit) + "\" height=\"" + fmt("%.2f", 5.6 * unit) +
-                      "\" fill=\"rgba(255,255,255,0.85)\" rx=\"" + fmt("%.2f", 0.6 * unit) + "\"/>\n";
+    const double x0 = 3.0 * unit, y0 = f.height_m() + 6.5 * unit;
+    std::string out;
     for (int i = 0; i < 5; ++i)
         out += "<rect x=\"" + fmt("%.2f", x0 + i * bar_m / 5.0) + "\" y=\"" + fmt("%.2f", y0 - 0.5 * unit) +
                "\" width=\"" + fmt("%.2f", bar_m / 5.0) + "\" height=\"" + fmt("%.2f", unit) + "\" fill=\"" +
                (i % 2 ? "white" : "#222") + "\" stroke=\"#222\" stroke-width=\"" + fmt("%.2f", 0.15 * unit) + "\"/>\n";
-    out += "<text x=\"" + fmt("%.2f", x0) + "\" y=\"" + fmt("%.2f", y0 - 1.4 * unit) + "\" font-size=\"" +
-           fmt("%.2f", 2.2 * unit) + "\" fill=\"#222\">0</text>\n";
-    out += "<text x=\"" + fmt("%.2f", x0 + bar_m) + "\" y=\"" + fmt("%.2f", y0 - 1.4 * unit) + "\" font-size=\"" +
-           fmt("%.2f", 2.2 * unit) + "\" fill=\"#222\" text-anchor=\"end\">" + length_label(bar_m) + "</text>\n";
+    out += band_text(x0, y0 - 1.4 * unit, 2.2 * unit, "0");
+    out += band_text(x0 + bar_m, y0 - 1.4 * unit, 2.2 * unit, length_label(bar_m), "end");
     return out;
 }
 
-// Pointing to true north: turned clockwise by its bearing on the grid, with
-// a thin line for the grid's north (GN) when they differ.
+// Pointing to true north, at the band's right: turned clockwise by its
+// bearing on the grid, with a thin line for the grid's north (GN) when they
+// differ.
 std::string north_arrow(const Frame& f, double north_deg) {
     const double unit = f.width_m() / 100.0;
-    const double cx = f.width_m() - 5.0 * unit, top = 3.0 * unit, cy = top + 5.3 * unit;
+    const double cx = f.width_m() - 5.0 * unit, top = f.height_m() - 0.3 * unit, cy = top + 5.3 * unit;
     std::string grid;
     if (std::fabs(north_deg) > 0.05)
         grid = "<line x1=\"" + fmt("%.2f", cx) + "\" y1=\"" + fmt("%.2f", cy) + "\" x2=\"" + fmt("%.2f", cx) +
-               "\" y2=\"" + fmt("%.2f", top + 1.0 * unit) + "\" stroke=\"#bbb\" stroke-width=\"" +
-               fmt("%.2f", 0.15 * unit) + "\"/>\n" + svg_text(cx, cy + 5.0 * unit, 1.8 * unit, "GN", "middle");
+               "\" y2=\"" + fmt("%.2f", top + 1.0 * unit) + "\" stroke=\"#999\" stroke-width=\"" +
+               fmt("%.2f", 0.15 * unit) + "\"/>\n" + band_text(cx - 4.0 * unit, cy + 0.8 * unit, 1.8 * unit, "GN", "end");
     return grid + "<g transform=\"rotate(" + fmt("%.2f", north_deg) + " " + fmt("%.2f", cx) + " " + fmt("%.2f", cy) +
            ")\"><polygon points=\"" + fmt("%.2f", cx) + "," + fmt("%.2f", top + 2.5 * unit) + " " +
            fmt("%.2f", cx - 1.6 * unit) + "," + fmt("%.2f", top + 8.0 * unit) + " " + fmt("%.2f", cx) + "," +
            fmt("%.2f", top + 6.6 * unit) + " " + fmt("%.2f", cx + 1.6 * unit) + "," + fmt("%.2f", top + 8.0 * unit) +
-           "\" fill=\"white\" stroke=\"#222\" stroke-width=\"" + fmt("%.2f", 0.2 * unit) + "\"/>\n" +
-           svg_text(cx, top + 2.0 * unit, 2.6 * unit, "N", "middle") + "</g>\n";
+           "\" fill=\"#222\" stroke=\"#222\" stroke-width=\"" + fmt("%.2f", 0.2 * unit) + "\"/>\n" +
+           band_text(cx, top + 2.0 * unit, 2.6 * unit, "N", "middle") + "</g>\n";
 }
 
 }  // namespace
@@ -266,8 +274,9 @@ std::string crossings_svg(const Solution& solution, const Frame& f, double unit,
 // gear dashed), the directed points, the turntables to scale.
 std::string map_svg(const Scene& scene, const Solution& solution, bool with_image, const Frame& frame, Variant variant) {
     const double unit = frame.width_m() / 100.0;
+    // The site, and under it the band of the scale bar and north arrow.
     std::string out = "<svg class=\"map\" xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 " +
-                      fmt("%.2f", frame.width_m()) + " " + fmt("%.2f", frame.height_m()) +
+                      fmt("%.2f", frame.width_m()) + " " + fmt("%.2f", frame.height_m() + kBandUnits * unit) +
                       "\" font-family=\"DejaVu Sans, sans-serif\">\n";
     if (with_image) {
         out += "<use href=\"#site-image\"/>\n";
@@ -316,6 +325,9 @@ std::string map_svg(const Scene& scene, const Solution& solution, bool with_imag
     }
     out += conflicts_svg(solution, frame, unit, variant);
     out += crossings_svg(solution, frame, unit, variant);
+    // Over whatever of the image or the paths reaches below the frame.
+    out += "<rect x=\"0\" y=\"" + fmt("%.2f", frame.height_m()) + "\" width=\"" + fmt("%.2f", frame.width_m()) +
+           "\" height=\"" + fmt("%.2f", kBandUnits * unit) + "\" fill=\"white\"/>\n";
     out += scale_bar(frame) + north_arrow(frame, scene.site.north_deg) + "</svg>\n";
     return out;
 }

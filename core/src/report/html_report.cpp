@@ -202,6 +202,9 @@ body { font-family: "DejaVu Sans", "Helvetica Neue", Arial, sans-serif; color: #
        max-width: 186mm; font-size: 10pt; line-height: 1.4; background: white; }
 h1 { font-size: 20pt; margin: 0 0 2mm; }
 h2 { font-size: 13pt; margin: 7mm 0 2mm; border-bottom: 1px solid #d5d9e0; padding-bottom: 1mm; }
+h1, h2, h3 { break-after: avoid; page-break-after: avoid; }
+thead { display: table-header-group; }
+tr, li { break-inside: avoid; }
 .subtitle { color: #5a6272; margin-bottom: 5mm; }
 .byline { color: #5a6272; margin-bottom: 1mm; }
 .coverage { color: #5a6272; margin: 2mm 0 4mm; }

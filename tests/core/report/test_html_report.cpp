@@ -1,6 +1,7 @@
 // The client report: what is in the page, and what headless Chromium draws of it.
 #include <doctest/doctest.h>
 
+#include <cstdio>
 #include <ctime>
 #include <unistd.h>
 
@@ -216,8 +217,10 @@ TEST_CASE("a 4096 px photograph is embedded at 2400 px as JPEG, a few MB, placed
     const double mpp = scene.site.calibration.metres_per_pixel();
     CHECK(attribute(html, "<image id=\"site-image\"", "width") == fixed("%.3f", 4096 * mpp));
     CHECK(attribute(html, "<image id=\"site-image\"", "height") == fixed("%.3f", 4096 * mpp));
+    // The map is the image, and under it a band a tenth of its width deep
+    // for the scale bar and north arrow.
     CHECK(attribute(html, "<svg class=\"map\"", "viewBox") ==
-          "0 0 " + fixed("%.2f", 4096 * mpp) + " " + fixed("%.2f", 4096 * mpp));
+          "0 0 " + fixed("%.2f", 4096 * mpp) + " " + fixed("%.2f", 1.1 * 4096 * mpp));
 }
 
 TEST_CASE("the demo's image stays the file itself when that is the smallest, its type named truly") {
@@ -462,3 +465,38 @@ TEST_CASE("the maps' north arrows point to true north, with the grid's north bes
     CHECK(count(turned, "<g transform=\"rotate(-30.00 ") == 2);
     CHECK(count(turned, ">GN</text>") == 2);
 }
+
+TEST_CASE("each map's scale bar and north arrow sit in the band under the site, not over it") {
+    const Scene scene = load_project(kDemoDir + "/demo.json").scene;
+    const std::string html = report_html(scene, solve(scene), {"t", "", {}});
+    std::size_t at = 0;
+    int maps = 0;
+    while ((at = html.find("<svg class=\"map\"", at)) != std::string::npos) {
+        const std::size_t end = html.find("</svg>", at);
+        const std::string svg = html.substr(at, end - at);
+        at = end;
+        ++maps;
+        double w = 0.0, h = 0.0;
+        REQUIRE(std::sscanf(attribute(svg, "<svg", "viewBox").c_str(), "0 0 %lf %lf", &w, &h) == 2);
+        const double site_h = h - 0.1 * w;  // the band is a tenth of the width deep
+        // The arrow's points, and the scale bar's "0", below the site.
+        const std::string points = attribute(svg.substr(svg.rfind("<polygon")), "<polygon", "points");
+        double x = 0.0, y = 0.0;
+        std::size_t from = 0;
+        int corners = 0;
+        while (from < points.size() && std::sscanf(points.c_str() + from, "%lf,%lf", &x, &y) == 2) {
+            CHECK(y > site_h);
+            ++corners;
+            from = points.find(' ', from);
+            if (from == std::string::npos) break;
+            ++from;
+        }
+        CHECK(corners == 4);
+        const std::size_t zero = svg.rfind(">0</text>");
+        REQUIRE(zero != std::string::npos);
+        const std::size_t text = svg.rfind("<text", zero);
+        CHECK(std::stod(attribute(svg.substr(text), "<text", "y")) > site_h);
+    }
+    CHECK(maps == 2);
+}
+
