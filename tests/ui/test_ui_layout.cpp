@@ -61,12 +61,21 @@ TEST_CASE("a panel dragged past the window's edge, or a window made small, leave
     CHECK(defaults.bottom_h == 280.0f);
 }
 
-TEST_CASE("at 1024 x 700 the toolbar wraps and keeps every tool inside the canvas") {
-    SmallSite site;
-    UiHarness h(site.path);
+namespace {
+
+// The window made 1024 x 700, and two frames for its panels to settle.
+void smallScreen(UiHarness& h) {
     ImGui::GetIO().DisplaySize = ImVec2(1024.0f, 700.0f);
     h.frame();
     h.frame();
+}
+
+}  // namespace
+
+TEST_CASE("at 1024 x 700 the toolbar wraps and keeps every tool inside the canvas") {
+    SmallSite site;
+    UiHarness h(site.path);
+    smallScreen(h);
     const ui::Layout layout = ui::computeLayout(ImGui::GetIO().DisplaySize, ImGui::GetFrameHeight(), h.state.settings);
     const auto& plain = h.state.ui.widget_rects.at("toolbar.plain");
     CHECK(plain.max.x <= 1024.0f - layout.side_w);
@@ -79,9 +88,7 @@ TEST_CASE("at 1024 x 700 the toolbar wraps and keeps every tool inside the canva
 TEST_CASE("at 1024 x 700 the side panel's tabs read in full, the results have room for four rows, and many messages leave the tabs in view") {
     SmallSite site;
     UiHarness h(site.path);
-    ImGui::GetIO().DisplaySize = ImVec2(1024.0f, 700.0f);
-    h.frame();
-    h.frame();
+    smallScreen(h);
     const ImGuiStyle& style = ImGui::GetStyle();
     const auto tabs_read = [&] {
         for (const auto& [id, label] : {std::pair<const char*, const char*>{"tab.inspector", "Inspector"},

@@ -18,7 +18,6 @@
 #include "files/project_files.h"
 #include "files/recovery.h"
 #include "haulpath/io/image_path.h"
-#include "haulpath/scene/crossings.h"
 #include "menus/menus.h"
 #include "panels/crossing_actions.h"
 #include "panels/help.h"
