@@ -8,3 +8,9 @@ if(TARGET haulpath_ompl)
   target_link_libraries(haulpath_bench PRIVATE haulpath_ompl)
   target_compile_definitions(haulpath_bench PRIVATE HAULPATH_HAVE_OMPL=1)
 endif()
+
+# The thousand-route site as a project, for the app's --bench-frames.
+add_executable(make_busy_site make_busy_site.cpp)
+target_link_libraries(make_busy_site PRIVATE haulpath::core haulpath_warnings)
+target_compile_definitions(make_busy_site PRIVATE HAULPATH_DEMO_PROJECT="${PROJECT_SOURCE_DIR}/assets/demo/demo.json")
+target_include_directories(make_busy_site PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
