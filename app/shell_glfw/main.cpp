@@ -140,8 +140,6 @@ constexpr std::size_t kStillFrames = 20;
 // frames with nothing to solve, a dump dragged for N frames, and how long
 // after the release the solve is whole again.
 struct BenchFrames {
-    int frames = 0;             // the drag's
-    double opened_at_s = 0.0;   // the clock's start
     double first_frame_s = -1.0, routes_drawn_s = -1.0, whole_s = -1.0;
     int drag_frame = -1;        // frames into the drag; -1 before it
     std::vector<double> still_ms;         // frames with nothing to solve, before the drag
@@ -248,7 +246,6 @@ int main(int argc, char** argv) {
     }
 
     BenchFrames bench;
-    bench.frames = bench_frames;
     ImVec2 press_at;
     std::string title;
     int idle_frames = 0;

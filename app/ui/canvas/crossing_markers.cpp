@@ -69,7 +69,7 @@ private:
 
 // Whether a variant's marks are too many to draw them all: then only the
 // selected route's are drawn.
-bool crowded(const RouteCrossings& c) { return c.crossings.size() + c.shared.size() > kMarksDrawnAll; }
+bool tooManyMarks(const RouteCrossings& c) { return c.crossings.size() + c.shared.size() > kMarksDrawnAll; }
 
 // Draws the variant's marks, or the selected route's alone when crowded;
 // true when some were left out so.
@@ -77,7 +77,7 @@ bool drawVariant(ImDrawList* draw, const View& view, const Solution& solution, C
                  int selected_route, ScreenCells& rings, ScreenCells& labels, DrawnBands& bands,
                  const std::vector<WidgetRect>& names) {
     const RouteCrossings& c = solution.crossings(variant);
-    const bool only_selected = crowded(c);
+    const bool only_selected = tooManyMarks(c);
     const auto shown = [&](int a, int b) { return !only_selected || a == selected_route || b == selected_route; };
     for (const SharedStretch& s : c.shared) {
         if (!shown(s.route_a, s.route_b)) continue;

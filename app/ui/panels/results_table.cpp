@@ -127,11 +127,8 @@ void crossingsLine(AppState& state) {
     if (solution.routes.size() < 2) return;
     std::string line = "Crossings";
     bool alarm = false;
-    if (!solution.turntable_crossings.complete() && solution.turntable_crossings.found()) {
-        ImGui::TextDisabled("Crossings: still being found, %zu pairs of routes to go", state.doc.crossingPairsPending());
-        return;
-    }
-    if (!solution.reverse_crossings.complete() && solution.reverse_crossings.found()) {
+    const auto being_found = [](const RouteCrossings& c) { return c.found() && !c.complete(); };
+    if (being_found(solution.turntable_crossings) || being_found(solution.reverse_crossings)) {
         ImGui::TextDisabled("Crossings: still being found, %zu pairs of routes to go", state.doc.crossingPairsPending());
         return;
     }
