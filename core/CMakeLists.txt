@@ -3,6 +3,7 @@ set(HAULPATH_CORE_SOURCES
   src/geom/distance.cpp
   src/geom/fast_math.cpp
   src/geom/geometry.cpp
+  src/geom/outline_gap.cpp
   src/geom/path.cpp
   src/geom/path_crossings.cpp
   src/geom/polygon.cpp
@@ -32,9 +33,11 @@ set(HAULPATH_CORE_SOURCES
   src/site/clearance.cpp
   src/site/cornered.cpp
   src/site/envelope.cpp
+  src/site/gap_passes.cpp
   src/site/leg_planner.cpp
   src/site/plan_memo.cpp
   src/site/via_corners.cpp
+  src/site/walled_apart.cpp
   src/scene/barrier_import.cpp
   src/scene/calibration.cpp
   src/scene/crossings.cpp

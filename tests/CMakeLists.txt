@@ -126,7 +126,7 @@ haulpath_tests(core/site haulpath::core_sanitized core.site
   test_clearance test_envelope test_leg_planner test_plan_memo)
 haulpath_tests(core/scene haulpath::core_sanitized core.scene
   test_solve test_solve_cache test_sensitivity test_scene_edits test_solve_planning test_crossings
-  test_reduce_crossings test_demo test_trip_places test_parallel_solve)
+  test_reduce_crossings test_demo test_trip_places test_parallel_solve test_solve_hard_scenes)
 haulpath_tests(core/io haulpath::core_sanitized core.io
   test_project_file test_atomic_file test_atomic_kill test_image_files test_dxf_import)
 haulpath_tests(core/report haulpath::core_sanitized core.report

@@ -6,6 +6,8 @@
 #include <cmath>
 
 #include "haulpath/geom/distance.h"
+#include "haulpath/geom/outline_gap.h"
+#include "haulpath/site/walled_apart.h"
 
 namespace haulpath {
 namespace {
@@ -14,30 +16,6 @@ std::string one_decimal(double value) {
     std::array<char, 64> buffer{};
     const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value, std::chars_format::fixed, 1);
     return std::string(buffer.data(), result.ptr);
-}
-
-// The least distance between two outlines' edges, and the midpoint of the
-// closest pair of points.
-struct Gap {
-    double distance_m = INFINITY;
-    Vec2 middle;
-};
-
-Gap outline_gap(const Polygon& a, const Polygon& b) {
-    Gap gap;
-    const auto try_pair = [&](const Polygon& points, const Polygon& edges) {
-        for (Vec2 p : points)
-            for (std::size_t j = 0; j < edges.size(); ++j) {
-                const Closest c = point_segment(p, edges[j], edges[(j + 1) % edges.size()]);
-                if (c.distance_m < gap.distance_m) {
-                    gap.distance_m = c.distance_m;
-                    gap.middle = 0.5 * (c.on_first + c.on_second);
-                }
-            }
-    };
-    try_pair(a, b);
-    try_pair(b, a);
-    return gap;
 }
 
 double distance_to_path(Vec2 p, const std::vector<Pose>& samples) {
@@ -82,13 +60,19 @@ NarrowGap narrow_gap_near(const Obstacles& obstacles, const Path& path, double n
             // Boxes farther apart than the body needs leave room between them.
             if (!items[i].keep_inside && !items[j].keep_inside && box_distance(items[i].box, items[j].box) >= needed_m)
                 continue;
-            const Gap gap = outline_gap(*items[i].outline, *items[j].outline);
-            if (!(gap.distance_m < needed_m) || !(gap.distance_m > 0.0)) continue;
-            const double from_path_m = distance_to_path(gap.middle, samples);
+            const Polygon& a = *items[i].outline;
+            const Polygon& b = *items[j].outline;
+            // Outlines that cross, touch, or lie one inside the other leave
+            // no gap between them.
+            const OutlineGap gap = outline_gap(a, b);
+            if (!(gap.width_m < needed_m) || !(gap.width_m > 0.0)) continue;
+            if (!items[i].keep_inside && !items[j].keep_inside && (point_in_polygon(a[0], b) || point_in_polygon(b[0], a)))
+                continue;
+            const double from_path_m = distance_to_path(gap.middle(), samples);
             if (from_path_m > near_m) continue;
             if (from_path_m < best_distance_m) {
                 best_distance_m = from_path_m;
-                best = {true, items[i].barrier, items[j].barrier, gap.distance_m, needed_m};
+                best = {true, items[i].barrier, items[j].barrier, gap.width_m, needed_m};
             }
         }
     return best;
@@ -154,13 +138,20 @@ std::string no_path_words(const Scene& scene, const Obstacles& obstacles, const 
     }
     const BodyShape body = body_shape(scene.truck);
     const double needed_m = 2.0 * (body.half_width_m + margin_m);
+    const WalledApart walled =
+        walled_apart(obstacles, body, margin_m, plan.plain.start.position(), plan.plain.end_pose().position());
+    if (walled.walled == Walled::Apart)
+        return head + "the barriers and the boundary wall " + from_name + " apart from " + to_name +
+               ": no way between them is even " + one_decimal(walled.disc_m) + " m wide (the body needs " +
+               one_decimal(needed_m) + " m)";
     const NarrowGap gap = narrow_gap_near(obstacles, plan.plain, needed_m, 2.0 * scene.truck.turning_radius_m);
     if (gap.found)
         return head + "the gap between " + obstacle_words(scene, gap.first) + " and " + obstacle_words(scene, gap.second) +
                " is " + one_decimal(gap.gap_m) + " m, the body needs " + one_decimal(gap.needed_m) + " m";
     if (plan.cause == NoPathCause::BudgetSpent)
-        return head + "none found within the search's budget (" + std::to_string(plan.checks) +
-               " clearance checks); the plain path runs into " + what;
+        return head + "the search stopped at its limit of work (" + std::to_string(plan.checks) +
+               " clearance checks over " + std::to_string(plan.nodes) +
+               " via points) before it had tried every path it can build; the plain path runs into " + what;
     return head + "every path the search can build runs within " + margin + " of a barrier or leaves the boundary;"
                   " the plain path runs into " + what;
 }

@@ -23,7 +23,7 @@ constexpr int kRefinePasses = 3;
 constexpr int kMaxRefinePlans = 40;
 // A plan may spend this share of a leg's search steps: a cusp the search
 // cannot reach would otherwise spend what the better-placed ones need.
-constexpr long long kPlanStepsShare = 4;
+constexpr long long kPlanStepsShare = 2;
 // All the plans together spend at most this many legs' budgets.
 constexpr int kTotalLegBudgets = 2;
 

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "haulpath/site/cornered.h"
+#include "haulpath/site/gap_passes.h"
 #include "haulpath/site/via_corners.h"
 
 namespace haulpath {
@@ -126,6 +127,11 @@ private:
     void add_node(const Pose& pose, NodeState state);
     void fit_weights();
     std::vector<double> h_m_;
+    // The bounds the last searches taught (adaptive A*, Koenig and Likhachev
+    // 2005): a node a search settled at g from the start is at least the
+    // goal's distance less g from the goal, while weights only grow. New
+    // nodes may make a way shorter, so they set the bounds back.
+    std::vector<double> learned_m_;
     const std::vector<double>& heuristic();
     bool node_clear(int v) {
         NodeState& state = states_[static_cast<std::size_t>(v)];
@@ -210,6 +216,24 @@ bool Planner::include(int obstacle) {
                         add_node(pose, kUnknown);
                         added = true;
                     }
+                }
+            }
+        }
+        // Through each narrow gap to an item already in (or not yet): a pose
+        // at its middle and one a body's length before and after it, each
+        // way, so that an edge between them is the straight through.
+        const double needed_m = 2.0 * (site_.body.half_width_m + margin_m_);
+        const double lead_m = site_.body.front_m + site_.body.rear_m + margin_m_;
+        for (const GapPass& pass : gap_passes(*site_.obstacles, i, needed_m, needed_m + r_)) {
+            if (included_[pass.other]) continue;
+            for (double way : {1.0, -1.0}) {
+                const Vec2 through = way * pass.through;
+                const double heading_rad = std::atan2(through.y_m, through.x_m);
+                for (double at_m : {-lead_m, 0.0, lead_m}) {
+                    if (static_cast<int>(poses_.size()) > budget_.max_nodes) return added;
+                    const Vec2 at = pass.middle + at_m * through;
+                    add_node({at.x_m, at.y_m, wrap_two_pi(heading_rad)}, kUnknown);
+                    added = true;
                 }
             }
         }
@@ -326,7 +350,8 @@ const std::vector<double>& Planner::heuristic() {
         }
         h_m_.push_back(bound_m);
     }
-    return h_m_;
+    if (learned_m_.size() != h_m_.size()) learned_m_ = h_m_;
+    return learned_m_;
 }
 
 // A* over the graph with the current weights, from node 0 to the goal
@@ -337,7 +362,8 @@ bool Planner::search(std::vector<int>& nodes) {
     fit_weights();
     const std::size_t n = poses_.size();
     goal_edges_.resize(n);
-    const std::vector<double>& h = heuristic();
+    heuristic();
+    const std::vector<double>& h = learned_m_;
     std::vector<double> g(n, INFINITY);
     std::vector<int> parent(n, -1);
     std::vector<char> settled(n, 0);
@@ -382,6 +408,10 @@ bool Planner::search(std::vector<int>& nodes) {
         }
     }
     if (goal_parent < 0 || !std::isfinite(best_goal_m)) return false;
+    // Only a search that ran to its end knows every settled node's distance.
+    if (steps_ < budget_.max_steps)
+        for (std::size_t v = 0; v < n; ++v)
+            if (settled[v]) learned_m_[v] = std::max(learned_m_[v], best_goal_m - g[v]);
     nodes.clear();
     nodes.push_back(-1);
     for (int u = goal_parent; u >= 0; u = parent[static_cast<std::size_t>(u)]) nodes.push_back(u);
@@ -504,7 +534,8 @@ LegPlan Planner::run() {
     bool manoeuvring = false;
     std::vector<int> nodes;
     bool found = false;
-    while (!out_of_checks() && searches_++ < budget_.max_searches) {
+    while (!out_of_checks()) {
+        ++searches_;
         if (!search(nodes)) {
             // Cut off among the corners alone: try again with room to
             // manoeuvre at the ends.
@@ -545,8 +576,7 @@ LegPlan Planner::run() {
         }
     }
     if (!found) {
-        plan.cause = out_of_checks() || searches_ > budget_.max_searches ? NoPathCause::BudgetSpent
-                                                                        : NoPathCause::SearchExhausted;
+        plan.cause = out_of_checks() ? NoPathCause::BudgetSpent : NoPathCause::SearchExhausted;
         plan.checks = checks_;
         plan.searches = searches_;
         plan.steps = steps_;

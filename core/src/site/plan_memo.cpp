@@ -41,7 +41,6 @@ LegPlan PlanMemo::plan(const Pose& from, const LegGoal& goal, const PlanningSite
     add_pose(key, from);
     key.push_back(budget.max_checks);
     key.push_back(budget.max_nodes);
-    key.push_back(budget.max_searches);
     key.push_back(static_cast<double>(budget.max_steps));
     key.push_back(static_cast<double>(goal.poses.size()));
     for (const Pose& pose : goal.poses) add_pose(key, pose);

@@ -6,6 +6,7 @@
 #include "haulpath/geom/fast_math.h"
 #include "haulpath/geom/geometry.h"
 #include "haulpath/geom/golden_section.h"
+#include "haulpath/geom/outline_gap.h"
 #include "haulpath/geom/path.h"
 #include "haulpath/geom/path_crossings.h"
 #include "haulpath/geom/polygon.h"

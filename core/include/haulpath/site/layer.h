@@ -8,6 +8,8 @@
 #include "haulpath/site/clear_reverse.h"
 #include "haulpath/site/cornered.h"
 #include "haulpath/site/envelope.h"
+#include "haulpath/site/gap_passes.h"
 #include "haulpath/site/leg_planner.h"
 #include "haulpath/site/plan_memo.h"
 #include "haulpath/site/via_corners.h"
+#include "haulpath/site/walled_apart.h"

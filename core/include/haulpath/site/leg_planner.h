@@ -33,14 +33,16 @@ struct PlanningSite {
     double effective_margin_m() const { return margin_m > kMinPlannedClearanceM ? margin_m : kMinPlannedClearanceM; }
 };
 
+// The work a leg may spend: far beyond what a leg that has a clear path
+// needs, so that a search stops short of trying every path it can build only
+// on a site its graph cannot hold (the message then says so, with the count).
 struct PlanBudget {
-    int max_checks = 6000;  // exact clearance checks, search and refinement together
-    int max_nodes = 800;    // via poses in the search's graph
-    int max_searches = 400; // shortest-path searches over the graph
-    // Steps of those searches (a node scanned for the least, or an edge
-    // relaxed), over every search of the leg: what a search that keeps
-    // finding blocked paths costs grows with the graph's square.
-    long long max_steps = 1'000'000;
+    int max_checks = 30000;  // exact clearance checks, search and refinement together
+    int max_nodes = 800;     // via poses in the search's graph
+    // Steps of the shortest-path searches over the graph (a node scanned for
+    // the least, or an edge relaxed), over every search of the leg: a search
+    // that keeps finding blocked paths costs the graph's square each time.
+    long long max_steps = 50'000'000;
 };
 
 // How a leg may end: at any of `poses` by a Dubins path, or along `special`
