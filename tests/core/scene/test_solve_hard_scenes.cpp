@@ -3,6 +3,7 @@
 // a route has no path, a message whose every gap is that gap's real width.
 #include <doctest/doctest.h>
 
+#include <cstdint>
 #include <regex>
 
 #include "clearance_oracle.h"
@@ -17,20 +18,28 @@ using haulpath::test::kDemo;
 
 namespace {
 
-// The body is placed every 5 cm along each section, the least distance then
-// refined between neighbouring placements.
+// The body is placed every 5 cm along each section and its distance to each
+// barrier near it, and to the boundary, worked by the oracle's geometry.
 constexpr double kSampleStepM = 0.05;
 
 void check_clear(const Scene& scene, const Section& section) {
     const BodyShape body = body_shape(scene.truck);
-    for (const Barrier& b : scene.barriers) {
-        CAPTURE(b.name);
-        CHECK(test::brute_clearance(section.path, body, b.vertices, kSampleStepM).clearance_m >=
-              scene.truck.clearance_m - 1e-6);
+    const double margin_m = scene.truck.clearance_m - 1e-6;
+    std::vector<Box> boxes;
+    for (const Barrier& b : scene.barriers) boxes.push_back(bounding_box(b.vertices));
+    const double length_m = section.path.length_m();
+    const int n = std::max(1, static_cast<int>(std::ceil(length_m / kSampleStepM)));
+    double least_m = INFINITY;
+    for (int i = 0; i <= n; ++i) {
+        const std::vector<Vec2> placed =
+            test::body_at(test::pose_along(section.path, length_m * i / n), body.front_m, body.rear_m, body.half_width_m);
+        const Box box = bounding_box(placed);
+        for (std::size_t k = 0; k < scene.barriers.size(); ++k)
+            if (box_distance(box, boxes[k]) < margin_m)
+                least_m = std::min(least_m, test::static_distance(placed, scene.barriers[k].vertices));
+        if (scene.site.boundary) least_m = std::min(least_m, test::static_inside_distance(placed, *scene.site.boundary));
     }
-    if (scene.site.boundary)
-        CHECK(test::brute_clearance(section.path, body, *scene.site.boundary, kSampleStepM, true).clearance_m >=
-              scene.truck.clearance_m - 1e-6);
+    CHECK(least_m >= margin_m);
 }
 
 // The width of the gap between two outlines, by this file's own geometry:
@@ -171,4 +180,103 @@ TEST_CASE("the walled-apart test never parts two places a clear path joins") {
                                    dump.pose.position())
                           .walled == Walled::Joined);
     }
+}
+
+namespace {
+
+// A stream of numbers in [0, 1) of this file's own (a 64-bit linear
+// congruential generator, Knuth's constants), so that the site is the same
+// on every standard library.
+struct Numbers {
+    std::uint64_t state;
+    double next() {
+        state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+        return static_cast<double>(state >> 11) * 0x1.0p-53;
+    }
+    double between(double a, double b) { return a + (b - a) * next(); }
+};
+
+// The body placed along every section of a solution's paths, every 0.5 m,
+// each placing with its box.
+struct Placed {
+    std::vector<Vec2> corners;
+    Box box;
+};
+
+std::vector<Placed> bodies_along(const Scene& scene, const Solution& solution) {
+    const BodyShape body = body_shape(scene.truck);
+    std::vector<Placed> placed;
+    for (const RouteResult& route : solution.routes)
+        for (const VariantResult* v : {&route.turntable, &route.reverse})
+            for (const Section& section : v->sections)
+                for (double s = 0.0; s <= section.path.length_m(); s += 0.5) {
+                    Placed p{test::body_at(test::pose_along(section.path, s), body.front_m, body.rear_m, body.half_width_m), {}};
+                    for (Vec2 c : p.corners) p.box.add(c);
+                    placed.push_back(std::move(p));
+                }
+    return placed;
+}
+
+}  // namespace
+
+TEST_CASE("a many-route site feasible by construction: every route found, clear by dense sampling") {
+    // Witness paths first: every route solved on an open yard through a
+    // waypoint of its own in each section, so that each takes a way of its
+    // own. Then barriers are dropped at random where none comes within the
+    // margin and 0.5 m of the body anywhere along a witness: every route has
+    // a clear path, and the plain paths (with no waypoints) are often blocked.
+    Scene scene = test::hard_base(kDemo);
+    scene.site.boundary = test::hard_rectangle(-300, -220, 300, 220);
+    Numbers numbers{20261224};
+    for (int p = 0; p < 4; ++p)
+        scene.pairs.push_back(test::hard_pair("P" + std::to_string(p + 1), -260, -150.0 + 100.0 * p, 90, 0, -15));
+    for (int d = 0; d < 4; ++d)
+        scene.dumps.push_back(test::hard_dump("D" + std::to_string(d + 1), numbers.between(120, 220),
+                                              numbers.between(-150, 150), numbers.between(0, 360)));
+    // Each pair's trucks go out through one waypoint and come back through
+    // another, whichever dump they serve.
+    Scene witness_scene = scene;
+    for (const EntryExitPair& pair : scene.pairs) {
+        const Pose via{numbers.between(-150, 0), numbers.between(-160, 160), numbers.between(-0.5, 0.5)};
+        const Pose back{numbers.between(-150, 0), numbers.between(-160, 160), kPi + numbers.between(-0.5, 0.5)};
+        for (const DumpPoint& dump : scene.dumps)
+            witness_scene.route_settings_for_edit(pair.name, dump.name).waypoints = {{via}, {via}, {back}};
+    }
+    const Solution witness = solve(witness_scene);
+    for (const RouteResult& route : witness.routes) REQUIRE(route.error == "");
+    const std::vector<Placed> keep_clear = bodies_along(scene, witness);
+    // Barriers go where the plain paths run, wherever they miss the witnesses.
+    const std::vector<Placed> plain = bodies_along(scene, solve(scene));
+    int tries = 0;
+    while (scene.barriers.size() < 14 && tries++ < 400) {
+        const Vec2 at = plain[static_cast<std::size_t>(numbers.between(0, static_cast<double>(plain.size())))].corners[0];
+        const Barrier b = test::hard_slab("Block " + std::to_string(scene.barriers.size() + 1), at.x_m, at.y_m,
+                                          numbers.between(6, 30), numbers.between(6, 20), numbers.between(0, 180));
+        Box box;
+        for (Vec2 v : b.vertices) box.add(v);
+        bool clear = true;
+        for (const Placed& body : keep_clear)
+            if (box_distance(box, body.box) < scene.truck.clearance_m + 0.5 &&
+                test::static_distance(body.corners, b.vertices) < scene.truck.clearance_m + 0.5) {
+                clear = false;
+                break;
+            }
+        if (clear) scene.barriers.push_back(b);
+    }
+    REQUIRE(scene.barriers.size() >= 8);
+
+    const Solution solution = solve(scene);
+    REQUIRE(solution.routes.size() == 16);
+    int planned = 0;
+    for (const RouteResult& route : solution.routes) {
+        CAPTURE(route.pair + " -> " + route.dump);
+        CHECK(route.error == "");
+        for (const VariantResult* v : {&route.turntable, &route.reverse}) {
+            REQUIRE(v->solved());
+            planned += v->planning.status == PlanStatus::Planned;
+            for (const Section& section : v->sections) check_clear(scene, section);
+        }
+    }
+    // The barriers are in the way: most variants had to plan round them.
+    CHECK(planned >= 8);
 }
