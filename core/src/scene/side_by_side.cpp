@@ -17,10 +17,17 @@ Vec2 unit(Vec2 v) {
 
 // Where on an arc the nearest point to `p` lies: within its sweep (then the
 // circle's nearest point), else at an end.
+// By the signs of cross products with the radii to the arc's ends, no angle
+// worked out: this is asked of every point near every arc of a site.
 bool within_sweep(const TracePiece& arc, Vec2 r) {
-    const double phi = std::atan2(r.y_m, r.x_m);
-    const double rel = arc.sweep_rad >= 0.0 ? wrap_two_pi(phi - arc.start_rad) : wrap_two_pi(arc.start_rad - phi);
-    return rel <= std::fabs(arc.sweep_rad);
+    const double sweep_rad = std::fabs(arc.sweep_rad);
+    if (sweep_rad >= kTwoPi) return true;
+    const double sign = arc.sweep_rad >= 0.0 ? 1.0 : -1.0;
+    const Vec2 first = arc.from - arc.centre, last = arc.to - arc.centre;
+    if (sweep_rad <= kPi) return sign * cross(first, r) >= 0.0 && sign * cross(r, last) >= 0.0;
+    // More than a half turn: within unless strictly inside the rest of the
+    // circle, which is less than one.
+    return !(sign * cross(last, r) > 0.0 && sign * cross(r, first) > 0.0);
 }
 
 // Exact distance from a point to a straight or an arc, kept in `best` when
