@@ -40,6 +40,17 @@ std::string crossings_summary(const RouteCrossings& c) {
     return text;
 }
 
+std::string unlisted_words(const RouteCrossings& c, std::size_t cap) {
+    const std::size_t crossings = c.crossings.size(), shared = c.shared.size();
+    if (crossings <= cap && shared <= cap) return "";
+    const auto part = [&](std::size_t count, const char* one, const char* many) {
+        return count <= cap ? counted(static_cast<int>(count), one, many)
+                            : std::to_string(cap) + " of " + std::to_string(count) + " " + many;
+    };
+    return part(crossings, "crossing", "crossings") + " and " + part(shared, "shared stretch", "shared stretches") +
+           " are listed, the first by route";
+}
+
 std::string crossing_line(const Solution& solution, CrossingVariant variant, const RouteCrossing& c) {
     std::string text = route_section(solution, variant, c.route_a, c.section_a) + " x " +
                        route_section(solution, variant, c.route_b, c.section_b) + ": ";

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "haulpath/report/crossing_text.h"
 #include "haulpath/scene/envelopes.h"
 #include "haulpath/scene/layout_layers.h"
 #include "report_text.h"
@@ -195,13 +196,21 @@ void crossing_entities(DxfWriter& w, const Solution& solution) {
     for (const CrossingVariant variant : {CrossingVariant::Turntable, CrossingVariant::Reverse}) {
         const char* name = variant == CrossingVariant::Turntable ? "turntable" : "reverse";
         const RouteCrossings& c = solution.crossings(variant);
-        for (const RouteCrossing& x : c.crossings) {
+        const std::size_t crossings = listed_of(c.crossings.size(), kCrossingsListed);
+        const std::size_t shared = listed_of(c.shared.size(), kCrossingsListed);
+        const std::string unlisted = unlisted_words(c, kCrossingsListed);
+        if (!unlisted.empty())
+            label(w, kCrossingsLayer, c.crossings.empty() ? c.shared.front().from : c.crossings.front().at, 2.0 * kTextM,
+                  std::string(name) + ": " + unlisted);
+        for (std::size_t k = 0; k < crossings; ++k) {
+            const RouteCrossing& x = c.crossings[k];
             circle(w, kCrossingsLayer, x.at, kRingM);
             const std::string angle = x.touching ? std::string("touching") : report_text::fixed(x.angle_deg, 1) + " deg";
             label(w, kCrossingsLayer, x.at + Vec2{kRingM * 1.2, -kRingM * 0.5}, kTextM,
                   angle + (x.flagged ? " (below rule) " : " ") + name);
         }
-        for (const SharedStretch& st : c.shared) {
+        for (std::size_t k = 0; k < shared; ++k) {
+            const SharedStretch& st = c.shared[k];
             const RouteResult& r = solution.routes[st.route_a];
             const VariantResult& v = r.variant(variant);
             const std::vector<Vec2> points = trip_stretch(v, st.from_a_m, st.to_a_m);

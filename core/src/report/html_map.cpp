@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "haulpath/report/crossing_text.h"
 #include "haulpath/report/route_palette.h"
 #include "haulpath/report/route_tags.h"
 #include "html_util.h"
@@ -253,7 +254,8 @@ std::string crossings_svg(const Solution& solution, const Frame& f, double unit,
     const RouteCrossings& c = solution.crossings(variant == Variant::Turntable ? CrossingVariant::Turntable
                                                                                 : CrossingVariant::Reverse);
     std::string out;
-    for (const RouteCrossing& x : c.crossings) {
+    for (std::size_t k = 0; k < listed_of(c.crossings.size(), kCrossingsListed); ++k) {
+        const RouteCrossing& x = c.crossings[k];
         const char* colour = x.flagged ? "#ff463c" : "#ffd54f";
         out += circle(f, x.at, 1.2 * unit, "rgba(0,0,0,0.35)", colour, 0.4 * unit);
         out += "<text x=\"" + fmt("%.2f", f.svg_x(x.at.x_m) + 1.7 * unit) + "\" y=\"" +
@@ -261,7 +263,8 @@ std::string crossings_svg(const Solution& solution, const Frame& f, double unit,
                "\" fill=\"" + colour + "\">" + (x.touching ? std::string("touch") : fmt("%.0f", x.angle_deg) + "&#176;") +
                "</text>\n";
     }
-    for (const SharedStretch& s : c.shared) {
+    for (std::size_t k = 0; k < listed_of(c.shared.size(), kCrossingsListed); ++k) {
+        const SharedStretch& s = c.shared[k];
         out += "<line x1=\"" + fmt("%.2f", f.svg_x(s.from.x_m)) + "\" y1=\"" + fmt("%.2f", f.svg_y(s.from.y_m)) +
                "\" x2=\"" + fmt("%.2f", f.svg_x(s.to.x_m)) + "\" y2=\"" + fmt("%.2f", f.svg_y(s.to.y_m)) +
                "\" stroke=\"#ff463c\" stroke-width=\"" + fmt("%.2f", 0.3 * unit) + "\" stroke-dasharray=\"" +

@@ -52,12 +52,17 @@ std::string crossings_section(const Solution& s) {
         out += "<p><b>" + std::string(variant == CrossingVariant::Turntable ? "With turntable" : "Reversing in") +
                ":</b> " + escape(crossings_summary(c)) + "</p>\n";
         if (c.crossings.empty() && c.shared.empty()) continue;
+        const std::string unlisted = unlisted_words(c, kCrossingsListed);
+        if (!unlisted.empty())
+            out += "<p>" + escape(unlisted) + "; each route's counts are in the results.</p>\n";
         out += "<ul>\n";
-        for (const RouteCrossing& x : c.crossings)
+        for (std::size_t k = 0; k < listed_of(c.crossings.size(), kCrossingsListed); ++k) {
+            const RouteCrossing& x = c.crossings[k];
             out += std::string("<li") + (x.flagged ? " class=\"conflict\"" : "") + ">" +
                    escape(crossing_line(s, variant, x)) + "</li>\n";
-        for (const SharedStretch& st : c.shared)
-            out += "<li class=\"conflict\">" + escape(shared_line(s, variant, st)) + "</li>\n";
+        }
+        for (std::size_t k = 0; k < listed_of(c.shared.size(), kCrossingsListed); ++k)
+            out += "<li class=\"conflict\">" + escape(shared_line(s, variant, c.shared[k])) + "</li>\n";
         out += "</ul>\n";
     }
     return out;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "haulpath/report/crossing_text.h"
 #include "haulpath/report/json_writer.h"
 #include "report_text.h"
 
@@ -243,8 +244,13 @@ void variant_crossings_json(JsonWriter& w, const Solution& solution, CrossingVar
     w.key("flagged").value(c.flagged);
     w.key("shared_stretches").value(c.shared.size());
     w.key("side_by_side").value(c.side_by_side);
+    const std::size_t crossings_listed = listed_of(c.crossings.size(), kCrossingsListedInJson);
+    const std::size_t shared_listed = listed_of(c.shared.size(), kCrossingsListedInJson);
+    w.key("crossings_listed").value(crossings_listed);
+    w.key("shared_listed").value(shared_listed);
     w.key("crossings").begin_array();
-    for (const RouteCrossing& x : c.crossings) {
+    for (std::size_t k = 0; k < crossings_listed; ++k) {
+        const RouteCrossing& x = c.crossings[k];
         w.begin_object();
         w.key("a");
         route_ref_json(w, solution, variant, x.route_a, x.section_a);
@@ -261,7 +267,8 @@ void variant_crossings_json(JsonWriter& w, const Solution& solution, CrossingVar
     }
     w.end_array();
     w.key("shared").begin_array();
-    for (const SharedStretch& s : c.shared) {
+    for (std::size_t k = 0; k < shared_listed; ++k) {
+        const SharedStretch& s = c.shared[k];
         w.begin_object();
         w.key("a");
         route_ref_json(w, solution, variant, s.route_a, s.section_a);

@@ -245,7 +245,7 @@ std::string routes_table(const Solution& solution) {
     return table.render();
 }
 
-// Crossings listed per variant in the table; the JSON lists them all.
+// Crossings listed per variant in the table; the JSON lists more (crossing_text.h).
 constexpr std::size_t kCrossingsShown = 12;
 
 // Where the routes cross, each variant: a summary line, then each crossing
@@ -261,8 +261,12 @@ std::string crossings_block(const Solution& solution) {
             if (shown++ < kCrossingsShown) out += "    " + crossing_line(solution, variant, crossing) + '\n';
         for (const SharedStretch& stretch : c.shared)
             if (shown++ < kCrossingsShown) out += "    " + shared_line(solution, variant, stretch) + '\n';
+        const bool json_lists_all = c.crossings.size() <= kCrossingsListedInJson && c.shared.size() <= kCrossingsListedInJson;
         if (shown > kCrossingsShown)
-            out += "    and " + std::to_string(shown - kCrossingsShown) + " more (all in --format json)\n";
+            out += "    and " + std::to_string(shown - kCrossingsShown) + " more (" +
+                   (json_lists_all ? std::string("all")
+                                   : "the first " + std::to_string(kCrossingsListedInJson) + " of each kind") +
+                   " in --format json)\n";
     }
     return out;
 }

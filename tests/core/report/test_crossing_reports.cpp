@@ -116,3 +116,53 @@ TEST_CASE("more routes than the limit: no crossings looked for, and every output
           solution.turntable_crossings.not_found);
     CHECK(report_csv(solution).find(",,crossings turntable,\"not looked for: 2009 routes, more than the 2000") != std::string::npos);
 }
+
+TEST_CASE("more crossings than an output lists: the first are listed, the rest counted, and each output says so") {
+    const Scene scene = load_project(kDemo).scene;
+    Solution solution = solve(scene);
+    // The demo's turntable crossings over and over, as a site of a thousand
+    // routes through one pad has them: more than the JSON lists.
+    RouteCrossings& c = solution.turntable_crossings;
+    REQUIRE(c.crossings.size() == 2);
+    const std::vector<RouteCrossing> two = c.crossings;
+    while (c.crossings.size() < kCrossingsListedInJson + 5) c.crossings.insert(c.crossings.end(), two.begin(), two.end());
+    const std::size_t total = c.crossings.size();
+    CHECK(unlisted_words(c, kCrossingsListed) ==
+          "2000 of " + std::to_string(total) + " crossings and 0 shared stretches are listed, the first by route");
+    CHECK(unlisted_words(solution.reverse_crossings, kCrossingsListed) == "");
+
+    const nlohmann::json json = nlohmann::json::parse(report_json(solution));
+    const auto& jt = json.at("crossings").at("turntable");
+    CHECK(jt.at("count") == total);
+    CHECK(jt.at("crossings_listed") == kCrossingsListedInJson);
+    CHECK(jt.at("crossings").size() == kCrossingsListedInJson);
+    CHECK(jt.at("crossings").back().at("x_m").get<double>() == c.crossings[kCrossingsListedInJson - 1].at.x_m);
+    const auto& jr = json.at("crossings").at("reverse");
+    CHECK(jr.at("crossings").size() == solution.reverse_crossings.crossings.size());
+    CHECK(jr.at("crossings_listed") == solution.reverse_crossings.crossings.size());
+
+    const std::string html = report_html(scene, solution, {"demo", "", {}});
+    const std::string said = "2000 of " + std::to_string(total) + " crossings and 0 shared stretches are listed";
+    CHECK(html.find(said) != std::string::npos);
+    std::size_t listed = 0;
+    for (std::size_t at = html.find("(below 70) at ("); at != std::string::npos; at = html.find("(below 70) at (", at + 1))
+        ++listed;
+    CHECK(listed == kCrossingsListed + solution.reverse_crossings.flagged);
+
+    const std::vector<std::string> dxf = lines_of(export_dxf(scene, solution));
+    std::size_t rings = 0;
+    bool note = false;
+    for (std::size_t i = 0; i + 1 < dxf.size(); ++i) {
+        if (dxf[i] != "0" || (dxf[i + 1] != "CIRCLE" && dxf[i + 1] != "TEXT")) continue;
+        std::string layer, text;
+        for (std::size_t j = i + 2; j + 1 < dxf.size() && dxf[j] != "0"; j += 2) {
+            if (dxf[j] == "8") layer = dxf[j + 1];
+            if (dxf[j] == "1") text = dxf[j + 1];
+        }
+        if (layer != "CROSSINGS") continue;
+        rings += dxf[i + 1] == "CIRCLE";
+        note = note || text == "turntable: " + said + ", the first by route";
+    }
+    CHECK(rings == kCrossingsListed + solution.reverse_crossings.crossings.size());
+    CHECK(note);
+}
