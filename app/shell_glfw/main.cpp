@@ -251,6 +251,7 @@ int main(int argc, char** argv) {
     int idle_frames = 0;
     // A bench gives up on a project that never solves whole.
     constexpr double kBenchGiveUpS = 120.0;
+    constexpr double kWorkRedrawS = 0.25;
     const auto since_s = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - launched).count(); };
     for (int frame = 0; !app.quit_confirmed; ++frame) {
         if (bench_frames > 0 && (bench.drag_frame >= bench_frames + 2 || since_s() > kBenchGiveUpS)) break;
@@ -259,6 +260,10 @@ int main(int argc, char** argv) {
         if (bench_frames > 0 || idle_frames < kSettleFrames || ImGui::IsAnyMouseDown() || shell.taps.waiting() ||
             app.doc.working()) {
             glfwPollEvents();
+        } else if (app.derived.working()) {
+            // Work on its own thread: drawn a few times a second for its
+            // progress, the cores left to it in between.
+            glfwWaitEventsTimeout(kWorkRedrawS);
         } else {
             // Idle: asleep until an event, or until the recovery copy is due.
             const double wait_s = ui::secondsUntilRecovery(app, ImGui::GetTime());

@@ -11,6 +11,7 @@
 #include "busy_site.h"
 #include "haulpath/io/project_file.h"
 #include "haulpath/report/results_json.h"
+#include "haulpath/scene/sensitivity.h"
 #include "haulpath/scene/solve.h"
 #include "haulpath/scene/solve_cache.h"
 #include "files/exports.h"
@@ -85,4 +86,62 @@ TEST_CASE("a large site draws at once and solves over the frames after, its prog
         h.frame();
     }
     CHECK(haulpath::report_json(h.state.doc.solution()) == haulpath::report_json(haulpath::solve(h.state.doc.scene())));
+}
+
+namespace {
+
+// Frames, a few milliseconds apart, until the sensitivity run is done (or
+// a minute has gone).
+void frames_until_sensitivity_done(UiHarness& h) {
+    for (int k = 0; k < 60000 && h.state.derived.working(); ++k) {
+        h.frame();
+        ::usleep(1000);
+    }
+    h.frame();
+}
+
+void check_same_cases(const std::vector<haulpath::SensitivityGroup>& got,
+                      const std::vector<haulpath::SensitivityGroup>& want) {
+    REQUIRE(got.size() == want.size());
+    for (std::size_t g = 0; g < got.size(); ++g) {
+        REQUIRE(got[g].cases.size() == want[g].cases.size());
+        for (std::size_t c = 0; c < got[g].cases.size(); ++c) {
+            CHECK(got[g].cases[c].label == want[g].cases[c].label);
+            CHECK(got[g].cases[c].per_trip.time_s == want[g].cases[c].per_trip.time_s);
+            CHECK(got[g].cases[c].annual.cost == want[g].cases[c].annual.cost);
+        }
+    }
+}
+
+}  // namespace
+
+TEST_CASE("in the window the sensitivity is worked out on a thread of its own, and an edit starts it again") {
+    UiHarness h(kDemo);
+    h.state.doc.setFrameBudget(0.025);
+    h.click(h.widgetCentre("tab.sensitivity"));
+    h.frame();
+    // The frame comes back at once, saying the cases are being worked out.
+    const haulpath::ui::SensitivityCases& first = h.state.derived.sensitivity(h.state.doc, true);
+    CHECK(first.working);
+    CHECK_FALSE(first.worked_out);
+    frames_until_sensitivity_done(h);
+    const haulpath::ui::SensitivityCases& done = h.state.derived.sensitivity(h.state.doc, true);
+    REQUIRE(done.worked_out);
+    CHECK_FALSE(done.working);
+    CHECK_FALSE(done.stale);
+    check_same_cases(done.groups, haulpath::sensitivity(h.state.doc.scene()));
+
+    // An edit: the cases are stale until a new run, of the edited scene, is done.
+    h.state.doc.edit(haulpath::ui::kTruckPart, [](haulpath::Scene& s) { s.truck.max_reverse_speed_kmh = 3.0; });
+    h.frame();
+    const haulpath::ui::SensitivityCases& again = h.state.derived.sensitivity(h.state.doc, true);
+    CHECK(again.stale);
+    CHECK(again.working);
+    // A second edit while it runs: that run is stopped, and the cases that
+    // come are the second edit's.
+    h.state.doc.edit(haulpath::ui::kTruckPart, [](haulpath::Scene& s) { s.truck.max_reverse_speed_kmh = 4.0; });
+    frames_until_sensitivity_done(h);
+    const haulpath::ui::SensitivityCases& last = h.state.derived.sensitivity(h.state.doc, true);
+    CHECK_FALSE(last.stale);
+    check_same_cases(last.groups, haulpath::sensitivity(h.state.doc.scene()));
 }

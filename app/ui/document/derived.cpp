@@ -1,5 +1,8 @@
 #include "document/derived.h"
 
+#include <algorithm>
+#include <chrono>
+
 namespace haulpath::ui {
 
 const EnvelopeSet& Derived::envelopes(Document& doc) {
@@ -23,14 +26,65 @@ const std::vector<std::vector<Trapezoid>>& Derived::barrierFills(const Document&
 }
 
 const SensitivityCases& Derived::sensitivity(const Document& doc, bool may_work) {
-    const bool fresh = sensitivity_revision_ == doc.revision();
-    if (!fresh && may_work) {
-        sensitivity_.groups = haulpath::sensitivity(doc.scene());
-        sensitivity_.worked_out = true;
-        sensitivity_revision_ = doc.revision();
+    stopping_.erase(std::remove_if(stopping_.begin(), stopping_.end(),
+                                   [](const auto& run) {
+                                       return run.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+                                   }),
+                    stopping_.end());
+    // A finished run: its cases stand for the revision it was given.
+    if (sensitivity_run_.valid() &&
+        sensitivity_run_.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+        std::vector<SensitivityGroup> groups = sensitivity_run_.get();
+        if (!sensitivity_watch_->stop.load()) {
+            sensitivity_.groups = std::move(groups);
+            sensitivity_.worked_out = true;
+            sensitivity_revision_ = sensitivity_run_revision_;
+        }
     }
+    const bool fresh = sensitivity_revision_ == doc.revision();
+    const bool running_fresh = sensitivity_run_.valid() && sensitivity_run_revision_ == doc.revision();
+    if (!fresh && !running_fresh && may_work) {
+        if (doc.frameBudget() > 0.0) {
+            // A run of an older revision is told to stop, and kept until it
+            // has (its future waits for it when let go): at most the case
+            // under way.
+            if (sensitivity_run_.valid()) {
+                sensitivity_watch_->stop = true;
+                stopping_.push_back(std::move(sensitivity_run_));
+            }
+            sensitivity_watch_ = std::make_shared<SensitivityWatch>();
+            sensitivity_run_revision_ = doc.revision();
+            sensitivity_run_ = std::async(std::launch::async, [scene = doc.scene(), watch = sensitivity_watch_] {
+                return haulpath::sensitivity(scene, watch.get());
+            });
+        } else {
+            sensitivity_.groups = haulpath::sensitivity(doc.scene());
+            sensitivity_.worked_out = true;
+            sensitivity_revision_ = doc.revision();
+        }
+    }
+    sensitivity_.working = sensitivity_run_.valid();
+    sensitivity_.cases_done = sensitivity_.working ? sensitivity_watch_->cases_done.load() : 0;
     sensitivity_.stale = sensitivity_revision_ != doc.revision();
     return sensitivity_;
+}
+
+namespace {
+
+template <class Run>
+bool under_way(const Run& run) {
+    return run.valid() && run.wait_for(std::chrono::seconds(0)) != std::future_status::ready;
+}
+
+}  // namespace
+
+bool Derived::working() const {
+    return under_way(sensitivity_run_) || std::any_of(stopping_.begin(), stopping_.end(), under_way<decltype(stopping_)::value_type>);
+}
+
+// The runs still under way stop after their case, and are waited for.
+Derived::~Derived() {
+    if (sensitivity_run_.valid()) sensitivity_watch_->stop = true;
 }
 
 }  // namespace haulpath::ui

@@ -5,6 +5,8 @@
 // canvas ask here; none works these out on its own, and nothing compares
 // scenes to tell whether they are fresh.
 #include <cstdint>
+#include <future>
+#include <memory>
 #include <vector>
 
 #include "document/document.h"
@@ -26,6 +28,8 @@ struct SensitivityCases {
     std::vector<SensitivityGroup> groups;
     bool worked_out = false;  // false before the first time
     bool stale = false;       // the document changed since they were worked out
+    bool working = false;     // new ones are being worked out
+    int cases_done = 0;       // of kSensitivityCases, while working
 };
 
 class Derived {
@@ -35,8 +39,17 @@ public:
     const std::vector<std::vector<Trapezoid>>& barrierFills(const Document& doc);
     // The sensitivity solves the whole site some twenty times: it is worked
     // out again only when `may_work` (the user is not mid-drag); until then
-    // the last cases are given, marked stale.
+    // the last cases are given, marked stale. With a frame budget (the
+    // window) it is worked out on a thread of its own, so that a large site
+    // stays live meanwhile; a newer edit stops a run that has not finished.
     const SensitivityCases& sensitivity(const Document& doc, bool may_work);
+    // Whether a run is under way: the window keeps drawing until it is done.
+    bool working() const;
+
+    Derived() = default;
+    Derived(const Derived&) = delete;
+    Derived& operator=(const Derived&) = delete;
+    ~Derived();
 
 private:
     static constexpr std::uint64_t kNever = ~std::uint64_t{0};
@@ -46,6 +59,11 @@ private:
     std::uint64_t barrier_fills_revision_ = kNever;
     SensitivityCases sensitivity_;
     std::uint64_t sensitivity_revision_ = kNever;
+    // The run on its own thread: of which revision, watched for progress.
+    std::future<std::vector<SensitivityGroup>> sensitivity_run_;
+    std::shared_ptr<SensitivityWatch> sensitivity_watch_;
+    std::uint64_t sensitivity_run_revision_ = kNever;
+    std::vector<std::future<std::vector<SensitivityGroup>>> stopping_;  // runs told to stop, not yet done
 };
 
 }  // namespace haulpath::ui

@@ -54,6 +54,7 @@ public:
     // The time a frame's reads of the solution may spend solving, in seconds;
     // 0 (the default) for none: every read gives the whole solution.
     void setFrameBudget(double seconds) { frame_budget_s_ = seconds > 0.0 ? seconds : 0.0; }
+    double frameBudget() const { return frame_budget_s_; }
     // Whether the solution is not yet whole: the next frame goes on with it.
     bool working() const { return cache_.pending() || (frame_budget_s_ > 0.0 && (stale_ || !solution_)); }
     // How far a spread solve has got: the routes still to solve, of how many,

@@ -72,8 +72,12 @@ void drawSensitivityPanel(AppState& state) {
     ImGui::TextDisabled("The saving per trip when one assumption changes and the rest stay as the project sets them: "
                         "the mean over the routes (bar) and its range (line). Green: the project as it stands.");
     ImGui::PopTextWrapPos();
+    if (view.working) {
+        ImGui::TextDisabled("Working out the cases: %d of %d done...", view.cases_done, kSensitivityCases);
+    } else if (view.stale) {
+        ImGui::TextDisabled("(updates when you let go)");
+    }
     if (!view.worked_out) return;
-    if (view.stale) ImGui::TextDisabled("(updates when you let go)");
     double lo = 0.0, hi = 0.0;
     barRange(view.groups, lo, hi);
     for (const SensitivityGroup& group : view.groups) {

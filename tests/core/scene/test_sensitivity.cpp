@@ -99,3 +99,18 @@ TEST_CASE("the sensitivity as JSON and CSV holds every case") {
     const std::string table = sensitivity_table(groups, "AUD");
     CHECK(table.find("* the project's, 4 pinned") != std::string::npos);
 }
+
+TEST_CASE("the sensitivity counts its cases as it goes, and stops when asked, giving no groups") {
+    const Scene scene = load_project(std::string(HAULPATH_ASSETS_DIR) + "/demo/demo.json").scene;
+    SensitivityWatch watch;
+    const std::vector<SensitivityGroup> groups = sensitivity(scene, &watch);
+    std::size_t cases = 0;
+    for (const SensitivityGroup& g : groups) cases += g.cases.size();
+    CHECK(cases == static_cast<std::size_t>(kSensitivityCases));
+    CHECK(watch.cases_done.load() == kSensitivityCases);
+
+    SensitivityWatch stopped;
+    stopped.stop = true;
+    CHECK(sensitivity(scene, &stopped).empty());
+    CHECK(stopped.cases_done.load() == 0);
+}

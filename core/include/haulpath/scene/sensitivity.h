@@ -3,6 +3,7 @@
 // assumption changed at a time (the rule set, the minimum reverse straight, a
 // stop to change gear, the reverse speed, the turntable's speed), each case
 // summarised per trip and per year.
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,19 @@ struct SensitivityGroup {
     std::vector<SensitivityCase> cases;
 };
 
-std::vector<SensitivityGroup> sensitivity(const Scene& scene);
+// Watched from another thread while sensitivity() works: how many of its
+// kSensitivityCases cases are done, and a request to stop, after which it
+// works out no more and gives no groups.
+struct SensitivityWatch {
+    std::atomic<int> cases_done{0};
+    std::atomic<bool> stop{false};
+};
+
+// The cases sensitivity() works out: four rule sets, four straights, three
+// stops, four reverse and three turntable speeds.
+constexpr int kSensitivityCases = 18;
+
+std::vector<SensitivityGroup> sensitivity(const Scene& scene, SensitivityWatch* watch = nullptr);
 
 // One case: the scene as given, summarised as above. `memo`: as solve's.
 SensitivityCase sensitivity_case(const Scene& scene, const std::string& label, PlanMemo* memo = nullptr);
