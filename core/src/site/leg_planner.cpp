@@ -524,10 +524,16 @@ LegPlan Planner::run() {
         if (goal_conflict == kNoObstacle) break;
     }
     if (goal_conflict != kNoObstacle) return no_path(NoPathCause::GoalNotClear, goal_conflict, 0.0);
-    const Cornered out = cornered_at(poses_[0], false, *site_.obstacles, r_, margin_m_);
+    // The test follows the rear axle: the body holds a disc about it as wide
+    // as the least of its half width, overhang and reach ahead, so where the
+    // axle comes within that and the margin of an obstacle, the body comes
+    // within the margin.
+    const BodyShape& b = site_.body;
+    const double axle_margin_m = margin_m_ + std::max(0.0, std::min({b.half_width_m, b.rear_m, b.front_m}));
+    const Cornered out = cornered_at(poses_[0], false, *site_.obstacles, r_, axle_margin_m);
     if (out.cornered) return no_path(NoPathCause::StartCornered, out.obstacle, out.within_m);
     if (goal_.poses.size() == 1 && !goal_.special) {
-        const Cornered in = cornered_at(goal_.poses.front(), true, *site_.obstacles, r_, margin_m_);
+        const Cornered in = cornered_at(goal_.poses.front(), true, *site_.obstacles, r_, axle_margin_m);
         if (in.cornered) return no_path(NoPathCause::GoalCornered, in.obstacle, in.within_m);
     }
     include(plain_conflict);

@@ -147,12 +147,30 @@ TEST_CASE("a wall across the demo's pad over its berms: the east entry is cut of
             check_gaps_named(scene, v->error);
             if (route.pair == "East") {
                 CHECK_FALSE(v->solved());
+                CHECK(v->error.find(": every way out of East entry runs within 1.0 m of Wall in its first ") !=
+                      std::string::npos);
                 ++cut_off;
             } else {
                 CHECK(v->solved());
             }
         }
     CHECK(cut_off == 4);
+
+    // Ways out of East entry placed by hand, checked by the sampler alone:
+    // a turn either way for a part of the first 40 m, then straight on;
+    // each comes within the margin of the wall.
+    const BodyShape body = body_shape(scene.truck);
+    const Polygon& wall = scene.barriers.back().vertices;
+    for (const Steer steer : {Steer::Left, Steer::Right})
+        for (double turn_m = 0.0; turn_m <= 40.0; turn_m += 2.5) {
+            CAPTURE(turn_m);
+            Path out;
+            out.start = scene.pairs[1].entry;
+            out.turning_radius_m = scene.truck.turning_radius_m;
+            if (turn_m > 0.0) out.push(steer, Gear::Forward, turn_m);
+            out.push(Steer::Straight, Gear::Forward, 40.0 - turn_m);
+            CHECK(test::brute_clearance(out, body, wall, kSampleStepM).clearance_m < scene.truck.clearance_m);
+        }
 }
 
 TEST_CASE("the door narrower than the body is named at its real width") {

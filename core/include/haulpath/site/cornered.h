@@ -6,7 +6,9 @@
 // turns traced back meet the same obstacle within that, and the obstacle
 // covers the line between the places they meet it, every path into the pose
 // crosses that line within the margin of it. The test follows the rear axle's
-// centre, a point of the body: where it cannot pass, the body cannot.
+// centre, a point of the body: where it cannot pass, the body cannot. The
+// planner passes as `margin_m` its margin plus the disc the body holds about
+// the axle (the least of its half width, overhang and reach ahead).
 #include "haulpath/site/clearance.h"
 
 namespace haulpath {
