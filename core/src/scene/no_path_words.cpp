@@ -141,7 +141,8 @@ std::string no_path_words(const Scene& scene, const Obstacles& obstacles, const 
     const WalledApart walled =
         walled_apart(obstacles, body, margin_m, plan.plain.start.position(), plan.plain.end_pose().position());
     if (walled.walled == Walled::Apart)
-        return head + "the barriers and the boundary wall " + from_name + " apart from " + to_name +
+        return head + (scene.site.boundary ? "the barriers and the boundary wall " : "the barriers wall ") + from_name +
+               " apart from " + to_name +
                ": no way between them is even " + one_decimal(walled.disc_m) + " m wide (the body needs " +
                one_decimal(needed_m) + " m)";
     const NarrowGap gap = narrow_gap_near(obstacles, plan.plain, needed_m, 2.0 * scene.truck.turning_radius_m);

@@ -9,8 +9,10 @@
 namespace haulpath {
 namespace {
 
-// Cells counted at most: past that the test says Unknown.
-constexpr double kMaxCells = 4.0e6;
+// Cells at most (a square kilometre at Table 1's truck's 2 m cells): past
+// that the test says Unknown. Each message of a leg with no path may ask it,
+// so its work stays a few milliseconds.
+constexpr double kMaxCells = 250000.0;
 
 // The least distance from `p` to an outline's edges, looking only at runs of
 // edges nearer than `within_m` (INFINITY when none is).

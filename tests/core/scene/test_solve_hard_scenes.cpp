@@ -131,7 +131,7 @@ TEST_CASE("a dump walled in by overlapping walls: no path, and no gap named betw
         // The walls shut the dump in: said as such, not as a search that ran
         // out of work. The disc the body holds about its rear axle: its 3 m
         // overhang and 1 m of margin each side.
-        CHECK(v->error.find(": the barriers and the boundary wall West entry apart from ") != std::string::npos);
+        CHECK(v->error.find(": the barriers wall West entry apart from ") != std::string::npos);
         CHECK(v->error.find(": no way between them is even 8.0 m wide (the body needs 9.6 m)") != std::string::npos);
     }
 }
@@ -297,4 +297,26 @@ TEST_CASE("a many-route site feasible by construction: every route found, clear 
     }
     // The barriers are in the way: most variants had to plan round them.
     CHECK(planned >= 8);
+}
+
+TEST_CASE("a wall right across the demo's pad walls the east entry apart from the dumps, and says so") {
+    // The wall runs past the boundary's north and south edges: nothing east of
+    // it reaches the dumps west of it, however the truck turns.
+    Scene scene = load_project(kDemo).scene;
+    scene.barriers.push_back(test::hard_box("Wall", 60, -400, 66, 400));
+    const Solution solution = solve(scene);
+    int walled = 0;
+    for (const RouteResult& route : solution.routes) {
+        if (route.pair != "East") continue;
+        for (const VariantResult* v : {&route.turntable, &route.reverse}) {
+            CAPTURE(v->error);
+            CHECK_FALSE(v->solved());
+            const bool apart = v->error.find(": the barriers and the boundary wall East entry apart from ") != std::string::npos;
+            walled += apart;
+            // East -> Rear's turntable path has a waypoint by the wall, which
+            // no path gets into: said first, and as true.
+            CHECK((apart || v->error.find("every way into waypoint 1 runs within 1.0 m of Wall") != std::string::npos));
+        }
+    }
+    CHECK(walled >= 3);
 }
