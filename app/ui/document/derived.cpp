@@ -79,7 +79,8 @@ bool under_way(const Run& run) {
 }  // namespace
 
 bool Derived::working() const {
-    return under_way(sensitivity_run_) || std::any_of(stopping_.begin(), stopping_.end(), under_way<decltype(stopping_)::value_type>);
+    using Run = std::future<std::vector<SensitivityGroup>>;
+    return under_way(sensitivity_run_) || std::any_of(stopping_.begin(), stopping_.end(), under_way<Run>);
 }
 
 // The runs still under way stop after their case, and are waited for.
