@@ -115,6 +115,7 @@ const char* cause_name(NoPathCause cause) {
         case NoPathCause::GoalNotClear: return "goal not clear";
         case NoPathCause::StartCornered: return "start cornered";
         case NoPathCause::GoalCornered: return "goal cornered";
+        case NoPathCause::WalledApart: return "walled apart";
         case NoPathCause::SearchExhausted: return "search exhausted";
         case NoPathCause::BudgetSpent: return "budget spent";
     }

@@ -133,6 +133,7 @@ std::string no_path_words(const Scene& scene, const Obstacles& obstacles, const 
             return head + "every way into " + to_name + " runs within " + margin + " of " + what + " in its last " +
                    one_decimal(plan.within_m) + " m (turning radius " + one_decimal(scene.truck.turning_radius_m) + " m)";
         case NoPathCause::None:
+        case NoPathCause::WalledApart:
         case NoPathCause::SearchExhausted:
         case NoPathCause::BudgetSpent: break;
     }

@@ -8,6 +8,7 @@
 #include "haulpath/site/cornered.h"
 #include "haulpath/site/gap_passes.h"
 #include "haulpath/site/via_corners.h"
+#include "haulpath/site/walled_apart.h"
 
 namespace haulpath {
 namespace {
@@ -35,6 +36,9 @@ constexpr double kMoveStepsM[] = {4.0, 2.0, 1.0, 0.5, 0.25, 0.1, 0.05};
 constexpr double kTurnStepsDeg[] = {8.0, 4.0, 2.0, 1.0, 0.5, 0.25, 0.1};
 constexpr int kPassesPerLevel = 4;
 constexpr double kDropToleranceM = 1e-6;
+// Checks a search spends before it asks whether the start and the goal are
+// walled apart.
+constexpr int kChecksBeforeWalledTest = 500;
 // Manoeuvring room at the ends: traces this many turning radii long.
 constexpr double kManoeuvreLengthsM[] = {0.5, 1.0, 1.5};
 
@@ -540,7 +544,22 @@ LegPlan Planner::run() {
     bool manoeuvring = false;
     std::vector<int> nodes;
     bool found = false;
+    // A search that has not found a path after this many checks asks
+    // whether one can exist at all: the test is a few milliseconds, and a
+    // start walled in would otherwise cost the whole budget.
+    bool asked_walled = false;
     while (!out_of_checks()) {
+        if (!asked_walled && checks_ >= kChecksBeforeWalledTest) {
+            asked_walled = true;
+            const Vec2 goal_at = goal_.poses.empty() ? plan.plain.end_pose().position() : goal_.poses.front().position();
+            if (walled_apart(*site_.obstacles, site_.body, margin_m_, poses_[0].position(), goal_at).walled ==
+                Walled::Apart) {
+                plan.searches = searches_;
+                plan.steps = steps_;
+                plan.nodes = static_cast<int>(poses_.size()) - 1;
+                return no_path(NoPathCause::WalledApart, plain_conflict, 0.0);
+            }
+        }
         ++searches_;
         if (!search(nodes)) {
             // Cut off among the corners alone: try again with room to

@@ -10,25 +10,8 @@ namespace haulpath {
 namespace {
 
 // Cells at most (a square kilometre at Table 1's truck's 2 m cells): past
-// that the test says Unknown. Each message of a leg with no path may ask it,
-// so its work stays a few milliseconds.
+// that the test says Unknown.
 constexpr double kMaxCells = 250000.0;
-
-// The least distance from `p` to an outline's edges, looking only at runs of
-// edges nearer than `within_m` (INFINITY when none is).
-double distance_within(const Obstacles::Item& item, Vec2 p, double within_m) {
-    const Polygon& outline = *item.outline;
-    const std::size_t n = outline.size(), run = Obstacles::kChunkEdges;
-    Box point;
-    point.add(p);
-    double least_m = INFINITY;
-    for (std::size_t c = 0; c < item.chunks.size(); ++c) {
-        if (box_distance(point, item.chunks[c]) >= std::min(within_m, least_m)) continue;
-        for (std::size_t i = c * run; i < std::min(n, (c + 1) * run); ++i)
-            least_m = std::min(least_m, point_segment(p, outline[i], outline[(i + 1) % n]).distance_m);
-    }
-    return least_m;
-}
 
 }  // namespace
 
@@ -37,14 +20,20 @@ WalledApart walled_apart(const Obstacles& obstacles, const BodyShape& body, doub
     const double disc_m = std::min({body.half_width_m, body.rear_m, body.front_m}) + margin_m;
     result.disc_m = 2.0 * disc_m;
     if (!(disc_m > 0.0)) return result;
-    // Cells small enough that one partly inside an outline lies wholly
-    // within the disc of its edge: a half diagonal of a quarter of the disc.
+    // A cell is left out when its centre is nearer an outline's edge than
+    // the disc less the cell's half diagonal: then none of it is ground the
+    // rear axle may cross. Two cells kept that touch (their centres at most
+    // a diagonal apart) are never on two sides of an outline, which would
+    // pass within half that diagonal of one of them: so the fill never
+    // crosses an outline, and needs no test of inside or outside. That holds
+    // while a diagonal is less than the distance left out, for cells of half
+    // the disc.
     const double cell_m = disc_m / 2.0;
-    const double half_diagonal_m = cell_m * std::sqrt(0.5);
-    const Obstacles::Item* boundary = nullptr;
+    const double near_m = disc_m - cell_m * std::sqrt(0.5);
     Box extent;
     extent.add(from);
     extent.add(to);
+    const Obstacles::Item* boundary = nullptr;
     for (const Obstacles::Item& item : obstacles.items()) {
         if (item.keep_inside) boundary = &item;
         extent.add(item.box);
@@ -61,30 +50,32 @@ WalledApart walled_apart(const Obstacles& obstacles, const BodyShape& body, doub
     };
     if (!within(from) || !within(to)) return result;
     const auto nx = static_cast<std::size_t>(columns), ny = static_cast<std::size_t>(rows);
-    const auto cell_of = [&](Vec2 p) {
-        return std::pair{std::min(nx - 1, static_cast<std::size_t>((p.x_m - extent.min.x_m) / cell_m)),
-                         std::min(ny - 1, static_cast<std::size_t>((p.y_m - extent.min.y_m) / cell_m))};
+    const auto column_of = [&](double x_m) {
+        return static_cast<std::size_t>(std::clamp((x_m - extent.min.x_m) / cell_m, 0.0, columns - 1.0));
     };
-    // A cell is left out when its centre is within the disc of an outline by
-    // more than the half diagonal, or inside a barrier, or outside the
-    // boundary.
-    const auto open = [&](std::size_t i, std::size_t j) {
-        const Vec2 q{extent.min.x_m + (static_cast<double>(i) + 0.5) * cell_m,
-                     extent.min.y_m + (static_cast<double>(j) + 0.5) * cell_m};
-        const double near_m = disc_m - half_diagonal_m;
-        for (const Obstacles::Item& item : obstacles.items()) {
-            Box point;
-            point.add(q);
-            if (!item.keep_inside && box_distance(point, item.box) >= near_m) continue;
-            if (distance_within(item, q, near_m) < near_m) return false;
-            if (point_in_polygon(q, *item.outline) != item.keep_inside) return false;
+    const auto row_of = [&](double y_m) {
+        return static_cast<std::size_t>(std::clamp((y_m - extent.min.y_m) / cell_m, 0.0, rows - 1.0));
+    };
+    const auto centre = [&](std::size_t i, std::size_t j) {
+        return Vec2{extent.min.x_m + (static_cast<double>(i) + 0.5) * cell_m,
+                    extent.min.y_m + (static_cast<double>(j) + 0.5) * cell_m};
+    };
+    // Every edge leaves out the cells near it, looked for in its box.
+    std::vector<signed char> state(nx * ny, 0);  // 0 unseen, 1 reached, -1 left out
+    for (const Obstacles::Item& item : obstacles.items()) {
+        const Polygon& outline = *item.outline;
+        for (std::size_t k = 0; k < outline.size(); ++k) {
+            const Vec2 a = outline[k], b = outline[(k + 1) % outline.size()];
+            const std::size_t i0 = column_of(std::min(a.x_m, b.x_m) - near_m), i1 = column_of(std::max(a.x_m, b.x_m) + near_m);
+            const std::size_t j0 = row_of(std::min(a.y_m, b.y_m) - near_m), j1 = row_of(std::max(a.y_m, b.y_m) + near_m);
+            for (std::size_t j = j0; j <= j1; ++j)
+                for (std::size_t i = i0; i <= i1; ++i)
+                    if (state[j * nx + i] == 0 && point_segment(centre(i, j), a, b).distance_m < near_m)
+                        state[j * nx + i] = -1;
         }
-        return true;
-    };
-    std::vector<signed char> state(nx * ny, 0);  // 0 unseen, 1 open and reached, -1 left out
-    const auto [fx, fy] = cell_of(from);
-    const auto [tx, ty] = cell_of(to);
-    if (!open(fx, fy) || !open(tx, ty)) return result;
+    }
+    const std::size_t fx = column_of(from.x_m), fy = row_of(from.y_m), tx = column_of(to.x_m), ty = row_of(to.y_m);
+    if (state[fy * nx + fx] != 0 || state[ty * nx + tx] != 0) return result;
     std::vector<std::size_t> stack{fy * nx + fx};
     state[fy * nx + fx] = 1;
     while (!stack.empty()) {
@@ -106,8 +97,8 @@ WalledApart walled_apart(const Obstacles& obstacles, const BodyShape& body, doub
                 const std::size_t cj = dj < 0 ? j - 1 : j + static_cast<std::size_t>(dj);
                 signed char& s = state[cj * nx + ci];
                 if (s != 0) continue;
-                s = open(ci, cj) ? 1 : -1;
-                if (s == 1) stack.push_back(cj * nx + ci);
+                s = 1;
+                stack.push_back(cj * nx + ci);
             }
     }
     result.walled = Walled::Apart;

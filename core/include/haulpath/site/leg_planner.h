@@ -37,12 +37,12 @@ struct PlanningSite {
 // needs, so that a search stops short of trying every path it can build only
 // on a site its graph cannot hold (the message then says so, with the count).
 struct PlanBudget {
-    int max_checks = 30000;  // exact clearance checks, search and refinement together
+    int max_checks = 15000;  // exact clearance checks, search and refinement together
     int max_nodes = 800;     // via poses in the search's graph
     // Steps of the shortest-path searches over the graph (a node scanned for
     // the least, or an edge relaxed), over every search of the leg: a search
     // that keeps finding blocked paths costs the graph's square each time.
-    long long max_steps = 50'000'000;
+    long long max_steps = 20'000'000;
 };
 
 // How a leg may end: at any of `poses` by a Dubins path, or along `special`
@@ -65,6 +65,7 @@ enum class NoPathCause {
     GoalNotClear,     // and where it ends, at every allowed heading
     StartCornered,    // every way out of the start runs within the margin of `obstacle` (cornered.h)
     GoalCornered,     // every way into the goal does
+    WalledApart,      // the outlines wall the start and the goal apart (walled_apart.h)
     SearchExhausted,  // every path the search can build was tried
     BudgetSpent,      // the search's budget ran out first
 };
