@@ -551,9 +551,17 @@ LegPlan Planner::run() {
     while (!out_of_checks()) {
         if (!asked_walled && checks_ >= kChecksBeforeWalledTest) {
             asked_walled = true;
-            const Vec2 goal_at = goal_.poses.empty() ? plan.plain.end_pose().position() : goal_.poses.front().position();
-            if (walled_apart(*site_.obstacles, site_.body, margin_m_, poses_[0].position(), goal_at).walled ==
-                Walled::Apart) {
+            // Apart only from every place the leg may end (a turntable's
+            // arrivals share one).
+            std::vector<Vec2> ends{plan.plain.end_pose().position()};
+            for (const Pose& pose : goal_.poses)
+                if (std::none_of(ends.begin(), ends.end(), [&](Vec2 e) { return e == pose.position(); }))
+                    ends.push_back(pose.position());
+            const bool apart = std::all_of(ends.begin(), ends.end(), [&](Vec2 e) {
+                return walled_apart(*site_.obstacles, site_.body, margin_m_, poses_[0].position(), e).walled ==
+                       Walled::Apart;
+            });
+            if (apart) {
                 plan.searches = searches_;
                 plan.steps = steps_;
                 plan.nodes = static_cast<int>(poses_.size()) - 1;
