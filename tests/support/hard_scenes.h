@@ -81,14 +81,14 @@ inline std::vector<HardScene> hard_scenes(const std::string& demo_path) {
         scenes.push_back({name, std::move(scene)});
     };
     // Four blocks 30 to 40 m across in a 400 x 300 m yard, never nearer
-    // than 20 m to each other or 50 m to the yard's edge.
+    // than 10 m to each other or 60 m to the yard's edge.
     add("rectangles", {hard_pair("SW", -150, -100, 45, -10, 10), hard_pair("NW", -150, 100, 135, -10, -10)},
         {hard_dump("E1", 150, 0, 270), hard_dump("E2", 120, 80, 0), hard_dump("E3", 100, -80, 180)},
         {hard_box("R1", -80, -40, -40, 0), hard_box("R2", -20, 20, 20, 60), hard_box("R3", 30, -50, 70, -20),
          hard_box("R4", -60, 50, -30, 90)},
         hard_rectangle(-200, -150, 200, 150));
-    // Three thin slabs turned across the way, with 40 m and more between them
-    // and the yard's edge round their ends.
+    // Three thin slabs turned across the way in a 400 x 300 m yard, with
+    // open ground round their ends.
     add("rotated slabs", {hard_pair("W", -150, 0, 90, 0, -15)},
         {hard_dump("E1", 150, 0, 270), hard_dump("E2", 140, 60, 0)},
         {hard_slab("Slab 1", -60, 0, 80, 6, 60), hard_slab("Slab 2", 20, 10, 90, 6, -50),
@@ -121,9 +121,9 @@ inline std::vector<HardScene> hard_scenes(const std::string& demo_path) {
         {hard_dump("Beyond", 100, 0, 90), hard_dump("Beyond rev", 100, -30, 270)},
         {hard_box("Wall north", -3, 5.3, 3, 100), hard_box("Wall south", -3, -100, 3, -5.3)},
         hard_rectangle(-200, -100, 200, 100));
-    // The entry inside a U 140 m wide and 40 m deep facing its closed end:
-    // a half turn to the left keeps clear of the U (the test checks it) and
-    // leads out of its open end.
+    // The entry inside a U 140 m wide, 40 m from its closed end and facing
+    // it: a half turn to the left keeps clear of the U (the test checks it)
+    // and leads out of its open end.
     add("U-trap", {hard_pair("Inside", 0, 0, 90, 0, -15)},
         {hard_dump("East", 200, 0, 270), hard_dump("East 2", 200, 60, 0)},
         {hard_box("U base", 40, -76, 46, 76), hard_box("U north", -100, 70, 46, 76),
