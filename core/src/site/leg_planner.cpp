@@ -67,6 +67,8 @@ struct Edge {
 };
 
 constexpr double kNotWorked = std::numeric_limits<double>::quiet_NaN();
+// The weight table's first size, in nodes: a leg round a few barriers.
+constexpr std::size_t kFirstStride = 64;
 
 struct GoalEdge : Edge {
     double weight_m = kNotWorked;
@@ -187,17 +189,21 @@ void Planner::add_node(const Pose& pose, NodeState state) {
     states_.push_back(state);
 }
 
-// The weights laid out again for the nodes added since the last search
-// (poses come in batches, an obstacle's corners at a time).
+// The weights laid out again when the nodes added since the last search
+// (poses come in batches, an obstacle's corners at a time) outgrow the
+// table, which then doubles: a table laid out anew for every batch is fresh
+// memory to fault in, batch after batch.
 void Planner::fit_weights() {
     const std::size_t n = poses_.size();
     if (n <= stride_) return;
-    std::vector<double> weights(n * n, kNotWorked);
+    std::size_t stride = std::max<std::size_t>(stride_, kFirstStride);
+    while (stride < n) stride *= 2;
+    std::vector<double> weights(stride * stride, kNotWorked);
     for (std::size_t u = 0; u < stride_; ++u)
         std::copy_n(weights_.begin() + static_cast<std::ptrdiff_t>(u * stride_), stride_,
-                    weights.begin() + static_cast<std::ptrdiff_t>(u * n));
+                    weights.begin() + static_cast<std::ptrdiff_t>(u * stride));
     weights_ = std::move(weights);
-    stride_ = n;
+    stride_ = stride;
 }
 
 bool Planner::include(int obstacle) {
