@@ -21,21 +21,29 @@ struct Meeting {
     Vec2 at;
 };
 
-// Where a trace from `pose` first comes within the margin of an obstacle.
-Meeting first_meeting(const Pose& pose, Steer steer, Gear gear, double limit_m, const Obstacles& obstacles,
-                      double r, double margin_m) {
-    const BodyShape point;
-    const auto trace = [&](double length_m) {
-        Path path;
-        path.start = pose;
-        path.turning_radius_m = r;
-        path.push(steer, gear, length_m);
-        return path;
-    };
+Path trace_of(const Pose& pose, Steer steer, Gear gear, double length_m, double r) {
+    Path path;
+    path.start = pose;
+    path.turning_radius_m = r;
+    path.push(steer, gear, length_m);
+    return path;
+}
+
+// Which obstacle a trace from `pose` comes within the margin of, if any.
+int obstacle_met(const Pose& pose, Steer steer, Gear gear, double limit_m, const Obstacles& obstacles, double r,
+                 double margin_m) {
     // The pose itself is known clear (the planner checks it first).
+    return first_conflict(trace_of(pose, steer, gear, limit_m, r), BodyShape{}, obstacles, margin_m, true);
+}
+
+// Where a trace from `pose` first comes within the margin of `obstacle`,
+// which obstacle_met gave for it.
+Meeting first_meeting(const Pose& pose, Steer steer, Gear gear, double limit_m, const Obstacles& obstacles,
+                      double r, double margin_m, int obstacle) {
+    const BodyShape point;
+    const auto trace = [&](double length_m) { return trace_of(pose, steer, gear, length_m, r); };
     Meeting meeting;
-    meeting.obstacle = first_conflict(trace(limit_m), point, obstacles, margin_m, true);
-    if (meeting.obstacle == kNoObstacle) return meeting;
+    meeting.obstacle = obstacle;
     double clear_m = 0.0, met_m = limit_m;
     for (int i = 0; i < kBisectionSteps; ++i) {
         const double mid_m = 0.5 * (clear_m + met_m);
@@ -82,14 +90,18 @@ Cornered cornered_at(const Pose& pose, bool arriving, const Obstacles& obstacles
     Cornered result;
     const double limit_m = kHalfPi * turning_radius_m;
     const Gear gear = arriving ? Gear::Reverse : Gear::Forward;
-    const std::array<Meeting, 3> meetings = {
-        first_meeting(pose, Steer::Left, gear, limit_m, obstacles, turning_radius_m, margin_m),
-        first_meeting(pose, Steer::Straight, gear, limit_m, obstacles, turning_radius_m, margin_m),
-        first_meeting(pose, Steer::Right, gear, limit_m, obstacles, turning_radius_m, margin_m)};
-    const int obstacle = meetings[0].obstacle;
-    if (obstacle == kNoObstacle) return result;
-    for (const Meeting& m : meetings)
-        if (m.obstacle != obstacle) return result;
+    constexpr std::array<Steer, 3> kSteers = {Steer::Left, Steer::Straight, Steer::Right};
+    // Cornered only by one obstacle that all three traces meet: where they
+    // meet it is found only then.
+    int obstacle = kNoObstacle;
+    for (Steer steer : kSteers) {
+        const int met = obstacle_met(pose, steer, gear, limit_m, obstacles, turning_radius_m, margin_m);
+        if (met == kNoObstacle || (steer != kSteers[0] && met != obstacle)) return result;
+        obstacle = met;
+    }
+    std::array<Meeting, 3> meetings;
+    for (std::size_t k = 0; k < kSteers.size(); ++k)
+        meetings[k] = first_meeting(pose, kSteers[k], gear, limit_m, obstacles, turning_radius_m, margin_m, obstacle);
     const Obstacles::Item* item = nullptr;
     for (const Obstacles::Item& candidate : obstacles.items())
         if (candidate.barrier == obstacle) item = &candidate;
