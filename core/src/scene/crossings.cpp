@@ -343,7 +343,7 @@ namespace {
 
 // Each call looks at some pairs whatever the deadline, so that calls one
 // after another always finish.
-constexpr std::size_t kPairsLookedAtLeast = 256;
+constexpr std::size_t kPairsLookedAtLeast = 32;
 // Keys and trips are quick to make: threads only for many of them.
 constexpr std::size_t kRoutesPerThread = 64;
 // A row of a few routes is a few pairs: a thread for a handful of rows.

@@ -1,5 +1,7 @@
 #include "haulpath/scene/solve.h"
 
+#include <future>
+
 #include "haulpath/scene/crossings.h"
 #include "haulpath/scene/parallel_for.h"
 #include "haulpath/scene/route.h"
@@ -47,9 +49,18 @@ void complete_solution(const Scene& scene, Solution& solution, bool with_crossin
     if (with_crossings) {
         if (turntable_memo) turntable_memo->recycle(std::move(solution.turntable_crossings));
         if (reverse_memo) reverse_memo->recycle(std::move(solution.reverse_crossings));
-        solution.turntable_crossings =
+        // The two variants' crossings side by side: each puts its lists
+        // together on one thread, which is most of an edit's crossings on a
+        // large site.
+        const auto reverse = [&] {
+            return route_crossings(scene, solution, CrossingVariant::Reverse, reverse_memo, deadline);
+        };
+        std::future<RouteCrossings> reverse_crossings;
+        if (worker_threads() > 1) reverse_crossings = std::async(std::launch::async, reverse);
+        RouteCrossings turntable_crossings =
             route_crossings(scene, solution, CrossingVariant::Turntable, turntable_memo, deadline);
-        solution.reverse_crossings = route_crossings(scene, solution, CrossingVariant::Reverse, reverse_memo, deadline);
+        solution.reverse_crossings = reverse_crossings.valid() ? reverse_crossings.get() : reverse();
+        solution.turntable_crossings = std::move(turntable_crossings);
     } else {
         solution.turntable_crossings = {};
         solution.reverse_crossings = {};
