@@ -35,6 +35,7 @@ set(HAULPATH_UI_SOURCES
   ui/canvas/handles.cpp
   ui/canvas/outline_drawing.cpp
   ui/canvas/path_drawing.cpp
+  ui/canvas/route_layer.cpp
   ui/canvas/route_numbers.cpp
   ui/canvas/screen_cells.cpp
   ui/canvas/site_image.cpp
@@ -62,6 +63,7 @@ set(HAULPATH_UI_SOURCES
   ui/panels/results_table.cpp
   ui/panels/sensitivity_panel.cpp
   ui/panels/site_canvas.cpp
+  ui/panels/site_picture.cpp
   ui/panels/solver_panel.cpp
   ui/panels/speed_profile.cpp
   ui/panels/toolbar.cpp

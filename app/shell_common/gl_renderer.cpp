@@ -4,9 +4,12 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+
+#include "widgets/cached_layer.h"
 
 namespace haulpath::shell {
 
@@ -45,6 +48,126 @@ void setUpState(const ImDrawData* data, int framebuffer_width_px, int framebuffe
     glOrtho(left, right, bottom, top, -1.0, 1.0);
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
+}
+
+
+// The frame being drawn, for the layers' callback, which ImGui hands only a
+// list and a command.
+struct Frame {
+    const ImDrawData* data;
+    int width_px, height_px;
+};
+thread_local const Frame* current_frame = nullptr;
+
+// A rectangle of the framebuffer in pixels, y up as GL counts it.
+struct PixelRect {
+    int x = 0, y = 0, w = 0, h = 0;
+};
+
+// The pixels whose centres lie in the screen rectangle [lo, hi], within the
+// framebuffer.
+PixelRect pixelsOf(const Frame& frame, ImVec2 lo, ImVec2 hi) {
+    const ImVec2 offset = frame.data->DisplayPos, scale = frame.data->FramebufferScale;
+    const int x0 = std::max(0, static_cast<int>(std::lround((lo.x - offset.x) * scale.x)));
+    const int x1 = std::min(frame.width_px, static_cast<int>(std::lround((hi.x - offset.x) * scale.x)));
+    const int top = std::max(0, static_cast<int>(std::lround((lo.y - offset.y) * scale.y)));
+    const int bottom = std::min(frame.height_px, static_cast<int>(std::lround((hi.y - offset.y) * scale.y)));
+    if (x1 <= x0 || bottom <= top) return {};
+    return {x0, frame.height_px - bottom, x1 - x0, bottom - top};
+}
+
+void renderList(const Frame& frame, const ImDrawList* list) {
+    const ImDrawData* data = frame.data;
+    const int width_px = frame.width_px, height_px = frame.height_px;
+    const ImVec2 scale = data->FramebufferScale;
+    const ImVec2 offset = data->DisplayPos;
+    const ImDrawVert* vertices = list->VtxBuffer.Data;
+    const ImDrawIdx* indices = list->IdxBuffer.Data;
+    for (int c = 0; c < list->CmdBuffer.Size; ++c) {
+        const ImDrawCmd& cmd = list->CmdBuffer[c];
+        if (cmd.UserCallback != nullptr) {
+            if (cmd.UserCallback == ImDrawCallback_ResetRenderState) {
+                setUpState(data, width_px, height_px);
+            } else {
+                cmd.UserCallback(list, &cmd);
+            }
+            continue;
+        }
+        if (cmd.ElemCount == 0) continue;
+        // The clip rectangle in framebuffer pixels, y up as GL counts it.
+        const float x0 = std::max((cmd.ClipRect.x - offset.x) * scale.x, 0.0f);
+        const float y0 = std::max((cmd.ClipRect.y - offset.y) * scale.y, 0.0f);
+        const float x1 = std::min((cmd.ClipRect.z - offset.x) * scale.x, static_cast<float>(width_px));
+        const float y1 = std::min((cmd.ClipRect.w - offset.y) * scale.y, static_cast<float>(height_px));
+        if (x1 <= x0 || y1 <= y0) continue;
+        glScissor(static_cast<GLint>(x0), static_cast<GLint>(static_cast<float>(height_px) - y1),
+                  static_cast<GLsizei>(x1 - x0), static_cast<GLsizei>(y1 - y0));
+        glBindTexture(GL_TEXTURE_2D, glTextureOf(cmd.GetTexID()));
+        // The command's indices count from its VtxOffset: that is what lets a
+        // list hold more vertices than 16-bit indices reach.
+        const ImDrawVert* base = vertices + cmd.VtxOffset;
+        glVertexPointer(2, GL_FLOAT, sizeof(ImDrawVert), &base->pos);
+        glTexCoordPointer(2, GL_FLOAT, sizeof(ImDrawVert), &base->uv);
+        glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(ImDrawVert), &base->col);
+        glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(cmd.ElemCount), kIndexType, indices + cmd.IdxOffset);
+    }
+}
+
+// A cached layer (widgets/cached_layer.h): drawn where it lies and its pixels
+// copied into its texture when the UI filled it afresh, else its texture
+// drawn there as it is, texel for pixel, opaque (it was drawn over the clear
+// colour alone, which its copy holds).
+void drawLayer(const ImDrawList*, const ImDrawCmd* cmd) {
+    auto& layer = *static_cast<ui::CachedLayer*>(cmd->UserCallbackData);
+    const Frame* frame = current_frame;
+    if (frame == nullptr) return;
+    const PixelRect rect = pixelsOf(*frame, layer.min, layer.max);
+    if (rect.w <= 0 || rect.h <= 0) return;
+    const bool fits = layer.texture != 0 && layer.texture_w_px == rect.w && layer.texture_h_px == rect.h;
+    if (layer.redraw || !layer.painted || !fits) {
+        if (!layer.list) return;
+        renderList(*frame, layer.list.get());
+        if (!fits) {
+            GLuint texture = layer.texture;
+            if (texture == 0) glGenTextures(1, &texture);
+            glBindTexture(GL_TEXTURE_2D, texture);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP);
+            glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP);
+            glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, rect.w, rect.h, 0, GL_RGB, GL_UNSIGNED_BYTE, nullptr);
+            layer.texture = texture;
+            layer.texture_w_px = rect.w;
+            layer.texture_h_px = rect.h;
+        }
+        // Errors of earlier calls set aside, so that the copy's own is read.
+        for (int i = 0; i < 8 && glGetError() != GL_NO_ERROR; ++i) {
+        }
+        glBindTexture(GL_TEXTURE_2D, layer.texture);
+        glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, rect.x, rect.y, rect.w, rect.h);
+        const bool copied = glGetError() == GL_NO_ERROR;
+        layer.redraw = false;
+        layer.painted = copied;
+        setUpState(frame->data, frame->width_px, frame->height_px);
+        return;
+    }
+    // The texture's rows run up from the rectangle's foot, as GL counts them.
+    const ImVec2 offset = frame->data->DisplayPos, scale = frame->data->FramebufferScale;
+    const float left = offset.x + static_cast<float>(rect.x) / scale.x;
+    const float right = offset.x + static_cast<float>(rect.x + rect.w) / scale.x;
+    const float top = offset.y + static_cast<float>(frame->height_px - rect.y - rect.h) / scale.y;
+    const float bottom = offset.y + static_cast<float>(frame->height_px - rect.y) / scale.y;
+    glDisable(GL_BLEND);
+    glScissor(rect.x, rect.y, rect.w, rect.h);
+    glDisableClientState(GL_COLOR_ARRAY);
+    glColor4f(1.0f, 1.0f, 1.0f, 1.0f);
+    glBindTexture(GL_TEXTURE_2D, layer.texture);
+    const GLfloat corners[] = {left, bottom, right, bottom, right, top, left, top};
+    const GLfloat texels[] = {0.0f, 0.0f, 1.0f, 0.0f, 1.0f, 1.0f, 0.0f, 1.0f};
+    glVertexPointer(2, GL_FLOAT, 0, corners);
+    glTexCoordPointer(2, GL_FLOAT, 0, texels);
+    glDrawArrays(GL_QUADS, 0, 4);
+    setUpState(frame->data, frame->width_px, frame->height_px);
 }
 
 }  // namespace
@@ -109,40 +232,11 @@ void GlRenderer::render(const ImDrawData* data) const {
     glPushMatrix();
     setUpState(data, width_px, height_px);
 
-    const ImVec2 offset = data->DisplayPos;
-    for (int n = 0; n < data->CmdListsCount; ++n) {
-        const ImDrawList* list = data->CmdLists[n];
-        const ImDrawVert* vertices = list->VtxBuffer.Data;
-        const ImDrawIdx* indices = list->IdxBuffer.Data;
-        for (int c = 0; c < list->CmdBuffer.Size; ++c) {
-            const ImDrawCmd& cmd = list->CmdBuffer[c];
-            if (cmd.UserCallback != nullptr) {
-                if (cmd.UserCallback == ImDrawCallback_ResetRenderState) {
-                    setUpState(data, width_px, height_px);
-                } else {
-                    cmd.UserCallback(list, &cmd);
-                }
-                continue;
-            }
-            if (cmd.ElemCount == 0) continue;
-            // The clip rectangle in framebuffer pixels, y up as GL counts it.
-            const float x0 = std::max((cmd.ClipRect.x - offset.x) * scale.x, 0.0f);
-            const float y0 = std::max((cmd.ClipRect.y - offset.y) * scale.y, 0.0f);
-            const float x1 = std::min((cmd.ClipRect.z - offset.x) * scale.x, static_cast<float>(width_px));
-            const float y1 = std::min((cmd.ClipRect.w - offset.y) * scale.y, static_cast<float>(height_px));
-            if (x1 <= x0 || y1 <= y0) continue;
-            glScissor(static_cast<GLint>(x0), static_cast<GLint>(static_cast<float>(height_px) - y1),
-                      static_cast<GLsizei>(x1 - x0), static_cast<GLsizei>(y1 - y0));
-            glBindTexture(GL_TEXTURE_2D, glTextureOf(cmd.GetTexID()));
-            // The command's indices count from its VtxOffset: that is what lets a
-            // list hold more vertices than 16-bit indices reach.
-            const ImDrawVert* base = vertices + cmd.VtxOffset;
-            glVertexPointer(2, GL_FLOAT, sizeof(ImDrawVert), &base->pos);
-            glTexCoordPointer(2, GL_FLOAT, sizeof(ImDrawVert), &base->uv);
-            glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(ImDrawVert), &base->col);
-            glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(cmd.ElemCount), kIndexType, indices + cmd.IdxOffset);
-        }
-    }
+    const Frame frame{data, width_px, height_px};
+    const Frame* outer = current_frame;
+    current_frame = &frame;
+    for (int n = 0; n < data->CmdListsCount; ++n) renderList(frame, data->CmdLists[n]);
+    current_frame = outer;
 
     glMatrixMode(GL_MODELVIEW);
     glPopMatrix();
@@ -151,6 +245,23 @@ void GlRenderer::render(const ImDrawData* data) const {
     glPopClientAttrib();
     glPopAttrib();
     glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(previous_texture));
+}
+
+void releaseLayer(ui::CachedLayer& layer) {
+    if (layer.texture != 0) {
+        const GLuint texture = layer.texture;
+        glDeleteTextures(1, &texture);
+    }
+    layer.texture = 0;
+    layer.texture_w_px = layer.texture_h_px = 0;
+    layer.painted = false;
+}
+
+ui::LayerPainter glLayerPainter() {
+    ui::LayerPainter painter;
+    painter.callback = &drawLayer;
+    painter.release = &releaseLayer;
+    return painter;
 }
 
 }  // namespace haulpath::shell

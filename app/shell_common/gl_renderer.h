@@ -4,6 +4,8 @@
 // the GL it links. Unlike the OpenGL2 backend of Debian's ImGui 1.86 it honours
 // ImDrawCmd::VtxOffset, so ImGui may split a draw list past 65,536 vertices
 // while its indices stay 16-bit.
+#include "widgets/cached_layer.h"
+
 struct ImDrawData;
 
 namespace haulpath::shell {
@@ -25,6 +27,12 @@ public:
 private:
     unsigned font_texture_ = 0;
 };
+
+// Draws cached layers (widgets/cached_layer.h) with the GL current when
+// GlRenderer::render meets them.
+ui::LayerPainter glLayerPainter();
+// Frees a layer's texture; its GL context must be current.
+void releaseLayer(ui::CachedLayer& layer);
 
 // The name GlRenderer gives ImGui as io.BackendRendererName.
 constexpr const char* kGlRendererName = "haulpath_gl_fixed_function";

@@ -236,6 +236,7 @@ int main(int argc, char** argv) {
 
     ui::AppState& app = shell.app;
     app.textures = haulpath::shell::glTextureUploader();
+    app.layer_painter = haulpath::shell::glLayerPainter();
     app.demo_project_path = haulpath::shell::demoProjectPath();
     app.cli_path = haulpath::shell::cliPath();
     app.doc.setFrameBudget(kFrameSolveBudgetS);

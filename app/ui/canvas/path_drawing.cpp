@@ -338,6 +338,7 @@ void drawVariant(ImDrawList* draw, const View& view, const VariantResult& varian
             hit.along_m = nearest.along_m;
             hit.pose = nearest.pose;
         }
+        if (!draw) continue;
         // A thin line is solid: a thousand routes' dashes would be most of
         // what is drawn, and the selected route keeps them.
         const Dash dash = style.thin ? kSolid : section.gear == Gear::Reverse ? kReverseDots : forward_dash;

@@ -38,6 +38,7 @@ struct RouteDrawStyle {
     bool thin = false;
 };
 
+// With `draw` null the route is only looked at for the cursor.
 void drawRoute(ImDrawList* draw, const View& view, const RouteResult& route, int route_index,
                VariantShown shown, const RouteDrawStyle& style, ImVec2 cursor_px, PathHit& hit);
 

@@ -24,6 +24,7 @@
 #include "canvas/path_drawing.h"
 #include "canvas/route_numbers.h"
 #include "document/selection_edits.h"
+#include "panels/site_picture.h"
 #include "canvas/tools/via_knobs.h"
 
 namespace haulpath::ui {
@@ -481,48 +482,12 @@ void drawCanvas(AppState& state, const CanvasOptions& options) {
     const Scene& scene = state.doc.scene();
     const Solution& solution = state.doc.solution();
     draw->ChannelsSetCurrent(kUnder);
-    const bool image_shown = state.site_image.texture != nullptr;
-    if (image_shown) drawSiteImage(draw, ui.view, state.site_image, scene.site.calibration);
-    if (!image_shown || ui.show_grid) drawGrid(draw, ui.view);
-    drawOutlines(draw, ui.view, scene, ui.selection, ui.group, state.derived.barrierFills(state.doc), state.hatch_pattern,
-                 state.textures);
-    if (showsTurntable(ui.variant)) {
-        for (const auto& dump : scene.dumps) {
-            drawTurntable(draw, ui.view, dump, scene.turntable);
-            drawTurntableMisfit(draw, ui.view, dump, solution.turntable_fit);
-        }
-    }
-
-    const std::vector<int> colour_of_route = routeColourIndices(state.ui.route_colours, solution);
-    if (ui.show_envelope) drawEnvelopes(draw, ui.view, state.derived.envelopes(state.doc), ui.variant, colour_of_route);
-    // With Plain off, a variant with no clear path still shows where it
-    // would run, so that the route does not vanish from the canvas.
-    for (std::size_t r = 0; r < solution.routes.size(); ++r)
-        drawPlainRoute(draw, ui.view, solution.routes[r], ui.variant, colours::route(colour_of_route[r]), !ui.show_plain);
-    const int selected_route = findRoute(solution, ui.selected_route);
     PathHit hit;
     // Off-screen the cursor is nowhere, so no path is picked.
     const ImVec2 cursor = options.interactive ? ImGui::GetIO().MousePos : ImVec2(-1e9f, -1e9f);
-    // The selected route last, so it lies on top. Thin lines are drawn
-    // without anti-aliasing: they are a quarter of the vertices.
-    const ImDrawListFlags draw_flags = draw->Flags;
-    for (int pass = 0; pass < 2; ++pass) {
-        if (pass == 0 && crowded(solution)) draw->Flags &= ~ImDrawListFlags_AntiAliasedLines;
-        if (pass == 1) draw->Flags = draw_flags;
-        for (std::size_t r = 0; r < solution.routes.size(); ++r) {
-            const bool selected = static_cast<int>(r) == selected_route;
-            if (selected != (pass == 1)) continue;
-            RouteDrawStyle style;
-            style.colour = colours::route(colour_of_route[r]);
-            style.selected = selected;
-            style.dimmed = selected_route >= 0 && !selected;
-            // On a crowded site the others are thin lines, with arrows on the
-            // selected route alone.
-            style.thin = !selected && crowded(solution);
-            style.arrows = ui.show_arrows && !style.thin;
-            drawRoute(draw, ui.view, solution.routes[r], static_cast<int>(r), ui.variant, style, cursor, hit);
-        }
-    }
+    drawSiteAndRoutes(state, state.route_layer, state.layer_painter, draw, cursor, hit);
+    const std::vector<int> colour_of_route = routeColourIndices(state.ui.route_colours, solution);
+    const int selected_route = findRoute(solution, ui.selected_route);
     drawConflicts(draw, ui.view, scene, solution, ui.variant);
     const bool crossings_crowded = drawCrossings(draw, ui.view, solution, ui.variant, selected_route, ui.labels_placed);
     const bool numbers = routeNumbersShown(ui.show_route_numbers, colour_of_route);

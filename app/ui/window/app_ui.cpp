@@ -175,6 +175,7 @@ void shutdownApp(AppState& state, int window_width_px, int window_height_px) {
 void releaseTextures(AppState& state) {
     releaseSiteImage(state.site_image, state.textures);
     releaseTexture(state.hatch_pattern, state.textures);
+    if (state.layer_painter.release) state.layer_painter.release(state.route_layer.cached);
 }
 
 namespace {
