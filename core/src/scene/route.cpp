@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <functional>
+#include <memory>
 #include <utility>
 
 #include "haulpath/curves/one_cusp.h"
@@ -12,6 +13,7 @@
 #include "haulpath/approach/turntable_entry.h"
 #include "haulpath/scene/no_path_words.h"
 #include "haulpath/site/clear_reverse.h"
+#include "haulpath/site/gap_passes.h"
 #include "haulpath/site/leg_planner.h"
 
 namespace haulpath {
@@ -34,6 +36,8 @@ Path empty_path(const Pose& at, double r) {
 // when solver.avoid_barriers is on (by default, whenever there are any).
 struct Planning {
     Obstacles obstacles;
+    // The gaps between them the legs pass through, worked out once.
+    std::shared_ptr<GapPassMemo> gaps = std::make_shared<GapPassMemo>();
     PlanningSite site;
     bool active = false;
     PlanMemo* memo = nullptr;  // the caller's plans of earlier solves, when it keeps them
@@ -68,6 +72,7 @@ bool plan_into(Section& section, const Pose& from, const LegGoal& goal, const st
     }
     PlanningSite site = planning->site;
     site.obstacles = &planning->obstacles;
+    site.gap_memo = planning->gaps.get();
     const LegPlan plan = plan_leg_memo(planning->memo, from, goal, site);
     record.checks += plan.checks;
     if (plan.status == PlanStatus::NoPath &&
@@ -240,6 +245,7 @@ bool clear_reverse_choice(const Scene& scene, const Pose& from, const std::strin
                           VariantPlanning& record) {
     PlanningSite site = planning.site;
     site.obstacles = &planning.obstacles;
+    site.gap_memo = planning.gaps.get();
     const double r = scene.truck.turning_radius_m;
     const double margin_m = site.effective_margin_m();
     // The rule's own choice, when its plain path and its reverse keep clear.

@@ -54,4 +54,13 @@ std::vector<GapPass> gap_passes(const Obstacles& obstacles, std::size_t item, do
     return passes;
 }
 
+const std::vector<GapPass>& GapPassMemo::passes(const Obstacles& obstacles, std::size_t item, double from_m,
+                                                double below_m) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    const auto key = std::make_tuple(&obstacles, item, from_m, below_m);
+    auto found = passes_.find(key);
+    if (found == passes_.end()) found = passes_.emplace(key, gap_passes(obstacles, item, from_m, below_m)).first;
+    return found->second;
+}
+
 }  // namespace haulpath

@@ -234,7 +234,11 @@ bool Planner::include(int obstacle) {
         // way, so that an edge between them is the straight through.
         const double needed_m = 2.0 * (site_.body.half_width_m + margin_m_);
         const double lead_m = site_.body.front_m + site_.body.rear_m + margin_m_;
-        for (const GapPass& pass : gap_passes(*site_.obstacles, i, needed_m, needed_m + r_)) {
+        const std::vector<GapPass> own =
+            site_.gap_memo ? std::vector<GapPass>{} : gap_passes(*site_.obstacles, i, needed_m, needed_m + r_);
+        const std::vector<GapPass>& passes =
+            site_.gap_memo ? site_.gap_memo->passes(*site_.obstacles, i, needed_m, needed_m + r_) : own;
+        for (const GapPass& pass : passes) {
             if (included_[pass.other]) continue;
             for (double way : {1.0, -1.0}) {
                 const Vec2 through = way * pass.through;

@@ -19,6 +19,8 @@
 
 namespace haulpath {
 
+class GapPassMemo;  // site/gap_passes.h
+
 // The least clearance a planned path keeps, even with a margin of 0: a path
 // that touches a barrier is never clear.
 constexpr double kMinPlannedClearanceM = 1e-3;
@@ -29,6 +31,9 @@ struct PlanningSite {
     double margin_m = 0.0;
     double turning_radius_m = 0.0;
     WordSet words = WordSet::All;
+    // Where kept, the gaps between `obstacles` the planner passes through,
+    // shared by the legs planned round them.
+    GapPassMemo* gap_memo = nullptr;
 
     double effective_margin_m() const { return margin_m > kMinPlannedClearanceM ? margin_m : kMinPlannedClearanceM; }
 };
