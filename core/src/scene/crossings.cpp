@@ -65,8 +65,8 @@ Trip trip_of(const VariantResult& variant) {
 }
 
 // The points both routes pass: a shared pair's entry and exit, a shared dump.
-std::vector<Vec2> shared_points(const Scene& scene, const RouteResult& a, const RouteResult& b) {
-    std::vector<Vec2> points;
+void shared_points(const Scene& scene, const RouteResult& a, const RouteResult& b, std::vector<Vec2>& points) {
+    points.clear();
     if (a.pair == b.pair) {
         for (const EntryExitPair& p : scene.pairs) {
             if (p.name != a.pair) continue;
@@ -78,7 +78,6 @@ std::vector<Vec2> shared_points(const Scene& scene, const RouteResult& a, const 
         for (const DumpPoint& d : scene.dumps)
             if (d.name == a.dump) points.push_back(d.pose.position());
     }
-    return points;
 }
 
 bool near_any(Vec2 at, const std::vector<Vec2>& points, double within_m) {
@@ -99,7 +98,10 @@ void add_side_by_side(const Trip& a, const Trip& b, int i, int j, double width_m
                       std::vector<SharedStretch>& out) {
     if (a.trace.empty() || b.trace.empty() || !grown(a.box, width_m).meets(b.box)) return;
     const Trace& t = a.trace;
-    for (const Alongside& run : alongside_runs(t, b.trace, width_m)) {
+    // Kept by each thread from pair to pair: most pairs have a few runs or none.
+    thread_local std::vector<Alongside> runs;
+    alongside_runs(t, b.trace, width_m, runs);
+    for (const Alongside& run : runs) {
         const double from_m = run.from_m, to_m = run.to_m;
         const double slack_m = kAlongsideStepM;
         const bool holds_meeting = std::any_of(met_along_a_m.begin(), met_along_a_m.end(), [&](double m) {
@@ -157,16 +159,22 @@ struct CrossingRules {
 PairFindings pair_findings(const Scene& scene, const Solution& solution, const std::vector<Trip>& trips,
                            std::size_t i, std::size_t j, const CrossingRules& rules) {
     PairFindings out;
-    const std::vector<Vec2> shared = shared_points(scene, solution.routes[i], solution.routes[j]);
+    thread_local std::vector<Vec2> shared;
+    shared_points(scene, solution.routes[i], solution.routes[j], shared);
     const std::vector<Section>& sa = trips[i].variant->sections;
     const std::vector<Section>& sb = trips[j].variant->sections;
     const double queue_m = rules.queue_m;
     // The pair's meetings and every stretch its paths share, kept or not: a
     // meeting at a shared stretch's end is where the two paths join or leave
     // it, not a crossing.
-    std::vector<RouteCrossing> meetings;
-    std::vector<double> met_along_a_m;  // every meeting, near a shared point or not
-    std::vector<Span> stretches;
+    // Each thread's own, kept from pair to pair (a site of a thousand routes
+    // has half a million pairs).
+    thread_local std::vector<RouteCrossing> meetings;
+    thread_local std::vector<double> met_along_a_m;  // every meeting, near a shared point or not
+    thread_local std::vector<Span> stretches;
+    meetings.clear();
+    met_along_a_m.clear();
+    stretches.clear();
     for (std::size_t p = 0; p < sa.size(); ++p) {
         for (std::size_t q = 0; q < sb.size(); ++q) {
             if (!trips[i].boxes[p].meets(trips[j].boxes[q])) continue;

@@ -181,7 +181,13 @@ Trace trace_of(const VariantResult& variant, double step_m) {
 
 std::vector<Alongside> alongside_runs(const Trace& a, const Trace& b, double width_m) {
     std::vector<Alongside> runs;
-    if (a.empty() || b.empty() || !(width_m > 0.0)) return runs;
+    alongside_runs(a, b, width_m, runs);
+    return runs;
+}
+
+void alongside_runs(const Trace& a, const Trace& b, double width_m, std::vector<Alongside>& runs) {
+    runs.clear();
+    if (a.empty() || b.empty() || !(width_m > 0.0)) return;
     const std::size_t n = a.at.size();
     // Each thread's own, kept from one pair to the next: a site of a
     // thousand routes has half a million pairs, and this is most of their
@@ -256,7 +262,6 @@ std::vector<Alongside> alongside_runs(const Trace& a, const Trace& b, double wid
         run.same_direction = dot_sum > 0.0;
         runs.push_back(run);
     }
-    return runs;
 }
 
 }  // namespace haulpath

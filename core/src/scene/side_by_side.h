@@ -71,6 +71,8 @@ struct Alongside {
 
 // The runs of trace a's points nearer than `width_m` to trace b, one or more
 // steps long, with whether the trucks drive them the same way.
+// Into `runs` (cleared first), whose memory a caller keeps from pair to pair.
+void alongside_runs(const Trace& a, const Trace& b, double width_m, std::vector<Alongside>& runs);
 std::vector<Alongside> alongside_runs(const Trace& a, const Trace& b, double width_m);
 
 }  // namespace haulpath
