@@ -8,7 +8,6 @@ namespace {
 using namespace report_text;
 
 constexpr int kAngleDecimals = 1;
-constexpr int kLengthDecimals = 1;
 constexpr int kGapDecimals = 2;
 
 // "West -> Front outbound", with ", reversing" when its truck reverses there.

@@ -9,6 +9,9 @@
 
 namespace haulpath::report_text {
 
+// Lengths in text reports and crossing descriptions: to the decimetre.
+constexpr int kLengthDecimals = 1;
+
 // Fixed-point text with `decimals` digits; a value that rounds to zero prints
 // unsigned ("0.0", never "-0.0"); "nan", "inf", "-inf" for the rest.
 std::string fixed(double value, int decimals);

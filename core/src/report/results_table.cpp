@@ -16,7 +16,6 @@ namespace {
 using namespace report_text;
 
 // Table precision: per trip, then per year (see docs/command-line.md).
-constexpr int kLengthDecimals = 1;
 constexpr int kTimeDecimals = 1;
 constexpr int kFuelDecimals = 2;
 constexpr int kTyreDecimals = 6;  // a trip wears ~1e-4 mm
