@@ -36,6 +36,7 @@ set(HAULPATH_CORE_SOURCES
   src/site/gap_passes.cpp
   src/site/leg_planner.cpp
   src/site/plan_memo.cpp
+  src/site/reverse_arc_memo.cpp
   src/site/via_corners.cpp
   src/site/walled_apart.cpp
   src/scene/barrier_import.cpp

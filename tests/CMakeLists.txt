@@ -123,7 +123,7 @@ haulpath_tests(core/approach haulpath::core_sanitized core.approach
   test_turntable_entry test_turntable_exact test_reverse_approach test_reverse_rules test_approach_objective
   test_arc_arc_edge)
 haulpath_tests(core/site haulpath::core_sanitized core.site
-  test_clearance test_envelope test_leg_planner test_plan_memo)
+  test_clearance test_envelope test_leg_planner test_plan_memo test_reverse_arc_memo)
 haulpath_tests(core/scene haulpath::core_sanitized core.scene
   test_solve test_solve_cache test_sensitivity test_scene_edits test_solve_planning test_crossings
   test_reduce_crossings test_demo test_trip_places test_parallel_solve test_solve_hard_scenes)

@@ -38,6 +38,7 @@ struct Planning {
     Obstacles obstacles;
     // The gaps between them the legs pass through, worked out once.
     std::shared_ptr<GapPassMemo> gaps = std::make_shared<GapPassMemo>();
+    ReverseArcMemo* reverse_arcs = nullptr;  // the solve's, shared by its routes
     PlanningSite site;
     bool active = false;
     PlanMemo* memo = nullptr;  // the caller's plans of earlier solves, when it keeps them
@@ -73,6 +74,7 @@ bool plan_into(Section& section, const Pose& from, const LegGoal& goal, const st
     PlanningSite site = planning->site;
     site.obstacles = &planning->obstacles;
     site.gap_memo = planning->gaps.get();
+    site.reverse_arcs = planning->reverse_arcs;
     const LegPlan plan = plan_leg_memo(planning->memo, from, goal, site);
     record.checks += plan.checks;
     if (plan.status == PlanStatus::NoPath &&
@@ -246,6 +248,7 @@ bool clear_reverse_choice(const Scene& scene, const Pose& from, const std::strin
     PlanningSite site = planning.site;
     site.obstacles = &planning.obstacles;
     site.gap_memo = planning.gaps.get();
+    site.reverse_arcs = planning.reverse_arcs;
     const double r = scene.truck.turning_radius_m;
     const double margin_m = site.effective_margin_m();
     // The rule's own choice, when its plain path and its reverse keep clear.
@@ -396,7 +399,7 @@ bool finite_variant(const VariantResult& v) {
 }  // namespace
 
 RouteResult solve_route(const Scene& scene, const EntryExitPair& pair, const DumpPoint& dump,
-                        const RouteSettings* settings, PlanMemo* memo) {
+                        const RouteSettings* settings, PlanMemo* memo, ReverseArcMemo* reverse_arcs) {
     RouteResult result;
     result.pair = pair.name;
     result.dump = dump.name;
@@ -404,7 +407,8 @@ RouteResult solve_route(const Scene& scene, const EntryExitPair& pair, const Dum
     const RouteWaypoints no_waypoints;
     const RouteWaypoints& waypoints = settings ? settings->waypoints : no_waypoints;
     const Limits limits = limits_of(scene.truck);
-    const Planning planning = planning_of(scene, memo);
+    Planning planning = planning_of(scene, memo);
+    planning.reverse_arcs = reverse_arcs;
     const Planning* planner = planning.active ? &planning : nullptr;
     // The outbound section both variants share.
     VariantPlanning outbound_planning;

@@ -74,10 +74,12 @@ Solution solve_with(const Scene& scene, PlanMemo* memo, bool with_crossings) {
     Solution solution;
     const std::size_t dumps = scene.dumps.size();
     solution.routes.resize(scene.pairs.size() * dumps);
+    ReverseArcMemo reverse_arcs;  // the routes into a dump check its reverses once
     parallel_for(solution.routes.size(), [&](std::size_t i) {
         const EntryExitPair& pair = scene.pairs[i / dumps];
         const DumpPoint& dump = scene.dumps[i % dumps];
-        solution.routes[i] = solve_route(scene, pair, dump, scene.route_settings(pair.name, dump.name), memo);
+        solution.routes[i] =
+            solve_route(scene, pair, dump, scene.route_settings(pair.name, dump.name), memo, &reverse_arcs);
     });
     complete_solution(scene, solution, with_crossings);
     return solution;

@@ -78,10 +78,12 @@ const Solution& SolveCache::solve(const Scene& scene, const Deadline* deadline) 
     const bool spread = deadline && fresh.size() > kRoutesSolvedWhole;
     const std::size_t at_least = static_cast<std::size_t>(worker_threads());
     std::vector<char> done(fresh.size(), 0);
+    ReverseArcMemo reverse_arcs;  // a dragged dump's routes check its reverses once
     parallel_for(fresh.size(), [&](std::size_t i) {
         if (spread && i >= at_least && deadline->passed()) return;
         Entry& entry = fresh[i];
-        entry.result = solve_route(scene, *fresh_pairs[i], *fresh_dumps[i], entry.settings ? &*entry.settings : nullptr);
+        entry.result = solve_route(scene, *fresh_pairs[i], *fresh_dumps[i], entry.settings ? &*entry.settings : nullptr,
+                                   nullptr, &reverse_arcs);
         done[i] = 1;
     });
     last_solved_ = 0;

@@ -6,6 +6,8 @@
 #include <tuple>
 #include <vector>
 
+#include "haulpath/site/reverse_arc_memo.h"
+
 namespace haulpath {
 namespace {
 
@@ -58,10 +60,16 @@ ClearReverse choose_clear_reverse(const Pose& from, const Pose& dump, const Plan
     ClearReverse result;
     std::vector<Ranked> ranked;
     const double margin_m = site.effective_margin_m();
+    // The reverse depends on the dump and the shape alone: the routes into
+    // one dump share their checks when the caller keeps them.
+    const auto reverse_conflict = [&](const Path& reverse) {
+        return site.reverse_arcs ? site.reverse_arcs->first_conflict(reverse, site, margin_m)
+                                 : first_conflict(reverse, site.body, *site.obstacles, margin_m);
+    };
     for (const ReverseShape& shape : shapes) {
         if (shape.length_m(r) > limits.max_length_m) continue;
         ReverseApproach approach = reverse_approach_shaped(from, dump, r, site.words, shape);
-        const int blocked = first_conflict(approach.reverse, site.body, *site.obstacles, margin_m);
+        const int blocked = reverse_conflict(approach.reverse);
         if (blocked != kNoObstacle) {
             if (result.reverse_blocked_by == kNoObstacle && ranked.empty()) result.reverse_blocked_by = blocked;
             continue;
@@ -130,7 +138,7 @@ ClearReverse choose_clear_reverse(const Pose& from, const Pose& dump, const Plan
                 if (refine_plans >= kMaxRefinePlans || spent()) return result;
                 ReverseApproach approach = reverse_approach_shaped(from, dump, r, site.words, shape);
                 if (objective(approach.forward.length_m(), approach.reverse.length_m()) >= best) continue;
-                if (first_conflict(approach.reverse, site.body, *site.obstacles, margin_m) != kNoObstacle) continue;
+                if (reverse_conflict(approach.reverse) != kNoObstacle) continue;
                 if (!planned.count(key_of(shape))) ++refine_plans;
                 const LegPlan& forward = plan_to(shape, approach.reverse_point);
                 if (forward.status == PlanStatus::NoPath) continue;

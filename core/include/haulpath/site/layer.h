@@ -11,5 +11,6 @@
 #include "haulpath/site/gap_passes.h"
 #include "haulpath/site/leg_planner.h"
 #include "haulpath/site/plan_memo.h"
+#include "haulpath/site/reverse_arc_memo.h"
 #include "haulpath/site/via_corners.h"
 #include "haulpath/site/walled_apart.h"

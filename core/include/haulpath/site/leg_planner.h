@@ -19,7 +19,8 @@
 
 namespace haulpath {
 
-class GapPassMemo;  // site/gap_passes.h
+class GapPassMemo;     // site/gap_passes.h
+class ReverseArcMemo;  // site/reverse_arc_memo.h
 
 // The least clearance a planned path keeps, even with a margin of 0: a path
 // that touches a barrier is never clear.
@@ -34,6 +35,9 @@ struct PlanningSite {
     // Where kept, the gaps between `obstacles` the planner passes through,
     // shared by the legs planned round them.
     GapPassMemo* gap_memo = nullptr;
+    // Where kept, the reverse manoeuvres checked at the dumps, shared by the
+    // routes of a solve.
+    ReverseArcMemo* reverse_arcs = nullptr;
 
     double effective_margin_m() const { return margin_m > kMinPlannedClearanceM ? margin_m : kMinPlannedClearanceM; }
 };
