@@ -2,7 +2,8 @@
 // with it the canvas is drawn pixel for pixel as without it, on the frame
 // that fills it and on the frames drawn from it; while a dump is dragged its
 // routes are drawn over the layer and nothing of where they were shows; once
-// let go the frame is again the uncached one.
+// let go the frame is again the uncached one; a barrier added, with every
+// route unmoved, draws it again.
 #include <doctest/doctest.h>
 
 #include <unistd.h>
@@ -137,4 +138,24 @@ TEST_CASE("the canvas drawn through its cached layer is the canvas drawn without
     const Frames after = bothWays(h, renderer);
     CHECK(canvasDifferences(h, after.cached, after.plain).empty());
     CHECK(h.state.doc.scene().dumps[0].pose.x_m != before.x_m);
+
+    // A barrier added away from the paths, and then a second: the second
+    // leaves every route as it was, and draws the picture again with it.
+    const auto add_block = [&](double x_m) {
+        h.state.doc.edit(ui::kBarriersPart, [&](haulpath::Scene& scene) {
+            haulpath::Barrier block;
+            block.name = "Block " + std::to_string(scene.barriers.size() + 1);
+            block.vertices = {{x_m, -260.0}, {x_m + 30.0, -260.0}, {x_m + 30.0, -230.0}, {x_m, -230.0}};
+            scene.barriers.push_back(block);
+        });
+    };
+    add_block(20.0);
+    const Frames one = bothWays(h, renderer);
+    CHECK(canvasDifferences(h, one.cached, one.plain).empty());
+    const std::vector<std::uint64_t> looks_before = h.state.route_layer.routes;
+    add_block(70.0);
+    const Frames two = bothWays(h, renderer);
+    CHECK(h.state.route_layer.routes == looks_before);
+    CHECK(canvasDifferences(h, two.cached, two.plain).empty());
+    CHECK_FALSE(canvasDifferences(h, two.cached, one.cached).empty());
 }

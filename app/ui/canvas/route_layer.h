@@ -22,6 +22,8 @@ struct RouteLayerKey {
     bool show_grid = false, show_arrows = false, show_plain = false, show_envelope = false;
     std::uint64_t envelope_revision = 0;  // with envelopes shown: they are the document's
     ImTextureID image = nullptr, hatch = nullptr;
+    // Held by the layer's own key alone (filled when the layer is drawn), and
+    // compared with the scene's in place: a frame's key does not copy them.
     Site site;
     std::vector<Barrier> barriers;
     std::vector<int> outlines_marked;  // selected or in the group (kBoundary for the boundary)
@@ -30,6 +32,7 @@ struct RouteLayerKey {
     TurntableFit fit;
     std::size_t routes = 0, dumps = 0;
 
+    // Every field but the site and the barriers.
     bool operator==(const RouteLayerKey& o) const;
 };
 

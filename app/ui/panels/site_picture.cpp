@@ -36,8 +36,6 @@ RouteLayerKey keyOf(const AppState& state, int selected_route, const Solution& s
     key.envelope_revision = ui.show_envelope ? state.doc.revision() : 0;
     key.image = state.site_image.texture;
     key.hatch = state.hatch_pattern.id;
-    key.site = scene.site;
-    key.barriers = scene.barriers;
     key.outlines_marked.push_back(selectedOutlineIndex(ui.selection));
     for (const Selection& s : ui.group)
         if (s.kind == ItemKind::Outline) key.outlines_marked.push_back(s.index);
@@ -141,7 +139,8 @@ void drawSiteAndRoutes(AppState& state, RouteLayer& layer, const LayerPainter& p
         looks[r] = routeLook(solution.routes[r], colours::route(colour_of_route[r]));
     RouteLayerKey key = keyOf(state, selected_route, solution);
     // Filled for what shows now (if perhaps not yet drawn by the shell).
-    const bool comparable = key == layer.key && layer.routes.size() == looks.size() &&
+    const bool comparable = key == layer.key && layer.key.site == scene.site && layer.key.barriers == scene.barriers &&
+                            layer.routes.size() == looks.size() &&
                             layer.dumps.size() == scene.dumps.size();
     std::vector<char> live(looks.size(), 0), dump_live(scene.dumps.size(), 0);
     std::size_t live_count = 0;
@@ -201,6 +200,8 @@ void drawSiteAndRoutes(AppState& state, RouteLayer& layer, const LayerPainter& p
         cached.redraw = true;
         cached.painted = false;
         layer.key = std::move(key);
+        layer.key.site = scene.site;
+        layer.key.barriers = scene.barriers;
         layer.routes.assign(looks.size(), 0);
         for (std::size_t r = 0; r < looks.size(); ++r)
             if (kept[r]) layer.routes[r] = looks[r];
