@@ -485,9 +485,9 @@ void drawCanvas(AppState& state, const CanvasOptions& options) {
     PathHit hit;
     // Off-screen the cursor is nowhere, so no path is picked.
     const ImVec2 cursor = options.interactive ? ImGui::GetIO().MousePos : ImVec2(-1e9f, -1e9f);
-    drawSiteAndRoutes(state, state.route_layer, state.layer_painter, draw, cursor, hit);
     const std::vector<int> colour_of_route = routeColourIndices(state.ui.route_colours, solution);
     const int selected_route = findRoute(solution, ui.selected_route);
+    drawSiteAndRoutes(state, state.route_layer, state.layer_painter, draw, colour_of_route, selected_route, cursor, hit);
     drawConflicts(draw, ui.view, scene, solution, ui.variant);
     const bool crossings_crowded = drawCrossings(draw, ui.view, solution, ui.variant, selected_route, ui.labels_placed);
     const bool numbers = routeNumbersShown(ui.show_route_numbers, colour_of_route);

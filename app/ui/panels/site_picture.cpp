@@ -8,7 +8,6 @@
 #include "canvas/crowded.h"
 #include "canvas/envelope_drawing.h"
 #include "canvas/outline_drawing.h"
-#include "document/route_colours.h"
 #include "widgets/colours.h"
 
 namespace haulpath::ui {
@@ -112,12 +111,10 @@ bool samePose(const Pose& a, const Pose& b) {
 }  // namespace
 
 void drawSiteAndRoutes(AppState& state, RouteLayer& layer, const LayerPainter& painter, ImDrawList* draw,
-                       ImVec2 cursor, PathHit& hit) {
+                       const std::vector<int>& colour_of_route, int selected_route, ImVec2 cursor, PathHit& hit) {
     const Scene& scene = state.doc.scene();
     const Solution& solution = state.doc.solution();
     const UiState& ui = state.ui;
-    const std::vector<int> colour_of_route = routeColourIndices(state.ui.route_colours, solution);
-    const int selected_route = findRoute(solution, ui.selected_route);
     const bool turntables = showsTurntable(ui.variant);
 
     if (!painter.available()) {
