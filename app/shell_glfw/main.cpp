@@ -53,6 +53,13 @@ constexpr int kSettleFrames = 3;
 // that holds the window.
 constexpr double kFrameSolveBudgetS = 0.025;
 constexpr double kFrameSolveBudgetMaxS = 0.25;
+// A frame with an edit (a drag) is meant to be drawn in kEditFrameS: it
+// solves for what the rest of the last frame left of that, at least
+// kEditSolveLeastS, and the routes it has no time for follow on the frames
+// after (SolveCache::routes_behind). A twentieth of a second keeps a dragged
+// point under the cursor.
+constexpr double kEditFrameS = 0.045;
+constexpr double kEditSolveLeastS = 0.004;
 
 struct Shell {
     ui::AppState app;
@@ -145,6 +152,7 @@ struct BenchFrames {
     std::vector<double> still_ms;         // frames with nothing to solve, before the drag
     std::vector<double> frame_ms, ui_ms;  // the drag's frames, and drawApp's own share of them
     int working_frames = 0;     // drag frames that ended with the solve not yet whole
+    std::vector<double> behind;  // routes each drag frame left showing their paths before the edit
     double released_s = -1.0, whole_again_s = -1.0;
 };
 
@@ -303,6 +311,7 @@ int main(int argc, char** argv) {
         const double frame_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         const double solve_s = app.doc.solvingSeconds() - solving_before_s;
         app.doc.setFrameBudget(std::clamp(frame_s - solve_s, kFrameSolveBudgetS, kFrameSolveBudgetMaxS));
+        app.doc.setEditBudget(std::clamp(kEditFrameS - (frame_s - solve_s), kEditSolveLeastS, ui::kEditFrameBudgetS));
         if (bench_frames == 0) continue;
         const double now_s = since_s();
         if (bench.first_frame_s < 0.0) bench.first_frame_s = now_s;
@@ -323,6 +332,7 @@ int main(int argc, char** argv) {
                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
             bench.ui_ms.push_back(ui_own_ms);
             if (app.doc.working()) ++bench.working_frames;
+            bench.behind.push_back(static_cast<double>(app.doc.routesBehind()));
             if (++bench.drag_frame == bench_frames) bench.released_s = now_s;
         } else if (bench.whole_again_s < 0.0 && !app.doc.working()) {
             bench.whole_again_s = now_s;
@@ -349,6 +359,9 @@ int main(int argc, char** argv) {
                     percentile(ui_measured, 0.5), percentile(ui_measured, 0.95));
         std::printf("drag frames that ended with the solve not yet whole: %d; whole again %.2f s after the release\n",
                     bench.working_frames, bench.whole_again_s < 0.0 ? -1.0 : bench.whole_again_s - bench.released_s);
+        const std::vector<double> behind(bench.behind.begin() + 2, bench.behind.end());
+        std::printf("routes a drag frame left to catch up on the frames after: median %.0f, at most %.0f\n",
+                    percentile(behind, 0.5), percentile(behind, 1.0));
         if (!app.doc.scene().dumps.empty()) {
             std::printf("dump '%s' dragged to x %.1f m, y %.1f m\n", app.doc.scene().dumps[0].name.c_str(),
                         app.doc.scene().dumps[0].pose.x_m, app.doc.scene().dumps[0].pose.y_m);

@@ -1,6 +1,6 @@
 // A site of hundreds of routes in the window: opened, it draws at once and
 // solves over the frames after (the window's frame budget), saying how far it
-// has got; a drag's routes are solved on its own frame; an export in between
+// has got; a drag's routes are solved from its own frame on; an export in between
 // writes the whole answer, never a part of one.
 #include <doctest/doctest.h>
 
@@ -11,6 +11,7 @@
 #include "busy_site.h"
 #include "haulpath/io/project_file.h"
 #include "haulpath/report/results_json.h"
+#include "haulpath/scene/envelopes.h"
 #include "haulpath/scene/sensitivity.h"
 #include "haulpath/scene/solve.h"
 #include "haulpath/scene/solve_cache.h"
@@ -73,18 +74,23 @@ TEST_CASE("a large site draws at once and solves over the frames after, its prog
     CHECK(read_file(dir.file("results.json")) == whole);
     CHECK_FALSE(h.state.doc.working());
 
-    // A dump dragged: its 15 routes are solved on that frame, their
-    // crossings over the frames after, and the whole is again what a fresh
-    // solve gives.
+    // A dump dragged: of its 15 routes, those the frame has no time for show
+    // their paths from before, and are solved
+    // on the frames after; then their crossings, and the whole is again
+    // what a fresh solve gives.
     const std::size_t solved_before = h.state.doc.routesSolved();
     h.state.doc.edit(ui::kDumpsPart, [](haulpath::Scene& s) { s.dumps[4].pose.x_m += 1.5; });
     h.frame();
-    CHECK(h.state.doc.routesSolved() - solved_before == scene.pairs.size());
+    const std::size_t solved_now = h.state.doc.routesSolved() - solved_before;
+    CHECK(solved_now >= 1);
+    CHECK(h.state.doc.routesBehind() == scene.pairs.size() - solved_now);
     CHECK(h.state.doc.solution().routes.size() == routes);
+    CHECK(h.state.doc.working());
     while (h.state.doc.working()) {
         REQUIRE(++frames < 10000);
         h.frame();
     }
+    CHECK(h.state.doc.routesSolved() - solved_before == scene.pairs.size());
     CHECK(haulpath::report_json(h.state.doc.solution()) == haulpath::report_json(haulpath::solve(h.state.doc.scene())));
 }
 
@@ -144,4 +150,75 @@ TEST_CASE("in the window the sensitivity is worked out on a thread of its own, a
     const haulpath::ui::SensitivityCases& last = h.state.derived.sensitivity(h.state.doc, true);
     CHECK_FALSE(last.stale);
     check_same_cases(last.groups, haulpath::sensitivity(h.state.doc.scene()));
+}
+
+TEST_CASE("a dump dragged on a large site: each frame solves what it has time for, a held still frame goes on, "
+          "and the release ends as a fresh solve") {
+    const haulpath::Scene scene = haulpath::test::busy_site(kDemo, 15, 6);
+    const TempDir dir;
+    haulpath::save_project(scene, dir.file("busy.json"));
+    UiHarness h(kDemo);
+    REQUIRE(ui::openProject(h.state, dir.file("busy.json")));
+    h.frame();
+    // Every route solved, crossings too, before the drag.
+    CHECK_FALSE(h.state.doc.working());
+    const int dragged = 2;
+    const std::size_t dumps = scene.dumps.size();
+    // No time to spare: each frame of the drag solves a route a thread.
+    h.state.doc.setFrameBudget(1e-6);
+    const ImVec2 at = screenOf(h, h.state.doc.scene().dumps[dragged].pose);
+    h.moveTo(at);
+    h.press();
+    const std::size_t solved_before = h.state.doc.routesSolved();
+    h.moveTo(ImVec2(at.x + 12.0f, at.y + 4.0f));
+    const haulpath::Pose moved = h.state.doc.scene().dumps[dragged].pose;
+    REQUIRE(moved.x_m != scene.dumps[dragged].pose.x_m);
+    const std::size_t first = h.state.doc.routesSolved() - solved_before;
+    CHECK(first >= 1);
+    CHECK(first < scene.pairs.size());
+    CHECK(h.state.doc.routesBehind() == scene.pairs.size() - first);
+    // The routes not yet solved again still show their paths to the dump as
+    // it was; those solved, to the dump where it is.
+    const haulpath::Solution& during = h.state.doc.solution();
+    std::size_t at_new = 0;
+    for (std::size_t p = 0; p < scene.pairs.size(); ++p) {
+        const haulpath::RouteResult& route = during.routes[p * dumps + dragged];
+        REQUIRE_FALSE(route.turntable.sections.empty());
+        const haulpath::Vec2 end = route.turntable.sections.front().path.end_pose().position();
+        const bool now = haulpath::norm(end - moved.position()) < 1e-9;
+        const bool was = haulpath::norm(end - scene.dumps[dragged].pose.position()) < 1e-9;
+        CHECK((now || was));
+        CHECK(now == !h.state.doc.routeBehind(p * dumps + dragged));
+        at_new += now ? 1 : 0;
+    }
+    CHECK(at_new == first);
+    // The envelopes as they are now, half caught up.
+    const std::size_t route = dragged + dumps * (scene.pairs.size() - 1);
+    REQUIRE(h.state.doc.routeBehind(route));
+    const haulpath::Polygon envelope_before =
+        h.state.derived.envelopes(h.state.doc).routes.at(route).turntable.outlines.at(0);
+    // Held still: the frames go on with the routes behind, then the crossings.
+    int frames = 0;
+    std::size_t behind = h.state.doc.routesBehind();
+    while (h.state.doc.routesBehind() > 0) {
+        REQUIRE(++frames < 1000);
+        h.frame();
+        CHECK(h.state.doc.routesBehind() < behind);
+        behind = h.state.doc.routesBehind();
+    }
+    CHECK(h.state.doc.scene().dumps[dragged].pose.x_m == moved.x_m);
+    // With no edit since, the envelopes are those of the routes caught up.
+    const std::vector<haulpath::RouteEnvelopes> fresh =
+        haulpath::route_envelopes(h.state.doc.scene(), haulpath::solve(h.state.doc.scene()));
+    const haulpath::Polygon envelope_after = h.state.derived.envelopes(h.state.doc).routes.at(route).turntable.outlines.at(0);
+    CHECK(envelope_after == fresh.at(route).turntable.outlines.at(0));
+    CHECK_FALSE(envelope_after == envelope_before);
+    h.release();
+    h.state.doc.setFrameBudget(0.025);
+    while (h.state.doc.working()) {
+        REQUIRE(++frames < 10000);
+        h.frame();
+    }
+    CHECK(h.state.doc.routesSolved() - solved_before == scene.pairs.size());
+    CHECK(haulpath::report_json(h.state.doc.solution()) == haulpath::report_json(haulpath::solve(h.state.doc.scene())));
 }

@@ -78,7 +78,11 @@ bool drawVariant(ImDrawList* draw, const View& view, const Solution& solution, C
                  const std::vector<WidgetRect>& names) {
     const RouteCrossings& c = solution.crossings(variant);
     const bool only_selected = tooManyMarks(c);
-    const auto shown = [&](int a, int b) { return !only_selected || a == selected_route || b == selected_route; };
+    // What the lists hold of a route solved again since is where it was.
+    const auto shown = [&](int a, int b) {
+        return (!only_selected || a == selected_route || b == selected_route) && c.route_current(a) &&
+               c.route_current(b);
+    };
     for (const SharedStretch& s : c.shared) {
         if (!shown(s.route_a, s.route_b)) continue;
         // A band between the same two places as one drawn already adds nothing.

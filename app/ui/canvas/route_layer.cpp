@@ -49,7 +49,8 @@ bool RouteLayerKey::operator==(const RouteLayerKey& o) const {
            centre_m.x_m == o.centre_m.x_m && centre_m.y_m == o.centre_m.y_m && pixels_per_m == o.pixels_per_m &&
            variant == o.variant && show_grid == o.show_grid && show_arrows == o.show_arrows &&
            show_plain == o.show_plain && show_envelope == o.show_envelope &&
-           envelope_revision == o.envelope_revision && image == o.image && hatch == o.hatch &&
+           envelope_revision == o.envelope_revision &&
+           envelope_solution_revision == o.envelope_solution_revision && image == o.image && hatch == o.hatch &&
            outlines_marked == o.outlines_marked && selected_route == o.selected_route &&
            turntable == o.turntable && fit.body_reach_m == o.fit.body_reach_m && fit.radius_m == o.fit.radius_m &&
            routes == o.routes && dumps == o.dumps;

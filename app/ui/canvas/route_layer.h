@@ -20,7 +20,9 @@ struct RouteLayerKey {
     double pixels_per_m = 0.0;
     VariantShown variant = VariantShown::Both;
     bool show_grid = false, show_arrows = false, show_plain = false, show_envelope = false;
-    std::uint64_t envelope_revision = 0;  // with envelopes shown: they are the document's
+    // With envelopes shown: they are the document's at this revision, with
+    // its routes solved this far (Document::solutionRevision).
+    std::uint64_t envelope_revision = 0, envelope_solution_revision = 0;
     ImTextureID image = nullptr, hatch = nullptr;
     // Held by the layer's own key alone (filled when the layer is drawn), and
     // compared with the scene's in place: a frame's key does not copy them.

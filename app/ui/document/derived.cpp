@@ -6,14 +6,17 @@
 namespace haulpath::ui {
 
 const EnvelopeSet& Derived::envelopes(Document& doc) {
-    if (envelopes_revision_ == doc.revision()) return envelopes_;
+    const Solution& solution = doc.solution();
+    if (envelopes_revision_ == doc.revision() && envelopes_solution_revision_ == doc.solutionRevision())
+        return envelopes_;
     envelopes_ = EnvelopeSet{};
-    envelopes_.routes = route_envelopes(doc.scene(), doc.solution());
+    envelopes_.routes = route_envelopes(doc.scene(), solution);
     for (const RouteEnvelopes& route : envelopes_.routes) {
         envelopes_.turntable_fill.push_back(trapezoids(route.turntable.outlines));
         envelopes_.reverse_fill.push_back(trapezoids(route.reverse.outlines));
     }
     envelopes_revision_ = doc.revision();
+    envelopes_solution_revision_ = doc.solutionRevision();
     return envelopes_;
 }
 

@@ -55,6 +55,7 @@ private:
     static constexpr std::uint64_t kNever = ~std::uint64_t{0};
     EnvelopeSet envelopes_;
     std::uint64_t envelopes_revision_ = kNever;
+    std::uint64_t envelopes_solution_revision_ = kNever;  // with the revision: routes caught up since
     std::vector<std::vector<Trapezoid>> barrier_fills_;
     std::uint64_t barrier_fills_revision_ = kNever;
     SensitivityCases sensitivity_;

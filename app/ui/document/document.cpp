@@ -44,20 +44,23 @@ void Document::solveNow(const Deadline* deadline) {
     const auto start = std::chrono::steady_clock::now();
     solution_ = &cache_.solve(scene_, deadline);
     routes_solved_ += cache_.last_solved_count();
+    if (cache_.last_solved_count() > 0) ++solution_revision_;
     stale_ = false;
     solving_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 const Solution& Document::solution() {
     // A frame goes on with a spread solve once, at its first read; an edit
-    // later in the frame is solved within what is left of its budget.
-    const bool go_on = cache_.pending() && !frame_deadline_;
+    // later in the frame is solved within what is left of its budget. In a
+    // drag it goes on at the frame's end instead (endFrame), when no step of
+    // the drag came: a step later in the frame would undo it.
+    const bool go_on = cache_.pending() && !frame_deadline_ && !item_held_;
     if (stale_ || !solution_ || go_on) {
         // A frame with an edit, or in a drag (an item held), solves what the
         // edit moved and leaves the rest for frames after the drag: the next
         // step of the drag would undo it.
         const bool editing = (stale_ && solution_) || item_held_;
-        const double budget_s = editing ? std::min(frame_budget_s_, kEditFrameBudgetS) : frame_budget_s_;
+        const double budget_s = editing ? std::min({frame_budget_s_, edit_budget_s_, kEditFrameBudgetS}) : frame_budget_s_;
         if (frame_budget_s_ > 0.0 && !frame_deadline_) frame_deadline_ = Deadline::after_s(budget_s);
         solveNow(frame_deadline_ ? &*frame_deadline_ : nullptr);
     }
@@ -108,6 +111,10 @@ void Document::closeStep() {
 }
 
 void Document::endFrame(unsigned active_item) {
+    if (item_held_ && !stale_ && solution_ && cache_.pending() && frame_budget_s_ > 0.0 && !frame_deadline_) {
+        const Deadline deadline = Deadline::after_s(std::min({frame_budget_s_, edit_budget_s_, kEditFrameBudgetS}));
+        solveNow(&deadline);
+    }
     frame_deadline_.reset();
     item_held_ = active_item != 0;
     if (!open_) return;

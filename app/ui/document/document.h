@@ -36,6 +36,9 @@ constexpr PartMask kAllParts = (1u << 10) - 1;
 // The part an outline is in: the site's boundary (kBoundary) or a barrier.
 inline PartMask outlinePart(int which) { return which == kBoundary ? kSitePart : kBarriersPart; }
 
+// The most a frame with an edit spends solving, whatever the frame budget.
+constexpr double kEditFrameBudgetS = 0.025;
+
 class Document {
 public:
     Document();
@@ -55,12 +58,21 @@ public:
     // 0 (the default) for none: every read gives the whole solution.
     void setFrameBudget(double seconds) { frame_budget_s_ = seconds > 0.0 ? seconds : 0.0; }
     double frameBudget() const { return frame_budget_s_; }
+    // The time a frame with an edit, or in a drag, may spend solving, within
+    // the frame budget: what is left of a frame the window means to draw in
+    // once the rest of it is drawn (kEditFrameBudgetS by default).
+    void setEditBudget(double seconds) { edit_budget_s_ = seconds > 0.0 ? seconds : 0.0; }
+    double editBudget() const { return edit_budget_s_; }
     // Whether the solution is not yet whole: the next frame goes on with it.
     bool working() const { return cache_.pending() || (frame_budget_s_ > 0.0 && (stale_ || !solution_)); }
     // How far a spread solve has got: the routes still to solve, of how many,
     // and the pairs of routes whose crossings are still to find.
     std::size_t routesPending() const { return cache_.routes_pending(); }
     std::size_t routesTotal() const { return cache_.routes_total(); }
+    // Routes shown as they were before an edit, still to be solved again
+    // (SolveCache::routes_behind).
+    std::size_t routesBehind() const { return cache_.routes_behind(); }
+    bool routeBehind(std::size_t route) const { return cache_.behind(route); }
     std::size_t crossingPairsPending() const { return cache_.crossing_pairs_pending(); }
 
     // Applies `change` to the scene. `parts` must name every part it may touch:
@@ -114,6 +126,10 @@ public:
     // Counts every change of the scene (edits, undo, redo, a new scene), so what
     // is worked out from the scene can be kept until it changes.
     std::uint64_t revision() const { return revision_; }
+    // Counts every solve that solved a route: the routes an edit left behind
+    // change with no edit (routesBehind), so what is worked out from them is
+    // kept for a revision and this count together.
+    std::uint64_t solutionRevision() const { return solution_revision_; }
 
     // Whether the next read of the solution solves every route afresh (a new
     // scene, or a change every route depends on).
@@ -149,9 +165,11 @@ private:
     const Solution* solution_ = nullptr;
     bool stale_ = true;
     double frame_budget_s_ = 0.0;
+    double edit_budget_s_ = kEditFrameBudgetS;
     std::optional<Deadline> frame_deadline_;  // this frame's, from its first read
     bool item_held_ = false;                  // at the last frame's end (a drag goes on)
     std::uint64_t revision_ = 0;
+    std::uint64_t solution_revision_ = 0;
     std::size_t routes_solved_ = 0;
     double solving_s_ = 0.0;
 
@@ -166,9 +184,6 @@ private:
     std::uint64_t next_id_ = 0;
     std::uint64_t saved_id_ = 0;
 };
-
-// The most a frame with an edit spends solving, whatever the frame budget.
-constexpr double kEditFrameBudgetS = 0.025;
 
 // Bounds the history a long session keeps.
 constexpr std::size_t kMaxUndoSteps = 1000;

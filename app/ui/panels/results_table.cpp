@@ -129,7 +129,12 @@ void crossingsLine(AppState& state) {
     bool alarm = false;
     const auto being_found = [](const RouteCrossings& c) { return c.found() && !c.complete(); };
     if (being_found(solution.turntable_crossings) || being_found(solution.reverse_crossings)) {
-        ImGui::TextDisabled("Crossings: still being found, %zu pairs of routes to go", state.doc.crossingPairsPending());
+        if (state.doc.routesBehind() > 0) {
+            ImGui::TextDisabled("Crossings: found again once every route is solved after the edit");
+        } else {
+            ImGui::TextDisabled("Crossings: still being found, %zu pairs of routes to go",
+                                state.doc.crossingPairsPending());
+        }
         return;
     }
     for (const CrossingVariant variant : {CrossingVariant::Turntable, CrossingVariant::Reverse}) {
@@ -210,13 +215,24 @@ void drawResultsTable(AppState& state) {
     const bool numbers = routeNumbersShown(state.ui.show_route_numbers, colour_of_route);
     const AnnualSaving& annual = solution.annual;
     const char* currency = solution.currency.c_str();
+    // A drag on a large site solves its routes over a few frames: until
+    // then some show their figures from before it, and so does the total.
+    const std::size_t behind = state.doc.routesBehind();
+    if (behind > 0)
+        ImGui::TextDisabled("Solving %zu routes again after the edit: until they are, their figures and the total's "
+                            "share of them are from before it.",
+                            behind);
 
     ImGui::Text("Annual saving with a turntable over %.0f trips:", annual.trips);
     char figures[160];
     std::snprintf(figures, sizeof figures, "%.1f h    %.0f L fuel    %.2f mm tyre    %.0f %s", annual.time_h,
                   annual.fuel_l, annual.tyre_mm, annual.cost, currency);
     sameLineOrWrap(ImGui::CalcTextSize(figures).x);
-    ImGui::TextColored(ImVec4(0.55f, 0.9f, 0.65f, 1.0f), "%s", figures);
+    if (behind > 0) {
+        ImGui::TextDisabled("%s", figures);
+    } else {
+        ImGui::TextColored(ImVec4(0.55f, 0.9f, 0.65f, 1.0f), "%s", figures);
+    }
     // What the figures cover: every route, or which are left out and why.
     const std::string coverage = annual_coverage(annual);
     if (annual.left_out.empty()) {

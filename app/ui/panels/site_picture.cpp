@@ -33,6 +33,7 @@ RouteLayerKey keyOf(const AppState& state, int selected_route, const Solution& s
     key.show_envelope = ui.show_envelope;
     // The envelopes are worked out again at every revision (document/derived.h).
     key.envelope_revision = ui.show_envelope ? state.doc.revision() : 0;
+    key.envelope_solution_revision = ui.show_envelope ? state.doc.solutionRevision() : 0;
     key.image = state.site_image.texture;
     key.hatch = state.hatch_pattern.id;
     key.outlines_marked.push_back(selectedOutlineIndex(ui.selection));
@@ -143,8 +144,11 @@ void drawSiteAndRoutes(AppState& state, RouteLayer& layer, const LayerPainter& p
     std::size_t live_count = 0;
     bool stale = false;
     if (comparable) {
+        // A route still to be solved again after the edit will change: left
+        // out with those that did, so that the picture is not drawn again
+        // for each as it catches up.
         for (std::size_t r = 0; r < looks.size(); ++r) {
-            live[r] = looks[r] != layer.routes[r];
+            live[r] = looks[r] != layer.routes[r] || state.doc.routeBehind(r);
             stale = stale || (live[r] && layer.routes[r] != 0);
             live_count += live[r];
         }

@@ -189,6 +189,8 @@ void drawSolveProgress(AppState& state) {
     if (doc.routesPending() > 0) {
         std::snprintf(text, sizeof text, "Solving %zu routes: %zu solved so far...", doc.routesTotal(),
                       doc.routesTotal() - doc.routesPending());
+    } else if (doc.routesBehind() > 0) {
+        std::snprintf(text, sizeof text, "Solving %zu routes again after the edit...", doc.routesBehind());
     } else if (doc.crossingPairsPending() > 0) {
         std::snprintf(text, sizeof text, "Finding where routes cross: %zu pairs of routes to go...",
                       doc.crossingPairsPending());

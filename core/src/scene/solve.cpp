@@ -41,11 +41,15 @@ AnnualSaving annual_saving(const std::vector<RouteResult>& routes, const Operati
     return annual;
 }
 
-void complete_solution(const Scene& scene, Solution& solution, bool with_crossings, CrossingMemo* turntable_memo,
-                       CrossingMemo* reverse_memo, const Deadline* deadline) {
+void complete_figures(const Scene& scene, Solution& solution) {
     solution.currency = scene.costs.currency;
     solution.annual = annual_saving(solution.routes, scene.operations, scene.costs);
     solution.turntable_fit = turntable_fit(scene.truck, scene.turntable);
+}
+
+void complete_solution(const Scene& scene, Solution& solution, bool with_crossings, CrossingMemo* turntable_memo,
+                       CrossingMemo* reverse_memo, const Deadline* deadline) {
+    complete_figures(scene, solution);
     if (with_crossings) {
         if (turntable_memo) turntable_memo->recycle(std::move(solution.turntable_crossings));
         if (reverse_memo) reverse_memo->recycle(std::move(solution.reverse_crossings));

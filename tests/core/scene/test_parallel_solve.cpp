@@ -135,7 +135,7 @@ TEST_CASE("random drags on a busy pad: the editor's crossings never drift from a
     }
 }
 
-TEST_CASE("a solve spread over calls by a deadline shows no route until all are solved, and ends as a fresh solve") {
+TEST_CASE("a solve spread over calls by a deadline shows no route until all have one, lets edited ones catch up, and ends as a fresh solve") {
     // 15 pairs x 15 dumps: more routes than an editor solves on one frame.
     Scene scene = busy_site(kDemo, 15, 15);
     const std::size_t routes = scene.pairs.size() * scene.dumps.size();
@@ -176,13 +176,43 @@ TEST_CASE("a solve spread over calls by a deadline shows no route until all are 
     CHECK(cache.solve(scene, &gone).turntable_crossings.complete());
     CHECK(report_json(cache.solve(scene, &gone)) == report_json(fresh));
 
-    // A drag's routes are solved whole on its call, and its crossings then
-    // follow over the calls after it.
-    scene.dumps[4].pose.heading_rad += 0.1;
-    const Solution& dragged = cache.solve(scene, &gone);
-    CHECK(dragged.routes.size() == routes);
-    CHECK(cache.last_solved_count() == scene.pairs.size());
-    CHECK(cache.routes_pending() == 0);
+    // A drag's routes are solved over the calls after it, at least a route a
+    // thread each, longest behind first; until then each shows its result
+    // from before, and the crossings stand as they were, with the routes
+    // solved again since marked. Then the crossings follow, and the whole is a fresh solve.
+    const Solution before = cache.solve(scene, &gone);
+    const int dragged = 4;
+    scene.dumps[dragged].pose.x_m += 0.5;
+    std::size_t behind_before = scene.pairs.size() + 1;
+    for (bool first = true;; first = false) {
+        REQUIRE(++calls < 20000);
+        const Solution& now = cache.solve(scene, &gone);
+        REQUIRE(now.routes.size() == routes);
+        CHECK(cache.routes_pending() == 0);
+        if (first) CHECK(cache.last_solved_count() == static_cast<std::size_t>(worker_threads()));
+        CHECK(cache.routes_behind() < behind_before);
+        behind_before = cache.routes_behind();
+        std::size_t behind = 0;
+        for (std::size_t r = 0; r < routes; ++r) {
+            const bool dumps_route = static_cast<int>(r % scene.dumps.size()) == dragged;
+            REQUIRE_FALSE(now.routes[r].turntable.sections.empty());
+            const Vec2 reached = now.routes[r].turntable.sections.front().path.end_pose().position();
+            const bool solved_again = dumps_route && norm(reached - scene.dumps[dragged].pose.position()) <= 1e-9;
+            if (dumps_route && !solved_again) {
+                // Not yet solved again: the path it had, to the dump as it was.
+                ++behind;
+                CHECK(now.routes[r].turntable.length_m == before.routes[r].turntable.length_m);
+            }
+            if (!dumps_route) CHECK(now.routes[r].turntable.length_m == before.routes[r].turntable.length_m);
+            // The lists' findings stand for the paths shown as they were.
+            if (cache.routes_behind() == 0) continue;
+            CHECK(now.turntable_crossings.route_current(static_cast<int>(r)) == !solved_again);
+        }
+        CHECK(behind == cache.routes_behind());
+        if (cache.routes_behind() == 0) break;
+        CHECK_FALSE(now.turntable_crossings.complete());
+        CHECK(now.turntable_crossings.crossings.size() == before.turntable_crossings.crossings.size());
+    }
     while (cache.pending()) {
         REQUIRE(++calls < 20000);
         const Deadline soon = Deadline::after_s(0.005);
@@ -192,8 +222,50 @@ TEST_CASE("a solve spread over calls by a deadline shows no route until all are 
 
     // A change every route depends on but no path does (a cost rate): all
     // routes solved again over calls, then the crossings kept whole.
+    // Every route is behind then, and shown as it was until solved again.
     scene.costs.per_litre_fuel *= 1.1;
-    while (cache.solve(scene, &gone).routes.empty()) REQUIRE(++calls < 30000);
+    CHECK(cache.solve(scene, &gone).routes.size() == routes);
+    CHECK(cache.routes_behind() == routes - cache.last_solved_count());
+    while (cache.routes_behind() > 0) {
+        REQUIRE(++calls < 30000);
+        CHECK(cache.solve(scene, &gone).routes.size() == routes);
+    }
     CHECK_FALSE(cache.pending());
     CHECK(report_json(cache.solve(scene, &gone)) == report_json(solve(scene)));
+}
+
+TEST_CASE("a drag that goes on brings each of its routes up to date in turn, never leaving one far behind") {
+    Scene scene = busy_site(kDemo, 15, 4);
+    const std::size_t dumps = scene.dumps.size();
+    SolveCache cache;
+    cache.solve(scene);
+    const Deadline gone{};
+    const ThreadCount two(2);
+    // Each call moves the dump again and solves two of its 15 routes: the
+    // path each shows ends where the dump was at most 8 calls before.
+    const int dragged = 1;
+    std::vector<Vec2> dump_at;
+    for (int call = 0; call < 40; ++call) {
+        scene.dumps[dragged].pose.x_m += 0.05;
+        dump_at.push_back(scene.dumps[dragged].pose.position());
+        const Solution& now = cache.solve(scene, &gone);
+        REQUIRE(now.routes.size() == scene.pairs.size() * dumps);
+        CHECK(cache.last_solved_count() == 2);
+        for (std::size_t p = 0; p < scene.pairs.size(); ++p) {
+            REQUIRE_FALSE(now.routes[p * dumps + dragged].turntable.sections.empty());
+            const Vec2 reached = now.routes[p * dumps + dragged].turntable.sections.front().path.end_pose().position();
+            int age = -1;
+            for (int k = call; k >= 0 && age < 0; --k)
+                if (norm(reached - dump_at[static_cast<std::size_t>(k)]) < 1e-9) age = call - k;
+            CAPTURE(call);
+            CAPTURE(p);
+            if (call >= 8) {
+                CHECK(age >= 0);
+                CHECK(age <= 8);
+            }
+        }
+    }
+    // Let go: the calls after catch up, and the whole is a fresh solve.
+    while (cache.pending()) cache.solve(scene, &gone);
+    CHECK(report_json(cache.solve(scene)) == report_json(solve(scene)));
 }

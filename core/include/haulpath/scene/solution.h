@@ -232,7 +232,17 @@ struct RouteCrossings {
     // spreads a large site's over frames: scene/deadline.h), found or still
     // to find; the lists hold every other pair's. Always 0 from solve().
     std::size_t pairs_pending = 0;
+    // By route: those whose findings in the lists are of the paths they had
+    // before an edit (an editor's solve brings a drag's routes up to date
+    // before it looks again for their crossings). Empty when none is, as
+    // always from solve().
+    std::vector<char> routes_behind;
     bool found() const { return not_found.empty(); }
+    // Whether the lists' findings of `route` are of its paths as they are.
+    bool route_current(int route) const {
+        return routes_behind.empty() || route < 0 || static_cast<std::size_t>(route) >= routes_behind.size() ||
+               !routes_behind[static_cast<std::size_t>(route)];
+    }
     // Looked for, and every pair's found: the lists are the whole answer.
     bool complete() const { return found() && pairs_pending == 0; }
 };

@@ -16,8 +16,11 @@ Solution solve(const Scene& scene, PlanMemo* memo = nullptr);
 // sensitivity's cases.
 Solution solve_figures(const Scene& scene, PlanMemo* memo = nullptr);
 
-// Fills in what follows from the solution's routes: the annual saving, the
-// turntable's fit and, `with_crossings`, where the routes cross in each
+// Fills in the figures that follow from the solution's routes: the annual
+// saving and the turntable's fit.
+void complete_figures(const Scene& scene, Solution& solution);
+
+// Those figures and, `with_crossings`, where the routes cross in each
 // variant (through `memos`, one a variant, when the caller keeps them; then
 // a deadline may leave pairs for the next call, as route_crossings says).
 void complete_solution(const Scene& scene, Solution& solution, bool with_crossings = true,
