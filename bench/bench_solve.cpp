@@ -67,20 +67,24 @@ BENCHMARK(BM_SolveFiguresBusyPad50x20)->Unit(benchmark::kMillisecond)->UseRealTi
 
 // A drag of one dump as the editor solves it (SolveCache): that dump's 50
 // routes again, and the crossings of the pairs they are in.
-// With a deadline (in ms; 0 for none), as the app's frames solve: what the
-// deadline leaves is left pending, as on a drag's frames.
+// With a deadline (in ms; 0 for none), as the app's frames solve: the routes
+// the deadline leaves keep their paths from before for a later call, and the
+// crossings wait until none is left (routes_solved: a call's, on average).
 void BM_DragDumpBusyPad50x20(benchmark::State& state) {
     Scene scene = haulpath::test::busy_site(HAULPATH_DEMO_PROJECT, 50, 20);
     SolveCache cache;
     cache.solve(scene);
     const double deadline_s = 1e-3 * static_cast<double>(state.range(0));
     double step_m = 0.25;
+    double solved = 0.0;
     for (auto _ : state) {
         scene.dumps[3].pose.x_m += step_m;
         step_m = -step_m;
         const Deadline deadline = Deadline::after_s(deadline_s);
         benchmark::DoNotOptimize(cache.solve(scene, deadline_s > 0.0 ? &deadline : nullptr).annual.cost);
+        solved += static_cast<double>(cache.last_solved_count());
     }
+    state.counters["routes_solved"] = benchmark::Counter(solved, benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_DragDumpBusyPad50x20)->Arg(0)->Arg(25)->ArgName("deadline_ms")->Unit(benchmark::kMillisecond)->UseRealTime();
 
