@@ -30,8 +30,14 @@ struct Candidate {
 
 Steer other_hand(Steer side) { return side == Steer::Left ? Steer::Right : Steer::Left; }
 
+// Shorter by more than rounding: a path tried later that is as long as the
+// best within it (a direct path arriving on an edge of the range, and the
+// boundary case to that edge) leaves the one tried first, whatever the
+// rounding of the site's coordinates.
+constexpr double kSameLengthM = 1e-9;
+
 void keep_if_shorter(Candidate& best, const Candidate& c) {
-    if (c.length_m < best.length_m) best = c;
+    if (c.length_m < best.length_m - kSameLengthM) best = c;
 }
 
 // LS or RS to the dump, when it arrives within the allowed range.
