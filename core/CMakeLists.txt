@@ -54,6 +54,7 @@ set(HAULPATH_CORE_SOURCES
   src/scene/route.cpp
   src/scene/scene.cpp
   src/scene/scene_edits.cpp
+  src/scene/site_grid.cpp
   src/scene/sensitivity.cpp
   src/scene/side_by_side.cpp
   src/scene/solution.cpp

@@ -10,6 +10,7 @@
 #include "haulpath/io/project_file.h"
 #include "haulpath/scene/barrier_import.h"
 #include "haulpath/scene/ignored_entities.h"
+#include "haulpath/scene/site_grid.h"
 
 namespace haulpath::cli {
 
@@ -77,6 +78,8 @@ int run_import_barriers(const Args& args, Streams io) {
         said += " (" + std::to_string(summary.barriers_already_there) + " more already in the project)";
     if (summary.boundary_set) said += " and the boundary";
     said += " from " + drawing;
+    if (summary.origin_set)
+        said += "; the site is worked from an origin near it, " + haulpath::grid_text(*summary.origin_set);
     if (!summary.problems.empty())
         said += "; " + std::to_string(summary.problems.size()) +
                 (summary.problems.size() == 1 ? " outline left out" : " outlines left out");

@@ -61,16 +61,16 @@ bool parse_number(const std::string& text, double& value) {
     return end == text.c_str() + text.size() && std::isfinite(value);
 }
 
-// --centre X,Y in metres, within the coordinates a project may hold; checked
-// here, passed on as given.
+// --centre X,Y in metres in the site's grid, within the grid positions a
+// project may hold; checked here, passed on as given.
 std::string parse_centre(const std::string& text) {
     const std::string expected =
-        "--centre: expected X,Y in metres, each from -1000000 to 1000000, got '" + text + "'";
+        "--centre: expected X,Y in metres, each " + haulpath::limits::kGridCoordinateM.text() + ", got '" + text + "'";
     const std::size_t comma = text.find(',');
     double x = 0.0, y = 0.0;
     if (comma == std::string::npos || !parse_number(text.substr(0, comma), x) ||
-        !parse_number(text.substr(comma + 1), y) || !haulpath::limits::kCoordinateM.contains(x) ||
-        !haulpath::limits::kCoordinateM.contains(y))
+        !parse_number(text.substr(comma + 1), y) || !haulpath::limits::kGridCoordinateM.contains(x) ||
+        !haulpath::limits::kGridCoordinateM.contains(y))
         throw UsageError(expected);
     return text;
 }

@@ -16,6 +16,7 @@
 #include "haulpath/io/atomic_file.h"
 #include "haulpath/io/image_size.h"
 #include "haulpath/io/project_file.h"
+#include "haulpath/scene/site_grid.h"
 #include "offscreen_app.h"
 
 namespace {
@@ -83,8 +84,10 @@ int render(char** argv) {
         app.render(kind, 1);
         const std::string centre = argv[8];
         const std::size_t comma = centre.find(',');
-        app.state.ui.view.setCentre({std::strtod(centre.substr(0, comma).c_str(), nullptr),
-                                     std::strtod(centre.substr(comma + 1).c_str(), nullptr)});
+        // Given in the site's grid; the view is of the scene's positions.
+        const haulpath::Vec2 grid_m{std::strtod(centre.substr(0, comma).c_str(), nullptr),
+                                    std::strtod(centre.substr(comma + 1).c_str(), nullptr)};
+        app.state.ui.view.setCentre(haulpath::site_from_grid(app.state.doc.scene().site, grid_m));
         app.state.ui.view.setPixelsPerMetre(std::strtod(argv[9], nullptr));
         app.state.ui.view_moved = true;
     }

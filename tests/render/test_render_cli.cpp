@@ -112,8 +112,8 @@ TEST_CASE("--centre and --scale draw the view asked for: the point given at the 
 
     const std::string bad = dir / "bad.png";
     for (const auto& [centre, scale, message] : std::vector<std::array<std::string, 3>>{
-             {"0", "8", "--centre: expected X,Y in metres, each from -1000000 to 1000000, got '0'"},
-             {"0,2e6", "8", "--centre: expected X,Y in metres, each from -1000000 to 1000000, got '0,2e6'"},
+             {"0", "8", "--centre: expected X,Y in metres, each from -100000000 to 100000000 m, got '0'"},
+             {"0,2e8", "8", "--centre: expected X,Y in metres, each from -100000000 to 100000000 m, got '0,2e8'"},
              {"0,nan", "8", "--centre: expected X,Y in metres"},
              {"0,0", "0", "--scale: expected pixels per metre, from 0.01 to 200, got '0'"},
              {"0,0", "8x", "--scale: expected pixels per metre, from 0.01 to 200, got '8x'"},

@@ -161,7 +161,7 @@ TEST_CASE("at the closest and farthest zooms a million metres out, what is drawn
             const ui::View view = viewAt(centre, px_per_m);
             ui::PathHit hit;
             const std::vector<ImDrawVert> drawn = frames.frame([&](ImDrawList* draw) {
-                ui::drawGrid(draw, view);
+                ui::drawGrid(draw, view, Vec2{});
                 ui::RouteDrawStyle style;
                 style.selected = true;
                 ui::drawRoute(draw, view, route, 0, ui::VariantShown::Both, style, ImVec2(800.0f, 500.0f), hit);

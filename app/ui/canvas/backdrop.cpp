@@ -30,6 +30,17 @@ std::string lengthLabel(double length_m) {
     return text;
 }
 
+// A grid line's coordinate: as a length near zero, and in whole metres (with
+// the decimals the lines' spacing needs) in a survey grid's millions, where
+// kilometres to a few figures would name two lines alike.
+std::string coordinateLabel(double at_m, double spacing_m) {
+    if (std::fabs(at_m) < 1e5) return lengthLabel(at_m);
+    const int decimals = spacing_m >= 1.0 ? 0 : std::min(6, static_cast<int>(std::ceil(-std::log10(spacing_m))));
+    char text[48];
+    std::snprintf(text, sizeof text, "%.*f m", decimals, at_m);
+    return text;
+}
+
 }  // namespace
 
 void drawLabel(ImDrawList* draw, ImVec2 at_px, ImU32 colour, const char* text) {
@@ -65,15 +76,16 @@ double gridStepM(const View& view) {
     return view.pixelsFromMetres(minor_m) >= 12.0 ? minor_m : major_m;
 }
 
-void drawGrid(ImDrawList* draw, const View& view) {
+void drawGrid(ImDrawList* draw, const View& view, Vec2 origin_m) {
     const ImVec2 lo = view.origin();
     const ImVec2 hi(lo.x + view.size().x, lo.y + view.size().y);
     const double major_m = nice_step(view.metresFromPixels(kGridMajorMinPx) * 2.2);
     const double minor_m = major_m / 5.0;
     const double step_m = gridStepM(view);
     const bool draw_minor = step_m < major_m;
-    const Vec2 world_lo = view.screenToWorld(ImVec2(lo.x, hi.y));
-    const Vec2 world_hi = view.screenToWorld(ImVec2(hi.x, lo.y));
+    // The lines are the grid's (the scene holds positions less its origin).
+    const Vec2 world_lo = view.screenToWorld(ImVec2(lo.x, hi.y)) + origin_m;
+    const Vec2 world_hi = view.screenToWorld(ImVec2(hi.x, lo.y)) + origin_m;
     // Lines by index, not by adding steps, so far from the origin every line
     // stays on its multiple and the count is known before drawing.
     const auto lines = [&](double from_m, double to_m, auto&& line) {
@@ -82,18 +94,18 @@ void drawGrid(ImDrawList* draw, const View& view) {
         for (double i = first; i <= last; ++i) line(i * step_m, !draw_minor || std::fmod(i, 5.0) == 0.0);
     };
     lines(world_lo.x_m, world_hi.x_m, [&](double x_m, bool major) {
-        const float x_px = view.worldToScreen({x_m, 0.0}).x;
+        const float x_px = view.worldToScreen({x_m - origin_m.x_m, 0.0}).x;
         draw->AddLine(ImVec2(x_px, lo.y), ImVec2(x_px, hi.y), major ? colours::kGridMajor : colours::kGridMinor);
         if (major) {
-            const std::string label = lengthLabel(std::round(x_m / minor_m) * minor_m);
+            const std::string label = coordinateLabel(std::round(x_m / minor_m) * minor_m, minor_m);
             draw->AddText(ImVec2(x_px + 4.0f, hi.y - 20.0f), colours::kGridLabel, label.c_str());
         }
     });
     lines(world_lo.y_m, world_hi.y_m, [&](double y_m, bool major) {
-        const float y_px = view.worldToScreen({0.0, y_m}).y;
+        const float y_px = view.worldToScreen({0.0, y_m - origin_m.y_m}).y;
         draw->AddLine(ImVec2(lo.x, y_px), ImVec2(hi.x, y_px), major ? colours::kGridMajor : colours::kGridMinor);
         if (major) {
-            const std::string label = lengthLabel(std::round(y_m / minor_m) * minor_m);
+            const std::string label = coordinateLabel(std::round(y_m / minor_m) * minor_m, minor_m);
             draw->AddText(ImVec2(lo.x + 6.0f, y_px - 18.0f), colours::kGridLabel, label.c_str());
         }
     });

@@ -12,7 +12,9 @@
 namespace haulpath::ui {
 
 void drawSiteImage(ImDrawList* draw, const View& view, const SiteImage& image, const Calibration& calibration);
-void drawGrid(ImDrawList* draw, const View& view);
+// The grid's lines and their coordinates, in the site's grid (the scene's
+// positions are less `origin_m`).
+void drawGrid(ImDrawList* draw, const View& view, Vec2 origin_m);
 // The spacing of the finest grid lines drawn at this zoom.
 double gridStepM(const View& view);
 void drawScaleBar(ImDrawList* draw, const View& view);

@@ -8,6 +8,7 @@
 #include "haulpath/io/dxf_outlines.h"
 #include "haulpath/scene/ignored_entities.h"
 #include "haulpath/scene/layout_layers.h"
+#include "haulpath/scene/site_grid.h"
 
 namespace haulpath::ui {
 
@@ -94,10 +95,15 @@ bool applyBarrierImport(AppState& state, const std::string& path, const CadOutli
         state.files.error = path + ": " + error.what();
         return false;
     }
-    state.doc.edit(kBarriersPart | kSitePart, [&](Scene& scene) {
-        scene.barriers = imported.barriers;
-        scene.site.boundary = imported.site.boundary;
-    });
+    if (summary.origin_set) {
+        // Every position is held from the new origin: the whole scene changed.
+        state.doc.edit(kAllParts, [&](Scene& scene) { scene = imported; });
+    } else {
+        state.doc.edit(kBarriersPart | kSitePart, [&](Scene& scene) {
+            scene.barriers = imported.barriers;
+            scene.site.boundary = imported.site.boundary;
+        });
+    }
     state.files.imported_drawings.push_back(path);
     warnOfImport(state, name, summary.problems, summary.notes);
     std::string said = "Imported " + std::to_string(summary.barriers_added) +
@@ -107,6 +113,7 @@ bool applyBarrierImport(AppState& state, const std::string& path, const CadOutli
         said += " (" + std::to_string(summary.barriers_already_there) + " more already in the project)";
     if (summary.boundary_set) said += " and the boundary";
     said += " from " + name;
+    if (summary.origin_set) said += "; the site is worked from an origin near it, " + grid_text(*summary.origin_set);
     std::vector<std::string> told;
     if (!summary.problems.empty()) told.push_back(std::to_string(summary.problems.size()) + " left out");
     if (summary.entities_not_read > 0)

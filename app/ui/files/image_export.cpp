@@ -21,6 +21,7 @@
 #include "haulpath/io/image_path.h"
 #include "haulpath/io/project_file.h"
 #include "haulpath/report/html_report.h"
+#include "haulpath/scene/site_grid.h"
 
 extern char** environ;
 
@@ -118,7 +119,7 @@ bool exportImage(AppState& state, const std::string& path) {
     if (options.as_on_screen) {
         // Exact decimal forms, so the image shows just what the canvas does.
         char centre[64], scale[32];
-        const Vec2 c = state.ui.view.centre();
+        const Vec2 c = grid_from_site(state.doc.scene().site, state.ui.view.centre());
         std::snprintf(centre, sizeof centre, "%.17g,%.17g", c.x_m, c.y_m);
         std::snprintf(scale, sizeof scale, "%.17g", state.ui.view.pixelsPerMetre());
         argv.insert(argv.end(), {"--centre", centre, "--scale", scale});

@@ -16,6 +16,7 @@
 #include "panels/outline_inspector.h"
 #include "haulpath/scene/limits.h"
 #include "haulpath/scene/scene_edits.h"
+#include "haulpath/scene/site_grid.h"
 #include "document/selection_edits.h"
 #include "widgets/wrapped_text.h"
 
@@ -52,9 +53,17 @@ const char* listName(WaypointList list) {
 
 // x, y and bearing of a pose; the bearing is shown as the UI speaks it.
 // Returns whether the user changed any of them.
-bool poseFields(UiState& ui, Pose& pose, double north_deg) {
-    bool changed = numberField(ui, {"x, east", "m", &pose.x_m, limits::kCoordinateM, "%.2f"}, "inspector.x");
-    changed |= numberField(ui, {"y, north", "m", &pose.y_m, limits::kCoordinateM, "%.2f"}, "inspector.y");
+// Shown and typed in the site's grid; the scene holds the pose less its origin.
+bool poseFields(UiState& ui, Pose& pose, const Site& site) {
+    const double north_deg = site.north_deg;
+    Vec2 grid_m = grid_from_site(site, pose.position());
+    bool changed = numberField(ui, {"x, east", "m", &grid_m.x_m, grid_range(site.origin.x_m), "%.2f"}, "inspector.x");
+    changed |= numberField(ui, {"y, north", "m", &grid_m.y_m, grid_range(site.origin.y_m), "%.2f"}, "inspector.y");
+    if (changed) {
+        const Vec2 at_m = site_from_grid(site, grid_m);
+        pose.x_m = at_m.x_m;
+        pose.y_m = at_m.y_m;
+    }
     double bearing_deg = bearing_deg_from_heading(pose.heading_rad);
     if (numberField(ui, {"bearing", "\xc2\xb0 from north", &bearing_deg, limits::kBearingDeg, "%.2f"},
                     "inspector.bearing")) {
@@ -146,7 +155,7 @@ void selectedItem(AppState& state) {
                                     0.0 - deg_from_rad(local.heading_rad));  // 0.0 -: never "-0.0"
             }
             Pose pose = *pinned;
-            if (poseFields(state.ui, pose, state.doc.scene().site.north_deg)) setSelectedPose(state.doc, sel, pose);
+            if (poseFields(state.ui, pose, state.doc.scene().site)) setSelectedPose(state.doc, sel, pose);
             if (ImGui::Button("Reset to optimal")) setReversePoint(state.doc, sel.route, std::nullopt);
             recordWidget(state.ui, "inspector.reset_reverse_point");
         } else {
@@ -157,7 +166,9 @@ void selectedItem(AppState& state) {
             } else if (r >= 0) {
                 ImGui::TextDisabled("Where the rule puts it: %s", solution.routes[r].reverse.rule.c_str());
                 const Pose p = solution.routes[r].reverse.reverse_point;
-                ImGui::Text("x %.2f m, y %.2f m, bearing %.2f\xc2\xb0", p.x_m, p.y_m, bearing_deg_from_heading(p.heading_rad));
+                const Vec2 grid_m = grid_from_site(state.doc.scene().site, p.position());
+                ImGui::Text("x %.2f m, y %.2f m, bearing %.2f\xc2\xb0", grid_m.x_m, grid_m.y_m,
+                            bearing_deg_from_heading(p.heading_rad));
                 if (ImGui::Button("Pin here")) setReversePoint(state.doc, sel.route, p);
             }
         }
@@ -165,7 +176,7 @@ void selectedItem(AppState& state) {
     }
     if (const Pose* current = selectedPose(state.doc.scene(), sel)) {
         Pose pose = *current;
-        if (poseFields(state.ui, pose, state.doc.scene().site.north_deg)) setSelectedPose(state.doc, sel, pose);
+        if (poseFields(state.ui, pose, state.doc.scene().site)) setSelectedPose(state.doc, sel, pose);
     }
     if (ImGui::Button(sel.kind == ItemKind::Waypoint ? "Delete waypoint" : sel.kind == ItemKind::Dump ? "Delete dump" : "Delete pair")) {
         deleteSelection(state.doc, state.ui);

@@ -9,6 +9,7 @@
 #include "canvas/tools/selection_actions.h"
 #include "haulpath/scene/limits.h"
 #include "haulpath/scene/outline_edits.h"
+#include "haulpath/scene/site_grid.h"
 #include "widgets/number_field.h"
 #include "canvas/outline_drawing.h"
 
@@ -62,7 +63,9 @@ void vertexRow(AppState& state, int which, int vertex, Vec2 at) {
     std::snprintf(label, sizeof label, "%d", vertex);
     if (ImGui::Selectable(label, picked, 0, ImVec2(28.0f, 0.0f))) state.ui.selection.vertex = vertex;
     ImGui::SameLine();
-    Vec2 edited = at;
+    // Shown and typed in the site's grid.
+    const Site& site = state.doc.scene().site;
+    Vec2 edited = grid_from_site(site, at);
     // Named for the tests only; the rows are told apart by their pushed ID.
     std::string x_name, y_name;
     if (state.ui.record_widgets) {
@@ -70,10 +73,13 @@ void vertexRow(AppState& state, int which, int vertex, Vec2 at) {
         y_name = "outline.vertex." + std::to_string(vertex) + ".y";
     }
     const auto nameOf = [](const std::string& name) { return name.empty() ? nullptr : name.c_str(); };
-    const bool x_changed = numberField(state.ui, {"x", "m", &edited.x_m, limits::kCoordinateM, "%.2f"}, nameOf(x_name));
+    const bool x_changed =
+        numberField(state.ui, {"x", "m", &edited.x_m, grid_range(site.origin.x_m), "%.2f"}, nameOf(x_name));
     ImGui::SameLine();
-    const bool y_changed = numberField(state.ui, {"y", "m", &edited.y_m, limits::kCoordinateM, "%.2f"}, nameOf(y_name));
+    const bool y_changed =
+        numberField(state.ui, {"y", "m", &edited.y_m, grid_range(site.origin.y_m), "%.2f"}, nameOf(y_name));
     if (x_changed || y_changed) {
+        edited = site_from_grid(site, edited);
         bool moved = false;
         state.doc.edit(outlinePart(which), [&](Scene& s) { moved = move_vertex(s, which, vertex, edited); });
         if (!moved) state.ui.status = "Vertex " + std::to_string(vertex) + " not moved: the outline would cross itself";

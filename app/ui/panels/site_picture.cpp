@@ -53,7 +53,7 @@ void drawBackdrop(ImDrawList* draw, AppState& state) {
     const Scene& scene = state.doc.scene();
     const bool image_shown = state.site_image.texture != nullptr;
     if (image_shown) drawSiteImage(draw, ui.view, state.site_image, scene.site.calibration);
-    if (!image_shown || ui.show_grid) drawGrid(draw, ui.view);
+    if (!image_shown || ui.show_grid) drawGrid(draw, ui.view, scene.site.origin);
     drawOutlines(draw, ui.view, scene, ui.selection, ui.group, state.derived.barrierFills(state.doc), state.hatch_pattern,
                  state.textures);
 }

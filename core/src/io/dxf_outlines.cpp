@@ -254,9 +254,9 @@ std::variant<Polygon, std::string> circle_outline(Vec2 centre, double radius_m) 
 
 std::optional<std::string> outline_problem(const Polygon& polygon) {
     for (Vec2 p : polygon) {
-        if (!limits::kCoordinateM.contains(p.x_m) || !limits::kCoordinateM.contains(p.y_m))
+        if (!limits::kGridCoordinateM.contains(p.x_m) || !limits::kGridCoordinateM.contains(p.y_m))
             return "a vertex at (" + number_text(p.x_m) + ", " + number_text(p.y_m) + ") is outside the " +
-                   limits::kCoordinateM.text() + " a project allows";
+                   limits::kGridCoordinateM.text() + " a project allows";
     }
     const std::optional<std::string> problem = polygon_problem(polygon);
     if (!problem) return std::nullopt;

@@ -52,6 +52,9 @@ public:
         warn(pointer, "unknown field, kept as is");
     }
 
+    // The site's origin in its grid: the file's positions are read less it.
+    Vec2 origin;
+
 private:
     std::string message(const std::string& pointer, const std::string& problem) const {
         return file_label_ + ": " + shown_pointer(pointer) + ": " + problem;

@@ -11,6 +11,7 @@
 
 #include "haulpath/io/bounded_file.h"
 #include "haulpath/io/image_size.h"
+#include "haulpath/scene/site_grid.h"
 #include "json_reading.h"
 #include "project_format.h"
 
@@ -43,10 +44,11 @@ void check_format_version(ObjectReader& root) {
     }
 }
 
-void read_pixel(ObjectReader& calibration, const std::string& key, double& x_px, double& y_px) {
+void read_pixel(ObjectReader& calibration, const std::string& key, double& x_px, double& y_px,
+                const ValueRange& range = limits::kPixel) {
     read_optional_object(calibration, key, [&](ObjectReader& point) {
-        point.optional_number("x_px", limits::kPixel, x_px);
-        point.optional_number("y_px", limits::kPixel, y_px);
+        point.optional_number("x_px", range, x_px);
+        point.optional_number("y_px", range, y_px);
     });
 }
 
@@ -54,7 +56,7 @@ void read_calibration(ObjectReader& object, Calibration& calibration) {
     read_pixel(object, "point_a", calibration.ax_px, calibration.ay_px);
     read_pixel(object, "point_b", calibration.bx_px, calibration.by_px);
     object.optional_number("distance_m", limits::kCalibrationDistanceM, calibration.distance_m);
-    read_pixel(object, "origin", calibration.origin_x_px, calibration.origin_y_px);
+    read_pixel(object, "origin", calibration.origin_x_px, calibration.origin_y_px, limits::kOriginPixel);
     // Coincident points would make the scale a division by zero.
     if (calibration.ax_px == calibration.bx_px && calibration.ay_px == calibration.by_px) {
         object.context().fail(object.pointer_to("point_b"), "must differ from point_a");
@@ -74,19 +76,66 @@ void warn_if_image_unusable(ObjectReader& site, const std::string& base_dir, con
     if (!check.ok()) site.context().warn(site.pointer_to("image"), image_problem_message(image, check.problem));
 }
 
+// A position in the site's grid, held less the site's origin: within
+// kGridCoordinateM, and within kCoordinateM of the origin.
+Vec2 read_position(ObjectReader& object) {
+    const Vec2 origin = object.context().origin;
+    const auto read = [&](const char* key, double origin_m) {
+        const double grid_m = object.required_number(key, limits::kGridCoordinateM);
+        const double at_m = grid_m - origin_m;
+        if (!limits::kCoordinateM.contains(at_m)) {
+            object.context().fail(object.pointer_to(key), "must be within " + within_text() +
+                                                              " of the site's origin (" + key + " " +
+                                                              shown_value(Json(origin_m)) + "), got " +
+                                                              shown_value(Json(grid_m)));
+        }
+        return at_m;
+    };
+    const double x_m = read("x_m", origin.x_m);
+    return {x_m, read("y_m", origin.y_m)};
+}
+
 // An outline: [{"x_m", "y_m"}, ...], a simple polygon.
 Polygon read_outline(LoadContext& context, const Json& value, const std::string& pointer) {
     Polygon outline;
-    read_object_array(context, value, pointer, limits::kMaxOutlineVertices, "vertices", [&](ObjectReader& vertex) {
-        outline.push_back({vertex.required_number("x_m", limits::kCoordinateM),
-                           vertex.required_number("y_m", limits::kCoordinateM)});
-    });
+    read_object_array(context, value, pointer, limits::kMaxOutlineVertices, "vertices",
+                      [&](ObjectReader& vertex) { outline.push_back(read_position(vertex)); });
     if (const std::optional<std::string> problem = polygon_problem(outline)) context.fail(pointer, *problem);
     return outline;
 }
 
+// The origin as the file states it ({"x_m", "y_m"} in the grid), or when it
+// states none the one its positions are best worked from (origin_for).
+void read_site_origin(ObjectReader& site_object, Site& site) {
+    if (const Json* value = site_object.optional("origin"); value && !value->is_null()) {
+        read_object(site_object.context(), *value, site_object.pointer_to("origin"), [&](ObjectReader& origin) {
+            site.origin = {origin.required_number("x_m", limits::kGridCoordinateM),
+                           origin.required_number("y_m", limits::kGridCoordinateM)};
+        });
+        site_object.context().origin = site.origin;
+        return;
+    }
+    site.origin = site_object.context().origin;
+}
+
+// Every position a file holds, wherever it is: an object with numbers "x_m"
+// and "y_m" (the file's depth is bounded before it is parsed).
+void collect_positions(const Json& value, std::vector<Vec2>& out) {
+    if (value.is_array()) {
+        for (const Json& item : value) collect_positions(item, out);
+        return;
+    }
+    if (!value.is_object()) return;
+    const auto x = value.find("x_m"), y = value.find("y_m");
+    if (x != value.end() && y != value.end() && x->is_number() && y->is_number())
+        out.push_back({x->get<double>(), y->get<double>()});
+    for (const auto& item : value.items()) collect_positions(item.value(), out);
+}
+
 void read_site(ObjectReader& root, const std::string& base_dir, Site& site) {
     read_optional_object(root, "site", [&](ObjectReader& object) {
+        // First: every position is read less it.
+        read_site_origin(object, site);
         object.optional_string("name", limits::kMaxNameBytes, site.name);
         object.optional_string("client", limits::kMaxNameBytes, site.client);
         object.optional_string("author", limits::kMaxNameBytes, site.author);
@@ -95,6 +144,13 @@ void read_site(ObjectReader& root, const std::string& base_dir, Site& site) {
         read_optional_object(object, "calibration", [&](ObjectReader& calibration) {
             read_calibration(calibration, site.calibration);
         });
+        // The origin pixel is the pixel at the origin the file states; a file
+        // that states none gives the pixel at the grid's zero.
+        if (!object.optional("origin") && site.origin != Vec2{}) {
+            const Vec2 at_px = image_pixel_from_world(site.calibration, site.origin);
+            site.calibration.origin_x_px = at_px.x_m;
+            site.calibration.origin_y_px = at_px.y_m;
+        }
         object.optional_number("north_deg", limits::kNorthDeg, site.north_deg);
         // Absent and null both mean a site with no boundary.
         const Json* boundary = object.optional("boundary");
@@ -165,8 +221,9 @@ void read_solver(ObjectReader& root, SolverSettings& solver) {
 // The pose fields of `object`, which may hold other fields too (a dump's name).
 Pose read_pose_fields(ObjectReader& object) {
     Pose pose;
-    pose.x_m = object.required_number("x_m", limits::kCoordinateM);
-    pose.y_m = object.required_number("y_m", limits::kCoordinateM);
+    const Vec2 at_m = read_position(object);
+    pose.x_m = at_m.x_m;
+    pose.y_m = at_m.y_m;
     pose.heading_rad = heading_from_bearing_rad(object.required_number("bearing_deg", limits::kBearingDeg));
     return pose;
 }
@@ -381,6 +438,10 @@ LoadedProject parse_project(const std::string& json_text, const std::string& fil
     const Json root = parse_json(json_text, file_label);
     LoadedProject project;
     LoadContext context(file_label, project);
+    // A file that states no origin is worked from one near its positions.
+    std::vector<Vec2> positions;
+    collect_positions(root, positions);
+    context.origin = origin_for(positions);
     read_object(context, root, "",
                 [&](ObjectReader& object) { read_scene(object, base_dir, project.scene); });
     return project;

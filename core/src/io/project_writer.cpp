@@ -11,6 +11,7 @@
 
 #include "exact_bearing.h"
 #include "haulpath/io/atomic_file.h"
+#include "haulpath/scene/site_grid.h"
 #include "project_format.h"
 
 namespace haulpath {
@@ -100,6 +101,13 @@ Json site_json(const Site& site) {
     object["image"] = site.image;
     object["calibration"] = std::move(calibration);
     object["north_deg"] = number_json(site.north_deg);
+    // Only a site worked from an origin has one; its positions are the grid's.
+    if (site.origin != Vec2{}) {
+        Json origin = Json::object();
+        origin["x_m"] = number_json(site.origin.x_m);
+        origin["y_m"] = number_json(site.origin.y_m);
+        object["origin"] = std::move(origin);
+    }
     // null, not absent, so that the file shows the field exists.
     object["boundary"] = site.boundary ? outline_json(*site.boundary) : Json(nullptr);
     return object;
@@ -207,7 +215,14 @@ void restore_unknown_fields(Json& root, const std::map<std::string, std::string>
 }
 }  // namespace
 
-std::string serialize_project(const Scene& scene) {
+std::string serialize_project(const Scene& held) {
+    // Positions as the grid has them: the scene holds them less its origin.
+    Scene in_grid;
+    if (held.site.origin != Vec2{}) {
+        in_grid = held;
+        translate_positions(in_grid, held.site.origin);
+    }
+    const Scene& scene = held.site.origin != Vec2{} ? in_grid : held;
     Json root = Json::object();
     root["haulpath_project"] = kProjectFormatVersion;
     root["site"] = site_json(scene.site);

@@ -55,7 +55,7 @@ std::string crossing_line(const Solution& solution, CrossingVariant variant, con
                        route_section(solution, variant, c.route_b, c.section_b) + ": ";
     text += c.touching ? std::string("touching") : fixed(c.angle_deg, kAngleDecimals) + " degrees";
     if (c.flagged) text += " (below " + shortest(solution.crossings(variant).min_angle_deg) + ")";
-    return text + " at " + point(c.at);
+    return text + " at " + point(c.at + solution.origin);
 }
 
 std::string shared_line(const Solution& solution, CrossingVariant variant, const SharedStretch& s) {
@@ -65,7 +65,7 @@ std::string shared_line(const Solution& solution, CrossingVariant variant, const
                                  fixed(s.gap_m, kGapDecimals) + " m apart"
                            : "one path for " + fixed(s.length_m(), kLengthDecimals) + " m";
     text += s.same_direction ? ", driven the same way" : ", driven opposite ways";
-    return text + ", from " + point(s.from) + " to " + point(s.to);
+    return text + ", from " + point(s.from + solution.origin) + " to " + point(s.to + solution.origin);
 }
 
 }  // namespace haulpath

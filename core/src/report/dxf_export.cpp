@@ -37,7 +37,16 @@ public:
         integer_line(code);
         integer_line(value);
     }
+    // A position: its x at `code`, its y at code + 10, in the site's grid
+    // (the scene holds positions less its origin; lengths and angles are
+    // the same in both).
+    void position(int code, Vec2 at_m) {
+        number(code, at_m.x_m + origin.x_m);
+        number(code + 10, at_m.y_m + origin.y_m);
+    }
     std::string take() { return std::move(text_); }
+
+    Vec2 origin;
 
 private:
     void integer_line(int value) {
@@ -91,19 +100,16 @@ void layer_table(DxfWriter& w, const std::vector<Layer>& layers) {
 void line(DxfWriter& w, const std::string& layer, Vec2 a, Vec2 b) {
     w.pair(0, "LINE");
     w.pair(8, layer);
-    w.number(10, a.x_m);
-    w.number(20, a.y_m);
+    w.position(10, a);
     w.number(30, 0.0);
-    w.number(11, b.x_m);
-    w.number(21, b.y_m);
+    w.position(11, b);
     w.number(31, 0.0);
 }
 
 void arc(DxfWriter& w, const std::string& layer, Vec2 centre, double radius_m, double from_deg, double to_deg) {
     w.pair(0, "ARC");
     w.pair(8, layer);
-    w.number(10, centre.x_m);
-    w.number(20, centre.y_m);
+    w.position(10, centre);
     w.number(30, 0.0);
     w.number(40, radius_m);
     w.number(50, from_deg);
@@ -113,8 +119,7 @@ void arc(DxfWriter& w, const std::string& layer, Vec2 centre, double radius_m, d
 void circle(DxfWriter& w, const std::string& layer, Vec2 centre, double radius_m) {
     w.pair(0, "CIRCLE");
     w.pair(8, layer);
-    w.number(10, centre.x_m);
-    w.number(20, centre.y_m);
+    w.position(10, centre);
     w.number(30, 0.0);
     w.number(40, radius_m);
 }
@@ -122,8 +127,7 @@ void circle(DxfWriter& w, const std::string& layer, Vec2 centre, double radius_m
 void label(DxfWriter& w, const std::string& layer, Vec2 at, double height_m, const std::string& text) {
     w.pair(0, "TEXT");
     w.pair(8, layer);
-    w.number(10, at.x_m);
-    w.number(20, at.y_m);
+    w.position(10, at);
     w.number(30, 0.0);
     w.number(40, height_m);
     w.pair(1, text);
@@ -170,8 +174,7 @@ void polyline(DxfWriter& w, const std::string& layer, const std::vector<Vec2>& p
     for (const Vec2 v : points) {
         w.pair(0, "VERTEX");
         w.pair(8, layer);
-        w.number(10, v.x_m);
-        w.number(20, v.y_m);
+        w.position(10, v);
         w.number(30, 0.0);
     }
     w.pair(0, "SEQEND");
@@ -256,6 +259,7 @@ std::string export_dxf(const Scene& scene, const Solution& solution) {
     const std::vector<RouteEnvelopes> envelopes = route_envelopes(scene, solution);
 
     DxfWriter w;
+    w.origin = scene.site.origin;
     header(w);
     layer_table(w, layers);
     w.pair(0, "SECTION");

@@ -5,6 +5,7 @@
 
 #include "haulpath/report/crossing_text.h"
 #include "haulpath/report/json_writer.h"
+#include "haulpath/scene/site_grid.h"
 #include "report_text.h"
 
 namespace haulpath {
@@ -310,6 +311,8 @@ void annual_json(JsonWriter& w, const AnnualSaving& annual) {
 }  // namespace
 
 std::string report_json(const Solution& solution) {
+    // Positions as the site's grid has them.
+    if (solution.origin != Vec2{}) return report_json(solution_in_grid(solution));
     JsonWriter w;
     w.begin_object();
     w.key("currency").value(solution.currency);

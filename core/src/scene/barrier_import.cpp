@@ -9,6 +9,7 @@
 #include "haulpath/scene/ignored_entities.h"
 #include "haulpath/scene/layout_layers.h"
 #include "haulpath/scene/limits.h"
+#include "haulpath/scene/site_grid.h"
 
 namespace haulpath {
 
@@ -91,7 +92,10 @@ bool import_reads_layer(const BarrierImportOptions& options, const std::string& 
     return boundary || (options.barrier_layer ? same_layer(layer, *options.barrier_layer) : !is_layout_output_layer(layer));
 }
 
-BarrierImportSummary import_barriers(Scene& scene, const CadOutlines& drawing, const BarrierImportOptions& options) {
+namespace {
+
+// The import itself, of outlines already less the site's origin.
+BarrierImportSummary import_held(Scene& scene, const CadOutlines& drawing, const BarrierImportOptions& options) {
     const std::optional<std::string>& barrier_layer = options.barrier_layer;
     const std::optional<std::string>& boundary_layer = options.boundary_layer;
     if (barrier_layer && boundary_layer && same_layer(*barrier_layer, *boundary_layer))
@@ -201,6 +205,59 @@ BarrierImportSummary import_barriers(Scene& scene, const CadOutlines& drawing, c
         scene.site.boundary = std::move(boundary);
         summary.boundary_set = true;
     }
+    return summary;
+}
+
+}  // namespace
+
+BarrierImportSummary import_barriers(Scene& scene, const CadOutlines& drawing, const BarrierImportOptions& options) {
+    // The drawing is in the site's grid. A site still worked from the grid's
+    // zero takes an origin near a drawing in a survey grid first (with the
+    // positions it has), so that its geometry is worked near zero.
+    Scene staged = scene;
+    std::optional<Vec2> origin_set;
+    if (staged.site.origin == Vec2{}) {
+        std::vector<Vec2> positions;
+        for (const CadOutline& outline : drawing.outlines)
+            if (import_reads_layer(options, outline.source.layer))
+                positions.insert(positions.end(), outline.vertices.begin(), outline.vertices.end());
+        if (!positions.empty()) {
+            const Scene grid = scene_in_grid(staged);
+            for (const EntryExitPair& pair : grid.pairs) {
+                positions.push_back(pair.entry.position());
+                positions.push_back(pair.exit.position());
+            }
+            for (const DumpPoint& dump : grid.dumps) positions.push_back(dump.pose.position());
+            const Vec2 origin = origin_for(positions);
+            if (origin != Vec2{}) {
+                if (const std::optional<std::string> problem = set_site_origin(staged, origin))
+                    throw BarrierImportError("the drawing is far from the site: working both from an origin near "
+                                             "the drawing puts " + *problem);
+                origin_set = origin;
+            }
+        }
+    }
+    // Each outline less the origin, or left out when it is then farther from
+    // it than a site's positions may be.
+    CadOutlines held = drawing;
+    held.outlines.clear();
+    for (const CadOutline& outline : drawing.outlines) {
+        CadOutline moved = outline;
+        bool fits = true;
+        for (Vec2& v : moved.vertices) {
+            v = site_from_grid(staged.site, v);
+            fits = fits && limits::kCoordinateM.contains(v.x_m) && limits::kCoordinateM.contains(v.y_m);
+        }
+        if (fits) {
+            held.outlines.push_back(std::move(moved));
+        } else {
+            held.problems.push_back(
+                {outline.source, "more than " + within_text() + " from the site's origin " + grid_text(staged.site.origin)});
+        }
+    }
+    BarrierImportSummary summary = import_held(staged, held, options);
+    summary.origin_set = origin_set;
+    scene = std::move(staged);
     return summary;
 }
 

@@ -46,7 +46,8 @@ const std::vector<Pose>& waypoint_list(const RouteWaypoints& waypoints, Waypoint
 
 bool operator==(const Site& a, const Site& b) {
     return a.name == b.name && a.client == b.client && a.author == b.author && a.image == b.image &&
-           a.calibration == b.calibration && a.north_deg == b.north_deg && a.boundary == b.boundary;
+           a.calibration == b.calibration && a.north_deg == b.north_deg && a.origin == b.origin &&
+           a.boundary == b.boundary;
 }
 
 bool operator==(const EntryExitPair& a, const EntryExitPair& b) {

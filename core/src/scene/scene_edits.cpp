@@ -185,7 +185,10 @@ bool move_origin(Scene& scene, Vec2 new_origin_m) {
     const Vec2 origin_px = image_pixel_from_world(moved.site.calibration, new_origin_m);
     moved.site.calibration.origin_x_px = origin_px.x_m;
     moved.site.calibration.origin_y_px = origin_px.y_m;
-    if (!fits || !limits::kPixel.contains(origin_px.x_m) || !limits::kPixel.contains(origin_px.y_m)) return false;
+    // The clicked point is the grid's zero now, not only the site's.
+    moved.site.origin = {};
+    if (!fits || !limits::kOriginPixel.contains(origin_px.x_m) || !limits::kOriginPixel.contains(origin_px.y_m))
+        return false;
     scene = std::move(moved);
     return true;
 }

@@ -43,6 +43,7 @@ AnnualSaving annual_saving(const std::vector<RouteResult>& routes, const Operati
 
 void complete_figures(const Scene& scene, Solution& solution) {
     solution.currency = scene.costs.currency;
+    solution.origin = scene.site.origin;
     solution.annual = annual_saving(solution.routes, scene.operations, scene.costs);
     solution.turntable_fit = turntable_fit(scene.truck, scene.turntable);
 }

@@ -477,13 +477,13 @@ std::vector<RangeCase> range_cases() {
         field("solver", "max_reverse_length_m", 0, 10000, true, "greater than 0 and at most 10000 m"),
         {"/site/calibration/distance_m", R"("site": {"calibration": {"distance_m": VALUE}})", 0, 1e7, true,
          "greater than 0 and at most 10000000 m"},
-        {"/site/calibration/origin/x_px", R"("site": {"calibration": {"origin": {"x_px": VALUE}}})", -1e7, 1e7, false,
+        {"/site/calibration/origin/x_px", R"("site": {"calibration": {"origin": {"x_px": VALUE}}})", -1e12, 1e12, false,
+         "from -1000000000000 to 1000000000000 pixels"},
+        {"/site/calibration/point_a/x_px", R"("site": {"calibration": {"point_a": {"x_px": VALUE}}})", -1e7, 1e7, false,
          "from -10000000 to 10000000 pixels"},
         {"/site/north_deg", R"("site": {"north_deg": VALUE})", -180, 180, false, "from -180 to 180 degrees"},
         {"/routes/0/trip_share", R"("routes": [{"pair": "West", "dump": "Front", "trip_share": VALUE}])", 0, 1e6, false,
          "from 0 to 1000000"},
-        {"/dumps/0/x_m", R"("dumps": [{"name": "Front", "x_m": VALUE, "y_m": 0, "bearing_deg": 180}])", -1e6, 1e6,
-         false, "from -1000000 to 1000000 m"},
         {"/pairs/0/entry/bearing_deg",
          R"("pairs": [{"name": "West", "entry": {"x_m": 0, "y_m": 0, "bearing_deg": VALUE}, "exit": {"x_m": 0, "y_m": 0, "bearing_deg": 0}}])",
          -1e6, 1e6, false, "from -1000000 to 1000000 degrees"},
@@ -1211,7 +1211,8 @@ TEST_CASE("a barrier or boundary that is not a simple polygon is refused with wh
     CHECK(error_of(barrier(R"([{"x_m": 0, "y_m": 0}, {"x_m": 1e400, "y_m": 0}, {"x_m": 1, "y_m": 1}])")) ==
           "site.json: /barriers/0/vertices/1/x_m: expected a finite number");
     CHECK(error_of(barrier(R"([{"x_m": 0, "y_m": 0}, {"x_m": 2e6, "y_m": 0}, {"x_m": 1, "y_m": 1}])")) ==
-          "site.json: /barriers/0/vertices/1/x_m: must be from -1000000 to 1000000 m, got 2000000.0");
+          "site.json: /barriers/0/vertices/1/x_m: must be within 1000000 m of the site's origin (x_m 0.0), got "
+          "2000000.0");
     CHECK(error_of(barrier(R"([{"x_m": 0, "y_m": 0}, {"x_m": 1, "y_m": 0}, {"x_m": 1, "y_m": 1}])", R"(, "kind": "wall")")) ==
           "site.json: /barriers/0/kind: expected \"building\", \"stockpile\", \"berm\" or \"other\", got \"wall\"");
     CHECK(error_of(project(R"("barriers": [{"name": "B", "vertices": [{"x_m": 0, "y_m": 0}, {"x_m": 1, "y_m": 0}, {"x_m": 1, "y_m": 1}]},

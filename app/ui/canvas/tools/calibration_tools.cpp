@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
+#include <vector>
 
 #include "canvas/backdrop.h"
 #include "widgets/colours.h"
@@ -12,6 +14,7 @@
 #include "haulpath/io/world_file.h"
 #include "haulpath/scene/limits.h"
 #include "haulpath/scene/scene_edits.h"
+#include "haulpath/scene/site_grid.h"
 
 namespace haulpath::ui {
 
@@ -23,12 +26,40 @@ constexpr const char* kDistancePopup = "Set scale###set_scale";
 
 void setSiteImage(Document& doc, CanvasState& ui, const std::string& stored_path, const std::string& resolved_path) {
     const WorldFileResult world = read_world_file(resolved_path);
-    doc.edit(kSitePart, [&](Scene& s) {
-        s.site.image = stored_path;
-        if (world.calibration) s.site.calibration = *world.calibration;
+    // A world file places the image in the site's grid (its origin pixel is
+    // the grid's zero): a site still worked from the grid's zero takes an
+    // origin near an image in a survey grid, and the origin pixel is then
+    // the pixel at the site's origin.
+    Scene placed = doc.scene();
+    placed.site.image = stored_path;
+    std::optional<Vec2> origin_set;
+    if (world.calibration) {
+        const Calibration& grid = *world.calibration;
+        if (placed.site.origin == Vec2{}) {
+            std::vector<Vec2> positions{world_from_image_pixel(grid, 0.0, 0.0)};
+            const Scene in_grid = scene_in_grid(placed);
+            for (const EntryExitPair& pair : in_grid.pairs) positions.push_back(pair.entry.position());
+            for (const DumpPoint& dump : in_grid.dumps) positions.push_back(dump.pose.position());
+            const Vec2 origin = origin_for(positions);
+            if (origin != Vec2{} && !set_site_origin(placed, origin)) origin_set = origin;
+        }
+        Calibration calibration = grid;
+        const Vec2 at_px = image_pixel_from_world(grid, placed.site.origin);
+        calibration.origin_x_px = at_px.x_m;
+        calibration.origin_y_px = at_px.y_m;
+        placed.site.calibration = calibration;
+    }
+    doc.edit(origin_set ? kAllParts : kSitePart, [&](Scene& s) {
+        if (origin_set) {
+            s = placed;
+        } else {
+            s.site.image = placed.site.image;
+            s.site.calibration = placed.site.calibration;
+        }
     });
     if (world.calibration) {
         ui.status = "Scale and placement from the image's world file";
+        if (origin_set) ui.status += "; the site is worked from an origin near it, " + grid_text(*origin_set);
     } else if (!world.error.empty()) {
         ui.status = world.error;
     }

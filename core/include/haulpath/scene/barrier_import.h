@@ -79,6 +79,9 @@ struct BarrierImportSummary {
     std::size_t barriers_replaced = 0;  // earlier imports of the same layers, removed
     std::size_t barriers_already_there = 0;  // outlines a barrier kept already has, not added again
     bool boundary_set = false;
+    // The origin the site took, in the grid, when the drawing is a survey
+    // grid's and the site was worked from the grid's zero (site_grid.h).
+    std::optional<Vec2> origin_set;
     // The problems on the layers this import read (the others are not its business).
     std::vector<CadProblem> problems;
     // The entities on those layers that are not outlines: how many, and what
@@ -103,7 +106,8 @@ bool import_reads_layer(const BarrierImportOptions& options, const std::string& 
 // else other.
 BarrierKind barrier_kind_for_layer(const std::string& layer);
 
-// Adds the chosen outlines to `scene` as barriers (and the boundary), or throws
+// Adds the chosen outlines, in the site's grid, to `scene` as barriers (and
+// the boundary), or throws
 // BarrierImportError and leaves it unchanged. Barriers are named after their
 // layer, numbered from 1 when a layer has several ("STOCKPILE 2"); the
 // barriers of an earlier import of a layer (named the layer, or the layer and

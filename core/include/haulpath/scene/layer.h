@@ -1,5 +1,5 @@
 // A project as the solver sees it: the scene (site, pairs, dumps, routes, rules), each route solved
-// and costed, the whole solution and where its routes cross, edits that keep it whole, barriers from CAD, the layout drawing's layers.
+// and costed, the whole solution and where its routes cross, edits that keep it whole, barriers from CAD, the layout drawing's layers, positions in the site's survey grid.
 #pragma once
 
 #include "haulpath/scene/barrier_import.h"
@@ -19,6 +19,7 @@
 #include "haulpath/scene/scene.h"
 #include "haulpath/scene/scene_edits.h"
 #include "haulpath/scene/sensitivity.h"
+#include "haulpath/scene/site_grid.h"
 #include "haulpath/scene/solution.h"
 #include "haulpath/scene/solve.h"
 #include "haulpath/scene/solve_cache.h"

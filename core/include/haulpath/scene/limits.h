@@ -26,9 +26,14 @@ struct ValueRange {
 
 namespace limits {
 
-// Positions: a mine site is a few kilometres across; a thousand kilometres
-// either way from its origin leaves room for any local grid.
+// Positions as the scene holds them, from the site's origin (Site::origin):
+// a mine site is a few kilometres across; a thousand kilometres either way
+// leaves room for any of them.
 inline constexpr ValueRange kCoordinateM{-1e6, 1e6, false, "m"};
+// Positions in a survey grid, as files, fields and outputs show them: a
+// projected grid's northings reach ten million metres (UTM's false northing),
+// and this leaves ten times that.
+inline constexpr ValueRange kGridCoordinateM{-1e8, 1e8, false, "m"};
 // A point's offset from another (a reverse point from its dump): the span of
 // the coordinates either way.
 inline constexpr ValueRange kOffsetM{-2e6, 2e6, false, "m"};
@@ -72,6 +77,9 @@ inline constexpr ValueRange kCrossingAngleDeg{0.0, 90.0, false, "degrees"};
 
 // The site image's calibration.
 inline constexpr ValueRange kPixel{-1e7, 1e7, false, "pixels"};
+// The pixel at the origin: a file in a survey grid that states no origin
+// gives the pixel at the grid's zero, millions of metres off the image.
+inline constexpr ValueRange kOriginPixel{-1e12, 1e12, false, "pixels"};
 inline constexpr ValueRange kCalibrationDistanceM{0.0, 1e7, true, "m"};
 inline constexpr ValueRange kNorthDeg{-180.0, 180.0, false, "degrees"};
 

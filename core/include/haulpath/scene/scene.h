@@ -43,6 +43,12 @@ struct Site {
     // are often turned from true north; the paths and their costs do not
     // depend on it, the north arrows and the true bearings shown do.
     double north_deg = 0.0;
+    // Where the site's own coordinates are zero, in its survey grid (an MGA
+    // or UTM zone's eastings and northings, or any other). Every position the
+    // scene holds is relative to it, so that geometry is worked near zero
+    // whatever the grid; files, fields and outputs show positions in the grid
+    // (site_grid.h). Zero when the site's coordinates are the grid's.
+    Vec2 origin;
     // The drivable area (the pad and its roads) the body must stay within; none
     // when the site has no boundary.
     std::optional<Polygon> boundary;

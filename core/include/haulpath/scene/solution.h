@@ -249,6 +249,9 @@ struct RouteCrossings {
 
 struct Solution {
     std::vector<RouteResult> routes;  // pairs in order, dumps in order within each
+    // The site's origin in its grid (Site::origin): the solution's positions
+    // are less it, and what it writes out adds it back (site_grid.h).
+    Vec2 origin;
     AnnualSaving annual;
     std::string currency;
     TurntableFit turntable_fit;
