@@ -146,7 +146,8 @@ void read_site(ObjectReader& root, const std::string& base_dir, Site& site) {
         });
         // The origin pixel is the pixel at the origin the file states; a file
         // that states none gives the pixel at the grid's zero.
-        if (!object.optional("origin") && site.origin != Vec2{}) {
+        const Json* stated = object.optional("origin");
+        if ((!stated || stated->is_null()) && site.origin != Vec2{}) {
             const Vec2 at_px = image_pixel_from_world(site.calibration, site.origin);
             site.calibration.origin_x_px = at_px.x_m;
             site.calibration.origin_y_px = at_px.y_m;

@@ -200,6 +200,15 @@ TEST_CASE("a survey grid's file that states no origin is worked from one near it
     CHECK(parse_project(saved.dump(2), "again.json", demo_dir()).scene == there.scene);
 }
 
+TEST_CASE("an origin given as null is none: the file is read as one that states none") {
+    Json file = Json::parse(shifted_without_origin());
+    file["site"]["origin"] = nullptr;
+    const LoadedProject nulled = parse_project(file.dump(), "mga.json", demo_dir());
+    const LoadedProject none = parse_project(shifted_without_origin(), "mga.json", demo_dir());
+    CHECK(nulled.scene.site.origin == none.scene.site.origin);
+    CHECK(nulled.scene.site.calibration == none.scene.site.calibration);
+}
+
 TEST_CASE("a site near the grid's zero keeps no origin and saves as before") {
     const LoadedProject demo = load_project(kDemo);
     CHECK(demo.scene.site.origin == Vec2{});
