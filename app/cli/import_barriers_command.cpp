@@ -78,6 +78,7 @@ int run_import_barriers(const Args& args, Streams io) {
         said += " (" + std::to_string(summary.barriers_already_there) + " more already in the project)";
     if (summary.boundary_set) said += " and the boundary";
     said += " from " + drawing;
+    if (!outlines.units.empty()) said += " (" + outlines.units + ")";
     if (summary.origin_set)
         said += "; the site is worked from an origin near it, " + haulpath::grid_text(*summary.origin_set);
     if (!summary.problems.empty())

@@ -113,6 +113,7 @@ bool applyBarrierImport(AppState& state, const std::string& path, const CadOutli
         said += " (" + std::to_string(summary.barriers_already_there) + " more already in the project)";
     if (summary.boundary_set) said += " and the boundary";
     said += " from " + name;
+    if (!outlines.units.empty()) said += " (" + outlines.units + ")";
     if (summary.origin_set) said += "; the site is worked from an origin near it, " + grid_text(*summary.origin_set);
     std::vector<std::string> told;
     if (!summary.problems.empty()) told.push_back(std::to_string(summary.problems.size()) + " left out");

@@ -289,20 +289,30 @@ struct Entity {
     bool overflow = false;
 };
 
-const char* unit_name(long code) {
-    switch (code) {
-        case 1: return "inches";
-        case 2: return "feet";
-        case 3: return "miles";
-        case 4: return "millimetres";
-        case 5: return "centimetres";
-        case 7: return "kilometres";
-        case 8: return "microinches";
-        case 9: return "mils";
-        case 10: return "yards";
-        case 14: return "decimetres";
-        default: return nullptr;
-    }
+// The lengths a site plan is drawn in, by their $INSUNITS code, and a metre's
+// worth of each (exact by definition: the international inch, foot, yard and
+// mile; the US survey foot is 1200/3937 m). Astronomical and atomic units are
+// left out: no site plan is drawn in them.
+struct DrawingUnit {
+    long code;
+    const char* name;
+    double metres;
+};
+constexpr DrawingUnit kDrawingUnits[] = {
+    {1, "inches", 0.0254},          {2, "feet", 0.3048},
+    {3, "miles", 1609.344},         {4, "millimetres", 0.001},
+    {5, "centimetres", 0.01},       {6, "metres", 1.0},
+    {7, "kilometres", 1000.0},      {9, "mils", 0.0000254},
+    {10, "yards", 0.9144},          {14, "decimetres", 0.1},
+    {15, "decametres", 10.0},       {16, "hectometres", 100.0},
+    {21, "US survey feet", 1200.0 / 3937.0}, {22, "US survey inches", 100.0 / 3937.0},
+    {23, "US survey yards", 3600.0 / 3937.0}, {24, "US survey miles", 6336000.0 / 3937.0},
+};
+
+const DrawingUnit* drawing_unit(long code) {
+    for (const DrawingUnit& unit : kDrawingUnits)
+        if (unit.code == code) return &unit;
+    return nullptr;
 }
 
 // An R12 POLYLINE read so far: its VERTEX entities follow it up to its SEQEND.
@@ -389,13 +399,23 @@ private:
         return false;
     }
 
-    // Metres, or no unit said: a drawing in another unit would come in scaled.
+    // The drawing's unit: its lengths are read as metres times its worth, and
+    // the import says so. No unit said (or "unitless", 0) is read as metres.
     void check_units(std::string_view value) {
         const std::optional<long> code = parse_whole(value);
         if (!code || *code == 0 || *code == 6) return;
-        const char* name = unit_name(*code);
-        throw DxfError(label_ + ": the drawing's units are " + (name ? std::string(name) : "unit code " + std::to_string(*code)) +
-                       " ($INSUNITS " + std::to_string(*code) + "); Haulpath reads drawings in metres");
+        const DrawingUnit* unit = drawing_unit(*code);
+        if (!unit)
+            throw DxfError(label_ + ": the drawing's units are unit code " + std::to_string(*code) + " ($INSUNITS " +
+                           std::to_string(*code) +
+                           "), not a length a site plan is drawn in; save it in metres, millimetres or feet");
+        // Entities read before it would have been read as metres.
+        if (entity_count_ > 0)
+            throw DxfError(label_ + ": the drawing states its units ($INSUNITS) after its entities, not in its header "
+                                    "before them");
+        metres_per_unit_ = unit->metres;
+        result_.units = std::string("drawn in ") + unit->name + " ($INSUNITS " + std::to_string(*code) +
+                        "), read as metres: each length times " + number_text(unit->metres);
     }
 
     void collect(Entity& entity, int code, std::string_view value) {
@@ -439,7 +459,15 @@ private:
                                      quoted(value) + ")";
                 return;
             }
-            text = number_text(*number);
+            // Lengths (coordinates and radii) in metres; a bulge has no unit.
+            const double in_metres = code == 42 ? *number : *number * metres_per_unit_;
+            if (!std::isfinite(in_metres)) {
+                if (entity.problem.empty())
+                    entity.problem = std::string(code == 40 ? "a radius" : "a coordinate") + " too large in metres (group " +
+                                     std::to_string(code) + ": " + quoted(value) + ")";
+                return;
+            }
+            text = number_text(in_metres);
         }
         entity.groups.emplace_back(code, std::move(text));
     }
@@ -609,6 +637,7 @@ private:
     const std::string& label_;
     const DxfReadOptions& options_;
     CadOutlines result_;
+    double metres_per_unit_ = 1.0;
     std::string section_;
     bool expect_section_name_ = false;
     std::string variable_;

@@ -399,8 +399,16 @@ TEST_CASE("a file that is not a DXF drawing, or cannot be read, says so with its
     CHECK(error_of(cut).find("cut short") != std::string::npos);
     const std::string garbled = dir.write("garbled.dxf", "0\nSECTION\n2\nENTITIES\nten\nx\n0\nEOF\n");
     CHECK(error_of(garbled) == garbled + ": line 5: expected a group code, got \"ten\"");
-    const std::string mm = dir.write("mm.dxf", DxfDrawing("9\n$INSUNITS\n70\n4\n").text());
-    CHECK(error_of(mm) == mm + ": the drawing's units are millimetres ($INSUNITS 4); Haulpath reads drawings in metres");
+    const std::string atoms = dir.write("atoms.dxf", DxfDrawing("9\n$INSUNITS\n70\n11\n").text());
+    CHECK(error_of(atoms) == atoms + ": the drawing's units are unit code 11 ($INSUNITS 11), not a length a site plan "
+                                     "is drawn in; save it in metres, millimetres or feet");
+    const std::string late =
+        dir.write("late.dxf", [] {
+            const std::string entities = DxfDrawing().circle("A", "1", 0, 0, 5).text();
+            return entities.substr(0, entities.size() - 6) + "0\nSECTION\n2\nHEADER\n9\n$INSUNITS\n70\n4\n0\nENDSEC\n0\nEOF\n";
+        }());
+    CHECK(error_of(late) == late + ": the drawing states its units ($INSUNITS) after its entities, not in its header "
+                                   "before them");
     const std::string metres = dir.write("m.dxf", DxfDrawing("9\n$INSUNITS\n70\n6\n").circle("A", "1", 0, 0, 5).text());
     CHECK(read_dxf_outlines(metres).outlines.size() == 1);
     // CR LF line ends, as Windows CAD writes them.
@@ -409,6 +417,42 @@ TEST_CASE("a file that is not a DXF drawing, or cannot be read, says so with its
     CHECK(read_dxf_outlines(dir.write("crlf.dxf", crlf)).outlines.size() == 1);
     CHECK_THROWS_WITH_AS(parse_dxf_outlines(std::string(kMaxDxfFileBytes + 1, ' '), "big.dxf"),
                          "big.dxf: larger than 64 MiB, the most a drawing may be", DxfError);
+}
+
+TEST_CASE("a drawing in millimetres, feet or US survey feet comes in as metres, and the import says so") {
+    const TempDir dir;
+    // A shed 10 m square drawn in millimetres, with a round tank of 2 m
+    // radius beside it; the same in feet; a circle in US survey feet.
+    const std::string mm = dir.write(
+        "mm.dxf", DxfDrawing("9\n$INSUNITS\n70\n4\n")
+                      .lwpolyline("SHED", "1", {{0, 0}, {10000, 0}, {10000, 10000}, {0, 10000}}, true)
+                      .circle("TANK", "2", 20000, 5000, 2000)
+                      .text());
+    const CadOutlines in_mm = read_dxf_outlines(mm);
+    REQUIRE(in_mm.outlines.size() == 2);
+    CHECK(in_mm.outlines[0].vertices[2] == Vec2{10.0, 10.0});
+    CHECK(in_mm.units == "drawn in millimetres ($INSUNITS 4), read as metres: each length times 0.001");
+    // The tank's chords are within the sagitta of a 2 m circle, not a 2000 m one.
+    const Polygon& tank = in_mm.outlines[1].vertices;
+    for (const Vec2& v : tank) CHECK(std::fabs(norm(v - Vec2{20.0, 5.0}) - 2.0) < 1e-9);
+    CHECK(tank.size() == arc_chord_count(2.0, 2.0 * kPi, 10000));
+
+    const std::string ft = dir.write(
+        "ft.dxf", DxfDrawing("9\n$INSUNITS\n70\n2\n").lwpolyline("SHED", "1", {{0, 0}, {100, 0}, {100, 50}}, true).text());
+    const CadOutlines in_ft = read_dxf_outlines(ft);
+    REQUIRE(in_ft.outlines.size() == 1);
+    CHECK(in_ft.outlines[0].vertices[1].x_m == doctest::Approx(30.48).epsilon(1e-15));
+    CHECK(in_ft.outlines[0].vertices[2].y_m == doctest::Approx(15.24).epsilon(1e-15));
+
+    const std::string survey =
+        dir.write("survey.dxf", DxfDrawing("9\n$INSUNITS\n70\n21\n").circle("TANK", "1", 3937, 0, 3937).text());
+    const CadOutlines in_survey = read_dxf_outlines(survey);
+    REQUIRE(in_survey.outlines.size() == 1);
+    CHECK(in_survey.outlines[0].vertices[0].x_m == doctest::Approx(2400.0).epsilon(1e-15));
+    CHECK(in_survey.units.find("US survey feet") != std::string::npos);
+
+    // Metres, or no unit said: nothing to tell.
+    CHECK(read_dxf_outlines(dir.write("none.dxf", DxfDrawing().circle("A", "1", 0, 0, 5).text())).units.empty());
 }
 
 // ---------------------------------------------------------------- into a scene

@@ -1,5 +1,6 @@
 #pragma once
-// Closed outlines from a CAD drawing (an ASCII DXF in metres), read with
+// Closed outlines from a CAD drawing (an ASCII DXF, its $INSUNITS read as
+// metres), read with
 // Debian's dxflib: LWPOLYLINE and POLYLINE entities, their arcs (bulges) drawn
 // as chords within kArcSagittaM, and CIRCLEs. Every outline that cannot be a
 // barrier is reported with its layer and handle rather than left out unsaid,

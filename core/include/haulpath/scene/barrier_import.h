@@ -63,6 +63,10 @@ struct CadOutlines {
     // Entities not read past the most layer and type pairs a reader keeps;
     // their layers are not known.
     std::size_t ignored_unsorted = 0;
+    // The drawing's unit when it is not metres, as the import tells it:
+    // "drawn in millimetres ($INSUNITS 4), read as metres: each length times
+    // 0.001"; empty for metres or no unit said.
+    std::string units;
 };
 
 struct BarrierImportOptions {
