@@ -7,7 +7,10 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "cli_runner.h"
 #include "temp_dir.h"
@@ -103,6 +106,42 @@ TEST_CASE("--centre and --scale draw the view asked for: the point given at the 
         return white;
     };
     CHECK(white_near_middle(image) >= 20);
+    // The demo in a survey grid, its origin stated at the shift: --centre is
+    // in the grid, where the Front dump now is.
+    {
+        nlohmann::json demo = nlohmann::json::parse(read_file(kDemo));
+        const double east_m = 652341.5, north_m = 7483120.25;
+        for (nlohmann::json& dump : demo["dumps"]) {
+            dump["x_m"] = dump["x_m"].get<double>() + east_m;
+            dump["y_m"] = dump["y_m"].get<double>() + north_m;
+        }
+        for (nlohmann::json& pair : demo["pairs"])
+            for (const char* end : {"entry", "exit"}) {
+                pair[end]["x_m"] = pair[end]["x_m"].get<double>() + east_m;
+                pair[end]["y_m"] = pair[end]["y_m"].get<double>() + north_m;
+            }
+        demo["site"]["origin"] = {{"x_m", east_m}, {"y_m", north_m}};
+        // Only the points moved: no barriers, boundary or pins to move with them.
+        demo.erase("barriers");
+        demo.erase("routes");
+        demo["site"]["boundary"] = nullptr;
+        demo["site"]["image"] = "";
+        const std::string grid_project = dir / "grid.json";
+        std::ofstream(grid_project) << demo.dump(2);
+        const std::string grid_out = dir / "grid.png";
+        REQUIRE(run_cli({"render", grid_project, "-o", grid_out, "--size", "800x500", "--view", "canvas", "--centre",
+                         "652341.5,7483102.25", "--scale", "8"})
+                    .exit_code == 0);
+        haulpath::shell::Rgba8Image grid_image;
+        REQUIRE(haulpath::shell::readImage(grid_out, grid_image));
+        CHECK(white_near_middle(grid_image) >= 20);
+        // The site's own coordinates there are 0, -18: nothing of it.
+        REQUIRE(run_cli({"render", grid_project, "-o", grid_out, "--size", "800x500", "--view", "canvas", "--centre",
+                         "0,-18", "--scale", "8"})
+                    .exit_code == 0);
+        REQUIRE(haulpath::shell::readImage(grid_out, grid_image));
+        CHECK(white_near_middle(grid_image) == 0);
+    }
     // 40 m away, nothing white is there.
     REQUIRE(run_cli({"render", kDemo, "-o", out, "--size", "800x500", "--view", "canvas", "--centre", "40,-18",
                      "--scale", "8"})
