@@ -57,7 +57,7 @@ Vec2 origin_for(const std::vector<Vec2>& grid_positions_m) {
             lo = std::min(lo, p.*member);
             hi = std::max(hi, p.*member);
         }
-        if (!(std::max(std::fabs(lo), std::fabs(hi)) > kGridOriginAfterM)) return 0.0;
+        if (lo > hi || !(std::max(std::fabs(lo), std::fabs(hi)) > kGridOriginAfterM)) return 0.0;
         const double origin_m = kGridOriginStepM * std::round(0.5 * (lo + hi) / kGridOriginStepM);
         // Every position within a factor of two of the origin, on its side of
         // zero (Sterbenz): else some would not come back as they were read,

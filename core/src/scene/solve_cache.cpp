@@ -48,7 +48,6 @@ const Solution& SolveCache::solve(const Scene& scene, const Deadline* deadline) 
     // the scene's order. The fresh and behind are solved together, on every
     // core, and only then kept.
     struct ToSolve {
-        std::size_t route;  // in the scene's order
         const EntryExitPair* pair;
         const DumpPoint* dump;
         std::uint64_t behind_since;
@@ -73,7 +72,6 @@ const Solution& SolveCache::solve(const Scene& scene, const Deadline* deadline) 
             entry.dump = dump;
             if (settings) entry.settings = *settings;
             entry.generation = generation_;
-            const std::size_t route = order.size();
             if (found != entries_.end() && !taken) {
                 Entry& had = found->second;
                 const bool current = had.generation == generation_ && had.pair == pair && had.dump == dump &&
@@ -83,12 +81,12 @@ const Solution& SolveCache::solve(const Scene& scene, const Deadline* deadline) 
                 } else {
                     if (had.behind_since == 0) had.behind_since = calls_;
                     slot.emplace_back(Kind::Behind, behind.size());
-                    behind.push_back({route, &pair, &dump, had.behind_since, std::move(entry)});
+                    behind.push_back({&pair, &dump, had.behind_since, std::move(entry)});
                 }
                 kept.emplace(key, std::move(had));
             } else {
                 slot.emplace_back(Kind::Fresh, fresh.size());
-                fresh.push_back({route, &pair, &dump, 0, std::move(entry)});
+                fresh.push_back({&pair, &dump, 0, std::move(entry)});
             }
             order.push_back(std::move(key));
         }
