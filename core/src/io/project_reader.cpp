@@ -159,6 +159,8 @@ void read_site(ObjectReader& root, const std::string& base_dir, Site& site) {
             site.boundary = read_outline(object.context(), *boundary, object.pointer_to("boundary"));
         }
     });
+    // A file with no site section still has the origin its positions are read from.
+    site.origin = root.context().origin;
 }
 
 

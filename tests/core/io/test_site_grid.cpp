@@ -209,6 +209,17 @@ TEST_CASE("an origin given as null is none: the file is read as one that states 
     CHECK(nulled.scene.site.calibration == none.scene.site.calibration);
 }
 
+TEST_CASE("a file in a survey grid with no site section is worked from an origin near it all the same") {
+    Json file = Json::parse(shifted_without_origin());
+    file.erase("site");
+    file.erase("barriers");
+    const LoadedProject loaded = parse_project(file.dump(), "mga.json", "");
+    CHECK(loaded.scene.site.origin == Vec2{652000.0, 7483000.0});
+    const Json saved = Json::parse(serialize_project(loaded.scene));
+    CHECK(saved["pairs"] == file["pairs"]);
+    CHECK(saved["dumps"] == file["dumps"]);
+}
+
 TEST_CASE("a site near the grid's zero keeps no origin and saves as before") {
     const LoadedProject demo = load_project(kDemo);
     CHECK(demo.scene.site.origin == Vec2{});
