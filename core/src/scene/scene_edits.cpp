@@ -6,6 +6,7 @@
 #include "haulpath/approach/reverse_heading.h"
 #include "haulpath/curves/dubins.h"
 #include "haulpath/scene/limits.h"
+#include "haulpath/scene/site_grid.h"
 
 namespace haulpath {
 
@@ -159,28 +160,7 @@ bool move_dump(Scene& scene, int index, const Pose& pose) {
 bool move_origin(Scene& scene, Vec2 new_origin_m) {
     if (!std::isfinite(new_origin_m.x_m) || !std::isfinite(new_origin_m.y_m)) return false;
     Scene moved = scene;
-    bool fits = true;
-    const auto shift = [&](double& x_m, double& y_m) {
-        x_m -= new_origin_m.x_m;
-        y_m -= new_origin_m.y_m;
-        fits = fits && limits::kCoordinateM.contains(x_m) && limits::kCoordinateM.contains(y_m);
-    };
-    const auto shift_pose = [&](Pose& p) { shift(p.x_m, p.y_m); };
-    const auto shift_polygon = [&](Polygon& outline) {
-        for (Vec2& v : outline) shift(v.x_m, v.y_m);
-    };
-    for (EntryExitPair& pair : moved.pairs) {
-        shift_pose(pair.entry);
-        shift_pose(pair.exit);
-    }
-    for (DumpPoint& dump : moved.dumps) shift_pose(dump.pose);
-    for (RouteSettings& route : moved.routes) {
-        for (WaypointList list : {WaypointList::InboundTurntable, WaypointList::InboundReverse, WaypointList::Outbound})
-            for (Pose& p : waypoint_list(route.waypoints, list)) shift_pose(p);
-        if (route.reverse_point) shift_pose(*route.reverse_point);
-    }
-    for (Barrier& barrier : moved.barriers) shift_polygon(barrier.vertices);
-    if (moved.site.boundary) shift_polygon(*moved.site.boundary);
+    const bool fits = translate_positions(moved, Vec2{-new_origin_m.x_m, -new_origin_m.y_m});
     // The image pixel under the new origin becomes the origin pixel.
     const Vec2 origin_px = image_pixel_from_world(moved.site.calibration, new_origin_m);
     moved.site.calibration.origin_x_px = origin_px.x_m;

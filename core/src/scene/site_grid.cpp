@@ -69,11 +69,14 @@ Vec2 origin_for(const std::vector<Vec2>& grid_positions_m) {
     return {axis(&Vec2::x_m), axis(&Vec2::y_m)};
 }
 
-void translate_positions(Scene& scene, Vec2 by_m) {
+bool translate_positions(Scene& scene, Vec2 by_m) {
+    bool fits = true;
     for_each_position(scene, [&](double& x_m, double& y_m) {
         x_m += by_m.x_m;
         y_m += by_m.y_m;
+        fits = fits && limits::kCoordinateM.contains(x_m) && limits::kCoordinateM.contains(y_m);
     });
+    return fits;
 }
 
 Scene scene_in_grid(const Scene& scene) {
@@ -121,13 +124,8 @@ std::optional<std::string> set_site_origin(Scene& scene, Vec2 origin_m) {
         return "an origin outside the grid positions a project may hold (" + limits::kGridCoordinateM.text() + ")";
     Scene moved = scene;
     const Vec2 by_m = scene.site.origin - origin_m;
-    bool fits = true;
-    for_each_position(moved, [&](double& x_m, double& y_m) {
-        x_m += by_m.x_m;
-        y_m += by_m.y_m;
-        fits = fits && limits::kCoordinateM.contains(x_m) && limits::kCoordinateM.contains(y_m);
-    });
-    if (!fits) return "a position of the site would lie more than " + within_text() + " from that origin";
+    if (!translate_positions(moved, by_m))
+        return "a position of the site would lie more than " + within_text() + " from that origin";
     // The pixel at the new origin, as the image lies now.
     const Vec2 origin_px = image_pixel_from_world(scene.site.calibration, Vec2{-by_m.x_m, -by_m.y_m});
     moved.site.calibration.origin_x_px = origin_px.x_m;

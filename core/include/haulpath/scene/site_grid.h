@@ -43,8 +43,9 @@ ValueRange grid_range(double origin_m);
 std::string within_text();
 
 // Every position of the scene (pairs, dumps, waypoints, pinned reverse points,
-// barriers and boundary) moved by `by_m`.
-void translate_positions(Scene& scene, Vec2 by_m);
+// barriers and boundary) moved by `by_m`; false when one then lies beyond
+// kCoordinateM (the scene is moved all the same).
+bool translate_positions(Scene& scene, Vec2 by_m);
 
 // What files and reports write: the scene (the solution) with its positions
 // as the grid has them and no origin; the image's origin pixel is then the
