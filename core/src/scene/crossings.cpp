@@ -410,7 +410,7 @@ RouteCrossings route_crossings(const Scene& scene, const Solution& solution, Cro
     const bool have_last = was.spare_is_last && was.spare.found() && was.spare.per_route.size() == n;
     if (memo) {
         out = std::move(was.spare);
-        out.routes_behind.clear();
+        out.routes_moved.clear();
         was.spare = RouteCrossings{};
         was.spare_is_last = false;
     }

@@ -174,7 +174,7 @@ const Solution& SolveCache::solve(const Scene& scene, const Deadline* deadline) 
         const std::size_t changed_pairs = changed * (n - 1) - changed * (changed - 1) / 2;
         for (RouteCrossings* c : {&solution_.turntable_crossings, &solution_.reverse_crossings}) {
             if (!c->found()) continue;
-            c->routes_behind = crossings_behind_;
+            c->routes_moved = crossings_behind_;
             c->pairs_pending = std::max<std::size_t>(1, changed_pairs);
         }
         return solution_;

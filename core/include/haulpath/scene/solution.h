@@ -236,12 +236,12 @@ struct RouteCrossings {
     // before an edit (an editor's solve brings a drag's routes up to date
     // before it looks again for their crossings). Empty when none is, as
     // always from solve().
-    std::vector<char> routes_behind;
+    std::vector<char> routes_moved;
     bool found() const { return not_found.empty(); }
     // Whether the lists' findings of `route` are of its paths as they are.
     bool route_current(int route) const {
-        return routes_behind.empty() || route < 0 || static_cast<std::size_t>(route) >= routes_behind.size() ||
-               !routes_behind[static_cast<std::size_t>(route)];
+        return routes_moved.empty() || route < 0 || static_cast<std::size_t>(route) >= routes_moved.size() ||
+               !routes_moved[static_cast<std::size_t>(route)];
     }
     // Looked for, and every pair's found: the lists are the whole answer.
     bool complete() const { return found() && pairs_pending == 0; }

@@ -34,7 +34,7 @@ public:
     //   behind first, until the deadline (at least a route a thread), and
     //   routes_behind() says how many are left. Until none is, the crossings
     //   are not looked for again: the lists stand as they were, with the
-    //   routes behind marked (RouteCrossings::routes_behind) and pairs
+    //   routes solved since marked (RouteCrossings::routes_moved) and pairs
     //   pending, so that a drag on a large site costs a frame only the
     //   routes it has time for.
     // - A route with no result yet is solved whatever the deadline, up to
