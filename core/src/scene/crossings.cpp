@@ -172,9 +172,16 @@ PairFindings pair_findings(const Scene& scene, const Solution& solution, const s
     thread_local std::vector<RouteCrossing> meetings;
     thread_local std::vector<double> met_along_a_m;  // every meeting, near a shared point or not
     thread_local std::vector<Span> stretches;
+    // The findings are put together here and copied out at their size: a
+    // site's rows hold millions of them, and a vector grown one at a time
+    // holds up to twice the memory (faulted in page by page).
+    thread_local std::vector<RouteCrossing> crossings;
+    thread_local std::vector<SharedStretch> kept_shared;
     meetings.clear();
     met_along_a_m.clear();
     stretches.clear();
+    crossings.clear();
+    kept_shared.clear();
     for (std::size_t p = 0; p < sa.size(); ++p) {
         for (std::size_t q = 0; q < sb.size(); ++q) {
             if (!trips[i].boxes[p].meets(trips[j].boxes[q])) continue;
@@ -214,7 +221,7 @@ PairFindings pair_findings(const Scene& scene, const Solution& solution, const s
                 // way: the trucks follow one another there.
                 if (s.same_direction && (near_any(s.from, shared, queue_m) || near_any(s.to, shared, queue_m)))
                     continue;
-                out.shared.push_back(s);
+                kept_shared.push_back(s);
             }
         }
     }
@@ -224,16 +231,18 @@ PairFindings pair_findings(const Scene& scene, const Solution& solution, const s
             return c.along_a_m >= st.from_a_m - kSameMeetingM && c.along_a_m <= st.to_a_m + kSameMeetingM &&
                    c.along_b_m >= st.lo_b_m - kSameMeetingM && c.along_b_m <= st.hi_b_m + kSameMeetingM;
         });
-        const bool again = std::any_of(out.crossings.begin(), out.crossings.end(), [&](const RouteCrossing& k) {
+        const bool again = std::any_of(crossings.begin(), crossings.end(), [&](const RouteCrossing& k) {
             return std::fabs(k.along_a_m - c.along_a_m) <= kSameMeetingM &&
                    std::fabs(k.along_b_m - c.along_b_m) <= kSameMeetingM;
         });
-        if (!on_stretch && !again) out.crossings.push_back(c);
+        if (!on_stretch && !again) crossings.push_back(c);
     }
-    std::stable_sort(out.crossings.begin(), out.crossings.end(),
+    std::stable_sort(crossings.begin(), crossings.end(),
                      [](const RouteCrossing& x, const RouteCrossing& y) { return x.along_a_m < y.along_a_m; });
     add_side_by_side(trips[i], trips[j], static_cast<int>(i), static_cast<int>(j), rules.width_m, shared, queue_m,
-                     met_along_a_m, stretches, out.shared);
+                     met_along_a_m, stretches, kept_shared);
+    out.crossings.assign(crossings.begin(), crossings.end());
+    out.shared.assign(kept_shared.begin(), kept_shared.end());
     return out;
 }
 

@@ -1,6 +1,7 @@
 #include "side_by_side.h"
 
 #include <algorithm>
+#include <cstdint>
 
 namespace haulpath {
 namespace {
@@ -8,6 +9,15 @@ namespace {
 struct Nearest {
     double distance_m = INFINITY;
     const TracePiece* piece = nullptr;  // trace b's piece it is nearest
+};
+
+// A point's nearest piece, valid only for the pair whose stamp it carries:
+// the array is kept by each thread from pair to pair, and clearing the whole
+// of it for every pair (most of whose points are far from the other trip)
+// cost more than the measuring.
+struct StampedNearest {
+    Nearest nearest;
+    std::uint64_t stamp = 0;
 };
 
 Vec2 unit(Vec2 v) {
@@ -60,10 +70,13 @@ Vec2 travel_at(const TracePiece& piece, Vec2 p) {
     return sign * perp(unit(end - piece.centre));
 }
 
-// The points of straight `own` inside `box` grown by `by_m`, found by
-// clipping the straight to the box (Liang and Barsky's parametric clip):
-// false when it misses the box.
-bool clip_to_points(const TracePiece& own, const Extent& box, double by_m, std::size_t& first, std::size_t& last) {
+// The points of straight `own` inside the extent of `other` grown by
+// `by_m`, found by clipping the straight to that box (Liang and Barsky's
+// parametric clip), and, when `other` is a straight, within `by_m` of its
+// line: false when none is.
+bool clip_to_points(const TracePiece& own, const TracePiece& other, double by_m, std::size_t& first,
+                    std::size_t& last) {
+    const Extent& box = other.extent;
     const Vec2 d = own.to - own.from;
     double t0 = 0.0, t1 = 1.0;
     const auto clip = [&](double denom, double num) {
@@ -77,6 +90,16 @@ bool clip_to_points(const TracePiece& own, const Extent& box, double by_m, std::
     if (!clip(-d.x_m, own.from.x_m - (box.x0_m - by_m)) || !clip(d.x_m, (box.x1_m + by_m) - own.from.x_m) ||
         !clip(-d.y_m, own.from.y_m - (box.y0_m - by_m)) || !clip(d.y_m, (box.y1_m + by_m) - own.from.y_m))
         return false;
+    if (!other.arc) {
+        // The signed distance to the other's line is linear along own.
+        const Vec2 along = other.to - other.from;
+        const double len_m = norm(along);
+        if (len_m > 0.0) {
+            const Vec2 normal = (1.0 / len_m) * perp(along);
+            const double at0 = dot(normal, own.from - other.from), rate = dot(normal, d);
+            if (!clip(rate, by_m - at0) || !clip(-rate, by_m + at0)) return false;
+        }
+    }
     const double steps = static_cast<double>(own.last_point - own.first_point);
     const double lo = std::floor(t0 * steps) - 1.0, hi = std::ceil(t1 * steps) + 1.0;
     first = static_cast<std::size_t>(own.first_point + static_cast<int>(std::max(0.0, lo)));
@@ -95,6 +118,8 @@ void Extent::add(Vec2 p) {
 
 Trace trace_of(const VariantResult& variant, double step_m) {
     Trace t;
+    // A chord is no longer than its arc, nor a step than step_m.
+    t.step_m = step_m;
     double offset_m = 0.0;
     const auto add_point = [&](Vec2 p, Vec2 travel, double along_m, int section) {
         t.at.push_back(p);
@@ -192,11 +217,19 @@ void alongside_runs(const Trace& a, const Trace& b, double width_m, std::vector<
     // Each thread's own, kept from one pair to the next: a site of a
     // thousand routes has half a million pairs, and this is most of their
     // allocation.
-    thread_local std::vector<Nearest> near;
-    near.assign(n, Nearest{});
-    // Only points within the width of b's extent can be near it: a piece of
-    // a's that is not is passed over whole, and of b's pieces only those
-    // within the width of the piece's own extent are measured against.
+    thread_local std::vector<StampedNearest> near_points;
+    thread_local std::uint64_t pair_stamp = 0;
+    if (near_points.size() < n) near_points.resize(n);
+    const std::uint64_t stamp = ++pair_stamp;
+    // The points measured lie in [lo, hi]; none outside is near.
+    std::size_t lo = n, hi = 0;
+    // A point is measured against each of b's pieces it may be within the
+    // width of, or next to a point that is (for where a run's ends are
+    // interpolated): within the reach. Only points within the reach of b's
+    // extent can be, so a piece of a's that is not is passed over whole, and
+    // of b's pieces only those within the reach of the piece's own extent
+    // are measured against.
+    const double reach_m = width_m + a.step_m;
     std::size_t measured = 0;  // the points before this one are done
     struct Nearby {
         const TracePiece* piece;
@@ -204,52 +237,64 @@ void alongside_runs(const Trace& a, const Trace& b, double width_m, std::vector<
     };
     thread_local std::vector<Nearby> nearby;
     for (const TracePiece& own : a.pieces) {
-        if (!own.extent.meets(b.extent, width_m)) continue;
+        if (!own.extent.meets(b.extent, reach_m)) continue;
         const std::size_t from = std::max(measured, static_cast<std::size_t>(own.first_point));
         const std::size_t to = static_cast<std::size_t>(own.last_point);
         measured = to + 1;
         nearby.clear();
         for (const TracePiece& piece : b.pieces) {
-            if (!piece.extent.meets(own.extent, width_m)) continue;
+            if (!piece.extent.meets(own.extent, reach_m)) continue;
             Nearby n{&piece, from, to};
             // A straight's points are evenly spaced: only those where it
-            // passes through the piece's box grown by the width can be held
-            // by it (a point more either side, for rounding).
-            if (!own.arc && !clip_to_points(own, piece.extent, width_m, n.first, n.last)) continue;
+            // passes through the piece's box grown by the reach, and within
+            // the reach of a straight's line, can be near it (a point more
+            // either side, for rounding).
+            if (!own.arc && !clip_to_points(own, piece, reach_m, n.first, n.last)) continue;
             n.first = std::max(n.first, from);
             if (n.first > n.last) continue;
             nearby.push_back(n);
         }
-        for (const Nearby& n : nearby)
+        for (const Nearby& n : nearby) {
             for (std::size_t k = n.first; k <= n.last; ++k) {
                 const Vec2 p = a.at[k];
-                if (n.piece->extent.holds(p, width_m)) measure(*n.piece, p, near[k]);
+                if (!n.piece->extent.holds(p, reach_m)) continue;
+                StampedNearest& at = near_points[k];
+                if (at.stamp != stamp) at = {Nearest{}, stamp};
+                measure(*n.piece, p, at.nearest);
+                lo = std::min(lo, k);
+                hi = std::max(hi, k);
             }
+        }
     }
-    const auto inside = [&](std::size_t k) { return near[k].distance_m < width_m; };
+    if (lo > hi) return;
+    static const Nearest far_away;
+    const auto nearest = [&](std::size_t k) -> const Nearest& {
+        return near_points[k].stamp == stamp ? near_points[k].nearest : far_away;
+    };
+    const auto inside = [&](std::size_t k) { return nearest(k).distance_m < width_m; };
     // Along the chord from point `out` (outside the width) to point `in`
     // (inside), where the distance is the width, taken as linear between.
     const auto at_width = [&](std::size_t out, std::size_t in, double& along_m, Vec2& at) {
-        const double d0 = near[out].distance_m, d1 = near[in].distance_m;
+        const double d0 = nearest(out).distance_m, d1 = nearest(in).distance_m;
         const double u = std::isfinite(d0) && d0 > d1 ? std::clamp((d0 - width_m) / (d0 - d1), 0.0, 1.0) : 1.0;
         along_m = a.along_m[out] + u * (a.along_m[in] - a.along_m[out]);
         at = a.at[out] + u * (a.at[in] - a.at[out]);
     };
-    std::size_t k = 0;
-    while (k < n) {
+    std::size_t k = lo;
+    while (k <= hi) {
         if (!inside(k)) {
             ++k;
             continue;
         }
         Alongside run;
         run.first = static_cast<int>(k);
-        run.gap_m = near[k].distance_m;
-        run.section_b = near[k].piece->section;
+        run.gap_m = nearest(k).distance_m;
+        run.section_b = nearest(k).piece->section;
         double dot_sum = 0.0;
-        for (; k < n && inside(k); ++k) {
+        for (; k <= hi && inside(k); ++k) {
             run.last = static_cast<int>(k);
-            run.gap_m = std::min(run.gap_m, near[k].distance_m);
-            dot_sum += dot(a.travel[k], travel_at(*near[k].piece, a.at[k]));
+            run.gap_m = std::min(run.gap_m, nearest(k).distance_m);
+            dot_sum += dot(a.travel[k], travel_at(*nearest(k).piece, a.at[k]));
         }
         if (run.last == run.first) continue;
         const std::size_t first = run.first, last = run.last;

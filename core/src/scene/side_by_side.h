@@ -52,6 +52,7 @@ struct Trace {
     std::vector<int> section;
     std::vector<TracePiece> pieces;
     Extent extent;
+    double step_m = 0.0;  // no two points one after the other are further apart
 
     bool empty() const { return at.size() < 2 || pieces.empty(); }
 };

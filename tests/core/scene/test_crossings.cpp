@@ -303,6 +303,21 @@ TEST_CASE("side by side: trucks whose bodies would overlap without their paths m
         solution.routes[1] = route_on("B", straight({50.0, 8.0, kPi}, 300.0));
         CHECK(alongside(scene, solution).empty());
     }
+    SUBCASE("a run that ends near the edge of the other path's reach: both ends where the width is reached") {
+        Solution solution;
+        // B beside A, 0.5 m off, from x = -50 to 0: A is within the width
+        // from x = -50 - sqrt(7.6^2 - 0.5^2) to its mirror past x = 0. The
+        // point of A's after each end lies past B's extent grown by the
+        // width, and is still measured, so that the end is found between.
+        solution.routes = {route_on("A", straight({-100.0, 0.0, 0.0}, 200.0)),
+                           route_on("B", straight({-50.0, 0.5, 0.0}, 50.0))};
+        const std::vector<SharedStretch> found = alongside(scene, solution);
+        REQUIRE(found.size() == 1);
+        const double past_m = std::sqrt(7.6 * 7.6 - 0.25);
+        CHECK(std::fabs(found[0].from_a_m - (50.0 - past_m)) <= 0.05);
+        CHECK(std::fabs(found[0].to_a_m - (100.0 + past_m)) <= 0.05);
+        CHECK(found[0].same_direction);
+    }
     SUBCASE("concentric arcs 4 m apart, the same way round") {
         Solution solution;
         // A quarter turn left about the origin at 20 m, another at 24 m.
