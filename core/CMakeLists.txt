@@ -63,8 +63,14 @@ set(HAULPATH_CORE_SOURCES
   src/io/atomic_file.cpp
   src/io/bounded_file.cpp
   src/io/box_filter.cpp
+  src/io/dxf_chains.cpp
+  src/io/dxf_curves.cpp
+  src/io/dxf_entities.cpp
+  src/io/dxf_groups.cpp
   src/io/dxf_ignored.cpp
   src/io/dxf_outlines.cpp
+  src/io/dxf_shapes.cpp
+  src/io/dxf_units.cpp
   src/io/image_decode.cpp
   src/io/image_encode.cpp
   src/io/image_path.cpp
@@ -96,7 +102,7 @@ set(HAULPATH_CORE_SOURCES
 # alone (as system headers: their warnings are not ours), not to every source
 # of the core as linking haulpath::dxflib's usage requirements would; the
 # library itself is linked.
-set_source_files_properties(src/io/dxf_outlines.cpp PROPERTIES COMPILE_OPTIONS "-isystem;${HAULPATH_DXFLIB_INCLUDE}")
+set_source_files_properties(src/io/dxf_shapes.cpp PROPERTIES COMPILE_OPTIONS "-isystem;${HAULPATH_DXFLIB_INCLUDE}")
 
 # The core is built twice: optimised for the programs and benchmarks, and with
 # the sanitizers for the tests.

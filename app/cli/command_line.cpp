@@ -1,5 +1,7 @@
 #include "cli/command_line.h"
 
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 
 #include "haulpath/io/atomic_file.h"
@@ -54,6 +56,13 @@ const std::string& single_positional(const ParsedArgs& parsed, const std::string
     if (parsed.positionals.size() > 1)
         throw UsageError(command + ": unexpected argument '" + parsed.positionals[1] + "'");
     return parsed.positionals.front();
+}
+
+bool parse_number(const std::string& text, double& value) {
+    if (text.empty() || text.size() > 40) return false;
+    char* end = nullptr;
+    value = std::strtod(text.c_str(), &end);
+    return end == text.c_str() + text.size() && std::isfinite(value);
 }
 
 std::optional<std::string> named_option(const ParsedArgs& parsed, const std::string& option) {

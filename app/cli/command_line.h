@@ -55,6 +55,9 @@ ParsedArgs parse_args(const Args& args, const std::vector<OptionSpec>& specs);
 // The one positional a command takes, named as in its usage line.
 const std::string& single_positional(const ParsedArgs& parsed, const std::string& command, const std::string& label);
 
+// A number in full: digits, a sign, a point and an exponent, and nothing after.
+bool parse_number(const std::string& text, double& value);
+
 // The non-empty value of an option, if given.
 std::optional<std::string> named_option(const ParsedArgs& parsed, const std::string& option);
 

@@ -10,13 +10,14 @@
 #include "haulpath/io/project_file.h"
 #include "haulpath/scene/barrier_import.h"
 #include "haulpath/scene/ignored_entities.h"
+#include "haulpath/scene/limits.h"
 #include "haulpath/scene/site_grid.h"
 
 namespace haulpath::cli {
 
 int run_import_barriers(const Args& args, Streams io) {
     const ParsedArgs parsed = parse_args(
-        args, {{"-o", true}, {"--output", true}, {"--layer", true}, {"--boundary-layer", true}});
+        args, {{"-o", true}, {"--output", true}, {"--layer", true}, {"--boundary-layer", true}, {"--snap", true}});
     if (print_command_help(parsed, "import-barriers", io)) return kExitOk;
     if (parsed.positionals.empty()) throw UsageError("import-barriers: missing PROJECT");
     if (parsed.positionals.size() == 1) throw UsageError("import-barriers: missing DRAWING.dxf");
@@ -33,6 +34,12 @@ int run_import_barriers(const Args& args, Streams io) {
     if (options.barrier_layer && options.boundary_layer &&
         haulpath::same_layer(*options.barrier_layer, *options.boundary_layer))
         throw UsageError("import-barriers: --layer and --boundary-layer name the same layer");
+    haulpath::DxfReadOptions reading;
+    if (parsed.options.count("--snap")) {
+        const std::string snap = parsed.option_or("--snap", "");
+        if (!parse_number(snap, reading.snap_m) || !haulpath::limits::kSnapM.contains(reading.snap_m))
+            throw UsageError("--snap: expected metres, " + haulpath::limits::kSnapM.text() + ", got '" + snap + "'");
+    }
     if (to_file) {
         check_not_project(out, file);
         if (haulpath::same_file(out, drawing))
@@ -41,7 +48,6 @@ int run_import_barriers(const Args& args, Streams io) {
 
     const haulpath::LoadedProject project = haulpath::load_project(file);
     for (const std::string& warning : project.warnings) io.err << "warning: " << warning << '\n';
-    haulpath::DxfReadOptions reading;
     // With a layer named, the others are not read, nor their problems told.
     if (options.barrier_layer) {
         reading.layers.push_back(*options.barrier_layer);
@@ -79,6 +85,11 @@ int run_import_barriers(const Args& args, Streams io) {
     if (summary.boundary_set) said += " and the boundary";
     said += " from " + drawing;
     if (!outlines.units.empty()) said += " (" + outlines.units + ")";
+    if (outlines.inserts_expanded > 0)
+        said += "; " + std::to_string(outlines.inserts_expanded) +
+                (outlines.inserts_expanded == 1 ? " block reference expanded" : " block references expanded");
+    const std::string joined = haulpath::joining_text(summary);
+    if (!joined.empty()) said += "; " + joined;
     if (summary.origin_set)
         said += "; the site is worked from an origin near it, " + haulpath::grid_text(*summary.origin_set);
     if (!summary.problems.empty())

@@ -59,19 +59,22 @@ const Command kCommands[] = {
      "    --centre X,Y     with --scale: the view centred on (X, Y) m at PX_PER_M\n"
      "    --scale PX_PER_M pixels a metre (0.01 to 200), instead of the site fitted\n",
      run_render},
-    {"import-barriers", "PROJECT DRAWING.dxf [--layer NAME] [--boundary-layer NAME] [-o OUT.json]",
-     "    Take barriers (and the site's boundary) from a CAD drawing in metres:\n"
-     "    closed LWPOLYLINEs and POLYLINEs, their arcs drawn as chords within\n"
-     "    0.05 m, and CIRCLEs. Each is named after its layer and added to the\n"
+    {"import-barriers", "PROJECT DRAWING.dxf [--layer NAME] [--boundary-layer NAME] [--snap M] [-o OUT.json]",
+     "    Take barriers (and the site's boundary) from a CAD drawing (its $INSUNITS\n"
+     "    read as metres): closed LWPOLYLINEs and POLYLINEs, their arcs drawn as\n"
+     "    chords within 0.05 m, CIRCLEs and ELLIPSEs; LINEs, ARCs, SPLINEs and open\n"
+     "    polylines joined end to end into outlines; blocks expanded where they are\n"
+     "    inserted. Each outline is named after its layer and added to the\n"
      "    project's barriers, replacing those an earlier import of the layer made.\n"
-     "    Outlines that are not closed or cross themselves are listed, with their\n"
-     "    layer and handle, and left out; so are the first few of the other\n"
-     "    entities of each type (lines, arcs, block references...), the rest\n"
-     "    counted. The new project is printed, or written to OUT.json; never over\n"
-     "    PROJECT.\n"
+     "    Outlines that do not close or cross themselves are listed, with their\n"
+     "    layer and handles, and left out; so are the first few of the other\n"
+     "    entities of each type (fills, text...), the rest counted. The new\n"
+     "    project is printed, or written to OUT.json; never over PROJECT.\n"
      "    --layer NAME           barriers from this layer only (default: every\n"
      "                           layer but the boundary's)\n"
      "    --boundary-layer NAME  the layer whose one closed outline is the boundary\n"
+     "    --snap M               join ends within M metres, from 0 to 1 (default\n"
+     "                           0.05); ends apart meet half-way\n"
      "    -o OUT.json            write the project here instead of printing it\n",
      run_import_barriers},
     {"reduce-crossings", "PROJECT [-o OUT.json]",

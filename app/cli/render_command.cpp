@@ -53,14 +53,6 @@ std::string parse_choice(const ParsedArgs& parsed, const std::string& option, co
     throw UsageError(option + ": expected " + list + ", got '" + value + "'");
 }
 
-// A number in full: digits, a sign, a point and an exponent, and nothing after.
-bool parse_number(const std::string& text, double& value) {
-    if (text.empty() || text.size() > 40) return false;
-    char* end = nullptr;
-    value = std::strtod(text.c_str(), &end);
-    return end == text.c_str() + text.size() && std::isfinite(value);
-}
-
 // --centre X,Y in metres in the site's grid, within the grid positions a
 // project may hold; checked here, passed on as given.
 std::string parse_centre(const std::string& text) {

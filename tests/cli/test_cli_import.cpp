@@ -139,21 +139,21 @@ TEST_CASE("import-barriers tells of the entities that are not outlines, a few by
     for (int i = 0; i < 315; ++i) {
         char handle[16];
         std::snprintf(handle, sizeof handle, "%X", 0x2A + i);  // handles are hexadecimal
-        drawing.line("Barriers", handle, 0, i, 10, i);
+        drawing.label("Barriers", handle);
     }
-    drawing.raw("0\nINSERT\n5\nF0\n8\nBarriers\n2\nCRUSHER\n10\n0\n20\n0\n");
+    drawing.raw("0\nHATCH\n5\nF0\n8\nBarriers\n");
     const std::string path = site.dir.write("lines.dxf", drawing.text());
-    const std::string lines = "warning: " + path + ": layer Barriers, LINE 2A: not an outline; draw barriers as closed polylines\n" +
-                              "warning: " + path + ": layer Barriers, LINE 2B: not an outline; draw barriers as closed polylines\n" +
-                              "warning: " + path + ": layer Barriers, LINE 2C: not an outline; draw barriers as closed polylines\n" +
-                              "warning: " + path + ": and 312 more LINEs on layer Barriers, not read\n" +
-                              "warning: " + path + ": layer Barriers, INSERT F0: a block reference; blocks are not expanded: " +
-                              "explode it in CAD, or draw barriers as closed polylines in model space\n";
+    const std::string lines = "warning: " + path + ": layer Barriers, TEXT 2A: not an outline, not read\n" +
+                              "warning: " + path + ": layer Barriers, TEXT 2B: not an outline, not read\n" +
+                              "warning: " + path + ": layer Barriers, TEXT 2C: not an outline, not read\n" +
+                              "warning: " + path + ": and 312 more TEXTs on layer Barriers, not read\n" +
+                              "warning: " + path + ": layer Barriers, HATCH F0: a fill, not read; draw barriers as " +
+                              "closed polylines, or as lines and arcs that meet end to end\n";
     const CliResult r = run_cli({"import-barriers", site.project, path});
     CHECK(r.exit_code == 0);
     CHECK(barrier_names(scene_of(r.out)) == std::vector<std::string>{"Crusher", "STOCKPILE"});
     CHECK(r.err == lines + "imported 1 barrier from " + path + "; 316 other entities not read\n");
-    // A layer of lines alone gives no barrier; the lines say why.
+    // A layer of text alone gives no barrier; the entities say why.
     const CliResult none = run_cli({"import-barriers", site.project, path, "--layer", "BARRIERS"});
     CHECK(none.exit_code == 2);
     CHECK(none.out.empty());
@@ -162,6 +162,44 @@ TEST_CASE("import-barriers tells of the entities that are not outlines, a few by
     const CliResult stockpile = run_cli({"import-barriers", site.project, path, "--layer", "STOCKPILE"});
     CHECK(stockpile.exit_code == 0);
     CHECK(stockpile.err == "imported 1 barrier from " + path + "\n");
+}
+
+TEST_CASE("import-barriers joins lines and arcs, expands blocks, and says how far it snapped") {
+    Site site;
+    DxfDrawing shed;
+    shed.line("0", "S1", 0, 0, 10, 0);
+    shed.line("0", "S2", 10, 0, 10, 5);
+    shed.line("0", "S3", 10, 5, 0, 5);
+    shed.line("0", "S4", 0, 5, 0, 0.03);  // 3 cm short
+    DxfDrawing drawing("", DxfDrawing::block("SHED", 0, 0, shed.entities()));
+    drawing.insert("SHEDS", "B1", "SHED", 50, 50);
+    drawing.insert("SHEDS", "B2", "SHED", -100, 60, 1, 1, 90);
+    drawing.arc("BERM", "B3", 0, 100, 20, 0, 180);
+    drawing.line("BERM", "B4", -20, 100, 20, 100);
+    const std::string path = site.dir.write("lines.dxf", drawing.text());
+    const CliResult r = run_cli({"import-barriers", site.project, path});
+    CHECK(r.exit_code == 0);
+    CHECK(barrier_names(scene_of(r.out)) == std::vector<std::string>{"Crusher", "SHEDS 1", "SHEDS 2", "BERM"});
+    CHECK(r.err == "imported 3 barriers from " + path +
+                       "; 2 block references expanded; 3 outlines joined end to end from 10 entities, 2 ends snapped "
+                       "to the next (0.030 m apart at most; ends are joined within 0.050 m)\n");
+    // Joined within 1 cm, the sheds do not close: each says where, and by how much.
+    const CliResult tight = run_cli({"import-barriers", site.project, path, "--snap", "0.01"});
+    CHECK(tight.exit_code == 0);
+    CHECK(tight.err == "warning: " + path + ": layer SHEDS, LINE S1 in block SHED (INSERT B1) joined to LINE S2, LINE S3 " +
+                           "and LINE S4: not closed: its ends are 0.030 m apart, more than the 0.010 m within which " +
+                           "ends are joined\n" +
+                           "warning: " + path + ": layer SHEDS, LINE S1 in block SHED (INSERT B2) joined to LINE S2, LINE S3 " +
+                           "and LINE S4: not closed: its ends are 0.030 m apart, more than the 0.010 m within which " +
+                           "ends are joined\n" +
+                           "imported 1 barrier from " + path +
+                           "; 2 block references expanded; 1 outline joined end to end from 2 entities, every end on "
+                           "the next (ends are joined within 0.010 m); 2 outlines left out\n");
+    for (const std::string bad : {"-1", "2", "abc", ""}) {
+        const CliResult refused = run_cli({"import-barriers", site.project, path, "--snap", bad});
+        CHECK(refused.exit_code == 2);
+        CHECK(refused.err.find("--snap: expected metres, from 0 to 1 m, got '" + bad + "'") != std::string::npos);
+    }
 }
 
 TEST_CASE("import-barriers: bad drawings, bad projects and bad command lines") {
@@ -191,7 +229,7 @@ TEST_CASE("import-barriers: bad drawings, bad projects and bad command lines") {
 
     const CliResult help = run_cli({"import-barriers", "--help"});
     CHECK(help.exit_code == 0);
-    CHECK(help.out.find("haulpath-cli import-barriers PROJECT DRAWING.dxf [--layer NAME] [--boundary-layer NAME] [-o OUT.json]") !=
+    CHECK(help.out.find("haulpath-cli import-barriers PROJECT DRAWING.dxf [--layer NAME] [--boundary-layer NAME] [--snap M] [-o OUT.json]") !=
           std::string::npos);
     CHECK(run_cli({"--help"}).out.find("import-barriers") != std::string::npos);
 }

@@ -112,17 +112,17 @@ TEST_CASE("entities that are not outlines reach the messages and the status, als
     UiHarness h(site.path);
     DxfDrawing drawing;
     drawing.lwpolyline("STOCKPILE", "B1", {{-100, 50}, {-80, 50}, {-80, 70}, {-100, 70}}, true);
-    drawing.line("Barriers", "2A", 0, 0, 10, 0);
-    drawing.raw("0\nINSERT\n5\n2B\n8\nBarriers\n2\nCRUSHER\n10\n0\n20\n0\n");
+    drawing.label("Barriers", "2A");
+    drawing.raw("0\nHATCH\n5\n2B\n8\nBarriers\n");
     const std::string path = h.tempPath("lines.dxf");
     std::ofstream(path) << drawing.text();
 
     REQUIRE(ui::importBarriers(h.state, path, {}));
     h.frame();
     CHECK(h.state.files.warnings ==
-          std::vector<std::string>{"lines.dxf: layer Barriers, LINE 2A: not an outline; draw barriers as closed polylines",
-                                   "lines.dxf: layer Barriers, INSERT 2B: a block reference; blocks are not expanded: "
-                                   "explode it in CAD, or draw barriers as closed polylines in model space"});
+          std::vector<std::string>{"lines.dxf: layer Barriers, TEXT 2A: not an outline, not read",
+                                   "lines.dxf: layer Barriers, HATCH 2B: a fill, not read; draw barriers as closed "
+                                   "polylines, or as lines and arcs that meet end to end"});
     CHECK(h.state.ui.status == "Imported 1 barrier from lines.dxf; 2 other entities not read, see Messages");
 
     // Refused: the messages say what the layer held instead.
@@ -135,18 +135,17 @@ TEST_CASE("entities that are not outlines reach the messages and the status, als
     CHECK(h.state.files.warnings.size() == 2);
     CHECK(h.state.doc.undoCount() == steps);
 
-    // A drawing of lines alone opens no chooser, and says why.
+    // A drawing of text alone opens no chooser, and says why.
     h.state.files.warnings.clear();
     h.state.files.error.clear();
-    DxfDrawing only_lines;
-    only_lines.line("Barriers", "3A", 0, 0, 10, 0);
-    const std::string lines_path = h.tempPath("only-lines.dxf");
-    std::ofstream(lines_path) << only_lines.text();
-    CHECK_FALSE(ui::beginBarrierImport(h.state, lines_path));
-    CHECK(h.state.files.error == lines_path + ": no closed outline to import");
+    DxfDrawing only_text;
+    only_text.label("Barriers", "3A");
+    const std::string text_path = h.tempPath("only-text.dxf");
+    std::ofstream(text_path) << only_text.text();
+    CHECK_FALSE(ui::beginBarrierImport(h.state, text_path));
+    CHECK(h.state.files.error == text_path + ": no closed outline to import");
     CHECK(h.state.files.warnings ==
-          std::vector<std::string>{
-              "only-lines.dxf: layer Barriers, LINE 3A: not an outline; draw barriers as closed polylines"});
+          std::vector<std::string>{"only-text.dxf: layer Barriers, TEXT 3A: not an outline, not read"});
 }
 
 TEST_CASE("the demo's exported layout, imported with the dialog's own choice, gives back its barriers and boundary") {
@@ -206,4 +205,50 @@ TEST_CASE("the demo's exported layout, imported with the dialog's own choice, gi
         CHECK(routes[i].error.empty());
         CHECK(routes[i].turntable.time_s + routes[i].reverse.time_s == doctest::Approx(times_s[i]).epsilon(1e-6));
     }
+}
+
+TEST_CASE("the chooser's snapping tolerance reads the drawing again: lines 3 cm apart join at 0.05 m, not at 0.01 m") {
+    SmallSite site;
+    UiHarness h(site.path);
+    DxfDrawing drawing;
+    drawing.line("SHED", "C1", -100, 50, -80, 50);
+    drawing.line("SHED", "C2", -80, 50, -80, 70);
+    drawing.line("SHED", "C3", -80, 70, -100, 70);
+    drawing.line("SHED", "C4", -100, 70, -100, 50.03);
+    const std::string path = h.tempPath("shed.dxf");
+    std::ofstream(path) << drawing.text();
+
+    REQUIRE(ui::beginBarrierImport(h.state, path));
+    h.frame();
+    h.frame();
+    CHECK(h.state.files.barrier_import.outlines.outlines.size() == 1);
+    h.typeInto("import.snap", "0.01");
+    h.frame();
+    const ui::BarrierImportChoice& choice = h.state.files.barrier_import;
+    REQUIRE(choice.open);
+    CHECK(choice.snap_m == 0.01);
+    CHECK(choice.outlines.outlines.empty());
+    REQUIRE(choice.outlines.problems.size() == 1);
+    CHECK(choice.outlines.problems[0].problem ==
+          "not closed: its ends are 0.030 m apart, more than the 0.010 m within which ends are joined");
+    // Back to 5 cm, and imported: one barrier, and the status says what was snapped.
+    h.typeInto("import.snap", "0.05");
+    h.frame();
+    h.frame();
+    CHECK(h.state.files.barrier_import.outlines.outlines.size() == 1);
+    const std::size_t barriers = h.state.doc.scene().barriers.size();
+    h.click(h.widgetCentre("import.do"));
+    h.frame();
+    CHECK(h.state.doc.scene().barriers.size() == barriers + 1);
+    CHECK(h.state.ui.status ==
+          "Imported 1 barrier from shed.dxf; 1 outline joined end to end from 4 entities, 1 end snapped to the next "
+          "(0.030 m apart at most; ends are joined within 0.050 m)");
+    // A tolerance out of its range is refused by the field, the drawing not read again.
+    REQUIRE(ui::beginBarrierImport(h.state, path));
+    h.frame();
+    h.frame();
+    h.typeInto("import.snap", "5");
+    h.frame();
+    CHECK(h.state.files.barrier_import.snap_m == kDefaultSnapM);
+    CHECK(h.state.ui.field_error.message.find("from 0 to 1 m") != std::string::npos);
 }

@@ -3,12 +3,14 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 
 #include "haulpath/io/dxf_outlines.h"
 #include "haulpath/scene/ignored_entities.h"
 #include "haulpath/scene/layout_layers.h"
 #include "haulpath/scene/site_grid.h"
+#include "widgets/number_field.h"
 
 namespace haulpath::ui {
 
@@ -47,13 +49,45 @@ void warnOfImport(AppState& state, const std::string& name, const std::vector<Ca
     for (const std::string& note : notes) state.files.warnings.push_back(name + ": " + note);
 }
 
+// What the drawing's outlines were joined from, as the chooser says it:
+// "3 joined from lines and arcs, 2 ends snapped (0.030 m apart at most);
+// 2 block references expanded"; empty when nothing was.
+std::string joinedLine(const CadOutlines& outlines) {
+    std::size_t joined = 0, snapped = 0;
+    double widest_m = 0.0;
+    for (const CadOutline& outline : outlines.outlines) {
+        if (outline.pieces <= 1 && outline.ends_snapped == 0) continue;
+        ++joined;
+        snapped += outline.ends_snapped;
+        widest_m = std::max(widest_m, outline.largest_snap_m);
+    }
+    std::string line;
+    if (joined > 0) {
+        line = std::to_string(joined) + (joined == 1 ? " outline" : " outlines") + " joined from lines and arcs";
+        if (snapped > 0) {
+            char widest[48];
+            std::snprintf(widest, sizeof widest, "%.3f m", widest_m);
+            line += ", " + std::to_string(snapped) + (snapped == 1 ? " end" : " ends") + " snapped (" + widest +
+                    " apart at most)";
+        }
+    }
+    if (outlines.inserts_expanded > 0)
+        line += std::string(line.empty() ? "" : "; ") + std::to_string(outlines.inserts_expanded) +
+                (outlines.inserts_expanded == 1 ? " block reference expanded" : " block references expanded");
+    return line;
+}
+
 }  // namespace
 
-bool beginBarrierImport(AppState& state, const std::string& path) {
+bool beginBarrierImport(AppState& state, const std::string& path, double snap_m) {
     try {
-        CadOutlines outlines = read_dxf_outlines(path);
+        DxfReadOptions reading;
+        reading.snap_m = snap_m;
+        CadOutlines outlines = read_dxf_outlines(path, reading);
         BarrierImportChoice& choice = state.files.barrier_import;
+        const BarrierImportChoice before = choice;
         choice = BarrierImportChoice{};
+        choice.snap_m = snap_m;
         choice.layers = drawingLayers(outlines);
         if (choice.layers.empty()) {
             warnOfImport(state, fs::path(path).filename().string(), {}, ignored_entity_notes(outlines, {}).lines);
@@ -68,6 +102,18 @@ bool beginBarrierImport(AppState& state, const std::string& path) {
             const auto outlines_on = std::count_if(outlines.outlines.begin(), outlines.outlines.end(), on);
             const auto problems_on = std::count_if(outlines.problems.begin(), outlines.problems.end(), on);
             if (outlines_on == 1 && problems_on == 0) choice.boundary_layer = static_cast<int>(i) + 1;
+        }
+        // Read again at another tolerance: the layers chosen stay chosen.
+        if (before.open && before.path == path) {
+            const auto index_of = [&](int chosen) {
+                if (chosen == 0) return 0;
+                const std::string& layer = before.layers[static_cast<std::size_t>(chosen - 1)];
+                for (std::size_t i = 0; i < choice.layers.size(); ++i)
+                    if (same_layer(choice.layers[i], layer)) return static_cast<int>(i) + 1;
+                return 0;
+            };
+            choice.barrier_layer = index_of(before.barrier_layer);
+            choice.boundary_layer = index_of(before.boundary_layer);
         }
         choice.path = path;
         choice.outlines = std::move(outlines);
@@ -115,6 +161,11 @@ bool applyBarrierImport(AppState& state, const std::string& path, const CadOutli
     said += " from " + name;
     if (!outlines.units.empty()) said += " (" + outlines.units + ")";
     if (summary.origin_set) said += "; the site is worked from an origin near it, " + grid_text(*summary.origin_set);
+    if (outlines.inserts_expanded > 0)
+        said += "; " + std::to_string(outlines.inserts_expanded) +
+                (outlines.inserts_expanded == 1 ? " block reference expanded" : " block references expanded");
+    const std::string joined = joining_text(summary);
+    if (!joined.empty()) said += "; " + joined;
     std::vector<std::string> told;
     if (!summary.problems.empty()) told.push_back(std::to_string(summary.problems.size()) + " left out");
     if (summary.entities_not_read > 0)
@@ -142,9 +193,26 @@ void drawBarrierImportChoice(AppState& state) {
     if (choice.open && !ImGui::IsPopupOpen(kImportName)) ImGui::OpenPopup(kImportName);
     ImGui::SetNextWindowPos(centre, ImGuiCond_Always, ImVec2(0.5f, 0.5f));
     if (!ImGui::BeginPopupModal(kImportName, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
-    ImGui::Text("%s: %zu closed outlines, %zu with problems, %zu other entities",
-                fs::path(choice.path).filename().string().c_str(), choice.outlines.outlines.size(),
-                choice.outlines.problems.size(), otherEntities(choice.outlines));
+    const std::size_t closed = choice.outlines.outlines.size(), others = otherEntities(choice.outlines);
+    ImGui::Text("%s: %zu closed %s, %zu with problems, %zu other %s", fs::path(choice.path).filename().string().c_str(),
+                closed, closed == 1 ? "outline" : "outlines", choice.outlines.problems.size(), others,
+                others == 1 ? "entity" : "entities");
+    const std::string joined = joinedLine(choice.outlines);
+    if (!joined.empty()) ImGui::TextDisabled("%s", joined.c_str());
+    if (!choice.outlines.units.empty()) ImGui::TextDisabled("%s", choice.outlines.units.c_str());
+    // Lines and arcs whose ends are this near are joined: the drawing is read
+    // again at the new tolerance.
+    double snap_m = choice.snap_m;
+    const Field snap{"Join ends within", "m", &snap_m, limits::kSnapM, "%.3f", kDefaultSnapM, "ours"};
+    if (numberField(state.ui, snap, "import.snap")) {
+        const std::string path = choice.path;
+        if (!beginBarrierImport(state, path, snap_m)) {
+            choice = BarrierImportChoice{};
+            ImGui::CloseCurrentPopup();
+            ImGui::EndPopup();
+            return;
+        }
+    }
     const auto layerCombo = [&](const char* label, const char* none, int& chosen) {
         const std::string shown = chosen == 0 ? none : choice.layers[static_cast<std::size_t>(chosen - 1)];
         // Wide enough for the longest choice, so that none reads cut off.

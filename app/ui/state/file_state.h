@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "haulpath/io/dxf_outlines.h"
 #include "haulpath/scene/barrier_import.h"
 
 namespace haulpath::ui {
@@ -19,6 +20,7 @@ struct BarrierImportChoice {
     std::vector<std::string> layers;  // every layer with an outline or a problem, in drawing order
     int barrier_layer = 0;            // 0: every layer but the boundary's; else layers[i - 1]
     int boundary_layer = 0;           // 0: none; else layers[i - 1]
+    double snap_m = kDefaultSnapM;    // the drawing is read again when it changes
 };
 
 struct FileState {

@@ -47,7 +47,7 @@ const char* title(BrowsePurpose purpose) {
         case BrowsePurpose::OpenProject: return "Open project";
         case BrowsePurpose::SaveProject: return "Save project as";
         case BrowsePurpose::LocateImage: return "Locate the site image";
-        case BrowsePurpose::ImportBarriers: return "Import barriers from a CAD drawing (DXF, in metres)";
+        case BrowsePurpose::ImportBarriers: return "Import barriers from a CAD drawing (DXF)";
         case BrowsePurpose::ExportCsv: return "Export the results as CSV";
         case BrowsePurpose::ExportJson: return "Export the results as JSON";
         case BrowsePurpose::ExportDxf: return "Export the layout as DXF";

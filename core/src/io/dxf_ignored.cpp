@@ -30,11 +30,9 @@ bool one_of(std::string_view type, std::initializer_list<std::string_view> types
 }  // namespace
 
 std::string why_not_outline(std::string_view type) {
-    const std::string instead = "draw barriers as closed polylines";
-    if (one_of(type, {"LINE", "ARC", "RAY", "XLINE", "MLINE"})) return "not an outline; " + instead;
-    if (one_of(type, {"SPLINE", "ELLIPSE"})) return "a curve that is not read; " + instead;
-    if (type == "INSERT")
-        return "a block reference; blocks are not expanded: explode it in CAD, or " + instead + " in model space";
+    const std::string instead = "draw barriers as closed polylines, or as lines and arcs that meet end to end";
+    if (one_of(type, {"RAY", "XLINE"})) return "an endless construction line, not an outline";
+    if (type == "MLINE") return "a multiline, not read; explode it in CAD, or " + instead;
     if (one_of(type, {"HATCH", "SOLID", "TRACE", "3DFACE", "REGION", "WIPEOUT"}))
         return "a fill, not read; " + instead;
     return "not an outline, not read";

@@ -1,6 +1,6 @@
 #pragma once
-// The entities of a DXF drawing that are not outlines (lines, arcs, splines,
-// ellipses, block references, fills, text...), tallied by layer and type as
+// The entities of a DXF drawing that are not outlines nor lines to join
+// (fills, text, dimensions, construction lines...), tallied by layer and type as
 // the reader meets them, each type with what to draw instead. The tally holds
 // a bounded number of layer and type pairs, so its memory stays small
 // whatever the drawing.

@@ -1,255 +1,67 @@
 #include "haulpath/io/dxf_outlines.h"
 
-#include <dl_creationadapter.h>
-#include <dl_dxf.h>
-
 #include <algorithm>
-#include <cerrno>
-#include <charconv>
+#include <cctype>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
-#include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
-#include <sstream>
 #include <string_view>
-#include <variant>
 
+#include "dxf_chains.h"
+#include "dxf_curves.h"
+#include "dxf_entities.h"
+#include "dxf_groups.h"
 #include "dxf_ignored.h"
-#include "haulpath/io/bounded_file.h"
+#include "dxf_shapes.h"
+#include "dxf_units.h"
 #include "haulpath/geom/geometry.h"
+#include "haulpath/io/bounded_file.h"
 #include "haulpath/scene/limits.h"
 
-// dxflib turns the groups of each entity into polylines, vertices with their
-// bulges, flags and circles. It trusts its input, though: a vertex count
-// (LWPOLYLINE group 90) sizes an allocation, a bulge before the first vertex
-// is written before that allocation, a line longer than its buffer or a read
-// error loops for ever, and it parses handles as decimal. So the file is split
-// into its groups here first (the framing of a DXF: a code line, a value line),
-// and dxflib is handed, one outline at a time, only the entities that can be
-// outlines, only on the layers wanted, each checked and with its numbers
-// written afresh. The work and the memory are then bounded by the file's size.
+// dxflib turns the groups of a polyline into its vertices with their bulges
+// and flags, and a circle's into its centre and radius. It trusts its input,
+// though: a vertex count (LWPOLYLINE group 90) sizes an allocation, a bulge
+// before the first vertex is written before that allocation, a line longer
+// than its buffer or a read error loops for ever, and it parses handles as
+// decimal. So the file is split into its groups here first (the framing of a
+// DXF: a code line, a value line), and dxflib is handed, one entity at a
+// time, only polylines and circles, each checked and with its numbers written
+// afresh. Lines, arcs, ellipses, splines and block references are read from
+// their checked groups here (dxf_entities.h). The work and the memory are then
+// bounded by the file's size, and a block reference's expansion by a count.
 
 namespace haulpath {
 
 namespace {
 
+using dxf::Drawn;
+using dxf::Entity;
+using dxf::metres;
+using dxf::number_text;
+using dxf::parse_whole;
+using dxf::quoted;
+using dxf::trimmed;
+
 constexpr std::size_t kMostVertices = limits::kMaxOutlineVertices;
+// Block references nest at most this deep: real drawings nest a few levels.
+constexpr std::size_t kMostBlockDepth = 16;
+// Block references place at most this many entities in all, so that a block
+// of blocks of blocks cannot ask for unbounded work.
+constexpr std::size_t kMostPlacedEntities = 200'000;
+// The open lines and arcs kept to be joined hold at most this many points
+// (64 MB): a drawing of contours fits, a runaway one is told.
+constexpr std::size_t kMostPiecePoints = 4'000'000;
 
-std::string_view trimmed(std::string_view text) {
-    const std::size_t begin = text.find_first_not_of(" \t\r\n");
-    if (begin == std::string_view::npos) return {};
-    const std::size_t end = text.find_last_not_of(" \t\r\n");
-    return text.substr(begin, end - begin + 1);
-}
-
-std::optional<double> parse_number(std::string_view text) {
-    text = trimmed(text);
-    if (!text.empty() && text.front() == '+') text.remove_prefix(1);
-    double value = 0.0;
-    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (text.empty() || error != std::errc() || end != text.data() + text.size() || !std::isfinite(value)) return std::nullopt;
-    return value;
-}
-
-std::optional<long> parse_whole(std::string_view text) {
-    text = trimmed(text);
-    if (!text.empty() && text.front() == '+') text.remove_prefix(1);
-    long value = 0;
-    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (text.empty() || error != std::errc() || end != text.data() + text.size()) return std::nullopt;
-    return value;
-}
-
-// A number as dxflib reads it back exactly, whatever the locale.
-std::string number_text(double value) {
-    char buffer[32];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-    return std::string(buffer, result.ptr);
-}
-
-// A value shown in a message: cut short, and any byte that is not printable
-// ASCII (a binary file's) shown as '?'.
-std::string quoted(std::string_view text) {
-    const std::size_t most = 40;
-    std::string shown(text.substr(0, most));
-    for (char& c : shown)
-        if (c < ' ' || c > '~') c = '?';
-    return "\"" + shown + (text.size() > most ? "...\"" : "\"");
-}
-
-std::string metres(double value_m) {
-    char text[48];
-    std::snprintf(text, sizeof text, "%.3f m", value_m);
+std::string lower(std::string text) {
+    for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     return text;
-}
-
-// ---------------------------------------------------------------- groups
-
-struct Group {
-    int code = 0;
-    std::string_view value;
-    std::size_t line = 0;  // of the code, from 1
-};
-
-// The file as its groups: a code line (a whole number) and a value line.
-class GroupReader {
-public:
-    GroupReader(const std::string& text, const std::string& label) : text_(text), label_(label) {}
-
-    bool next(Group& group) {
-        std::string_view code_line;
-        if (!line(code_line)) return false;
-        group.line = line_number_;
-        const std::optional<long> code = parse_whole(code_line);
-        if (!code || *code < -5 || *code > 1071) {
-            if (line_number_ == 1) throw DxfError(label_ + ": not a DXF drawing: it does not begin with a group code");
-            throw DxfError(label_ + ": line " + std::to_string(line_number_) + ": expected a group code, got " +
-                           quoted(trimmed(code_line)));
-        }
-        group.code = static_cast<int>(*code);
-        if (!line(group.value))
-            throw DxfError(label_ + ": line " + std::to_string(line_number_) + ": group code " + std::to_string(*code) +
-                           " has no value: the file is cut short");
-        return true;
-    }
-
-private:
-    bool line(std::string_view& out) {
-        if (at_ >= text_.size()) return false;
-        const std::size_t end = text_.find('\n', at_);
-        const std::size_t stop = end == std::string::npos ? text_.size() : end;
-        out = std::string_view(text_).substr(at_, stop - at_);
-        if (!out.empty() && out.back() == '\r') out.remove_suffix(1);
-        at_ = end == std::string::npos ? text_.size() : end + 1;
-        ++line_number_;
-        return true;
-    }
-
-    const std::string& text_;
-    const std::string& label_;
-    std::size_t at_ = 0;
-    std::size_t line_number_ = 0;
-};
-
-// ---------------------------------------------------------------- dxflib
-
-// What dxflib made of one outline's groups.
-struct DxfShape {
-    bool polyline = false;
-    bool circle = false;
-    int flags = 0;
-    struct Vertex {
-        double x_m, y_m, bulge;
-    };
-    std::vector<Vertex> vertices;
-    double centre_x_m = 0.0, centre_y_m = 0.0, radius_m = 0.0;
-    double extrusion[3] = {0.0, 0.0, 1.0};
-};
-
-class ShapeAdapter : public DL_CreationAdapter {
-public:
-    DxfShape shape;
-
-    void addPolyline(const DL_PolylineData& data) override {
-        shape = DxfShape{};
-        shape.polyline = true;
-        shape.flags = data.flags;
-        getExtrusion()->getDirection(shape.extrusion);
-    }
-    void addVertex(const DL_VertexData& data) override {
-        if (shape.polyline) shape.vertices.push_back({data.x, data.y, data.bulge});
-    }
-    void addCircle(const DL_CircleData& data) override {
-        shape = DxfShape{};
-        shape.circle = true;
-        shape.centre_x_m = data.cx;
-        shape.centre_y_m = data.cy;
-        shape.radius_m = data.radius;
-        getExtrusion()->getDirection(shape.extrusion);
-    }
-};
-
-// ---------------------------------------------------------------- outlines
-
-struct Vertex {
-    Vec2 p;
-    double bulge = 0.0;
-};
-
-// Appends the chords of the arc from `from` to `to` (bulge: the tangent of a
-// quarter of its signed turn, positive counter-clockwise), `from` itself first
-// and `to` left to the next vertex. False once `polygon` would pass the limit.
-bool append_segment(Polygon& polygon, Vec2 from, Vec2 to, double bulge) {
-    polygon.push_back(from);
-    const double chord_m = norm(to - from);
-    if (bulge == 0.0 || chord_m == 0.0) return polygon.size() <= kMostVertices;
-    const double sweep_rad = 4.0 * std::atan(bulge);
-    const double abs_bulge = std::fabs(bulge);
-    // r = c (1 + b^2) / 4|b| and the centre's offset from the chord's middle,
-    // c (1 - b^2) / 4b, written so that no b^2 can overflow.
-    const double radius_m = 0.25 * chord_m * (abs_bulge + 1.0 / abs_bulge);
-    const double offset_m = 0.25 * chord_m * (1.0 / bulge - bulge);
-    const Vec2 along = (1.0 / chord_m) * (to - from);
-    const Vec2 centre = 0.5 * (from + to) + offset_m * perp(along);
-    const std::size_t room = kMostVertices + 1 - std::min(polygon.size(), kMostVertices + 1);
-    const std::size_t chords = arc_chord_count(radius_m, std::fabs(sweep_rad), room + 1);
-    const double start_rad = std::atan2(from.y_m - centre.y_m, from.x_m - centre.x_m);
-    for (std::size_t i = 1; i < chords; ++i) {
-        const double angle_rad = start_rad + sweep_rad * static_cast<double>(i) / static_cast<double>(chords);
-        polygon.push_back(centre + radius_m * Vec2{std::cos(angle_rad), std::sin(angle_rad)});
-        if (polygon.size() > kMostVertices) return false;
-    }
-    return polygon.size() <= kMostVertices;
 }
 
 std::string more_than_vertices(bool after_arcs) {
     return "more than " + std::to_string(kMostVertices) + " vertices" +
            (after_arcs ? " once its arcs are drawn as chords within " + metres(kArcSagittaM) : std::string()) +
            ", the most an outline may have";
-}
-
-// The outline a polyline's vertices make, or why they make none.
-std::variant<Polygon, std::string> polyline_outline(std::vector<Vertex> raw, bool closed_flag) {
-    if (raw.size() > kMostVertices) return more_than_vertices(false);
-    // A vertex repeated at once draws nothing; its bulge was on a chord of no length.
-    std::vector<Vertex> vertices;
-    for (const Vertex& v : raw) {
-        if (!vertices.empty() && vertices.back().p == v.p) {
-            vertices.back().bulge = v.bulge;
-        } else {
-            vertices.push_back(v);
-        }
-    }
-    // Ending where it began closes it, as a CAD user draws a shape by hand.
-    bool closed = closed_flag;
-    if (vertices.size() >= 2 && vertices.front().p == vertices.back().p) {
-        vertices.pop_back();
-        closed = true;
-    }
-    if (!closed) {
-        if (vertices.size() < 2) return std::string("not closed");
-        return "not closed: its ends are " + metres(norm(vertices.back().p - vertices.front().p)) + " apart";
-    }
-    Polygon polygon;
-    for (std::size_t i = 0; i < vertices.size(); ++i) {
-        const Vertex& v = vertices[i];
-        if (!append_segment(polygon, v.p, vertices[(i + 1) % vertices.size()].p, v.bulge)) return more_than_vertices(true);
-    }
-    return polygon;
-}
-
-std::variant<Polygon, std::string> circle_outline(Vec2 centre, double radius_m) {
-    if (!(radius_m > 0.0)) return "a circle of radius " + metres(radius_m);
-    const std::size_t chords = std::max<std::size_t>(3, arc_chord_count(radius_m, 2.0 * kPi, kMostVertices + 1));
-    if (chords > kMostVertices) return more_than_vertices(true);
-    Polygon polygon;
-    for (std::size_t i = 0; i < chords; ++i) {
-        const double angle_rad = 2.0 * kPi * static_cast<double>(i) / static_cast<double>(chords);
-        polygon.push_back(centre + radius_m * Vec2{std::cos(angle_rad), std::sin(angle_rad)});
-    }
-    return polygon;
 }
 
 std::optional<std::string> outline_problem(const Polygon& polygon) {
@@ -266,8 +78,8 @@ std::optional<std::string> outline_problem(const Polygon& polygon) {
 
 // ---------------------------------------------------------------- the reader
 
-// The groups dxflib is given, of the entities it is given; the rest it does not
-// need. 210, 220, 230: the extrusion direction (a mirrored entity has z -1).
+// The groups dxflib is given, of the polylines, vertices and circles it is
+// given. 210, 220, 230: the extrusion direction (a mirrored entity has z -1).
 bool forwarded(int code) {
     switch (code) {
         case 10: case 20: case 30: case 40: case 42: case 70: case 90: case 210: case 220: case 230: return true;
@@ -275,45 +87,17 @@ bool forwarded(int code) {
     }
 }
 
-bool whole_number_code(int code) { return code == 70 || code == 90; }
-
-struct Entity {
-    std::string type;
-    CadSource source;
-    bool paper_space = false;
-    std::vector<std::pair<int, std::string>> groups;  // forwarded, numbers written afresh
-    std::size_t x_count = 0, y_count = 0;
-    std::optional<long> declared_vertices;  // LWPOLYLINE group 90
-    bool data_before_first_x = false;
-    std::string problem;
-    bool overflow = false;
-};
-
-// The lengths a site plan is drawn in, by their $INSUNITS code, and a metre's
-// worth of each (exact by definition: the international inch, foot, yard and
-// mile; the US survey foot is 1200/3937 m). Astronomical and atomic units are
-// left out: no site plan is drawn in them.
-struct DrawingUnit {
-    long code;
-    const char* name;
-    double metres;
-};
-constexpr DrawingUnit kDrawingUnits[] = {
-    {1, "inches", 0.0254},          {2, "feet", 0.3048},
-    {3, "miles", 1609.344},         {4, "millimetres", 0.001},
-    {5, "centimetres", 0.01},       {6, "metres", 1.0},
-    {7, "kilometres", 1000.0},      {9, "mils", 0.0000254},
-    {10, "yards", 0.9144},          {14, "decimetres", 0.1},
-    {15, "decametres", 10.0},       {16, "hectometres", 100.0},
-    {21, "US survey feet", 1200.0 / 3937.0}, {22, "US survey inches", 100.0 / 3937.0},
-    {23, "US survey yards", 3600.0 / 3937.0}, {24, "US survey miles", 6336000.0 / 3937.0},
-};
-
-const DrawingUnit* drawing_unit(long code) {
-    for (const DrawingUnit& unit : kDrawingUnits)
-        if (unit.code == code) return &unit;
-    return nullptr;
+// The numbers the entities read here use (dxf_entities.cpp), and a block's
+// base point.
+bool valued(int code) {
+    switch (code) {
+        case 10: case 11: case 20: case 21: case 40: case 41: case 42: case 44: case 45: case 50: case 51:
+        case 70: case 71: case 210: case 220: case 230: return true;
+        default: return false;
+    }
 }
+
+bool whole_number_code(int code) { return code == 70 || code == 90; }
 
 // An R12 POLYLINE read so far: its VERTEX entities follow it up to its SEQEND.
 // At namespace scope, so that std::optional may build one inside OutlineReader.
@@ -324,6 +108,22 @@ struct Polyline {
     std::size_t vertices = 0;
 };
 
+// A block's definition: its entities in its own coordinates, placed by each
+// reference to it about its base point.
+struct Block {
+    std::string name;
+    Vec2 base;
+    bool external = false;  // an xref: its entities are in another drawing
+    std::vector<Drawn> entities;
+};
+
+// An open line waiting to be joined, by layer.
+struct LayerPieces {
+    std::string layer;  // as first spelt
+    std::vector<dxf::ChainPiece> pieces;
+    std::vector<std::size_t> order;  // of the model-space entity that drew each
+};
+
 class OutlineReader {
 public:
     OutlineReader(const std::string& label, const DxfReadOptions& options) : label_(label), options_(options) {}
@@ -332,8 +132,8 @@ public:
         if (text.empty()) throw DxfError(label_ + ": the file is empty, not a DXF drawing");
         if (text.rfind("AutoCAD Binary DXF", 0) == 0)
             throw DxfError(label_ + ": a binary DXF; save the drawing as an ASCII DXF");
-        GroupReader groups(text, label_);
-        Group group;
+        dxf::GroupReader groups(text, label_);
+        dxf::Group group;
         bool first = true;
         bool saw_eof = false;
         while (groups.next(group)) {
@@ -349,6 +149,7 @@ public:
         }
         if (first) throw DxfError(label_ + ": not a DXF drawing: it holds no SECTION");
         if (!saw_eof) throw DxfError(label_ + ": ends before its EOF group: the file is cut short");
+        join_all();
         if (skipped_outlines_ > 0) {
             const std::string rest =
                 skipped_outlines_ == 1 ? "" : ", nor the " + std::to_string(skipped_outlines_ - 1) + " after it";
@@ -357,12 +158,13 @@ public:
                                                             " outlines are read from a drawing"});
         }
         ignored_.move_into(result_);
+        result_.snap_m = options_.snap_m;
         return std::move(result_);
     }
 
 private:
     // One group; true at the drawing's EOF.
-    bool take(const Group& group) {
+    bool take(const dxf::Group& group) {
         const std::string_view value = trimmed(group.value);
         if (group.code == 0) {
             if (entity_) finish_entity();
@@ -375,8 +177,9 @@ private:
                 expect_section_name_ = true;
             } else if (value == "ENDSEC") {
                 close_polyline("ends without its SEQEND");
+                end_block();
                 section_.clear();
-            } else if (section_ == "ENTITIES") {
+            } else if (section_ == "ENTITIES" || section_ == "BLOCKS") {
                 entity_.emplace();
                 entity_->type = std::string(value);
                 entity_->source.entity = ++entity_count_;
@@ -404,7 +207,7 @@ private:
     void check_units(std::string_view value) {
         const std::optional<long> code = parse_whole(value);
         if (!code || *code == 0 || *code == 6) return;
-        const DrawingUnit* unit = drawing_unit(*code);
+        const dxf::DrawingUnit* unit = dxf::drawing_unit(*code);
         if (!unit)
             throw DxfError(label_ + ": the drawing's units are unit code " + std::to_string(*code) + " ($INSUNITS " +
                            std::to_string(*code) +
@@ -431,6 +234,26 @@ private:
             entity.paper_space = parse_whole(value).value_or(0) == 1;
             return;
         }
+        if (code == 2) {
+            if (entity.name.empty()) entity.name = std::string(value.substr(0, 255));
+            return;
+        }
+        if (dxf::read_from_values(entity.type) || entity.type == "BLOCK") {
+            if (!valued(code)) return;
+            // Enough for a spline at the limit: its knots, weights and points.
+            if (entity.values.size() >= 6 * (kMostVertices + 1) + 64) {
+                entity.overflow = true;
+                return;
+            }
+            const std::optional<double> number = dxf::parse_number(value);
+            if (!number) {
+                if (entity.problem.empty())
+                    entity.problem = "group " + std::to_string(code) + " is not a finite number: " + quoted(value);
+                return;
+            }
+            entity.values.emplace_back(code, *number);
+            return;
+        }
         if (!forwarded(code)) return;
         if (code == 10) ++entity.x_count;
         if (code == 20) ++entity.y_count;
@@ -451,7 +274,7 @@ private:
             if (code == 90 && !entity.declared_vertices) entity.declared_vertices = *number;
             text = std::to_string(*number);
         } else {
-            const std::optional<double> number = parse_number(value);
+            const std::optional<double> number = dxf::parse_number(value);
             if (!number) {
                 if (entity.problem.empty())
                     entity.problem = std::string(code == 42 ? "a bulge" : code == 40 ? "a radius" : "a coordinate") +
@@ -472,28 +295,52 @@ private:
         entity.groups.emplace_back(code, std::move(text));
     }
 
-    bool wanted(const Entity& entity) const {
-        if (entity.paper_space) return false;  // the sheet's layout, not the site
+    bool wanted(const std::string& layer) const {
         if (options_.layers.empty()) return true;
         return std::any_of(options_.layers.begin(), options_.layers.end(),
-                           [&](const std::string& layer) { return same_layer(layer, entity.source.layer); });
+                           [&](const std::string& l) { return same_layer(l, layer); });
     }
+
+    bool in_block() const { return section_ == "BLOCKS"; }
 
     void finish_entity() {
         Entity entity = std::move(*entity_);
         entity_.reset();
         const std::string& type = entity.type;
+        // The sheet's layout, not the site (in a block, the flag means nothing).
+        if (entity.paper_space && !in_block()) {
+            if (type != "VERTEX" && type != "SEQEND") close_polyline("ends without its SEQEND");
+            return;
+        }
         if (type == "VERTEX") {
             add_vertex(entity);
         } else if (type == "SEQEND") {
             if (polyline_) {
                 polyline_->text += "0\nSEQEND\n";
-                run_outline(polyline_->source, polyline_->problem, polyline_->text);
+                deliver(dxf::shape_drawn(polyline_->source, polyline_->problem, polyline_->text));
                 polyline_.reset();
             }
+        } else if (type == "BLOCK") {
+            close_polyline("ends without its SEQEND");
+            end_block();
+            block_.emplace();
+            block_->name = entity.name;
+            double x = 0.0, y = 0.0, flags = 0.0;
+            for (const auto& [code, v] : entity.values) {
+                if (code == 10) x = v * metres_per_unit_;
+                if (code == 20) y = v * metres_per_unit_;
+                if (code == 70) flags = v;
+            }
+            block_->base = {x, y};
+            // Flag 4: an external reference; 8: an overlaid one.
+            block_->external = (static_cast<long>(flags) & (4 | 8)) != 0;
+        } else if (type == "ENDBLK") {
+            close_polyline("ends without its SEQEND");
+            end_block();
         } else if (type == "LWPOLYLINE" || type == "CIRCLE" || type == "POLYLINE") {
             close_polyline("ends without its SEQEND");
-            if (!wanted(entity)) return;
+            // A block's entities are wanted or not by the layer they land on.
+            if (!in_block() && !wanted(entity.source.layer)) return;
             if (type == "POLYLINE") {
                 polyline_.emplace();
                 polyline_->source = entity.source;
@@ -503,14 +350,251 @@ private:
             }
             std::string problem = entity.problem;
             if (problem.empty()) problem = type == "CIRCLE" ? circle_problem(entity) : lwpolyline_problem(entity);
-            run_outline(entity.source, problem, "0\n" + type + "\n" + groups_text(entity, {}));
+            deliver(dxf::shape_drawn(entity.source, problem, "0\n" + type + "\n" + groups_text(entity, {})));
+        } else if (dxf::read_from_values(type)) {
+            close_polyline("ends without its SEQEND");
+            if (!in_block() && type != "INSERT" && !wanted(entity.source.layer)) return;
+            deliver(dxf::drawn_from_values(entity, metres_per_unit_));
         } else {
             // Another entity in the middle of a POLYLINE's vertices ends it.
             close_polyline("ends without its SEQEND");
-            // Told of, not dropped unsaid: a barrier drawn as lines or as a
-            // block would otherwise be missing from the import without a word.
-            if (!dxf::is_sub_entity(type) && wanted(entity)) ignored_.add(entity.source);
+            // Told of, not dropped unsaid: a barrier drawn as a hatch or a
+            // multiline would otherwise be missing from the import without a word.
+            if (dxf::is_sub_entity(type)) return;
+            Drawn ignored;
+            ignored.kind = Drawn::Kind::Ignored;
+            ignored.source = entity.source;
+            deliver(std::move(ignored));
         }
+    }
+
+    void end_block() {
+        if (!block_) return;
+        Block block = std::move(*block_);
+        block_.reset();
+        // The first definition of a name stands, as CAD reads it.
+        blocks_.emplace(lower(block.name), std::move(block));
+    }
+
+    // An entity read: kept in the block being defined, or placed in the site.
+    void deliver(Drawn drawn) {
+        if (in_block()) {
+            if (block_) block_->entities.push_back(std::move(drawn));
+            return;
+        }
+        if (section_ != "ENTITIES") return;
+        std::vector<std::string> expanding;
+        order_ = drawn.source.entity;
+        place(drawn, dxf::Placement{}, "", "", expanding);
+    }
+
+    // An entity in the site: model space's as it is drawn, a block's moved by
+    // `placement`, on the inserting reference's layer when on layer 0 (as
+    // CAD draws a block's layer-0 entities), `within` the references that
+    // placed it.
+    void place(const Drawn& drawn, const dxf::Placement& placement, const std::string& insert_layer,
+               const std::string& within, std::vector<std::string>& expanding) {
+        CadSource source = drawn.source;
+        if (!insert_layer.empty() && source.layer == "0") source.layer = insert_layer;
+        source.within = within;
+        switch (drawn.kind) {
+            case Drawn::Kind::Problem:
+                if (wanted(source.layer)) add_problem(source, drawn.problem);
+                return;
+            case Drawn::Kind::Ignored:
+                if (wanted(source.layer)) ignored_.add(source);
+                return;
+            case Drawn::Kind::Curve:
+                if (wanted(source.layer)) add_curve(source, dxf::placed(drawn.curve, placement));
+                return;
+            case Drawn::Kind::Insert:
+                expand(source, drawn.insert, placement, within, expanding);
+                return;
+        }
+    }
+
+    void expand(const CadSource& source, const dxf::InsertRef& ref, const dxf::Placement& outer,
+                const std::string& within, std::vector<std::string>& expanding) {
+        const auto found = blocks_.find(lower(ref.block));
+        if (found == blocks_.end()) {
+            if (wanted(source.layer))
+                add_problem(source, "places block " + quoted(ref.block) + ", which the drawing does not define");
+            return;
+        }
+        const Block& block = found->second;
+        if (block.external) {
+            if (wanted(source.layer))
+                add_problem(source, "places block " + quoted(ref.block) +
+                                        ", a reference to another drawing (an xref), which is not read; bind it in CAD");
+            return;
+        }
+        const std::string key = lower(ref.block);
+        if (std::find(expanding.begin(), expanding.end(), key) != expanding.end()) {
+            if (wanted(source.layer)) add_problem(source, "places block " + quoted(ref.block) + " within itself");
+            return;
+        }
+        if (expanding.size() >= kMostBlockDepth) {
+            if (wanted(source.layer))
+                add_problem(source, "block references nested more than " + std::to_string(kMostBlockDepth) + " deep");
+            return;
+        }
+        if (placing_full_) return;  // told once, at the first reference left
+        const double copies = static_cast<double>(ref.columns) * static_cast<double>(ref.rows);
+        if (static_cast<double>(placed_) + copies * static_cast<double>(block.entities.size()) >
+            static_cast<double>(kMostPlacedEntities)) {
+            placing_full_ = true;
+            add_problem(source, "not expanded, nor the block references after it: the drawing's block references "
+                                "would place more than " +
+                                    std::to_string(kMostPlacedEntities) + " entities");
+            return;
+        }
+        ++result_.inserts_expanded;
+        const std::string here = "block " + block.name + " (" + source.entity_text() + ")";
+        const std::string inner_within = within.empty() ? here : here + " in " + within;
+        // The block's base point to the insertion point, scaled and turned
+        // about it; a MINSERT's copies a column and a row step apart along
+        // the turned axes; all seen from below when mirrored.
+        dxf::Placement to_base;
+        to_base.offset = -1.0 * block.base;
+        expanding.push_back(key);
+        for (long r = 0; r < ref.rows; ++r)
+            for (long c = 0; c < ref.columns; ++c) {
+                const Vec2 step{static_cast<double>(c) * ref.column_step_m, static_cast<double>(r) * ref.row_step_m};
+                const Vec2 at = ref.at + rotate(step, ref.rotation_rad);
+                dxf::Placement own =
+                    to_base.then(dxf::Placement::of(ref.scale_x, ref.scale_y, ref.rotation_rad, at));
+                if (ref.mirrored) own = own.then(dxf::Placement::mirror_x());
+                const dxf::Placement whole = own.then(outer);
+                for (const Drawn& inner : block.entities) {
+                    // Nested references place more than the check above saw.
+                    if (placed_ >= kMostPlacedEntities) {
+                        if (!placing_full_) {
+                            placing_full_ = true;
+                            add_problem(source, "not expanded whole, nor the block references after it: the "
+                                                "drawing's block references would place more than " +
+                                                    std::to_string(kMostPlacedEntities) + " entities");
+                        }
+                        expanding.pop_back();
+                        return;
+                    }
+                    ++placed_;
+                    ++result_.entities_placed;
+                    place(inner, whole, source.layer, inner_within, expanding);
+                }
+            }
+        expanding.pop_back();
+    }
+
+    static Vec2 rotate(Vec2 v, double angle_rad) {
+        const double c = std::cos(angle_rad), s = std::sin(angle_rad);
+        return {c * v.x_m - s * v.y_m, s * v.x_m + c * v.y_m};
+    }
+
+    // A closed curve is an outline; an open one waits to be joined.
+    void add_curve(const CadSource& source, const dxf::Curve& curve) {
+        std::vector<Vec2> points = dxf::drawn_points(curve, kMostVertices);
+        if (points.empty()) {
+            add_problem(source, more_than_vertices(true));
+            return;
+        }
+        if (curve.closed) {
+            add_outline(source, std::move(points), 1, 0, 0.0);
+            return;
+        }
+        if (piece_points_ + points.size() > kMostPiecePoints) {
+            if (!pieces_full_)
+                add_problem(source, "not read, nor the open lines and arcs after it: those before hold " +
+                                        std::to_string(piece_points_) + " points, and at most " +
+                                        std::to_string(kMostPiecePoints) +
+                                        " are joined; import the barriers' layer alone");
+            pieces_full_ = true;
+            return;
+        }
+        piece_points_ += points.size();
+        const std::string key = lower(source.layer);
+        auto found = piece_layers_.find(key);
+        if (found == piece_layers_.end()) {
+            found = piece_layers_.emplace(key, layer_order_.size()).first;
+            layer_order_.push_back({source.layer, {}, {}});
+        }
+        layer_order_[found->second].pieces.push_back({source, std::move(points)});
+        layer_order_[found->second].order.push_back(order_);
+    }
+
+    // Each layer's open lines joined end to end: a chain that closes is an
+    // outline, one that does not is told with its gap.
+    void join_all() {
+        for (LayerPieces& layer : layer_order_) {
+            const std::vector<dxf::Chain> chains = dxf::join_pieces(layer.pieces, options_.snap_m);
+            for (const dxf::Chain& chain : chains) {
+                order_ = layer.order[chain.pieces.front()];
+                CadSource source = layer.pieces[chain.pieces.front()].source;
+                source.joined_count = chain.pieces.size() - 1;
+                for (std::size_t k = 1; k < chain.pieces.size() && source.joined.size() < kCadJoinedListed; ++k)
+                    source.joined.push_back(layer.pieces[chain.pieces[k]].source.entity_text());
+                if (chain.closed) {
+                    if (chain.points.size() > kMostVertices) {
+                        add_problem(source, more_than_vertices(true));
+                        continue;
+                    }
+                    add_outline(source, chain.points, chain.pieces.size(), chain.ends_snapped, chain.largest_snap_m);
+                    continue;
+                }
+                std::string why = "not closed: its ends are " + metres(chain.gap_m) + " apart";
+                // A gap a snap could close is worth saying so.
+                if (chain.gap_m <= limits::kSnapM.max)
+                    why += ", more than the " + metres(options_.snap_m) + " within which ends are joined";
+                add_problem(source, why);
+            }
+            layer.pieces.clear();
+        }
+        // Outlines and problems in the order of the entities that drew them.
+        sort_by_order(result_.outlines, outline_order_);
+        sort_by_order(result_.problems, problem_order_);
+    }
+
+    template <typename T>
+    static void sort_by_order(std::vector<T>& items, const std::vector<std::size_t>& order) {
+        std::vector<std::size_t> index(items.size());
+        for (std::size_t i = 0; i < index.size(); ++i) index[i] = i;
+        std::stable_sort(index.begin(), index.end(), [&](std::size_t a, std::size_t b) { return order[a] < order[b]; });
+        std::vector<T> sorted;
+        sorted.reserve(items.size());
+        for (const std::size_t i : index) sorted.push_back(std::move(items[i]));
+        items = std::move(sorted);
+    }
+
+    bool room_for_one() {
+        if (result_.outlines.size() + result_.problems.size() < kMaxDxfOutlines) return true;
+        return false;
+    }
+
+    void skip(const CadSource& source) {
+        if (skipped_outlines_++ == 0) first_skipped_ = source;
+    }
+
+    void add_problem(const CadSource& source, const std::string& problem) {
+        if (!room_for_one()) return skip(source);
+        result_.problems.push_back({source, problem});
+        problem_order_.push_back(order_);
+    }
+
+    void add_outline(const CadSource& source, Polygon polygon, std::size_t pieces, std::size_t snapped,
+                     double largest_m) {
+        if (!room_for_one()) return skip(source);
+        if (const std::optional<std::string> why = outline_problem(polygon)) {
+            result_.problems.push_back({source, *why});
+            problem_order_.push_back(order_);
+            return;
+        }
+        CadOutline outline;
+        outline.source = source;
+        outline.vertices = std::move(polygon);
+        outline.pieces = pieces;
+        outline.ends_snapped = snapped;
+        outline.largest_snap_m = largest_m;
+        result_.outlines.push_back(std::move(outline));
+        outline_order_.push_back(order_);
     }
 
     void add_vertex(const Entity& vertex) {
@@ -538,8 +622,12 @@ private:
 
     void close_polyline(const std::string& problem) {
         if (!polyline_) return;
-        result_.problems.push_back({polyline_->source, polyline_->problem.empty() ? problem : polyline_->problem});
+        Drawn d;
+        d.kind = Drawn::Kind::Problem;
+        d.source = polyline_->source;
+        d.problem = polyline_->problem.empty() ? problem : polyline_->problem;
         polyline_.reset();
+        deliver(std::move(d));
     }
 
     static std::string lwpolyline_problem(const Entity& entity) {
@@ -571,69 +659,6 @@ private:
         return text;
     }
 
-    // Hands one outline's groups to dxflib and checks what it makes of them.
-    void run_outline(const CadSource& source, const std::string& problem, const std::string& groups) {
-        if (result_.outlines.size() + result_.problems.size() >= kMaxDxfOutlines) {
-            if (skipped_outlines_++ == 0) first_skipped_ = source;
-            return;
-        }
-        if (!problem.empty()) {
-            result_.problems.push_back({source, problem});
-            return;
-        }
-        ShapeAdapter adapter;
-        DL_Dxf dxf;
-        // The EOF group makes dxflib finish the entity before it.
-        std::istringstream stream(groups + "0\nEOF\n");
-        try {
-            dxf.in(stream, &adapter);
-        } catch (const std::exception& error) {
-            result_.problems.push_back({source, std::string("cannot be read: ") + error.what()});
-            return;
-        }
-        const DxfShape& shape = adapter.shape;
-        const std::variant<Polygon, std::string> made = outline_of(shape);
-        if (const std::string* why = std::get_if<std::string>(&made)) {
-            result_.problems.push_back({source, *why});
-            return;
-        }
-        const Polygon& polygon = std::get<Polygon>(made);
-        if (const std::optional<std::string> why = outline_problem(polygon)) {
-            result_.problems.push_back({source, *why});
-            return;
-        }
-        result_.outlines.push_back({source, polygon});
-    }
-
-    static std::variant<Polygon, std::string> outline_of(const DxfShape& shape) {
-        if (!shape.polyline && !shape.circle) return std::string("cannot be read");
-        // Polyline flags: 1 closed, 8 a 3D polyline (world coordinates), 16 a
-        // polygon mesh, 64 a polyface mesh.
-        if (shape.polyline && (shape.flags & (16 | 64))) return std::string("a mesh, not an outline");
-        const bool world = shape.polyline && (shape.flags & 8);
-        // Entities are drawn in their own plane; one seen from below (extrusion
-        // 0, 0, -1, as a mirrored entity is stored) has x the other way.
-        const double* normal = shape.extrusion;
-        const bool flat = std::fabs(normal[0]) < 1e-9 && std::fabs(normal[1]) < 1e-9 && std::fabs(normal[2]) > 0.5;
-        if (!world && !flat)
-            return "not drawn in plan (extrusion " + number_text(normal[0]) + ", " + number_text(normal[1]) + ", " +
-                   number_text(normal[2]) + ")";
-        const double x_sign = !world && normal[2] < 0.0 ? -1.0 : 1.0;
-        std::variant<Polygon, std::string> made;
-        if (shape.circle) {
-            made = circle_outline({shape.centre_x_m, shape.centre_y_m}, shape.radius_m);
-        } else {
-            std::vector<Vertex> vertices;
-            // A 3D polyline has no arcs.
-            for (const DxfShape::Vertex& v : shape.vertices) vertices.push_back({{v.x_m, v.y_m}, world ? 0.0 : v.bulge});
-            made = polyline_outline(std::move(vertices), shape.flags & 1);
-        }
-        if (Polygon* polygon = std::get_if<Polygon>(&made)) {
-            for (Vec2& p : *polygon) p.x_m *= x_sign;
-        }
-        return made;
-    }
-
     const std::string& label_;
     const DxfReadOptions& options_;
     CadOutlines result_;
@@ -644,6 +669,18 @@ private:
     std::optional<Entity> entity_;
     std::size_t entity_count_ = 0;
     std::optional<Polyline> polyline_;
+    std::optional<Block> block_;
+    std::map<std::string, Block> blocks_;  // by lower-case name
+    std::size_t placed_ = 0;
+    bool placing_full_ = false;
+    std::map<std::string, std::size_t> piece_layers_;  // lower-case layer -> layer_order_
+    std::vector<LayerPieces> layer_order_;
+    std::size_t piece_points_ = 0;
+    // The model-space entity being placed (a block reference's, for what it
+    // places), and that of each outline and problem.
+    std::size_t order_ = 0;
+    std::vector<std::size_t> outline_order_, problem_order_;
+    bool pieces_full_ = false;
     std::size_t skipped_outlines_ = 0;
     CadSource first_skipped_;
     dxf::IgnoredTally ignored_;
@@ -651,29 +688,10 @@ private:
 
 }  // namespace
 
-std::size_t arc_chord_count(double radius_m, double sweep_rad, std::size_t most) {
-    most = std::max<std::size_t>(most, 1);
-    if (!(radius_m > 0.0) || !(sweep_rad > 0.0) || !std::isfinite(radius_m) || !std::isfinite(sweep_rad)) return 1;
-    // A chord spanning an angle a lies r (1 - cos(a/2)) = 2 r sin^2(a/4) from
-    // its arc at the most; written with the sine, which keeps its precision
-    // when the radius is huge and the angle tiny.
-    const double ratio = kArcSagittaM / (2.0 * radius_m);
-    if (ratio >= 1.0) return 1;
-    const double widest_rad = 4.0 * std::asin(std::sqrt(ratio));
-    const double needed = std::ceil(sweep_rad / widest_rad);
-    if (!(needed < static_cast<double>(most))) return most;
-    std::size_t chords = std::max<std::size_t>(1, static_cast<std::size_t>(needed));
-    // The ceiling can land a hair short of the bound in floating point.
-    const auto sagitta_m = [&](std::size_t n) {
-        const double s = std::sin(sweep_rad / (4.0 * static_cast<double>(n)));
-        return 2.0 * radius_m * s * s;
-    };
-    while (chords < most && sagitta_m(chords) > kArcSagittaM) ++chords;
-    return chords;
-}
-
 CadOutlines parse_dxf_outlines(const std::string& text, const std::string& file_label, const DxfReadOptions& options) {
     if (text.size() > kMaxDxfFileBytes) throw DxfError(too_large_message(file_label, kMaxDxfFileBytes, "a drawing"));
+    if (!limits::kSnapM.contains(options.snap_m))
+        throw DxfError(file_label + ": the snapping tolerance " + limits::kSnapM.problem(number_text(options.snap_m)));
     return OutlineReader(file_label, options).read(text);
 }
 

@@ -23,7 +23,7 @@ using html::fmt;
 using html::grouped;
 
 // The least clearance of a variant, marked when below the margin.
-std::string clearance_cell(const VariantClearance& c) {
+std::string clearance_td(const VariantClearance& c) {
     if (c.min_m == INFINITY) return "<td>&ndash;</td>";
     return std::string("<td") + (c.ok() ? "" : " class=\"conflict\"") + " title=\"to " + escape(c.obstacle_name) +
            "\">" + fmt("%.2f", c.min_m) + "</td>";
@@ -33,7 +33,7 @@ std::string clearance_cell(const VariantClearance& c) {
 bool with_crossings(const Solution& s) { return s.shows_crossings(); }
 
 // The crossings a route's variant takes part in, red when any is below the rule.
-std::string crossings_cell(const RouteCrossings& c, std::size_t route) {
+std::string crossings_td(const RouteCrossings& c, std::size_t route) {
     if (route >= c.per_route.size()) return "<td></td>";
     return std::string(c.per_route_flagged[route] > 0 ? "<td class=\"conflict\">" : "<td>") +
            std::to_string(c.per_route[route]) + "</td>";
@@ -99,8 +99,8 @@ std::string results_table(const Solution& s) {
                    label + "</td><td class=\"form\">" + escape(v.form) + "</td><td>" + fmt("%.1f", v.length_m) +
                    "</td><td>" + fmt("%.1f", v.time_s) + "</td><td>" + fmt("%.2f", v.fuel_l) + "</td><td>" +
                    fmt("%.6f", v.tyre_mm) + "</td><td>" + fmt("%.2f", v.cost) + "</td>" +
-                   (clearance ? clearance_cell(v.clearance) : "") +
-                   (with_crossings(s) ? crossings_cell(s.crossings(&v == &r.turntable ? CrossingVariant::Turntable
+                   (clearance ? clearance_td(v.clearance) : "") +
+                   (with_crossings(s) ? crossings_td(s.crossings(&v == &r.turntable ? CrossingVariant::Turntable
                                                                                         : CrossingVariant::Reverse), i)
                                       : "") +
                    "</tr>\n";

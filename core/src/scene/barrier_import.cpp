@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <set>
 
@@ -71,10 +72,40 @@ bool same_outline(const Polygon& a, const Polygon& b) {
 
 }  // namespace
 
+std::string CadSource::entity_text() const {
+    const std::string type = entity_type.empty() ? std::string("entity") : entity_type;
+    if (!handle.empty()) return type + " " + handle;
+    return type + " entity " + std::to_string(entity);
+}
+
 std::string CadSource::text() const {
-    std::string text = "layer " + layer + ", " + (entity_type.empty() ? std::string("entity") : entity_type);
-    if (!handle.empty()) return text + " " + handle;
-    return text + " entity " + std::to_string(entity);
+    std::string text = "layer " + layer + ", " + entity_text();
+    if (!within.empty()) text += " in " + within;
+    if (joined_count > 0) {
+        text += " joined to ";
+        for (std::size_t i = 0; i < joined.size(); ++i) {
+            if (i > 0) text += i + 1 == joined.size() && joined_count == joined.size() ? " and " : ", ";
+            text += joined[i];
+        }
+        if (joined_count > joined.size()) text += " and " + std::to_string(joined_count - joined.size()) + " more";
+    }
+    return text;
+}
+
+std::string joining_text(const BarrierImportSummary& summary) {
+    if (summary.outlines_joined == 0) return "";
+    const auto plural = [](std::size_t n, const char* one, const char* many) {
+        return std::to_string(n) + " " + (n == 1 ? one : many);
+    };
+    char snap[64];
+    std::snprintf(snap, sizeof snap, "ends are joined within %.3f m", summary.snap_m);
+    std::string text = plural(summary.outlines_joined, "outline", "outlines") + " joined end to end from " +
+                       plural(summary.pieces_joined, "entity", "entities");
+    if (summary.ends_snapped == 0) return text + ", every end on the next (" + snap + ")";
+    char widest[48];
+    std::snprintf(widest, sizeof widest, "%.3f m", summary.largest_snap_m);
+    return text + ", " + plural(summary.ends_snapped, "end", "ends") + " snapped to the next (" + widest +
+           " apart at most; " + snap + ")";
 }
 
 bool same_layer(const std::string& a, const std::string& b) { return a.size() == b.size() && lower(a) == lower(b); }
@@ -135,6 +166,16 @@ BarrierImportSummary import_held(Scene& scene, const CadOutlines& drawing, const
                                      "; the boundary must be exactly one closed outline");
         if (found.empty()) throw BarrierImportError("layer " + *boundary_layer + ": no closed outline for the boundary");
         boundary = found.front()->vertices;
+    }
+
+    summary.snap_m = drawing.snap_m;
+    for (const CadOutline& outline : drawing.outlines) {
+        if (!is_barrier(outline.source.layer) && !is_boundary(outline.source.layer)) continue;
+        if (outline.pieces <= 1 && outline.ends_snapped == 0) continue;
+        ++summary.outlines_joined;
+        summary.pieces_joined += outline.pieces;
+        summary.ends_snapped += outline.ends_snapped;
+        summary.largest_snap_m = std::max(summary.largest_snap_m, outline.largest_snap_m);
     }
 
     // The barrier outlines, layer by layer in the order the drawing first uses

@@ -270,62 +270,65 @@ std::vector<std::string> notes_of(const CadOutlines& read, const BarrierImportOp
 
 TEST_CASE("entities that are not outlines are told of with their layer and handle, not dropped unsaid") {
     DxfDrawing drawing;
-    drawing.line("Barriers", "2A", 0, 0, 10, 0);
-    drawing.raw("0\nARC\n5\n2B\n8\nBarriers\n10\n0\n20\n0\n30\n0\n40\n5\n50\n0\n51\n90\n");
-    drawing.raw("0\nSPLINE\n5\n2C\n8\nBarriers\n70\n8\n71\n3\n72\n0\n73\n0\n");
-    drawing.raw("0\nELLIPSE\n5\n2D\n8\nBarriers\n10\n0\n20\n0\n30\n0\n11\n5\n21\n0\n31\n0\n40\n0.5\n");
-    // A block reference with an attribute: the ATTRIB and its SEQEND belong to it.
+    drawing.raw("0\nXLINE\n5\n2A\n8\nBarriers\n10\n0\n20\n0\n30\n0\n11\n1\n21\n0\n31\n0\n");
+    drawing.raw("0\nMLINE\n5\n2B\n8\nBarriers\n");
+    drawing.raw("0\nDIMENSION\n5\n2C\n8\nBarriers\n2\n*D1\n");
+    drawing.raw("0\nRAY\n5\n2D\n8\nBarriers\n10\n0\n20\n0\n11\n1\n21\n0\n");
+    // A block reference with an attribute: the ATTRIB and its SEQEND belong
+    // to it. Its block is not in the drawing: that is a problem, not a tally.
     drawing.raw("0\nINSERT\n5\n2E\n8\nBarriers\n66\n1\n2\nCRUSHER\n10\n50\n20\n50\n30\n0\n"
                 "0\nATTRIB\n5\n2F\n8\nBarriers\n1\nC1\n2\nTAG\n0\nSEQEND\n5\n30\n8\nBarriers\n");
     drawing.raw("0\nHATCH\n5\n31\n8\nStockpile\n2\nSOLID\n70\n1\n");
     drawing.raw("0\n3DFACE\n5\n32\n8\nStockpile\n10\n0\n20\n0\n30\n0\n11\n1\n21\n0\n31\n0\n12\n1\n22\n1\n32\n0\n");
     drawing.raw("0\nSOLID\n5\n33\n8\nStockpile\n10\n0\n20\n0\n11\n1\n21\n0\n12\n1\n22\n1\n");
     drawing.raw("0\nTEXT\n8\nStockpile\n10\n0\n20\n0\n40\n2.5\n1\nROM PAD\n");  // no handle: its place
+    drawing.raw("0\nMTEXT\n5\n36\n8\nStockpile\n10\n0\n20\n0\n1\nNOTE\n");
     drawing.lwpolyline("Stockpile", "34", {{0, 0}, {10, 0}, {10, 10}}, true);
-    drawing.raw("0\nLINE\n5\n35\n8\nBarriers\n67\n1\n10\n0\n20\n0\n11\n1\n21\n1\n");  // paper space: not the site
+    drawing.raw("0\nHATCH\n5\n35\n8\nBarriers\n67\n1\n");  // paper space: not the site
     const CadOutlines read = parse(drawing);
-    CHECK(read.problems.empty());
     REQUIRE(read.outlines.size() == 1);
+    REQUIRE(read.problems.size() == 1);
+    CHECK(problem_text(read) == "layer Barriers, INSERT 2E: places block \"CRUSHER\", which the drawing does not define");
     REQUIRE(read.ignored.size() == 9);
     CHECK(read.ignored[0].layer == "Barriers");
-    CHECK(read.ignored[0].entity_type == "LINE");
+    CHECK(read.ignored[0].entity_type == "XLINE");
     CHECK(read.ignored[0].count == 1);
-    CHECK(read.ignored[4].entity_type == "INSERT");
     CHECK(read.ignored_unsorted == 0);
 
     const IgnoredEntityNotes notes = ignored_entity_notes(read, {});
     CHECK(notes.entities == 9);
+    const std::string instead = "draw barriers as closed polylines, or as lines and arcs that meet end to end";
     CHECK(notes.lines == std::vector<std::string>{
-                             "layer Barriers, LINE 2A: not an outline; draw barriers as closed polylines",
-                             "layer Barriers, ARC 2B: not an outline; draw barriers as closed polylines",
-                             "layer Barriers, SPLINE 2C: a curve that is not read; draw barriers as closed polylines",
-                             "layer Barriers, ELLIPSE 2D: a curve that is not read; draw barriers as closed polylines",
-                             "layer Barriers, INSERT 2E: a block reference; blocks are not expanded: explode it in CAD, "
-                             "or draw barriers as closed polylines in model space",
-                             "layer Stockpile, HATCH 31: a fill, not read; draw barriers as closed polylines",
-                             "layer Stockpile, 3DFACE 32: a fill, not read; draw barriers as closed polylines",
-                             "layer Stockpile, SOLID 33: a fill, not read; draw barriers as closed polylines",
+                             "layer Barriers, XLINE 2A: an endless construction line, not an outline",
+                             "layer Barriers, MLINE 2B: a multiline, not read; explode it in CAD, or " + instead,
+                             "layer Barriers, DIMENSION 2C: not an outline, not read",
+                             "layer Barriers, RAY 2D: an endless construction line, not an outline",
+                             "layer Stockpile, HATCH 31: a fill, not read; " + instead,
+                             "layer Stockpile, 3DFACE 32: a fill, not read; " + instead,
+                             "layer Stockpile, SOLID 33: a fill, not read; " + instead,
+                             "layer Stockpile, TEXT entity 11: not an outline, not read",
                              "and 1 more entity of 1 other type, not outlines, not read",
                          });
     // Only the layers the import reads.
     BarrierImportOptions stockpile;
     stockpile.barrier_layer = "STOCKPILE";
     CHECK(notes_of(read, stockpile) ==
-          std::vector<std::string>{"layer Stockpile, HATCH 31: a fill, not read; draw barriers as closed polylines",
-                                   "layer Stockpile, 3DFACE 32: a fill, not read; draw barriers as closed polylines",
-                                   "layer Stockpile, SOLID 33: a fill, not read; draw barriers as closed polylines",
-                                   "layer Stockpile, TEXT entity 11: not an outline, not read"});
+          std::vector<std::string>{"layer Stockpile, HATCH 31: a fill, not read; " + instead,
+                                   "layer Stockpile, 3DFACE 32: a fill, not read; " + instead,
+                                   "layer Stockpile, SOLID 33: a fill, not read; " + instead,
+                                   "layer Stockpile, TEXT entity 11: not an outline, not read",
+                                   "layer Stockpile, MTEXT 36: not an outline, not read"});
     // A reader told of one layer tallies nothing else.
-    CHECK(parse(drawing, {{"Stockpile"}}).ignored.size() == 4);
+    CHECK(parse(drawing, {{"Stockpile"}}).ignored.size() == 5);
 }
 
 TEST_CASE("many entities not read are told in a few lines: the first of each type, then how many more and where") {
     DxfDrawing drawing;
-    drawing.line("Trees", "1", 0, 0, 1, 0);
-    for (int i = 0; i < 300; ++i) drawing.line("Barriers", std::to_string(100 + i), 0, i, 1, i);
-    for (int i = 0; i < 14; ++i) drawing.line("Contours", "", 0, i, 1, i);
-    drawing.raw("0\nINSERT\n5\nB1\n8\nBarriers\n2\nTRUCK\n10\n0\n20\n0\n");
-    drawing.raw("0\nINSERT\n5\nB2\n8\nBarriers\n2\nTRUCK\n10\n5\n20\n0\n");
+    drawing.label("Trees", "1");
+    for (int i = 0; i < 300; ++i) drawing.label("Barriers", std::to_string(100 + i));
+    for (int i = 0; i < 14; ++i) drawing.label("Contours", "");
+    drawing.raw("0\nHATCH\n5\nB1\n8\nBarriers\n");
+    drawing.raw("0\nHATCH\n5\nB2\n8\nBarriers\n");
     const CadOutlines read = parse(drawing);
     // The tally keeps the first few of each layer and type, not every entity.
     REQUIRE(read.ignored.size() == 4);
@@ -333,40 +336,38 @@ TEST_CASE("many entities not read are told in a few lines: the first of each typ
     CHECK(read.ignored[1].first.size() == kCadIgnoredListed);
     const IgnoredEntityNotes notes = ignored_entity_notes(read, {});
     CHECK(notes.entities == 317);
-    CHECK(notes.lines ==
-          std::vector<std::string>{
-              "layer Trees, LINE 1: not an outline; draw barriers as closed polylines",
-              "layer Barriers, LINE 100: not an outline; draw barriers as closed polylines",
-              "layer Barriers, LINE 101: not an outline; draw barriers as closed polylines",
-              "and 312 more LINEs on layers Barriers and Contours, not read",
-              "layer Barriers, INSERT B1: a block reference; blocks are not expanded: explode it in CAD, or draw "
-              "barriers as closed polylines in model space",
-              "layer Barriers, INSERT B2: a block reference; blocks are not expanded: explode it in CAD, or draw "
-              "barriers as closed polylines in model space",
-          });
+    const std::string fill = "a fill, not read; draw barriers as closed polylines, or as lines and arcs that meet end to end";
+    CHECK(notes.lines == std::vector<std::string>{
+                             "layer Trees, TEXT 1: not an outline, not read",
+                             "layer Barriers, TEXT 100: not an outline, not read",
+                             "layer Barriers, TEXT 101: not an outline, not read",
+                             "and 312 more TEXTs on layers Barriers and Contours, not read",
+                             "layer Barriers, HATCH B1: " + fill,
+                             "layer Barriers, HATCH B2: " + fill,
+                         });
     BarrierImportOptions contours;
     contours.barrier_layer = "Contours";
     CHECK(notes_of(read, contours) ==
-          std::vector<std::string>{"layer Contours, LINE entity 302: not an outline; draw barriers as closed polylines",
-                                   "layer Contours, LINE entity 303: not an outline; draw barriers as closed polylines",
-                                   "layer Contours, LINE entity 304: not an outline; draw barriers as closed polylines",
-                                   "and 11 more LINEs on layer Contours, not read"});
+          std::vector<std::string>{"layer Contours, TEXT entity 302: not an outline, not read",
+                                   "layer Contours, TEXT entity 303: not an outline, not read",
+                                   "layer Contours, TEXT entity 304: not an outline, not read",
+                                   "and 11 more TEXTs on layer Contours, not read"});
 }
 
 TEST_CASE("the tally of entities not read is bounded however many layers a drawing has") {
     DxfDrawing drawing;
     const std::size_t layers = 1003;
-    for (std::size_t i = 0; i < layers; ++i) drawing.line("L" + std::to_string(i), "", 0, 0, 1, 0);
+    for (std::size_t i = 0; i < layers; ++i) drawing.label("L" + std::to_string(i), "");
     const CadOutlines read = parse(drawing);
     CHECK(read.ignored.size() == 1000);
     CHECK(read.ignored_unsorted == 3);
     const IgnoredEntityNotes notes = ignored_entity_notes(read, {});
     CHECK(notes.entities == layers);
     CHECK(notes.lines == std::vector<std::string>{
-                             "layer L0, LINE entity 1: not an outline; draw barriers as closed polylines",
-                             "layer L1, LINE entity 2: not an outline; draw barriers as closed polylines",
-                             "layer L2, LINE entity 3: not an outline; draw barriers as closed polylines",
-                             "and 997 more LINEs on layers L3, L4, L5 and 994 more, not read",
+                             "layer L0, TEXT entity 1: not an outline, not read",
+                             "layer L1, TEXT entity 2: not an outline, not read",
+                             "layer L2, TEXT entity 3: not an outline, not read",
+                             "and 997 more TEXTs on layers L3, L4, L5 and 994 more, not read",
                              "and 3 more entities, not outlines, not read: the drawing has too many layers to tell "
                              "them by",
                          });
@@ -459,8 +460,19 @@ TEST_CASE("a drawing in millimetres, feet or US survey feet comes in as metres, 
 
 namespace {
 
+CadSource polyline_source(const std::string& layer, const std::string& handle) {
+    CadSource source;
+    source.layer = layer;
+    source.handle = handle;
+    source.entity_type = "LWPOLYLINE";
+    return source;
+}
+
 CadOutline square(const std::string& layer, const std::string& handle, double x_m) {
-    return {{layer, handle, 0, "LWPOLYLINE"}, {{x_m, 0}, {x_m + 5, 0}, {x_m + 5, 5}, {x_m, 5}}};
+    CadOutline outline;
+    outline.source = polyline_source(layer, handle);
+    outline.vertices = {{x_m, 0}, {x_m + 5, 0}, {x_m + 5, 5}, {x_m, 5}};
+    return outline;
 }
 
 std::vector<std::string> names(const Scene& scene) {
@@ -519,7 +531,7 @@ TEST_CASE("a name in use takes the next number; a long layer name is cut to the 
 TEST_CASE("the boundary layer must hold exactly one closed outline") {
     CadOutlines drawing;
     drawing.outlines = {square("PAD", "1", 0), square("ROCKS", "2", 10), square("ROCKS", "3", 20)};
-    drawing.problems = {{{"EDGE", "4", 0, "LWPOLYLINE"}, "not closed"}};
+    drawing.problems = {{polyline_source("EDGE", "4"), "not closed"}};
     Scene scene;
     BarrierImportOptions options;
     options.boundary_layer = "pad";
@@ -555,7 +567,7 @@ TEST_CASE("the boundary layer must hold exactly one closed outline") {
 TEST_CASE("an import tells of the entities not read on its layers, which do not stop a boundary") {
     DxfDrawing drawing;
     drawing.lwpolyline("PAD", "1", {{-100, -100}, {100, -100}, {100, 100}, {-100, 100}}, true);
-    drawing.line("PAD", "2", -100, 0, 100, 0);  // a centre line drawn on the boundary's layer
+    drawing.label("PAD", "2");  // the pad's name, written on the boundary's layer
     drawing.lwpolyline("ROCKS", "3", {{0, 0}, {5, 0}, {5, 5}}, true);
     drawing.line("Barriers", "4", 0, 0, 10, 0);
     drawing.line("Barriers", "5", 10, 0, 10, 10);
@@ -566,17 +578,23 @@ TEST_CASE("an import tells of the entities not read on its layers, which do not 
     const BarrierImportSummary summary = import_barriers(scene, read, options);
     CHECK(summary.boundary_set);
     CHECK(summary.barriers_added == 1);
-    CHECK(summary.problems.empty());
-    CHECK(summary.entities_not_read == 3);
-    CHECK(summary.notes ==
-          std::vector<std::string>{"layer PAD, LINE 2: not an outline; draw barriers as closed polylines",
-                                   "layer Barriers, LINE 4: not an outline; draw barriers as closed polylines",
-                                   "layer Barriers, LINE 5: not an outline; draw barriers as closed polylines"});
-    // A layer of lines alone gives nothing, and says where to look.
+    CHECK(summary.entities_not_read == 1);
+    CHECK(summary.notes == std::vector<std::string>{"layer PAD, TEXT 2: not an outline, not read"});
+    // Two lines meeting at a corner do not close: told with their gap.
+    REQUIRE(summary.problems.size() == 1);
+    CHECK(summary.problems[0].text() ==
+          "layer Barriers, LINE 4 joined to LINE 5: not closed: its ends are 14.142 m apart");
+    // A layer of lines that do not close gives nothing, and says where to look.
     BarrierImportOptions lines;
     lines.barrier_layer = "BARRIERS";
     CHECK_THROWS_WITH_AS(import_barriers(scene, read, lines),
                          "layer BARRIERS: no closed outline to import (see the problems above)", BarrierImportError);
+    // A line left open on the boundary's layer may be the boundary drawn
+    // with a gap: the boundary is not guessed.
+    drawing.line("PAD", "6", -100, 0, 100, 0);
+    CHECK_THROWS_WITH_AS(import_barriers(scene, parse(drawing), options),
+                         "layer PAD: 1 outline has a problem; the boundary must be exactly one closed outline",
+                         BarrierImportError);
 }
 
 TEST_CASE("an import that would pass the barrier limit is refused whole") {

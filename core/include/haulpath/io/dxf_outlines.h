@@ -1,11 +1,14 @@
 #pragma once
 // Closed outlines from a CAD drawing (an ASCII DXF, its $INSUNITS read as
-// metres), read with
-// Debian's dxflib: LWPOLYLINE and POLYLINE entities, their arcs (bulges) drawn
-// as chords within kArcSagittaM, and CIRCLEs. Every outline that cannot be a
-// barrier is reported with its layer and handle rather than left out unsaid,
-// and every other entity of the layers read (a LINE, an INSERT...) is tallied
-// as not read (CadOutlines::ignored).
+// metres), as CAD users draw them: closed LWPOLYLINEs and POLYLINEs (their
+// arcs, or bulges, drawn as chords within kArcSagittaM), CIRCLEs and
+// ELLIPSEs; LINEs, ARCs, SPLINEs and open polylines joined end to end within
+// a snapping tolerance; block references (INSERTs) expanded with their
+// scale, rotation and nesting. Polylines and circles are read with Debian's
+// dxflib. Every outline that cannot be a barrier, and every chain of lines
+// that does not close, is reported with its layer and handles rather than
+// left out unsaid, and every other entity of the layers read (a HATCH, a
+// TEXT...) is tallied as not read (CadOutlines::ignored).
 #include <cstddef>
 #include <stdexcept>
 #include <string>
@@ -34,9 +37,15 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+// Ends of lines and arcs this near are joined by default: a hand's slip
+// in CAD, well inside what a truck's clearance can tell apart.
+constexpr double kDefaultSnapM = 0.05;
+
 struct DxfReadOptions {
     // Only entities on these layers (any case) are read; empty: every layer.
     std::vector<std::string> layers;
+    // Ends within this are joined (limits::kSnapM); two ends apart meet half-way.
+    double snap_m = kDefaultSnapM;
 };
 
 // `file_label` names the file in messages.

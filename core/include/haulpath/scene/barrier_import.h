@@ -19,16 +19,35 @@ struct CadSource {
     std::string layer;
     std::string handle;       // the entity's handle as the drawing writes it; empty when it has none
     std::size_t entity = 0;   // its position among the drawing's entities, from 1, for one without a handle
-    std::string entity_type;  // "LWPOLYLINE", "POLYLINE", "CIRCLE"; "LINE", "INSERT"... for one not read
+    std::string entity_type;  // "LWPOLYLINE", "LINE", "ARC"...; "TEXT", "HATCH"... for one not read
+    // The block references that placed it, innermost first: "block SHED
+    // (INSERT 2E)"; empty for an entity drawn in model space.
+    std::string within;
+    // The entities joined to it end to end into one outline, the first few
+    // as "ARC 2B", and how many in all.
+    std::vector<std::string> joined;
+    std::size_t joined_count = 0;
 
-    // "layer STOCKPILE, LWPOLYLINE 2F" (or "..., LWPOLYLINE entity 7" without a handle).
+    // "layer STOCKPILE, LWPOLYLINE 2F" (or "..., LWPOLYLINE entity 7" without
+    // a handle), then " in block SHED (INSERT 2E)", then " joined to ARC 2B
+    // and LINE 2C".
     std::string text() const;
+    // "LWPOLYLINE 2F", or "LWPOLYLINE entity 7".
+    std::string entity_text() const;
 };
+
+// Of the entities joined into one outline, this many are named.
+inline constexpr std::size_t kCadJoinedListed = 3;
 
 // A closed, simple outline, its arcs already drawn as chords.
 struct CadOutline {
     CadSource source;
     Polygon vertices;
+    // The entities it was joined from end to end (1: drawn closed), and the
+    // joints whose ends were apart and met half-way, with the widest gap.
+    std::size_t pieces = 1;
+    std::size_t ends_snapped = 0;
+    double largest_snap_m = 0.0;
 };
 
 // An outline left out, and why ("not closed", "crosses itself: ...").
@@ -67,6 +86,12 @@ struct CadOutlines {
     // "drawn in millimetres ($INSUNITS 4), read as metres: each length times
     // 0.001"; empty for metres or no unit said.
     std::string units;
+    // The tolerance within which ends were joined (DxfReadOptions::snap_m).
+    double snap_m = 0.0;
+    // Block references expanded, and the entities they placed (nested ones
+    // counted where they land).
+    std::size_t inserts_expanded = 0;
+    std::size_t entities_placed = 0;
 };
 
 struct BarrierImportOptions {
@@ -88,6 +113,14 @@ struct BarrierImportSummary {
     std::optional<Vec2> origin_set;
     // The problems on the layers this import read (the others are not its business).
     std::vector<CadProblem> problems;
+    // Of the outlines taken, those joined from several entities or with
+    // ends snapped together: how many, from how many entities, and the
+    // snaps (joining_text).
+    std::size_t outlines_joined = 0;
+    std::size_t pieces_joined = 0;
+    std::size_t ends_snapped = 0;
+    double largest_snap_m = 0.0;
+    double snap_m = 0.0;
     // The entities on those layers that are not outlines: how many, and what
     // to say of them (ignored_entity_notes).
     std::size_t entities_not_read = 0;
@@ -99,6 +132,11 @@ class BarrierImportError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
 };
+
+// What an import says of the outlines it joined: "3 outlines joined end to
+// end from 9 entities, 2 ends snapped together (0.030 m apart at most; ends
+// are joined within 0.050 m)"; empty when none was.
+std::string joining_text(const BarrierImportSummary& summary);
 
 // Layer names compare as CAD compares them: ASCII letters in any case.
 bool same_layer(const std::string& a, const std::string& b);

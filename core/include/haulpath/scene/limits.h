@@ -81,6 +81,10 @@ inline constexpr ValueRange kPixel{-1e7, 1e7, false, "pixels"};
 // gives the pixel at the grid's zero, millions of metres off the image.
 inline constexpr ValueRange kOriginPixel{-1e12, 1e12, false, "pixels"};
 inline constexpr ValueRange kCalibrationDistanceM{0.0, 1e7, true, "m"};
+// Ends of a drawing's lines and arcs joined into an outline when this near:
+// CAD's own "same point" is far finer, and a metre is past any slip of a
+// drawing's hand.
+inline constexpr ValueRange kSnapM{0.0, 1.0, false, "m"};
 inline constexpr ValueRange kNorthDeg{-180.0, 180.0, false, "degrees"};
 
 // Counts: a site with a thousand entry/exit pairs or dumps is far beyond any
