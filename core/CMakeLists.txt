@@ -74,11 +74,13 @@ set(HAULPATH_CORE_SOURCES
   src/io/image_decode.cpp
   src/io/image_encode.cpp
   src/io/image_path.cpp
+  src/io/image_placement.cpp
   src/io/image_size.cpp
   src/io/exact_bearing.cpp
   src/io/json_reading.cpp
   src/io/project_reader.cpp
   src/io/project_writer.cpp
+  src/io/raster_gdal.cpp
   src/io/world_file.cpp
   src/report/chart_axis.cpp
   src/report/dxf_export.cpp
@@ -103,6 +105,10 @@ set(HAULPATH_CORE_SOURCES
 # of the core as linking haulpath::dxflib's usage requirements would; the
 # library itself is linked.
 set_source_files_properties(src/io/dxf_shapes.cpp PROPERTIES COMPILE_OPTIONS "-isystem;${HAULPATH_DXFLIB_INCLUDE}")
+# GDAL's headers likewise, to the raster reader alone; it is compiled by
+# itself, out of the unity batches, so that its C macros reach no other file.
+set_source_files_properties(src/io/raster_gdal.cpp PROPERTIES
+  COMPILE_OPTIONS "-isystem;${HAULPATH_GDAL_INCLUDE}" SKIP_UNITY_BUILD_INCLUSION ON)
 
 # The core is built twice: optimised for the programs and benchmarks, and with
 # the sanitizers for the tests.
@@ -112,7 +118,7 @@ function(haulpath_core_library name)
   add_library(${name} STATIC ${HAULPATH_CORE_SOURCES})
   target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
   target_link_libraries(${name} PUBLIC nlohmann_json::nlohmann_json Threads::Threads PRIVATE PNG::PNG JPEG::JPEG haulpath::clipper haulpath_warnings ${ARGN})
-  target_link_libraries(${name} PRIVATE $<TARGET_FILE:haulpath::dxflib>)
+  target_link_libraries(${name} PRIVATE $<TARGET_FILE:haulpath::dxflib> ${HAULPATH_GDAL_LIBRARY})
   # errno is never read, so sqrt can stay a single instruction.
   target_compile_options(${name} PRIVATE -fno-math-errno)
   haulpath_unity_build(${name})

@@ -15,7 +15,9 @@
 #include <fstream>
 #include <string>
 
+#include "canvas/tools/calibration_tools.h"
 #include "cli_runner.h"
+#include "geotiff_writer.h"
 #include "widgets/colours.h"
 #include "haulpath/io/image_pixels.h"
 #include "haulpath/io/project_file.h"
@@ -226,4 +228,59 @@ TEST_CASE("haulpath-cli report embeds a 4096 px photograph at 2400 px, a few MB"
     CHECK(fs::file_size(report) < 4u * 1024 * 1024);
     const std::string html = read_file(report);
     CHECK(html.find("href=\"data:image/jpeg;base64,/9j/") != std::string::npos);  // base64 of FF D8 FF
+}
+
+namespace {
+
+// A 400 px GeoTIFF in the four quadrant colours, 600 m square centred on the
+// origin (1.5 m pixels from the corner (-300, 300)), named in MGA zone 50.
+std::string writeGeoTiff(const TempDir& dir) {
+    haulpath::test::GeoTiffSpec spec;
+    spec.width_px = spec.height_px = 400;
+    spec.corner_x_m = -300.0;
+    spec.corner_y_m = 300.0;
+    spec.pixel_x_m = spec.pixel_y_m = 1.5;
+    spec.pixel = [](int x, int y, std::uint8_t rgb[3]) {
+        const ImU32 c = y < 200 ? (x < 200 ? kTopLeft : kTopRight) : (x < 200 ? kBottomLeft : kBottomRight);
+        rgb[0] = static_cast<std::uint8_t>(c & 0xFF);
+        rgb[1] = static_cast<std::uint8_t>((c >> 8) & 0xFF);
+        rgb[2] = static_cast<std::uint8_t>((c >> 16) & 0xFF);
+    };
+    return dir.write("ortho.tif", haulpath::test::geotiff_bytes(spec));
+}
+
+}  // namespace
+
+TEST_CASE("a GeoTIFF orthophoto: chosen in the app it is placed by its geotransform, drawn exactly, and rendered") {
+    TempDir dir;
+    const std::string tif = writeGeoTiff(dir);
+    // A project of the demo's routes with no image yet; the image chosen as
+    // the user would, its placement taken from the file.
+    const std::string project = writeProject(dir, "", 400, 400);
+    UiHarness h(project);
+    HarnessRenderer renderer(h);
+    ui::setSiteImage(h.state.doc, h.state.ui, "ortho.tif", tif);
+    renderer.frame();
+    CHECK(h.state.ui.status == "Scale and placement from the image's geotransform (GDA94 / MGA zone 50 (EPSG:28350))");
+    const haulpath::Calibration& c = h.state.doc.scene().site.calibration;
+    CHECK(c.metres_per_pixel() == doctest::Approx(1.5));
+    CHECK(c.origin_x_px == doctest::Approx(200.0));
+    CHECK(c.origin_y_px == doctest::Approx(200.0));
+    const ui::SiteImage& image = h.state.site_image;
+    REQUIRE(image.texture != nullptr);
+    CHECK(image.format == "GeoTIFF");
+    CHECK(image.crs == "GDA94 / MGA zone 50 (EPSG:28350)");
+    checkPlacedExactly(h.state, renderer.frame());
+
+    // Saved, the project renders the orthophoto from the command line.
+    haulpath::save_project(h.state.doc.scene(), project);
+    const std::string out = dir / "site.png";
+    const auto result = run_cli({"render", project, "-o", out, "--size", "800x600", "--view", "canvas"});
+    CHECK(result.exit_code == 0);
+    CHECK(result.err.find("warning") == std::string::npos);
+    Rgba8Image shot;
+    REQUIRE(shell::readImage(out, shot));
+    CHECK(colourNear(shot, ImVec2(600, 150), kTopRight, 8, 40));
+    CHECK(colourNear(shot, ImVec2(250, 470), kBottomLeft, 8, 40));
+    CHECK(colourNear(shot, ImVec2(600, 450), kBottomRight, 8, 40));
 }

@@ -149,7 +149,8 @@ inline std::vector<CraftedImage> crafted_site_images() {
         {"two_to_31.png", png_claiming(1u << 31, 1u << 31), "is 2147483648 x 2147483648 pixels; at most 32768 a side"},
         {"truncated.png", png.substr(0, 45), "is truncated"},
         {"twenty_bytes.png", png.substr(0, 20), "is truncated"},
-        {"text.png", "This is not a picture, only named like one.\n", "is not a PNG or JPEG image"},
+        {"text.png", "This is not a picture, only named like one.\n",
+         "is not a PNG or JPEG image, nor a raster GDAL reads (a GeoTIFF...)"},
         {"no_eoi.jpg", jpeg_without_end(), "is truncated"},
     };
 }

@@ -88,6 +88,8 @@ void syncSiteImage(SiteImage& image, const std::string& resolved_path, const Tex
         if (!check.ok()) return fail(image, check.problem, true);
         image.width_px = check.size.width_px;
         image.height_px = check.size.height_px;
+        image.format = check.raster_format;
+        image.crs = check.crs;
         return;
     }
     const int limit_px = std::clamp(textures.max_size_px, 64, kMaxSiteTexturePx);
@@ -101,6 +103,8 @@ void syncSiteImage(SiteImage& image, const std::string& resolved_path, const Tex
                     false);
     if (!decoded.ok()) return fail(image, decoded.decode_error, false);
     image.texture = rows.take();
+    image.format = decoded.check.raster_format;
+    image.crs = decoded.check.crs;
     image.width_px = decoded.check.size.width_px;
     image.height_px = decoded.check.size.height_px;
     image.texture_width_px = shown.width_px;

@@ -23,6 +23,8 @@ struct SiteImage {
     bool missing = false;      // the project names an image that cannot be shown
     bool rejected = false;     // it failed core's check, which the project's loader reports too
     std::string notice;        // e.g. "downsampled to fit the texture limit"
+    std::string format;        // a raster's format, "GeoTIFF"; empty for PNG and JPEG
+    std::string crs;           // the coordinate system a raster names
     std::string error;         // why it cannot be shown, to follow its quoted name: "is truncated"
 };
 

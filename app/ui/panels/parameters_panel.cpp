@@ -70,6 +70,12 @@ void drawSiteFrame(AppState& state) {
     recordWidget(state.ui, "project.set_origin");
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("Click the point that is (0, 0): every coordinate moves with it, the layout stays on the site");
+    // A raster names its format and the coordinate system it was placed in.
+    const SiteImage& image = state.site_image;
+    if (!image.format.empty()) {
+        const std::string said = "Site image: " + image.format + (image.crs.empty() ? "" : ", " + image.crs);
+        ImGui::TextDisabled("%s", said.c_str());
+    }
 }
 
 }  // namespace

@@ -38,7 +38,11 @@ bool writes(BrowsePurpose purpose) {
 bool matches(BrowsePurpose purpose, const fs::path& path) {
     std::string ext = path.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (purpose == BrowsePurpose::LocateImage) return ext == ".png" || ext == ".jpg" || ext == ".jpeg";
+    // Site images: PNG, JPEG, and the rasters orthophotos come as (GDAL reads
+    // more; a file of another name can still be typed).
+    if (purpose == BrowsePurpose::LocateImage)
+        return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".tif" || ext == ".tiff" || ext == ".jp2" ||
+               ext == ".ecw" || ext == ".img" || ext == ".vrt";
     return ext == extension(purpose);
 }
 

@@ -20,6 +20,7 @@
 #include "box_filter.h"
 #include "haulpath/io/image_pixels.h"
 #include "image_source.h"
+#include "raster_gdal.h"
 
 namespace haulpath {
 
@@ -355,13 +356,25 @@ DecodedImage decode_image(const std::string& bytes, int max_side_px) {
 namespace {
 
 DecodedImage decode_file(const std::string& path, int max_side_px, ImageRows* rows) {
-    image_io::FileSource source(path);
-    if (!source.error().empty()) {
-        DecodedImage decoded;
-        decoded.check.problem = "cannot be read: " + source.error();
-        return decoded;
+    {
+        image_io::FileSource source(path);
+        if (!source.error().empty()) {
+            DecodedImage decoded;
+            decoded.check.problem = "cannot be read: " + source.error();
+            return decoded;
+        }
+        unsigned char magic[3] = {};
+        const std::size_t got = source.read(0, sizeof magic, magic);
+        const bool png_or_jpeg = got >= 1 && (magic[0] == 0x89 || magic[0] == 0xFF);
+        if (png_or_jpeg || !raster::check_raster_file(path)) {
+            DecodedImage decoded = decode(source, max_side_px, rows);
+            if (!png_or_jpeg && !decoded.check.ok() && decoded.check.problem == "is not a PNG or JPEG image")
+                decoded.check.problem = image_io::kNotAnImageFile;
+            return decoded;
+        }
     }
-    return decode(source, max_side_px, rows);
+    // Neither PNG nor JPEG, and GDAL reads it.
+    return raster::decode_raster_file(path, max_side_px, rows);
 }
 
 }  // namespace

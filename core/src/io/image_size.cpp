@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include <sys/stat.h>
 
 #include "image_source.h"
+#include "raster_gdal.h"
 
 namespace haulpath {
 
@@ -256,16 +258,29 @@ ImageCheck check_image(const std::string& bytes) {
 }
 
 ImageCheck check_image_file(const std::string& path) {
-    image_io::FileSource source(path);
-    if (!source.error().empty()) {
-        ImageCheck result;
-        result.problem = "cannot be read: " + source.error();
-        return result;
+    ImageCheck result;
+    {
+        image_io::FileSource source(path);
+        if (!source.error().empty()) {
+            result.problem = "cannot be read: " + source.error();
+            return result;
+        }
+        result = image_io::check(source);
     }
-    return image_io::check(source);
+    if (result.problem != kNotAnImage) return result;
+    if (std::optional<ImageCheck> raster = raster::check_raster_file(path)) return *raster;
+    result.problem = image_io::kNotAnImageFile;
+    return result;
 }
 
-const char* image_mime_type(ImageFormat format) { return format == ImageFormat::Png ? "image/png" : "image/jpeg"; }
+const char* image_mime_type(ImageFormat format) {
+    switch (format) {
+        case ImageFormat::Png: return "image/png";
+        case ImageFormat::Jpeg: return "image/jpeg";
+        case ImageFormat::Raster: return "image/tiff";
+    }
+    return "image/png";
+}
 
 std::string image_problem_message(const std::string& name, const std::string& problem) {
     return nlohmann::json(name).dump() + " " + problem;

@@ -10,6 +10,10 @@
 
 namespace haulpath::image_io {
 
+// What a file that is neither PNG nor JPEG, and that GDAL does not read as a
+// raster, is said to be (bytes in memory are told "is not a PNG or JPEG image").
+inline constexpr const char* kNotAnImageFile = "is not a PNG or JPEG image, nor a raster GDAL reads (a GeoTIFF...)";
+
 class ByteSource {
 public:
     virtual ~ByteSource() = default;

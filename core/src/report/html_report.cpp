@@ -347,7 +347,13 @@ std::string report_html(const Scene& scene, const Solution& solution, const Html
            "<figcaption>With turntables (drawn to scale at each dump).</figcaption></figure>\n";
     out += "<figure>" + html::map_svg(scene, solution, image.has_value(), frame, html::Variant::Reverse) +
            "<figcaption>Without: driving to the reverse point, then reversing in (dashed).</figcaption></figure>\n";
-    out += "</div>\n<p class=\"legend\">";
+    out += "</div>\n";
+    // A raster names the coordinate system it and the site are in.
+    if (image && !input.site_image.check.raster_format.empty())
+        out += "<p class=\"subtitle\">Site image: " + escape(input.site_image.check.raster_format) +
+               (input.site_image.check.crs.empty() ? std::string() : ", in " + escape(input.site_image.check.crs)) +
+               ".</p>\n";
+    out += "<p class=\"legend\">";
     for (size_t i = 0; i < solution.routes.size(); ++i)
         out += "<span>" + swatch(solution, i) + escape(solution.routes[i].pair) + " &rarr; " + escape(solution.routes[i].dump) + "</span>";
     out += "</p>\n";

@@ -96,7 +96,11 @@ TEST_CASE("sound PNGs and JPEGs pass the check with their format and size") {
 TEST_CASE("crafted headers and cut files are refused with the exact problem") {
     for (const test::CraftedImage& file : crafted_files()) {
         CAPTURE(file.name);
-        CHECK(check_image(file.bytes).problem == file.problem);
+        // Bytes in memory are PNG or JPEG or nothing: only a file is offered
+        // to GDAL as a raster.
+        const std::string in_memory =
+            file.name == std::string("text.png") ? "is not a PNG or JPEG image" : std::string(file.problem);
+        CHECK(check_image(file.bytes).problem == in_memory);
     }
     CHECK(check_image(test::png_claiming(32769, 10)).problem == "is 32769 x 10 pixels; at most 32768 a side");
     CHECK(check_image(test::png_claiming(30000, 30000)).problem ==

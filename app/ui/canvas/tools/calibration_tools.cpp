@@ -11,7 +11,7 @@
 #include "canvas/backdrop.h"
 #include "widgets/colours.h"
 #include "widgets/typed_number.h"
-#include "haulpath/io/world_file.h"
+#include "haulpath/io/image_placement.h"
 #include "haulpath/scene/limits.h"
 #include "haulpath/scene/scene_edits.h"
 #include "haulpath/scene/site_grid.h"
@@ -25,11 +25,11 @@ constexpr const char* kDistancePopup = "Set scale###set_scale";
 }  // namespace
 
 void setSiteImage(Document& doc, CanvasState& ui, const std::string& stored_path, const std::string& resolved_path) {
-    const WorldFileResult world = read_world_file(resolved_path);
-    // A world file places the image in the site's grid (its origin pixel is
-    // the grid's zero): a site still worked from the grid's zero takes an
-    // origin near an image in a survey grid, and the origin pixel is then
-    // the pixel at the site's origin.
+    const ImagePlacement world = read_image_placement(resolved_path);
+    // A GeoTIFF's geotransform or a world file places the image in the
+    // site's grid (its origin pixel is the grid's zero): a site still worked
+    // from the grid's zero takes an origin near an image in a survey grid,
+    // and the origin pixel is then the pixel at the site's origin.
     Scene placed = doc.scene();
     placed.site.image = stored_path;
     std::optional<Vec2> origin_set;
@@ -58,7 +58,9 @@ void setSiteImage(Document& doc, CanvasState& ui, const std::string& stored_path
         }
     });
     if (world.calibration) {
-        ui.status = "Scale and placement from the image's world file";
+        ui.status = "Scale and placement from the image's " +
+                    std::string(world.source == ImagePlacement::Source::WorldFile ? "world file" : "geotransform");
+        if (!world.crs.empty()) ui.status += " (" + world.crs + ")";
         if (origin_set) ui.status += "; the site is worked from an origin near it, " + grid_text(*origin_set);
     } else if (!world.error.empty()) {
         ui.status = world.error;

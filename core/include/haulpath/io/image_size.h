@@ -12,7 +12,8 @@ namespace haulpath {
 constexpr int kMaxImageSidePx = 32768;
 constexpr std::int64_t kMaxImagePixels = std::int64_t{1} << 29;  // 536,870,912, a 23,170 px square
 
-enum class ImageFormat { Png, Jpeg };
+// A raster is any other image GDAL reads (a GeoTIFF orthophoto above all).
+enum class ImageFormat { Png, Jpeg, Raster };
 
 struct ImageSize {
     int width_px = 0;
@@ -26,6 +27,11 @@ struct ImageCheck {
     // "is not a PNG or JPEG image", "is truncated", "is a damaged PNG",
     // "is 100000 x 100000 pixels; at most 32768 a side", "cannot be read: REASON".
     std::string problem;
+    // A raster's: GDAL's name of its format ("GeoTIFF"), and the coordinate
+    // system it names, "GDA94 / MGA zone 50 (EPSG:28350)"; empty when it
+    // names none.
+    std::string raster_format;
+    std::string crs;
 
     bool ok() const { return problem.empty(); }
 };
@@ -33,10 +39,12 @@ struct ImageCheck {
 // Checks the whole structure: a PNG's chunks up to a whole IEND, a JPEG's
 // segments up to its first scan and its end-of-image marker after it.
 ImageCheck check_image(const std::string& bytes);
-// The same on a file, read in small pieces (never held whole).
+// The same on a file, read in small pieces (never held whole); a file that
+// is neither is opened with GDAL (io/raster_gdal.h), and is a raster when
+// GDAL reads it as one.
 ImageCheck check_image_file(const std::string& path);
 
-// "image/png" or "image/jpeg".
+// "image/png", "image/jpeg", or "image/tiff" for a raster.
 const char* image_mime_type(ImageFormat format);
 
 // `"x.png" is truncated`: the name quoted as JSON, then the problem.

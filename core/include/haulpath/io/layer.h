@@ -1,11 +1,12 @@
-// Files: the project file (reader and writer), atomic writes, site images (checks,
-// sizes, paths, bounded decoding and encoding), world files, outlines from DXF.
+// Files: the project file, atomic writes, site images (checks, sizes, paths,
+// decoding, GDAL's rasters and where images lie), outlines from DXF.
 #pragma once
 
 #include "haulpath/io/atomic_file.h"
 #include "haulpath/io/bounded_file.h"
 #include "haulpath/io/dxf_outlines.h"
 #include "haulpath/io/image_path.h"
+#include "haulpath/io/image_placement.h"
 #include "haulpath/io/image_pixels.h"
 #include "haulpath/io/image_size.h"
 #include "haulpath/io/project_file.h"

@@ -1,0 +1,67 @@
+#include "haulpath/io/image_placement.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "haulpath/io/world_file.h"
+#include "raster_gdal.h"
+
+namespace haulpath {
+
+namespace {
+
+std::string number(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.10g", value);
+    return text;
+}
+
+}  // namespace
+
+ImagePlacement read_image_placement(const std::string& image_path) {
+    ImagePlacement placement;
+    if (const std::optional<raster::Geotransform> transform = raster::raster_geotransform(image_path)) {
+        const double* g = transform->g;
+        placement.crs = transform->crs;
+        placement.source = ImagePlacement::Source::Geotransform;
+        if (transform->geographic) {
+            placement.error = image_path + ": placed in degrees of latitude and longitude (" + transform->crs +
+                              "), not in a grid of metres; reproject it to the mine's grid (gdalwarp -t_srs) or "
+                              "set the scale by hand";
+            return placement;
+        }
+        if (g[2] != 0.0 || g[4] != 0.0) {
+            placement.error = image_path + ": its geotransform turns the image (rotation terms " + number(g[2]) +
+                              " and " + number(g[4]) + "); it is not placed: warp it north-up (gdalwarp) or set "
+                              "the scale by hand";
+            return placement;
+        }
+        // In metres: a projected system's unit may be a foot.
+        const double unit = transform->metres_per_unit > 0.0 ? transform->metres_per_unit : 1.0;
+        const double size_m = g[1] * unit;
+        if (!(g[1] > 0.0) || !std::isfinite(size_m) || std::fabs(g[5] + g[1]) > 1e-9 * g[1]) {
+            placement.error = image_path + ": its pixels are " + number(g[1]) + " by " + number(-g[5]) +
+                              " units, not square and north-up; it is not placed: set the scale by hand";
+            return placement;
+        }
+        // GDAL's geotransform places the corner of the top-left pixel, where
+        // calibration pixels count from.
+        Calibration calibration;
+        calibration.ax_px = 0.0;
+        calibration.ay_px = 0.0;
+        calibration.bx_px = 100.0;
+        calibration.by_px = 0.0;
+        calibration.distance_m = 100.0 * size_m;
+        calibration.origin_x_px = -g[0] / g[1];
+        calibration.origin_y_px = g[3] / g[1];
+        placement.calibration = calibration;
+        return placement;
+    }
+    const WorldFileResult world = read_world_file(image_path);
+    placement.calibration = world.calibration;
+    placement.error = world.error;
+    if (world.calibration) placement.source = ImagePlacement::Source::WorldFile;
+    return placement;
+}
+
+}  // namespace haulpath
