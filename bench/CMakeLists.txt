@@ -15,3 +15,10 @@ add_executable(make_busy_site make_busy_site.cpp)
 target_link_libraries(make_busy_site PRIVATE haulpath::core haulpath_warnings)
 target_compile_definitions(make_busy_site PRIVATE HAULPATH_DEMO_PROJECT="${PROJECT_SOURCE_DIR}/assets/demo/demo.json")
 target_include_directories(make_busy_site PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+
+# assets/mga/ from the demo: its pad in MGA zone 50, the image a GeoTIFF and
+# the barriers a DXF drawn with lines, arcs and a block.
+add_executable(make_mga_example make_mga_example.cpp)
+target_link_libraries(make_mga_example PRIVATE haulpath::core haulpath_warnings ${HAULPATH_GDAL_LIBRARY})
+target_include_directories(make_mga_example SYSTEM PRIVATE ${HAULPATH_GDAL_INCLUDE})
+target_compile_definitions(make_mga_example PRIVATE HAULPATH_DEMO_PROJECT="${PROJECT_SOURCE_DIR}/assets/demo/demo.json")

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <deque>
 #include <unordered_map>
 
 namespace haulpath::dxf {
@@ -27,10 +28,10 @@ public:
 
     // The nearest end within the tolerance of `p` of a piece not used, as
     // 2 * piece + end; of those equally near, the first met. The ends of
-    // pieces used are dropped from their cells as they are met, an end at
-    // the very point ends the search, and no more than kMostLooked ends
-    // within the tolerance are weighed: so that a drawing of many lines
-    // drawn over one another is joined in bounded work.
+    // pieces used are dropped from their cells as they are met (each once),
+    // an end at the very point ends the search, and no more than kMostLooked
+    // free ends are weighed: so that a drawing of many lines drawn over one
+    // another is joined in bounded work.
     bool nearest(Vec2 p, const std::vector<char>& used, std::size_t& found, double& distance_m) {
         constexpr std::size_t kMostLooked = 256;
         const long cx = cell(p.x_m), cy = cell(p.y_m);
@@ -41,17 +42,21 @@ public:
                 const auto at = cells_.find(pack(cx + dx, cy + dy));
                 if (at == cells_.end()) continue;
                 std::vector<std::size_t>& ends = at->second;
-                ends.erase(std::remove_if(ends.begin(), ends.end(), [&](std::size_t e) { return used[e / 2] != 0; }),
-                           ends.end());
-                for (const std::size_t e : ends) {
+                for (std::size_t i = 0; i < ends.size();) {
+                    const std::size_t e = ends[i];
+                    if (used[e / 2]) {
+                        ends[i] = ends.back();
+                        ends.pop_back();
+                        continue;
+                    }
+                    ++i;
                     const double d_m = norm(end_of(e / 2, static_cast<int>(e % 2)) - p);
-                    if (d_m > snap_m_) continue;
-                    if (!any || d_m < distance_m) {
+                    if (d_m <= snap_m_ && (!any || d_m < distance_m)) {
                         found = e;
                         distance_m = d_m;
                         any = true;
                     }
-                    if (distance_m == 0.0 || ++looked >= kMostLooked) return true;
+                    if ((any && distance_m == 0.0) || ++looked >= kMostLooked) return any;
                 }
             }
         return any;
@@ -94,8 +99,10 @@ std::vector<Chain> join_pieces(const std::vector<ChainPiece>& pieces, double sna
     for (std::size_t first = 0; first < pieces.size(); ++first) {
         if (used[first]) continue;
         used[first] = 1;
-        std::vector<Link> links{{first, false}};
-        std::vector<double> gaps_m;  // between each link and the next
+        // Grown at both ends: a deque, so that a chain grown backwards is not
+        // moved up at every piece.
+        std::deque<Link> links{{first, false}};
+        std::deque<double> gaps_m;  // between each link and the next
         Vec2 head = pieces[first].points.front(), tail = pieces[first].points.back();
         bool closed = false;
         double closing_gap_m = 0.0;
@@ -128,8 +135,8 @@ std::vector<Chain> join_pieces(const std::vector<ChainPiece>& pieces, double sna
                     tail = at_its_start ? pieces[piece].points.back() : pieces[piece].points.front();
                 } else {
                     // Backwards: walked towards the end that touches.
-                    links.insert(links.begin(), {piece, at_its_start});
-                    gaps_m.insert(gaps_m.begin(), d_m);
+                    links.push_front({piece, at_its_start});
+                    gaps_m.push_front(d_m);
                     head = at_its_start ? pieces[piece].points.back() : pieces[piece].points.front();
                 }
             }

@@ -60,6 +60,12 @@ bool append_spline(std::vector<Vec2>& points, const SplineCurve& spline, std::si
         Vec2 p0, p1;
         int depth;
     };
+    // Each span is drawn in four at the least: a spline of more spans than
+    // that leaves room for fails at once, undrawn.
+    std::size_t spans = 0;
+    for (std::size_t k = static_cast<std::size_t>(spline.degree); k < spline.control.size(); ++k)
+        spans += spline.knots[k + 1] > spline.knots[k] ? 1 : 0;
+    if (points.size() + 4 * spans > most) return false;
     std::vector<Piece> stack;
     for (std::size_t k = static_cast<std::size_t>(spline.degree); k < spline.control.size(); ++k) {
         const double u0 = spline.knots[k], u1 = spline.knots[k + 1];

@@ -131,8 +131,10 @@ Drawn spline_drawn(const Entity& entity, double unit) {
     if (xs.size() != ys.size()) return problem(entity, "a control point lacks its x or y coordinate");
     const std::optional<double> degree_value = first(entity, 71);
     if (!degree_value) return problem(entity, "a spline without its degree (group 71)");
-    const long degree = static_cast<long>(*degree_value);
-    if (static_cast<double>(degree) != *degree_value || degree < 1 || degree > kMostSplineDegree)
+    const bool whole_degree = *degree_value >= 1.0 && *degree_value <= static_cast<double>(kMostSplineDegree) &&
+                              *degree_value == std::floor(*degree_value);
+    const long degree = whole_degree ? static_cast<long>(*degree_value) : 0;
+    if (!whole_degree)
         return problem(entity, "a spline of degree " + number_text(*degree_value) + " (group 71): it must be from 1 to " +
                                    std::to_string(kMostSplineDegree));
     if (xs.size() > kMostVertices)

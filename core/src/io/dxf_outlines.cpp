@@ -52,6 +52,13 @@ constexpr std::size_t kMostPlacedEntities = 200'000;
 // The open lines and arcs kept to be joined hold at most this many points
 // (64 MB): a drawing of contours fits, a runaway one is told.
 constexpr std::size_t kMostPiecePoints = 4'000'000;
+// The lines and curves of a drawing are drawn as at most this many points in
+// all, closed or open, so that the work of drawing them is bounded too.
+constexpr std::size_t kMostDrawnPoints = 8'000'000;
+// Of the block references that placed an entity, so many are named; the
+// rest are counted. A block's name is shown to so many bytes.
+constexpr std::size_t kWithinNamed = 3;
+constexpr std::size_t kBlockNameShown = 64;
 
 std::string lower(std::string text) {
     for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -64,12 +71,19 @@ std::string more_than_vertices(bool after_arcs) {
            ", the most an outline may have";
 }
 
-std::optional<std::string> outline_problem(const Polygon& polygon) {
-    for (Vec2 p : polygon) {
+// A point outside the grid's range (or not a number at all: a block placed
+// at a scale of 1e308) can be no barrier's, and is not joined.
+std::optional<std::string> vertex_problem(const std::vector<Vec2>& points) {
+    for (Vec2 p : points) {
         if (!limits::kGridCoordinateM.contains(p.x_m) || !limits::kGridCoordinateM.contains(p.y_m))
-            return "a vertex at (" + number_text(p.x_m) + ", " + number_text(p.y_m) + ") is outside the " +
-                   limits::kGridCoordinateM.text() + " a project allows";
+            return "a vertex at (" + number_text(p.x_m) + ", " + number_text(p.y_m) +
+                   ") is outside the grid a project allows, each coordinate " + limits::kGridCoordinateM.text();
     }
+    return std::nullopt;
+}
+
+std::optional<std::string> outline_problem(const Polygon& polygon) {
+    if (std::optional<std::string> outside = vertex_problem(polygon)) return outside;
     const std::optional<std::string> problem = polygon_problem(polygon);
     if (!problem) return std::nullopt;
     if (problem->rfind("fewer than", 0) == 0) return *problem;
@@ -271,7 +285,15 @@ private:
                     entity.problem = "group " + std::to_string(code) + " is not a whole number: " + quoted(value);
                 return;
             }
-            if (code == 90 && !entity.declared_vertices) entity.declared_vertices = *number;
+            if (code == 90) {
+                // dxflib sizes its vertices again at each count, and frees
+                // them twice when that fails: a second count is refused here.
+                if (entity.declared_vertices) {
+                    if (entity.problem.empty()) entity.problem = "two vertex counts (group 90)";
+                    return;
+                }
+                entity.declared_vertices = *number;
+            }
             text = std::to_string(*number);
         } else {
             const std::optional<double> number = dxf::parse_number(value);
@@ -333,7 +355,8 @@ private:
             }
             block_->base = {x, y};
             // Flag 4: an external reference; 8: an overlaid one.
-            block_->external = (static_cast<long>(flags) & (4 | 8)) != 0;
+            const long bits = flags >= 0.0 && flags < 65536.0 ? static_cast<long>(flags) : 0;
+            block_->external = (bits & (4 | 8)) != 0;
         } else if (type == "ENDBLK") {
             close_polyline("ends without its SEQEND");
             end_block();
@@ -408,13 +431,13 @@ private:
                 if (wanted(source.layer)) add_curve(source, dxf::placed(drawn.curve, placement));
                 return;
             case Drawn::Kind::Insert:
-                expand(source, drawn.insert, placement, within, expanding);
+                expand(source, drawn.insert, placement, expanding);
                 return;
         }
     }
 
     void expand(const CadSource& source, const dxf::InsertRef& ref, const dxf::Placement& outer,
-                const std::string& within, std::vector<std::string>& expanding) {
+                std::vector<std::string>& expanding) {
         const auto found = blocks_.find(lower(ref.block));
         if (found == blocks_.end()) {
             if (wanted(source.layer))
@@ -439,8 +462,10 @@ private:
             return;
         }
         if (placing_full_) return;  // told once, at the first reference left
+        // Each copy counts, as well as what it places: a MINSERT of an empty
+        // block is work too.
         const double copies = static_cast<double>(ref.columns) * static_cast<double>(ref.rows);
-        if (static_cast<double>(placed_) + copies * static_cast<double>(block.entities.size()) >
+        if (static_cast<double>(placed_) + copies * static_cast<double>(block.entities.size() + 1) >
             static_cast<double>(kMostPlacedEntities)) {
             placing_full_ = true;
             add_problem(source, "not expanded, nor the block references after it: the drawing's block references "
@@ -449,8 +474,8 @@ private:
             return;
         }
         ++result_.inserts_expanded;
-        const std::string here = "block " + block.name + " (" + source.entity_text() + ")";
-        const std::string inner_within = within.empty() ? here : here + " in " + within;
+        levels_.push_back("block " + block.name.substr(0, kBlockNameShown) + " (" + source.entity_text() + ")");
+        const std::string inner_within = within_text();
         // The block's base point to the insertion point, scaled and turned
         // about it; a MINSERT's copies a column and a row step apart along
         // the turned axes; all seen from below when mirrored.
@@ -465,6 +490,7 @@ private:
                     to_base.then(dxf::Placement::of(ref.scale_x, ref.scale_y, ref.rotation_rad, at));
                 if (ref.mirrored) own = own.then(dxf::Placement::mirror_x());
                 const dxf::Placement whole = own.then(outer);
+                ++placed_;
                 for (const Drawn& inner : block.entities) {
                     // Nested references place more than the check above saw.
                     if (placed_ >= kMostPlacedEntities) {
@@ -475,6 +501,7 @@ private:
                                                     std::to_string(kMostPlacedEntities) + " entities");
                         }
                         expanding.pop_back();
+                        levels_.pop_back();
                         return;
                     }
                     ++placed_;
@@ -483,6 +510,26 @@ private:
                 }
             }
         expanding.pop_back();
+        levels_.pop_back();
+    }
+
+    // The references being expanded, innermost first: the innermost and the
+    // outermost named (the one in model space, where the drawing is read
+    // from), those between counted past kWithinNamed.
+    std::string within_text() const {
+        std::string text;
+        const std::size_t n = levels_.size();
+        const auto add = [&](const std::string& part) { text += (text.empty() ? "" : " in ") + part; };
+        for (std::size_t k = 0; k < n; ++k) {
+            const std::size_t level = n - 1 - k;  // innermost first
+            if (n > kWithinNamed && k == kWithinNamed - 1 && level > 0) {
+                add(std::to_string(level) + (level == 1 ? " more block" : " more blocks"));
+                add(levels_.front());
+                break;
+            }
+            add(levels_[level]);
+        }
+        return text;
     }
 
     static Vec2 rotate(Vec2 v, double angle_rad) {
@@ -492,9 +539,27 @@ private:
 
     // A closed curve is an outline; an open one waits to be joined.
     void add_curve(const CadSource& source, const dxf::Curve& curve) {
+        // Past a limit a curve is not drawn at all: copies of a block can
+        // ask for far more points than anything could show.
+        if (!curve.closed && pieces_full_) return;
+        // No room for an outline or a problem: nothing drawn now could be told.
+        if (!room_for_one()) return skip(source);
+        if (drawn_points_ >= kMostDrawnPoints) {
+            if (!drawing_full_)
+                add_problem(source, "not read, nor the curves after it: the drawing's lines and curves make more than " +
+                                        std::to_string(kMostDrawnPoints) + " points");
+            drawing_full_ = true;
+            return;
+        }
         std::vector<Vec2> points = dxf::drawn_points(curve, kMostVertices);
         if (points.empty()) {
+            drawn_points_ += kMostVertices;  // drawn that far before it failed
             add_problem(source, more_than_vertices(true));
+            return;
+        }
+        drawn_points_ += points.size();
+        if (const std::optional<std::string> why = vertex_problem(points)) {
+            add_problem(source, *why);
             return;
         }
         if (curve.closed) {
@@ -673,6 +738,9 @@ private:
     std::map<std::string, Block> blocks_;  // by lower-case name
     std::size_t placed_ = 0;
     bool placing_full_ = false;
+    std::vector<std::string> levels_;  // of the references being expanded, outermost first
+    std::size_t drawn_points_ = 0;
+    bool drawing_full_ = false;
     std::map<std::string, std::size_t> piece_layers_;  // lower-case layer -> layer_order_
     std::vector<LayerPieces> layer_order_;
     std::size_t piece_points_ = 0;

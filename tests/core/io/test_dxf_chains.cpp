@@ -459,3 +459,33 @@ TEST_CASE("only the layers asked for are joined, and a block's entities are aske
     REQUIRE(read.outlines.size() == 1);
     CHECK(read.outlines[0].source.within == "block SHED (INSERT EA)");
 }
+
+TEST_CASE("hostile drawings are answered in bounded work: a message, never a crash or a hang") {
+    const auto read_text = [](const std::string& text) { return parse_dxf_outlines(text, "x.dxf", {}); };
+    // A second vertex count, which dxflib would size again and free twice.
+    CHECK(read_text("0\nSECTION\n2\nENTITIES\n0\nLWPOLYLINE\n90\n3\n10\n0\n20\n0\n10\n1\n20\n0\n10\n0\n20\n1\n90\n"
+                    "600000000\n0\nEOF\n")
+              .problems.at(0)
+              .problem == "two vertex counts (group 90)");
+    // Numbers far out of their range, read before they are checked.
+    CHECK(read_text("0\nSECTION\n2\nBLOCKS\n0\nBLOCK\n70\n1e24\n0\nEOF\n").problems.empty());
+    CHECK(read_text("0\nSECTION\n2\nENTITIES\n0\nSPLINE\n71\n1e19\n0\nEOF\n").problems.at(0).problem ==
+          "a spline of degree 1e+19 (group 71): it must be from 1 to 11");
+    // A block placed at a scale of 1e308: its line is nowhere a project can be.
+    const CadOutlines huge = read_text(
+        "0\nSECTION\n2\nBLOCKS\n0\nBLOCK\n2\nL\n0\nLINE\n10\n9\n20\n9\n11\n0\n21\n0\n0\nENDBLK\n0\nSECTION\n2\nENTITIES\n0\n"
+        "INSERT\n2\nL\n10\n0\n20\n0\n41\n1e308\n42\n1e308\n50\n30\n0\nEOF\n");
+    REQUIRE(huge.problems.size() == 1);
+    CHECK(huge.problems[0].problem.find("is outside the grid a project allows") != std::string::npos);
+    // A trillion copies of an empty block, and a hundred thousand copies of
+    // one line drawn over one another.
+    CHECK(read_text("0\nSECTION\n2\nBLOCKS\n0\nBLOCK\n2\nE\n0\nENDBLK\n0\nSECTION\n2\nENTITIES\n0\nINSERT\n2\nE\n10\n0\n"
+                    "20\n0\n70\n1000000\n71\n1000000\n0\nEOF\n")
+              .problems.at(0)
+              .problem.find("would place more than 200000 entities") != std::string::npos);
+    const CadOutlines over = read_text(
+        "0\nSECTION\n2\nBLOCKS\n0\nBLOCK\n2\nL\n0\nLINE\n10\n0\n20\n0\n11\n0.001\n21\n0\n0\nENDBLK\n0\nSECTION\n2\nENTITIES\n"
+        "0\nINSERT\n2\nL\n10\n0\n20\n0\n70\n1000\n71\n99\n0\nEOF\n");
+    CHECK(over.entities_placed == 99000);
+    CHECK(over.problems.size() == kMaxDxfOutlines + 1);  // the rest said to be left
+}

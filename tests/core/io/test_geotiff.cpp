@@ -2,7 +2,8 @@
 // (each pixel the mean of those under it), placed in the site's grid by
 // their geotransform with no calibration clicks and their coordinate system
 // named; a turned image or one in degrees refused with why. The files are
-// written byte by byte by the tests (geotiff_writer.h), not by GDAL.
+// written byte by byte by the tests (geotiff_writer.h), not by GDAL; and
+// assets/mga/'s GeoTIFF, drawing and projects agree with one another.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -10,11 +11,14 @@
 
 #include "geotiff_writer.h"
 #include "temp_dir.h"
+#include "haulpath/io/dxf_outlines.h"
 #include "haulpath/io/image_pixels.h"
 #include "haulpath/io/image_placement.h"
 #include "haulpath/io/image_size.h"
 #include "haulpath/io/project_file.h"
 #include "haulpath/report/html_report.h"
+#include "haulpath/scene/barrier_import.h"
+#include "haulpath/scene/site_grid.h"
 
 using namespace haulpath;
 using haulpath::test::GeoTiffSpec;
@@ -159,4 +163,35 @@ TEST_CASE("a project whose site image is a GeoTIFF loads, and its report names t
     CHECK(image.mime_type.rfind("image/", 0) == 0);
     CHECK(image.mime_type != "image/tiff");  // embedded as PNG or JPEG
     CHECK(image.check.crs == "GDA94 / MGA zone 50 (EPSG:28350)");
+}
+
+TEST_CASE("assets/mga: the pad's GeoTIFF places itself where the project does, and its DXF gives the project's barriers") {
+    const std::string dir = std::string(HAULPATH_ASSETS_DIR) + "/mga/";
+    const LoadedProject site = load_project(dir + "mga.json");
+    CHECK(site.warnings.empty());
+    const Scene& scene = site.scene;
+    CHECK(scene.site.origin == Vec2{652341.5, 7483120.25});
+    // The image's own geotransform gives the calibration the project holds
+    // (its origin pixel at the grid's zero): the corners agree to 1e-6 m.
+    const ImagePlacement placement = read_image_placement(dir + "site.tif");
+    REQUIRE(placement.calibration);
+    CHECK(placement.crs == "GDA2020 / MGA zone 50 (EPSG:7850)");
+    const ImageCheck check = check_image_file(dir + "site.tif");
+    REQUIRE(check.ok());
+    for (const Vec2 px : {Vec2{0, 0}, Vec2{static_cast<double>(check.size.width_px), static_cast<double>(check.size.height_px)}}) {
+        const Vec2 from_file = world_from_image_pixel(*placement.calibration, px.x_m, px.y_m);
+        const Vec2 in_project = world_from_image_pixel(scene.site.calibration, px.x_m, px.y_m) + scene.site.origin;
+        CHECK(std::fabs(from_file.x_m - in_project.x_m) < 1e-6);
+        CHECK(std::fabs(from_file.y_m - in_project.y_m) < 1e-6);
+    }
+    // barriers.dxf imported into pad.json is mga.json, barrier for barrier.
+    Scene pad = load_project(dir + "pad.json").scene;
+    CHECK(pad.barriers.empty());
+    BarrierImportOptions options;
+    options.boundary_layer = "BOUNDARY";
+    const BarrierImportSummary summary = import_barriers(pad, read_dxf_outlines(dir + "barriers.dxf"), options);
+    CHECK(summary.problems.empty());
+    CHECK(summary.outlines_joined == 4);
+    CHECK(pad.barriers == scene.barriers);
+    CHECK(pad.site.boundary == scene.site.boundary);
 }
