@@ -84,6 +84,7 @@ set(HAULPATH_CORE_SOURCES
   src/io/world_file.cpp
   src/report/chart_axis.cpp
   src/report/dxf_export.cpp
+  src/report/geojson_export.cpp
   src/report/html_map.cpp
   src/report/html_report.cpp
   src/report/html_sensitivity.cpp

@@ -130,7 +130,7 @@ haulpath_tests(core/scene haulpath::core_sanitized core.scene
 haulpath_tests(core/io haulpath::core_sanitized core.io
   test_project_file test_atomic_file test_atomic_kill test_image_files test_dxf_import test_dxf_chains test_geotiff test_site_grid)
 haulpath_tests(core/report haulpath::core_sanitized core.report
-  test_report test_dxf test_html_report test_crossing_reports test_route_tags test_json_writer)
+  test_report test_dxf test_geojson test_html_report test_crossing_reports test_route_tags test_json_writer)
 haulpath_tests(core haulpath::core_sanitized core test_layers)
 
 # haulpath-cli, run as a user runs it.
@@ -165,6 +165,11 @@ function(haulpath_uses_site_images test)
 endfunction()
 haulpath_uses_site_images(test_image_files)
 haulpath_uses_site_images(test_html_report)
+
+# The GeoJSON test reads the file back with GDAL's OGR, not with our code.
+haulpath_program_of(test_geojson program)
+target_include_directories(${program} SYSTEM PRIVATE ${HAULPATH_GDAL_INCLUDE})
+target_link_libraries(${program} PRIVATE ${HAULPATH_GDAL_LIBRARY})
 
 # The report test decodes Chromium's screenshot with stb_image and measures
 # its charts' labels with stb_truetype.

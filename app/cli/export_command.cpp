@@ -1,23 +1,41 @@
-// haulpath-cli export: the results as CSV and JSON, the layout as DXF, each written atomically.
+// haulpath-cli export: the results as CSV and JSON, the layout as DXF and GeoJSON, each written atomically.
 #include "cli/commands.h"
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "haulpath/io/atomic_file.h"
+#include "haulpath/io/image_path.h"
+#include "haulpath/io/image_size.h"
 #include "haulpath/io/project_file.h"
 #include "haulpath/report/dxf_export.h"
+#include "haulpath/report/geojson_export.h"
 #include "haulpath/report/results_csv.h"
 #include "haulpath/report/results_json.h"
 #include "haulpath/scene/solve.h"
 
 namespace haulpath::cli {
 
+namespace {
+
+// The site's grid as its site image names it ("EPSG:7850"), for GIS; empty
+// when the image names none or there is no image.
+std::string grid_code(const haulpath::Scene& scene, const std::string& project_file) {
+    const std::string image =
+        haulpath::resolve_image_path(scene.site.image, std::filesystem::path(project_file).parent_path().string());
+    if (image.empty()) return "";
+    return haulpath::check_image_file(image).crs_code;
+}
+
+}  // namespace
+
 int run_export(const Args& args, Streams io) {
-    const ParsedArgs parsed = parse_args(args, {{"--csv", true}, {"--dxf", true}, {"--json", true}});
+    const ParsedArgs parsed =
+        parse_args(args, {{"--csv", true}, {"--dxf", true}, {"--json", true}, {"--geojson", true}});
     if (print_command_help(parsed, "export", io)) return kExitOk;
     const std::string& file = single_positional(parsed, "export", "FILE");
-    if (parsed.options.empty()) throw UsageError("export: give at least one of --csv, --dxf, --json");
+    if (parsed.options.empty()) throw UsageError("export: give at least one of --csv, --dxf, --geojson, --json");
     for (const auto& [option, path] : parsed.options)
         if (path.empty()) throw UsageError("option '" + option + "' needs a file name");
     for (auto first = parsed.options.begin(); first != parsed.options.end(); ++first)
@@ -37,6 +55,7 @@ int run_export(const Args& args, Streams io) {
         if (option == "--csv") text = haulpath::report_csv(solution);
         if (option == "--json") text = haulpath::report_json(solution);
         if (option == "--dxf") text = haulpath::export_dxf(project.scene, solution);
+        if (option == "--geojson") text = haulpath::export_geojson(project.scene, solution, grid_code(project.scene, file));
         outputs.push_back({path, std::move(text)});
     }
     haulpath::write_files_atomically(outputs, "write");

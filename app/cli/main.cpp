@@ -38,10 +38,13 @@ const Command kCommands[] = {
      "    --reduce-crossings  the results of the layout with fewer crossings\n"
      "                     (see reduce-crossings), with what changed and its cost\n",
      run_solve},
-    {"export", "FILE [--csv OUT.csv] [--dxf OUT.dxf] [--json OUT.json]",
+    {"export", "FILE [--csv OUT.csv] [--dxf OUT.dxf] [--geojson OUT.geojson] [--json OUT.json]",
      "    Solve the project FILE and write the results table as CSV (for Excel\n"
-     "    and LibreOffice), the full report as JSON, and/or the layout as DXF for\n"
-     "    CAD (a layer per route and variant, arcs as arcs, in metres).\n",
+     "    and LibreOffice), the full report as JSON, the layout as DXF for CAD (a\n"
+     "    layer per route and variant, arcs as arcs, in metres), and/or the layout\n"
+     "    as GeoJSON for GIS (points, barriers, boundary, each route's sections and\n"
+     "    envelopes as features with their properties, in the site's grid, named\n"
+     "    by the site image's coordinate system when it has one).\n",
      run_export},
     {"report", "FILE -o OUT.html",
      "    Write the client report: one self-contained HTML page with the site and\n"

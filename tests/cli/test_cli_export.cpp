@@ -51,6 +51,24 @@ TEST_CASE("export writes each requested file, the same as the reports") {
     fs::remove_all(dir);
 }
 
+TEST_CASE("export --geojson: the layout for GIS, its grid named by the site image's coordinate system") {
+    const fs::path dir = scratch_dir();
+    const std::string mga = std::string(HAULPATH_ASSETS_DIR) + "/mga/mga.json";
+    const std::string with_grid = (dir / "mga.geojson").string(), without = (dir / "demo.geojson").string();
+    CHECK(run_cli({"export", mga, "--geojson", with_grid}).exit_code == 0);
+    CHECK(run_cli({"export", kDemo, "--geojson", without}).exit_code == 0);
+    const nlohmann::json a = nlohmann::json::parse(read_file(with_grid));
+    CHECK(a["type"] == "FeatureCollection");
+    CHECK(a["crs"]["properties"]["name"] == "urn:ogc:def:crs:EPSG::7850");  // from site.tif
+    const nlohmann::json b = nlohmann::json::parse(read_file(without));
+    CHECK_FALSE(b.contains("crs"));  // the demo's PNG names no grid
+    // The same layout, moved into the grid.
+    CHECK(a["features"].size() == b["features"].size());
+    CHECK(a["features"][0]["geometry"]["coordinates"][0].get<double>() ==
+          doctest::Approx(b["features"][0]["geometry"]["coordinates"][0].get<double>() + 652341.5));
+    fs::remove_all(dir);
+}
+
 TEST_CASE("export: an unwritable output says so, exits 2 and leaves nothing behind") {
     const fs::path dir = scratch_dir();
     const std::string good = (dir / "ok.csv").string();
@@ -65,7 +83,7 @@ TEST_CASE("export: an unwritable output says so, exits 2 and leaves nothing behi
 
 TEST_CASE("export: usage mistakes and bad projects exit 2") {
     CHECK(run_cli({"export", kDemo}).exit_code == 2);
-    CHECK(run_cli({"export", kDemo}).err.find("give at least one of --csv, --dxf, --json") != std::string::npos);
+    CHECK(run_cli({"export", kDemo}).err.find("give at least one of --csv, --dxf, --geojson, --json") != std::string::npos);
     CHECK(run_cli({"export", kDemo, "--pdf", "x.pdf"}).exit_code == 2);
     CHECK(run_cli({"export", fixture("bad_bearing.json"), "--csv", "/tmp/never-written.csv"}).exit_code == 2);
     CHECK_FALSE(fs::exists("/tmp/never-written.csv"));

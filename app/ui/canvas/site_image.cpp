@@ -90,6 +90,7 @@ void syncSiteImage(SiteImage& image, const std::string& resolved_path, const Tex
         image.height_px = check.size.height_px;
         image.format = check.raster_format;
         image.crs = check.crs;
+        image.crs_code = check.crs_code;
         return;
     }
     const int limit_px = std::clamp(textures.max_size_px, 64, kMaxSiteTexturePx);
@@ -105,6 +106,7 @@ void syncSiteImage(SiteImage& image, const std::string& resolved_path, const Tex
     image.texture = rows.take();
     image.format = decoded.check.raster_format;
     image.crs = decoded.check.crs;
+    image.crs_code = decoded.check.crs_code;
     image.width_px = decoded.check.size.width_px;
     image.height_px = decoded.check.size.height_px;
     image.texture_width_px = shown.width_px;

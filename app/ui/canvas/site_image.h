@@ -25,6 +25,7 @@ struct SiteImage {
     std::string notice;        // e.g. "downsampled to fit the texture limit"
     std::string format;        // a raster's format, "GeoTIFF"; empty for PNG and JPEG
     std::string crs;           // the coordinate system a raster names
+    std::string crs_code;      // and its code, "EPSG:7850"
     std::string error;         // why it cannot be shown, to follow its quoted name: "is truncated"
 };
 

@@ -9,6 +9,7 @@
 #include "haulpath/io/atomic_file.h"
 #include "haulpath/io/image_path.h"
 #include "haulpath/report/dxf_export.h"
+#include "haulpath/report/geojson_export.h"
 #include "haulpath/report/html_report.h"
 #include "haulpath/report/results_csv.h"
 #include "haulpath/report/results_json.h"
@@ -33,6 +34,7 @@ std::string exportText(AppState& state, BrowsePurpose purpose) {
         case BrowsePurpose::ExportCsv: return report_csv(solution);
         case BrowsePurpose::ExportJson: return report_json(solution);
         case BrowsePurpose::ExportDxf: return export_dxf(scene, solution);
+        case BrowsePurpose::ExportGeoJson: return export_geojson(scene, solution, state.site_image.crs_code);
         case BrowsePurpose::ExportReport:
             return report_html(scene, solution, {projectStem(state), report_date_today(), siteImage(state)});
         default: return "";
@@ -52,6 +54,7 @@ const std::vector<ExportKind>& exportKinds() {
         {BrowsePurpose::ExportCsv, "Results as CSV (Excel, LibreOffice)...", "-results.csv"},
         {BrowsePurpose::ExportJson, "Results as JSON...", "-results.json"},
         {BrowsePurpose::ExportDxf, "Layout as DXF (CAD)...", "-layout.dxf"},
+        {BrowsePurpose::ExportGeoJson, "Layout as GeoJSON (GIS)...", "-layout.geojson"},
         {BrowsePurpose::ExportReport, "Client report (HTML, prints to A4)...", "-report.html"},
     };
     return kinds;

@@ -24,6 +24,7 @@ const char* extension(BrowsePurpose purpose) {
         case BrowsePurpose::ExportCsv: return ".csv";
         case BrowsePurpose::ExportDxf:
         case BrowsePurpose::ImportBarriers: return ".dxf";
+        case BrowsePurpose::ExportGeoJson: return ".geojson";
         case BrowsePurpose::ExportReport: return ".html";
         case BrowsePurpose::ExportImage: return ".png";
         default: return ".json";
@@ -55,6 +56,7 @@ const char* title(BrowsePurpose purpose) {
         case BrowsePurpose::ExportCsv: return "Export the results as CSV";
         case BrowsePurpose::ExportJson: return "Export the results as JSON";
         case BrowsePurpose::ExportDxf: return "Export the layout as DXF";
+        case BrowsePurpose::ExportGeoJson: return "Export the layout as GeoJSON";
         case BrowsePurpose::ExportReport: return "Write the client report";
         case BrowsePurpose::ExportImage: return "Export an image (PNG)";
     }

@@ -16,6 +16,7 @@ enum class BrowsePurpose {
     ExportCsv,
     ExportJson,
     ExportDxf,
+    ExportGeoJson,
     ExportReport,
     ExportImage
 };

@@ -193,6 +193,11 @@ std::optional<ImageCheck> check_raster_file(const std::string& path) {
     Bands bands;
     check.problem = read_bands(dataset.get(), bands);
     check.crs = crs_name(dataset.get());
+    if (const OGRSpatialReferenceH srs = GDALGetSpatialRef(dataset.get())) {
+        const char* authority = OSRGetAuthorityName(srs, nullptr);
+        const char* code = OSRGetAuthorityCode(srs, nullptr);
+        if (authority && code) check.crs_code = std::string(authority) + ":" + code;
+    }
     return check;
 }
 

@@ -32,6 +32,7 @@ struct ImageCheck {
     // names none.
     std::string raster_format;
     std::string crs;
+    std::string crs_code;  // its authority and code, "EPSG:28350"
 
     bool ok() const { return problem.empty(); }
 };
