@@ -71,6 +71,7 @@ set(HAULPATH_CORE_SOURCES
   src/io/dxf_outlines.cpp
   src/io/dxf_shapes.cpp
   src/io/dxf_units.cpp
+  src/io/geojson_outlines.cpp
   src/io/image_decode.cpp
   src/io/image_encode.cpp
   src/io/image_path.cpp
@@ -78,6 +79,7 @@ set(HAULPATH_CORE_SOURCES
   src/io/image_size.cpp
   src/io/exact_bearing.cpp
   src/io/json_reading.cpp
+  src/io/outline_checks.cpp
   src/io/project_reader.cpp
   src/io/project_writer.cpp
   src/io/raster_gdal.cpp

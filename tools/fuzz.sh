@@ -24,11 +24,13 @@ jobs=$((2 * $(nproc)))
 [ "$jobs" -lt 1 ] && jobs=1
 scratch="$(mktemp -d)"
 trap 'rm -rf "$scratch"' EXIT
-# Each input within 20 s and 2 GB, or the run fails. The work an input may
+# Each input within 60 s and 2 GB, or the run fails. The work an input may
 # cost is bounded by counted budgets (the planner's steps and checks), not by
-# time; the timeout only tells a hang from that bounded work, which for a
-# site with barriers, solved again for each case of the client report's
-# sensitivity under the sanitizers, takes seconds. The fuzzers' logs are long:
+# time; the timeout only tells a hang from that bounded work. The most found
+# so far: the demo's pad with a turning radius of 150 m, where no route
+# fits and the planner spends each route's whole budget, solved again for
+# each case of the client report's sensitivity, takes 12 s alone under the
+# sanitizers, and twice that with two fuzzing processes a core. The fuzzers' logs are long:
 # they go to build-fuzz/fuzz-K.log, shown only when a run fails.
 echo "Fuzzing the project pipeline with $runs inputs in $jobs processes (logs: build-fuzz/fuzz-K.log)"
 pids=()
@@ -39,7 +41,7 @@ for ((k = 1; k <= jobs; k++)); do
   share=$((runs / jobs + (k <= runs % jobs ? 1 : 0)))
   seed=()
   [ -n "${HAULPATH_FUZZ_SEED:-}" ] && seed=(-seed="$((HAULPATH_FUZZ_SEED + k - 1))")
-  ./build-fuzz/tests/fuzz/fuzz_project -runs="$share" -timeout=20 -rss_limit_mb=2048 -max_len=65536 \
+  ./build-fuzz/tests/fuzz/fuzz_project -runs="$share" -timeout=60 -rss_limit_mb=2048 -max_len=65536 \
     -print_final_stats=1 -artifact_prefix="$PWD/build-fuzz/fuzz-$k-" "${seed[@]}" "$corpus" \
     >"build-fuzz/fuzz-$k.log" 2>&1 &
   pids+=("$!")

@@ -7,6 +7,7 @@
 
 #include "haulpath/io/atomic_file.h"
 #include "haulpath/io/dxf_outlines.h"
+#include "haulpath/io/geojson_outlines.h"
 #include "haulpath/io/project_file.h"
 #include "haulpath/scene/barrier_import.h"
 #include "haulpath/scene/ignored_entities.h"
@@ -53,7 +54,7 @@ int run_import_barriers(const Args& args, Streams io) {
         reading.layers.push_back(*options.barrier_layer);
         if (options.boundary_layer) reading.layers.push_back(*options.boundary_layer);
     }
-    const haulpath::CadOutlines outlines = haulpath::read_dxf_outlines(drawing, reading);
+    const haulpath::CadOutlines outlines = haulpath::read_drawing_outlines(drawing, reading);
     haulpath::Scene scene = project.scene;
     haulpath::BarrierImportSummary summary;
     try {

@@ -62,13 +62,15 @@ const Command kCommands[] = {
      "    --centre X,Y     with --scale: the view centred on (X, Y) m at PX_PER_M\n"
      "    --scale PX_PER_M pixels a metre (0.01 to 200), instead of the site fitted\n",
      run_render},
-    {"import-barriers", "PROJECT DRAWING.dxf [--layer NAME] [--boundary-layer NAME] [--snap M] [-o OUT.json]",
+    {"import-barriers", "PROJECT DRAWING.dxf|.geojson [--layer NAME] [--boundary-layer NAME] [--snap M] [-o OUT.json]",
      "    Take barriers (and the site's boundary) from a CAD drawing (its $INSUNITS\n"
      "    read as metres): closed LWPOLYLINEs and POLYLINEs, their arcs drawn as\n"
      "    chords within 0.05 m, CIRCLEs and ELLIPSEs; LINEs, ARCs, SPLINEs and open\n"
      "    polylines joined end to end into outlines; blocks expanded where they are\n"
-     "    inserted. Each outline is named after its layer and added to the\n"
-     "    project's barriers, replacing those an earlier import of the layer made.\n"
+     "    inserted; or a GeoJSON file's polygons, each feature's layer its \"layer\"\n"
+     "    property, else its \"name\". Each outline is named after its layer and\n"
+     "    added to the project's barriers, replacing those an earlier import of\n"
+     "    the layer made.\n"
      "    Outlines that do not close or cross themselves are listed, with their\n"
      "    layer and handles, and left out; so are the first few of the other\n"
      "    entities of each type (fills, text...), the rest counted. The new\n"

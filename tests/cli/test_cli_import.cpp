@@ -207,7 +207,7 @@ TEST_CASE("import-barriers: bad drawings, bad projects and bad command lines") {
     const std::string json = site.dir.write("not.dxf", kProject);
     const CliResult not_dxf = run_cli({"import-barriers", site.project, json});
     CHECK(not_dxf.exit_code == 2);
-    CHECK(not_dxf.err == "haulpath-cli: " + json + ": not a DXF drawing: it does not begin with a group code\n");
+    CHECK(not_dxf.err == "haulpath-cli: " + json + ": a Haulpath project, not a drawing (DXF or GeoJSON)\n");
     const std::string empty = site.dir.write("empty.dxf", "");
     CHECK(run_cli({"import-barriers", site.project, empty}).err ==
           "haulpath-cli: " + empty + ": the file is empty, not a DXF drawing\n");
@@ -229,7 +229,7 @@ TEST_CASE("import-barriers: bad drawings, bad projects and bad command lines") {
 
     const CliResult help = run_cli({"import-barriers", "--help"});
     CHECK(help.exit_code == 0);
-    CHECK(help.out.find("haulpath-cli import-barriers PROJECT DRAWING.dxf [--layer NAME] [--boundary-layer NAME] [--snap M] [-o OUT.json]") !=
+    CHECK(help.out.find("haulpath-cli import-barriers PROJECT DRAWING.dxf|.geojson [--layer NAME] [--boundary-layer NAME] [--snap M] [-o OUT.json]") !=
           std::string::npos);
     CHECK(run_cli({"--help"}).out.find("import-barriers") != std::string::npos);
 }

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "haulpath/io/dxf_outlines.h"
+#include "haulpath/io/geojson_outlines.h"
 #include "haulpath/scene/ignored_entities.h"
 #include "haulpath/scene/layout_layers.h"
 #include "haulpath/scene/site_grid.h"
@@ -83,7 +84,7 @@ bool beginBarrierImport(AppState& state, const std::string& path, double snap_m)
     try {
         DxfReadOptions reading;
         reading.snap_m = snap_m;
-        CadOutlines outlines = read_dxf_outlines(path, reading);
+        CadOutlines outlines = read_drawing_outlines(path, reading);
         BarrierImportChoice& choice = state.files.barrier_import;
         const BarrierImportChoice before = choice;
         choice = BarrierImportChoice{};
@@ -178,7 +179,7 @@ bool applyBarrierImport(AppState& state, const std::string& path, const CadOutli
 
 bool importBarriers(AppState& state, const std::string& path, const BarrierImportOptions& options) {
     try {
-        return applyBarrierImport(state, path, read_dxf_outlines(path), options);
+        return applyBarrierImport(state, path, read_drawing_outlines(path), options);
     } catch (const DxfError& error) {
         state.files.error = error.what();
     }

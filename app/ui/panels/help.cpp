@@ -41,7 +41,7 @@ const std::vector<Control>& controls() {
          "move it whole; Delete removes the vertex picked, or the outline"},
         {"see the clearance", "Clearance (m) in the results; conflicts marked on the canvas and listed in Details"},
         {"see the swept envelopes", "Envelope in the toolbar, or View > Swept envelopes"},
-        {"take barriers from CAD", "File > Import barriers..., pick a .dxf, choose the layers"},
+        {"take barriers from CAD or GIS", "File > Import barriers..., pick a .dxf or .geojson, choose the layers"},
     };
     return kControls;
 }

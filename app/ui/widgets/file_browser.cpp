@@ -44,6 +44,7 @@ bool matches(BrowsePurpose purpose, const fs::path& path) {
     if (purpose == BrowsePurpose::LocateImage)
         return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".tif" || ext == ".tiff" || ext == ".jp2" ||
                ext == ".ecw" || ext == ".img" || ext == ".vrt";
+    if (purpose == BrowsePurpose::ImportBarriers) return ext == ".dxf" || ext == ".geojson" || ext == ".json";
     return ext == extension(purpose);
 }
 
@@ -52,7 +53,7 @@ const char* title(BrowsePurpose purpose) {
         case BrowsePurpose::OpenProject: return "Open project";
         case BrowsePurpose::SaveProject: return "Save project as";
         case BrowsePurpose::LocateImage: return "Locate the site image";
-        case BrowsePurpose::ImportBarriers: return "Import barriers from a CAD drawing (DXF)";
+        case BrowsePurpose::ImportBarriers: return "Import barriers from a CAD drawing (DXF) or GIS (GeoJSON)";
         case BrowsePurpose::ExportCsv: return "Export the results as CSV";
         case BrowsePurpose::ExportJson: return "Export the results as JSON";
         case BrowsePurpose::ExportDxf: return "Export the layout as DXF";

@@ -15,6 +15,7 @@
 #include "dxf_ignored.h"
 #include "dxf_shapes.h"
 #include "dxf_units.h"
+#include "outline_checks.h"
 #include "haulpath/geom/geometry.h"
 #include "haulpath/io/bounded_file.h"
 #include "haulpath/scene/limits.h"
@@ -69,25 +70,6 @@ std::string more_than_vertices(bool after_arcs) {
     return "more than " + std::to_string(kMostVertices) + " vertices" +
            (after_arcs ? " once its arcs are drawn as chords within " + metres(kArcSagittaM) : std::string()) +
            ", the most an outline may have";
-}
-
-// A point outside the grid's range (or not a number at all: a block placed
-// at a scale of 1e308) can be no barrier's, and is not joined.
-std::optional<std::string> vertex_problem(const std::vector<Vec2>& points) {
-    for (Vec2 p : points) {
-        if (!limits::kGridCoordinateM.contains(p.x_m) || !limits::kGridCoordinateM.contains(p.y_m))
-            return "a vertex at (" + number_text(p.x_m) + ", " + number_text(p.y_m) +
-                   ") is outside the grid a project allows, each coordinate " + limits::kGridCoordinateM.text();
-    }
-    return std::nullopt;
-}
-
-std::optional<std::string> outline_problem(const Polygon& polygon) {
-    if (std::optional<std::string> outside = vertex_problem(polygon)) return outside;
-    const std::optional<std::string> problem = polygon_problem(polygon);
-    if (!problem) return std::nullopt;
-    if (problem->rfind("fewer than", 0) == 0) return *problem;
-    return "crosses itself: " + *problem;
 }
 
 // ---------------------------------------------------------------- the reader
@@ -558,7 +540,7 @@ private:
             return;
         }
         drawn_points_ += points.size();
-        if (const std::optional<std::string> why = vertex_problem(points)) {
+        if (const std::optional<std::string> why = cad_vertex_problem(points)) {
             add_problem(source, *why);
             return;
         }
@@ -647,7 +629,7 @@ private:
     void add_outline(const CadSource& source, Polygon polygon, std::size_t pieces, std::size_t snapped,
                      double largest_m) {
         if (!room_for_one()) return skip(source);
-        if (const std::optional<std::string> why = outline_problem(polygon)) {
+        if (const std::optional<std::string> why = cad_outline_problem(polygon)) {
             result_.problems.push_back({source, *why});
             problem_order_.push_back(order_);
             return;

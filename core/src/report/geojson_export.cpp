@@ -15,10 +15,10 @@ namespace {
 // is its own, for the unity batches.
 using GeoValue = nlohmann::ordered_json;
 
-// A position in the site's grid, rounded to the tenth of a millimetre (as
-// the other outputs carry the grid to the millimetre and better).
+// A position in the site's grid, to the micrometre: finer than any survey,
+// and what a barrier imported back is matched to its own by (1e-6 m).
 GeoValue position(Vec2 held, Vec2 origin) {
-    const auto round = [](double v) { return std::round(v * 1e4) / 1e4; };
+    const auto round = [](double v) { return std::round(v * 1e6) / 1e6; };
     return GeoValue::array({round(held.x_m + origin.x_m), round(held.y_m + origin.y_m)});
 }
 
@@ -158,8 +158,8 @@ std::string export_geojson(const Scene& scene, const Solution& solution, const s
                                                                                   {"pinned", result->reverse_point_pinned}}));
             if (envelope->ok && !envelope->outlines.empty())
                 features.push_back(feature(multipolygon(*envelope, origin),
-                                           {{"kind", "envelope"}, {"route", route}, {"variant", variant},
-                                            {"area_m2", envelope->area_m2()}}));
+                                           {{"kind", "envelope"}, {"route", route}, {"pair", r.pair}, {"dump", r.dump},
+                                            {"variant", variant}, {"area_m2", envelope->area_m2()}}));
         }
     }
     for (const RouteSettings& rs : scene.routes) {

@@ -232,7 +232,7 @@ BarrierImportSummary import_held(Scene& scene, const CadOutlines& drawing, const
                 ++number;
             } while (taken.count(lower(name)) != 0);
             taken.insert(lower(name));
-            added.push_back({name, barrier_kind_for_layer(layer), outline->vertices});
+            added.push_back({name, outline->kind.value_or(barrier_kind_for_layer(layer)), outline->vertices});
         }
     }
     if (kept.size() + added.size() > limits::kMaxBarriers)

@@ -48,6 +48,9 @@ struct CadOutline {
     std::size_t pieces = 1;
     std::size_t ends_snapped = 0;
     double largest_snap_m = 0.0;
+    // The kind the file gives it (a GeoJSON feature's barrier_kind); none:
+    // the kind its layer's name says.
+    std::optional<BarrierKind> kind;
 };
 
 // An outline left out, and why ("not closed", "crosses itself: ...").
