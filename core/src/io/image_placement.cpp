@@ -46,15 +46,7 @@ ImagePlacement read_image_placement(const std::string& image_path) {
         }
         // GDAL's geotransform places the corner of the top-left pixel, where
         // calibration pixels count from.
-        Calibration calibration;
-        calibration.ax_px = 0.0;
-        calibration.ay_px = 0.0;
-        calibration.bx_px = 100.0;
-        calibration.by_px = 0.0;
-        calibration.distance_m = 100.0 * size_m;
-        calibration.origin_x_px = -g[0] / g[1];
-        calibration.origin_y_px = g[3] / g[1];
-        placement.calibration = calibration;
+        placement.calibration = north_up_calibration(size_m, -g[0] / g[1], g[3] / g[1]);
         return placement;
     }
     const WorldFileResult world = read_world_file(image_path);

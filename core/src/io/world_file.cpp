@@ -35,15 +35,7 @@ WorldFileResult read_world_file(const std::string& image_path) {
             return result;
         }
         // C and F place the centre of the top-left pixel; calibration pixels count from its corner.
-        Calibration calibration;
-        calibration.ax_px = 0.0;
-        calibration.ay_px = 0.0;
-        calibration.bx_px = 100.0;
-        calibration.by_px = 0.0;
-        calibration.distance_m = 100.0 * a;
-        calibration.origin_x_px = 0.5 - c / a;
-        calibration.origin_y_px = 0.5 + f / a;
-        result.calibration = calibration;
+        result.calibration = north_up_calibration(a, 0.5 - c / a, 0.5 + f / a);
         return result;
     }
     return result;

@@ -17,6 +17,11 @@ struct Calibration {
     double metres_per_pixel() const;
 };
 
+// North-up square pixels of `metres_per_pixel`, pixel (origin_x_px,
+// origin_y_px) at the origin: as a world file or a geotransform places an
+// image.
+Calibration north_up_calibration(double metres_per_pixel, double origin_x_px, double origin_y_px);
+
 bool operator==(const Calibration& a, const Calibration& b);
 inline bool operator!=(const Calibration& a, const Calibration& b) { return !(a == b); }
 
