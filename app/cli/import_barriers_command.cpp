@@ -86,9 +86,7 @@ int run_import_barriers(const Args& args, Streams io) {
     if (summary.boundary_set) said += " and the boundary";
     said += " from " + drawing;
     if (!outlines.units.empty()) said += " (" + outlines.units + ")";
-    if (outlines.inserts_expanded > 0)
-        said += "; " + std::to_string(outlines.inserts_expanded) +
-                (outlines.inserts_expanded == 1 ? " block reference expanded" : " block references expanded");
+    if (const std::string expanded = haulpath::expanded_text(outlines); !expanded.empty()) said += "; " + expanded;
     const std::string joined = haulpath::joining_text(summary);
     if (!joined.empty()) said += "; " + joined;
     if (summary.origin_set)

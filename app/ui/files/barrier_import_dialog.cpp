@@ -3,7 +3,6 @@
 #include <imgui.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <filesystem>
 
 #include "haulpath/io/dxf_outlines.h"
@@ -50,31 +49,12 @@ void warnOfImport(AppState& state, const std::string& name, const std::vector<Ca
     for (const std::string& note : notes) state.files.warnings.push_back(name + ": " + note);
 }
 
-// What the drawing's outlines were joined from, as the chooser says it:
-// "3 joined from lines and arcs, 2 ends snapped (0.030 m apart at most);
-// 2 block references expanded"; empty when nothing was.
+// What the drawing's outlines were joined from and the references it
+// expanded, as the chooser says it; empty when neither.
 std::string joinedLine(const CadOutlines& outlines) {
-    std::size_t joined = 0, snapped = 0;
-    double widest_m = 0.0;
-    for (const CadOutline& outline : outlines.outlines) {
-        if (outline.pieces <= 1 && outline.ends_snapped == 0) continue;
-        ++joined;
-        snapped += outline.ends_snapped;
-        widest_m = std::max(widest_m, outline.largest_snap_m);
-    }
-    std::string line;
-    if (joined > 0) {
-        line = std::to_string(joined) + (joined == 1 ? " outline" : " outlines") + " joined from lines and arcs";
-        if (snapped > 0) {
-            char widest[48];
-            std::snprintf(widest, sizeof widest, "%.3f m", widest_m);
-            line += ", " + std::to_string(snapped) + (snapped == 1 ? " end" : " ends") + " snapped (" + widest +
-                    " apart at most)";
-        }
-    }
-    if (outlines.inserts_expanded > 0)
-        line += std::string(line.empty() ? "" : "; ") + std::to_string(outlines.inserts_expanded) +
-                (outlines.inserts_expanded == 1 ? " block reference expanded" : " block references expanded");
+    std::string line = joining_text(joined_outlines(outlines));
+    if (const std::string expanded = expanded_text(outlines); !expanded.empty())
+        line += (line.empty() ? "" : "; ") + expanded;
     return line;
 }
 
@@ -86,7 +66,11 @@ bool beginBarrierImport(AppState& state, const std::string& path, double snap_m)
         reading.snap_m = snap_m;
         CadOutlines outlines = read_drawing_outlines(path, reading);
         BarrierImportChoice& choice = state.files.barrier_import;
-        const BarrierImportChoice before = choice;
+        // What stays chosen when the same drawing is read again (its layers
+        // by name), not its outlines.
+        const bool again = choice.open && choice.path == path;
+        const std::vector<std::string> layers_before = choice.layers;
+        const int barrier_before = choice.barrier_layer, boundary_before = choice.boundary_layer;
         choice = BarrierImportChoice{};
         choice.snap_m = snap_m;
         choice.layers = drawingLayers(outlines);
@@ -105,16 +89,16 @@ bool beginBarrierImport(AppState& state, const std::string& path, double snap_m)
             if (outlines_on == 1 && problems_on == 0) choice.boundary_layer = static_cast<int>(i) + 1;
         }
         // Read again at another tolerance: the layers chosen stay chosen.
-        if (before.open && before.path == path) {
+        if (again) {
             const auto index_of = [&](int chosen) {
                 if (chosen == 0) return 0;
-                const std::string& layer = before.layers[static_cast<std::size_t>(chosen - 1)];
+                const std::string& layer = layers_before[static_cast<std::size_t>(chosen - 1)];
                 for (std::size_t i = 0; i < choice.layers.size(); ++i)
                     if (same_layer(choice.layers[i], layer)) return static_cast<int>(i) + 1;
                 return 0;
             };
-            choice.barrier_layer = index_of(before.barrier_layer);
-            choice.boundary_layer = index_of(before.boundary_layer);
+            choice.barrier_layer = index_of(barrier_before);
+            choice.boundary_layer = index_of(boundary_before);
         }
         choice.path = path;
         choice.outlines = std::move(outlines);
@@ -162,9 +146,7 @@ bool applyBarrierImport(AppState& state, const std::string& path, const CadOutli
     said += " from " + name;
     if (!outlines.units.empty()) said += " (" + outlines.units + ")";
     if (summary.origin_set) said += "; the site is worked from an origin near it, " + grid_text(*summary.origin_set);
-    if (outlines.inserts_expanded > 0)
-        said += "; " + std::to_string(outlines.inserts_expanded) +
-                (outlines.inserts_expanded == 1 ? " block reference expanded" : " block references expanded");
+    if (const std::string expanded = expanded_text(outlines); !expanded.empty()) said += "; " + expanded;
     const std::string joined = joining_text(summary);
     if (!joined.empty()) said += "; " + joined;
     std::vector<std::string> told;

@@ -149,8 +149,8 @@ private:
                                            "; a barrier is an outline without holes: draw each part as its own");
         const Json& ring = rings[0];
         if (!ring.is_array()) return add_problem(source, "a ring that is not a list of positions");
-        if (ring.size() > kMaxOutlineVerticesHere + 1)
-            return add_problem(source, "more than " + std::to_string(kMaxOutlineVerticesHere) +
+        if (ring.size() > limits::kMaxOutlineVertices + 1)
+            return add_problem(source, "more than " + std::to_string(limits::kMaxOutlineVertices) +
                                            " vertices, the most an outline may have");
         Polygon outline;
         for (const Json& position : ring) {
@@ -189,8 +189,6 @@ private:
         if (full()) return skip(source);
         result_.problems.push_back({source, problem});
     }
-
-    static constexpr std::size_t kMaxOutlineVerticesHere = limits::kMaxOutlineVertices;
 
     const std::string& label_;
     const DxfReadOptions& options_;

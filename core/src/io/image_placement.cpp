@@ -1,22 +1,12 @@
 #include "haulpath/io/image_placement.h"
 
 #include <cmath>
-#include <cstdio>
 
 #include "haulpath/io/world_file.h"
+#include "dxf_groups.h"
 #include "raster_gdal.h"
 
 namespace haulpath {
-
-namespace {
-
-std::string number(double value) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.10g", value);
-    return text;
-}
-
-}  // namespace
 
 ImagePlacement read_image_placement(const std::string& image_path) {
     ImagePlacement placement;
@@ -31,8 +21,8 @@ ImagePlacement read_image_placement(const std::string& image_path) {
             return placement;
         }
         if (g[2] != 0.0 || g[4] != 0.0) {
-            placement.error = image_path + ": its geotransform turns the image (rotation terms " + number(g[2]) +
-                              " and " + number(g[4]) + "); it is not placed: warp it north-up (gdalwarp) or set "
+            placement.error = image_path + ": its geotransform turns the image (rotation terms " + dxf::number_text(g[2]) +
+                              " and " + dxf::number_text(g[4]) + "); it is not placed: warp it north-up (gdalwarp) or set "
                               "the scale by hand";
             return placement;
         }
@@ -40,7 +30,7 @@ ImagePlacement read_image_placement(const std::string& image_path) {
         const double unit = transform->metres_per_unit > 0.0 ? transform->metres_per_unit : 1.0;
         const double size_m = g[1] * unit;
         if (!(g[1] > 0.0) || !std::isfinite(size_m) || std::fabs(g[5] + g[1]) > 1e-9 * g[1]) {
-            placement.error = image_path + ": its pixels are " + number(g[1]) + " by " + number(-g[5]) +
+            placement.error = image_path + ": its pixels are " + dxf::number_text(g[1]) + " by " + dxf::number_text(-g[5]) +
                               " units, not square and north-up; it is not placed: set the scale by hand";
             return placement;
         }

@@ -70,6 +70,15 @@ bool same_outline(const Polygon& a, const Polygon& b) {
     return true;
 }
 
+// An outline joined from several entities, or with ends snapped, counted.
+void count_joined(const CadOutline& outline, BarrierImportSummary& summary) {
+    if (outline.pieces <= 1 && outline.ends_snapped == 0) return;
+    ++summary.outlines_joined;
+    summary.pieces_joined += outline.pieces;
+    summary.ends_snapped += outline.ends_snapped;
+    summary.largest_snap_m = std::max(summary.largest_snap_m, outline.largest_snap_m);
+}
+
 }  // namespace
 
 std::string CadSource::entity_text() const {
@@ -90,6 +99,19 @@ std::string CadSource::text() const {
         if (joined_count > joined.size()) text += " and " + std::to_string(joined_count - joined.size()) + " more";
     }
     return text;
+}
+
+BarrierImportSummary joined_outlines(const CadOutlines& drawing) {
+    BarrierImportSummary summary;
+    summary.snap_m = drawing.snap_m;
+    for (const CadOutline& outline : drawing.outlines) count_joined(outline, summary);
+    return summary;
+}
+
+std::string expanded_text(const CadOutlines& drawing) {
+    const std::size_t n = drawing.inserts_expanded;
+    if (n == 0) return "";
+    return std::to_string(n) + (n == 1 ? " block reference expanded" : " block references expanded");
 }
 
 std::string joining_text(const BarrierImportSummary& summary) {
@@ -169,14 +191,8 @@ BarrierImportSummary import_held(Scene& scene, const CadOutlines& drawing, const
     }
 
     summary.snap_m = drawing.snap_m;
-    for (const CadOutline& outline : drawing.outlines) {
-        if (!is_barrier(outline.source.layer) && !is_boundary(outline.source.layer)) continue;
-        if (outline.pieces <= 1 && outline.ends_snapped == 0) continue;
-        ++summary.outlines_joined;
-        summary.pieces_joined += outline.pieces;
-        summary.ends_snapped += outline.ends_snapped;
-        summary.largest_snap_m = std::max(summary.largest_snap_m, outline.largest_snap_m);
-    }
+    for (const CadOutline& outline : drawing.outlines)
+        if (is_barrier(outline.source.layer) || is_boundary(outline.source.layer)) count_joined(outline, summary);
 
     // The barrier outlines, layer by layer in the order the drawing first uses
     // each layer (named as the drawing first spells it).

@@ -141,6 +141,13 @@ public:
 // are joined within 0.050 m)"; empty when none was.
 std::string joining_text(const BarrierImportSummary& summary);
 
+// The joining counts of every outline of `drawing` (the rest of the summary
+// empty), for what a drawing holds before its layers are chosen.
+BarrierImportSummary joined_outlines(const CadOutlines& drawing);
+
+// "2 block references expanded"; empty when the drawing expanded none.
+std::string expanded_text(const CadOutlines& drawing);
+
 // Layer names compare as CAD compares them: ASCII letters in any case.
 bool same_layer(const std::string& a, const std::string& b);
 
