@@ -1,11 +1,14 @@
 // Image scale: the two-click "set scale" tool and ESRI world files.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <fstream>
+#include <string>
 
 #include "canvas/tools/calibration_tools.h"
 #include "canvas/tools/measure_tool.h"
 #include "haulpath/io/world_file.h"
+#include "haulpath/scene/site_grid.h"
 #include "ui_harness.h"
 
 namespace {
@@ -85,7 +88,7 @@ TEST_CASE("set scale: Enter in the distance field applies it, as the button does
     CHECK(h.state.doc.scene().site.calibration.distance_m == 80.5);
 }
 
-TEST_CASE("set origin: the point clicked becomes (0, 0), the layout keeps its place on the site and in the view") {
+TEST_CASE("set origin: (0, 0) typed for the point clicked makes it the origin; the layout keeps its place on the site and in the view") {
     SmallSite project;
     UiHarness h(project.path);
     const haulpath::Scene before = h.state.doc.scene();
@@ -95,8 +98,17 @@ TEST_CASE("set origin: the point clicked becomes (0, 0), the layout keeps its pl
     const std::size_t steps = h.state.doc.undoCount();
     ui::beginSetOrigin(h.state.ui, h.state.ui.frame_tool);
     h.click(at);
+    h.frame();
+    // The dialog offers the point as the grid has it now; nothing changed yet.
+    REQUIRE(h.state.ui.frame_tool.stage == ui::FrameTool::Stage::Coordinates);
+    CHECK(std::stod(h.state.ui.frame_tool.east_text) == doctest::Approx(clicked_m.x_m).epsilon(0.0005 / (1.0 + std::fabs(clicked_m.x_m))));
+    CHECK(h.state.doc.undoCount() == steps);
+    h.typeWithoutApplying("set_origin.east", "0");
+    h.frame();
+    h.typeInto("set_origin.north", "0");
     CHECK(h.state.ui.frame_tool.stage == ui::FrameTool::Stage::Off);
     const haulpath::Scene& after = h.state.doc.scene();
+    CHECK(after.site.origin == haulpath::Vec2{});
     CHECK(after.dumps[0].pose.x_m == doctest::Approx(before.dumps[0].pose.x_m - clicked_m.x_m));
     CHECK(after.dumps[0].pose.y_m == doctest::Approx(before.dumps[0].pose.y_m - clicked_m.y_m));
     CHECK(after.pairs[0].entry.x_m == doctest::Approx(before.pairs[0].entry.x_m - clicked_m.x_m));
@@ -112,6 +124,45 @@ TEST_CASE("set origin: the point clicked becomes (0, 0), the layout keeps its pl
     CHECK(h.state.doc.undoCount() == steps + 1);
     h.state.doc.undo();
     CHECK(h.state.doc.scene().dumps[0].pose == before.dumps[0].pose);
+}
+
+TEST_CASE("set origin: a point's survey coordinates typed put the whole site in the survey's grid, shown and saved there") {
+    SmallSite project;
+    UiHarness h(project.path);
+    const haulpath::Scene before = h.state.doc.scene();
+    const haulpath::Vec2 dump_m = before.dumps[0].pose.position();
+    ui::beginSetOrigin(h.state.ui, h.state.ui.frame_tool);
+    h.click(ImVec2(440.0f, 360.0f));
+    h.frame();
+    REQUIRE(h.state.ui.frame_tool.stage == ui::FrameTool::Stage::Coordinates);
+    // A survey's easting with a comma for the decimal point, as typed in much of the world.
+    const haulpath::Vec2 clicked_m = h.state.ui.frame_tool.from_m;
+    h.typeWithoutApplying("set_origin.east", "652341,5");
+    h.frame();
+    // A northing beyond the grid keeps the dialog open and says so.
+    h.typeInto("set_origin.north", "7e9");
+    CHECK(h.state.ui.frame_tool.stage == ui::FrameTool::Stage::Coordinates);
+    h.typeInto("set_origin.north", "7483120.25");
+    CHECK(h.state.ui.frame_tool.stage == ui::FrameTool::Stage::Off);
+    const haulpath::Scene& after = h.state.doc.scene();
+    CHECK(after.site.origin == haulpath::Vec2{652000.0, 7483000.0});
+    // The point clicked reads what was typed; the dump beside it is as far from it as it was.
+    const haulpath::Vec2 clicked_grid = haulpath::grid_from_site(after.site, clicked_m + (after.dumps[0].pose.position() - dump_m));
+    CHECK(clicked_grid.x_m == doctest::Approx(652341.5).epsilon(1e-12));
+    CHECK(clicked_grid.y_m == doctest::Approx(7483120.25).epsilon(1e-12));
+    CHECK(h.state.ui.status.find("Origin set: the point clicked is (652341.500, 7483120.250)") == 0);
+    // Every other position reads in the grid, as far from the point as it was.
+    const haulpath::Vec2 pair_grid = haulpath::grid_from_site(after.site, after.pairs[0].entry.position());
+    CHECK(pair_grid.x_m - 652341.5 == doctest::Approx(before.pairs[0].entry.x_m - clicked_m.x_m));
+    CHECK(pair_grid.y_m - 7483120.25 == doctest::Approx(before.pairs[0].entry.y_m - clicked_m.y_m));
+    // Cancelled, the dialog changes nothing.
+    const std::size_t steps = h.state.doc.undoCount();
+    ui::beginSetOrigin(h.state.ui, h.state.ui.frame_tool);
+    h.click(ImVec2(300.0f, 300.0f));
+    h.frame();
+    h.click(h.widgetCentre("set_origin.cancel"));
+    CHECK(h.state.ui.frame_tool.stage == ui::FrameTool::Stage::Off);
+    CHECK(h.state.doc.undoCount() == steps);
 }
 
 TEST_CASE("set north: two clicks along true north give its bearing on the grid, shown in the measure and the inspector") {

@@ -30,7 +30,7 @@ const std::vector<Control>& controls() {
          "right- or middle-drag or Space+drag; the wheel zooms at the cursor; Home fits the site, F the selection"},
         {"set the image's scale", "Set scale, click two points, type their distance"},
         {"set the origin, true north",
-         "Edit > Set origin..., click the point that is (0, 0); Edit > Set true north..., click two points along it"},
+         "Edit > Set origin..., click a point and type its east and north ((0, 0) makes it the origin); Edit > Set true north..., click two points along it"},
         {"undo, redo", "Ctrl+Z, Ctrl+Shift+Z or Ctrl+Y: one step per drag, typed value or key press"},
         {"files", "Ctrl+N, Ctrl+O, Ctrl+S, Ctrl+Shift+S; recent files in the File menu; drop a file on the window"},
         {"draw a barrier",

@@ -56,7 +56,8 @@ void siteTextField(AppState& state, const char* label, std::string Site::*member
 }
 
 // Where true north lies on the grid, typed or shown by two clicks, and the
-// origin moved by a click (canvas/tools/calibration_tools.h).
+// site placed in its grid by a click and that point's coordinates
+// (canvas/tools/calibration_tools.h).
 void drawSiteFrame(AppState& state) {
     double north_deg = state.doc.scene().site.north_deg;
     const Field field{"true north", "\xc2\xb0 on the grid", &north_deg, limits::kNorthDeg, "%.2f", 0.0,
@@ -69,7 +70,7 @@ void drawSiteFrame(AppState& state) {
     if (ImGui::SmallButton("Set origin...")) beginSetOrigin(state.ui, state.ui.frame_tool);
     recordWidget(state.ui, "project.set_origin");
     if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("Click the point that is (0, 0): every coordinate moves with it, the layout stays on the site");
+        ImGui::SetTooltip("Click a point and type its east and north: every coordinate shifts with it, the layout stays on the site");
     // A raster names its format and the coordinate system it was placed in.
     const SiteImage& image = state.site_image;
     if (!image.format.empty()) {

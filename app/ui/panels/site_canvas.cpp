@@ -508,7 +508,7 @@ void drawCanvas(AppState& state, const CanvasOptions& options) {
     drawScaleBar(draw, ui.view);
     if (crossings_crowded) drawCrowdedNote(draw, ui.view);
     if (options.interactive) drawSetScale(draw, state.doc, state.ui, state.ui.scale_tool);
-    if (options.interactive) drawFrameTool(draw, state.ui, state.ui.frame_tool);
+    if (options.interactive) drawFrameTool(draw, state.doc, state.ui, state.ui.frame_tool);
     if (options.interactive) drawOutlineTool(draw, state.ui, state.ui.outline_tool);
     if (options.interactive) drawMeasure(draw, state.ui, state.ui.measure, state.doc.scene().site.north_deg);
     drawNorthArrow(draw, ui.view, scene.site.north_deg);

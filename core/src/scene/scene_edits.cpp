@@ -157,22 +157,6 @@ bool move_dump(Scene& scene, int index, const Pose& pose) {
     return true;
 }
 
-bool move_origin(Scene& scene, Vec2 new_origin_m) {
-    if (!std::isfinite(new_origin_m.x_m) || !std::isfinite(new_origin_m.y_m)) return false;
-    Scene moved = scene;
-    const bool fits = translate_positions(moved, Vec2{-new_origin_m.x_m, -new_origin_m.y_m});
-    // The image pixel under the new origin becomes the origin pixel.
-    const Vec2 origin_px = image_pixel_from_world(moved.site.calibration, new_origin_m);
-    moved.site.calibration.origin_x_px = origin_px.x_m;
-    moved.site.calibration.origin_y_px = origin_px.y_m;
-    // The clicked point is the grid's zero now, not only the site's.
-    moved.site.origin = {};
-    if (!fits || !limits::kOriginPixel.contains(origin_px.x_m) || !limits::kOriginPixel.contains(origin_px.y_m))
-        return false;
-    scene = std::move(moved);
-    return true;
-}
-
 std::optional<Pose> reverse_point_following_rule(const Scene& scene, const std::string& pair,
                                                  const std::string& dump, Vec2 position) {
     const auto p = std::find_if(scene.pairs.begin(), scene.pairs.end(),

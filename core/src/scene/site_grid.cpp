@@ -135,4 +135,30 @@ std::optional<std::string> set_site_origin(Scene& scene, Vec2 origin_m) {
     return std::nullopt;
 }
 
+std::optional<std::string> place_in_grid(Scene& scene, Vec2 at_m, Vec2 grid_m) {
+    if (!limits::kGridCoordinateM.contains(grid_m.x_m) || !limits::kGridCoordinateM.contains(grid_m.y_m))
+        return "east and north must each be " + limits::kGridCoordinateM.text();
+    if (!std::isfinite(at_m.x_m) || !std::isfinite(at_m.y_m)) return "the point is not on the site";
+    Scene placed = scene;
+    // Only the map from the scene to the grid changes: positions, and the
+    // image's origin pixel (the pixel at the scene's zero), stay.
+    placed.site.origin = grid_m - at_m;
+    const auto base = [](double origin_m) {
+        return std::fabs(origin_m) > kGridOriginAfterM ? std::round(origin_m / kGridOriginStepM) * kGridOriginStepM
+                                                       : 0.0;
+    };
+    if (const auto problem = set_site_origin(placed, {base(placed.site.origin.x_m), base(placed.site.origin.y_m)}))
+        return problem;
+    bool in_grid = true;
+    const Vec2 origin_m = placed.site.origin;
+    for_each_position(placed, [&](double& x_m, double& y_m) {
+        in_grid = in_grid && limits::kGridCoordinateM.contains(x_m + origin_m.x_m) &&
+                  limits::kGridCoordinateM.contains(y_m + origin_m.y_m);
+    });
+    if (!in_grid) return "a position of the site would lie outside the grid a project may hold (" +
+                         limits::kGridCoordinateM.text() + ")";
+    scene = std::move(placed);
+    return std::nullopt;
+}
+
 }  // namespace haulpath

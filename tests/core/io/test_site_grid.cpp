@@ -276,6 +276,49 @@ TEST_CASE("outlines drawn in the grid, imported into a site worked from the grid
                     (scene.dumps[0].pose.x_m + kShift.x_m)) <= 1e-9);
 }
 
+TEST_CASE("a sketch placed in the grid by one known point: worked from whole kilometres, nothing moved on the image") {
+    const Scene local = load_project(kDemo).scene;
+    const Solution local_solved = solve(local);
+    Scene scene = local;
+    // The surveyor says the first dump is at the shifted position.
+    const Vec2 known_m = local.dumps[0].pose.position();
+    REQUIRE_FALSE(place_in_grid(scene, known_m, known_m + kShift));
+    CHECK(std::fmod(scene.site.origin.x_m, 1000.0) == 0.0);
+    CHECK(std::fmod(scene.site.origin.y_m, 1000.0) == 0.0);
+    CHECK(std::fabs(scene.site.origin.x_m - kShift.x_m) <= 500.0);
+    CHECK(std::fabs(scene.site.origin.y_m - kShift.y_m) <= 500.0);
+    // Every position reads as the local one shifted, to well within a micrometre.
+    const auto near = [](Vec2 got, Vec2 want) {
+        return std::fabs(got.x_m - want.x_m) <= 1e-9 && std::fabs(got.y_m - want.y_m) <= 1e-9;
+    };
+    for (std::size_t d = 0; d < local.dumps.size(); ++d)
+        CHECK(near(grid_from_site(scene.site, scene.dumps[d].pose.position()), local.dumps[d].pose.position() + kShift));
+    for (std::size_t b = 0; b < local.barriers.size(); ++b)
+        CHECK(near(grid_from_site(scene.site, scene.barriers[b].vertices.back()), local.barriers[b].vertices.back() + kShift));
+    // The image's pixel under the dump is the one it was under.
+    const Vec2 px_before = image_pixel_from_world(local.site.calibration, known_m);
+    const Vec2 px_after = image_pixel_from_world(scene.site.calibration, scene.dumps[0].pose.position());
+    CHECK(px_after.x_m == doctest::Approx(px_before.x_m).epsilon(1e-12));
+    CHECK(px_after.y_m == doctest::Approx(px_before.y_m).epsilon(1e-12));
+    // The same paths: every figure the sketch's.
+    const Solution solved = solve(scene);
+    REQUIRE(solved.routes.size() == local_solved.routes.size());
+    for (std::size_t r = 0; r < solved.routes.size(); ++r) {
+        CHECK(solved.routes[r].turntable.time_s == doctest::Approx(local_solved.routes[r].turntable.time_s).epsilon(1e-9));
+        CHECK(solved.routes[r].reverse.length_m == doctest::Approx(local_solved.routes[r].reverse.length_m).epsilon(1e-9));
+    }
+    // Placed back at zero, the scene is the sketch again.
+    const Vec2 grid_known = grid_from_site(scene.site, scene.dumps[0].pose.position());
+    REQUIRE_FALSE(place_in_grid(scene, scene.dumps[0].pose.position(), grid_known - kShift));
+    CHECK(scene.site.origin == Vec2{});
+    CHECK(near(scene.pairs[0].entry.position(), local.pairs[0].entry.position()));
+    // A point that would put the site past the grid's end changes nothing.
+    const Scene kept = scene;
+    CHECK(place_in_grid(scene, known_m, {99999990.0, 0.0}) ==
+          "a position of the site would lie outside the grid a project may hold (from -100000000 to 100000000 m)");
+    CHECK(scene.pairs[0].entry == kept.pairs[0].entry);
+}
+
 TEST_CASE("a whole site at the grid's far end loads, worked from an origin there; a position past the end is refused") {
     const auto site = [](double x_m) {
         Json pose_a = {{"x_m", x_m}, {"y_m", 0}, {"bearing_deg", 0}};

@@ -6,6 +6,7 @@
 #include "haulpath/scene/limits.h"
 #include "haulpath/scene/outline_edits.h"
 #include "haulpath/scene/scene_edits.h"
+#include "haulpath/scene/site_grid.h"
 #include "haulpath/scene/solve.h"
 #include "test_support.h"
 
@@ -241,7 +242,7 @@ TEST_CASE("a copy's name stem leaves room for its number and never cuts a charac
     CHECK(static_cast<unsigned char>(stem.back()) == 0xa9);
 }
 
-TEST_CASE("moving the origin moves every coordinate by it, and the image with them: nothing moves on the ground") {
+TEST_CASE("the point clicked made (0, 0): every coordinate moves by it, and the image with them: nothing moves on the ground") {
     Scene scene;
     scene.site.calibration.distance_m = 50.0;  // 0.5 m a pixel: 100 px between the calibration points
     scene.site.calibration.origin_x_px = 800.0;
@@ -256,7 +257,7 @@ TEST_CASE("moving the origin moves every coordinate by it, and the image with th
     const Scene before = scene;
     const Solution solved_before = solve(before);
 
-    REQUIRE(move_origin(scene, {100.0, 50.0}));
+    REQUIRE_FALSE(place_in_grid(scene, {100.0, 50.0}, {0.0, 0.0}));
     CHECK(scene.pairs[0].entry == Pose{-200.0, -130.0, 0.9});
     CHECK(scene.pairs[0].exit == Pose{-210.0, -140.0, 4.0});
     CHECK(scene.dumps[0].pose == Pose{-100.0, -68.0, -kHalfPi});
@@ -278,10 +279,11 @@ TEST_CASE("moving the origin moves every coordinate by it, and the image with th
     CHECK(solved_after.routes[0].turntable.time_s == doctest::Approx(solved_before.routes[0].turntable.time_s));
     CHECK(solved_after.routes[0].reverse.length_m == doctest::Approx(solved_before.routes[0].reverse.length_m));
 
-    // An origin that would put a point out of range changes nothing.
+    // A grid position out of range, or a point that is none, changes nothing.
     const Scene kept = scene;
-    CHECK_FALSE(move_origin(scene, {999990.0, 0.0}));
+    CHECK(place_in_grid(scene, {0.0, 0.0}, {2e8, 0.0}) == "east and north must each be from -100000000 to 100000000 m");
+    CHECK(place_in_grid(scene, {std::nan(""), 0.0}, {0.0, 0.0}) == "the point is not on the site");
+    CHECK(place_in_grid(scene, {0.0, 0.0}, {std::nan(""), 0.0}).has_value());
     CHECK(scene.pairs[0].entry == kept.pairs[0].entry);
     CHECK(scene.site.calibration == kept.site.calibration);
-    CHECK_FALSE(move_origin(scene, {std::nan(""), 0.0}));
 }

@@ -21,6 +21,31 @@ namespace haulpath::ui {
 namespace {
 
 constexpr const char* kDistancePopup = "Set scale###set_scale";
+constexpr const char* kOriginPopup = "Set origin###set_origin";
+
+std::string metres_text(double value_m) {
+    char text[48];
+    std::snprintf(text, sizeof text, "%.3f", value_m);
+    return text;
+}
+
+// The dialog's answer: the grid coordinates typed, applied to the point clicked.
+void applyGridCoordinates(Document& doc, CanvasState& ui, const FrameTool& tool, Vec2 grid_m) {
+    Scene placed = doc.scene();
+    const Vec2 was_grid_m = grid_from_site(placed.site, tool.from_m);
+    if (const auto problem = place_in_grid(placed, tool.from_m, grid_m)) {
+        ui.status = "Set origin: " + *problem;
+        return;
+    }
+    doc.edit(kAllParts, [&](Scene& s) { s = placed; });
+    // The view keeps showing the same ground: the point clicked may be held
+    // at another position now.
+    ui.view.setCentre(ui.view.centre() + (site_from_grid(placed.site, grid_m) - tool.from_m));
+    char text[200];
+    std::snprintf(text, sizeof text, "Origin set: the point clicked is %s; every coordinate moved by %.3f m east, %.3f m north",
+                  grid_text(grid_m).c_str(), grid_m.x_m - was_grid_m.x_m, grid_m.y_m - was_grid_m.y_m);
+    ui.status = text;
+}
 
 }  // namespace
 
@@ -171,7 +196,7 @@ void drawSetScale(ImDrawList* draw, Document& doc, CanvasState& ui, ScaleTool& t
 void beginSetOrigin(CanvasState& ui, FrameTool& tool) {
     tool = FrameTool{};
     tool.stage = FrameTool::Stage::Origin;
-    ui.status = "Set origin: click the point that is (0, 0); the layout stays where it is on the site (Esc cancels)";
+    ui.status = "Set origin: click a point, then type its east and north in the site's grid (Esc cancels)";
 }
 
 void beginSetNorth(CanvasState& ui, FrameTool& tool) {
@@ -192,21 +217,17 @@ bool frameToolClick(Document& doc, CanvasState& ui, FrameTool& tool, Vec2 world_
     switch (tool.stage) {
         case FrameTool::Stage::Off: return false;
         case FrameTool::Stage::Origin: {
-            bool moved = false;
-            doc.edit(kAllParts, [&](Scene& s) { moved = move_origin(s, world_m); });
-            tool = FrameTool{};
-            if (!moved) {
-                ui.status = "Set origin: the layout would leave the coordinates a project may hold";
-                return true;
-            }
-            // The view keeps showing the same ground.
-            ui.view.setCentre(ui.view.centre() - world_m);
-            char text[120];
-            std::snprintf(text, sizeof text, "Origin set: the point clicked is (0, 0); everything moved by %.2f m east, %.2f m north",
-                          -world_m.x_m, -world_m.y_m);
-            ui.status = text;
+            // Offered as the grid has it now: the user types the survey's.
+            const Vec2 grid_m = grid_from_site(doc.scene().site, world_m);
+            tool.from_m = world_m;
+            tool.east_text = metres_text(grid_m.x_m);
+            tool.north_text = metres_text(grid_m.y_m);
+            tool.stage = FrameTool::Stage::Coordinates;
+            tool.open_popup = true;
+            ui.status = "Set origin: type the point's east and north in the site's grid; (0, 0) makes it the origin";
             return true;
         }
+        case FrameTool::Stage::Coordinates: return true;  // the dialog is open
         case FrameTool::Stage::NorthFrom:
             tool.from_m = world_m;
             tool.stage = FrameTool::Stage::NorthTo;
@@ -229,8 +250,63 @@ bool frameToolClick(Document& doc, CanvasState& ui, FrameTool& tool, Vec2 world_
     return false;
 }
 
-void drawFrameTool(ImDrawList* draw, CanvasState& ui, FrameTool& tool) {
+namespace {
+
+// The mark on the point clicked and the dialog for its grid coordinates.
+void drawGridCoordinates(ImDrawList* draw, Document& doc, CanvasState& ui, FrameTool& tool) {
+    const ImVec2 at = ui.view.worldToScreen(tool.from_m);
+    draw->AddCircle(at, 8.0f, colours::kHalo, 0, 4.0f);
+    draw->AddCircle(at, 8.0f, IM_COL32(255, 235, 80, 255), 0, 2.0f);
+    if (tool.open_popup) {
+        ImGui::OpenPopup(kOriginPopup);
+        tool.open_popup = false;
+    }
+    if (!ImGui::BeginPopupModal(kOriginPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+    ImGui::TextUnformatted("The point clicked, in the site's grid (its survey coordinates):");
+    const auto field = [&](const char* label, std::string& text, const char* name) {
+        ImGui::SetNextItemWidth(200.0f);
+        ImGui::InputText(label, &text, ImGuiInputTextFlags_AutoSelectAll);
+        recordWidget(ui, name);
+        const TypedNumber typed = parseTypedNumber(text);
+        if (!typed.ok) {
+            ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", typed.problem.c_str());
+        } else if (!limits::kGridCoordinateM.contains(typed.value)) {
+            ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "must be %s", limits::kGridCoordinateM.text().c_str());
+        }
+        return typed.ok && limits::kGridCoordinateM.contains(typed.value) ? std::optional<double>(typed.value)
+                                                                          : std::nullopt;
+    };
+    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+    const std::optional<double> east_m = field("east (m)", tool.east_text, "set_origin.east");
+    const std::optional<double> north_m = field("north (m)", tool.north_text, "set_origin.north");
+    ImGui::TextDisabled("Everything keeps its place on the image; (0, 0) makes the point the origin.");
+    const bool enter = ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter), false);
+    const bool apply = ImGui::Button("Apply", ImVec2(110, 0)) || enter;
+    recordWidget(ui, "set_origin.apply");
+    ImGui::SameLine();
+    const bool cancel = ImGui::Button("Cancel", ImVec2(110, 0)) ||
+                        ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false);
+    recordWidget(ui, "set_origin.cancel");
+    if ((apply && east_m && north_m) || cancel) {
+        if (cancel) {
+            ui.status.clear();
+        } else {
+            applyGridCoordinates(doc, ui, tool, {*east_m, *north_m});
+        }
+        tool = FrameTool{};
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+}
+
+}  // namespace
+
+void drawFrameTool(ImDrawList* draw, Document& doc, CanvasState& ui, FrameTool& tool) {
     if (tool.stage == FrameTool::Stage::Off) return;
+    if (tool.stage == FrameTool::Stage::Coordinates) {
+        drawGridCoordinates(draw, doc, ui, tool);
+        return;
+    }
     if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) {
         tool = FrameTool{};
         ui.status.clear();

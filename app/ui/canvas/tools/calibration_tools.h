@@ -2,11 +2,13 @@
 // Setting the image's scale: the "set scale" tool (click two points on the
 // image, type the distance between them), and the image's world file when
 // one comes with it (read by core's read_world_file). And the site's frame:
-// "this is (0, 0)" (one click) and true north (two clicks along it).
+// "this point is at E, N" (one click, then its grid coordinates typed) and
+// true north (two clicks along it).
 //
 // The scale keeps the layout's coordinates and scales the image under them:
 // the layout was drawn in metres. The origin and north keep the layout where
-// it is on the image: the origin moves every coordinate with it (move_origin),
+// it is on the image: the point's grid coordinates shift every coordinate
+// with it (place_in_grid),
 // and north turns nothing, as the grid stays the grid (Site::north_deg).
 #include <string>
 
@@ -26,12 +28,15 @@ struct ScaleTool {
     bool open_popup = false;
 };
 
-// The site's frame: a click that says "this is (0, 0)", or two clicks along
+// The site's frame: a click and the grid coordinates of the point clicked
+// (offered as they are, so (0, 0) makes it the origin), or two clicks along
 // true north.
 struct FrameTool {
-    enum class Stage { Off, Origin, NorthFrom, NorthTo };
+    enum class Stage { Off, Origin, Coordinates, NorthFrom, NorthTo };
     Stage stage = Stage::Off;
-    Vec2 from_m;
+    Vec2 from_m;                          // the point clicked, as the scene holds it
+    std::string east_text, north_text;    // as typed, read by widgets/typed_number.h
+    bool open_popup = false;
 };
 
 // Sets the image and, when a world file comes with it, its calibration.
@@ -48,8 +53,9 @@ void beginSetOrigin(CanvasState& ui, FrameTool& tool);
 void beginSetNorth(CanvasState& ui, FrameTool& tool);
 // Takes a canvas click while either runs; returns true when it used it.
 bool frameToolClick(Document& doc, CanvasState& ui, FrameTool& tool, Vec2 world_m);
-// The line to the cursor while north is being shown, with its bearing.
-void drawFrameTool(ImDrawList* draw, CanvasState& ui, FrameTool& tool);
+// The line to the cursor while north is being shown, with its bearing; the
+// dialog for the grid coordinates of the point clicked.
+void drawFrameTool(ImDrawList* draw, Document& doc, CanvasState& ui, FrameTool& tool);
 // The grid bearing of true north from a line along it, in (-180, 180].
 double northFromLineDeg(Vec2 from_m, Vec2 to_m);
 

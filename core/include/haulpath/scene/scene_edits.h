@@ -65,14 +65,6 @@ int insert_waypoint(Scene& scene, const std::string& pair, const std::string& du
 bool delete_waypoint(Scene& scene, const std::string& pair, const std::string& dump, WaypointList list,
                      int index);
 
-// The grid's zero moved to `new_origin_m` (a position as the scene holds
-// it): every point, waypoint, pin and outline vertex takes new coordinates and
-// the image's origin pixel moves with them, so the layout stays where it is on
-// the image and on the ground; a site worked from a survey grid's origin
-// (Site::origin) leaves that grid for this one. False, and no change, when a
-// coordinate would leave the range a project may hold.
-bool move_origin(Scene& scene, Vec2 new_origin_m);
-
 // The waypoint list that holds the waypoints of a solved section; none for the
 // reverse leg, which runs straight into the dump and takes none.
 std::optional<WaypointList> waypoint_list_of_section(SectionKind section, bool reverse_variant);

@@ -59,4 +59,13 @@ Solution solution_in_grid(const Solution& solution);
 // change, when a position would then be more than kCoordinateM from it.
 std::optional<std::string> set_site_origin(Scene& scene, Vec2 origin_m);
 
+// Georeferencing by one known point: the point the scene holds at `at_m` is
+// at `grid_m` in the site's grid (its survey coordinates). Nothing moves on
+// the image or against anything else; every grid coordinate a user reads
+// shifts by the same amount. The site is then worked from whole
+// kGridOriginStepM near the new grid (from zero for a local one), as a file
+// in that grid would be. The problem, and no change, when the grid position
+// is out of range or a position would lie beyond kCoordinateM of the origin.
+std::optional<std::string> place_in_grid(Scene& scene, Vec2 at_m, Vec2 grid_m);
+
 }  // namespace haulpath
