@@ -128,7 +128,7 @@ haulpath_tests(core/scene haulpath::core_sanitized core.scene
   test_solve test_solve_cache test_sensitivity test_scene_edits test_solve_planning test_crossings
   test_reduce_crossings test_demo test_trip_places test_parallel_solve test_solve_hard_scenes)
 haulpath_tests(core/io haulpath::core_sanitized core.io
-  test_project_file test_atomic_file test_atomic_kill test_image_files test_dxf_import test_dxf_chains test_geojson_import test_geotiff test_site_grid)
+  test_project_file test_atomic_file test_atomic_kill test_image_files test_dxf_import test_dxf_chains test_geojson_import test_geotiff test_geotiff_gdal test_site_grid)
 haulpath_tests(core/report haulpath::core_sanitized core.report
   test_report test_dxf test_geojson test_html_report test_crossing_reports test_route_tags test_json_writer)
 haulpath_tests(core haulpath::core_sanitized core test_layers)
@@ -166,10 +166,13 @@ endfunction()
 haulpath_uses_site_images(test_image_files)
 haulpath_uses_site_images(test_html_report)
 
-# The GeoJSON test reads the file back with GDAL's OGR, not with our code.
-haulpath_program_of(test_geojson program)
-target_include_directories(${program} SYSTEM PRIVATE ${HAULPATH_GDAL_INCLUDE})
-target_link_libraries(${program} PRIVATE ${HAULPATH_GDAL_LIBRARY})
+# The GeoJSON test reads the file back with GDAL's OGR, not with our code;
+# the GDAL GeoTIFF test has GDAL write what core reads.
+foreach(test test_geojson test_geotiff_gdal)
+  haulpath_program_of(${test} program)
+  target_include_directories(${program} SYSTEM PRIVATE ${HAULPATH_GDAL_INCLUDE})
+  target_link_libraries(${program} PRIVATE ${HAULPATH_GDAL_LIBRARY})
+endforeach()
 
 # The report test decodes Chromium's screenshot with stb_image and measures
 # its charts' labels with stb_truetype.

@@ -1,6 +1,7 @@
 #include "haulpath/io/image_placement.h"
 
 #include <cmath>
+#include <fstream>
 
 #include "haulpath/io/world_file.h"
 #include "dxf_groups.h"
@@ -8,9 +9,26 @@
 
 namespace haulpath {
 
+namespace {
+
+// A PNG or JPEG is placed by its world file alone, read by our reader (GDAL
+// would read the same file, and say it came from a geotransform).
+bool png_or_jpeg(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    char head[4] = {0, 0, 0, 0};
+    in.read(head, sizeof head);
+    const auto byte = [&](int i) { return static_cast<unsigned char>(head[i]); };
+    return (byte(0) == 0x89 && head[1] == 'P' && head[2] == 'N' && head[3] == 'G') ||
+           (byte(0) == 0xFF && byte(1) == 0xD8 && byte(2) == 0xFF);
+}
+
+}  // namespace
+
 ImagePlacement read_image_placement(const std::string& image_path) {
     ImagePlacement placement;
-    if (const std::optional<raster::Geotransform> transform = raster::raster_geotransform(image_path)) {
+    const std::optional<raster::Geotransform> transform =
+        png_or_jpeg(image_path) ? std::nullopt : raster::raster_geotransform(image_path);
+    if (transform) {
         const double* g = transform->g;
         placement.crs = transform->crs;
         placement.source = ImagePlacement::Source::Geotransform;
