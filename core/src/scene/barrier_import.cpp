@@ -298,6 +298,7 @@ BarrierImportSummary import_barriers(Scene& scene, const CadOutlines& drawing, c
     // it than a site's positions may be.
     CadOutlines held = drawing;
     held.outlines.clear();
+    std::size_t far = 0;
     for (const CadOutline& outline : drawing.outlines) {
         CadOutline moved = outline;
         bool fits = true;
@@ -310,9 +311,23 @@ BarrierImportSummary import_barriers(Scene& scene, const CadOutlines& drawing, c
         } else {
             held.problems.push_back(
                 {outline.source, "more than " + within_text() + " from the site's origin " + grid_text(staged.site.origin)});
+            if (import_reads_layer(options, outline.source.layer)) ++far;
         }
     }
-    BarrierImportSummary summary = import_held(staged, held, options);
+    BarrierImportSummary summary;
+    try {
+        summary = import_held(staged, held, options);
+    } catch (const BarrierImportError& error) {
+        // A refusal for want of outlines names those too far to be taken:
+        // a drawing in a survey grid beside a site that is not in it.
+        if (far == 0) throw;
+        throw BarrierImportError(std::string(error.what()) + ": " +
+                                 std::to_string(far) + (far == 1 ? " outline lies" : " outlines lie") +
+                                 " more than " + within_text() + " from the site's origin " +
+                                 grid_text(staged.site.origin) +
+                                 ", as a drawing in a survey grid does beside a site that is not; place the site in "
+                                 "the drawing's grid first (Set origin)");
+    }
     summary.origin_set = origin_set;
     scene = std::move(staged);
     return summary;

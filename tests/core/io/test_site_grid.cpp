@@ -276,6 +276,31 @@ TEST_CASE("outlines drawn in the grid, imported into a site worked from the grid
                     (scene.dumps[0].pose.x_m + kShift.x_m)) <= 1e-9);
 }
 
+TEST_CASE("a drawing in a survey grid beside a site that is not: refused, saying so and what to do") {
+    Scene scene = load_project(kDemo).scene;
+    CadOutlines drawing;
+    CadOutline outline;
+    outline.source.layer = "BERMS";
+    outline.vertices = {kShift, kShift + Vec2{20.0, 0.0}, kShift + Vec2{20.0, 10.0}};
+    drawing.outlines.push_back(outline);
+    // The site's pairs and dumps are near zero, the drawing 7,000 km off:
+    // no origin serves both.
+    try {
+        import_barriers(scene, drawing, {});
+        FAIL("imported");
+    } catch (const BarrierImportError& error) {
+        CHECK(std::string(error.what()) ==
+              "no closed outline to import: 1 outline lies more than 1000000 m from the site's origin (0.000, 0.000), "
+              "as a drawing in a survey grid does beside a site that is not; place the site in the drawing's grid "
+              "first (Set origin)");
+    }
+    // Placed in the grid first, the site takes it.
+    REQUIRE_FALSE(place_in_grid(scene, scene.dumps[0].pose.position(), scene.dumps[0].pose.position() + kShift));
+    const std::size_t before = scene.barriers.size();
+    CHECK(import_barriers(scene, drawing, {}).barriers_added == 1);
+    CHECK(scene.barriers.size() == before + 1);
+}
+
 TEST_CASE("a sketch placed in the grid by one known point: worked from whole kilometres, nothing moved on the image") {
     const Scene local = load_project(kDemo).scene;
     const Solution local_solved = solve(local);
