@@ -11,6 +11,7 @@ set(HAULPATH_CORE_SOURCES
   src/curves/dubins.cpp
   src/curves/one_cusp.cpp
   src/curves/point_approach.cpp
+  src/trip/capital.cpp
   src/trip/cost_model.cpp
   src/trip/cost_rates.cpp
   src/trip/operations.cpp
@@ -84,6 +85,8 @@ set(HAULPATH_CORE_SOURCES
   src/io/project_writer.cpp
   src/io/raster_gdal.cpp
   src/io/world_file.cpp
+  src/decision/capital_case.cpp
+  src/decision/cash_flow.cpp
   src/report/chart_axis.cpp
   src/report/dxf_export.cpp
   src/report/geojson_export.cpp

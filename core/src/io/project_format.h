@@ -69,6 +69,17 @@ constexpr NumberField<CostRates> kCostFields[] = {
     {"per_mm_tyre", &CostRates::per_mm_tyre, limits::kPerMmTyre},
 };
 
+// `price_basis`, a string, is read and written beside these.
+constexpr NumberField<CapitalParams> kCapitalFields[] = {
+    {"turntable_price", &CapitalParams::turntable_price, limits::kCapitalMoney},
+    {"installation_civil", &CapitalParams::installation_civil, limits::kCapitalMoney},
+    {"life_years", &CapitalParams::life_years, limits::kLifeYears},
+    {"maintenance_per_year", &CapitalParams::maintenance_per_year, limits::kMaintenancePerYear},
+    {"motor_power_kw", &CapitalParams::motor_power_kw, limits::kMotorPowerKw},
+    {"electricity_per_kwh", &CapitalParams::electricity_per_kwh, limits::kPerKwh},
+    {"discount_rate_pct", &CapitalParams::discount_rate_pct, limits::kDiscountRatePct},
+};
+
 struct WaypointListField {
     const char* key;
     std::vector<Pose> RouteWaypoints::*member;

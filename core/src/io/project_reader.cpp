@@ -171,6 +171,13 @@ void read_costs(ObjectReader& root, CostRates& costs) {
     });
 }
 
+void read_capital(ObjectReader& root, CapitalParams& capital) {
+    read_optional_object(root, "capital", [&](ObjectReader& object) {
+        object.optional_string("price_basis", limits::kMaxPriceBasisBytes, capital.price_basis);
+        read_numbers(object, kCapitalFields, capital);
+    });
+}
+
 // A key whose value is one of a few words. `expected` lists them for the message.
 template <class Value, std::size_t N>
 void read_choice(ObjectReader& object, const std::string& key, const Choice<Value> (&choices)[N],
@@ -411,6 +418,7 @@ void read_scene(ObjectReader& root, const std::string& base_dir, Scene& scene) {
     read_number_section(root, "turntable", kTurntableFields, scene.turntable);
     read_number_section(root, "operations", kOperationsFields, scene.operations);
     read_costs(root, scene.costs);
+    read_capital(root, scene.capital);
     read_solver(root, scene.solver);
     scene.pairs = read_pairs(root);
     scene.dumps = read_dumps(root);

@@ -120,6 +120,13 @@ Json costs_json(const CostRates& costs) {
     return object;
 }
 
+Json capital_json(const CapitalParams& capital) {
+    Json object = Json::object();
+    object["price_basis"] = capital.price_basis;
+    put_numbers(object, kCapitalFields, capital);
+    return object;
+}
+
 // null, not absent, for a limit left unset, so that the file shows it exists.
 Json optional_number_json(const std::optional<double>& value) {
     return value ? number_json(*value) : Json(nullptr);
@@ -230,6 +237,7 @@ std::string serialize_project(const Scene& held) {
     root["turntable"] = numbers_json(kTurntableFields, scene.turntable);
     root["operations"] = numbers_json(kOperationsFields, scene.operations);
     root["costs"] = costs_json(scene.costs);
+    root["capital"] = capital_json(scene.capital);
     root["solver"] = solver_json(scene.solver);
     root["pairs"] = list_json(scene.pairs, pair_json);
     root["dumps"] = list_json(scene.dumps, dump_json);

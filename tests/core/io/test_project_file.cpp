@@ -194,6 +194,7 @@ void check_same_scene(const Scene& a, const Scene& b) {
     check_same(a.costs.per_truck_hour, b.costs.per_truck_hour, "per_truck_hour");
     check_same(a.costs.per_litre_fuel, b.costs.per_litre_fuel, "per_litre_fuel");
     check_same(a.costs.per_mm_tyre, b.costs.per_mm_tyre, "per_mm_tyre");
+    CHECK(a.capital == b.capital);
     CHECK(a.solver.dubins_words == b.solver.dubins_words);
     CHECK(a.solver.turntable_entry == b.solver.turntable_entry);
     CHECK(a.solver.reverse_point == b.solver.reverse_point);
@@ -295,6 +296,14 @@ TEST_CASE("every field of a complete project is read") {
     CHECK(scene.operations.days_per_year == 350.0);
     CHECK(scene.costs.currency == "USD");
     CHECK(scene.costs.per_mm_tyre == 4100.0);
+    CHECK(scene.capital.price_basis == "Quote Q-1183, 12 May");
+    CHECK(scene.capital.turntable_price == 2150000.0);
+    CHECK(scene.capital.installation_civil == 640000.0);
+    CHECK(scene.capital.life_years == 15.0);
+    CHECK(scene.capital.maintenance_per_year == 52000.0);
+    CHECK(scene.capital.motor_power_kw == 132.0);
+    CHECK(scene.capital.electricity_per_kwh == 0.31);
+    CHECK(scene.capital.discount_rate_pct == 8.5);
     CHECK(scene.solver.dubins_words == WordSet::Paper);
     CHECK(scene.solver.turntable_entry == TurntableEntryRule::Paper);
     CHECK(scene.solver.reverse_point == ReversePointRule::Cheapest);
@@ -473,6 +482,13 @@ std::vector<RangeCase> range_cases() {
         field("costs", "per_truck_hour", 0, 1e7, false, "from 0 to 10000000 per hour"),
         field("costs", "per_litre_fuel", 0, 1e5, false, "from 0 to 100000 per litre"),
         field("costs", "per_mm_tyre", 0, 1e9, false, "from 0 to 1000000000 per mm"),
+        field("capital", "turntable_price", 0, 1e10, false, "from 0 to 10000000000"),
+        field("capital", "installation_civil", 0, 1e10, false, "from 0 to 10000000000"),
+        field("capital", "life_years", 1, 50, false, "from 1 to 50 years"),
+        field("capital", "maintenance_per_year", 0, 1e9, false, "from 0 to 1000000000 per year"),
+        field("capital", "motor_power_kw", 0, 10000, false, "from 0 to 10000 kW"),
+        field("capital", "electricity_per_kwh", 0, 100, false, "from 0 to 100 per kWh"),
+        field("capital", "discount_rate_pct", 0, 50, false, "from 0 to 50 %"),
         field("solver", "min_reverse_straight_m", 0, 1000, false, "from 0 to 1000 m"),
         field("solver", "max_reverse_length_m", 0, 10000, true, "greater than 0 and at most 10000 m"),
         {"/site/calibration/distance_m", R"("site": {"calibration": {"distance_m": VALUE}})", 0, 1e7, true,

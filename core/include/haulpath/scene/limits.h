@@ -69,6 +69,15 @@ inline constexpr ValueRange kPerTruckHour{0.0, 1e7, false, "per hour"};
 inline constexpr ValueRange kPerLitre{0.0, 1e5, false, "per litre"};
 inline constexpr ValueRange kPerMmTyre{0.0, 1e9, false, "per mm"};
 inline constexpr ValueRange kTripShare{0.0, 1e6, false, ""};
+// A turntable's capital: a price and works up to ten billion, the largest
+// plant a mine buys; a life of up to 50 years (a crusher's own); a real
+// discount rate up to 50%.
+inline constexpr ValueRange kCapitalMoney{0.0, 1e10, false, ""};
+inline constexpr ValueRange kMaintenancePerYear{0.0, 1e9, false, "per year"};
+inline constexpr ValueRange kLifeYears{1.0, 50.0, false, "years"};
+inline constexpr ValueRange kMotorPowerKw{0.0, 10000.0, false, "kW"};
+inline constexpr ValueRange kPerKwh{0.0, 100.0, false, "per kWh"};
+inline constexpr ValueRange kDiscountRatePct{0.0, 50.0, false, "%"};
 
 // The solver's reverse.
 inline constexpr ValueRange kReverseStraightM{0.0, 1000.0, false, "m"};
@@ -97,6 +106,7 @@ inline constexpr std::size_t kMaxBarriers = 500;
 inline constexpr std::size_t kMaxOutlineVertices = 1000;
 inline constexpr std::size_t kMaxNameBytes = 200;
 inline constexpr std::size_t kMaxCurrencyBytes = 16;
+inline constexpr std::size_t kMaxPriceBasisBytes = 200;
 inline constexpr std::size_t kMaxPathBytes = 4096;
 
 }  // namespace limits

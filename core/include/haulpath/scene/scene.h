@@ -12,6 +12,7 @@
 #include "haulpath/geom/geometry.h"
 #include "haulpath/scene/calibration.h"
 #include "haulpath/site/barrier.h"
+#include "haulpath/trip/capital.h"
 #include "haulpath/trip/cost_rates.h"
 #include "haulpath/trip/operations.h"
 #include "haulpath/trip/truck.h"
@@ -94,6 +95,7 @@ struct Scene {
     TurntableParams turntable;
     OperationsParams operations;
     CostRates costs;
+    CapitalParams capital;
     SolverSettings solver;
     std::vector<EntryExitPair> pairs;
     std::vector<DumpPoint> dumps;

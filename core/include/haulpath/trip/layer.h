@@ -1,7 +1,9 @@
 // The truck, its turntable and its trips: parameters (Table 1), speed profiles,
-// phases, and what each phase costs in time, fuel, tyre wear and money.
+// phases, and what each phase costs in time, fuel, tyre wear and money; what
+// a turntable costs to own.
 #pragma once
 
+#include "haulpath/trip/capital.h"
 #include "haulpath/trip/cost_model.h"
 #include "haulpath/trip/cost_rates.h"
 #include "haulpath/trip/operations.h"

@@ -1,0 +1,65 @@
+#pragma once
+// The turntable as an investment, per dump and for the site: what it costs
+// (CapitalParams), what it saves a year (the routes' operating savings, as the
+// annual saving counts them, less its maintenance and the energy of turning
+// each truck), and from these the cash flow over its life, its net present
+// value, its rate of return and when it pays back.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "haulpath/decision/cash_flow.h"
+#include "haulpath/scene/scene.h"
+#include "haulpath/scene/solution.h"
+
+namespace haulpath {
+
+struct CapitalCase {
+    std::string name;    // the dump's, or "site" for every dump together
+    int turntables = 0;  // one a dump
+    double capital = 0.0;
+    double trips_per_year = 0.0;  // of the routes counted
+    // What the trips cost a year in each variant, and their difference.
+    double reverse_cost_per_year = 0.0;
+    double turntable_cost_per_year = 0.0;
+    double operating_saving_per_year = 0.0;
+    // The turntable's running costs: the disc turns a truck for each trip's
+    // rotation time at the motor's power.
+    double rotation_h_per_year = 0.0;
+    double energy_kwh_per_year = 0.0;
+    double energy_per_year = 0.0;
+    double maintenance_per_year = 0.0;
+    double net_saving_per_year = 0.0;
+    double life_years = 0.0;
+    double discount_rate = 0.0;  // 0.07 for 7%
+    // Year 0 (the capital) to the end of the life, a part year last.
+    std::vector<double> flows;
+    std::vector<double> cumulative_discounted;
+    // Each variant's cumulative discounted cost year by year: the two curves
+    // cross where the turntable pays back.
+    std::vector<double> reverse_cost_discounted;
+    std::vector<double> turntable_cost_discounted;
+    double npv = 0.0;
+    std::optional<double> simple_payback_years;
+    std::optional<double> discounted_payback_years;
+    RateOfReturn irr;
+};
+
+struct CapitalDecision {
+    std::vector<CapitalCase> dumps;  // in the scene's order
+    CapitalCase site;
+    std::string currency;
+    std::string price_basis;
+    // The routes whose saving is not known, and so not counted (the annual
+    // saving's left_out).
+    std::vector<std::string> left_out;
+};
+
+CapitalDecision capital_decision(const Scene& scene, const Solution& solution);
+
+// "pays back in 3.4 years (3.9 discounted at 7%)", "never pays back: ...".
+std::string payback_text(const CapitalCase& c);
+// "IRR 31.2%", or why there is none.
+std::string return_text(const CapitalCase& c);
+
+}  // namespace haulpath

@@ -1,0 +1,35 @@
+#pragma once
+// What a turntable costs to own: the paper's first planned enhancement, the
+// "bottom line", carried past operating savings to the investment. Each dump
+// gets a turntable of these figures; the money is in the project's currency
+// (CostRates::currency), at constant prices, discounted at a real rate.
+#include <string>
+
+namespace haulpath {
+
+// The price is the vendor's: the demo's figures are an example, and every
+// output says what the figures rest on (price_basis).
+inline constexpr const char* kExamplePriceBasis = "example figures, not a vendor's quote";
+
+struct CapitalParams {
+    double turntable_price = 1'800'000.0;      // each dump's turntable, delivered
+    double installation_civil = 700'000.0;     // installing it, its pit and civil works
+    double life_years = 20.0;                  // design life: the years of savings counted
+    double maintenance_per_year = 45'000.0;
+    double motor_power_kw = 110.0;             // drawn while the disc turns a truck
+    double electricity_per_kwh = 0.25;
+    // Real (above inflation): the Australian Government's cost-benefit
+    // guidance uses 7% (OBPR, Cost-benefit analysis guidance note, 2020).
+    double discount_rate_pct = 7.0;
+    std::string price_basis = kExamplePriceBasis;
+};
+
+bool operator==(const CapitalParams& a, const CapitalParams& b);
+inline bool operator!=(const CapitalParams& a, const CapitalParams& b) { return !(a == b); }
+
+// A turntable's price and installation: what is spent before the first trip.
+inline double turntable_capital(const CapitalParams& capital) {
+    return capital.turntable_price + capital.installation_civil;
+}
+
+}  // namespace haulpath

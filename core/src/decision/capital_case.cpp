@@ -1,0 +1,139 @@
+#include "haulpath/decision/capital_case.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace haulpath {
+
+namespace {
+
+std::string number_text(const char* format, double value) {
+    char text[64];
+    std::snprintf(text, sizeof text, format, value);
+    return text;
+}
+
+std::string money_text(double value) {
+    // Whole units with thousands apart: "-1,234,567".
+    const long long whole = std::llround(std::fabs(value));
+    std::string digits = std::to_string(whole), grouped;
+    for (std::size_t i = 0; i < digits.size(); ++i) {
+        if (i > 0 && (digits.size() - i) % 3 == 0) grouped += ',';
+        grouped += digits[i];
+    }
+    return (value < 0.0 && whole != 0 ? "-" : "") + grouped;
+}
+
+// The years' flows, the cumulative ones and each variant's discounted costs,
+// and the figures read from them.
+void close_case(CapitalCase& c) {
+    const int years = static_cast<int>(std::ceil(c.life_years - 1e-9));
+    c.flows.assign(static_cast<std::size_t>(years) + 1, 0.0);
+    c.reverse_cost_discounted.assign(c.flows.size(), 0.0);
+    c.turntable_cost_discounted.assign(c.flows.size(), 0.0);
+    c.flows[0] = -c.capital;
+    c.turntable_cost_discounted[0] = c.capital;
+    double factor = 1.0;
+    for (int t = 1; t <= years; ++t) {
+        // A life of 12.5 years counts half of its thirteenth.
+        const double part = std::min(1.0, c.life_years - (t - 1));
+        factor /= 1.0 + c.discount_rate;
+        c.flows[static_cast<std::size_t>(t)] = part * c.net_saving_per_year;
+        const double turntable_cost =
+            c.turntable_cost_per_year + c.maintenance_per_year + c.energy_per_year;
+        c.reverse_cost_discounted[static_cast<std::size_t>(t)] =
+            c.reverse_cost_discounted[static_cast<std::size_t>(t) - 1] + part * c.reverse_cost_per_year * factor;
+        c.turntable_cost_discounted[static_cast<std::size_t>(t)] =
+            c.turntable_cost_discounted[static_cast<std::size_t>(t) - 1] + part * turntable_cost * factor;
+    }
+    c.cumulative_discounted = cumulative_flows(c.flows, c.discount_rate);
+    c.npv = net_present_value(c.flows, c.discount_rate);
+    c.simple_payback_years = payback_years(c.flows, 0.0);
+    c.discounted_payback_years = payback_years(c.flows, c.discount_rate);
+    c.irr = internal_rate_of_return(c.flows);
+}
+
+}  // namespace
+
+CapitalDecision capital_decision(const Scene& scene, const Solution& solution) {
+    const CapitalParams& p = scene.capital;
+    CapitalDecision decision;
+    decision.currency = scene.costs.currency;
+    decision.price_basis = p.price_basis;
+    decision.left_out = solution.annual.left_out;
+    // A route's trips a year, as the annual saving shares them.
+    double share_total = 0.0;
+    for (const RouteResult& route : solution.routes) share_total += route.trip_share;
+    const double trips_per_share = share_total > 0.0 ? solution.annual.trips / share_total : 0.0;
+
+    for (const DumpPoint& dump : scene.dumps) {
+        CapitalCase c;
+        c.name = dump.name;
+        c.turntables = 1;
+        c.capital = turntable_capital(p);
+        c.maintenance_per_year = p.maintenance_per_year;
+        for (const RouteResult& route : solution.routes) {
+            if (route.dump != dump.name || !route.error.empty()) continue;
+            const double trips = route.trip_share * trips_per_share;
+            c.trips_per_year += trips;
+            c.reverse_cost_per_year += trips * route.reverse.cost;
+            c.turntable_cost_per_year += trips * route.turntable.cost;
+            c.rotation_h_per_year += trips * route.turntable.rotation_s / 3600.0;
+        }
+        decision.dumps.push_back(c);
+    }
+    CapitalCase& site = decision.site;
+    site.name = "site";
+    for (CapitalCase& c : decision.dumps) {
+        c.operating_saving_per_year = c.reverse_cost_per_year - c.turntable_cost_per_year;
+        c.energy_kwh_per_year = c.rotation_h_per_year * p.motor_power_kw;
+        c.energy_per_year = c.energy_kwh_per_year * p.electricity_per_kwh;
+        site.turntables += c.turntables;
+        site.capital += c.capital;
+        site.trips_per_year += c.trips_per_year;
+        site.reverse_cost_per_year += c.reverse_cost_per_year;
+        site.turntable_cost_per_year += c.turntable_cost_per_year;
+        site.operating_saving_per_year += c.operating_saving_per_year;
+        site.rotation_h_per_year += c.rotation_h_per_year;
+        site.energy_kwh_per_year += c.energy_kwh_per_year;
+        site.energy_per_year += c.energy_per_year;
+        site.maintenance_per_year += c.maintenance_per_year;
+    }
+    const auto finish = [&](CapitalCase& c) {
+        c.net_saving_per_year = c.operating_saving_per_year - c.maintenance_per_year - c.energy_per_year;
+        c.life_years = p.life_years;
+        c.discount_rate = p.discount_rate_pct / 100.0;
+        close_case(c);
+    };
+    for (CapitalCase& c : decision.dumps) finish(c);
+    finish(site);
+    return decision;
+}
+
+std::string payback_text(const CapitalCase& c) {
+    const std::string rate = number_text("%g%%", 100.0 * c.discount_rate);
+    const std::string life = number_text("%g", c.life_years) + "-year life";
+    if (c.capital <= 0.0 && c.net_saving_per_year >= 0.0) return "pays back at once: it costs nothing to install";
+    if (c.net_saving_per_year <= 0.0)
+        return "never pays back: its running costs (" + money_text(c.maintenance_per_year + c.energy_per_year) +
+               " a year) are not less than what it saves (" + money_text(c.operating_saving_per_year) +
+               " a year), so the cash flow is at its best in year 0";
+    const auto years = [](double y) { return number_text("%.1f", y); };
+    if (c.discounted_payback_years)
+        return "pays back in " + years(*c.simple_payback_years) + " years (" + years(*c.discounted_payback_years) +
+               " discounted at " + rate + ")";
+    const std::string best = "the discounted cash flow is at its best at the end of its life, " +
+                             money_text(c.cumulative_discounted.back());
+    if (c.simple_payback_years)
+        return "pays back in " + years(*c.simple_payback_years) + " years, but not within its " + life +
+               " once discounted at " + rate + ": " + best;
+    return "does not pay back within its " + life + ": " + best;
+}
+
+std::string return_text(const CapitalCase& c) {
+    if (c.irr.rate) return "IRR " + number_text("%.1f%%", 100.0 * *c.irr.rate);
+    return "no IRR: " + c.irr.why_none;
+}
+
+}  // namespace haulpath
