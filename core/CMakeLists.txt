@@ -88,6 +88,7 @@ set(HAULPATH_CORE_SOURCES
   src/decision/capital_case.cpp
   src/decision/cash_flow.cpp
   src/report/chart_axis.cpp
+  src/report/decision_report.cpp
   src/report/dxf_export.cpp
   src/report/geojson_export.cpp
   src/report/html_map.cpp

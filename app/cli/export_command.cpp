@@ -13,6 +13,7 @@
 #include "haulpath/report/geojson_export.h"
 #include "haulpath/report/results_csv.h"
 #include "haulpath/report/results_json.h"
+#include "haulpath/decision/capital_case.h"
 #include "haulpath/scene/solve.h"
 
 namespace haulpath::cli {
@@ -48,12 +49,13 @@ int run_export(const Args& args, Streams io) {
     const haulpath::LoadedProject project = haulpath::load_project(file);
     for (const std::string& warning : project.warnings) io.err << "warning: " << warning << '\n';
     const haulpath::Solution solution = haulpath::solve(project.scene);
+    const haulpath::CapitalDecision decision = haulpath::capital_decision(project.scene, solution);
     // All the outputs or none of them: a failure leaves every file as it was.
     std::vector<haulpath::FileToWrite> outputs;
     for (const auto& [option, path] : parsed.options) {
         std::string text;
-        if (option == "--csv") text = haulpath::report_csv(solution);
-        if (option == "--json") text = haulpath::report_json(solution);
+        if (option == "--csv") text = haulpath::report_csv(solution, &decision);
+        if (option == "--json") text = haulpath::report_json(solution, &decision);
         if (option == "--dxf") text = haulpath::export_dxf(project.scene, solution);
         if (option == "--geojson") text = haulpath::export_geojson(project.scene, solution, grid_code(project.scene, file));
         outputs.push_back({path, std::move(text)});

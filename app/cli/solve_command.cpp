@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "haulpath/decision/capital_case.h"
 #include "haulpath/io/project_file.h"
 #include "haulpath/report/reduction_report.h"
 #include "haulpath/report/results_csv.h"
@@ -28,11 +29,13 @@ ReportFormat parse_format(const std::string& text) {
     throw UsageError("--format: expected table, json or csv, got '" + text + "'");
 }
 
-std::string render_report(ReportFormat format, const haulpath::Solution& solution) {
+// The results with the capital decision they lead to.
+std::string render_report(ReportFormat format, const haulpath::Scene& scene, const haulpath::Solution& solution) {
+    const haulpath::CapitalDecision decision = haulpath::capital_decision(scene, solution);
     switch (format) {
-        case ReportFormat::Table: return haulpath::report_table(solution);
-        case ReportFormat::Json: return haulpath::report_json(solution);
-        case ReportFormat::Csv: return haulpath::report_csv(solution);
+        case ReportFormat::Table: return haulpath::report_table(solution, &decision);
+        case ReportFormat::Json: return haulpath::report_json(solution, &decision);
+        case ReportFormat::Csv: return haulpath::report_csv(solution, &decision);
     }
     throw std::logic_error("unhandled report format");
 }
@@ -67,9 +70,11 @@ int run_solve(const Args& args, Streams io) {
         // table above it, in JSON as "reduction", beside CSV on standard error.
         const haulpath::CrossingReduction reduction = haulpath::reduce_crossings(project.scene);
         switch (format) {
-            case ReportFormat::Table:
-                io.out << haulpath::reduction_text(reduction) << '\n' << haulpath::report_table(reduction.after);
+            case ReportFormat::Table: {
+                const haulpath::CapitalDecision decision = haulpath::capital_decision(reduction.scene, reduction.after);
+                io.out << haulpath::reduction_text(reduction) << '\n' << haulpath::report_table(reduction.after, &decision);
                 break;
+            }
             case ReportFormat::Json: io.out << haulpath::reduced_solution_json(reduction); break;
             case ReportFormat::Csv:
                 io.out << haulpath::report_csv(reduction.after);
@@ -81,7 +86,7 @@ int run_solve(const Args& args, Streams io) {
     if (parsed.options.count("--sensitivity")) {
         io.out << render_sensitivity(format, project.scene);
     } else {
-        io.out << render_report(format, haulpath::solve(project.scene));
+        io.out << render_report(format, project.scene, haulpath::solve(project.scene));
     }
     return kExitOk;
 }

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -175,15 +176,50 @@ TEST_CASE("solve --format csv prints a header with units and three rows a route"
         CHECK(result.exit_code == 0);
         const std::vector<std::string> lines = lines_of(result.out);
         // Then a row for each variant's crossings over all routes.
-        REQUIRE(lines.size() == 1 + 4 * 3 + 1 + 2);
+        REQUIRE(lines.size() == 1 + 4 * 3 + 1 + 2 + 3);
         CHECK(lines[0] ==
               "pair,dump,variant,form,rule,length_m,time_s,fuel_l,tyre_mm,cost_AUD,annual_time_h,crossings,"
-              "crossings_flagged,shared_stretches");
+              "crossings_flagged,shared_stretches,capital,running_cost_per_year,net_saving_per_year,npv,irr_pct,"
+              "payback_years,discounted_payback_years");
         CHECK(starts_with(lines[1], "West,Front,turntable,"));
         CHECK(starts_with(lines[13], ",,annual,"));
         CHECK(starts_with(lines[14], ",,crossings turntable,"));
         CHECK(starts_with(lines[15], ",,crossings reverse,"));
+        // Then the decision: a row a dump, and the site's.
+        CHECK(starts_with(lines[16], ",Front,decision,"));
+        CHECK(starts_with(lines[17], ",Rear,decision,"));
+        CHECK(starts_with(lines[18], ",,decision,"));
     }
+}
+
+TEST_CASE("solve: the decision's figures are the same numbers in the table, the JSON and the CSV") {
+    const std::string project = fixture("two_pairs.json");
+    const nlohmann::json json = nlohmann::json::parse(run_cli({"solve", project, "--format", "json"}).out);
+    const nlohmann::json& site = json.at("decision").at("site");
+    CHECK(json.at("decision").at("price_basis") == "example figures, not a vendor's quote");
+    const std::string table = run_cli({"solve", project}).out;
+    const std::vector<std::string> csv = lines_of(run_cli({"solve", project, "--format", "csv"}).out);
+    const auto whole = [](double v) { return std::to_string(static_cast<long long>(std::llround(v))); };
+    const auto cents = [](double v) {
+        char text[48];
+        std::snprintf(text, sizeof text, "%.2f", v);
+        return std::string(text);
+    };
+    // The site's capital, net saving and NPV, as each output writes them.
+    CHECK(table.find("Decision: a turntable at each dump (costs: example figures, not a vendor's quote)\n") !=
+          std::string::npos);
+    CHECK(table.find("capital " + whole(site.at("capital").get<double>()) + " AUD; net saving " +
+                     whole(site.at("net_saving_per_year").get<double>()) + " AUD a year") != std::string::npos);
+    CHECK(table.find("NPV " + whole(site.at("npv").get<double>()) + " AUD over 20 years at 7.0%") != std::string::npos);
+    const std::string& site_row = csv.back();
+    CHECK(site_row.find("," + cents(site.at("capital").get<double>()) + ",") != std::string::npos);
+    CHECK(site_row.find("," + cents(site.at("npv").get<double>()) + ",") != std::string::npos);
+    // Its operating saving is the annual saving.
+    CHECK(site.at("operating_saving_per_year").get<double>() == doctest::Approx(json.at("annual").at("cost").get<double>()));
+    // Its cash flow: the capital in year 0, then 20 years.
+    REQUIRE(site.at("cash_flow").size() == 21);
+    CHECK(site.at("cash_flow")[0].get<double>() == -site.at("capital").get<double>());
+    CHECK(table.find("  site (2 turntables): " + site.at("payback").get<std::string>() + "\n") != std::string::npos);
 }
 
 TEST_CASE("an invalid project exits 2 with the core's message") {
@@ -216,7 +252,7 @@ TEST_CASE("a missing project file exits 2 and names the file") {
 TEST_CASE("a missing site image is a warning, not a failure") {
     const CliResult result = run_cli({"solve", fixture("missing_image.json"), "--format", "csv"});
     CHECK(result.exit_code == 0);
-    CHECK(lines_of(result.out).size() == 1 + 4 * 3 + 1 + 2);
+    CHECK(lines_of(result.out).size() == 1 + 4 * 3 + 1 + 2 + 3);
     const std::vector<std::string> warnings = lines_of(result.err);
     REQUIRE_FALSE(warnings.empty());
     for (const std::string& line : warnings) CHECK(starts_with(line, "warning: "));

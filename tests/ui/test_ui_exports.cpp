@@ -10,6 +10,7 @@
 #include "files/image_export.h"
 #include "haulpath/report/dxf_export.h"
 #include "haulpath/report/html_report.h"
+#include "haulpath/decision/capital_case.h"
 #include "haulpath/report/results_csv.h"
 #include "haulpath/report/results_json.h"
 #include "haulpath/report/results_table.h"
@@ -25,6 +26,16 @@ using namespace haulpath::test;
 
 namespace {
 
+// The results files as the command line writes them: with their decision.
+std::string csvOf(UiHarness& h) {
+    const CapitalDecision decision = capital_decision(h.state.doc.scene(), h.state.doc.solution());
+    return report_csv(h.state.doc.solution(), &decision);
+}
+std::string jsonOf(UiHarness& h) {
+    const CapitalDecision decision = capital_decision(h.state.doc.scene(), h.state.doc.solution());
+    return report_json(h.state.doc.solution(), &decision);
+}
+
 }  // namespace
 
 TEST_CASE("each export writes what the command line writes, of the scene on screen") {
@@ -33,9 +44,9 @@ TEST_CASE("each export writes what the command line writes, of the scene on scre
     h.state.doc.edit(ui::kAllParts, [](Scene& s) { s.dumps[0].pose.x_m += 5.0; });
     h.frame();
     REQUIRE(ui::exportTo(h.state, ui::BrowsePurpose::ExportCsv, h.tempPath("r.csv")));
-    CHECK(read_file(h.tempPath("r.csv")) == report_csv(h.state.doc.solution()));
+    CHECK(read_file(h.tempPath("r.csv")) == csvOf(h));
     REQUIRE(ui::exportTo(h.state, ui::BrowsePurpose::ExportJson, h.tempPath("r.json")));
-    CHECK(read_file(h.tempPath("r.json")) == report_json(h.state.doc.solution()));
+    CHECK(read_file(h.tempPath("r.json")) == jsonOf(h));
     REQUIRE(ui::exportTo(h.state, ui::BrowsePurpose::ExportDxf, h.tempPath("r.dxf")));
     CHECK(read_file(h.tempPath("r.dxf")) == export_dxf(h.state.doc.scene(), h.state.doc.solution()));
     REQUIRE(ui::exportTo(h.state, ui::BrowsePurpose::ExportReport, h.tempPath("r.html")));
@@ -62,7 +73,7 @@ TEST_CASE("the file browser's choice for an export writes it, adding the extensi
     h.click(h.widgetCentre("browser.name"));
     h.tapKey(ui::keys::kEnter);
     h.frame();
-    CHECK(read_file(h.tempPath("results.csv")) == report_csv(h.state.doc.solution()));
+    CHECK(read_file(h.tempPath("results.csv")) == csvOf(h));
 }
 
 TEST_CASE("an export onto the open project is refused, however it is named, and Save As onto another is not") {
@@ -204,7 +215,7 @@ TEST_CASE("a file that exists is replaced only once the user says so, for an exp
     h.click(h.widgetCentre("browser.replace"));
     h.frame();
     CHECK_FALSE(h.state.ui.browser.open);
-    CHECK(read_file(results) == report_csv(h.state.doc.solution()));
+    CHECK(read_file(results) == csvOf(h));
 
     // Save As onto another project: asked, kept, then replaced.
     const std::string other = demo.dir / "other.json";
@@ -226,7 +237,7 @@ TEST_CASE("a file that exists is replaced only once the user says so, for an exp
     // A new name is written at once.
     chooseInBrowser(h, ui::BrowsePurpose::ExportJson, folder, "fresh");
     CHECK_FALSE(h.state.ui.browser.open);
-    CHECK(read_file(demo.dir / "fresh.json") == report_json(h.state.doc.solution()));
+    CHECK(read_file(demo.dir / "fresh.json") == jsonOf(h));
 }
 
 TEST_CASE("a canvas image of a project opened by a relative path shows its site image") {

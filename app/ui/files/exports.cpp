@@ -30,9 +30,11 @@ ReportImage siteImage(const AppState& state) {
 std::string exportText(AppState& state, BrowsePurpose purpose) {
     const Scene& scene = state.doc.scene();
     const Solution& solution = state.doc.completeSolution();
+    // The files the CLI's export writes: the results with their decision.
+    const CapitalDecision decision = capital_decision(scene, solution);
     switch (purpose) {
-        case BrowsePurpose::ExportCsv: return report_csv(solution);
-        case BrowsePurpose::ExportJson: return report_json(solution);
+        case BrowsePurpose::ExportCsv: return report_csv(solution, &decision);
+        case BrowsePurpose::ExportJson: return report_json(solution, &decision);
         case BrowsePurpose::ExportDxf: return export_dxf(scene, solution);
         case BrowsePurpose::ExportGeoJson: return export_geojson(scene, solution, state.site_image.crs_code);
         case BrowsePurpose::ExportReport:

@@ -50,15 +50,21 @@ std::vector<std::string> clearance_fields(const VariantResult& v) {
 // stretches; and a row for each variant with the counts over all routes.
 constexpr std::size_t kCrossingColumns = 3;
 
+// With the capital case, a row per dump and one for the site (variant
+// "decision"), and its figures in columns of their own.
+constexpr std::size_t kDecisionColumns = 7;
+
 struct Columns {
     bool clearance = false;
     bool crossings = false;
+    bool decision = false;
 };
 
 // `fields` are the ten columns from pair to cost; the annual hours follow
 // them (`annual_h`, empty but in the annual row), then the optional groups.
 std::string row(std::vector<std::string> fields, Columns columns, const std::vector<std::string>& extra = {},
-                const std::vector<std::string>& crossing_fields = {}, const std::string& annual_h = "") {
+                const std::vector<std::string>& crossing_fields = {}, const std::string& annual_h = "",
+                const std::vector<std::string>& decision_fields = {}) {
     fields.push_back(annual_h);
     if (columns.clearance) {
         std::vector<std::string> more = extra;
@@ -68,6 +74,11 @@ std::string row(std::vector<std::string> fields, Columns columns, const std::vec
     if (columns.crossings) {
         std::vector<std::string> more = crossing_fields;
         more.resize(kCrossingColumns);
+        fields.insert(fields.end(), more.begin(), more.end());
+    }
+    if (columns.decision) {
+        std::vector<std::string> more = decision_fields;
+        more.resize(kDecisionColumns);
         fields.insert(fields.end(), more.begin(), more.end());
     }
     return csv_line(fields);
@@ -130,21 +141,38 @@ std::string csv_crossings(const RouteCrossings& c, const char* variant, Columns 
                {std::to_string(c.crossings.size()), std::to_string(c.flagged), std::to_string(c.shared.size())});
 }
 
+// A case's figures; the cost column holds its operating saving a year.
+std::string csv_decision(const CapitalCase& c, const std::string& dump, Columns columns) {
+    const auto optional = [](const std::optional<double>& v) { return v ? fixed(*v, 2) : std::string(); };
+    return row({"", dump, "decision", payback_text(c), "", "", "", "", "", money(c.operating_saving_per_year)}, columns,
+               {}, {}, "",
+               {money(c.capital), money(c.maintenance_per_year + c.energy_per_year), money(c.net_saving_per_year),
+                money(c.npv), c.irr.rate ? fixed(100.0 * *c.irr.rate, 2) : std::string(),
+                optional(c.simple_payback_years), optional(c.discounted_payback_years)});
+}
+
 }  // namespace
 
-std::string report_csv(const Solution& solution) {
+std::string report_csv(const Solution& solution, const CapitalDecision* decision) {
     Columns columns;
     columns.clearance = solution.clearance_checked();
     columns.crossings = solution.shows_crossings();
+    columns.decision = decision != nullptr;
     std::string out = row({"pair", "dump", "variant", "form", "rule", "length_m", "time_s", "fuel_l", "tyre_mm",
                            cost_label(solution.currency, '_')},
                           columns, {"clearance_m", "clearance_to", "clear", "path"},
-                          {"crossings", "crossings_flagged", "shared_stretches"}, "annual_time_h");
+                          {"crossings", "crossings_flagged", "shared_stretches"}, "annual_time_h",
+                          {"capital", "running_cost_per_year", "net_saving_per_year", "npv", "irr_pct",
+                           "payback_years", "discounted_payback_years"});
     for (std::size_t i = 0; i < solution.routes.size(); ++i) out += csv_route(solution, i, columns);
     out += csv_annual(solution.annual, columns);
     if (columns.crossings) {
         out += csv_crossings(solution.turntable_crossings, "turntable", columns);
         out += csv_crossings(solution.reverse_crossings, "reverse", columns);
+    }
+    if (decision) {
+        for (const CapitalCase& c : decision->dumps) out += csv_decision(c, c.name, columns);
+        out += csv_decision(decision->site, "", columns);
     }
     return out;
 }

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "haulpath/report/crossing_text.h"
+#include "haulpath/report/decision_report.h"
 #include "haulpath/report/json_writer.h"
 #include "haulpath/scene/site_grid.h"
 #include "report_text.h"
@@ -310,9 +311,9 @@ void annual_json(JsonWriter& w, const AnnualSaving& annual) {
 
 }  // namespace
 
-std::string report_json(const Solution& solution) {
+std::string report_json(const Solution& solution, const CapitalDecision* decision) {
     // Positions as the site's grid has them.
-    if (solution.origin != Vec2{}) return report_json(solution_in_grid(solution));
+    if (solution.origin != Vec2{}) return report_json(solution_in_grid(solution), decision);
     JsonWriter w;
     w.begin_object();
     w.key("currency").value(solution.currency);
@@ -336,6 +337,10 @@ std::string report_json(const Solution& solution) {
     w.key("radius_m").value(fit.radius_m);
     w.key("fits").value(fit.fits());
     w.end_object();
+    if (decision) {
+        w.key("decision");
+        decision_json(w, *decision);
+    }
     w.end_object();
     return w.text() + '\n';
 }

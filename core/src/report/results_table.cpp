@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "haulpath/report/crossing_text.h"
+#include "haulpath/report/decision_report.h"
 #include "report_text.h"
 
 namespace haulpath {
@@ -285,7 +286,7 @@ std::string annual_table(const Solution& solution) {
 
 }  // namespace
 
-std::string report_table(const Solution& solution) {
+std::string report_table(const Solution& solution, const CapitalDecision* decision) {
     std::string out = "Per trip; saving = reverse - turntable\n\n";
     if (solution.routes.empty()) {
         out += "No routes: the project needs at least one entry/exit pair and one dump point.\n";
@@ -299,7 +300,9 @@ std::string report_table(const Solution& solution) {
                fixed(fit.body_reach_m, 2) + " m from the centre, beyond the disc's " + fixed(fit.radius_m, 2) +
                " m radius\n";
     }
-    return out + '\n' + annual_table(solution);
+    out += '\n' + annual_table(solution);
+    if (decision) out += '\n' + decision_table(*decision);
+    return out;
 }
 
 }  // namespace haulpath

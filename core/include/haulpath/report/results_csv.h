@@ -4,10 +4,12 @@
 // routes or more a row for each variant's crossings.
 #include <string>
 
+#include "haulpath/decision/capital_case.h"
 #include "haulpath/scene/solution.h"
 
 namespace haulpath {
 
-std::string report_csv(const Solution& solution);
+// With a capital decision, its rows and columns too.
+std::string report_csv(const Solution& solution, const CapitalDecision* decision = nullptr);
 
 }  // namespace haulpath

@@ -3,10 +3,12 @@
 // sections and timed phases, keys in the documented order.
 #include <string>
 
+#include "haulpath/decision/capital_case.h"
 #include "haulpath/scene/solution.h"
 
 namespace haulpath {
 
-std::string report_json(const Solution& solution);
+// With a capital decision, its "decision" object too.
+std::string report_json(const Solution& solution, const CapitalDecision* decision = nullptr);
 
 }  // namespace haulpath

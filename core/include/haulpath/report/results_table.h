@@ -3,10 +3,12 @@
 // then the annual saving; figures rounded as docs/command-line.md states.
 #include <string>
 
+#include "haulpath/decision/capital_case.h"
 #include "haulpath/scene/solution.h"
 
 namespace haulpath {
 
-std::string report_table(const Solution& solution);
+// With a capital decision, its block at the end.
+std::string report_table(const Solution& solution, const CapitalDecision* decision = nullptr);
 
 }  // namespace haulpath

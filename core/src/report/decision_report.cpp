@@ -1,0 +1,102 @@
+#include "haulpath/report/decision_report.h"
+
+#include <vector>
+
+#include "report_text.h"
+
+namespace haulpath {
+
+namespace {
+
+using namespace report_text;
+
+constexpr int kMoneyDecimals = 0;
+constexpr int kYearsDecimals = 1;
+constexpr int kPercentDecimals = 1;
+
+std::string percent_text(double rate) { return fixed(100.0 * rate, kPercentDecimals) + "%"; }
+
+std::string case_lines(const CapitalCase& c, const std::string& currency) {
+    const std::string unit = currency.empty() ? "" : " " + currency;
+    std::string out = "  " + c.name + (c.turntables > 1 ? " (" + std::to_string(c.turntables) + " turntables)" : "") +
+                      ": " + payback_text(c) + "\n";
+    out += "    capital " + fixed(c.capital, kMoneyDecimals) + unit + "; net saving " +
+           fixed(c.net_saving_per_year, kMoneyDecimals) + unit + " a year (operating " +
+           fixed(c.operating_saving_per_year, kMoneyDecimals) + " less maintenance " +
+           fixed(c.maintenance_per_year, kMoneyDecimals) + " and energy " + fixed(c.energy_per_year, kMoneyDecimals) +
+           ", " + fixed(c.energy_kwh_per_year, 0) + " kWh)\n";
+    out += "    NPV " + fixed(c.npv, kMoneyDecimals) + unit + " over " + shortest(c.life_years) + " years at " +
+           percent_text(c.discount_rate) + "; " + return_text(c) + "\n";
+    return out;
+}
+
+void array_json(JsonWriter& w, const char* name, const std::vector<double>& values) {
+    w.key(name).begin_array();
+    for (double v : values) w.value(v);
+    w.end_array();
+}
+
+void optional_json(JsonWriter& w, const char* name, const std::optional<double>& value) {
+    w.key(name);
+    if (value) {
+        w.value(*value);
+    } else {
+        w.null();
+    }
+}
+
+void case_json(JsonWriter& w, const CapitalCase& c) {
+    w.begin_object();
+    w.key("name").value(c.name);
+    w.key("turntables").value(c.turntables);
+    w.key("capital").value(c.capital);
+    w.key("trips_per_year").value(c.trips_per_year);
+    w.key("reverse_cost_per_year").value(c.reverse_cost_per_year);
+    w.key("turntable_cost_per_year").value(c.turntable_cost_per_year);
+    w.key("operating_saving_per_year").value(c.operating_saving_per_year);
+    w.key("rotation_h_per_year").value(c.rotation_h_per_year);
+    w.key("energy_kwh_per_year").value(c.energy_kwh_per_year);
+    w.key("energy_per_year").value(c.energy_per_year);
+    w.key("maintenance_per_year").value(c.maintenance_per_year);
+    w.key("net_saving_per_year").value(c.net_saving_per_year);
+    w.key("life_years").value(c.life_years);
+    w.key("discount_rate_pct").value(100.0 * c.discount_rate);
+    w.key("npv").value(c.npv);
+    optional_json(w, "irr_pct", c.irr.rate ? std::optional<double>(100.0 * *c.irr.rate) : std::nullopt);
+    if (!c.irr.rate) w.key("irr_none").value(c.irr.why_none);
+    optional_json(w, "payback_years", c.simple_payback_years);
+    optional_json(w, "discounted_payback_years", c.discounted_payback_years);
+    w.key("payback").value(payback_text(c));
+    // Year 0 (the capital) to the end of the life.
+    array_json(w, "cash_flow", c.flows);
+    array_json(w, "cumulative_discounted", c.cumulative_discounted);
+    array_json(w, "reverse_cost_discounted", c.reverse_cost_discounted);
+    array_json(w, "turntable_cost_discounted", c.turntable_cost_discounted);
+    w.end_object();
+}
+
+}  // namespace
+
+std::string decision_table(const CapitalDecision& decision) {
+    std::string out = "Decision: a turntable at each dump (costs: " + decision.price_basis + ")\n";
+    for (const CapitalCase& c : decision.dumps) out += case_lines(c, decision.currency);
+    if (decision.dumps.size() > 1) out += case_lines(decision.site, decision.currency);
+    if (!decision.left_out.empty())
+        out += "  the savings of " + std::to_string(decision.left_out.size()) +
+               (decision.left_out.size() == 1 ? " route" : " routes") + " left out are not counted (above)\n";
+    return out;
+}
+
+void decision_json(JsonWriter& w, const CapitalDecision& decision) {
+    w.begin_object();
+    w.key("price_basis").value(decision.price_basis);
+    w.key("currency").value(decision.currency);
+    w.key("dumps").begin_array();
+    for (const CapitalCase& c : decision.dumps) case_json(w, c);
+    w.end_array();
+    w.key("site");
+    case_json(w, decision.site);
+    w.end_object();
+}
+
+}  // namespace haulpath
