@@ -1,6 +1,5 @@
-// The truck, its turntable and its trips: parameters (Table 1), speed profiles,
-// phases, and what each phase costs in time, fuel, tyre wear and money; what
-// a turntable costs to own.
+// The truck, its turntable and its trips: parameters (Table 1), speed profiles, phases,
+// what each phase costs in time, fuel, tyre wear and money, and what a turntable costs to own.
 #pragma once
 
 #include "haulpath/trip/capital.h"
