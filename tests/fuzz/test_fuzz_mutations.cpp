@@ -167,7 +167,7 @@ void feed(Run& run, const std::string& text, long index) {
     try {
         loaded = run_pipeline(text, options);
     } catch (const std::exception& error) {
-        FAIL("input " << index << " broke the pipeline: " << error.what() << "\n" << text.substr(0, 2000));
+        FAIL("input " << index << " broke the pipeline: " << std::string(error.what()) << "\n" << text.substr(0, 2000));
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ++run.inputs;

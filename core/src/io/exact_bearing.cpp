@@ -122,24 +122,34 @@ std::optional<double> exact_bearing_near(double bearing_deg, double target_rad) 
     return std::nullopt;
 }
 
-}  // namespace
-
-// The bearing to write for `heading_rad` (wrapped into [0, 2*pi) as a load would).
-double bearing_for_file(double heading_rad) {
-    const double target_rad = wrap_two_pi(heading_rad);
+// The plainest bearing that gives exactly `target_rad`, if any does.
+std::optional<double> exact_bearing(double target_rad) {
     for (int turn : kBearingTurns) {
         for (const BearingWindow& window : bearing_windows(turn)) {
             const std::optional<double> bearing_deg = exact_bearing_in(window, target_rad);
-            if (bearing_deg && heading_from_bearing_rad(*bearing_deg) == target_rad) return *bearing_deg;
+            if (bearing_deg && heading_from_bearing_rad(*bearing_deg) == target_rad) return bearing_deg;
         }
     }
     const double nearest_deg = bearing_deg_from_heading(target_rad);
     for (int turn : kBearingTurns) {
         const std::optional<double> bearing_deg = exact_bearing_near(nearest_deg + 360.0 * turn, target_rad);
-        if (bearing_deg) return *bearing_deg;
+        if (bearing_deg) return bearing_deg;
     }
-    // Not every double is some bearing's heading; this one reads back within an ulp or two.
-    return nearest_deg;
+    return std::nullopt;
+}
+
+}  // namespace
+
+// The bearing to write for `heading_rad` (wrapped into [0, 2*pi) as a load would).
+double bearing_for_file(double heading_rad) {
+    const double target_rad = wrap_two_pi(heading_rad);
+    if (const std::optional<double> bearing_deg = exact_bearing(target_rad)) return *bearing_deg;
+    // Not every double is some bearing's heading (a pose worked out from a
+    // dump's, say). The nearest bearing reads back within an ulp or two, as
+    // a heading that is one; its own plainest bearing is what that heading
+    // saves as, so the file saves the same once read back.
+    const double nearest_deg = bearing_deg_from_heading(target_rad);
+    return exact_bearing(heading_from_bearing_rad(nearest_deg)).value_or(nearest_deg);
 }
 
 }  // namespace haulpath

@@ -1017,7 +1017,7 @@ TEST_CASE("any bearing read from a file is written back to the same heading") {
     }
 }
 
-TEST_CASE("any heading survives a save within a few ulps, and exactly from then on") {
+TEST_CASE("any heading survives a save within a few ulps, and exactly from then on, saved the same") {
     std::mt19937_64 random(7);
     std::uniform_real_distribution<double> any_heading(0.0, kTwoPi);
     for (int part = 0; part < 3; ++part) {  // a project holds at most 1000 dumps
@@ -1032,7 +1032,21 @@ TEST_CASE("any heading survives a save within a few ulps, and exactly from then 
             CHECK(std::fabs(once.dumps[i].pose.heading_rad - scene.dumps[i].pose.heading_rad) <= 4e-15);
             check_same(twice.dumps[i].pose.heading_rad, once.dumps[i].pose.heading_rad, "heading_rad");
         }
+        // The text too: a heading no bearing gives is saved as the bearing of
+        // the heading it reads back as.
+        CHECK(serialize_project(once) == serialize_project(scene));
     }
+}
+
+TEST_CASE("a heading no bearing gives, worked out from a dump's, saves as it saves once read back") {
+    // A reverse point 0.3813474 degrees off its dump's bearing of 0: its
+    // heading, pi/2 less the turn, is no bearing's heading.
+    Scene scene;
+    scene.dumps.push_back({"Rear", {0.0, 18.0, heading_from_bearing_rad(0.0)}});
+    scene.dumps.push_back({"Turned", {0.0, 0.0, 1.5641405590709767}});
+    const std::string saved = serialize_project(scene);
+    CHECK(serialize_project(round_trip(scene)) == saved);
+    CHECK(saved.find("\"bearing_deg\": 0.3813474\n") != std::string::npos);
 }
 
 TEST_CASE("awkward numbers survive a round trip") {
