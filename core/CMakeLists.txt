@@ -87,10 +87,13 @@ set(HAULPATH_CORE_SOURCES
   src/io/world_file.cpp
   src/decision/capital_case.cpp
   src/decision/cash_flow.cpp
+  src/decision/decision.cpp
+  src/decision/reversing_exposure.cpp
   src/report/chart_axis.cpp
   src/report/decision_report.cpp
   src/report/dxf_export.cpp
   src/report/geojson_export.cpp
+  src/report/html_decision.cpp
   src/report/html_map.cpp
   src/report/html_report.cpp
   src/report/html_sensitivity.cpp

@@ -13,7 +13,7 @@
 #include "haulpath/report/geojson_export.h"
 #include "haulpath/report/results_csv.h"
 #include "haulpath/report/results_json.h"
-#include "haulpath/decision/capital_case.h"
+#include "haulpath/decision/decision.h"
 #include "haulpath/scene/solve.h"
 
 namespace haulpath::cli {
@@ -49,7 +49,7 @@ int run_export(const Args& args, Streams io) {
     const haulpath::LoadedProject project = haulpath::load_project(file);
     for (const std::string& warning : project.warnings) io.err << "warning: " << warning << '\n';
     const haulpath::Solution solution = haulpath::solve(project.scene);
-    const haulpath::CapitalDecision decision = haulpath::capital_decision(project.scene, solution);
+    const haulpath::Decision decision = haulpath::decide(project.scene, solution);
     // All the outputs or none of them: a failure leaves every file as it was.
     std::vector<haulpath::FileToWrite> outputs;
     for (const auto& [option, path] : parsed.options) {

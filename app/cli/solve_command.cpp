@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "haulpath/decision/capital_case.h"
+#include "haulpath/decision/decision.h"
 #include "haulpath/io/project_file.h"
 #include "haulpath/report/reduction_report.h"
 #include "haulpath/report/results_csv.h"
@@ -31,7 +31,7 @@ ReportFormat parse_format(const std::string& text) {
 
 // The results with the capital decision they lead to.
 std::string render_report(ReportFormat format, const haulpath::Scene& scene, const haulpath::Solution& solution) {
-    const haulpath::CapitalDecision decision = haulpath::capital_decision(scene, solution);
+    const haulpath::Decision decision = haulpath::decide(scene, solution);
     switch (format) {
         case ReportFormat::Table: return haulpath::report_table(solution, &decision);
         case ReportFormat::Json: return haulpath::report_json(solution, &decision);
@@ -71,7 +71,7 @@ int run_solve(const Args& args, Streams io) {
         const haulpath::CrossingReduction reduction = haulpath::reduce_crossings(project.scene);
         switch (format) {
             case ReportFormat::Table: {
-                const haulpath::CapitalDecision decision = haulpath::capital_decision(reduction.scene, reduction.after);
+                const haulpath::Decision decision = haulpath::decide(reduction.scene, reduction.after);
                 io.out << haulpath::reduction_text(reduction) << '\n' << haulpath::report_table(reduction.after, &decision);
                 break;
             }

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "haulpath/decision/capital_case.h"
+#include "haulpath/decision/decision.h"
 #include "haulpath/io/project_file.h"
 #include "haulpath/report/dxf_export.h"
 #include "haulpath/report/html_report.h"
@@ -59,7 +59,7 @@ inline bool run_pipeline(const std::string& text, const PipelineOptions& options
                 "a solved route with a figure that is not finite: " + route.pair + " -> " + route.dump);
     }
     require(std::isfinite(solution.annual.time_h) && std::isfinite(solution.annual.cost), "an annual figure not finite");
-    const CapitalDecision decision = capital_decision(scene, solution);
+    const Decision decision = decide(scene, solution);
     require(decision.dumps.size() == scene.dumps.size(), "a dump missing from the decision");
     require(std::isfinite(decision.site.npv) && std::isfinite(decision.site.net_saving_per_year),
             "a decision figure that is not finite");

@@ -31,7 +31,7 @@ std::string exportText(AppState& state, BrowsePurpose purpose) {
     const Scene& scene = state.doc.scene();
     const Solution& solution = state.doc.completeSolution();
     // The files the CLI's export writes: the results with their decision.
-    const CapitalDecision decision = capital_decision(scene, solution);
+    const Decision decision = decide(scene, solution);
     switch (purpose) {
         case BrowsePurpose::ExportCsv: return report_csv(solution, &decision);
         case BrowsePurpose::ExportJson: return report_json(solution, &decision);

@@ -56,12 +56,9 @@ void close_case(CapitalCase& c) {
 
 }  // namespace
 
-CapitalDecision capital_decision(const Scene& scene, const Solution& solution) {
+CapitalCases capital_cases(const Scene& scene, const Solution& solution) {
     const CapitalParams& p = scene.capital;
-    CapitalDecision decision;
-    decision.currency = scene.costs.currency;
-    decision.price_basis = p.price_basis;
-    decision.left_out = solution.annual.left_out;
+    CapitalCases decision;
     // A route's trips a year, as the annual saving shares them.
     double share_total = 0.0;
     for (const RouteResult& route : solution.routes) share_total += route.trip_share;

@@ -45,6 +45,21 @@ void optional_json(JsonWriter& w, const char* name, const std::optional<double>&
     }
 }
 
+std::string exposure_text(const VariantExposure& e) {
+    return fixed(e.reversing_movements_per_year, 0) + " movements, " + fixed(e.reversing_km_per_year, 1) + " km, " +
+           fixed(e.reversing_h_per_year, 1) + " h";
+}
+
+void exposure_json(JsonWriter& w, const VariantExposure& e) {
+    w.begin_object();
+    w.key("trips_per_year").value(e.trips_per_year);
+    w.key("reversing_km_per_year").value(e.reversing_km_per_year);
+    w.key("reversing_h_per_year").value(e.reversing_h_per_year);
+    w.key("reversing_movements_per_year").value(e.reversing_movements_per_year);
+    optional_json(w, "trips_past_flagged_crossing_per_year", e.trips_past_flagged_crossing_per_year);
+    w.end_object();
+}
+
 void case_json(JsonWriter& w, const CapitalCase& c) {
     w.begin_object();
     w.key("name").value(c.name);
@@ -77,17 +92,25 @@ void case_json(JsonWriter& w, const CapitalCase& c) {
 
 }  // namespace
 
-std::string decision_table(const CapitalDecision& decision) {
+std::string decision_table(const Decision& decision) {
     std::string out = "Decision: a turntable at each dump (costs: " + decision.price_basis + ")\n";
     for (const CapitalCase& c : decision.dumps) out += case_lines(c, decision.currency);
     if (decision.dumps.size() > 1) out += case_lines(decision.site, decision.currency);
+    const ReversingExposure& r = decision.reversing;
+    out += "  reversing a year: with the turntable " + exposure_text(r.turntable) + "; reversing in " +
+           exposure_text(r.reverse) + "\n";
+    if (r.turntable.trips_past_flagged_crossing_per_year && r.reverse.trips_past_flagged_crossing_per_year)
+        out += "  trips a year past a flagged crossing: with the turntable " +
+               fixed(*r.turntable.trips_past_flagged_crossing_per_year, 0) + "; reversing in " +
+               fixed(*r.reverse.trips_past_flagged_crossing_per_year, 0) + "\n";
+    out += "  " + reversing_line(r) + "\n";
     if (!decision.left_out.empty())
         out += "  the savings of " + std::to_string(decision.left_out.size()) +
                (decision.left_out.size() == 1 ? " route" : " routes") + " left out are not counted (above)\n";
     return out;
 }
 
-void decision_json(JsonWriter& w, const CapitalDecision& decision) {
+void decision_json(JsonWriter& w, const Decision& decision) {
     w.begin_object();
     w.key("price_basis").value(decision.price_basis);
     w.key("currency").value(decision.currency);
@@ -96,6 +119,13 @@ void decision_json(JsonWriter& w, const CapitalDecision& decision) {
     w.end_array();
     w.key("site");
     case_json(w, decision.site);
+    w.key("reversing").begin_object();
+    w.key("turntable");
+    exposure_json(w, decision.reversing.turntable);
+    w.key("reverse");
+    exposure_json(w, decision.reversing.reverse);
+    w.key("removed").value(reversing_line(decision.reversing));
+    w.end_object();
     w.end_object();
 }
 

@@ -10,6 +10,7 @@
 #include "haulpath/scene/model_notes.h"
 #include "haulpath/scene/sensitivity.h"
 #include "html_util.h"
+#include "html_decision.h"
 #include "html_map.h"
 #include "html_sensitivity.h"
 #include "html_speed_chart.h"
@@ -217,6 +218,8 @@ tr, li { break-inside: avoid; }
 .card { flex: 1; border: 1px solid #d5d9e0; border-radius: 2mm; padding: 3mm; background: #f6f8fb; }
 .card .value { font-size: 17pt; font-weight: bold; color: #136f3a; }
 .card .unit { color: #5a6272; }
+.card .basis { color: #5a6272; font-size: 8pt; margin-top: 1mm; }
+p.basis { color: #5a6272; }
 .maps { display: block; }
 .maps figure { margin-bottom: 4mm; }
 figure { margin: 0; flex: 1; break-inside: avoid; }
@@ -329,6 +332,8 @@ std::string report_html(const Scene& scene, const Solution& solution, const Html
            " trips a year (" + fmt("%g", scene.operations.trips_per_shift) + " a shift, " +
            fmt("%g", scene.operations.shifts_per_day) + " shifts a day, " + fmt("%g", scene.operations.days_per_year) +
            " days).</div>\n";
+    // The decision first: what the client reads before anything else.
+    out += html::decision_section(decide(scene, solution));
     out += "<h2>Saving per year</h2>\n<div class=\"headline\">\n";
     out += "<div class=\"card\"><div class=\"value\">" + grouped(a.time_h) + "</div><div class=\"unit\">truck hours</div></div>\n";
     out += "<div class=\"card\"><div class=\"value\">" + grouped(a.fuel_l) + "</div><div class=\"unit\">litres of fuel</div></div>\n";

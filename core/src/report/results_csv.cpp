@@ -153,7 +153,7 @@ std::string csv_decision(const CapitalCase& c, const std::string& dump, Columns 
 
 }  // namespace
 
-std::string report_csv(const Solution& solution, const CapitalDecision* decision) {
+std::string report_csv(const Solution& solution, const Decision* decision) {
     Columns columns;
     columns.clearance = solution.clearance_checked();
     columns.crossings = solution.shows_crossings();

@@ -311,7 +311,7 @@ void annual_json(JsonWriter& w, const AnnualSaving& annual) {
 
 }  // namespace
 
-std::string report_json(const Solution& solution, const CapitalDecision* decision) {
+std::string report_json(const Solution& solution, const Decision* decision) {
     // Positions as the site's grid has them.
     if (solution.origin != Vec2{}) return report_json(solution_in_grid(solution), decision);
     JsonWriter w;

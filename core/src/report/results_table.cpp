@@ -286,7 +286,7 @@ std::string annual_table(const Solution& solution) {
 
 }  // namespace
 
-std::string report_table(const Solution& solution, const CapitalDecision* decision) {
+std::string report_table(const Solution& solution, const Decision* decision) {
     std::string out = "Per trip; saving = reverse - turntable\n\n";
     if (solution.routes.empty()) {
         out += "No routes: the project needs at least one entry/exit pair and one dump point.\n";

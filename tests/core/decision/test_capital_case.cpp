@@ -9,7 +9,7 @@
 #include <cmath>
 #include <string>
 
-#include "haulpath/decision/capital_case.h"
+#include "haulpath/decision/decision.h"
 #include "haulpath/io/project_file.h"
 #include "haulpath/scene/solve.h"
 #include "test_files.h"
@@ -60,7 +60,7 @@ struct Worked {
 
 TEST_CASE("a dump that pays back: its saving, running costs, NPV, IRR and payback worked by hand") {
     const Worked w;
-    const CapitalDecision d = capital_decision(w.scene, w.solution);
+    const Decision d = decide(w.scene, w.solution);
     CHECK(d.currency == "USD");
     CHECK(d.price_basis == "Quote 7");
     REQUIRE(d.left_out.size() == 1);
@@ -108,7 +108,7 @@ TEST_CASE("a dump that pays back: its saving, running costs, NPV, IRR and paybac
 }
 
 TEST_CASE("a dump whose turntable costs more to run than it saves never pays back, and says why") {
-    const CapitalDecision d = capital_decision(Worked().scene, Worked().solution);
+    const Decision d = decide(Worked().scene, Worked().solution);
     const CapitalCase& rear = d.dumps[1];
     // Only West -> Rear counts: 40,000 trips saving 0.5 each; 40,000 x 72 s =
     // 800 h, 80,000 kWh, 24,000.
@@ -125,7 +125,7 @@ TEST_CASE("a dump whose turntable costs more to run than it saves never pays bac
 }
 
 TEST_CASE("the site: both turntables together, paid back undiscounted but not within the life once discounted") {
-    const CapitalDecision d = capital_decision(Worked().scene, Worked().solution);
+    const Decision d = decide(Worked().scene, Worked().solution);
     const CapitalCase& site = d.site;
     CHECK(site.name == "site");
     CHECK(site.turntables == 2);
@@ -140,7 +140,7 @@ TEST_CASE("the site: both turntables together, paid back undiscounted but not wi
     // A life of 12: undiscounted it pays back in 11.6 years, discounted not.
     Worked longer;
     longer.scene.capital.life_years = 12.0;
-    const CapitalCase twelve = capital_decision(longer.scene, longer.solution).site;
+    const CapitalCase twelve = decide(longer.scene, longer.solution).site;
     REQUIRE(twelve.simple_payback_years);
     CHECK(*twelve.simple_payback_years == doctest::Approx(2'400'000.0 / 207'000.0));
     CHECK_FALSE(twelve.discounted_payback_years);
@@ -151,7 +151,7 @@ TEST_CASE("the site: both turntables together, paid back undiscounted but not wi
 TEST_CASE("on the demo, the case's operating saving is the annual saving the table shows") {
     const Scene scene = load_project(test::kDemo).scene;
     const Solution solution = solve(scene);
-    const CapitalDecision d = capital_decision(scene, solution);
+    const Decision d = decide(scene, solution);
     CHECK(d.price_basis == kExamplePriceBasis);
     CHECK(d.site.operating_saving_per_year == doctest::Approx(solution.annual.cost).epsilon(1e-9));
     double trips = 0.0;

@@ -89,10 +89,18 @@ TEST_CASE("base64") {
     CHECK(base64(std::string("\xff\x00\x80", 3)) == "/wCA");
 }
 
-TEST_CASE("the report holds both maps, the results, a speed profile per route and the parameters") {
+TEST_CASE("the report holds the decision first, both maps, the results, a speed profile per route and the parameters") {
     const std::string html = demo_report();
     CHECK(count(html, "<svg class=\"map\"") == 2);
-    CHECK(count(html, "<svg class=\"chart\"") == 4);  // a speed profile a route
+    CHECK(count(html, "<svg class=\"chart\"") == 5);  // the cash flow, and a speed profile a route
+    // The decision opens it, before the year's saving and the routes.
+    const std::size_t decision = html.find("<h2>The decision</h2>");
+    REQUIRE(decision != std::string::npos);
+    CHECK(decision < html.find("<h2>Saving per year</h2>"));
+    CHECK(decision < html.find("<h2>Per trip</h2>"));
+    CHECK(html.find("costs: example figures, not a vendor's quote.") != std::string::npos);
+    CHECK(html.find("A turntable removes 119,355 reversing movements and ") != std::string::npos);
+    CHECK(html.find(">5.4 years</div><div class=\"unit\">payback</div>") != std::string::npos);
     CHECK(count(html, "<svg class=\"chart sensitivity\"") == 1);
     CHECK(count(html, "data:image/") == 1);  // embedded once, drawn twice
     CHECK(count(html, "<use href=\"#site-image\"/>") == 2);
@@ -141,7 +149,7 @@ TEST_CASE("headless Chromium draws the report: site, every route's colour, the h
     const std::string pdf_bytes = read_file(pdf);
     const size_t pages = count(pdf_bytes, "/Type /Page") - count(pdf_bytes, "/Type /Pages");
     CHECK(pages >= 2);
-    CHECK(pages <= 7);  // the demo with its clearance section: a page more than without barriers
+    CHECK(pages <= 8);  // the demo with its decision and clearance sections
     fs::remove_all(dir);
 }
 

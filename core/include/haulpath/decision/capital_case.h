@@ -45,17 +45,14 @@ struct CapitalCase {
     RateOfReturn irr;
 };
 
-struct CapitalDecision {
+// Every dump's case and the site's (the dumps' added: their capital and their
+// flows), from the routes counted in the annual saving.
+struct CapitalCases {
     std::vector<CapitalCase> dumps;  // in the scene's order
     CapitalCase site;
-    std::string currency;
-    std::string price_basis;
-    // The routes whose saving is not known, and so not counted (the annual
-    // saving's left_out).
-    std::vector<std::string> left_out;
 };
 
-CapitalDecision capital_decision(const Scene& scene, const Solution& solution);
+CapitalCases capital_cases(const Scene& scene, const Solution& solution);
 
 // "pays back in 3.4 years (3.9 discounted at 7%)", "never pays back: ...".
 std::string payback_text(const CapitalCase& c);

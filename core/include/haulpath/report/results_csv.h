@@ -4,12 +4,12 @@
 // routes or more a row for each variant's crossings.
 #include <string>
 
-#include "haulpath/decision/capital_case.h"
+#include "haulpath/decision/decision.h"
 #include "haulpath/scene/solution.h"
 
 namespace haulpath {
 
 // With a capital decision, its rows and columns too.
-std::string report_csv(const Solution& solution, const CapitalDecision* decision = nullptr);
+std::string report_csv(const Solution& solution, const Decision* decision = nullptr);
 
 }  // namespace haulpath

@@ -3,12 +3,12 @@
 // sections and timed phases, keys in the documented order.
 #include <string>
 
-#include "haulpath/decision/capital_case.h"
+#include "haulpath/decision/decision.h"
 #include "haulpath/scene/solution.h"
 
 namespace haulpath {
 
 // With a capital decision, its "decision" object too.
-std::string report_json(const Solution& solution, const CapitalDecision* decision = nullptr);
+std::string report_json(const Solution& solution, const Decision* decision = nullptr);
 
 }  // namespace haulpath

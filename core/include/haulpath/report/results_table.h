@@ -3,12 +3,12 @@
 // then the annual saving; figures rounded as docs/command-line.md states.
 #include <string>
 
-#include "haulpath/decision/capital_case.h"
+#include "haulpath/decision/decision.h"
 #include "haulpath/scene/solution.h"
 
 namespace haulpath {
 
 // With a capital decision, its block at the end.
-std::string report_table(const Solution& solution, const CapitalDecision* decision = nullptr);
+std::string report_table(const Solution& solution, const Decision* decision = nullptr);
 
 }  // namespace haulpath
