@@ -19,6 +19,7 @@ set(HAULPATH_UI_SOURCES
   ui/widgets/line_wrap.cpp
   ui/widgets/wrapped_text.cpp
   ui/widgets/number_field.cpp
+  ui/widgets/text_field.cpp
   ui/widgets/typed_number.cpp
   ui/widgets/theme.cpp
   ui/widgets/widget_state.cpp
@@ -61,6 +62,7 @@ set(HAULPATH_UI_SOURCES
   ui/panels/outline_inspector.cpp
   ui/panels/parameters_panel.cpp
   ui/panels/results_table.cpp
+  ui/panels/decision_panel.cpp
   ui/panels/sensitivity_panel.cpp
   ui/panels/site_canvas.cpp
   ui/panels/site_picture.cpp

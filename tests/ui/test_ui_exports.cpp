@@ -10,7 +10,7 @@
 #include "files/image_export.h"
 #include "haulpath/report/dxf_export.h"
 #include "haulpath/report/html_report.h"
-#include "haulpath/decision/capital_case.h"
+#include "haulpath/decision/decision.h"
 #include "haulpath/report/results_csv.h"
 #include "haulpath/report/results_json.h"
 #include "haulpath/report/results_table.h"
@@ -28,11 +28,11 @@ namespace {
 
 // The results files as the command line writes them: with their decision.
 std::string csvOf(UiHarness& h) {
-    const CapitalDecision decision = capital_decision(h.state.doc.scene(), h.state.doc.solution());
+    const Decision decision = decide(h.state.doc.scene(), h.state.doc.solution());
     return report_csv(h.state.doc.solution(), &decision);
 }
 std::string jsonOf(UiHarness& h) {
-    const CapitalDecision decision = capital_decision(h.state.doc.scene(), h.state.doc.solution());
+    const Decision decision = decide(h.state.doc.scene(), h.state.doc.solution());
     return report_json(h.state.doc.solution(), &decision);
 }
 

@@ -191,3 +191,17 @@ TEST_CASE("a knob clicked while Parameters or Sensitivity shows brings the Inspe
         CHECK(inspectorShown());
     }
 }
+
+TEST_CASE("a project's name typed, then a click elsewhere: applied as typed, one undo step") {
+    SmallSite site;
+    UiHarness h(site.path);
+    openParameters(h);
+    h.click(h.widgetCentre("project.header"));
+    h.frame();
+    const std::size_t steps = h.state.doc.undoCount();
+    h.typeWithoutApplying("project.client", "Iron & Co");
+    CHECK(h.state.doc.scene().site.client.empty());  // not on each keystroke
+    h.click(ImVec2(400.0f, 400.0f));                // on the canvas: the field is left
+    CHECK(h.state.doc.scene().site.client == "Iron & Co");
+    CHECK(h.state.doc.undoCount() == steps + 1);
+}

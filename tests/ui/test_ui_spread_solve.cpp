@@ -9,7 +9,7 @@
 #include <string>
 
 #include "busy_site.h"
-#include "haulpath/decision/capital_case.h"
+#include "haulpath/decision/decision.h"
 #include "haulpath/io/project_file.h"
 #include "haulpath/report/results_json.h"
 #include "haulpath/scene/envelopes.h"
@@ -47,7 +47,7 @@ TEST_CASE("a large site draws at once and solves over the frames after, its prog
     haulpath::save_project(scene, dir.file("busy.json"));
     const haulpath::Scene busy = haulpath::load_project(dir.file("busy.json")).scene;
     const haulpath::Solution solved = haulpath::solve(busy);
-    const haulpath::CapitalDecision decision = haulpath::capital_decision(busy, solved);
+    const haulpath::Decision decision = haulpath::decide(busy, solved);
     const std::string whole = haulpath::report_json(solved, &decision);
 
     UiHarness h(kDemo);

@@ -20,6 +20,15 @@ const EnvelopeSet& Derived::envelopes(Document& doc) {
     return envelopes_;
 }
 
+const Decision& Derived::decision(Document& doc) {
+    const Solution& solution = doc.solution();
+    if (decision_revision_ == doc.revision() && decision_solution_revision_ == doc.solutionRevision()) return decision_;
+    decision_ = decide(doc.scene(), solution);
+    decision_revision_ = doc.revision();
+    decision_solution_revision_ = doc.solutionRevision();
+    return decision_;
+}
+
 const std::vector<std::vector<Trapezoid>>& Derived::barrierFills(const Document& doc) {
     if (barrier_fills_revision_ == doc.revision()) return barrier_fills_;
     barrier_fills_.clear();

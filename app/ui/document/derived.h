@@ -1,7 +1,7 @@
 #pragma once
 // What is worked out from the document and kept until it changes, in one home
 // beside it, keyed by the document's revision: the routes' swept envelopes and
-// their fills, each barrier's fill, and the sensitivity cases. Panels and the
+// their fills, each barrier's fill, the sensitivity cases and the decision. Panels and the
 // canvas ask here; none works these out on its own, and nothing compares
 // scenes to tell whether they are fresh.
 #include <cstdint>
@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "document/document.h"
+#include "haulpath/decision/decision.h"
 #include "haulpath/geom/trapezoids.h"
 #include "haulpath/scene/envelopes.h"
 #include "haulpath/scene/sensitivity.h"
@@ -45,6 +46,9 @@ public:
     const SensitivityCases& sensitivity(const Document& doc, bool may_work);
     // Whether a run is under way: the window keeps drawing until it is done.
     bool working() const;
+    // The capital case and the reversing removed, of the solution as it is
+    // (a drag's routes re-solved as it goes): a pass over the routes.
+    const Decision& decision(Document& doc);
 
     Derived() = default;
     Derived(const Derived&) = delete;
@@ -56,6 +60,9 @@ private:
     EnvelopeSet envelopes_;
     std::uint64_t envelopes_revision_ = kNever;
     std::uint64_t envelopes_solution_revision_ = kNever;  // with the revision: routes caught up since
+    Decision decision_;
+    std::uint64_t decision_revision_ = kNever;
+    std::uint64_t decision_solution_revision_ = kNever;
     std::vector<std::vector<Trapezoid>> barrier_fills_;
     std::uint64_t barrier_fills_revision_ = kNever;
     SensitivityCases sensitivity_;

@@ -19,6 +19,7 @@ void forEachPart(PartMask parts, Visit&& visit) {
     each(kTurntablePart, &Scene::turntable);
     each(kOperationsPart, &Scene::operations);
     each(kCostsPart, &Scene::costs);
+    each(kCapitalPart, &Scene::capital);
     each(kSolverPart, &Scene::solver);
     each(kPairsPart, &Scene::pairs);
     each(kDumpsPart, &Scene::dumps);

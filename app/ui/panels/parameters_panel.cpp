@@ -7,6 +7,7 @@
 
 #include "canvas/tools/calibration_tools.h"
 #include "widgets/number_field.h"
+#include "widgets/text_field.h"
 #include "haulpath/trip/operations.h"
 #include "panels/solver_panel.h"
 
@@ -32,6 +33,9 @@ const TruckParams kTruck;
 const TurntableParams kTurntable;
 const OperationsParams kOperations;
 const CostRates kCosts;
+const CapitalParams kCapital;
+constexpr const char* kExample = "an example, not a vendor's quote";
+constexpr const char* kObpr = "OBPR cost-benefit guidance, 2020: 7% real";
 
 // Each group edits a copy of its parameters; a changed copy goes to the document.
 template <class Params>
@@ -44,10 +48,10 @@ void applyIfChanged(Document& doc, PartMask part, Params Scene::*member, const P
 // leaves the field, as one undo step; ImGui holds the text while it is typed.
 void siteTextField(AppState& state, const char* label, std::string Site::*member, const char* widget,
                    const char* hint) {
-    std::string text = state.doc.scene().site.*member;
-    ImGui::InputTextWithHint(label, hint, &text);
+    std::string text;
+    const bool typed = textField(state.ui, label, hint, state.doc.scene().site.*member, text);
     recordWidget(state.ui, widget);
-    if (!ImGui::IsItemDeactivatedAfterEdit() || text == state.doc.scene().site.*member) return;
+    if (!typed) return;
     if (text.size() > limits::kMaxNameBytes) {
         state.ui.status = std::string(label) + ": at most " + std::to_string(limits::kMaxNameBytes) + " bytes";
         return;
@@ -77,6 +81,46 @@ void drawSiteFrame(AppState& state) {
         const std::string said = "Site image: " + image.format + (image.crs.empty() ? "" : ", " + image.crs);
         ImGui::TextDisabled("%s", said.c_str());
     }
+}
+
+// What each dump's turntable costs to own (core's trip/capital.h), and what
+// the figures rest on, shown with them in every output.
+void drawCapital(AppState& state) {
+    CapitalParams capital = state.doc.scene().capital;
+    if (ImGui::CollapsingHeader("Capital case", ImGuiTreeNodeFlags_DefaultOpen)) {
+        resetButton("capital", capital);
+        const std::string& currency = state.doc.scene().costs.currency;
+        const std::string per_year = currency + "/year", per_kwh = currency + "/kWh";
+        const Field fields[] = {
+            {"turntable price", currency.c_str(), &capital.turntable_price, limits::kCapitalMoney, "%.0f",
+             kCapital.turntable_price, kExample},
+            {"installation, civil works", currency.c_str(), &capital.installation_civil, limits::kCapitalMoney, "%.0f",
+             kCapital.installation_civil, kExample},
+            {"design life", "years", &capital.life_years, limits::kLifeYears, "%.1f", kCapital.life_years, kExample},
+            {"maintenance", per_year.c_str(), &capital.maintenance_per_year, limits::kMaintenancePerYear, "%.0f",
+             kCapital.maintenance_per_year, kExample},
+            {"motor power", "kW", &capital.motor_power_kw, limits::kMotorPowerKw, "%.1f", kCapital.motor_power_kw,
+             kExample},
+            {"electricity", per_kwh.c_str(), &capital.electricity_per_kwh, limits::kPerKwh, "%.3f",
+             kCapital.electricity_per_kwh, kOurs},
+            {"discount rate, real", "%", &capital.discount_rate_pct, limits::kDiscountRatePct, "%.2f",
+             kCapital.discount_rate_pct, kObpr},
+        };
+        for (const Field& f : fields) numberField(state.ui, f, f.label);
+        // What the figures rest on, applied when the user leaves the field.
+        std::string basis;
+        const bool typed = textField(state.ui, "figures from", "a vendor's quote, its number and date",
+                                     capital.price_basis, basis);
+        recordWidget(state.ui, "capital.price_basis");
+        if (typed) {
+            if (basis.size() > limits::kMaxPriceBasisBytes) {
+                state.ui.status = "figures from: at most " + std::to_string(limits::kMaxPriceBasisBytes) + " bytes";
+            } else {
+                capital.price_basis = basis;
+            }
+        }
+    }
+    applyIfChanged(state.doc, kCapitalPart, &Scene::capital, capital);
 }
 
 }  // namespace
@@ -182,6 +226,7 @@ void drawParametersPanel(AppState& state) {
         if (ImGui::InputText("currency", currency, sizeof currency)) costs.currency = currency;
     }
     applyIfChanged(state.doc, kCostsPart, &Scene::costs, costs);
+    drawCapital(state);
 }
 
 }  // namespace haulpath::ui

@@ -41,6 +41,10 @@ struct UiState : CanvasState {
     // The selection as the side panel last saw it: a new one brings the
     // Inspector forward over Parameters or Sensitivity.
     Selection inspected;
+    // The Decision tab: the case its chart shows (a dump, or the site after
+    // them), and the sentence it says of it.
+    int decision_case = -1;
+    std::string decision_said;
     bool show_controls = false;  // Help > Controls
     bool show_about = false;     // Help > About
 };

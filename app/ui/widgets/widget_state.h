@@ -1,6 +1,6 @@
 #pragma once
-// What the small widgets keep between frames: the number field being typed
-// into, a typed value refused, and the rectangles of named widgets, recorded
+// What the small widgets keep between frames: the number or text field being
+// typed into, a typed value refused, and the rectangles of named widgets, recorded
 // only when asked, so that scripted input (tests, the off-screen shell) finds
 // the fields it types into.
 #include <map>
@@ -22,6 +22,12 @@ struct NumberEdit {
     std::string shown;  // as the field showed the value when typing began
 };
 
+// The text field being typed into (widgets/text_field.h), and what it holds.
+struct TextEdit {
+    ImGuiID id = 0;
+    std::string text;
+};
+
 // A typed value outside its range: shown under the field, not applied. Kept
 // by the field's ImGui ID, not its label: the vertex rows of an outline each
 // have an "x" and a "y", and the message belongs under the one typed into.
@@ -33,6 +39,7 @@ struct FieldError {
 struct WidgetState {
     FieldError field_error;
     NumberEdit number_edit;
+    TextEdit text_edit;
     bool record_widgets = false;
     std::map<std::string, WidgetRect> widget_rects;
 };

@@ -24,6 +24,7 @@
 #include "panels/inspector.h"
 #include "panels/parameters_panel.h"
 #include "panels/results_table.h"
+#include "panels/decision_panel.h"
 #include "panels/sensitivity_panel.h"
 #include "panels/site_canvas.h"
 #include "panels/speed_profile.h"
@@ -245,7 +246,8 @@ void drawApp(AppState& state) {
     placeNextWindow(canvas_w, menu_h, layout.side_w, top_h);
     if (ImGui::Begin("Details", nullptr, kPanelFlags | ImGuiWindowFlags_NoTitleBar)) {
         drawWarnings(state);
-        if (ImGui::BeginTabBar("side")) {
+        // The tabs keep their labels whole: on a narrow window the bar scrolls.
+        if (ImGui::BeginTabBar("side", ImGuiTabBarFlags_FittingPolicyScroll)) {
             const bool newly_selected =
                 state.ui.selection.kind != ItemKind::None && !sameItem(state.ui.selection, state.ui.inspected);
             state.ui.inspected = state.ui.selection;
@@ -266,6 +268,12 @@ void drawApp(AppState& state) {
             recordWidget(state.ui, "tab.sensitivity");
             if (sensitivity) {
                 drawSensitivityPanel(state);
+                ImGui::EndTabItem();
+            }
+            const bool decision = ImGui::BeginTabItem("Decision");
+            recordWidget(state.ui, "tab.decision");
+            if (decision) {
+                drawDecisionPanel(state);
                 ImGui::EndTabItem();
             }
             ImGui::EndTabBar();
