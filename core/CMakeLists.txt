@@ -86,6 +86,7 @@ set(HAULPATH_CORE_SOURCES
   src/io/raster_gdal.cpp
   src/io/world_file.cpp
   src/decision/capital_case.cpp
+  src/decision/capital_sensitivity.cpp
   src/decision/cash_flow.cpp
   src/decision/decision.cpp
   src/decision/reversing_exposure.cpp

@@ -40,12 +40,14 @@ std::string render_report(ReportFormat format, const haulpath::Scene& scene, con
     throw std::logic_error("unhandled report format");
 }
 
+// The saving's sensitivity, then the decision's.
 std::string render_sensitivity(ReportFormat format, const haulpath::Scene& scene) {
     const std::vector<haulpath::SensitivityGroup> groups = haulpath::sensitivity(scene);
+    const haulpath::CapitalGroups capital = haulpath::capital_sensitivity(scene, haulpath::solve(scene));
     switch (format) {
-        case ReportFormat::Table: return haulpath::sensitivity_table(groups, scene.costs.currency);
-        case ReportFormat::Json: return haulpath::sensitivity_json(groups, scene.costs.currency);
-        case ReportFormat::Csv: return haulpath::sensitivity_csv(groups, scene.costs.currency);
+        case ReportFormat::Table: return haulpath::sensitivity_table(groups, scene.costs.currency, &capital);
+        case ReportFormat::Json: return haulpath::sensitivity_json(groups, scene.costs.currency, &capital);
+        case ReportFormat::Csv: return haulpath::sensitivity_csv(groups, scene.costs.currency, &capital);
     }
     throw std::logic_error("unhandled report format");
 }

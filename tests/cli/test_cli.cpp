@@ -291,6 +291,24 @@ TEST_CASE("solve --sensitivity shows how the saving moves with each assumption, 
     CHECK(stops[1]["per_trip"]["time_s"].get<double>() ==
           doctest::Approx(stops[0]["per_trip"]["time_s"].get<double>() + 5.0));
     CHECK(stops[0]["project"] == true);
+    // Then the decision's: the price, the rate, the trips and the fuel, the
+    // site's payback and NPV against each, the same in every format.
+    for (const char* group : {"Turntable price", "Discount rate", "Trips a year", "Fuel price"}) {
+        CAPTURE(group);
+        CHECK(table.out.find(std::string("\n") + group + " (") != std::string::npos);
+    }
+    CHECK(table.out.find("The decision as one capital assumption at a time changes (* the project)") != std::string::npos);
+    REQUIRE(doc["capital"].size() == 4);
+    const nlohmann::json& prices = doc["capital"][0]["cases"];
+    REQUIRE(prices.size() == 5);
+    CHECK(prices[2]["project"] == true);
+    // Half the price again for the one turntable: its half price less NPV.
+    CHECK(prices[4]["npv"].get<double>() ==
+          doctest::Approx(prices[2]["npv"].get<double>() - 0.5 * 1'800'000.0));
     const CliResult csv = run_cli({"solve", fixture("straight_run.json"), "--sensitivity", "--format", "csv"});
-    CHECK(lines_of(csv.out).size() == 1 + 18);
+    // The saving's 18 cases, then the decision's 5 + 3 + 5 + 5.
+    const std::vector<std::string> rows = lines_of(csv.out);
+    REQUIRE(rows.size() == 1 + 18 + 18);
+    CHECK(rows[0].find(",net_saving_per_year,npv,payback_years,discounted_payback_years") != std::string::npos);
+    CHECK(rows[19].rfind("Turntable price,x 0.5,no,", 0) == 0);
 }

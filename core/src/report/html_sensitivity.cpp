@@ -95,4 +95,26 @@ std::string sensitivity_section(const std::vector<SensitivityGroup>& groups, con
            chart(groups) + "</figure>\n" + table(groups, currency);
 }
 
+std::string capital_sensitivity_section(const std::vector<CapitalSensitivityGroup>& groups, const std::string& currency) {
+    const auto years = [](const std::optional<double>& y) { return y ? fmt("%.1f", *y) : std::string("never"); };
+    std::string out =
+        "<p>The turntables' payback and net present value, for the site, when one capital assumption changes and the "
+        "rest stay as the project sets them; payback in years, undiscounted, and discounted in brackets (never: not "
+        "within the turntable's life). In bold: the project as it stands.</p>\n"
+        "<table class=\"results sens\"><thead><tr><th>Assumption</th><th>Case</th><th>Net saving a year</th>"
+        "<th>Payback</th><th>NPV " + escape(currency) + "</th></tr></thead><tbody>\n";
+    for (const CapitalSensitivityGroup& group : groups) {
+        bool first = true;
+        for (const CapitalSensitivityCase& c : group.cases) {
+            out += std::string("<tr") + (first ? " class=\"first\"" : "") +
+                   (c.project ? " style=\"font-weight:bold\"" : "") + "><td>" + (first ? escape(group.assumption) : "") +
+                   "</td><td>" + escape(c.label) + "</td><td>" + grouped(c.net_saving_per_year) + "</td><td>" +
+                   years(c.payback_years) + " (" + years(c.discounted_payback_years) + ")</td><td>" + grouped(c.npv) +
+                   "</td></tr>\n";
+            first = false;
+        }
+    }
+    return out + "</tbody></table>\n";
+}
+
 }  // namespace haulpath::html

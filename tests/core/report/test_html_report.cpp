@@ -101,6 +101,11 @@ TEST_CASE("the report holds the decision first, both maps, the results, a speed 
     CHECK(html.find("costs: example figures, not a vendor's quote.") != std::string::npos);
     CHECK(html.find("A turntable removes 119,355 reversing movements and ") != std::string::npos);
     CHECK(html.find(">5.4 years</div><div class=\"unit\">payback</div>") != std::string::npos);
+    // What the decision hangs on: the OBPR's three rates among its cases.
+    const std::size_t hangs = html.find("<h2>What the decision hangs on</h2>");
+    REQUIRE(hangs != std::string::npos);
+    CHECK(html.find("<td>Discount rate</td><td>3%</td>", hangs) != std::string::npos);
+    CHECK(html.find("<td>10%</td>", hangs) != std::string::npos);
     CHECK(count(html, "<svg class=\"chart sensitivity\"") == 1);
     CHECK(count(html, "data:image/") == 1);  // embedded once, drawn twice
     CHECK(count(html, "<use href=\"#site-image\"/>") == 2);
@@ -149,7 +154,7 @@ TEST_CASE("headless Chromium draws the report: site, every route's colour, the h
     const std::string pdf_bytes = read_file(pdf);
     const size_t pages = count(pdf_bytes, "/Type /Page") - count(pdf_bytes, "/Type /Pages");
     CHECK(pages >= 2);
-    CHECK(pages <= 8);  // the demo with its decision and clearance sections
+    CHECK(pages <= 9);  // the demo with its decision, what it hangs on, and clearance
     fs::remove_all(dir);
 }
 

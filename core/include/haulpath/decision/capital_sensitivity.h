@@ -1,0 +1,34 @@
+#pragma once
+// What the decision hangs on: the site's payback and net present value as one
+// capital assumption at a time changes (the turntable's price, the discount
+// rate, the trips a year, the fuel price), beside the project as it stands.
+// The price, the rate and the trips change no path; the fuel price is solved
+// again, as a rule that minimises cost may move a reverse point with it.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "haulpath/scene/scene.h"
+#include "haulpath/scene/solution.h"
+
+namespace haulpath {
+
+struct CapitalSensitivityCase {
+    std::string label;     // "x 1.25", "3%"
+    bool project = false;  // the project as it stands
+    double net_saving_per_year = 0.0;
+    double npv = 0.0;
+    std::optional<double> payback_years;             // undiscounted
+    std::optional<double> discounted_payback_years;
+};
+
+struct CapitalSensitivityGroup {
+    std::string assumption;  // "Turntable price"
+    std::string note;        // what the cases are
+    std::vector<CapitalSensitivityCase> cases;
+};
+
+// `solution` is the scene's own (solve(scene)).
+std::vector<CapitalSensitivityGroup> capital_sensitivity(const Scene& scene, const Solution& solution);
+
+}  // namespace haulpath

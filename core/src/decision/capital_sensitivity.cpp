@@ -1,0 +1,76 @@
+#include "haulpath/decision/capital_sensitivity.h"
+
+#include <cstdio>
+
+#include "haulpath/decision/decision.h"
+#include "haulpath/scene/solve.h"
+
+namespace haulpath {
+
+namespace {
+
+std::string label_text(const char* format, double value) {
+    char text[48];
+    std::snprintf(text, sizeof text, format, value);
+    return text;
+}
+
+CapitalSensitivityCase site_case(const std::string& label, bool project, const Scene& scene, const Solution& solution) {
+    const Decision d = decide(scene, solution);
+    return {label, project, d.site.net_saving_per_year, d.site.npv, d.site.simple_payback_years,
+            d.site.discounted_payback_years};
+}
+
+// Factors of the project's figure; 1 is the project.
+constexpr double kFactors[] = {0.5, 0.75, 1.0, 1.25, 1.5};
+
+}  // namespace
+
+std::vector<CapitalSensitivityGroup> capital_sensitivity(const Scene& scene, const Solution& solution) {
+    std::vector<CapitalSensitivityGroup> groups;
+    CapitalSensitivityGroup price{"Turntable price", "the price times each factor; works as they are", {}};
+    for (double factor : kFactors) {
+        Scene changed = scene;
+        changed.capital.turntable_price *= factor;
+        price.cases.push_back(site_case(label_text("x %g", factor), factor == 1.0, changed, solution));
+    }
+    groups.push_back(price);
+
+    // The rates the Australian Government's guidance asks for (OBPR, 2020),
+    // and the project's own when it is another.
+    CapitalSensitivityGroup rate{"Discount rate", "real, a year: 3%, 7% and 10% as the OBPR asks, and the project's", {}};
+    std::vector<double> rates_pct = {3.0, 7.0, 10.0};
+    bool project_listed = false;
+    for (double pct : rates_pct) project_listed = project_listed || pct == scene.capital.discount_rate_pct;
+    if (!project_listed) rates_pct.push_back(scene.capital.discount_rate_pct);
+    for (double pct : rates_pct) {
+        Scene changed = scene;
+        changed.capital.discount_rate_pct = pct;
+        rate.cases.push_back(site_case(label_text("%g%%", pct), pct == scene.capital.discount_rate_pct, changed, solution));
+    }
+    groups.push_back(rate);
+
+    // The savings grow with the trips; the paths do not change.
+    CapitalSensitivityGroup trips{"Trips a year", "the site's trips times each factor", {}};
+    for (double factor : kFactors) {
+        Solution changed = solution;
+        changed.annual.trips *= factor;
+        trips.cases.push_back(site_case(label_text("x %g", factor), factor == 1.0, scene, changed));
+    }
+    groups.push_back(trips);
+
+    CapitalSensitivityGroup fuel{"Fuel price", "the price of a litre times each factor, the paths solved again", {}};
+    for (double factor : kFactors) {
+        if (factor == 1.0) {
+            fuel.cases.push_back(site_case("x 1", true, scene, solution));
+            continue;
+        }
+        Scene changed = scene;
+        changed.costs.per_litre_fuel *= factor;
+        fuel.cases.push_back(site_case(label_text("x %g", factor), false, changed, solve(changed)));
+    }
+    groups.push_back(fuel);
+    return groups;
+}
+
+}  // namespace haulpath
