@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "thousands_text.h"
+
 namespace haulpath {
 
 namespace {
@@ -12,17 +14,6 @@ std::string number_text(const char* format, double value) {
     char text[64];
     std::snprintf(text, sizeof text, format, value);
     return text;
-}
-
-std::string money_text(double value) {
-    // Whole units with thousands apart: "-1,234,567".
-    const long long whole = std::llround(std::fabs(value));
-    std::string digits = std::to_string(whole), grouped;
-    for (std::size_t i = 0; i < digits.size(); ++i) {
-        if (i > 0 && (digits.size() - i) % 3 == 0) grouped += ',';
-        grouped += digits[i];
-    }
-    return (value < 0.0 && whole != 0 ? "-" : "") + grouped;
 }
 
 // The years' flows, the cumulative ones and each variant's discounted costs,
@@ -113,15 +104,15 @@ std::string payback_text(const CapitalCase& c) {
     const std::string life = number_text("%g", c.life_years) + "-year life";
     if (c.capital <= 0.0 && c.net_saving_per_year >= 0.0) return "pays back at once: it costs nothing to install";
     if (c.net_saving_per_year <= 0.0)
-        return "never pays back: its running costs (" + money_text(c.maintenance_per_year + c.energy_per_year) +
-               " a year) are not less than what it saves (" + money_text(c.operating_saving_per_year) +
+        return "never pays back: its running costs (" + decision_text::thousands(c.maintenance_per_year + c.energy_per_year) +
+               " a year) are not less than what it saves (" + decision_text::thousands(c.operating_saving_per_year) +
                " a year), so the cash flow is at its best in year 0";
     const auto years = [](double y) { return number_text("%.1f", y); };
     if (c.discounted_payback_years)
         return "pays back in " + years(*c.simple_payback_years) + " years (" + years(*c.discounted_payback_years) +
                " discounted at " + rate + ")";
     const std::string best = "the discounted cash flow is at its best at the end of its life, " +
-                             money_text(c.cumulative_discounted.back());
+                             decision_text::thousands(c.cumulative_discounted.back());
     if (c.simple_payback_years)
         return "pays back in " + years(*c.simple_payback_years) + " years, but not within its " + life +
                " once discounted at " + rate + ": " + best;

@@ -1,23 +1,12 @@
 #include "haulpath/decision/reversing_exposure.h"
 
-#include <cmath>
-#include <cstdio>
+#include <string>
+
+#include "thousands_text.h"
 
 namespace haulpath {
 
 namespace {
-
-// Whole numbers with thousands apart: "119,355".
-std::string whole_text(double value) {
-    const long long whole = std::llround(std::fabs(value));
-    const std::string digits = std::to_string(whole);
-    std::string grouped;
-    for (std::size_t i = 0; i < digits.size(); ++i) {
-        if (i > 0 && (digits.size() - i) % 3 == 0) grouped += ',';
-        grouped += digits[i];
-    }
-    return (value < 0.0 && whole != 0 ? "-" : "") + grouped;
-}
 
 void add_trips(VariantExposure& exposure, const VariantResult& variant, double trips, const RouteCrossings& crossings,
                std::size_t route) {
@@ -65,9 +54,9 @@ std::string reversing_line(const ReversingExposure& exposure) {
     const double movements =
         exposure.reverse.reversing_movements_per_year - exposure.turntable.reversing_movements_per_year;
     const double km = exposure.reverse.reversing_km_per_year - exposure.turntable.reversing_km_per_year;
-    if (movements <= 0.0 && km <= 0.0) return "A turntable removes no reversing: neither variant reverses more.";
-    return std::string("A turntable removes ") + whole_text(movements) + " reversing movements and " + whole_text(km) +
-           " km of reversing a year.";
+    if (movements <= 0.0 && km <= 0.0) return "A turntable removes no reversing here: its paths reverse as much as those reversing in.";
+    return "A turntable removes " + decision_text::thousands(movements) + " reversing movements and " +
+           decision_text::thousands(km) + " km of reversing a year.";
 }
 
 }  // namespace haulpath

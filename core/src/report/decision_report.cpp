@@ -93,6 +93,7 @@ void case_json(JsonWriter& w, const CapitalCase& c) {
 }  // namespace
 
 std::string decision_table(const Decision& decision) {
+    if (decision.dumps.empty()) return "";  // no turntable to decide on
     std::string out = "Decision: a turntable at each dump (costs: " + decision.price_basis + ")\n";
     for (const CapitalCase& c : decision.dumps) out += case_lines(c, decision.currency);
     if (decision.dumps.size() > 1) out += case_lines(decision.site, decision.currency);

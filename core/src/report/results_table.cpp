@@ -301,7 +301,7 @@ std::string report_table(const Solution& solution, const Decision* decision) {
                " m radius\n";
     }
     out += '\n' + annual_table(solution);
-    if (decision) out += '\n' + decision_table(*decision);
+    if (decision && !decision->dumps.empty()) out += '\n' + decision_table(*decision);
     return out;
 }
 
