@@ -25,6 +25,8 @@ const std::vector<Control>& controls() {
         {"measure", "Measure in the toolbar, or M: click two points, or drag; length, bearing, east and north parts; "
                     "Ctrl snaps the ends; Esc ends"},
         {"see what the saving hangs on", "Sensitivity tab: the saving per trip as each assumption changes"},
+        {"see whether a turntable pays",
+         "Decision tab: payback, NPV and IRR per dump and for the site; the figures under Parameters, Capital case"},
         {"compare the rules", "Parameters tab, Solver: word set, turntable entry rule, reverse point rule, limits"},
         {"pan, zoom, fit",
          "right- or middle-drag or Space+drag; the wheel zooms at the cursor; Home fits the site, F the selection"},
