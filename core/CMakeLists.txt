@@ -34,6 +34,7 @@ set(HAULPATH_CORE_SOURCES
   src/site/clearance.cpp
   src/site/cornered.cpp
   src/site/envelope.cpp
+  src/site/region_union.cpp
   src/site/gap_passes.cpp
   src/site/leg_planner.cpp
   src/site/plan_memo.cpp
@@ -89,6 +90,7 @@ set(HAULPATH_CORE_SOURCES
   src/decision/capital_sensitivity.cpp
   src/decision/cash_flow.cpp
   src/decision/decision.cpp
+  src/decision/ground_freed.cpp
   src/decision/reversing_exposure.cpp
   src/report/chart_axis.cpp
   src/report/decision_report.cpp

@@ -47,7 +47,7 @@ void close_case(CapitalCase& c) {
 
 }  // namespace
 
-CapitalCases capital_cases(const Scene& scene, const Solution& solution) {
+CapitalCases capital_cases(const Scene& scene, const Solution& solution, const GroundFreed* ground) {
     const CapitalParams& p = scene.capital;
     CapitalCases decision;
     // A route's trips a year, as the annual saving shares them.
@@ -59,8 +59,14 @@ CapitalCases capital_cases(const Scene& scene, const Solution& solution) {
         CapitalCase c;
         c.name = dump.name;
         c.turntables = 1;
-        c.capital = turntable_capital(p);
+        c.turntable_capital = turntable_capital(p);
         c.maintenance_per_year = p.maintenance_per_year;
+        if (ground) {
+            for (const DumpGround& g : ground->dumps)
+                if (g.dump == dump.name && g.measured()) c.ground_freed_m2 = g.freed_m2;
+        }
+        c.ground_saving = c.ground_freed_m2 * p.clearing_per_m2;
+        c.capital = c.turntable_capital - c.ground_saving;
         for (const RouteResult& route : solution.routes) {
             if (route.dump != dump.name || !route.error.empty()) continue;
             const double trips = route.trip_share * trips_per_share;
@@ -78,7 +84,7 @@ CapitalCases capital_cases(const Scene& scene, const Solution& solution) {
         c.energy_kwh_per_year = c.rotation_h_per_year * p.motor_power_kw;
         c.energy_per_year = c.energy_kwh_per_year * p.electricity_per_kwh;
         site.turntables += c.turntables;
-        site.capital += c.capital;
+        site.turntable_capital += c.turntable_capital;
         site.trips_per_year += c.trips_per_year;
         site.reverse_cost_per_year += c.reverse_cost_per_year;
         site.turntable_cost_per_year += c.turntable_cost_per_year;
@@ -88,6 +94,10 @@ CapitalCases capital_cases(const Scene& scene, const Solution& solution) {
         site.energy_per_year += c.energy_per_year;
         site.maintenance_per_year += c.maintenance_per_year;
     }
+    // Ground two dumps share is freed once.
+    if (ground) site.ground_freed_m2 = ground->site_freed_m2;
+    site.ground_saving = site.ground_freed_m2 * p.clearing_per_m2;
+    site.capital = site.turntable_capital - site.ground_saving;
     const auto finish = [&](CapitalCase& c) {
         c.net_saving_per_year = c.operating_saving_per_year - c.maintenance_per_year - c.energy_per_year;
         c.life_years = p.life_years;

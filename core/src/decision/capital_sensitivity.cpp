@@ -2,7 +2,8 @@
 
 #include <cstdio>
 
-#include "haulpath/decision/decision.h"
+#include "haulpath/decision/capital_case.h"
+#include "haulpath/decision/ground_freed.h"
 #include "haulpath/scene/solve.h"
 
 namespace haulpath {
@@ -15,10 +16,11 @@ std::string label_text(const char* format, double value) {
     return text;
 }
 
-CapitalSensitivityCase site_case(const std::string& label, bool project, const Scene& scene, const Solution& solution) {
-    const Decision d = decide(scene, solution);
-    return {label, project, d.site.net_saving_per_year, d.site.npv, d.site.simple_payback_years,
-            d.site.discounted_payback_years};
+CapitalSensitivityCase site_case(const std::string& label, bool project, const Scene& scene, const Solution& solution,
+                                 const GroundFreed& ground) {
+    const CapitalCase site = capital_cases(scene, solution, &ground).site;
+    return {label, project, site.net_saving_per_year, site.npv, site.simple_payback_years,
+            site.discounted_payback_years};
 }
 
 // Factors of the project's figure; 1 is the project.
@@ -28,11 +30,14 @@ constexpr double kFactors[] = {0.5, 0.75, 1.0, 1.25, 1.5};
 
 std::vector<CapitalSensitivityGroup> capital_sensitivity(const Scene& scene, const Solution& solution) {
     std::vector<CapitalSensitivityGroup> groups;
+    // The paths are the project's in every case but the fuel price's, so one
+    // measure of the ground serves them.
+    const GroundFreed ground = ground_freed(scene, solution);
     CapitalSensitivityGroup price{"Turntable price", "the price times each factor; works as they are", {}};
     for (double factor : kFactors) {
         Scene changed = scene;
         changed.capital.turntable_price *= factor;
-        price.cases.push_back(site_case(label_text("x %g", factor), factor == 1.0, changed, solution));
+        price.cases.push_back(site_case(label_text("x %g", factor), factor == 1.0, changed, solution, ground));
     }
     groups.push_back(price);
 
@@ -46,7 +51,7 @@ std::vector<CapitalSensitivityGroup> capital_sensitivity(const Scene& scene, con
     for (double pct : rates_pct) {
         Scene changed = scene;
         changed.capital.discount_rate_pct = pct;
-        rate.cases.push_back(site_case(label_text("%g%%", pct), pct == scene.capital.discount_rate_pct, changed, solution));
+        rate.cases.push_back(site_case(label_text("%g%%", pct), pct == scene.capital.discount_rate_pct, changed, solution, ground));
     }
     groups.push_back(rate);
 
@@ -55,19 +60,22 @@ std::vector<CapitalSensitivityGroup> capital_sensitivity(const Scene& scene, con
     for (double factor : kFactors) {
         Solution changed = solution;
         changed.annual.trips *= factor;
-        trips.cases.push_back(site_case(label_text("x %g", factor), factor == 1.0, scene, changed));
+        trips.cases.push_back(site_case(label_text("x %g", factor), factor == 1.0, scene, changed, ground));
     }
     groups.push_back(trips);
 
     CapitalSensitivityGroup fuel{"Fuel price", "the price of a litre times each factor, the paths solved again", {}};
     for (double factor : kFactors) {
         if (factor == 1.0) {
-            fuel.cases.push_back(site_case("x 1", true, scene, solution));
+            fuel.cases.push_back(site_case("x 1", true, scene, solution, ground));
             continue;
         }
         Scene changed = scene;
         changed.costs.per_litre_fuel *= factor;
-        fuel.cases.push_back(site_case(label_text("x %g", factor), false, changed, solve(changed)));
+        const Solution solved = solve(changed);
+        // The ground is measured again only when it enters the capital.
+        const GroundFreed fuel_ground = scene.capital.clearing_per_m2 > 0.0 ? ground_freed(changed, solved) : ground;
+        fuel.cases.push_back(site_case(label_text("x %g", factor), false, changed, solved, fuel_ground));
     }
     groups.push_back(fuel);
     return groups;

@@ -2,9 +2,10 @@
 
 namespace haulpath {
 
-Decision decide(const Scene& scene, const Solution& solution) {
+Decision decide(const Scene& scene, const Solution& solution, const GroundFreed& ground) {
     Decision decision;
-    CapitalCases cases = capital_cases(scene, solution);
+    decision.ground = ground;
+    CapitalCases cases = capital_cases(scene, solution, &decision.ground);
     decision.dumps = std::move(cases.dumps);
     decision.site = std::move(cases.site);
     decision.reversing = reversing_exposure(solution);
@@ -12,6 +13,11 @@ Decision decide(const Scene& scene, const Solution& solution) {
     decision.price_basis = scene.capital.price_basis;
     decision.left_out = solution.annual.left_out;
     return decision;
+}
+
+Decision decide(const Scene& scene, const Solution& solution, const std::vector<RouteEnvelopes>* envelopes) {
+    return decide(scene, solution,
+                  envelopes ? ground_freed(scene, solution, *envelopes) : ground_freed(scene, solution));
 }
 
 }  // namespace haulpath

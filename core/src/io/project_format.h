@@ -78,6 +78,8 @@ constexpr NumberField<CapitalParams> kCapitalFields[] = {
     {"motor_power_kw", &CapitalParams::motor_power_kw, limits::kMotorPowerKw},
     {"electricity_per_kwh", &CapitalParams::electricity_per_kwh, limits::kPerKwh},
     {"discount_rate_pct", &CapitalParams::discount_rate_pct, limits::kDiscountRatePct},
+    {"ground_radius_m", &CapitalParams::ground_radius_m, limits::kGroundRadiusM},
+    {"clearing_per_m2", &CapitalParams::clearing_per_m2, limits::kPerM2},
 };
 
 struct WaypointListField {

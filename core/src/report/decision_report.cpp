@@ -1,5 +1,6 @@
 #include "haulpath/report/decision_report.h"
 
+#include <cmath>
 #include <vector>
 
 #include "report_text.h"
@@ -20,6 +21,10 @@ std::string case_lines(const CapitalCase& c, const std::string& currency) {
     const std::string unit = currency.empty() ? "" : " " + currency;
     std::string out = "  " + c.name + (c.turntables > 1 ? " (" + std::to_string(c.turntables) + " turntables)" : "") +
                       ": " + payback_text(c) + "\n";
+    if (c.ground_saving != 0.0)
+        out += "    turntable " + fixed(c.turntable_capital, kMoneyDecimals) + unit + (c.ground_saving > 0.0 ? " less " : " and ") +
+               fixed(std::fabs(c.ground_saving), kMoneyDecimals) + " for the " + fixed(std::fabs(c.ground_freed_m2), 0) +
+               (c.ground_saving > 0.0 ? " m2 of ground it frees\n" : " m2 more ground it needs\n");
     out += "    capital " + fixed(c.capital, kMoneyDecimals) + unit + "; net saving " +
            fixed(c.net_saving_per_year, kMoneyDecimals) + unit + " a year (operating " +
            fixed(c.operating_saving_per_year, kMoneyDecimals) + " less maintenance " +
@@ -65,6 +70,9 @@ void case_json(JsonWriter& w, const CapitalCase& c) {
     w.key("name").value(c.name);
     w.key("turntables").value(c.turntables);
     w.key("capital").value(c.capital);
+    w.key("turntable_capital").value(c.turntable_capital);
+    w.key("ground_freed_m2").value(c.ground_freed_m2);
+    w.key("ground_saving").value(c.ground_saving);
     w.key("trips_per_year").value(c.trips_per_year);
     w.key("reverse_cost_per_year").value(c.reverse_cost_per_year);
     w.key("turntable_cost_per_year").value(c.turntable_cost_per_year);
@@ -90,6 +98,43 @@ void case_json(JsonWriter& w, const CapitalCase& c) {
     w.end_object();
 }
 
+void ground_area_json(JsonWriter& w, const char* name, const VariantGround& ground) {
+    w.key(name).begin_object();
+    w.key("area_m2").value(ground.area_m2);
+    w.key("outlines").value(static_cast<int>(ground.outlines.size()));
+    w.end_object();
+}
+
+void ground_json(JsonWriter& w, const GroundFreed& ground) {
+    w.begin_object();
+    w.key("radius_m").value(ground.radius_m);
+    w.key("dumps").begin_array();
+    for (const DumpGround& d : ground.dumps) {
+        w.begin_object();
+        w.key("dump").value(d.dump);
+        w.key("x_m").value(d.within.centre.x_m);
+        w.key("y_m").value(d.within.centre.y_m);
+        w.key("routes").value(d.routes);
+        if (d.measured()) {
+            ground_area_json(w, "turntable", d.turntable);
+            ground_area_json(w, "reverse", d.reverse);
+            w.key("freed_m2").value(d.freed_m2);
+            w.key("excess_m").value(d.excess_m);
+        } else {
+            w.key("not_measured").value(d.why_not);
+        }
+        w.end_object();
+    }
+    w.end_array();
+    w.key("site").begin_object();
+    ground_area_json(w, "turntable", ground.site_turntable);
+    ground_area_json(w, "reverse", ground.site_reverse);
+    w.key("freed_m2").value(ground.site_freed_m2);
+    w.end_object();
+    w.key("freed").value(ground_line(ground));
+    w.end_object();
+}
+
 }  // namespace
 
 std::string decision_table(const Decision& decision) {
@@ -105,6 +150,10 @@ std::string decision_table(const Decision& decision) {
                fixed(*r.turntable.trips_past_flagged_crossing_per_year, 0) + "; reversing in " +
                fixed(*r.reverse.trips_past_flagged_crossing_per_year, 0) + "\n";
     out += "  " + reversing_line(r) + "\n";
+    const GroundFreed& g = decision.ground;
+    out += "  ground within " + shortest(g.radius_m) + " m of each dump: ";
+    for (std::size_t i = 0; i < g.dumps.size(); ++i) out += (i > 0 ? "; " : "") + dump_ground_text(g.dumps[i]);
+    out += "\n  " + ground_line(g) + "\n";
     if (!decision.left_out.empty())
         out += "  the savings of " + std::to_string(decision.left_out.size()) +
                (decision.left_out.size() == 1 ? " route" : " routes") + " left out are not counted (above)\n";
@@ -127,6 +176,8 @@ void decision_json(JsonWriter& w, const Decision& decision) {
     exposure_json(w, decision.reversing.reverse);
     w.key("removed").value(reversing_line(decision.reversing));
     w.end_object();
+    w.key("ground");
+    ground_json(w, decision.ground);
     w.end_object();
 }
 

@@ -304,6 +304,8 @@ TEST_CASE("every field of a complete project is read") {
     CHECK(scene.capital.motor_power_kw == 132.0);
     CHECK(scene.capital.electricity_per_kwh == 0.31);
     CHECK(scene.capital.discount_rate_pct == 8.5);
+    CHECK(scene.capital.ground_radius_m == 65.0);
+    CHECK(scene.capital.clearing_per_m2 == 38.5);
     CHECK(scene.solver.dubins_words == WordSet::Paper);
     CHECK(scene.solver.turntable_entry == TurntableEntryRule::Paper);
     CHECK(scene.solver.reverse_point == ReversePointRule::Cheapest);
@@ -489,6 +491,8 @@ std::vector<RangeCase> range_cases() {
         field("capital", "motor_power_kw", 0, 10000, false, "from 0 to 10000 kW"),
         field("capital", "electricity_per_kwh", 0, 100, false, "from 0 to 100 per kWh"),
         field("capital", "discount_rate_pct", 0, 50, false, "from 0 to 50 %"),
+        field("capital", "ground_radius_m", 5, 1000, false, "from 5 to 1000 m"),
+        field("capital", "clearing_per_m2", 0, 10000, false, "from 0 to 10000 per m2"),
         field("solver", "min_reverse_straight_m", 0, 1000, false, "from 0 to 1000 m"),
         field("solver", "max_reverse_length_m", 0, 10000, true, "greater than 0 and at most 10000 m"),
         {"/site/calibration/distance_m", R"("site": {"calibration": {"distance_m": VALUE}})", 0, 1e7, true,

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "haulpath/decision/cash_flow.h"
+#include "haulpath/decision/ground_freed.h"
 #include "haulpath/scene/scene.h"
 #include "haulpath/scene/solution.h"
 
@@ -17,7 +18,13 @@ namespace haulpath {
 struct CapitalCase {
     std::string name;    // the dump's, or "site" for every dump together
     int turntables = 0;  // one a dump
+    // Spent before the first trip: the turntables' price and installation,
+    // less the clearing and levelling of the ground they free (when the
+    // project gives a rate for it; more, when they need more ground).
     double capital = 0.0;
+    double turntable_capital = 0.0;
+    double ground_freed_m2 = 0.0;
+    double ground_saving = 0.0;
     double trips_per_year = 0.0;  // of the routes counted
     // What the trips cost a year in each variant, and their difference.
     double reverse_cost_per_year = 0.0;
@@ -46,13 +53,14 @@ struct CapitalCase {
 };
 
 // Every dump's case and the site's (the dumps' added: their capital and their
-// flows), from the routes counted in the annual saving.
+// flows), from the routes counted in the annual saving; with the ground the
+// turntables free, when measured, at the project's clearing rate.
 struct CapitalCases {
     std::vector<CapitalCase> dumps;  // in the scene's order
     CapitalCase site;
 };
 
-CapitalCases capital_cases(const Scene& scene, const Solution& solution);
+CapitalCases capital_cases(const Scene& scene, const Solution& solution, const GroundFreed* ground = nullptr);
 
 // "pays back in 3.4 years (3.9 discounted at 7%)", "never pays back: ...".
 std::string payback_text(const CapitalCase& c);

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "haulpath/decision/capital_case.h"
+#include "haulpath/decision/ground_freed.h"
 #include "haulpath/decision/reversing_exposure.h"
 #include "haulpath/scene/scene.h"
 #include "haulpath/scene/solution.h"
@@ -15,6 +16,7 @@ struct Decision {
     std::vector<CapitalCase> dumps;  // in the scene's order
     CapitalCase site;
     ReversingExposure reversing;
+    GroundFreed ground;
     std::string currency;
     std::string price_basis;
     // The routes whose saving is not known, and so not counted (the annual
@@ -22,6 +24,11 @@ struct Decision {
     std::vector<std::string> left_out;
 };
 
-Decision decide(const Scene& scene, const Solution& solution);
+// With the routes' envelopes when they are at hand (one per solution route),
+// else working them out.
+Decision decide(const Scene& scene, const Solution& solution, const std::vector<RouteEnvelopes>* envelopes = nullptr);
+// With the ground already measured (the sensitivity's cases, whose paths are
+// the project's).
+Decision decide(const Scene& scene, const Solution& solution, const GroundFreed& ground);
 
 }  // namespace haulpath

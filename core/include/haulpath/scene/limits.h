@@ -78,6 +78,10 @@ inline constexpr ValueRange kLifeYears{1.0, 50.0, false, "years"};
 inline constexpr ValueRange kMotorPowerKw{0.0, 10000.0, false, "kW"};
 inline constexpr ValueRange kPerKwh{0.0, 100.0, false, "per kWh"};
 inline constexpr ValueRange kDiscountRatePct{0.0, 50.0, false, "%"};
+// The ground about a dump: from a turntable's own size to a pad of a
+// kilometre's reach; clearing it at up to ten thousand a square metre.
+inline constexpr ValueRange kGroundRadiusM{5.0, 1000.0, false, "m"};
+inline constexpr ValueRange kPerM2{0.0, 10000.0, false, "per m2"};
 
 // The solver's reverse.
 inline constexpr ValueRange kReverseStraightM{0.0, 1000.0, false, "m"};

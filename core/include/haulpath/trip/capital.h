@@ -21,6 +21,13 @@ struct CapitalParams {
     // Real (above inflation): the Australian Government's cost-benefit
     // guidance uses 7% (OBPR, Cost-benefit analysis guidance note, 2020).
     double discount_rate_pct = 7.0;
+    // The ground each variant needs is measured within this of each dump
+    // (decision/ground_freed.h): 50 m holds Table 1's truck reversing 34 m
+    // from the dump and its body beyond.
+    double ground_radius_m = 50.0;
+    // Clearing and levelling a square metre of pad: the site's own earthworks
+    // rate. 0, the default, leaves the ground out of the capital case.
+    double clearing_per_m2 = 0.0;
     std::string price_basis = kExamplePriceBasis;
 };
 
