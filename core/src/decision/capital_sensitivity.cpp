@@ -64,7 +64,7 @@ std::vector<CapitalSensitivityGroup> capital_sensitivity(const Scene& scene, con
     }
     groups.push_back(trips);
 
-    CapitalSensitivityGroup fuel{"Fuel price", "the price of a litre times each factor, the paths solved again", {}};
+    CapitalSensitivityGroup fuel{"Fuel price", "the price of a litre times each factor", {}};
     for (double factor : kFactors) {
         if (factor == 1.0) {
             fuel.cases.push_back(site_case("x 1", true, scene, solution, ground));
@@ -72,7 +72,9 @@ std::vector<CapitalSensitivityGroup> capital_sensitivity(const Scene& scene, con
         }
         Scene changed = scene;
         changed.costs.per_litre_fuel *= factor;
-        const Solution solved = solve(changed);
+        // The paths change with the fuel price only when money picks the
+        // reverse point; else the trips are costed again, as solving would.
+        const Solution solved = costs_choose_paths(changed) ? solve(changed) : recosted(changed, solution);
         // The ground is measured again only when it enters the capital.
         const GroundFreed fuel_ground = scene.capital.clearing_per_m2 > 0.0 ? ground_freed(changed, solved) : ground;
         fuel.cases.push_back(site_case(label_text("x %g", factor), false, changed, solved, fuel_ground));

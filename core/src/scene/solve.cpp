@@ -41,6 +41,18 @@ AnnualSaving annual_saving(const std::vector<RouteResult>& routes, const Operati
     return annual;
 }
 
+bool costs_choose_paths(const Scene& scene) { return scene.solver.reverse_point == ReversePointRule::Cheapest; }
+
+Solution recosted(const Scene& scene, Solution solution) {
+    for (RouteResult& route : solution.routes) {
+        for (VariantResult* v : {&route.turntable, &route.reverse})
+            v->cost = money(v->time_s, v->fuel_l, v->tyre_mm, scene.costs);
+        if (route.error.empty()) route.saving.cost = route.reverse.cost - route.turntable.cost;
+    }
+    complete_figures(scene, solution);
+    return solution;
+}
+
 void complete_figures(const Scene& scene, Solution& solution) {
     solution.currency = scene.costs.currency;
     solution.origin = scene.site.origin;

@@ -75,3 +75,32 @@ TEST_CASE("the decision's sensitivity on the demo, against the arithmetic of eac
     CHECK(find_case(with_own, "Discount rate", "5.5%").project);
     CHECK(with_own[1].cases.size() == 4);
 }
+
+TEST_CASE("the fuel price's cases cost the trips again exactly as solving again does, and solve again when money picks the paths") {
+    Scene scene = load_project(test::kDemo).scene;
+    REQUIRE_FALSE(costs_choose_paths(scene));
+    const Solution solution = solve(scene);
+    Scene dearer = scene;
+    dearer.costs.per_litre_fuel *= 1.5;
+    const Solution again = solve(dearer), costed = recosted(dearer, solution);
+    REQUIRE(again.routes.size() == costed.routes.size());
+    for (std::size_t i = 0; i < again.routes.size(); ++i) {
+        CHECK(costed.routes[i].turntable.cost == doctest::Approx(again.routes[i].turntable.cost).epsilon(1e-12));
+        CHECK(costed.routes[i].reverse.cost == doctest::Approx(again.routes[i].reverse.cost).epsilon(1e-12));
+        CHECK(costed.routes[i].saving.cost == doctest::Approx(again.routes[i].saving.cost).epsilon(1e-12));
+    }
+    CHECK(costed.annual.cost == doctest::Approx(again.annual.cost).epsilon(1e-12));
+    const double npv_again = decide(dearer, again).site.npv;
+    const std::vector<CapitalSensitivityGroup> groups = capital_sensitivity(scene, solution);
+    CHECK(find_case(groups, "Fuel price", "x 1.5").npv == doctest::Approx(npv_again).epsilon(1e-12));
+
+    // The cheapest reverse point weighs the litre: its cases are solved again.
+    scene.solver.reverse_point = ReversePointRule::Cheapest;
+    CHECK(costs_choose_paths(scene));
+    const Solution cheapest = solve(scene);
+    Scene cheaper = scene;
+    cheaper.costs.per_litre_fuel *= 0.5;
+    const double npv_cheaper = decide(cheaper, solve(cheaper)).site.npv;
+    CHECK(find_case(capital_sensitivity(scene, cheapest), "Fuel price", "x 0.5").npv ==
+          doctest::Approx(npv_cheaper).epsilon(1e-12));
+}

@@ -27,6 +27,14 @@ void complete_solution(const Scene& scene, Solution& solution, bool with_crossin
                        CrossingMemo* turntable_memo = nullptr, CrossingMemo* reverse_memo = nullptr,
                        const Deadline* deadline = nullptr);
 
+// Whether the paths a scene solves to hang on its cost rates: only the
+// "cheapest" reverse point weighs money; every other rule weighs length or time.
+bool costs_choose_paths(const Scene& scene);
+// `solution` (of a scene with the same paths) with every trip costed again at
+// `scene`'s rates: what solve(scene) gives when costs_choose_paths() is false,
+// without planning a path.
+Solution recosted(const Scene& scene, Solution solution);
+
 // Per-trip savings weighted by each route's share of trips, times the trips a year.
 AnnualSaving annual_saving(const std::vector<RouteResult>& routes, const OperationsParams& ops,
                            const CostRates& rates);
