@@ -175,12 +175,17 @@ TEST_CASE("solve --format csv prints a header with units and three rows a route"
         const CliResult result = run_cli(args);
         CHECK(result.exit_code == 0);
         const std::vector<std::string> lines = lines_of(result.out);
-        // Then a row for each variant's crossings over all routes.
-        REQUIRE(lines.size() == 1 + 4 * 3 + 1 + 2 + 3);
+        // Then a row for each variant's crossings over all routes, the
+        // decision's three, two of reversing and 21 years of cash flow for
+        // each dump and the site.
+        REQUIRE(lines.size() == 1 + 4 * 3 + 1 + 2 + 3 + 2 + 3 * 21);
         CHECK(lines[0] ==
               "pair,dump,variant,form,rule,length_m,time_s,fuel_l,tyre_mm,cost_AUD,annual_time_h,crossings,"
               "crossings_flagged,shared_stretches,capital,running_cost_per_year,net_saving_per_year,npv,irr_pct,"
-              "payback_years,discounted_payback_years");
+              "payback_years,discounted_payback_years,ground_turntable_m2,ground_reverse_m2,ground_freed_m2,"
+              "reversing_movements_per_year,reversing_km_per_year,reversing_h_per_year,"
+              "trips_past_flagged_crossing_per_year,cash_flow,cumulative_discounted,reverse_cost_discounted,"
+              "turntable_cost_discounted");
         CHECK(starts_with(lines[1], "West,Front,turntable,"));
         CHECK(starts_with(lines[13], ",,annual,"));
         CHECK(starts_with(lines[14], ",,crossings turntable,"));
@@ -189,6 +194,10 @@ TEST_CASE("solve --format csv prints a header with units and three rows a route"
         CHECK(starts_with(lines[16], ",Front,decision,"));
         CHECK(starts_with(lines[17], ",Rear,decision,"));
         CHECK(starts_with(lines[18], ",,decision,"));
+        CHECK(starts_with(lines[19], ",,reversing turntable,"));
+        CHECK(starts_with(lines[20], ",,reversing reverse,"));
+        CHECK(starts_with(lines[21], ",Front,cash flow,year 0,"));
+        CHECK(starts_with(lines[83], ",,cash flow,year 20,"));
     }
 }
 
@@ -211,9 +220,19 @@ TEST_CASE("solve: the decision's figures are the same numbers in the table, the 
     CHECK(table.find("capital " + whole(site.at("capital").get<double>()) + " AUD; net saving " +
                      whole(site.at("net_saving_per_year").get<double>()) + " AUD a year") != std::string::npos);
     CHECK(table.find("NPV " + whole(site.at("npv").get<double>()) + " AUD over 20 years at 7.0%") != std::string::npos);
-    const std::string& site_row = csv.back();
+    REQUIRE(csv.size() == 84);
+    const std::string& site_row = csv[18];
     CHECK(site_row.find("," + cents(site.at("capital").get<double>()) + ",") != std::string::npos);
     CHECK(site_row.find("," + cents(site.at("npv").get<double>()) + ",") != std::string::npos);
+    // The ground freed, the reversing removed and the last year's cumulative
+    // flow, the same numbers in both.
+    const nlohmann::json& ground = json.at("decision").at("ground");
+    CHECK(site_row.find("," + cents(ground.at("site").at("freed_m2").get<double>()) + ",") != std::string::npos);
+    CHECK(table.find(ground.at("freed").get<std::string>()) != std::string::npos);
+    const nlohmann::json& reversing = json.at("decision").at("reversing").at("reverse");
+    CHECK(starts_with(csv[20], ",,reversing reverse," + std::string(21, ',') +
+                                   whole(reversing.at("reversing_movements_per_year").get<double>()) + ","));
+    CHECK(csv[83].find("," + cents(site.at("cumulative_discounted")[20].get<double>()) + ",") != std::string::npos);
     // Its operating saving is the annual saving.
     CHECK(site.at("operating_saving_per_year").get<double>() == doctest::Approx(json.at("annual").at("cost").get<double>()));
     // Its cash flow: the capital in year 0, then 20 years.
@@ -252,7 +271,7 @@ TEST_CASE("a missing project file exits 2 and names the file") {
 TEST_CASE("a missing site image is a warning, not a failure") {
     const CliResult result = run_cli({"solve", fixture("missing_image.json"), "--format", "csv"});
     CHECK(result.exit_code == 0);
-    CHECK(lines_of(result.out).size() == 1 + 4 * 3 + 1 + 2 + 3);
+    CHECK(lines_of(result.out).size() == 1 + 4 * 3 + 1 + 2 + 3 + 2 + 3 * 21);
     const std::vector<std::string> warnings = lines_of(result.err);
     REQUIRE_FALSE(warnings.empty());
     for (const std::string& line : warnings) CHECK(starts_with(line, "warning: "));

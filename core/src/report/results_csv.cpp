@@ -50,9 +50,12 @@ std::vector<std::string> clearance_fields(const VariantResult& v) {
 // stretches; and a row for each variant with the counts over all routes.
 constexpr std::size_t kCrossingColumns = 3;
 
-// With the capital case, a row per dump and one for the site (variant
-// "decision"), and its figures in columns of their own.
-constexpr std::size_t kDecisionColumns = 7;
+// With the decision: a row per dump and one for the site (variant
+// "decision") with the capital case and the ground; a row per variant
+// ("reversing turntable", "reversing reverse") with the reversing a year; and
+// the cash flow year by year ("cash flow", the year in the form column), each
+// in columns of their own.
+constexpr std::size_t kDecisionColumns = 18;
 
 struct Columns {
     bool clearance = false;
@@ -141,14 +144,51 @@ std::string csv_crossings(const RouteCrossings& c, const char* variant, Columns 
                {std::to_string(c.crossings.size()), std::to_string(c.flagged), std::to_string(c.shared.size())});
 }
 
-// A case's figures; the cost column holds its operating saving a year.
-std::string csv_decision(const CapitalCase& c, const std::string& dump, Columns columns) {
+std::string area(double value_m2) { return fixed(value_m2, 2); }
+
+// A case's figures and its ground (the site's: the dumps' together, shared
+// ground once); the cost column holds its operating saving a year.
+std::string csv_decision(const CapitalCase& c, const std::string& dump, const VariantGround* turntable,
+                         const VariantGround* reverse, Columns columns) {
     const auto optional = [](const std::optional<double>& v) { return v ? fixed(*v, 2) : std::string(); };
+    std::vector<std::string> fields = {money(c.capital), money(c.maintenance_per_year + c.energy_per_year),
+                                       money(c.net_saving_per_year), money(c.npv),
+                                       c.irr.rate ? fixed(100.0 * *c.irr.rate, 2) : std::string(),
+                                       optional(c.simple_payback_years), optional(c.discounted_payback_years)};
+    if (turntable && reverse) {
+        fields.insert(fields.end(), {area(turntable->area_m2), area(reverse->area_m2),
+                                     area(reverse->area_m2 - turntable->area_m2)});
+    }
     return row({"", dump, "decision", payback_text(c), "", "", "", "", "", money(c.operating_saving_per_year)}, columns,
-               {}, {}, "",
-               {money(c.capital), money(c.maintenance_per_year + c.energy_per_year), money(c.net_saving_per_year),
-                money(c.npv), c.irr.rate ? fixed(100.0 * *c.irr.rate, 2) : std::string(),
-                optional(c.simple_payback_years), optional(c.discounted_payback_years)});
+               {}, {}, "", fields);
+}
+
+std::string csv_reversing(const VariantExposure& e, const char* variant, Columns columns) {
+    std::vector<std::string> fields(10);
+    fields.insert(fields.end(), {fixed(e.reversing_movements_per_year, 0), fixed(e.reversing_km_per_year, 3),
+                                 hours(e.reversing_h_per_year),
+                                 e.trips_past_flagged_crossing_per_year ? fixed(*e.trips_past_flagged_crossing_per_year, 0)
+                                                                        : std::string()});
+    return row({"", "", std::string("reversing ") + variant, "", "", "", "", "", "", ""}, columns, {}, {}, "", fields);
+}
+
+// Year 0 (the capital) to the end of the life.
+std::string csv_cash_flow(const CapitalCase& c, const std::string& dump, Columns columns) {
+    std::string out;
+    for (std::size_t t = 0; t < c.flows.size(); ++t) {
+        std::vector<std::string> fields(14);
+        fields.insert(fields.end(), {money(c.flows[t]), money(c.cumulative_discounted[t]),
+                                     money(c.reverse_cost_discounted[t]), money(c.turntable_cost_discounted[t])});
+        out += row({"", dump, "cash flow", "year " + std::to_string(t), "", "", "", "", "", ""}, columns, {}, {}, "",
+                   fields);
+    }
+    return out;
+}
+
+const DumpGround* measured_ground(const GroundFreed& ground, const std::string& dump) {
+    for (const DumpGround& g : ground.dumps)
+        if (g.dump == dump && g.measured()) return &g;
+    return nullptr;
 }
 
 }  // namespace
@@ -163,7 +203,10 @@ std::string report_csv(const Solution& solution, const Decision* decision) {
                           columns, {"clearance_m", "clearance_to", "clear", "path"},
                           {"crossings", "crossings_flagged", "shared_stretches"}, "annual_time_h",
                           {"capital", "running_cost_per_year", "net_saving_per_year", "npv", "irr_pct",
-                           "payback_years", "discounted_payback_years"});
+                           "payback_years", "discounted_payback_years", "ground_turntable_m2", "ground_reverse_m2",
+                           "ground_freed_m2", "reversing_movements_per_year", "reversing_km_per_year",
+                           "reversing_h_per_year", "trips_past_flagged_crossing_per_year", "cash_flow",
+                           "cumulative_discounted", "reverse_cost_discounted", "turntable_cost_discounted"});
     for (std::size_t i = 0; i < solution.routes.size(); ++i) out += csv_route(solution, i, columns);
     out += csv_annual(solution.annual, columns);
     if (columns.crossings) {
@@ -171,8 +214,18 @@ std::string report_csv(const Solution& solution, const Decision* decision) {
         out += csv_crossings(solution.reverse_crossings, "reverse", columns);
     }
     if (decision) {
-        for (const CapitalCase& c : decision->dumps) out += csv_decision(c, c.name, columns);
-        out += csv_decision(decision->site, "", columns);
+        const GroundFreed& ground = decision->ground;
+        for (const CapitalCase& c : decision->dumps) {
+            const DumpGround* g = measured_ground(ground, c.name);
+            out += csv_decision(c, c.name, g ? &g->turntable : nullptr, g ? &g->reverse : nullptr, columns);
+        }
+        const bool site_measured = ground.dumps_measured > 0;
+        out += csv_decision(decision->site, "", site_measured ? &ground.site_turntable : nullptr,
+                            site_measured ? &ground.site_reverse : nullptr, columns);
+        out += csv_reversing(decision->reversing.turntable, "turntable", columns);
+        out += csv_reversing(decision->reversing.reverse, "reverse", columns);
+        for (const CapitalCase& c : decision->dumps) out += csv_cash_flow(c, c.name, columns);
+        out += csv_cash_flow(decision->site, "", columns);
     }
     return out;
 }
