@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "haulpath/report/crossing_text.h"
+#include "haulpath/decision/ground_freed.h"
 #include "haulpath/scene/envelopes.h"
 #include "haulpath/scene/layout_layers.h"
 #include "report_text.h"
@@ -257,6 +258,11 @@ std::string export_dxf(const Scene& scene, const Solution& solution) {
     const bool with_crossings = solution.shows_crossings();
     if (with_crossings) layers.push_back({kCrossingsLayer, 1});
     const std::vector<RouteEnvelopes> envelopes = route_envelopes(scene, solution);
+    const GroundFreed ground = ground_freed(scene, solution, envelopes);
+    if (ground.dumps_measured > 0) {
+        layers.push_back({kLayoutGroundTurntableLayer, 5});
+        layers.push_back({kLayoutGroundReverseLayer, 6});
+    }
 
     DxfWriter w;
     w.origin = scene.site.origin;
@@ -281,6 +287,16 @@ std::string export_dxf(const Scene& scene, const Solution& solution) {
         if (r.reverse.solved()) marker(w, kLayoutPointsLayer, r.reverse.reverse_point, r.pair + " > " + r.dump + " reverse point");
     }
     if (with_crossings) crossing_entities(w, solution);
+    // Each variant's ground about each dump, outer outlines and holes, with
+    // the circle it was measured within.
+    for (const DumpGround& d : ground.dumps) {
+        if (!d.measured()) continue;
+        for (const auto& [layer, g] : {std::pair{kLayoutGroundTurntableLayer, &d.turntable},
+                                        std::pair{kLayoutGroundReverseLayer, &d.reverse}}) {
+            for (const Polygon& outline : g->outlines) closed_polyline(w, layer, outline);
+            circle(w, layer, d.within.centre, d.within.radius_m);
+        }
+    }
     for (const EntryExitPair& p : scene.pairs) {
         marker(w, kLayoutPointsLayer, p.entry, p.name + " entry");
         marker(w, kLayoutPointsLayer, p.exit, p.name + " exit");

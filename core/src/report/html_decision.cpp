@@ -1,6 +1,7 @@
 #include "html_decision.h"
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "haulpath/report/chart_axis.h"
@@ -93,8 +94,18 @@ std::string decision_section(const Decision& d) {
                 grouped(r.reverse.reversing_km_per_year - r.turntable.reversing_km_per_year) + " km and " +
                     fmt("%.0f", r.reverse.reversing_h_per_year - r.turntable.reversing_h_per_year) +
                     " h of reversing a year");
+    const GroundFreed& g = d.ground;
+    if (g.dumps_measured > 0) {
+        const double freed_m2 = g.site_freed_m2;
+        out += card(grouped(std::fabs(freed_m2)), freed_m2 >= 0.0 ? "m\u00b2 of ground freed" : "m\u00b2 more ground",
+                    "within " + fmt("%g", g.radius_m) + " m of each dump: " + grouped(g.site_turntable.area_m2) +
+                        " m\u00b2 with turntables, " + grouped(g.site_reverse.area_m2) + " m\u00b2 reversing" +
+                        (site.ground_saving != 0.0 ? "; " + grouped(std::fabs(site.ground_saving)) + " " + d.currency +
+                                                         (site.ground_saving > 0.0 ? " off the capital" : " on the capital")
+                                                   : std::string()));
+    }
     out += "</div>\n";
-    out += "<p>" + escape(reversing_line(r)) + "</p>\n";
+    out += "<p>" + escape(reversing_line(r)) + " " + escape(ground_line(g)) + "</p>\n";
     if (d.dumps.size() > 1) {
         out += "<table class=\"params\"><tbody>\n";
         for (const CapitalCase& c : d.dumps)

@@ -234,6 +234,36 @@ std::string outlines_svg(const Scene& scene, const Frame& f, double unit, Varian
     return out;
 }
 
+// The ground the variant needs about each dump, hatched across the barriers'
+// hatch (the other diagonal) in a blue that reads on pale ground and dark,
+// its edge dashed, and the radius it is measured within as a faint ring.
+std::string ground_svg(const GroundFreed& ground, const Frame& f, double unit, Variant variant) {
+    const std::string id = variant == Variant::Turntable ? "ground-turntable" : "ground-reverse";
+    const std::string step = fmt("%.2f", 1.0 * unit);
+    std::string out = "<defs><pattern id=\"" + id + "\" patternUnits=\"userSpaceOnUse\" width=\"" + step +
+                      "\" height=\"" + step + "\" patternTransform=\"rotate(-45)\"><line x1=\"0\" y1=\"0\" x2=\"0\" y2=\"" +
+                      step + "\" stroke=\"rgba(25,105,210,0.85)\" stroke-width=\"" + fmt("%.2f", 0.2 * unit) +
+                      "\"/></pattern></defs>\n";
+    for (const DumpGround& d : ground.dumps) {
+        if (!d.measured()) continue;
+        out += circle(f, d.within.centre, d.within.radius_m, "none", "rgba(25,105,210,0.45)", 0.15 * unit);
+        const VariantGround& g = variant == Variant::Turntable ? d.turntable : d.reverse;
+        // One path of every outline, filled even-odd, so that holes stay open.
+        std::string path;
+        for (const Polygon& outline : g.outlines) {
+            for (std::size_t i = 0; i < outline.size(); ++i)
+                path += (i == 0 ? "M" : "L") + fmt("%.2f", f.svg_x(outline[i].x_m)) + "," + fmt("%.2f", f.svg_y(outline[i].y_m));
+            path += "Z";
+        }
+        if (path.empty()) continue;
+        out += "<path d=\"" + path + "\" fill=\"rgba(25,105,210,0.16)\" fill-rule=\"evenodd\" stroke=\"none\"/>\n";
+        out += "<path d=\"" + path + "\" fill=\"url(#" + id + ")\" fill-rule=\"evenodd\" stroke=\"rgba(25,105,210,0.9)\" stroke-width=\"" +
+               fmt("%.2f", 0.15 * unit) + "\" stroke-dasharray=\"" + fmt("%.2f", 0.6 * unit) + " " + fmt("%.2f", 0.4 * unit) +
+               "\"/>\n";
+    }
+    return out;
+}
+
 // Red rings where a variant's body comes nearer an obstacle than the margin.
 std::string conflicts_svg(const Solution& solution, const Frame& f, double unit, Variant variant) {
     std::string out;
@@ -275,7 +305,8 @@ std::string crossings_svg(const Solution& solution, const Frame& f, double unit,
 
 // The map of one variant: the site, every route's path in its colour (reverse
 // gear dashed), the directed points, the turntables to scale.
-std::string map_svg(const Scene& scene, const Solution& solution, bool with_image, const Frame& frame, Variant variant) {
+std::string map_svg(const Scene& scene, const Solution& solution, bool with_image, const Frame& frame, Variant variant,
+                    const GroundFreed* ground) {
     const double unit = frame.width_m() / 100.0;
     // The site, and under it the band of the scale bar and north arrow.
     std::string out = "<svg class=\"map\" xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 " +
@@ -288,6 +319,7 @@ std::string map_svg(const Scene& scene, const Solution& solution, bool with_imag
                fmt("%.2f", frame.height_m()) + "\" fill=\"#2b303b\"/>\n";
     }
     out += outlines_svg(scene, frame, unit, variant);
+    if (ground) out += ground_svg(*ground, frame, unit, variant);
     if (variant == Variant::Turntable)
         for (const DumpPoint& d : scene.dumps)
             out += circle(frame, d.pose.position(), 0.5 * scene.turntable.diameter_m, "rgba(40,50,70,0.55)", "white",

@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "haulpath/decision/ground_freed.h"
 #include "haulpath/report/html_report.h"
 #include "haulpath/scene/scene.h"
 #include "haulpath/scene/solution.h"
@@ -37,6 +38,8 @@ std::string site_image_defs(const SiteImage& image, const Frame& frame);
 
 enum class Variant { Turntable, Reverse };
 
-std::string map_svg(const Scene& scene, const Solution& solution, bool with_image, const Frame& frame, Variant variant);
+// With `ground`, the variant's ground about each dump hatched under the paths.
+std::string map_svg(const Scene& scene, const Solution& solution, bool with_image, const Frame& frame, Variant variant,
+                    const GroundFreed* ground = nullptr);
 
 }  // namespace haulpath::html

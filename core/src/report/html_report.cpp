@@ -333,7 +333,8 @@ std::string report_html(const Scene& scene, const Solution& solution, const Html
            fmt("%g", scene.operations.shifts_per_day) + " shifts a day, " + fmt("%g", scene.operations.days_per_year) +
            " days).</div>\n";
     // The decision first: what the client reads before anything else.
-    out += html::decision_section(decide(scene, solution));
+    const Decision decision = decide(scene, solution);
+    out += html::decision_section(decision);
     out += "<h2>Saving per year</h2>\n<div class=\"headline\">\n";
     out += "<div class=\"card\"><div class=\"value\">" + grouped(a.time_h) + "</div><div class=\"unit\">truck hours</div></div>\n";
     out += "<div class=\"card\"><div class=\"value\">" + grouped(a.fuel_l) + "</div><div class=\"unit\">litres of fuel</div></div>\n";
@@ -348,10 +349,18 @@ std::string report_html(const Scene& scene, const Solution& solution, const Html
     // The site image is embedded once and drawn in both maps.
     if (image) out += html::site_image_defs(*image, frame);
     out += "<h2>Paths</h2>\n<div class=\"maps\">\n";
-    out += "<figure>" + html::map_svg(scene, solution, image.has_value(), frame, html::Variant::Turntable) +
+    const std::string ground_said = decision.ground.dumps_measured > 0
+                                        ? " Hatched: the ground it needs within " + fmt("%g", decision.ground.radius_m) +
+                                              " m of each dump, " + grouped(decision.ground.site_turntable.area_m2) +
+                                              " m&#178; with turntables, " +
+                                              grouped(decision.ground.site_reverse.area_m2) + " m&#178; without."
+                                        : std::string();
+    out += "<figure>" +
+           html::map_svg(scene, solution, image.has_value(), frame, html::Variant::Turntable, &decision.ground) +
            "<figcaption>With turntables (drawn to scale at each dump).</figcaption></figure>\n";
-    out += "<figure>" + html::map_svg(scene, solution, image.has_value(), frame, html::Variant::Reverse) +
+    out += "<figure>" + html::map_svg(scene, solution, image.has_value(), frame, html::Variant::Reverse, &decision.ground) +
            "<figcaption>Without: driving to the reverse point, then reversing in (dashed).</figcaption></figure>\n";
+    if (!ground_said.empty()) out += "<p class=\"subtitle\">" + ground_said.substr(1) + "</p>\n";
     out += "</div>\n";
     // A raster names the coordinate system it and the site are in.
     if (image && !input.site_image.check.raster_format.empty())

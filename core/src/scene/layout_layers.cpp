@@ -32,7 +32,8 @@ std::string layout_envelope_layer(const std::string& pair, const std::string& du
 }
 
 bool is_layout_output_layer(const std::string& layer) {
-    if (same_layer(layer, kLayoutPointsLayer) || same_layer(layer, kLayoutCrossingsLayer)) return true;
+    for (const char* ours : {kLayoutPointsLayer, kLayoutCrossingsLayer, kLayoutGroundTurntableLayer, kLayoutGroundReverseLayer})
+        if (same_layer(layer, ours)) return true;
     std::string route = layer;
     if (ends_with(route, "-ENVELOPE")) route.resize(route.size() - 9);
     // PAIR-DUMP-VARIANT: the variant's word after two names, neither empty.

@@ -647,6 +647,8 @@ TEST_CASE("the layout drawing Haulpath exports gives back its barriers and bound
 TEST_CASE("the layers the layout drawing writes worked-out geometry on are known in any case") {
     CHECK(is_layout_output_layer("POINTS"));
     CHECK(is_layout_output_layer("crossings"));
+    CHECK(is_layout_output_layer("GROUND-TURNTABLE"));
+    CHECK(is_layout_output_layer("ground-reverse"));
     CHECK(is_layout_output_layer(dxf_layer_name("West pit", "Front", "turntable")));
     CHECK(is_layout_output_layer(dxf_envelope_layer_name("W", "R2", "reverse")));
     CHECK(is_layout_output_layer("west-front-Reverse-envelope"));

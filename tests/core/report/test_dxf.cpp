@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "envelope_oracle.h"
+#include "haulpath/decision/ground_freed.h"
 #include "haulpath/io/project_file.h"
 #include "haulpath/scene/solve.h"
 #include "test_support.h"
@@ -223,5 +224,46 @@ TEST_CASE("each variant's envelope in the DXF, re-read from its text, holds the 
                         if (!region.inside(q)) ++outside;
             CHECK(outside == 0);
         }
+    }
+}
+
+TEST_CASE("each variant's ground about the dumps in the DXF: its outlines' area, re-read, is the decision's, within its circle") {
+    const Scene scene = demo_with_site();
+    const Solution solution = solve(scene);
+    std::vector<std::string> layers;
+    int units = 0;
+    const std::vector<Entity> entities = read_entities(export_dxf(scene, solution), layers, units);
+    const std::vector<Outline> outlines = read_polylines(entities);
+    const GroundFreed ground = ground_freed(scene, solution);
+    REQUIRE(ground.dumps_measured == 2);
+    for (const auto& [layer, area_m2] : {std::pair{"GROUND-TURNTABLE", ground.site_turntable.area_m2},
+                                         std::pair{"GROUND-REVERSE", ground.site_reverse.area_m2}}) {
+        CAPTURE(layer);
+        CHECK(std::find(layers.begin(), layers.end(), layer) != layers.end());
+        // Signed areas by the shoelace: outer outlines count, holes take away.
+        double twice_m2 = 0.0;
+        for (const Outline& o : outlines) {
+            if (o.layer != layer) continue;
+            CHECK(o.closed);
+            for (std::size_t i = 0; i < o.vertices.size(); ++i) {
+                const Vec2 a = o.vertices[i], b = o.vertices[(i + 1) % o.vertices.size()];
+                twice_m2 += a.x_m * b.y_m - b.x_m * a.y_m;
+            }
+        }
+        // The dumps' grounds overlap: the layer holds each whole, so its
+        // area is their sum, not the site's union.
+        double dumps_m2 = 0.0;
+        for (const DumpGround& d : ground.dumps)
+            dumps_m2 += std::string(layer) == "GROUND-TURNTABLE" ? d.turntable.area_m2 : d.reverse.area_m2;
+        CHECK(0.5 * twice_m2 == doctest::Approx(dumps_m2).epsilon(1e-5));
+        CHECK(dumps_m2 >= area_m2 * (1.0 - 1e-9));
+        // The circle each was measured within, one a dump.
+        int circles = 0;
+        for (const Entity& e : entities) {
+            if (e.type != "CIRCLE" || e.str(8) != layer) continue;
+            ++circles;
+            CHECK(e.num(40) == doctest::Approx(scene.capital.ground_radius_m));
+        }
+        CHECK(circles == 2);
     }
 }

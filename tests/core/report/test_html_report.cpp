@@ -15,6 +15,7 @@
 #include <stb/stb_image.h>
 #include <stb/stb_truetype.h>
 
+#include "haulpath/decision/decision.h"
 #include "haulpath/report/html_report.h"
 #include "haulpath/io/image_pixels.h"
 #include "haulpath/io/image_size.h"
@@ -101,6 +102,17 @@ TEST_CASE("the report holds the decision first, both maps, the results, a speed 
     CHECK(html.find("costs: example figures, not a vendor's quote.") != std::string::npos);
     CHECK(html.find("A turntable removes 119,355 reversing movements and ") != std::string::npos);
     CHECK(html.find(">5.4 years</div><div class=\"unit\">payback</div>") != std::string::npos);
+    // The ground it frees: a card with the decision's figure, its line, and
+    // each map's ground hatched, one path a dump.
+    const Scene demo = load_project(kDemoDir + "/demo.json").scene;
+    const Solution solved = solve(demo);
+    const Decision d = decide(demo, solved);
+    char freed[64];
+    std::snprintf(freed, sizeof freed, ">%.0f</div><div class=\"unit\">m\u00b2 of ground freed</div>", d.ground.site_freed_m2);
+    CHECK(html.find(freed) != std::string::npos);
+    CHECK(html.find(ground_line(d.ground)) != std::string::npos);
+    CHECK(count(html, "fill=\"url(#ground-turntable)\"") == 2);
+    CHECK(count(html, "fill=\"url(#ground-reverse)\"") == 2);
     // What the decision hangs on: the OBPR's three rates among its cases.
     const std::size_t hangs = html.find("<h2>What the decision hangs on</h2>");
     REQUIRE(hangs != std::string::npos);
