@@ -33,6 +33,7 @@ set(HAULPATH_UI_SOURCES
   ui/canvas/conflict_markers.cpp
   ui/canvas/crossing_markers.cpp
   ui/canvas/envelope_drawing.cpp
+  ui/canvas/ground_drawing.cpp
   ui/canvas/handles.cpp
   ui/canvas/outline_drawing.cpp
   ui/canvas/path_drawing.cpp

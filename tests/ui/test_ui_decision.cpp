@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "haulpath/decision/capital_sensitivity.h"
 #include "haulpath/decision/decision.h"
 #include "ui_harness.h"
 
@@ -90,4 +91,67 @@ TEST_CASE("a dump moved: the decision follows the paths as they are") {
     CHECK(d.site.operating_saving_per_year != doctest::Approx(saving_before));
     // The site's row chosen shows its chart; a dump's row shows the dump's.
     CHECK(h.state.ui.decision_case == 2);
+}
+
+TEST_CASE("the ground: its radius and clearing rate typed move the Decision tab's table and the capital; Show: Ground draws it") {
+    UiHarness h(kDemo);
+    tallScreen(h);
+    openTab(h, "tab.decision");
+    REQUIRE(h.state.ui.widget_rects.count("decision.ground") == 1);
+    const GroundFreed before = ground_freed(h.state.doc.scene(), h.state.doc.solution());
+    const GroundFreed& shown = h.state.derived.decision(h.state.doc).ground;
+    REQUIRE(shown.dumps.size() == 2);
+    CHECK(shown.site_freed_m2 == doctest::Approx(before.site_freed_m2));
+    CHECK(shown.dumps[0].turntable.area_m2 == doctest::Approx(before.dumps[0].turntable.area_m2));
+
+    // A smaller radius: less ground in both variants, one undo step, no route solved again.
+    openTab(h, "tab.parameters");
+    const std::size_t steps = h.state.doc.undoCount();
+    const std::size_t solved = h.state.doc.routesSolved();
+    h.typeInto("ground measured within", "25");
+    CHECK(h.state.doc.scene().capital.ground_radius_m == 25.0);
+    CHECK(h.state.doc.undoCount() == steps + 1);
+    h.frame();
+    CHECK(h.state.doc.routesSolved() == solved);
+    const GroundFreed& smaller = h.state.derived.decision(h.state.doc).ground;
+    CHECK(smaller.radius_m == 25.0);
+    CHECK(smaller.site_reverse.area_m2 < before.site_reverse.area_m2);
+    CHECK(smaller.site_reverse.area_m2 == doctest::Approx(ground_freed(h.state.doc.scene(), h.state.doc.solution()).site_reverse.area_m2));
+    h.typeInto("ground measured within", "2");
+    CHECK(h.state.ui.field_error.message == "must be from 5 to 1000 m, got 2");
+    CHECK(h.state.doc.scene().capital.ground_radius_m == 25.0);
+
+    // A clearing rate: the ground freed comes off each turntable's capital.
+    h.typeInto("clearing, levelling", "200");
+    CHECK(h.state.doc.scene().capital.clearing_per_m2 == 200.0);
+    const Decision& d = h.state.derived.decision(h.state.doc);
+    CHECK(d.site.capital == doctest::Approx(2.0 * turntable_capital(h.state.doc.scene().capital) - 200.0 * d.ground.site_freed_m2));
+
+    // Show: Ground, from the toolbar.
+    CHECK_FALSE(h.state.ui.show_ground);
+    h.click(h.widgetCentre("toolbar.ground"));
+    h.frame();
+    CHECK(h.state.ui.show_ground);
+    const ui::GroundSet& set = h.state.derived.ground(h.state.doc);
+    REQUIRE(set.turntable_fill.size() == 2);
+    CHECK_FALSE(set.turntable_fill[0].empty());
+    CHECK_FALSE(set.reverse_fill[0].empty());
+}
+
+TEST_CASE("the Sensitivity tab gives what the decision hangs on, core's cases of the scene on screen") {
+    UiHarness h(kDemo);
+    tallScreen(h);
+    openTab(h, "tab.sensitivity");
+    // Without a frame budget (the tests), the cases are worked out at once.
+    const ui::SensitivityCases& cases = h.state.derived.sensitivity(h.state.doc, true);
+    REQUIRE(cases.worked_out);
+    const std::vector<CapitalSensitivityGroup> expected = capital_sensitivity(h.state.doc.scene(), h.state.doc.solution());
+    REQUIRE(cases.capital.size() == expected.size());
+    for (std::size_t g = 0; g < expected.size(); ++g) {
+        REQUIRE(cases.capital[g].cases.size() == expected[g].cases.size());
+        for (std::size_t c = 0; c < expected[g].cases.size(); ++c)
+            CHECK(cases.capital[g].cases[c].npv == doctest::Approx(expected[g].cases[c].npv));
+    }
+    h.frame();
+    CHECK(h.state.ui.widget_rects.count("sensitivity.capital") == 1);
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "canvas/backdrop.h"
+#include "canvas/ground_drawing.h"
 #include "haulpath/scene/solve.h"
 #include "canvas/path_drawing.h"
 #include "widgets/theme.h"
@@ -189,6 +190,51 @@ TEST_CASE("at the closest and farthest zooms a million metres out, what is drawn
                             std::hypot(v.pos.x - dump.x, v.pos.y - dump.y) < reach_px + 2.0);
             }
             CHECK(beyond == 0);
+        }
+    }
+}
+
+TEST_CASE("the ground drawn a million metres out: each variant in its colour, finite, near the viewport and bounded") {
+    ImGuiFrames frames;
+    const Vec2 offset{1.0e6, -1.0e6};
+    const haulpath::Scene scene = smallSite(offset);
+    const haulpath::Solution solution = haulpath::solve(scene);
+    ui::GroundSet set;
+    set.ground = haulpath::ground_freed(scene, solution);
+    REQUIRE(set.ground.dumps_measured == 1);
+    for (const haulpath::DumpGround& d : set.ground.dumps) {
+        set.turntable_fill.push_back(haulpath::trapezoids(d.turntable.outlines));
+        set.reverse_fill.push_back(haulpath::trapezoids(d.reverse.outlines));
+    }
+    const auto has = [](const std::vector<ImDrawVert>& drawn, ImU32 colour) {
+        for (const ImDrawVert& v : drawn)
+            if (v.col == colour) return true;
+        return false;
+    };
+    // Without a hatch texture (as here), each variant's ground is a plain fill.
+    const ImU32 turntable = ui::groundColour(true, 60), reverse = ui::groundColour(false, 60);
+    const ui::View fitted = viewAt(offset, 4.0);
+    const std::vector<ImDrawVert> one =
+        frames.frame([&](ImDrawList* draw) { ui::drawGround(draw, fitted, set, ui::VariantShown::Turntable, nullptr); });
+    CHECK(has(one, turntable));
+    CHECK_FALSE(has(one, reverse));
+    const std::vector<ImDrawVert> both =
+        frames.frame([&](ImDrawList* draw) { ui::drawGround(draw, fitted, set, ui::VariantShown::Both, nullptr); });
+    CHECK(has(both, turntable));
+    CHECK(has(both, reverse));
+    constexpr float kNearPx = 40.0f;
+    for (const double px_per_m : {ui::kMaxPixelsPerMetre, 20.0, ui::kMinPixelsPerMetre}) {
+        for (const Vec2 centre : {offset, Vec2{offset.x_m + 20.0, offset.y_m + 5.0}, Vec2{offset.x_m - 49.0, offset.y_m}}) {
+            CAPTURE(px_per_m);
+            const ui::View view = viewAt(centre, px_per_m);
+            const std::vector<ImDrawVert> drawn =
+                frames.frame([&](ImDrawList* draw) { ui::drawGround(draw, view, set, ui::VariantShown::Both, nullptr); });
+            CHECK(drawn.size() < 60000);
+            int outside = 0;
+            for (const ImDrawVert& v : drawn)
+                outside += !(std::isfinite(v.pos.x) && std::isfinite(v.pos.y) && v.pos.x > -kNearPx &&
+                             v.pos.y > -kNearPx && v.pos.x < kWidthPx + kNearPx && v.pos.y < kHeightPx + kNearPx);
+            CHECK(outside == 0);
         }
     }
 }

@@ -33,6 +33,7 @@ struct CanvasState : WidgetState {
     bool show_arrows = true;
     bool show_route_numbers = false;  // canvas/route_numbers.h: shown anyway when colours repeat
     bool show_envelope = false;       // the bodies' swept envelopes around the paths
+    bool show_ground = false;         // the ground each variant needs about each dump
     bool show_plain = false;          // beside each planned path, the path with no barriers
     RouteColours route_colours;       // see routeColourIndices
     std::string status;               // one line at the foot of the canvas

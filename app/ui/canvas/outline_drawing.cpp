@@ -225,14 +225,19 @@ void fill(ImDrawList* draw, const View& view, const std::vector<Trapezoid>& piec
           ImU32 colour) {
     const ImDrawListFlags flags = draw->Flags;
     draw->Flags &= ~ImDrawListFlags_AntiAliasedFill;
+    std::vector<ScreenPoint> screen;
+    std::vector<ImVec2> points;
     for (const Trapezoid& t : pieces) {
-        const std::array<Vec2, 4> corners = t.corners();
-        std::vector<ScreenPoint> screen;
-        for (const Vec2& c : corners) screen.push_back(view.worldToScreenExact(c));
+        screen.clear();
+        for (const Vec2& c : t.corners()) screen.push_back(view.worldToScreenExact(c));
         if (!overlaps(boundsOf(screen), view_box)) continue;
-        ImVec2 quad[4];
-        for (int i = 0; i < 4; ++i) quad[i] = ImVec2(static_cast<float>(screen[i].x_px), static_cast<float>(screen[i].y_px));
-        draw->AddConvexPolyFilled(quad, 4, colour);
+        // Cut to the viewport, so that a piece far larger than it at a close
+        // zoom draws what shows.
+        const std::vector<ScreenPoint> clipped = clipConvex(screen, view_box);
+        if (clipped.size() < 3) continue;
+        points.clear();
+        for (const ScreenPoint& p : clipped) points.emplace_back(static_cast<float>(p.x_px), static_cast<float>(p.y_px));
+        draw->AddConvexPolyFilled(points.data(), static_cast<int>(points.size()), colour);
     }
     draw->Flags = flags;
 }
@@ -300,6 +305,16 @@ bool inGroup(const std::vector<Selection>& group, std::size_t barrier) {
 }
 
 }  // namespace
+
+void fillHatched(ImDrawList* draw, const View& view, const std::vector<Trapezoid>& pieces, ImTextureID hatch,
+                 ImU32 colour, ImU32 plain) {
+    const ScreenBox view_box = view.visible(4.0);
+    if (hatch) {
+        fillPatterned(draw, view, pieces, view_box, hatch, colour);
+    } else {
+        fill(draw, view, pieces, view_box, plain);
+    }
+}
 
 void drawOutlines(ImDrawList* draw, const View& view, const Scene& scene, const Selection& selection,
                   const std::vector<Selection>& group, const std::vector<std::vector<Trapezoid>>& fills,

@@ -27,6 +27,12 @@ void drawOutlines(ImDrawList* draw, const View& view, const Scene& scene, const 
                   MadeTexture& hatch, const TextureUploader& textures);
 
 
+// Convex pieces that abut, filled and hatched in `colour` with the pattern
+// `hatch` (the texture drawOutlines made), cut to the viewport; without the
+// pattern, filled plain in `plain` (as in the tests).
+void fillHatched(ImDrawList* draw, const View& view, const std::vector<Trapezoid>& pieces, ImTextureID hatch,
+                 ImU32 colour, ImU32 plain);
+
 // An outline being drawn by the "+ Barrier" or "+ Boundary" tool, with the
 // rubber band from its last vertex to the cursor.
 void drawOutlineInProgress(ImDrawList* draw, const View& view, const Polygon& vertices, Vec2 cursor_m, bool boundary);

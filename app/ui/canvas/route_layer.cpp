@@ -48,7 +48,7 @@ bool RouteLayerKey::operator==(const RouteLayerKey& o) const {
     return origin.x == o.origin.x && origin.y == o.origin.y && size.x == o.size.x && size.y == o.size.y &&
            centre_m.x_m == o.centre_m.x_m && centre_m.y_m == o.centre_m.y_m && pixels_per_m == o.pixels_per_m &&
            variant == o.variant && show_grid == o.show_grid && show_arrows == o.show_arrows &&
-           show_plain == o.show_plain && show_envelope == o.show_envelope &&
+           show_plain == o.show_plain && show_envelope == o.show_envelope && show_ground == o.show_ground &&
            envelope_revision == o.envelope_revision &&
            envelope_solution_revision == o.envelope_solution_revision && image == o.image && hatch == o.hatch &&
            outlines_marked == o.outlines_marked && selected_route == o.selected_route &&

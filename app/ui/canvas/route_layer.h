@@ -19,9 +19,10 @@ struct RouteLayerKey {
     Vec2 centre_m;
     double pixels_per_m = 0.0;
     VariantShown variant = VariantShown::Both;
-    bool show_grid = false, show_arrows = false, show_plain = false, show_envelope = false;
+    bool show_grid = false, show_arrows = false, show_plain = false, show_envelope = false, show_ground = false;
     // With envelopes shown: they are the document's at this revision, with
     // its routes solved this far (Document::solutionRevision).
+    // (And with the ground shown: it is measured from them.)
     std::uint64_t envelope_revision = 0, envelope_solution_revision = 0;
     ImTextureID image = nullptr, hatch = nullptr;
     // Held by the layer's own key alone (filled when the layer is drawn), and

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 
+#include "haulpath/scene/solve.h"
+
 namespace haulpath::ui {
 
 const EnvelopeSet& Derived::envelopes(Document& doc) {
@@ -23,10 +25,25 @@ const EnvelopeSet& Derived::envelopes(Document& doc) {
 const Decision& Derived::decision(Document& doc) {
     const Solution& solution = doc.solution();
     if (decision_revision_ == doc.revision() && decision_solution_revision_ == doc.solutionRevision()) return decision_;
-    decision_ = decide(doc.scene(), solution);
+    // The ground is measured from the envelopes the canvas draws.
+    decision_ = decide(doc.scene(), solution, &envelopes(doc).routes);
     decision_revision_ = doc.revision();
     decision_solution_revision_ = doc.solutionRevision();
     return decision_;
+}
+
+const GroundSet& Derived::ground(Document& doc) {
+    const Decision& d = decision(doc);
+    if (ground_revision_ == doc.revision() && ground_solution_revision_ == doc.solutionRevision()) return ground_;
+    ground_ = GroundSet{};
+    ground_.ground = d.ground;
+    for (const DumpGround& dump : ground_.ground.dumps) {
+        ground_.turntable_fill.push_back(trapezoids(dump.turntable.outlines));
+        ground_.reverse_fill.push_back(trapezoids(dump.reverse.outlines));
+    }
+    ground_revision_ = doc.revision();
+    ground_solution_revision_ = doc.solutionRevision();
+    return ground_;
 }
 
 const std::vector<std::vector<Trapezoid>>& Derived::barrierFills(const Document& doc) {
@@ -35,6 +52,14 @@ const std::vector<std::vector<Trapezoid>>& Derived::barrierFills(const Document&
     for (const Barrier& barrier : doc.scene().barriers) barrier_fills_.push_back(trapezoids({barrier.vertices}));
     barrier_fills_revision_ = doc.revision();
     return barrier_fills_;
+}
+
+Derived::SensitivityRun Derived::runSensitivity(const Scene& scene, SensitivityWatch* watch) {
+    SensitivityRun run;
+    run.groups = haulpath::sensitivity(scene, watch);
+    if (watch && watch->stop.load()) return run;
+    run.capital = capital_sensitivity(scene, solve(scene));
+    return run;
 }
 
 const SensitivityCases& Derived::sensitivity(const Document& doc, bool may_work) {
@@ -46,9 +71,10 @@ const SensitivityCases& Derived::sensitivity(const Document& doc, bool may_work)
     // A finished run: its cases stand for the revision it was given.
     if (sensitivity_run_.valid() &&
         sensitivity_run_.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
-        std::vector<SensitivityGroup> groups = sensitivity_run_.get();
+        SensitivityRun run = sensitivity_run_.get();
         if (!sensitivity_watch_->stop.load()) {
-            sensitivity_.groups = std::move(groups);
+            sensitivity_.groups = std::move(run.groups);
+            sensitivity_.capital = std::move(run.capital);
             sensitivity_.worked_out = true;
             sensitivity_revision_ = sensitivity_run_revision_;
         }
@@ -67,10 +93,12 @@ const SensitivityCases& Derived::sensitivity(const Document& doc, bool may_work)
             sensitivity_watch_ = std::make_shared<SensitivityWatch>();
             sensitivity_run_revision_ = doc.revision();
             sensitivity_run_ = std::async(std::launch::async, [scene = doc.scene(), watch = sensitivity_watch_] {
-                return haulpath::sensitivity(scene, watch.get());
+                return runSensitivity(scene, watch.get());
             });
         } else {
-            sensitivity_.groups = haulpath::sensitivity(doc.scene());
+            SensitivityRun run = runSensitivity(doc.scene(), nullptr);
+            sensitivity_.groups = std::move(run.groups);
+            sensitivity_.capital = std::move(run.capital);
             sensitivity_.worked_out = true;
             sensitivity_revision_ = doc.revision();
         }
@@ -91,7 +119,7 @@ bool under_way(const Run& run) {
 }  // namespace
 
 bool Derived::working() const {
-    using Run = std::future<std::vector<SensitivityGroup>>;
+    using Run = std::future<SensitivityRun>;
     return under_way(sensitivity_run_) || std::any_of(stopping_.begin(), stopping_.end(), under_way<Run>);
 }
 

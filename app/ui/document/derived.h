@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "document/document.h"
+#include "haulpath/decision/capital_sensitivity.h"
 #include "haulpath/decision/decision.h"
 #include "haulpath/geom/trapezoids.h"
 #include "haulpath/scene/envelopes.h"
@@ -24,9 +25,19 @@ struct EnvelopeSet {
     std::vector<std::vector<Trapezoid>> reverse_fill;
 };
 
+// The decision's ground about each dump, with its fills as convex pieces, per
+// dump in the ground's order.
+struct GroundSet {
+    GroundFreed ground;
+    std::vector<std::vector<Trapezoid>> turntable_fill;
+    std::vector<std::vector<Trapezoid>> reverse_fill;
+};
+
 // The sensitivity cases and whether the document has changed since.
 struct SensitivityCases {
     std::vector<SensitivityGroup> groups;
+    // The decision's: the site's payback and NPV against its assumptions.
+    std::vector<CapitalSensitivityGroup> capital;
     bool worked_out = false;  // false before the first time
     bool stale = false;       // the document changed since they were worked out
     bool working = false;     // new ones are being worked out
@@ -49,6 +60,8 @@ public:
     // The capital case and the reversing removed, of the solution as it is
     // (a drag's routes re-solved as it goes): a pass over the routes.
     const Decision& decision(Document& doc);
+    // The decision's ground, filled for the canvas ("Show: ground").
+    const GroundSet& ground(Document& doc);
 
     Derived() = default;
     Derived(const Derived&) = delete;
@@ -63,15 +76,24 @@ private:
     Decision decision_;
     std::uint64_t decision_revision_ = kNever;
     std::uint64_t decision_solution_revision_ = kNever;
+    GroundSet ground_;
+    std::uint64_t ground_revision_ = kNever;
+    std::uint64_t ground_solution_revision_ = kNever;
     std::vector<std::vector<Trapezoid>> barrier_fills_;
     std::uint64_t barrier_fills_revision_ = kNever;
     SensitivityCases sensitivity_;
     std::uint64_t sensitivity_revision_ = kNever;
     // The run on its own thread: of which revision, watched for progress.
-    std::future<std::vector<SensitivityGroup>> sensitivity_run_;
+    // What one run works out: the saving's cases, then the decision's.
+    struct SensitivityRun {
+        std::vector<SensitivityGroup> groups;
+        std::vector<CapitalSensitivityGroup> capital;
+    };
+    static SensitivityRun runSensitivity(const Scene& scene, SensitivityWatch* watch);
+    std::future<SensitivityRun> sensitivity_run_;
     std::shared_ptr<SensitivityWatch> sensitivity_watch_;
     std::uint64_t sensitivity_run_revision_ = kNever;
-    std::vector<std::future<std::vector<SensitivityGroup>>> stopping_;  // runs told to stop, not yet done
+    std::vector<std::future<SensitivityRun>> stopping_;  // runs told to stop, not yet done
 };
 
 }  // namespace haulpath::ui

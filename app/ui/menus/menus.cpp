@@ -139,6 +139,7 @@ void drawViewMenu(AppState& state) {
         ImGui::SetTooltip("Each route's number on its paths, in the legend and the results; always shown when two "
                           "routes share a colour");
     ImGui::MenuItem("Swept envelopes", nullptr, &ui.show_envelope);
+    ImGui::MenuItem("Ground each variant needs", nullptr, &ui.show_ground);
     ImGui::MenuItem("Plain paths beside planned ones", nullptr, &ui.show_plain);
     if (ImGui::MenuItem("Fit site", "Home")) fitSite(state);
     if (ImGui::MenuItem("Zoom to selection", "F", false,

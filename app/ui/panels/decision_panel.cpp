@@ -124,6 +124,48 @@ void cashFlowChart(const CapitalCase& c, const std::string& currency) {
                   "with the turntable");
 }
 
+// Each dump's ground with and without the turntable, and what it frees.
+void groundTable(const GroundFreed& g, UiState& ui) {
+    char title[96];
+    std::snprintf(title, sizeof title, "Ground within %g m of each dump (Show: Ground)", g.radius_m);
+    textWrapped(title, colours::kTextDim);
+    if (ImGui::BeginTable("decision.ground", 4, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
+        for (const char* heading : {"", "turntable m\u00b2", "reversing m\u00b2", "freed m\u00b2"})
+            ImGui::TableSetupColumn(heading);
+        ImGui::TableHeadersRow();
+        const auto row = [](const std::string& name, double with_m2, double without_m2) {
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted(name.c_str());
+            ImGui::TableNextColumn();
+            ImGui::Text("%.0f", with_m2);
+            ImGui::TableNextColumn();
+            ImGui::Text("%.0f", without_m2);
+            ImGui::TableNextColumn();
+            const double freed_m2 = without_m2 - with_m2;
+            ImGui::TextColored(freed_m2 >= 0.0 ? ImVec4(0.55f, 0.9f, 0.65f, 1.0f) : ImVec4(1.0f, 0.45f, 0.4f, 1.0f),
+                               "%.0f", freed_m2);
+        };
+        for (const DumpGround& d : g.dumps) {
+            if (d.measured()) {
+                row(d.dump, d.turntable.area_m2, d.reverse.area_m2);
+                continue;
+            }
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted(d.dump.c_str());
+            ImGui::TableNextColumn();
+            ImGui::TextDisabled("not measured");
+            if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", d.why_not.c_str());
+        }
+        if (g.dumps.size() > 1 && g.dumps_measured > 0)
+            row("site", g.site_turntable.area_m2, g.site_reverse.area_m2);
+        ImGui::EndTable();
+    }
+    recordWidget(ui, "decision.ground");
+    textWrapped(ground_line(g));
+}
+
 }  // namespace
 
 void drawDecisionPanel(AppState& state) {
@@ -169,6 +211,14 @@ void drawDecisionPanel(AppState& state) {
     if (r.reverse.trips_past_flagged_crossing_per_year && r.turntable.trips_past_flagged_crossing_per_year) {
         std::snprintf(line, sizeof line, "Trips a year past a flagged crossing: %.0f reversing in, %.0f with the turntable.",
                       *r.reverse.trips_past_flagged_crossing_per_year, *r.turntable.trips_past_flagged_crossing_per_year);
+        textWrapped(line, colours::kTextDim);
+    }
+    ImGui::Separator();
+    groundTable(d.ground, state.ui);
+    if (c.ground_saving != 0.0) {
+        std::snprintf(line, sizeof line, "%s's capital: the turntable %s %s %s for the ground (%.0f m\u00b2).", c.name.c_str(),
+                      money(c.turntable_capital).c_str(), c.ground_saving > 0.0 ? "less" : "and",
+                      money(std::fabs(c.ground_saving)).c_str(), std::fabs(c.ground_freed_m2));
         textWrapped(line, colours::kTextDim);
     }
     ImGui::Separator();

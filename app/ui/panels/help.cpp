@@ -42,6 +42,7 @@ const std::vector<Control>& controls() {
          "click inside a barrier to select it; drag a vertex knob, double-click an edge to add one, drag inside to "
          "move it whole; Delete removes the vertex picked, or the outline"},
         {"see the clearance", "Clearance (m) in the results; conflicts marked on the canvas and listed in Details"},
+        {"see the ground a turntable frees", "Ground in the toolbar, or View > Ground each variant needs"},
         {"see the swept envelopes", "Envelope in the toolbar, or View > Swept envelopes"},
         {"take barriers from CAD or GIS", "File > Import barriers..., pick a .dxf or .geojson, choose the layers"},
     };

@@ -36,6 +36,8 @@ const CostRates kCosts;
 const CapitalParams kCapital;
 constexpr const char* kExample = "an example, not a vendor's quote";
 constexpr const char* kObpr = "OBPR cost-benefit guidance, 2020: 7% real";
+constexpr const char* kGroundRadius = "ours: holds Table 1's truck reversing 34 m from the dump";
+constexpr const char* kClearing = "the site's earthworks rate; 0 leaves the ground out of the capital";
 
 // Each group edits a copy of its parameters; a changed copy goes to the document.
 template <class Params>
@@ -90,7 +92,7 @@ void drawCapital(AppState& state) {
     if (ImGui::CollapsingHeader("Capital case", ImGuiTreeNodeFlags_DefaultOpen)) {
         resetButton("capital", capital);
         const std::string& currency = state.doc.scene().costs.currency;
-        const std::string per_year = currency + "/year", per_kwh = currency + "/kWh";
+        const std::string per_year = currency + "/year", per_kwh = currency + "/kWh", per_m2 = currency + "/m\u00b2";
         const Field fields[] = {
             {"turntable price", currency.c_str(), &capital.turntable_price, limits::kCapitalMoney, "%.0f",
              kCapital.turntable_price, kExample},
@@ -105,6 +107,10 @@ void drawCapital(AppState& state) {
              kCapital.electricity_per_kwh, kOurs},
             {"discount rate, real", "%", &capital.discount_rate_pct, limits::kDiscountRatePct, "%.2f",
              kCapital.discount_rate_pct, kObpr},
+            {"ground measured within", "m", &capital.ground_radius_m, limits::kGroundRadiusM, "%.1f",
+             kCapital.ground_radius_m, kGroundRadius},
+            {"clearing, levelling", per_m2.c_str(), &capital.clearing_per_m2, limits::kPerM2, "%.2f",
+             kCapital.clearing_per_m2, kClearing},
         };
         for (const Field& f : fields) numberField(state.ui, f, f.label);
         // What the figures rest on, applied when the user leaves the field.

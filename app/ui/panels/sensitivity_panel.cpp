@@ -3,7 +3,10 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <optional>
+#include <string>
 
 #include "widgets/colours.h"
 #include "haulpath/scene/sensitivity.h"
@@ -62,6 +65,61 @@ void caseRow(const SensitivityCase& c, double lo, double hi, const std::string& 
     }
 }
 
+// Amounts short enough for the panel: "4.73 M", "918.4 k".
+std::string shortMoney(double value) {
+    char text[48];
+    const double size = std::fabs(value);
+    if (size >= 1e6) {
+        std::snprintf(text, sizeof text, "%.2f M", value / 1e6);
+    } else if (size >= 1e4) {
+        std::snprintf(text, sizeof text, "%.1f k", value / 1e3);
+    } else {
+        std::snprintf(text, sizeof text, "%.0f", value);
+    }
+    return text;
+}
+
+std::string yearsText(const std::optional<double>& years) {
+    if (!years) return "never";
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f", *years);
+    return text;
+}
+
+// The decision's cases: the site's payback (and discounted) and NPV as each
+// of its assumptions changes, a table a group.
+void capitalGroups(const std::vector<CapitalSensitivityGroup>& groups, const std::string& currency) {
+    ImGui::Spacing();
+    ImGui::Separator();
+    ImGui::TextUnformatted("What the decision hangs on");
+    textWrapped("The site's payback in years, undiscounted (discounted), and its NPV in " + currency +
+                    " when one assumption changes. Green: the project as it stands.",
+                ImGui::GetColorU32(ImGuiCol_TextDisabled));
+    for (const CapitalSensitivityGroup& group : groups) {
+        ImGui::Spacing();
+        ImGui::TextUnformatted(group.assumption.c_str());
+        textWrapped(group.note, ImGui::GetColorU32(ImGuiCol_TextDisabled));
+        if (!ImGui::BeginTable(group.assumption.c_str(), 4, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit))
+            continue;
+        for (const char* heading : {"", "net/year", "payback", "NPV"}) ImGui::TableSetupColumn(heading);
+        ImGui::TableHeadersRow();
+        for (const CapitalSensitivityCase& c : group.cases) {
+            ImGui::TableNextRow();
+            const ImVec4 colour = c.project ? ImVec4(0.55f, 0.9f, 0.65f, 1.0f) : ImGui::GetStyleColorVec4(ImGuiCol_Text);
+            ImGui::TableNextColumn();
+            ImGui::TextColored(colour, "%s", c.label.c_str());
+            ImGui::TableNextColumn();
+            ImGui::TextColored(colour, "%s", shortMoney(c.net_saving_per_year).c_str());
+            ImGui::TableNextColumn();
+            ImGui::TextColored(colour, "%s (%s)", yearsText(c.payback_years).c_str(),
+                               yearsText(c.discounted_payback_years).c_str());
+            ImGui::TableNextColumn();
+            ImGui::TextColored(c.npv < 0.0 ? ImVec4(1.0f, 0.45f, 0.4f, 1.0f) : colour, "%s", shortMoney(c.npv).c_str());
+        }
+        ImGui::EndTable();
+    }
+}
+
 }  // namespace
 
 void drawSensitivityPanel(AppState& state) {
@@ -92,6 +150,8 @@ void drawSensitivityPanel(AppState& state) {
         }
         ImGui::PopID();
     }
+    if (!view.capital.empty()) capitalGroups(view.capital, scene.costs.currency);
+    recordWidget(state.ui, "sensitivity.capital");
 }
 
 }  // namespace haulpath::ui

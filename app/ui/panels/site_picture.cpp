@@ -7,6 +7,7 @@
 #include "canvas/conflict_markers.h"
 #include "canvas/crowded.h"
 #include "canvas/envelope_drawing.h"
+#include "canvas/ground_drawing.h"
 #include "canvas/outline_drawing.h"
 #include "widgets/colours.h"
 
@@ -31,9 +32,12 @@ RouteLayerKey keyOf(const AppState& state, int selected_route, const Solution& s
     key.show_arrows = ui.show_arrows;
     key.show_plain = ui.show_plain;
     key.show_envelope = ui.show_envelope;
-    // The envelopes are worked out again at every revision (document/derived.h).
-    key.envelope_revision = ui.show_envelope ? state.doc.revision() : 0;
-    key.envelope_solution_revision = ui.show_envelope ? state.doc.solutionRevision() : 0;
+    key.show_ground = ui.show_ground;
+    // The envelopes, and the ground from them, are worked out again at every
+    // revision (document/derived.h).
+    const bool derived_shown = ui.show_envelope || ui.show_ground;
+    key.envelope_revision = derived_shown ? state.doc.revision() : 0;
+    key.envelope_solution_revision = derived_shown ? state.doc.solutionRevision() : 0;
     key.image = state.site_image.texture;
     key.hatch = state.hatch_pattern.id;
     key.outlines_marked.push_back(selectedOutlineIndex(ui.selection));
@@ -122,6 +126,7 @@ void drawSiteAndRoutes(AppState& state, RouteLayer& layer, const LayerPainter& p
         drawBackdrop(draw, state);
         if (turntables)
             for (const DumpPoint& dump : scene.dumps) drawDumpTurntable(draw, state, dump, solution);
+        if (ui.show_ground) drawGround(draw, ui.view, state.derived.ground(state.doc), ui.variant, state.hatch_pattern.id);
         if (ui.show_envelope) drawEnvelopes(draw, ui.view, state.derived.envelopes(state.doc), ui.variant, colour_of_route);
         drawPlainRoutes(draw, state, solution, colour_of_route, nullptr);
         drawRoutes(draw, state, solution, colour_of_route, selected_route, {}, cursor, hit);
@@ -189,6 +194,7 @@ void drawSiteAndRoutes(AppState& state, RouteLayer& layer, const LayerPainter& p
             if (turntables) drawDumpTurntable(list, state, scene.dumps[d], solution);
             layer.dumps[d] = scene.dumps[d].pose;
         }
+        if (ui.show_ground) drawGround(list, ui.view, state.derived.ground(state.doc), ui.variant, state.hatch_pattern.id);
         if (ui.show_envelope) drawEnvelopes(list, ui.view, state.derived.envelopes(state.doc), ui.variant, colour_of_route);
         std::vector<char> kept(looks.size(), 0);
         for (std::size_t r = 0; r < looks.size(); ++r) kept[r] = !live[r];

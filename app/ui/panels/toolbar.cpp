@@ -83,6 +83,12 @@ void drawTools(AppState& state, bool stacked) {
     sameLineOrWrap(checkWidth("Envelope"));
     ImGui::Checkbox("Envelope", &ui.show_envelope);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("The region each route's body sweeps, forwards and in reverse");
+    sameLineOrWrap(checkWidth("Ground"));
+    ImGui::Checkbox("Ground", &ui.show_ground);
+    recordWidget(ui, "toolbar.ground");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("The ground each variant needs about each dump, within the radius set under Parameters > "
+                          "Capital case: with the turntable in blue, reversing in orange (the Decision tab has the areas)");
     sameLineOrWrap(checkWidth("Plain"));
     ImGui::Checkbox("Plain", &ui.show_plain);
     recordWidget(ui, "toolbar.plain");

@@ -8,6 +8,7 @@
 #include "haulpath/site/clear_reverse.h"
 #include "haulpath/site/cornered.h"
 #include "haulpath/site/envelope.h"
+#include "haulpath/site/region_union.h"
 #include "haulpath/site/gap_passes.h"
 #include "haulpath/site/leg_planner.h"
 #include "haulpath/site/plan_memo.h"
