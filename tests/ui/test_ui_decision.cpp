@@ -81,6 +81,8 @@ TEST_CASE("a dump moved: the decision follows the paths as they are") {
     UiHarness h(kDemo);
     openTab(h, "tab.decision");
     const double saving_before = decide(h.state.doc.scene(), h.state.doc.solution()).site.operating_saving_per_year;
+    // Every route enveloped once for the ground.
+    CHECK(h.state.derived.routesEnveloped() == 4);
     // Pull the front dump 30 m back: every route to it is longer and the saving moves.
     h.state.doc.edit(ui::kDumpsPart, [](Scene& s) { s.dumps[0].pose.y_m -= 30.0; });
     h.frame();
@@ -91,6 +93,17 @@ TEST_CASE("a dump moved: the decision follows the paths as they are") {
     CHECK(d.site.operating_saving_per_year != doctest::Approx(saving_before));
     // The site's row chosen shows its chart; a dump's row shows the dump's.
     CHECK(h.state.ui.decision_case == 2);
+    // Only the two routes to the dump moved were enveloped again, and the
+    // envelopes are those of the paths as they are.
+    CHECK(h.state.derived.routesEnveloped() == 6);
+    const std::vector<RouteEnvelopes> fresh = route_envelopes(h.state.doc.scene(), h.state.doc.solution());
+    const ui::EnvelopeSet& kept = h.state.derived.envelopes(h.state.doc);
+    REQUIRE(kept.routes.size() == fresh.size());
+    for (std::size_t i = 0; i < fresh.size(); ++i) {
+        CHECK(kept.routes[i].turntable.area_m2() == doctest::Approx(fresh[i].turntable.area_m2()).epsilon(1e-12));
+        CHECK(kept.routes[i].reverse.area_m2() == doctest::Approx(fresh[i].reverse.area_m2()).epsilon(1e-12));
+    }
+    CHECK(d.ground.site_freed_m2 == doctest::Approx(h.state.derived.decision(h.state.doc).ground.site_freed_m2));
 }
 
 TEST_CASE("the ground: its radius and clearing rate typed move the Decision tab's table and the capital; Show: Ground draws it") {

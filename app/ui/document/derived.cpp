@@ -7,16 +7,69 @@
 
 namespace haulpath::ui {
 
+namespace {
+
+bool samePath(const Path& a, const Path& b) {
+    if (!(a.start == b.start) || a.turning_radius_m != b.turning_radius_m || a.segments.size() != b.segments.size())
+        return false;
+    for (std::size_t i = 0; i < a.segments.size(); ++i) {
+        const Segment& x = a.segments[i];
+        const Segment& y = b.segments[i];
+        if (x.steer != y.steer || x.gear != y.gear || x.length_m != y.length_m) return false;
+    }
+    return true;
+}
+
+// The variant's paths as its envelope was worked out from (none unsolved).
+std::vector<Path> envelopedPaths(const VariantResult& v) {
+    std::vector<Path> paths;
+    if (!v.solved()) return paths;
+    for (const Section& s : v.sections) paths.push_back(s.path);
+    return paths;
+}
+
+bool samePaths(const std::vector<Path>& a, const std::vector<Path>& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (!samePath(a[i], b[i])) return false;
+    return true;
+}
+
+}  // namespace
+
 const EnvelopeSet& Derived::envelopes(Document& doc) {
     const Solution& solution = doc.solution();
     if (envelopes_revision_ == doc.revision() && envelopes_solution_revision_ == doc.solutionRevision())
         return envelopes_;
-    envelopes_ = EnvelopeSet{};
-    envelopes_.routes = route_envelopes(doc.scene(), solution);
-    for (const RouteEnvelopes& route : envelopes_.routes) {
-        envelopes_.turntable_fill.push_back(trapezoids(route.turntable.outlines));
-        envelopes_.reverse_fill.push_back(trapezoids(route.reverse.outlines));
+    // Only the routes whose paths moved are enveloped again: a drag moves a
+    // few of a large site's.
+    const BodyShape body = body_shape(doc.scene().truck);
+    const bool same_body = body.front_m == envelope_body_.front_m && body.rear_m == envelope_body_.rear_m &&
+                           body.half_width_m == envelope_body_.half_width_m;
+    EnvelopeSet next;
+    std::vector<EnvelopedRoute> paths(solution.routes.size());
+    for (std::size_t i = 0; i < solution.routes.size(); ++i) {
+        const RouteResult& route = solution.routes[i];
+        paths[i] = {envelopedPaths(route.turntable), envelopedPaths(route.reverse)};
+        const bool kept = same_body && i < enveloped_.size() && samePaths(paths[i].turntable, enveloped_[i].turntable) &&
+                          samePaths(paths[i].reverse, enveloped_[i].reverse);
+        if (kept) {
+            next.routes.push_back(std::move(envelopes_.routes[i]));
+            next.turntable_fill.push_back(std::move(envelopes_.turntable_fill[i]));
+            next.reverse_fill.push_back(std::move(envelopes_.reverse_fill[i]));
+            continue;
+        }
+        RouteEnvelopes e;
+        if (route.turntable.solved()) e.turntable = variant_envelope(route.turntable, body);
+        if (route.reverse.solved()) e.reverse = variant_envelope(route.reverse, body);
+        next.turntable_fill.push_back(trapezoids(e.turntable.outlines));
+        next.reverse_fill.push_back(trapezoids(e.reverse.outlines));
+        next.routes.push_back(std::move(e));
+        ++routes_enveloped_;
     }
+    envelopes_ = std::move(next);
+    enveloped_ = std::move(paths);
+    envelope_body_ = body;
     envelopes_revision_ = doc.revision();
     envelopes_solution_revision_ = doc.solutionRevision();
     return envelopes_;

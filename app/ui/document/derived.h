@@ -46,7 +46,11 @@ struct SensitivityCases {
 
 class Derived {
 public:
+    // Each route's envelopes, worked out again only for the routes whose
+    // paths changed since (or all, when the truck's body did).
     const EnvelopeSet& envelopes(Document& doc);
+    // How many route envelopes have been worked out, for the tests.
+    std::size_t routesEnveloped() const { return routes_enveloped_; }
     // Each barrier of the scene as convex pieces, in the scene's order.
     const std::vector<std::vector<Trapezoid>>& barrierFills(const Document& doc);
     // The sensitivity solves the whole site some twenty times: it is worked
@@ -73,6 +77,12 @@ private:
     EnvelopeSet envelopes_;
     std::uint64_t envelopes_revision_ = kNever;
     std::uint64_t envelopes_solution_revision_ = kNever;  // with the revision: routes caught up since
+    struct EnvelopedRoute {
+        std::vector<Path> turntable, reverse;
+    };
+    std::vector<EnvelopedRoute> enveloped_;  // each route's paths its envelopes are of
+    BodyShape envelope_body_{};
+    std::size_t routes_enveloped_ = 0;
     Decision decision_;
     std::uint64_t decision_revision_ = kNever;
     std::uint64_t decision_solution_revision_ = kNever;
