@@ -64,6 +64,7 @@ set(HAULPATH_UI_SOURCES
   ui/panels/parameters_panel.cpp
   ui/panels/results_table.cpp
   ui/panels/decision_panel.cpp
+  ui/panels/dump_turntable.cpp
   ui/panels/sensitivity_panel.cpp
   ui/panels/site_canvas.cpp
   ui/panels/site_picture.cpp

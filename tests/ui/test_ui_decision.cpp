@@ -7,6 +7,7 @@
 
 #include "haulpath/decision/capital_sensitivity.h"
 #include "haulpath/decision/decision.h"
+#include "haulpath/scene/scene_edits.h"
 #include "ui_harness.h"
 
 using haulpath::test::kDemo;
@@ -167,4 +168,41 @@ TEST_CASE("the Sensitivity tab gives what the decision hangs on, core's cases of
     }
     h.frame();
     CHECK(h.state.ui.widget_rects.count("sensitivity.capital") == 1);
+}
+
+TEST_CASE("a dump's own turntable, typed in the Inspector: its capital in the Decision tab, one undo step each, kept by a rename") {
+    UiHarness h(kDemo);
+    tallScreen(h);
+    openTab(h, "tab.inspector");
+    h.state.ui.selection = ui::pointSelection(ui::ItemKind::Dump, 0);
+    h.frame();
+    h.frame();
+    REQUIRE(h.state.ui.widget_rects.count("dump.own_turntable") == 1);
+    const std::size_t steps = h.state.doc.undoCount();
+    h.click(h.widgetCentre("dump.own_turntable"));
+    h.frame();
+    const OwnTurntable* own = own_turntable(h.state.doc.scene().capital, "Front");
+    REQUIRE(own != nullptr);
+    CHECK(*own->turntable_price == 1'800'000.0);
+    CHECK(h.state.doc.undoCount() == steps + 1);
+    h.typeInto("price here", "2400000");
+    CHECK(*own_turntable(h.state.doc.scene().capital, "Front")->turntable_price == 2'400'000.0);
+    CHECK(h.state.doc.undoCount() == steps + 2);
+    h.typeInto("life here", "70");
+    CHECK(h.state.ui.field_error.message == "must be from 1 to 50 years, got 70");
+    const Decision& d = h.state.derived.decision(h.state.doc);
+    CHECK(d.dumps[0].capital == doctest::Approx(3'100'000.0));
+    CHECK(d.dumps[1].capital == doctest::Approx(2'500'000.0));
+    CHECK(d.site.capital == doctest::Approx(5'600'000.0));
+    // A rename keeps the dump's own figures.
+    h.state.doc.edit(ui::kDumpsPart | ui::kRoutesPart | ui::kCapitalPart,
+                     [](Scene& s) { REQUIRE(rename_dump(s, 0, "Front pad")); });
+    REQUIRE(own_turntable(h.state.doc.scene().capital, "Front pad") != nullptr);
+    h.state.doc.undo();
+    // Unticked: the project's again.
+    h.frame();
+    h.click(h.widgetCentre("dump.own_turntable"));
+    h.frame();
+    CHECK(own_turntable(h.state.doc.scene().capital, "Front") == nullptr);
+    CHECK(h.state.derived.decision(h.state.doc).dumps[0].capital == doctest::Approx(2'500'000.0));
 }

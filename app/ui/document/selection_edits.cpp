@@ -50,7 +50,7 @@ bool deleteSelectedItem(Document& doc, const Selection& selection) {
             doc.edit(kPairsPart | kRoutesPart, [&](Scene& s) { changed = delete_pair(s, selection.index); });
             break;
         case ItemKind::Dump:
-            doc.edit(kDumpsPart | kRoutesPart, [&](Scene& s) { changed = delete_dump(s, selection.index); });
+            doc.edit(kDumpsPart | kRoutesPart | kCapitalPart, [&](Scene& s) { changed = delete_dump(s, selection.index); });
             break;
         case ItemKind::Waypoint:
             doc.edit(kRoutesPart, [&](Scene& s) {
@@ -101,7 +101,7 @@ bool duplicateSelected(Document& doc, Selection& selection, Vec2 by_m) {
             doc.edit(kPairsPart | kRoutesPart, [&](Scene& s) { copy = duplicate_pair(s, selection.index, by_m); });
             break;
         case ItemKind::Dump:
-            doc.edit(kDumpsPart | kRoutesPart, [&](Scene& s) { copy = duplicate_dump(s, selection.index, by_m); });
+            doc.edit(kDumpsPart | kRoutesPart | kCapitalPart, [&](Scene& s) { copy = duplicate_dump(s, selection.index, by_m); });
             break;
         case ItemKind::Outline:
             if (selection.index == kBoundary) return false;  // a site has one boundary

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "document/route_colours.h"
+#include "panels/dump_turntable.h"
 #include "widgets/colours.h"
 #include "canvas/conflict_markers.h"
 #include "canvas/tools/measure_tool.h"
@@ -87,7 +88,7 @@ void nameField(AppState& state) {
     if (!ImGui::IsItemActive()) {
         if (ImGui::IsItemDeactivatedAfterEdit() && state.ui.name_buffer != current) {
             bool renamed = false;
-            state.doc.edit(kRoutesPart | (is_pair ? kPairsPart : kDumpsPart), [&](Scene& s) {
+            state.doc.edit(kRoutesPart | (is_pair ? kPairsPart : kDumpsPart | kCapitalPart), [&](Scene& s) {
                 renamed = is_pair ? rename_pair(s, sel.index, state.ui.name_buffer)
                                   : rename_dump(s, sel.index, state.ui.name_buffer);
             });
@@ -180,7 +181,9 @@ void selectedItem(AppState& state) {
     }
     if (ImGui::Button(sel.kind == ItemKind::Waypoint ? "Delete waypoint" : sel.kind == ItemKind::Dump ? "Delete dump" : "Delete pair")) {
         deleteSelection(state.doc, state.ui);
+        return;
     }
+    if (sel.kind == ItemKind::Dump) drawDumpTurntable(state, sel.index);
 }
 
 // The variant's least clearance and every conflict, each a button that brings

@@ -90,7 +90,8 @@ void drawSiteFrame(AppState& state) {
 void drawCapital(AppState& state) {
     CapitalParams capital = state.doc.scene().capital;
     if (ImGui::CollapsingHeader("Capital case", ImGuiTreeNodeFlags_DefaultOpen)) {
-        resetButton("capital", capital);
+        // The dumps' own turntables are theirs: a reset leaves them.
+        if (resetButton("capital", capital)) capital.own = state.doc.scene().capital.own;
         const std::string& currency = state.doc.scene().costs.currency;
         const std::string per_year = currency + "/year", per_kwh = currency + "/kWh", per_m2 = currency + "/m\u00b2";
         const Field fields[] = {

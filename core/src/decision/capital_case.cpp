@@ -45,17 +45,51 @@ void close_case(CapitalCase& c) {
     c.irr = internal_rate_of_return(c.flows);
 }
 
+
+// The site's case: the dumps' added year by year (their lives may differ),
+// with the site's capital (the ground two dumps share freed once).
+void add_up_site(CapitalCase& site, const std::vector<CapitalCase>& dumps) {
+    std::size_t years = 1;
+    for (const CapitalCase& c : dumps) {
+        years = std::max(years, c.flows.size());
+        site.life_years = std::max(site.life_years, c.life_years);
+        site.discount_rate = c.discount_rate;
+    }
+    site.flows.assign(years, 0.0);
+    site.reverse_cost_discounted.assign(years, 0.0);
+    site.turntable_cost_discounted.assign(years, 0.0);
+    for (const CapitalCase& c : dumps) {
+        for (std::size_t t = 0; t < years; ++t) {
+            // A dump whose turntable's life has ended adds nothing more.
+            const std::size_t last = c.flows.size() - 1;
+            if (t > 0 && t <= last) site.flows[t] += c.flows[t];
+            site.reverse_cost_discounted[t] += c.reverse_cost_discounted[std::min(t, last)];
+            site.turntable_cost_discounted[t] += c.turntable_cost_discounted[std::min(t, last)] - c.capital;
+        }
+    }
+    site.flows[0] = -site.capital;
+    for (std::size_t t = 0; t < years; ++t) site.turntable_cost_discounted[t] += site.capital;
+    site.cumulative_discounted = cumulative_flows(site.flows, site.discount_rate);
+    site.npv = net_present_value(site.flows, site.discount_rate);
+    site.simple_payback_years = payback_years(site.flows, 0.0);
+    site.discounted_payback_years = payback_years(site.flows, site.discount_rate);
+    site.irr = internal_rate_of_return(site.flows);
+}
+
 }  // namespace
 
 CapitalCases capital_cases(const Scene& scene, const Solution& solution, const GroundFreed* ground) {
-    const CapitalParams& p = scene.capital;
     CapitalCases decision;
     // A route's trips a year, as the annual saving shares them.
     double share_total = 0.0;
     for (const RouteResult& route : solution.routes) share_total += route.trip_share;
     const double trips_per_share = share_total > 0.0 ? solution.annual.trips / share_total : 0.0;
 
+    CapitalCase& site = decision.site;
+    site.name = "site";
     for (const DumpPoint& dump : scene.dumps) {
+        // The dump's own turntable, where it has one.
+        const CapitalParams p = capital_at(scene.capital, dump.name);
         CapitalCase c;
         c.name = dump.name;
         c.turntables = 1;
@@ -75,14 +109,14 @@ CapitalCases capital_cases(const Scene& scene, const Solution& solution, const G
             c.turntable_cost_per_year += trips * route.turntable.cost;
             c.rotation_h_per_year += trips * route.turntable.rotation_s / 3600.0;
         }
-        decision.dumps.push_back(c);
-    }
-    CapitalCase& site = decision.site;
-    site.name = "site";
-    for (CapitalCase& c : decision.dumps) {
         c.operating_saving_per_year = c.reverse_cost_per_year - c.turntable_cost_per_year;
         c.energy_kwh_per_year = c.rotation_h_per_year * p.motor_power_kw;
         c.energy_per_year = c.energy_kwh_per_year * p.electricity_per_kwh;
+        c.net_saving_per_year = c.operating_saving_per_year - c.maintenance_per_year - c.energy_per_year;
+        c.life_years = p.life_years;
+        c.discount_rate = p.discount_rate_pct / 100.0;
+        close_case(c);
+
         site.turntables += c.turntables;
         site.turntable_capital += c.turntable_capital;
         site.trips_per_year += c.trips_per_year;
@@ -93,19 +127,20 @@ CapitalCases capital_cases(const Scene& scene, const Solution& solution, const G
         site.energy_kwh_per_year += c.energy_kwh_per_year;
         site.energy_per_year += c.energy_per_year;
         site.maintenance_per_year += c.maintenance_per_year;
+        site.net_saving_per_year += c.net_saving_per_year;
+        decision.dumps.push_back(std::move(c));
     }
     // Ground two dumps share is freed once.
     if (ground) site.ground_freed_m2 = ground->site_freed_m2;
-    site.ground_saving = site.ground_freed_m2 * p.clearing_per_m2;
+    site.ground_saving = site.ground_freed_m2 * scene.capital.clearing_per_m2;
     site.capital = site.turntable_capital - site.ground_saving;
-    const auto finish = [&](CapitalCase& c) {
-        c.net_saving_per_year = c.operating_saving_per_year - c.maintenance_per_year - c.energy_per_year;
-        c.life_years = p.life_years;
-        c.discount_rate = p.discount_rate_pct / 100.0;
-        close_case(c);
-    };
-    for (CapitalCase& c : decision.dumps) finish(c);
-    finish(site);
+    site.life_years = scene.dumps.empty() ? scene.capital.life_years : 0.0;
+    site.discount_rate = scene.capital.discount_rate_pct / 100.0;
+    if (decision.dumps.empty()) {
+        close_case(site);
+    } else {
+        add_up_site(site, decision.dumps);
+    }
     return decision;
 }
 

@@ -33,10 +33,12 @@ std::vector<CapitalSensitivityGroup> capital_sensitivity(const Scene& scene, con
     // The paths are the project's in every case but the fuel price's, so one
     // measure of the ground serves them.
     const GroundFreed ground = ground_freed(scene, solution);
-    CapitalSensitivityGroup price{"Turntable price", "the price times each factor; works as they are", {}};
+    CapitalSensitivityGroup price{"Turntable price", "each turntable's price times each factor; works as they are", {}};
     for (double factor : kFactors) {
         Scene changed = scene;
         changed.capital.turntable_price *= factor;
+        for (OwnTurntable& own : changed.capital.own)
+            if (own.turntable_price) *own.turntable_price *= factor;
         price.cases.push_back(site_case(label_text("x %g", factor), factor == 1.0, changed, solution, ground));
     }
     groups.push_back(price);

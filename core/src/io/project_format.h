@@ -82,6 +82,21 @@ constexpr NumberField<CapitalParams> kCapitalFields[] = {
     {"clearing_per_m2", &CapitalParams::clearing_per_m2, limits::kPerM2},
 };
 
+// A dump's own turntable: each figure that is given (capital.dumps[]).
+struct OwnTurntableField {
+    const char* key;
+    std::optional<double> OwnTurntable::*member;
+    ValueRange range;
+};
+
+constexpr OwnTurntableField kOwnTurntableFields[] = {
+    {"turntable_price", &OwnTurntable::turntable_price, limits::kCapitalMoney},
+    {"installation_civil", &OwnTurntable::installation_civil, limits::kCapitalMoney},
+    {"life_years", &OwnTurntable::life_years, limits::kLifeYears},
+    {"maintenance_per_year", &OwnTurntable::maintenance_per_year, limits::kMaintenancePerYear},
+    {"motor_power_kw", &OwnTurntable::motor_power_kw, limits::kMotorPowerKw},
+};
+
 struct WaypointListField {
     const char* key;
     std::vector<Pose> RouteWaypoints::*member;

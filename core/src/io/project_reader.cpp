@@ -171,10 +171,29 @@ void read_costs(ObjectReader& root, CostRates& costs) {
     });
 }
 
-void read_capital(ObjectReader& root, CapitalParams& capital) {
+// After the dumps: a dump's own turntable names one.
+void read_capital(ObjectReader& root, const std::vector<DumpPoint>& dumps, CapitalParams& capital) {
     read_optional_object(root, "capital", [&](ObjectReader& object) {
         object.optional_string("price_basis", limits::kMaxPriceBasisBytes, capital.price_basis);
         read_numbers(object, kCapitalFields, capital);
+        const Json* own = object.optional("dumps");
+        if (own == nullptr) return;
+        read_object_array(object.context(), *own, object.pointer_to("dumps"), limits::kMaxDumps, "dumps",
+                          [&](ObjectReader& entry) {
+            OwnTurntable turntable;
+            turntable.dump = entry.required_string("dump", limits::kMaxNameBytes);
+            const bool known = std::any_of(dumps.begin(), dumps.end(),
+                                           [&](const DumpPoint& d) { return d.name == turntable.dump; });
+            if (!known) entry.context().fail(entry.pointer_to("dump"), "no dump named " + json_quoted(turntable.dump));
+            if (own_turntable(capital, turntable.dump))
+                entry.context().fail(entry.pointer_to("dump"),
+                                     "a second turntable for dump " + json_quoted(turntable.dump));
+            for (const OwnTurntableField& field : kOwnTurntableFields) {
+                if (const Json* value = entry.optional(field.key))
+                    turntable.*field.member = read_number(entry.context(), *value, entry.pointer_to(field.key), field.range);
+            }
+            capital.own.push_back(std::move(turntable));
+        });
     });
 }
 
@@ -418,10 +437,10 @@ void read_scene(ObjectReader& root, const std::string& base_dir, Scene& scene) {
     read_number_section(root, "turntable", kTurntableFields, scene.turntable);
     read_number_section(root, "operations", kOperationsFields, scene.operations);
     read_costs(root, scene.costs);
-    read_capital(root, scene.capital);
     read_solver(root, scene.solver);
     scene.pairs = read_pairs(root);
     scene.dumps = read_dumps(root);
+    read_capital(root, scene.dumps, scene.capital);
     // Every pair with every dump is a route to solve.
     const std::size_t routes = scene.pairs.size() * scene.dumps.size();
     if (routes > limits::kMaxRoutes) {

@@ -124,6 +124,17 @@ Json capital_json(const CapitalParams& capital) {
     Json object = Json::object();
     object["price_basis"] = capital.price_basis;
     put_numbers(object, kCapitalFields, capital);
+    if (!capital.own.empty()) {
+        Json own = Json::array();
+        for (const OwnTurntable& turntable : capital.own) {
+            Json entry = Json::object();
+            entry["dump"] = turntable.dump;
+            for (const OwnTurntableField& field : kOwnTurntableFields)
+                if (turntable.*field.member) entry[field.key] = number_json(*(turntable.*field.member));
+            own.push_back(std::move(entry));
+        }
+        object["dumps"] = std::move(own);
+    }
     return object;
 }
 

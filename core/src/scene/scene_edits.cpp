@@ -124,6 +124,12 @@ int duplicate_dump(Scene& scene, int index, Vec2 by_m) {
                 [&](const RouteSettings& from, RouteSettings& to) {
                     if (from.reverse_point) to.reverse_point = moved(*from.reverse_point, by_m);
                 });
+    // The copy is the same turntable.
+    if (const OwnTurntable* own = own_turntable(scene.capital, scene.dumps[index].name)) {
+        OwnTurntable same = *own;
+        same.dump = copy.name;
+        scene.capital.own.push_back(same);
+    }
     scene.dumps.push_back(copy);
     return static_cast<int>(scene.dumps.size()) - 1;
 }
@@ -141,6 +147,8 @@ bool delete_dump(Scene& scene, int index) {
     const std::string name = scene.dumps[index].name;
     scene.dumps.erase(scene.dumps.begin() + index);
     erase_routes(scene, [&](const RouteSettings& r) { return r.dump == name; });
+    std::vector<OwnTurntable>& own = scene.capital.own;
+    own.erase(std::remove_if(own.begin(), own.end(), [&](const OwnTurntable& o) { return o.dump == name; }), own.end());
     return true;
 }
 
@@ -193,6 +201,8 @@ bool rename_dump(Scene& scene, int index, const std::string& name) {
     for (auto& route : scene.routes) {
         if (route.dump == scene.dumps[index].name) route.dump = name;
     }
+    for (OwnTurntable& own : scene.capital.own)
+        if (own.dump == scene.dumps[index].name) own.dump = name;
     scene.dumps[index].name = name;
     return true;
 }

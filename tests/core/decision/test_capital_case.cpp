@@ -159,3 +159,56 @@ TEST_CASE("on the demo, the case's operating saving is the annual saving the tab
     CHECK(trips == doctest::Approx(solution.annual.trips_counted));
     CHECK(d.site.capital == doctest::Approx(2.0 * (1'800'000.0 + 700'000.0)));
 }
+
+TEST_CASE("a dump with a turntable of its own: its price, life, maintenance and motor; the site adds the years up") {
+    Worked w;
+    // Front's turntable: 1,500,000 and 300,000 of works, 15 years, 30,000 a
+    // year, a 200 kW motor; Rear keeps the project's.
+    OwnTurntable front_own;
+    front_own.dump = "Front";
+    front_own.turntable_price = 1'500'000.0;
+    front_own.installation_civil = 300'000.0;
+    front_own.life_years = 15.0;
+    front_own.maintenance_per_year = 30'000.0;
+    front_own.motor_power_kw = 200.0;
+    w.scene.capital.own = {front_own};
+    const Decision d = decide(w.scene, w.solution);
+    const CapitalCase& front = d.dumps[0];
+    const CapitalCase& rear = d.dumps[1];
+    CHECK(front.capital == 1'800'000.0);
+    // 300 h at 200 kW = 60,000 kWh, at 0.30 = 18,000; 260,000 - 30,000 - 18,000.
+    CHECK(front.energy_kwh_per_year == doctest::Approx(60'000.0));
+    CHECK(front.net_saving_per_year == doctest::Approx(212'000.0));
+    REQUIRE(front.flows.size() == 16);
+    CHECK(front.npv == doctest::Approx(-1'800'000.0 + 212'000.0 * (1.0 - std::pow(1.08, -15.0)) / 0.08).epsilon(1e-9));
+    // Rear as before: the project's figures.
+    CHECK(rear.capital == 1'200'000.0);
+    CHECK(rear.flows.size() == 11);
+    CHECK(rear.net_saving_per_year == doctest::Approx(-24'000.0));
+    // The site: both capitals in year 0; years 1 to 10 both flows, 11 to 15 Front's alone.
+    const CapitalCase& site = d.site;
+    CHECK(site.capital == 3'000'000.0);
+    CHECK(site.life_years == 15.0);
+    REQUIRE(site.flows.size() == 16);
+    CHECK(site.flows[0] == -3'000'000.0);
+    CHECK(site.flows[10] == doctest::Approx(212'000.0 - 24'000.0));
+    CHECK(site.flows[11] == doctest::Approx(212'000.0));
+    CHECK(site.npv == doctest::Approx(front.npv + rear.npv).epsilon(1e-12));
+    // Its discounted costs: each dump's, the capitals once.
+    CHECK(site.turntable_cost_discounted[0] == doctest::Approx(3'000'000.0));
+    CHECK(site.reverse_cost_discounted[15] ==
+          doctest::Approx(front.reverse_cost_discounted[15] + rear.reverse_cost_discounted[10]));
+    CHECK(site.turntable_cost_discounted[15] - site.reverse_cost_discounted[15] ==
+          doctest::Approx(-site.cumulative_discounted[15]).epsilon(1e-9));
+    // The own figures that are not given are the project's.
+    OwnTurntable price_only;
+    price_only.dump = "Rear";
+    price_only.turntable_price = 400'000.0;
+    w.scene.capital.own = {price_only};
+    const CapitalParams at = capital_at(w.scene.capital, "Rear");
+    CHECK(at.turntable_price == 400'000.0);
+    CHECK(at.installation_civil == 200'000.0);
+    CHECK(at.life_years == 10.0);
+    CHECK(decide(w.scene, w.solution).dumps[1].capital == 600'000.0);
+    CHECK(decide(w.scene, w.solution).dumps[0].capital == 1'200'000.0);
+}

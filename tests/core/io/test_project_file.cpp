@@ -1264,3 +1264,38 @@ TEST_CASE("the body's proportions are checked against each other and the turning
           "site.json: /truck/body_width_m: a body 7.6 m wide is wider than twice the turning radius (6 m)");
     CHECK(error_of(project(R"("truck": {"turning_radius_m": 3, "body_width_m": 5})")).empty());
 }
+
+TEST_CASE("a dump's own turntable: read, written only as given, and refused when it names no dump, twice, or out of range") {
+    const auto with_own = [](const std::string& own) {
+        return project(R"("capital": {"turntable_price": 1000000, "dumps": )" + own + "}", "[" + pair_json("West") + "]",
+                       "[" + dump_json("Front") + ", " + dump_json("Rear") + "]");
+    };
+    const Scene scene =
+        parse(with_own(R"([{"dump": "Rear", "turntable_price": 2400000, "life_years": 12.5}])")).scene;
+    REQUIRE(scene.capital.own.size() == 1);
+    CHECK(scene.capital.own[0].dump == "Rear");
+    CHECK(scene.capital.own[0].turntable_price == 2'400'000.0);
+    CHECK(scene.capital.own[0].life_years == 12.5);
+    CHECK_FALSE(scene.capital.own[0].installation_civil);
+    CHECK(capital_at(scene.capital, "Rear").installation_civil == CapitalParams{}.installation_civil);
+    CHECK(capital_at(scene.capital, "Front").turntable_price == 1'000'000.0);
+    // Written with the figures given and no others, and read back the same.
+    const nlohmann::json written = nlohmann::json::parse(serialize_project(scene));
+    CHECK(at(written, "/capital/dumps") ==
+          nlohmann::json::parse(R"([{"dump": "Rear", "turntable_price": 2400000, "life_years": 12.5}])"));
+    CHECK(parse(serialize_project(scene)).scene.capital == scene.capital);
+    // None: no key written.
+    Scene plain = scene;
+    plain.capital.own.clear();
+    CHECK_FALSE(nlohmann::json::parse(serialize_project(plain)).at("capital").contains("dumps"));
+
+    CHECK(error_of(with_own(R"([{"dump": "Back"}])")) == R"(site.json: /capital/dumps/0/dump: no dump named "Back")");
+    CHECK(error_of(with_own(R"([{"dump": "Rear"}, {"dump": "Rear", "life_years": 5}])")) ==
+          R"(site.json: /capital/dumps/1/dump: a second turntable for dump "Rear")");
+    CHECK(error_of(with_own(R"([{"dump": "Rear", "life_years": 80}])")) ==
+          "site.json: /capital/dumps/0/life_years: must be from 1 to 50 years, got 80");
+    CHECK(error_of(with_own(R"([{"dump": "Rear", "motor_power_kw": -1}])")) ==
+          "site.json: /capital/dumps/0/motor_power_kw: must be from 0 to 10000 kW, got -1");
+    CHECK(error_of(with_own(R"([{"life_years": 5}])")) == R"(site.json: /capital/dumps/0: missing required field "dump")");
+    CHECK(error_of(with_own(R"({"dump": "Rear"})")) == R"(site.json: /capital/dumps: expected an array, got {"dump":"Rear"})");
+}

@@ -287,3 +287,26 @@ TEST_CASE("the point clicked made (0, 0): every coordinate moves by it, and the 
     CHECK(scene.pairs[0].entry == kept.pairs[0].entry);
     CHECK(scene.site.calibration == kept.site.calibration);
 }
+
+TEST_CASE("a dump's own turntable follows it when it is renamed, goes with it when deleted, and is copied with it") {
+    Scene s = two_by_two_with_settings();
+    OwnTurntable own;
+    own.dump = "Dump 2";
+    own.turntable_price = 2'000'000.0;
+    s.capital.own = {own};
+    REQUIRE(rename_dump(s, 1, "Front"));
+    REQUIRE(own_turntable(s.capital, "Front") != nullptr);
+    CHECK(*own_turntable(s.capital, "Front")->turntable_price == 2'000'000.0);
+    CHECK(own_turntable(s.capital, "Dump 2") == nullptr);
+    const int copy = duplicate_dump(s, 1, {10.0, 0.0});
+    REQUIRE(copy == 2);
+    REQUIRE(own_turntable(s.capital, s.dumps[2].name) != nullptr);
+    CHECK(*own_turntable(s.capital, s.dumps[2].name)->turntable_price == 2'000'000.0);
+    CHECK(s.capital.own.size() == 2);
+    REQUIRE(delete_dump(s, 1));
+    CHECK(own_turntable(s.capital, "Front") == nullptr);
+    CHECK(s.capital.own.size() == 1);
+    // A dump with none stays with none when copied.
+    REQUIRE(duplicate_dump(s, 0, {5.0, 5.0}) >= 0);
+    CHECK(s.capital.own.size() == 1);
+}

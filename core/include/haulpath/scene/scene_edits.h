@@ -1,7 +1,7 @@
 #pragma once
 // Edits of a scene's structure that keep it consistent: names stay unique and
-// not empty, and a route's settings follow its pair and dump when they are
-// renamed or deleted.
+// not empty, and a route's settings (and a dump's own turntable figures)
+// follow its pair and dump when they are renamed, copied or deleted.
 #include <optional>
 #include <string>
 
