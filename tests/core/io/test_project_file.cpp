@@ -306,6 +306,11 @@ TEST_CASE("every field of a complete project is read") {
     CHECK(scene.capital.discount_rate_pct == 8.5);
     CHECK(scene.capital.ground_radius_m == 65.0);
     CHECK(scene.capital.clearing_per_m2 == 38.5);
+    REQUIRE(scene.capital.own.size() == 1);
+    CHECK(scene.capital.own[0].dump == "Rear");
+    CHECK(scene.capital.own[0].turntable_price == 2'600'000.0);
+    CHECK(scene.capital.own[0].motor_power_kw == 160.0);
+    CHECK_FALSE(scene.capital.own[0].life_years);
     CHECK(scene.solver.dubins_words == WordSet::Paper);
     CHECK(scene.solver.turntable_entry == TurntableEntryRule::Paper);
     CHECK(scene.solver.reverse_point == ReversePointRule::Cheapest);
