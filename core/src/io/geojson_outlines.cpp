@@ -103,6 +103,10 @@ private:
             // writes it on: left out unless that layer is asked for.
             source.layer =
                 layout_envelope_layer(text_of(properties, "pair"), text_of(properties, "dump"), text_of(properties, "variant"));
+        } else if (kind == "ground") {
+            // As its DXF layout writes it: the ground with a turntable or reversing.
+            source.layer = text_of(properties, "variant") == "turntable" ? kLayoutGroundTurntableLayer
+                                                                          : kLayoutGroundReverseLayer;
         } else if (!text_of(properties, "layer").empty()) {
             source.layer = text_of(properties, "layer");
         } else if (!text_of(properties, "name").empty()) {

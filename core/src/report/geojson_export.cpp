@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "haulpath/geom/path.h"
+#include "haulpath/decision/ground_freed.h"
 #include "haulpath/scene/envelopes.h"
 
 namespace haulpath {
@@ -160,6 +161,19 @@ std::string export_geojson(const Scene& scene, const Solution& solution, const s
                 features.push_back(feature(multipolygon(*envelope, origin),
                                            {{"kind", "envelope"}, {"route", route}, {"pair", r.pair}, {"dump", r.dump},
                                             {"variant", variant}, {"area_m2", envelope->area_m2()}}));
+        }
+    }
+    // The ground each variant needs about each dump, measured from the same envelopes.
+    for (const DumpGround& d : ground_freed(scene, solution, envelopes).dumps) {
+        if (!d.measured()) continue;
+        for (const auto& [variant, g] : {std::pair{"turntable", &d.turntable}, std::pair{"reverse", &d.reverse}}) {
+            if (g->outlines.empty()) continue;
+            Envelope region;
+            region.outlines = g->outlines;
+            features.push_back(feature(multipolygon(region, origin),
+                                       {{"kind", "ground"}, {"dump", d.dump}, {"variant", variant},
+                                        {"radius_m", d.within.radius_m}, {"area_m2", g->area_m2},
+                                        {"freed_m2", d.freed_m2}}));
         }
     }
     for (const RouteSettings& rs : scene.routes) {

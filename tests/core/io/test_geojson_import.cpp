@@ -58,6 +58,9 @@ TEST_CASE("Haulpath's own GeoJSON layout imports back as its barriers and bounda
     TempDir dir;
     const std::string path = dir.write("layout.geojson", export_geojson(mga, solve(mga), "EPSG:7850"));
     const CadOutlines read = read_drawing_outlines(path);
+    // The ground about the dumps is on the layers its DXF writes it on, left out.
+    CHECK(is_layout_output_layer("GROUND-TURNTABLE"));
+    CHECK(export_geojson(mga, solve(mga), "EPSG:7850").find("\"kind\": \"ground\"") != std::string::npos);
     Scene bare = load_project(std::string(HAULPATH_ASSETS_DIR) + "/mga/pad.json").scene;
     BarrierImportOptions options;
     options.boundary_layer = "BOUNDARY";

@@ -99,7 +99,9 @@ TEST_CASE("the layout as GeoJSON, read back with OGR: every feature, a vertex in
     CHECK(back.by_kind["reverse point"] == static_cast<int>(routes));
     CHECK(back.by_kind["envelope"] == static_cast<int>(2 * routes));
     CHECK(back.by_kind["waypoint"] == static_cast<int>(waypoints));
-    CHECK(back.features == static_cast<int>(4 + 2 + 4 + 1 + sections + 3 * routes + waypoints));
+    // Each dump's ground, with the turntable and reversing.
+    CHECK(back.by_kind["ground"] == static_cast<int>(2 * scene.dumps.size()));
+    CHECK(back.features == static_cast<int>(4 + 2 + 4 + 1 + sections + 3 * routes + waypoints + 2 * scene.dumps.size()));
     CHECK(back.srs_code == "EPSG:7850");
 
     // The West entry where the project file puts it, in the grid.

@@ -4,8 +4,9 @@
 // the same report of what could not be read). A feature's layer is its
 // "layer" property, else its "name"; the layout Haulpath exports as GeoJSON
 // comes back as it went out: its barriers under their names and kinds, its
-// boundary on BOUNDARY, its envelopes on the layers the DXF layout writes
-// them on (left out by default), its points and paths not outlines.
+// boundary on BOUNDARY, its envelopes and the ground about its dumps on the
+// layers the DXF layout writes them on (left out by default), its points and
+// paths not outlines.
 #include <string>
 
 #include "haulpath/io/dxf_outlines.h"
