@@ -49,14 +49,16 @@ int run_export(const Args& args, Streams io) {
     const haulpath::LoadedProject project = haulpath::load_project(file);
     for (const std::string& warning : project.warnings) io.err << "warning: " << warning << '\n';
     const haulpath::Solution solution = haulpath::solve(project.scene);
-    const haulpath::Decision decision = haulpath::decide(project.scene, solution);
+    // The envelopes once, for the decision's ground and the DXF.
+    const std::vector<haulpath::RouteEnvelopes> envelopes = haulpath::route_envelopes(project.scene, solution);
+    const haulpath::Decision decision = haulpath::decide(project.scene, solution, &envelopes);
     // All the outputs or none of them: a failure leaves every file as it was.
     std::vector<haulpath::FileToWrite> outputs;
     for (const auto& [option, path] : parsed.options) {
         std::string text;
         if (option == "--csv") text = haulpath::report_csv(solution, &decision);
         if (option == "--json") text = haulpath::report_json(solution, &decision);
-        if (option == "--dxf") text = haulpath::export_dxf(project.scene, solution);
+        if (option == "--dxf") text = haulpath::export_dxf(project.scene, solution, &envelopes);
         if (option == "--geojson") text = haulpath::export_geojson(project.scene, solution, grid_code(project.scene, file));
         outputs.push_back({path, std::move(text)});
     }

@@ -59,14 +59,16 @@ inline bool run_pipeline(const std::string& text, const PipelineOptions& options
                 "a solved route with a figure that is not finite: " + route.pair + " -> " + route.dump);
     }
     require(std::isfinite(solution.annual.time_h) && std::isfinite(solution.annual.cost), "an annual figure not finite");
-    const Decision decision = decide(scene, solution);
+    // The envelopes once, for the decision's ground and the DXF.
+    const std::vector<RouteEnvelopes> envelopes = route_envelopes(scene, solution);
+    const Decision decision = decide(scene, solution, &envelopes);
     require(decision.dumps.size() == scene.dumps.size(), "a dump missing from the decision");
     require(std::isfinite(decision.site.npv) && std::isfinite(decision.site.net_saving_per_year),
             "a decision figure that is not finite");
     require(!report_table(solution, &decision).empty(), "an empty table");
     require(!report_json(solution, &decision).empty(), "an empty JSON report");
     require(!report_csv(solution, &decision).empty(), "an empty CSV report");
-    require(!export_dxf(scene, solution).empty(), "an empty DXF");
+    require(!export_dxf(scene, solution, &envelopes).empty(), "an empty DXF");
     if (options.html) require(!report_html(scene, solution, HtmlReportInput{"fuzz", "", {}}).empty(), "an empty client report");
     if (options.sensitivity) require(sensitivity(scene).size() == 5, "a sensitivity without its five assumptions");
 

@@ -31,10 +31,15 @@ std::string exportText(AppState& state, BrowsePurpose purpose) {
     const Scene& scene = state.doc.scene();
     const Solution& solution = state.doc.completeSolution();
     // The files the CLI's export writes: the results with their decision.
-    const Decision decision = decide(scene, solution);
     switch (purpose) {
-        case BrowsePurpose::ExportCsv: return report_csv(solution, &decision);
-        case BrowsePurpose::ExportJson: return report_json(solution, &decision);
+        case BrowsePurpose::ExportCsv: {
+            const Decision decision = decide(scene, solution);
+            return report_csv(solution, &decision);
+        }
+        case BrowsePurpose::ExportJson: {
+            const Decision decision = decide(scene, solution);
+            return report_json(solution, &decision);
+        }
         case BrowsePurpose::ExportDxf: return export_dxf(scene, solution);
         case BrowsePurpose::ExportGeoJson: return export_geojson(scene, solution, state.site_image.crs_code);
         case BrowsePurpose::ExportReport:

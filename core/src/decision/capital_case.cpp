@@ -45,7 +45,6 @@ void close_case(CapitalCase& c) {
     c.irr = internal_rate_of_return(c.flows);
 }
 
-
 // The site's case: the dumps' added year by year (their lives may differ),
 // with the site's capital (the ground two dumps share freed once).
 void add_up_site(CapitalCase& site, const std::vector<CapitalCase>& dumps) {

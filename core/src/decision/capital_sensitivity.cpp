@@ -28,11 +28,12 @@ constexpr double kFactors[] = {0.5, 0.75, 1.0, 1.25, 1.5};
 
 }  // namespace
 
-std::vector<CapitalSensitivityGroup> capital_sensitivity(const Scene& scene, const Solution& solution) {
+std::vector<CapitalSensitivityGroup> capital_sensitivity(const Scene& scene, const Solution& solution,
+                                                         const GroundFreed* measured) {
     std::vector<CapitalSensitivityGroup> groups;
     // The paths are the project's in every case but the fuel price's, so one
     // measure of the ground serves them.
-    const GroundFreed ground = ground_freed(scene, solution);
+    const GroundFreed ground = measured ? *measured : ground_freed(scene, solution);
     CapitalSensitivityGroup price{"Turntable price", "each turntable's price times each factor; works as they are", {}};
     for (double factor : kFactors) {
         Scene changed = scene;
@@ -76,9 +77,11 @@ std::vector<CapitalSensitivityGroup> capital_sensitivity(const Scene& scene, con
         changed.costs.per_litre_fuel *= factor;
         // The paths change with the fuel price only when money picks the
         // reverse point; else the trips are costed again, as solving would.
-        const Solution solved = costs_choose_paths(changed) ? solve(changed) : recosted(changed, solution);
-        // The ground is measured again only when it enters the capital.
-        const GroundFreed fuel_ground = scene.capital.clearing_per_m2 > 0.0 ? ground_freed(changed, solved) : ground;
+        const bool paths_move = costs_choose_paths(changed);
+        const Solution solved = paths_move ? solve(changed) : recosted(changed, solution);
+        // The ground is measured again only when the paths moved and it enters the capital.
+        const GroundFreed fuel_ground =
+            paths_move && scene.capital.clearing_per_m2 > 0.0 ? ground_freed(changed, solved) : ground;
         fuel.cases.push_back(site_case(label_text("x %g", factor), false, changed, solved, fuel_ground));
     }
     groups.push_back(fuel);

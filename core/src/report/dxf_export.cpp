@@ -243,7 +243,7 @@ std::string dxf_envelope_layer_name(const std::string& pair, const std::string& 
     return layout_envelope_layer(pair, dump, variant);
 }
 
-std::string export_dxf(const Scene& scene, const Solution& solution) {
+std::string export_dxf(const Scene& scene, const Solution& solution, const std::vector<RouteEnvelopes>* given) {
     std::vector<Layer> layers{{kLayoutPointsLayer, 7}};
     if (!scene.barriers.empty()) layers.push_back({kLayoutBarriersLayer, 8});
     if (scene.site.boundary) layers.push_back({kLayoutBoundaryLayer, 9});
@@ -257,7 +257,9 @@ std::string export_dxf(const Scene& scene, const Solution& solution) {
     }
     const bool with_crossings = solution.shows_crossings();
     if (with_crossings) layers.push_back({kCrossingsLayer, 1});
-    const std::vector<RouteEnvelopes> envelopes = route_envelopes(scene, solution);
+    std::vector<RouteEnvelopes> worked;
+    if (!given) worked = route_envelopes(scene, solution);
+    const std::vector<RouteEnvelopes>& envelopes = given ? *given : worked;
     const GroundFreed ground = ground_freed(scene, solution, envelopes);
     if (ground.dumps_measured > 0) {
         layers.push_back({kLayoutGroundTurntableLayer, 5});

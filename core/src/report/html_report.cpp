@@ -391,7 +391,7 @@ std::string report_html(const Scene& scene, const Solution& solution, const Html
     }
     out += "<h2>What the saving hangs on</h2>\n" + html::sensitivity_section(sensitivity(scene), solution.currency);
     out += "<h2>What the decision hangs on</h2>\n" +
-           html::capital_sensitivity_section(capital_sensitivity(scene, solution), solution.currency);
+           html::capital_sensitivity_section(capital_sensitivity(scene, solution, &decision.ground), solution.currency);
     out += "<h2>Parameters</h2>\n" + parameters_table(scene);
     out += "<h2>The method</h2>\n" + method();
     out += "<h2>Rules in force</h2>\n" + notes_list(rules_in_force(scene));

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "haulpath/decision/ground_freed.h"
 #include "haulpath/scene/scene.h"
 #include "haulpath/scene/solution.h"
 
@@ -29,6 +30,8 @@ struct CapitalSensitivityGroup {
 };
 
 // `solution` is the scene's own (solve(scene)).
-std::vector<CapitalSensitivityGroup> capital_sensitivity(const Scene& scene, const Solution& solution);
+// `ground`: the solution's, when the caller has measured it (a Decision's).
+std::vector<CapitalSensitivityGroup> capital_sensitivity(const Scene& scene, const Solution& solution,
+                                                         const GroundFreed* ground = nullptr);
 
 }  // namespace haulpath
