@@ -86,6 +86,7 @@ set(HAULPATH_CORE_SOURCES
   src/io/project_writer.cpp
   src/io/raster_gdal.cpp
   src/io/world_file.cpp
+  src/fleet/closed_cycle_mva.cpp
   src/decision/capital_case.cpp
   src/decision/capital_sensitivity.cpp
   src/decision/cash_flow.cpp
