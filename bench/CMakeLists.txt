@@ -1,5 +1,5 @@
 add_executable(haulpath_bench bench_dubins.cpp bench_solve.cpp bench_approach.cpp bench_clearance.cpp bench_planner.cpp bench_crossings.cpp
-  bench_hard_scenes.cpp)
+  bench_hard_scenes.cpp bench_fleet.cpp)
 target_link_libraries(haulpath_bench PRIVATE haulpath::core benchmark::benchmark_main haulpath_warnings)
 target_compile_definitions(haulpath_bench PRIVATE HAULPATH_DEMO_PROJECT="${PROJECT_SOURCE_DIR}/assets/demo/demo.json"
   HAULPATH_PLANNING_SCENE="${PROJECT_SOURCE_DIR}/tests/data/planning/crusher_pad.json")

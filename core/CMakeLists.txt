@@ -87,6 +87,7 @@ set(HAULPATH_CORE_SOURCES
   src/io/raster_gdal.cpp
   src/io/world_file.cpp
   src/fleet/closed_cycle_mva.cpp
+  src/fleet/cycle_simulation.cpp
   src/decision/capital_case.cpp
   src/decision/capital_sensitivity.cpp
   src/decision/cash_flow.cpp

@@ -3,3 +3,4 @@
 #pragma once
 
 #include "haulpath/fleet/closed_cycle_mva.h"
+#include "haulpath/fleet/cycle_simulation.h"
