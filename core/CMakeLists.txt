@@ -17,6 +17,7 @@ set(HAULPATH_CORE_SOURCES
   src/trip/operations.cpp
   src/trip/speed_profile.cpp
   src/trip/speed_trace.cpp
+  src/trip/trip_clock.cpp
   src/trip/truck.cpp
   src/trip/turntable.cpp
   src/approach/approach_rules.cpp
@@ -88,6 +89,7 @@ set(HAULPATH_CORE_SOURCES
   src/io/world_file.cpp
   src/fleet/closed_cycle_mva.cpp
   src/fleet/cycle_simulation.cpp
+  src/fleet/dump_service.cpp
   src/decision/capital_case.cpp
   src/decision/capital_sensitivity.cpp
   src/decision/cash_flow.cpp

@@ -64,7 +64,7 @@ Motion motion_of(const Pose& start, const Segment& segment, double r) {
 // A point's trace over the segment: in the world for a body corner, relative
 // to the body at the segment's start (the motion undone) for an obstacle's
 // vertex. Its distance to a fixed edge, and where along the segment.
-struct Trace {
+struct PointTrace {
     bool turning = false;
     Vec2 from, to;  // a straight trace
     Arc arc;
@@ -92,8 +92,8 @@ struct Trace {
     }
 };
 
-Trace trace_of(Vec2 p, const Motion& m, bool undone) {
-    Trace trace;
+PointTrace point_trace_of(Vec2 p, const Motion& m, bool undone) {
+    PointTrace trace;
     trace.turning = m.turning;
     if (m.turning) {
         trace.arc = arc_of_point(p, m.centre, undone ? -m.sweep_rad : m.sweep_rad);
@@ -167,7 +167,7 @@ Approach segment_approach(const std::array<Vec2, 4>& corners, const Motion& moti
     const std::size_t chunk_edges = Obstacles::kChunkEdges;
     // Body corners against the obstacle's edges.
     for (Vec2 corner : corners) {
-        const Trace trace = trace_of(corner, motion, false);
+        const PointTrace trace = point_trace_of(corner, motion, false);
         if (!item.keep_inside && box_distance(trace.box, item.box) >= std::min(bound, best.clearance_m)) continue;
         for (std::size_t j = 0; j < n; ++j) {
             // A run of edges whose box is as far as that skips each of them.
@@ -200,7 +200,7 @@ Approach segment_approach(const std::array<Vec2, 4>& corners, const Motion& moti
         // A vertex farther from every place of the body over the segment (its
         // swept box) than matters needs no trace.
         if (clearly_beyond(point_box_distance(outline[j], swept_box), std::min(bound, best.clearance_m))) continue;
-        const Trace trace = trace_of(outline[j], motion, true);
+        const PointTrace trace = point_trace_of(outline[j], motion, true);
         if (box_distance(trace.box, body_box) >= std::min(bound, best.clearance_m)) continue;
         for (std::size_t i = 0; i < 4; ++i) {
             const Vec2 a = corners[i], b = corners[(i + 1) % 4];
@@ -256,7 +256,7 @@ Approach first_contact(const Pose& start, const Segment& segment, double r, cons
         part.length_m = segment.length_m * mid;
         const Motion motion = motion_of(start, part, r);
         Box swept_box;
-        for (Vec2 corner : corners) swept_box.add(trace_of(corner, motion, false).box);
+        for (Vec2 corner : corners) swept_box.add(point_trace_of(corner, motion, false).box);
         // Only whether it meets matters: anything farther than a hair is culled.
         const Approach a = segment_approach(corners, motion, item, swept_box, kWithinM);
         if (a.clearance_m == 0.0) {
@@ -295,7 +295,7 @@ int first_conflict(const Path& path, const BodyShape& body, const Obstacles& obs
         Box body_box, swept_box;
         for (Vec2 corner : corners) {
             body_box.add(corner);
-            swept_box.add(trace_of(corner, motion, false).box);
+            swept_box.add(point_trace_of(corner, motion, false).box);
         }
         const Polygon body_outline = corners_polygon(corners);
         for (const Obstacles::Item& item : obstacles.items()) {
@@ -341,7 +341,7 @@ PathClearance path_clearance(const Path& path, const BodyShape& body, const Obst
         Placed p{pose, body_corners(body, pose), motion_of(pose, segment, r), {}, {}};
         for (Vec2 corner : p.corners) {
             p.body_box.add(corner);
-            p.swept_box.add(trace_of(corner, p.motion, false).box);
+            p.swept_box.add(point_trace_of(corner, p.motion, false).box);
         }
         placed.push_back(p);
         pose = advance(pose, segment, r);

@@ -8,5 +8,6 @@
 #include "haulpath/trip/operations.h"
 #include "haulpath/trip/speed_profile.h"
 #include "haulpath/trip/speed_trace.h"
+#include "haulpath/trip/trip_clock.h"
 #include "haulpath/trip/truck.h"
 #include "haulpath/trip/turntable.h"
