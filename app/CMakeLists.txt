@@ -19,6 +19,7 @@ set(HAULPATH_UI_SOURCES
   ui/widgets/line_wrap.cpp
   ui/widgets/wrapped_text.cpp
   ui/widgets/number_field.cpp
+  ui/widgets/short_money.cpp
   ui/widgets/text_field.cpp
   ui/widgets/typed_number.cpp
   ui/widgets/theme.cpp

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "widgets/colours.h"
+#include "widgets/short_money.h"
 #include "widgets/wrapped_text.h"
 #include "haulpath/report/chart_axis.h"
 #include "haulpath/trip/capital.h"
@@ -19,22 +20,6 @@ namespace {
 
 constexpr ImU32 kReverseLine = IM_COL32(240, 140, 90, 255);
 constexpr ImU32 kTurntableLine = IM_COL32(120, 220, 140, 255);
-
-// Amounts short enough for a narrow panel: "2.50 M", "459.6 k", "820".
-std::string money(double value) {
-    char text[48];
-    const double size = std::fabs(value);
-    if (size >= 1e9) {
-        std::snprintf(text, sizeof text, "%.2f G", value / 1e9);
-    } else if (size >= 1e6) {
-        std::snprintf(text, sizeof text, "%.2f M", value / 1e6);
-    } else if (size >= 1e4) {
-        std::snprintf(text, sizeof text, "%.1f k", value / 1e3);
-    } else {
-        std::snprintf(text, sizeof text, "%.0f", value);
-    }
-    return text;
-}
 
 // "5.4 (7.1)": simple, then discounted; "-" where it does not pay back.
 std::string paybackText(const CapitalCase& c) {
@@ -55,14 +40,14 @@ void caseRow(const CapitalCase& c, bool chosen, int index, int& choose) {
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("%s\npayback in years, undiscounted (discounted)", payback_text(c).c_str());
     ImGui::TableNextColumn();
-    ImGui::TextUnformatted(money(c.capital).c_str());
+    ImGui::TextUnformatted(shortMoney(c.capital).c_str());
     ImGui::TableNextColumn();
     ImGui::TextColored(c.net_saving_per_year > 0.0 ? ImVec4(0.55f, 0.9f, 0.65f, 1.0f) : ImVec4(1.0f, 0.45f, 0.4f, 1.0f),
-                       "%s", money(c.net_saving_per_year).c_str());
+                       "%s", shortMoney(c.net_saving_per_year).c_str());
     ImGui::TableNextColumn();
     ImGui::TextUnformatted(paybackText(c).c_str());
     ImGui::TableNextColumn();
-    ImGui::TextUnformatted(money(c.npv).c_str());
+    ImGui::TextUnformatted(shortMoney(c.npv).c_str());
     ImGui::TableNextColumn();
     if (c.irr.rate) {
         ImGui::Text("%.1f%%", 100.0 * *c.irr.rate);
@@ -92,7 +77,7 @@ void cashFlowChart(const CapitalCase& c, const std::string& currency) {
     for (double tick : axis_ticks(most, 5)) {
         draw->AddLine(ImVec2(left, y(tick)), ImVec2(right, y(tick)), IM_COL32(255, 255, 255, 30));
         if (tick == 0.0) continue;  // the years' 0 stands at the corner
-        const std::string label = money(tick);
+        const std::string label = shortMoney(tick);
         draw->AddText(ImVec2(left - ImGui::CalcTextSize(label.c_str()).x - 4.0f, y(tick) - 7.0f), colours::kTextDim,
                       label.c_str());
     }
@@ -196,7 +181,7 @@ void drawDecisionPanel(AppState& state) {
     state.ui.decision_said = c.name + ": " + payback_text(c);
     textWrapped(state.ui.decision_said);
     char npv[160];
-    std::snprintf(npv, sizeof npv, "NPV %s %s over %g years at %g%%; %s", money(c.npv).c_str(), d.currency.c_str(),
+    std::snprintf(npv, sizeof npv, "NPV %s %s over %g years at %g%%; %s", shortMoney(c.npv).c_str(), d.currency.c_str(),
                   c.life_years, 100.0 * c.discount_rate, return_text(c).c_str());
     textWrapped(npv, colours::kTextDim);
     const ReversingExposure& r = d.reversing;
@@ -217,8 +202,8 @@ void drawDecisionPanel(AppState& state) {
     groundTable(d.ground, state.ui);
     if (c.ground_saving != 0.0) {
         std::snprintf(line, sizeof line, "%s's capital: the turntable %s %s %s for the ground (%.0f m\u00b2).", c.name.c_str(),
-                      money(c.turntable_capital).c_str(), c.ground_saving > 0.0 ? "less" : "and",
-                      money(std::fabs(c.ground_saving)).c_str(), std::fabs(c.ground_freed_m2));
+                      shortMoney(c.turntable_capital).c_str(), c.ground_saving > 0.0 ? "less" : "and",
+                      shortMoney(std::fabs(c.ground_saving)).c_str(), std::fabs(c.ground_freed_m2));
         textWrapped(line, colours::kTextDim);
     }
     ImGui::Separator();

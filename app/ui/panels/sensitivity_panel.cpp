@@ -9,6 +9,7 @@
 #include <string>
 
 #include "widgets/colours.h"
+#include "widgets/short_money.h"
 #include "haulpath/scene/sensitivity.h"
 #include "widgets/wrapped_text.h"
 
@@ -63,20 +64,6 @@ void caseRow(const SensitivityCase& c, double lo, double hi, const std::string& 
     } else {
         ImGui::TextDisabled("unsolved");
     }
-}
-
-// Amounts short enough for the panel: "4.73 M", "918.4 k".
-std::string shortMoney(double value) {
-    char text[48];
-    const double size = std::fabs(value);
-    if (size >= 1e6) {
-        std::snprintf(text, sizeof text, "%.2f M", value / 1e6);
-    } else if (size >= 1e4) {
-        std::snprintf(text, sizeof text, "%.1f k", value / 1e3);
-    } else {
-        std::snprintf(text, sizeof text, "%.0f", value);
-    }
-    return text;
 }
 
 std::string yearsText(const std::optional<double>& years) {
