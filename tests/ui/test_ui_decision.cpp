@@ -206,3 +206,21 @@ TEST_CASE("a dump's own turntable, typed in the Inspector: its capital in the De
     CHECK(own_turntable(h.state.doc.scene().capital, "Front") == nullptr);
     CHECK(h.state.derived.decision(h.state.doc).dumps[0].capital == doctest::Approx(2'500'000.0));
 }
+
+TEST_CASE("mid-drag the decision follows the paths and keeps the last ground; let go, the ground is measured again") {
+    UiHarness h(kDemo);
+    const double before_m2 = h.state.derived.decision(h.state.doc).ground.site_freed_m2;
+    CHECK_FALSE(h.state.derived.groundStale());
+    h.state.doc.edit(ui::kDumpsPart, [](Scene& s) { s.dumps[0].pose.y_m -= 30.0; });
+    h.frame();
+    const Decision& held = h.state.derived.decision(h.state.doc, false);
+    CHECK(h.state.derived.groundStale());
+    CHECK(held.ground.site_freed_m2 == before_m2);
+    // The money follows the paths as they are.
+    CHECK(held.site.operating_saving_per_year == doctest::Approx(h.state.doc.solution().annual.cost));
+    const Decision& let_go = h.state.derived.decision(h.state.doc, true);
+    CHECK_FALSE(h.state.derived.groundStale());
+    const GroundFreed fresh = ground_freed(h.state.doc.scene(), h.state.doc.solution());
+    CHECK(let_go.ground.site_freed_m2 == doctest::Approx(fresh.site_freed_m2));
+    CHECK(let_go.ground.site_freed_m2 != doctest::Approx(before_m2));
+}

@@ -75,18 +75,30 @@ const EnvelopeSet& Derived::envelopes(Document& doc) {
     return envelopes_;
 }
 
-const Decision& Derived::decision(Document& doc) {
+const Decision& Derived::decision(Document& doc, bool may_measure) {
     const Solution& solution = doc.solution();
-    if (decision_revision_ == doc.revision() && decision_solution_revision_ == doc.solutionRevision()) return decision_;
-    // The ground is measured from the envelopes the canvas draws.
-    decision_ = decide(doc.scene(), solution, &envelopes(doc).routes);
+    const bool fresh = decision_revision_ == doc.revision() && decision_solution_revision_ == doc.solutionRevision();
+    if (fresh && (!ground_stale_ || !may_measure)) return decision_;
+    if (!may_measure && decision_revision_ != kNever) {
+        // Mid-drag: the money and the reversing follow the paths; the ground
+        // is the last measured.
+        const GroundFreed last = decision_.ground;
+        decision_ = decide(doc.scene(), solution, last);
+        ground_stale_ = true;
+    } else {
+        // The ground is measured from the envelopes the canvas draws.
+        decision_ = decide(doc.scene(), solution, &envelopes(doc).routes);
+        ground_stale_ = false;
+    }
     decision_revision_ = doc.revision();
     decision_solution_revision_ = doc.solutionRevision();
     return decision_;
 }
 
-const GroundSet& Derived::ground(Document& doc) {
-    const Decision& d = decision(doc);
+const GroundSet& Derived::ground(Document& doc, bool may_measure) {
+    const Decision& d = decision(doc, may_measure);
+    // Filled again only when the decision measured it again.
+    if (ground_stale_ && !ground_.ground.dumps.empty()) return ground_;
     if (ground_revision_ == doc.revision() && ground_solution_revision_ == doc.solutionRevision()) return ground_;
     ground_ = GroundSet{};
     ground_.ground = d.ground;

@@ -62,10 +62,14 @@ public:
     // Whether a run is under way: the window keeps drawing until it is done.
     bool working() const;
     // The capital case and the reversing removed, of the solution as it is
-    // (a drag's routes re-solved as it goes): a pass over the routes.
-    const Decision& decision(Document& doc);
+    // (a drag's routes re-solved as it goes): a pass over the routes. The
+    // ground is measured again only when `may_measure` (the user is not
+    // mid-drag): its unions take most of a second on a thousand routes, so
+    // until then the last measure stands, and groundStale() says so.
+    const Decision& decision(Document& doc, bool may_measure = true);
+    bool groundStale() const { return ground_stale_; }
     // The decision's ground, filled for the canvas ("Show: ground").
-    const GroundSet& ground(Document& doc);
+    const GroundSet& ground(Document& doc, bool may_measure = true);
 
     Derived() = default;
     Derived(const Derived&) = delete;
@@ -86,6 +90,7 @@ private:
     Decision decision_;
     std::uint64_t decision_revision_ = kNever;
     std::uint64_t decision_solution_revision_ = kNever;
+    bool ground_stale_ = false;  // the decision's ground is of an earlier revision
     GroundSet ground_;
     std::uint64_t ground_revision_ = kNever;
     std::uint64_t ground_solution_revision_ = kNever;

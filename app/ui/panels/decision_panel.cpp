@@ -110,9 +110,10 @@ void cashFlowChart(const CapitalCase& c, const std::string& currency) {
 }
 
 // Each dump's ground with and without the turntable, and what it frees.
-void groundTable(const GroundFreed& g, UiState& ui) {
-    char title[96];
-    std::snprintf(title, sizeof title, "Ground within %g m of each dump (Show: Ground)", g.radius_m);
+void groundTable(const GroundFreed& g, UiState& ui, bool stale) {
+    char title[128];
+    std::snprintf(title, sizeof title, "Ground within %g m of each dump (Show: Ground)%s", g.radius_m,
+                  stale ? " (updates when you let go)" : "");
     textWrapped(title, colours::kTextDim);
     if (ImGui::BeginTable("decision.ground", 4, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
         for (const char* heading : {"", "turntable m\u00b2", "reversing m\u00b2", "freed m\u00b2"})
@@ -154,7 +155,8 @@ void groundTable(const GroundFreed& g, UiState& ui) {
 }  // namespace
 
 void drawDecisionPanel(AppState& state) {
-    const Decision& d = state.derived.decision(state.doc);
+    // The ground is measured again when the user lets go of a drag.
+    const Decision& d = state.derived.decision(state.doc, !ImGui::IsAnyMouseDown());
     if (d.dumps.empty()) {
         ImGui::TextDisabled("No dump: the decision needs at least one.");
         return;
@@ -199,7 +201,7 @@ void drawDecisionPanel(AppState& state) {
         textWrapped(line, colours::kTextDim);
     }
     ImGui::Separator();
-    groundTable(d.ground, state.ui);
+    groundTable(d.ground, state.ui, state.derived.groundStale());
     if (c.ground_saving != 0.0) {
         std::snprintf(line, sizeof line, "%s's capital: the turntable %s %s %s for the ground (%.0f m\u00b2).", c.name.c_str(),
                       shortMoney(c.turntable_capital).c_str(), c.ground_saving > 0.0 ? "less" : "and",

@@ -126,7 +126,7 @@ void drawSiteAndRoutes(AppState& state, RouteLayer& layer, const LayerPainter& p
         drawBackdrop(draw, state);
         if (turntables)
             for (const DumpPoint& dump : scene.dumps) drawDumpTurntable(draw, state, dump, solution);
-        if (ui.show_ground) drawGround(draw, ui.view, state.derived.ground(state.doc), ui.variant, state.hatch_pattern.id);
+        if (ui.show_ground) drawGround(draw, ui.view, state.derived.ground(state.doc, !ImGui::IsAnyMouseDown()), ui.variant, state.hatch_pattern.id);
         if (ui.show_envelope) drawEnvelopes(draw, ui.view, state.derived.envelopes(state.doc), ui.variant, colour_of_route);
         drawPlainRoutes(draw, state, solution, colour_of_route, nullptr);
         drawRoutes(draw, state, solution, colour_of_route, selected_route, {}, cursor, hit);
@@ -194,7 +194,7 @@ void drawSiteAndRoutes(AppState& state, RouteLayer& layer, const LayerPainter& p
             if (turntables) drawDumpTurntable(list, state, scene.dumps[d], solution);
             layer.dumps[d] = scene.dumps[d].pose;
         }
-        if (ui.show_ground) drawGround(list, ui.view, state.derived.ground(state.doc), ui.variant, state.hatch_pattern.id);
+        if (ui.show_ground) drawGround(list, ui.view, state.derived.ground(state.doc, !ImGui::IsAnyMouseDown()), ui.variant, state.hatch_pattern.id);
         if (ui.show_envelope) drawEnvelopes(list, ui.view, state.derived.envelopes(state.doc), ui.variant, colour_of_route);
         std::vector<char> kept(looks.size(), 0);
         for (std::size_t r = 0; r < looks.size(); ++r) kept[r] = !live[r];
